@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.20)
+project(unicycle VERSION 0.1.0 DESCRIPTION "Geometric trajectory tracking with I&I disturbance rejection for unicycle robots" LANGUAGES CXX)
+
+option(UNICYCLE_BUILD_TESTS "Build the GoogleTest suite and the installed-package check" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(UNICYCLE_BUILD_PYTHON "Build the pybind11 module unicycle._core" OFF)
+option(UNICYCLE_INSTALL "Install headers, library and CMake package" ${PROJECT_IS_TOP_LEVEL})
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_EXTENSIONS OFF)
+include(GNUInstallDirs)
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.4 CONFIG REQUIRED)
+endif()
+
+configure_file(include/unicycle/version.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/unicycle/version.hpp @ONLY)
+
+# The templated headers.
+add_library(unicycle_headers INTERFACE)
+add_library(unicycle::headers ALIAS unicycle_headers)
+set_target_properties(unicycle_headers PROPERTIES EXPORT_NAME headers)
+target_include_directories(unicycle_headers INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(unicycle_headers INTERFACE Eigen3::Eigen)
+target_compile_features(unicycle_headers INTERFACE cxx_std_17)
+
+# The real-time library: every template instantiated for float and double.
+add_library(unicycle src/instantiations.cpp)
+add_library(unicycle::unicycle ALIAS unicycle)
+set_target_properties(unicycle PROPERTIES EXPORT_NAME unicycle POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(unicycle PUBLIC unicycle_headers)
+target_compile_definitions(unicycle INTERFACE UNICYCLE_EXTERN_TEMPLATES)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(unicycle PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+if(UNICYCLE_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/unicycle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/unicycle/version.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/unicycle)
+  install(TARGETS unicycle_headers unicycle EXPORT unicycleTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set(UNICYCLE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/unicycle)
+  install(EXPORT unicycleTargets NAMESPACE unicycle:: DESTINATION ${UNICYCLE_CMAKE_DIR})
+  configure_package_config_file(cmake/unicycleConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/unicycleConfig.cmake INSTALL_DESTINATION ${UNICYCLE_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/unicycleConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/unicycleConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/unicycleConfigVersion.cmake
+          DESTINATION ${UNICYCLE_CMAKE_DIR})
+endif()
+
+if(UNICYCLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UNICYCLE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(UNICYCLE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(UNICYCLE_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()

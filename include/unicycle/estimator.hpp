@@ -1,0 +1,244 @@
+// Immersion-and-Invariance disturbance estimator (paper eqs. 5–7), with β1 = −Γ1 X, β2 = −Γ2 X.
+//
+//   δ̂  = η1 + Γ1 X,   δ̂' = η2 + Γ2 X
+//   η̇1 = δ̂' − Γ1 (v R e1 + δ̂),   η̇2 = −Γ2 (v R e1 + δ̂)
+//
+// The errors z1 = δ − δ̂, z2 = δ̇ − δ̂' obey ż = A_Z z + B_Z δ̈, A_Z = [[−Γ1, I], [−Γ2, 0]] (eq. 7).
+// No derivative of X is taken. Written in the estimates ξ = (δ̂, δ̂'), the same estimator reads
+// ξ̇ = A_Z ξ + L w with L = [Γ1; Γ2] and w = Ẋ − v R e1 the residual velocity; the sampled-data
+// form below integrates that linear system exactly over a step.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/so2.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <array>
+#include <complex>
+
+namespace unicycle {
+
+/// Gains Γ1, Γ2 of the estimator: symmetric positive definite 2x2 matrices.
+template <class Scalar> struct EstimatorGains {
+  Matrix2<Scalar> gamma1 = Matrix2<Scalar>::Identity() * Scalar(0.5);
+  Matrix2<Scalar> gamma2 = Matrix2<Scalar>::Identity() * Scalar(0.0625);
+
+  /// Γ1 = γ1 I, Γ2 = γ2 I: error poles are the roots of s² + γ1 s + γ2.
+  static EstimatorGains isotropic(Scalar gamma1, Scalar gamma2) {
+    detail::requirePositive("gamma1", gamma1);
+    detail::requirePositive("gamma2", gamma2);
+    EstimatorGains g;
+    g.gamma1 = Matrix2<Scalar>::Identity() * gamma1;
+    g.gamma2 = Matrix2<Scalar>::Identity() * gamma2;
+    return g;
+  }
+  /// The paper's Section 4: Γ1 = 0.5 I, Γ2 = 0.0625 I (double pole at −0.25).
+  static EstimatorGains paper() { return isotropic(Scalar(0.5), Scalar(0.0625)); }
+
+  /// A_Z = [[−Γ1, I], [−Γ2, 0]], eq. (7).
+  Matrix4<Scalar> errorMatrix() const noexcept {
+    Matrix4<Scalar> a = Matrix4<Scalar>::Zero();
+    a.template topLeftCorner<2, 2>() = -gamma1;
+    a.template topRightCorner<2, 2>() = Matrix2<Scalar>::Identity();
+    a.template bottomLeftCorner<2, 2>() = -gamma2;
+    return a;
+  }
+
+  /// Eigenvalues of A_Z (continuous-time error poles).
+  std::array<std::complex<Scalar>, 4> poles() const {
+    Eigen::EigenSolver<Matrix4<Scalar>> solver(errorMatrix(), false);
+    std::array<std::complex<Scalar>, 4> out;
+    for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
+    return out;
+  }
+
+  /// Throws std::invalid_argument unless Γ1, Γ2 are symmetric positive definite and A_Z is
+  /// Hurwitz. (For symmetric positive definite gains A_Z is always Hurwitz: z1 obeys
+  /// z̈1 + Γ1 ż1 + Γ2 z1 = 0, a damped oscillator. The check stays as a guard.)
+  void validate() const {
+    detail::requireSymmetricPositiveDefinite("gamma1", gamma1);
+    detail::requireSymmetricPositiveDefinite("gamma2", gamma2);
+    Scalar largest = -std::numeric_limits<Scalar>::infinity();
+    for (const auto& p : poles()) largest = std::max(largest, p.real());
+    if (!(largest < Scalar(0)))
+      detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " +
+                                        detail::toText(largest));
+  }
+};
+
+/// Continuous-time I&I estimator. Holds η = (η1, η2); its derivative is exposed so that a
+/// simulation can integrate it together with the plant.
+template <class Scalar_> class IIEstimator {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using State = Vector4<Scalar>;
+  using Gains = EstimatorGains<Scalar>;
+
+  explicit IIEstimator(const Gains& gains = Gains::paper()) : gains_(gains) {
+    gains_.validate();
+    reset(Vector::Zero());
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+
+  /// η1(0) = δ̂0 − Γ1 X0, η2(0) = δ̂'0 − Γ2 X0, so that the estimates start at the prior.
+  void reset(const Vector& position, const Vector& disturbance_prior = Vector::Zero(),
+             const Vector& rate_prior = Vector::Zero()) {
+    detail::requireFinite("position", position);
+    detail::requireFinite("disturbance_prior", disturbance_prior);
+    detail::requireFinite("rate_prior", rate_prior);
+    eta_ = initialState(position, disturbance_prior, rate_prior);
+  }
+
+  State initialState(const Vector& position, const Vector& disturbance_prior = Vector::Zero(),
+                     const Vector& rate_prior = Vector::Zero()) const noexcept {
+    State eta;
+    eta.template head<2>() = disturbance_prior - gains_.gamma1 * position;
+    eta.template tail<2>() = rate_prior - gains_.gamma2 * position;
+    return eta;
+  }
+
+  const State& state() const noexcept { return eta_; }
+  void setState(const State& eta) {
+    detail::requireFinite("eta", eta);
+    eta_ = eta;
+  }
+
+  /// δ̂ = η1 − β1(X) = η1 + Γ1 X.
+  Vector disturbance(const State& eta, const Vector& position) const noexcept {
+    return eta.template head<2>() + gains_.gamma1 * position;
+  }
+  /// δ̂' = η2 − β2(X) = η2 + Γ2 X.
+  Vector disturbanceRate(const State& eta, const Vector& position) const noexcept {
+    return eta.template tail<2>() + gains_.gamma2 * position;
+  }
+  Vector disturbance(const Vector& position) const noexcept { return disturbance(eta_, position); }
+  Vector disturbanceRate(const Vector& position) const noexcept {
+    return disturbanceRate(eta_, position);
+  }
+
+  /// η̇ at (η, X) for the applied velocity command v R e1 (eq. 6).
+  State derivative(const State& eta, const Vector& position,
+                   const Vector& commanded_velocity) const noexcept {
+    const Vector predicted = commanded_velocity + disturbance(eta, position);  // v R e1 + δ̂
+    State d;
+    d.template head<2>() = disturbanceRate(eta, position) - gains_.gamma1 * predicted;
+    d.template tail<2>() = -gains_.gamma2 * predicted;
+    return d;
+  }
+  State derivative(const Vector& position, const Vector& commanded_velocity) const noexcept {
+    return derivative(eta_, position, commanded_velocity);
+  }
+
+ private:
+  Gains gains_;
+  State eta_;
+};
+
+/// Sampled-data I&I estimator for a controller running at a fixed period h with the command
+/// held constant over each period (zero-order hold).
+///
+/// Over one period the command moves the robot by D = v ∫₀ʰ R_k exp(r s) e1 ds, computed exactly
+/// for the held (v, r) from the heading measured at the start of the period. The mean residual
+/// velocity w̄ = (X_{k+1} − X_k − D)/h equals δ exactly when δ is constant, even while the robot
+/// turns. The estimates ξ = (δ̂, δ̂') then follow the exact discretisation of ξ̇ = A_Z ξ + L w:
+///
+///   ξ_{k+1} = Φ ξ_k + Ψ L w̄,   Φ = exp(A_Z h),   Ψ = ∫₀ʰ exp(A_Z s) ds.
+///
+/// For constant δ the error obeys z_{k+1} = Φ z_k: poles exp(λ_i h), inside the unit circle for
+/// every h > 0, and zero steady-state error at any h.
+template <class Scalar_> class SampledIIEstimator {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using State = Vector4<Scalar>;
+  using Gains = EstimatorGains<Scalar>;
+  using Rotation = SO2<Scalar>;
+
+  SampledIIEstimator(const Gains& gains, Scalar period) : gains_(gains), period_(period) {
+    gains_.validate();
+    detail::requirePositive("period", period);
+    // exp([[A_Z, L], [0, 0]] h) = [[Φ, Ψ L], [0, I]].
+    Eigen::Matrix<double, 6, 6> augmented = Eigen::Matrix<double, 6, 6>::Zero();
+    augmented.template topLeftCorner<4, 4>() = gains_.errorMatrix().template cast<double>();
+    augmented.template block<2, 2>(0, 4) = gains_.gamma1.template cast<double>();
+    augmented.template block<2, 2>(2, 4) = gains_.gamma2.template cast<double>();
+    const Eigen::Matrix<double, 6, 6> e = (augmented * double(period)).exp();
+    transition_ = e.template topLeftCorner<4, 4>().template cast<Scalar>();
+    input_gain_ = (e.template topRightCorner<4, 2>() / double(period)).template cast<Scalar>();
+    reset(Vector::Zero(), Rotation());
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+  Scalar period() const noexcept { return period_; }
+  /// Φ = exp(A_Z h): the error transition over one period for constant δ.
+  const Matrix4<Scalar>& transition() const noexcept { return transition_; }
+
+  /// Eigenvalues of Φ, i.e. exp(λ_i h) for the continuous poles λ_i.
+  std::array<std::complex<Scalar>, 4> discretePoles() const {
+    Eigen::EigenSolver<Matrix4<Scalar>> solver(transition_, false);
+    std::array<std::complex<Scalar>, 4> out;
+    for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
+    return out;
+  }
+
+  /// Starts from the measured pose with the given prior estimates.
+  void reset(const Vector& position, const Rotation& heading,
+             const Vector& disturbance_prior = Vector::Zero(),
+             const Vector& rate_prior = Vector::Zero()) {
+    detail::requireFinite("position", position);
+    detail::requireFinite("disturbance_prior", disturbance_prior);
+    detail::requireFinite("rate_prior", rate_prior);
+    position_ = position;
+    heading_ = heading;
+    estimate_ << disturbance_prior, rate_prior;
+  }
+
+  /// One period: the new measured pose, and the command (v, r) that was held over the period
+  /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing.
+  Status update(const Vector& position, const Rotation& heading, Scalar speed,
+                Scalar yaw_rate) noexcept {
+    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) ||
+        !std::isfinite(heading.sin()) || !std::isfinite(speed) || !std::isfinite(yaw_rate))
+      return Status::kNonFiniteInput;
+    const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
+    const Vector residual = position - position_ - commanded;  // = h w̄
+    estimate_ = transition_ * estimate_ + input_gain_ * residual;
+    position_ = position;
+    heading_ = heading;
+    return Status::kOk;
+  }
+
+  Vector disturbance() const noexcept { return estimate_.template head<2>(); }
+  Vector disturbanceRate() const noexcept { return estimate_.template tail<2>(); }
+  /// (δ̂, δ̂').
+  const State& estimate() const noexcept { return estimate_; }
+  /// The I&I state η = (δ̂ − Γ1 X, δ̂' − Γ2 X) at the last measured position.
+  State eta() const noexcept {
+    State eta;
+    eta.template head<2>() = disturbance() - gains_.gamma1 * position_;
+    eta.template tail<2>() = disturbanceRate() - gains_.gamma2 * position_;
+    return eta;
+  }
+
+ private:
+  Gains gains_;
+  Scalar period_;
+  Matrix4<Scalar> transition_;
+  Eigen::Matrix<Scalar, 4, 2> input_gain_;  // Ψ L / h
+  State estimate_;
+  Vector position_;
+  Rotation heading_;
+};
+
+using EstimatorGainsd = EstimatorGains<double>;
+using EstimatorGainsf = EstimatorGains<float>;
+using IIEstimatord = IIEstimator<double>;
+using IIEstimatorf = IIEstimator<float>;
+using SampledIIEstimatord = SampledIIEstimator<double>;
+using SampledIIEstimatorf = SampledIIEstimator<float>;
+
+}  // namespace unicycle

@@ -1,0 +1,42 @@
+// Explicit instantiations for float and double live in the compiled library (src/). Code that
+// links unicycle::unicycle sees these declarations and does not instantiate the classes again;
+// code that uses the headers alone (unicycle::headers) instantiates them itself.
+#pragma once
+
+#include "unicycle/estimator.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/reference.hpp"
+#include "unicycle/simulation.hpp"
+#include "unicycle/so2.hpp"
+#include "unicycle/tracker.hpp"
+
+#define UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                  \
+  PREFIX template class unicycle::SO2<S>;                                                        \
+  PREFIX template struct unicycle::EstimatorGains<S>;                                            \
+  PREFIX template class unicycle::IIEstimator<S>;                                                \
+  PREFIX template class unicycle::SampledIIEstimator<S>;                                         \
+  PREFIX template struct unicycle::TrackerGains<S>;                                              \
+  PREFIX template class unicycle::GeometricTracker<S>;                                           \
+  PREFIX template struct unicycle::Disturbance<S>;                                               \
+  PREFIX template class unicycle::Unicycle<S>;                                                   \
+  PREFIX template class unicycle::PiecewisePolynomial<S>;                                        \
+  PREFIX template class unicycle::Circle<S>;                                                     \
+  PREFIX template class unicycle::Reference<S>;                                                  \
+  PREFIX template struct unicycle::SimulationConfig<S>;                                          \
+  PREFIX template struct unicycle::SimulationLog<S>;                                             \
+  PREFIX template class unicycle::ClosedLoopSimulation<S>;
+
+#define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                 \
+  PREFIX template void unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&,                   \
+                                                                   unicycle::SimulationLog<S>&) const;
+
+#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                                      \
+  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                        \
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)                                    \
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)                          \
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)
+
+#if defined(UNICYCLE_EXTERN_TEMPLATES)
+UNICYCLE_INSTANTIATE_ALL(extern, double)
+UNICYCLE_INSTANTIATE_ALL(extern, float)
+#endif

@@ -1,0 +1,143 @@
+// Unicycle kinematics with a translational disturbance (paper eq. 1):
+//
+//   Ẋ = v R e1 + δ,   Ṙ = R hat(r).
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/so2.hpp"
+
+#include <cmath>
+
+namespace unicycle {
+
+/// ∫₀ʰ R exp(r s) e1 ds and ∫₀ʰ R exp(r s) e2 ds: the exact displacement directions over a
+/// period with constant yaw rate r, from the heading R at its start.
+template <class Scalar> struct ArcIntegral {
+  Vector2<Scalar> forward;
+  Vector2<Scalar> left;
+};
+
+template <class Scalar>
+ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate,
+                                Scalar duration) noexcept {
+  const Scalar phi = yaw_rate * duration;
+  Scalar along, across;  // ∫ cos(r s) ds, ∫ sin(r s) ds over [0, h]
+  if (std::abs(phi) < Scalar(1e-3)) {
+    // Series to φ⁵: the truncation error is below φ⁶/5040 ≈ 2e-22 relative.
+    const Scalar p2 = phi * phi;
+    along = duration * (Scalar(1) - p2 / 6 * (Scalar(1) - p2 / 20));
+    across = duration * phi * (Scalar(0.5) - p2 / 24 * (Scalar(1) - p2 / 30));
+  } else {
+    along = std::sin(phi) / yaw_rate;
+    across = (Scalar(1) - std::cos(phi)) / yaw_rate;
+  }
+  ArcIntegral<Scalar> out;
+  out.forward = heading * Vector2<Scalar>(along, across);
+  out.left = heading * Vector2<Scalar>(-across, along);
+  return out;
+}
+
+/// The disturbance models of the library.
+enum class DisturbanceKind : int {
+  kNone = 0,
+  /// δ constant in the inertial frame (a current, a wind, a slope).
+  kConstant = 1,
+  /// δ = |v| diag(δx, δy) R e2: sideways slip proportional to speed (the paper's Section 4).
+  kSpeedProportionalSlip = 2,
+};
+
+template <class Scalar> struct Disturbance {
+  DisturbanceKind kind = DisturbanceKind::kNone;
+  /// δ for kConstant, (δx, δy) for kSpeedProportionalSlip.
+  Vector2<Scalar> parameters = Vector2<Scalar>::Zero();
+
+  static Disturbance none() noexcept { return {}; }
+  static Disturbance constant(const Vector2<Scalar>& delta) {
+    detail::requireFinite("delta", delta);
+    return {DisturbanceKind::kConstant, delta};
+  }
+  static Disturbance speedProportionalSlip(Scalar delta_x, Scalar delta_y) {
+    detail::requireFinite("delta_x", delta_x);
+    detail::requireFinite("delta_y", delta_y);
+    return {DisturbanceKind::kSpeedProportionalSlip, Vector2<Scalar>(delta_x, delta_y)};
+  }
+  /// δx = δy = 0.1, the paper's simulations.
+  static Disturbance paper() { return speedProportionalSlip(Scalar(0.1), Scalar(0.1)); }
+
+  /// δ at forward speed v and heading R.
+  Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading) const noexcept {
+    switch (kind) {
+      case DisturbanceKind::kConstant: return parameters;
+      case DisturbanceKind::kSpeedProportionalSlip:
+        return std::abs(speed) * parameters.cwiseProduct(heading.left());
+      case DisturbanceKind::kNone: break;
+    }
+    return Vector2<Scalar>::Zero();
+  }
+
+  /// ∫ δ dt over a period with constant (v, r), from heading R at its start.
+  Vector2<Scalar> integral(Scalar speed, const ArcIntegral<Scalar>& arc,
+                           Scalar duration) const noexcept {
+    switch (kind) {
+      case DisturbanceKind::kConstant: return parameters * duration;
+      case DisturbanceKind::kSpeedProportionalSlip:
+        return std::abs(speed) * parameters.cwiseProduct(arc.left);
+      case DisturbanceKind::kNone: break;
+    }
+    return Vector2<Scalar>::Zero();
+  }
+};
+
+template <class Scalar> struct Pose {
+  Vector2<Scalar> position = Vector2<Scalar>::Zero();
+  SO2<Scalar> heading;
+};
+
+/// The plant. A value type: the disturbance model is its only parameter.
+template <class Scalar_> class Unicycle {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using State = Pose<Scalar>;
+
+  explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none())
+      : disturbance_(disturbance) {}
+
+  const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
+
+  /// Ẋ = v R e1 + δ(v, R).
+  Vector velocity(const State& state, Scalar speed) const noexcept {
+    return speed * state.heading.forward() + disturbance_(speed, state.heading);
+  }
+
+  /// One classical RK4 step for a command (v, r) held over h. The heading is advanced on the
+  /// group; the position by RK4 (exact to O(h⁵) per step for the smooth disturbance models).
+  State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h) const noexcept {
+    const SO2<Scalar> mid = state.heading.plus(yaw_rate * h / 2);
+    const SO2<Scalar> end = state.heading.plus(yaw_rate * h);
+    const Vector k1 = velocity(state, speed);
+    const Vector k2 = velocity({state.position, mid}, speed);  // X does not enter Ẋ
+    const Vector k4 = velocity({state.position, end}, speed);
+    State next;
+    next.position = state.position + h / 6 * (k1 + 4 * k2 + k4);
+    next.heading = end;
+    return next;
+  }
+
+  /// The exact step for a command (v, r) held over h: the arc plus the integrated disturbance.
+  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h) const noexcept {
+    const ArcIntegral<Scalar> arc = arcIntegral(state.heading, yaw_rate, h);
+    State next;
+    next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h);
+    next.heading = state.heading.plus(yaw_rate * h);
+    return next;
+  }
+
+ private:
+  Disturbance<Scalar> disturbance_;
+};
+
+using Unicycled = Unicycle<double>;
+using Unicyclef = Unicycle<float>;
+
+}  // namespace unicycle

@@ -1,0 +1,239 @@
+// Time-parameterised references X_d(t) with Ẋ_d and Ẍ_d, and their breakpoints.
+//
+// A reference may have corners (the paper's square: Ẋ_d jumps). At a breakpoint the value from
+// either side is available, so that an integrator stepping up to a corner uses the segment it is
+// on and pays no O(h) error there.
+#pragma once
+
+#include "unicycle/common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+#include <vector>
+
+namespace unicycle {
+
+/// X_d, Ẋ_d, Ẍ_d at one instant.
+template <class Scalar> struct ReferenceState {
+  Vector2<Scalar> position = Vector2<Scalar>::Zero();
+  Vector2<Scalar> velocity = Vector2<Scalar>::Zero();
+  Vector2<Scalar> acceleration = Vector2<Scalar>::Zero();
+};
+
+/// Which one-sided limit to take at a breakpoint. kLeft takes the segment (a, t], as in the
+/// paper's tables ("0 < t ≤ 30"); kRight takes [t, b).
+enum class Side : int { kLeft = 0, kRight = 1 };
+
+/// What a piecewise reference does after its last segment.
+enum class AfterEnd : int {
+  kExtrapolate = 0,  ///< keep following the last segment's polynomial
+  kHold = 1,         ///< stay at the end position, at rest
+};
+
+/// A piecewise polynomial reference of degree ≤ 5 per segment, in local time τ = t − start.
+template <class Scalar_> class PiecewisePolynomial {
+ public:
+  using Scalar = Scalar_;
+  static constexpr int kMaxDegree = 5;
+  using Coefficients = Eigen::Matrix<Scalar, 2, kMaxDegree + 1>;  // column k: coefficient of τ^k
+
+  struct Segment {
+    Scalar start;
+    Scalar end;
+    Coefficients coefficients;
+  };
+
+  /// Segments must be contiguous (each starts where the previous ends) with end > start.
+  explicit PiecewisePolynomial(std::vector<Segment> segments, AfterEnd after = AfterEnd::kExtrapolate)
+      : segments_(std::move(segments)), after_(after) {
+    if (segments_.empty()) detail::fail("segments", "must not be empty");
+    for (std::size_t i = 0; i < segments_.size(); ++i) {
+      const Segment& s = segments_[i];
+      detail::requireFinite("segments[" + std::to_string(i) + "].start", s.start);
+      detail::requireFinite("segments[" + std::to_string(i) + "].end", s.end);
+      detail::requireFinite("segments[" + std::to_string(i) + "].coefficients", s.coefficients);
+      if (!(s.end > s.start))
+        detail::fail("segments[" + std::to_string(i) + "]",
+                     "must have end > start, got [" + detail::toText(s.start) + ", " +
+                         detail::toText(s.end) + "]");
+      if (i > 0 && s.start != segments_[i - 1].end)
+        detail::fail("segments[" + std::to_string(i) + "].start",
+                     "must equal the previous segment's end " + detail::toText(segments_[i - 1].end));
+    }
+  }
+
+  Scalar startTime() const noexcept { return segments_.front().start; }
+  Scalar endTime() const noexcept { return segments_.back().end; }
+  AfterEnd afterEnd() const noexcept { return after_; }
+  const std::vector<Segment>& segments() const noexcept { return segments_; }
+
+  /// Every instant where the reference or a derivative may jump: segment boundaries.
+  std::vector<Scalar> breakpoints() const {
+    std::vector<Scalar> out;
+    out.reserve(segments_.size() + 1);
+    out.push_back(startTime());
+    for (const Segment& s : segments_) out.push_back(s.end);
+    return out;
+  }
+
+  ReferenceState<Scalar> evaluate(Scalar t, Side side = Side::kLeft) const noexcept {
+    if (after_ == AfterEnd::kHold && (t > endTime() || (t == endTime() && side == Side::kRight))) {
+      ReferenceState<Scalar> rest;
+      rest.position = evaluateSegment(segments_.back(), endTime()).position;
+      return rest;
+    }
+    return evaluateSegment(segments_[findSegment(t, side)], t);
+  }
+
+ private:
+  std::size_t findSegment(Scalar t, Side side) const noexcept {
+    // First segment whose end is ≥ t (kLeft) or > t (kRight); clamp to the ends.
+    const auto it = side == Side::kLeft
+                        ? std::lower_bound(segments_.begin(), segments_.end(), t,
+                                           [](const Segment& s, Scalar x) { return s.end < x; })
+                        : std::upper_bound(segments_.begin(), segments_.end(), t,
+                                           [](Scalar x, const Segment& s) { return x < s.end; });
+    if (it == segments_.end()) return segments_.size() - 1;
+    return static_cast<std::size_t>(it - segments_.begin());
+  }
+
+  static ReferenceState<Scalar> evaluateSegment(const Segment& s, Scalar t) noexcept {
+    const Scalar tau = t - s.start;
+    const Coefficients& c = s.coefficients;
+    // Horner for the value and its first two derivatives.
+    Vector2<Scalar> p = c.col(kMaxDegree), dp = Vector2<Scalar>::Zero(), ddp = Vector2<Scalar>::Zero();
+    for (int k = kMaxDegree - 1; k >= 0; --k) {
+      ddp = ddp * tau + 2 * dp;
+      dp = dp * tau + p;
+      p = p * tau + c.col(k);
+    }
+    return {p, dp, ddp};
+  }
+
+  std::vector<Segment> segments_;
+  AfterEnd after_;
+};
+
+/// X_d = c + ρ (cos(ω t + φ), sin(ω t + φ)): a circle at constant speed |ω| ρ.
+template <class Scalar_> class Circle {
+ public:
+  using Scalar = Scalar_;
+
+  Circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate, Scalar phase = 0)
+      : center_(center), radius_(radius), rate_(angular_rate), phase_(phase) {
+    detail::requireFinite("center", center);
+    detail::requirePositive("radius", radius);
+    detail::requireFinite("angular_rate", angular_rate);
+    if (angular_rate == Scalar(0)) detail::fail("angular_rate", "must be non-zero");
+    detail::requireFinite("phase", phase);
+  }
+
+  const Vector2<Scalar>& center() const noexcept { return center_; }
+  Scalar radius() const noexcept { return radius_; }
+  Scalar angularRate() const noexcept { return rate_; }
+  Scalar phase() const noexcept { return phase_; }
+  std::vector<Scalar> breakpoints() const { return {}; }
+
+  ReferenceState<Scalar> evaluate(Scalar t, Side = Side::kLeft) const noexcept {
+    const Scalar a = rate_ * t + phase_;
+    const Vector2<Scalar> radial(std::cos(a), std::sin(a));
+    const Vector2<Scalar> tangent(-radial.y(), radial.x());
+    return {center_ + radius_ * radial, radius_ * rate_ * tangent,
+            -radius_ * rate_ * rate_ * radial};
+  }
+
+ private:
+  Vector2<Scalar> center_;
+  Scalar radius_, rate_, phase_;
+};
+
+/// Any of the library's references, dispatched without virtual calls.
+template <class Scalar_> class Reference {
+ public:
+  using Scalar = Scalar_;
+  Reference(PiecewisePolynomial<Scalar> p) : impl_(std::move(p)) {}  // NOLINT: implicit on purpose
+  Reference(Circle<Scalar> c) : impl_(std::move(c)) {}                // NOLINT
+
+  ReferenceState<Scalar> evaluate(Scalar t, Side side = Side::kLeft) const noexcept {
+    return std::visit([&](const auto& r) { return r.evaluate(t, side); }, impl_);
+  }
+  std::vector<Scalar> breakpoints() const {
+    return std::visit([](const auto& r) { return r.breakpoints(); }, impl_);
+  }
+  const std::variant<PiecewisePolynomial<Scalar>, Circle<Scalar>>& variant() const noexcept {
+    return impl_;
+  }
+
+ private:
+  std::variant<PiecewisePolynomial<Scalar>, Circle<Scalar>> impl_;
+};
+
+namespace references {
+
+namespace detail_ {
+template <class Scalar>
+typename PiecewisePolynomial<Scalar>::Segment segment(Scalar start, Scalar end,
+                                                      std::initializer_list<Vector2<Scalar>> c) {
+  typename PiecewisePolynomial<Scalar>::Segment s{start, end,
+                                                  PiecewisePolynomial<Scalar>::Coefficients::Zero()};
+  int k = 0;
+  for (const auto& col : c) s.coefficients.col(k++) = col;
+  return s;
+}
+}  // namespace detail_
+
+/// The paper's Table 1: a square of side 30 A traversed at speed A, one side per 30 s.
+///   0<t≤30: [At, 0];  30<t≤60: [30A, A(t−30)];  60<t≤90: [A(90−t), 30A];  90<t≤120: [0, A(120−t)].
+template <class Scalar> PiecewisePolynomial<Scalar> square(Scalar a = Scalar(0.15)) {
+  detail::requirePositive("A", a);
+  using V = Vector2<Scalar>;
+  const Scalar side = 30 * a;
+  return PiecewisePolynomial<Scalar>({
+      detail_::segment<Scalar>(0, 30, {V(0, 0), V(a, 0)}),
+      detail_::segment<Scalar>(30, 60, {V(side, 0), V(0, a)}),
+      detail_::segment<Scalar>(60, 90, {V(side, side), V(-a, 0)}),
+      detail_::segment<Scalar>(90, 120, {V(0, side), V(0, -a)}),
+  });
+}
+
+/// The paper's Table 2: 0<t≤50: [At, Bt²];  t>50: [100A − At, B(100−t)²]. The path reverses
+/// along itself at t = 50: Ẋ_d jumps from (A, 100B) to (−A, −100B). Defined on (0, 100].
+template <class Scalar>
+PiecewisePolynomial<Scalar> parabola(Scalar a = Scalar(0.05), Scalar b = Scalar(0.001)) {
+  detail::requirePositive("A", a);
+  detail::requirePositive("B", b);
+  using V = Vector2<Scalar>;
+  // Second piece in τ = t − 50: [50A − Aτ, B(50 − τ)²] = [50A − Aτ, 2500B − 100Bτ + Bτ²].
+  return PiecewisePolynomial<Scalar>({
+      detail_::segment<Scalar>(0, 50, {V(0, 0), V(a, 0), V(0, b)}),
+      detail_::segment<Scalar>(50, 100, {V(50 * a, 2500 * b), V(-a, -100 * b), V(0, b)}),
+  });
+}
+
+/// X_d = start + velocity t, on [0, duration], extrapolated after.
+template <class Scalar>
+PiecewisePolynomial<Scalar> line(const Vector2<Scalar>& start, const Vector2<Scalar>& velocity,
+                                 Scalar duration = Scalar(1)) {
+  detail::requireFinite("start", start);
+  detail::requireFinite("velocity", velocity);
+  detail::requirePositive("duration", duration);
+  return PiecewisePolynomial<Scalar>({detail_::segment<Scalar>(0, duration, {start, velocity})});
+}
+
+template <class Scalar>
+Circle<Scalar> circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate,
+                      Scalar phase = 0) {
+  return Circle<Scalar>(center, radius, angular_rate, phase);
+}
+
+}  // namespace references
+
+using PiecewisePolynomiald = PiecewisePolynomial<double>;
+using PiecewisePolynomialf = PiecewisePolynomial<float>;
+using Circled = Circle<double>;
+using Circlef = Circle<float>;
+using Referenced = Reference<double>;
+using Referencef = Reference<float>;
+
+}  // namespace unicycle

@@ -1,0 +1,12 @@
+// Umbrella header: the whole library.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/estimator.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/reference.hpp"
+#include "unicycle/simulation.hpp"
+#include "unicycle/so2.hpp"
+#include "unicycle/tracker.hpp"
+#include "unicycle/version.hpp"
+#include "unicycle/instantiations.hpp"

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+
+add_executable(unicycle_tests
+  cpp/test_so2.cpp
+  cpp/test_estimator.cpp
+  cpp/test_tracker.cpp
+  cpp/test_plant_reference.cpp
+  cpp/test_scenarios.cpp
+  cpp/test_instantiation.cpp)
+target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(unicycle_tests PRIVATE -Wall -Wextra)
+endif()
+include(GoogleTest)
+gtest_discover_tests(unicycle_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package, consumed by a project outside this tree with find_package.
+if(UNICYCLE_INSTALL)
+  add_test(NAME installed_package_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DCONFIG=$<CONFIG>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
+endif()

@@ -1,0 +1,45 @@
+// Shared helpers for the GoogleTest suite: scalar types, tolerances, seeded randomness.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unicycle/unicycle.hpp>
+
+#include <cstdlib>
+#include <random>
+
+namespace unicycle::test {
+
+using Scalars = ::testing::Types<double, float>;
+
+/// Per-scalar tolerances (manif's convention: 1e-8 double, 1e-4 float).
+template <class Scalar> struct Tol;
+template <> struct Tol<double> { static constexpr double value = 1e-8; };
+template <> struct Tol<float> { static constexpr float value = 1e-4f; };
+
+/// Number of random cases; UNICYCLE_TEST_CASES overrides it.
+inline int randomCases(int fallback = 1000) {
+  if (const char* env = std::getenv("UNICYCLE_TEST_CASES")) return std::max(1, std::atoi(env));
+  return fallback;
+}
+
+class Random {
+ public:
+  explicit Random(unsigned seed) : engine_(seed) {}
+  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(engine_); }
+  Eigen::Vector2d vector(double a, double b) { return {uniform(a, b), uniform(a, b)}; }
+  /// A symmetric positive definite 2x2 matrix with eigenvalues in [lo, hi].
+  Eigen::Matrix2d spd(double lo, double hi) {
+    const double a = uniform(-M_PI, M_PI);
+    Eigen::Matrix2d q;
+    q << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    const Eigen::Vector2d d(uniform(lo, hi), uniform(lo, hi));
+    Eigen::Matrix2d m = q * d.asDiagonal() * q.transpose();
+    m(1, 0) = m(0, 1);  // exactly symmetric
+    return m;
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace unicycle::test
