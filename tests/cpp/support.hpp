@@ -16,6 +16,11 @@ template <class Scalar> struct Tol;
 template <> struct Tol<double> { static constexpr double value = 1e-8; };
 template <> struct Tol<float> { static constexpr float value = 1e-4f; };
 
+/// A per-scalar threshold: the first for double, the second for float.
+template <class Scalar> constexpr Scalar pick(double for_double, double for_float) {
+  return static_cast<Scalar>(std::is_same_v<Scalar, double> ? for_double : for_float);
+}
+
 /// Number of random cases; UNICYCLE_TEST_CASES overrides it.
 inline int randomCases(int fallback = 1000) {
   if (const char* env = std::getenv("UNICYCLE_TEST_CASES")) return std::max(1, std::atoi(env));
