@@ -221,6 +221,96 @@ PiecewisePolynomial<Scalar> line(const Vector2<Scalar>& start, const Vector2<Sca
   return PiecewisePolynomial<Scalar>({detail_::segment<Scalar>(0, duration, {start, velocity})});
 }
 
+/// A reference through sampled points, interpolated in C++:
+///   positions, velocities and accelerations → quintic Hermite (C² and exact at the samples);
+///   positions and velocities → cubic Hermite (C¹);
+///   positions alone → natural cubic spline (C², zero acceleration at both ends).
+/// `times` must be finite and strictly increasing, with at least two samples.
+template <class Scalar>
+PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times,
+                                        const std::vector<Vector2<Scalar>>& positions,
+                                        const std::vector<Vector2<Scalar>>& velocities = {},
+                                        const std::vector<Vector2<Scalar>>& accelerations = {},
+                                        AfterEnd after = AfterEnd::kHold) {
+  using PP = PiecewisePolynomial<Scalar>;
+  using V = Vector2<Scalar>;
+  const std::size_t n = times.size();
+  if (n < 2) detail::fail("times", "must hold at least 2 samples, got " + std::to_string(n));
+  if (positions.size() != n)
+    detail::fail("positions", "must hold one row per time (" + std::to_string(n) + "), got " +
+                                  std::to_string(positions.size()));
+  if (!velocities.empty() && velocities.size() != n)
+    detail::fail("velocities", "must hold one row per time (" + std::to_string(n) + "), got " +
+                                   std::to_string(velocities.size()));
+  if (!accelerations.empty() && velocities.empty())
+    detail::fail("accelerations", "need velocities as well");
+  if (!accelerations.empty() && accelerations.size() != n)
+    detail::fail("accelerations", "must hold one row per time (" + std::to_string(n) + "), got " +
+                                      std::to_string(accelerations.size()));
+  for (std::size_t i = 0; i < n; ++i) {
+    detail::requireFinite("times", times[i]);
+    detail::requireFinite("positions", positions[i]);
+    if (!velocities.empty()) detail::requireFinite("velocities", velocities[i]);
+    if (!accelerations.empty()) detail::requireFinite("accelerations", accelerations[i]);
+    if (i > 0 && !(times[i] > times[i - 1]))
+      detail::fail("times", "must be strictly increasing, got " + detail::toText(times[i - 1]) +
+                                " then " + detail::toText(times[i]));
+  }
+  std::vector<V> second(n, V::Zero());  // second derivatives at the samples (spline case)
+  if (velocities.empty() && n > 2) {
+    // Natural spline: h_{i-1} M_{i-1} + 2(h_{i-1}+h_i) M_i + h_i M_{i+1} = 6 (Δ_i − Δ_{i-1}).
+    std::vector<Scalar> diag(n, 0), upper(n, 0);
+    std::vector<V> rhs(n, V::Zero());
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const Scalar h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
+      diag[i] = 2 * (h0 + h1);
+      upper[i] = h1;
+      rhs[i] = 6 * ((positions[i + 1] - positions[i]) / h1 - (positions[i] - positions[i - 1]) / h0);
+      if (i > 1) {  // eliminate the sub-diagonal entry h0 against row i−1 (Thomas algorithm)
+        const Scalar m = h0 / diag[i - 1];
+        diag[i] -= m * upper[i - 1];
+        rhs[i] -= m * rhs[i - 1];
+      }
+    }
+    for (std::size_t i = n - 2; i >= 1; --i) {
+      second[i] = (rhs[i] - upper[i] * second[i + 1]) / diag[i];
+      if (i == 1) break;
+    }
+  }
+  std::vector<typename PP::Segment> segments;
+  segments.reserve(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Scalar h = times[i + 1] - times[i];
+    typename PP::Coefficients c = PP::Coefficients::Zero();
+    const V p0 = positions[i], p1 = positions[i + 1];
+    if (velocities.empty()) {
+      const V m0 = second[i], m1 = second[i + 1];
+      c.col(0) = p0;
+      c.col(1) = (p1 - p0) / h - h * (2 * m0 + m1) / 6;
+      c.col(2) = m0 / 2;
+      c.col(3) = (m1 - m0) / (6 * h);
+    } else if (accelerations.empty()) {
+      const V v0 = velocities[i], v1 = velocities[i + 1];
+      c.col(0) = p0;
+      c.col(1) = v0;
+      c.col(2) = (3 * (p1 - p0) / h - 2 * v0 - v1) / h;
+      c.col(3) = (2 * (p0 - p1) / h + v0 + v1) / (h * h);
+    } else {
+      const V v0 = velocities[i], v1 = velocities[i + 1];
+      const V a0 = accelerations[i], a1 = accelerations[i + 1];
+      const Scalar h2 = h * h, h3 = h2 * h;
+      c.col(0) = p0;
+      c.col(1) = v0;
+      c.col(2) = a0 / 2;
+      c.col(3) = (20 * (p1 - p0) - (8 * v1 + 12 * v0) * h - (3 * a0 - a1) * h2) / (2 * h3);
+      c.col(4) = (30 * (p0 - p1) + (14 * v1 + 16 * v0) * h + (3 * a0 - 2 * a1) * h2) / (2 * h3 * h);
+      c.col(5) = (12 * (p1 - p0) - 6 * (v1 + v0) * h - (a0 - a1) * h2) / (2 * h3 * h2);
+    }
+    segments.push_back({times[i], times[i + 1], c});
+  }
+  return PP(std::move(segments), after);
+}
+
 template <class Scalar>
 Circle<Scalar> circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate,
                       Scalar phase = 0) {

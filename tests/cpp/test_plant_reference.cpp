@@ -119,6 +119,40 @@ TEST(References, RejectsBadSegments) {
   EXPECT_THROW(Circled(Eigen::Vector2d::Zero(), 1, 0), std::invalid_argument);
 }
 
+// Interpolation from samples reproduces what it can represent exactly: a quintic from
+// (p, v, a), a cubic from (p, v), and a natural spline passes through the samples with
+// continuous first and second derivatives.
+TEST(References, FromSamplesReproducesPolynomials) {
+  auto f = [](double t) { return Eigen::Vector2d(1 - 2 * t + 0.3 * std::pow(t, 5), 0.5 * t * t - 0.1 * std::pow(t, 4)); };
+  auto df = [](double t) { return Eigen::Vector2d(-2 + 1.5 * std::pow(t, 4), t - 0.4 * std::pow(t, 3)); };
+  auto ddf = [](double t) { return Eigen::Vector2d(6 * std::pow(t, 3), 1 - 1.2 * t * t); };
+  std::vector<double> ts{0, 0.4, 1.1, 1.5, 2.0};
+  std::vector<Eigen::Vector2d> p, v, a;
+  for (double t : ts) { p.push_back(f(t)); v.push_back(df(t)); a.push_back(ddf(t)); }
+  const auto quintic = references::fromSamples<double>(ts, p, v, a);
+  for (double t : {0.1, 0.7, 1.3, 1.9}) {
+    EXPECT_LT((quintic.evaluate(t).position - f(t)).norm(), 1e-12) << t;
+    EXPECT_LT((quintic.evaluate(t).velocity - df(t)).norm(), 1e-11) << t;
+    EXPECT_LT((quintic.evaluate(t).acceleration - ddf(t)).norm(), 1e-10) << t;
+  }
+  auto g = [](double t) { return Eigen::Vector2d(2 * t * t * t - t, 1 + t * t); };
+  auto dg = [](double t) { return Eigen::Vector2d(6 * t * t - 1, 2 * t); };
+  std::vector<Eigen::Vector2d> gp, gv;
+  for (double t : ts) { gp.push_back(g(t)); gv.push_back(dg(t)); }
+  const auto cubic = references::fromSamples<double>(ts, gp, gv);
+  for (double t : {0.1, 0.7, 1.3, 1.9}) EXPECT_LT((cubic.evaluate(t).position - g(t)).norm(), 1e-12) << t;
+  const auto spline = references::fromSamples<double>(ts, gp);
+  for (std::size_t i = 0; i < ts.size(); ++i) EXPECT_LT((spline.evaluate(ts[i]).position - gp[i]).norm(), 1e-12);
+  for (std::size_t i = 1; i + 1 < ts.size(); ++i) {
+    const auto l = spline.evaluate(ts[i], Side::kLeft), r = spline.evaluate(ts[i], Side::kRight);
+    EXPECT_LT((l.velocity - r.velocity).norm(), 1e-12);
+    EXPECT_LT((l.acceleration - r.acceleration).norm(), 1e-11);
+  }
+  EXPECT_LT(spline.evaluate(0, Side::kRight).acceleration.norm(), 1e-12);  // natural end
+  EXPECT_THROW(references::fromSamples<double>({0, 0}, {gp[0], gp[1]}), std::invalid_argument);
+  EXPECT_THROW(references::fromSamples<double>({0, 1, 2}, {gp[0], gp[1]}), std::invalid_argument);
+}
+
 TEST(Simulation, TimeGridLandsOnEveryBreakpoint) {
   SimulationConfigd config = SimulationConfigd::paper(120);
   config.step = 0.007;  // 30 s is not a multiple of it

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
+# (including the installed-package consumer), and the pytest suite against the compiled module.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install.sh
+
+jobs=$(nproc)
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+.venv/bin/python -m pytest tests/python -q
