@@ -137,6 +137,10 @@ template <class Scalar_> class Unicycle {
   Disturbance<Scalar> disturbance_;
 };
 
+using Disturbanced = Disturbance<double>;
+using Disturbancef = Disturbance<float>;
+using Posed = Pose<double>;
+using Posef = Pose<float>;
 using Unicycled = Unicycle<double>;
 using Unicyclef = Unicycle<float>;
 

@@ -131,6 +131,8 @@ template <class Scalar_> class GeometricTracker {
 
 using TrackerGainsd = TrackerGains<double>;
 using TrackerGainsf = TrackerGains<float>;
+using TrackerOutputd = TrackerOutput<double>;
+using TrackerOutputf = TrackerOutput<float>;
 using GeometricTrackerd = GeometricTracker<double>;
 using GeometricTrackerf = GeometricTracker<float>;
 

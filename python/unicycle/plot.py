@@ -1,0 +1,79 @@
+"""The paper's figures for a run, written as PNG files with matplotlib."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Dict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .result import SimulationResult  # noqa: E402
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def figures(result: SimulationResult, out_dir, name: str, title: str, numbers: Dict[str, int]) -> Dict[str, Path]:
+    """Writes the five figures of one scenario; returns their paths by kind."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t = result.t
+    paths: Dict[str, Path] = {}
+
+    fig, ax = plt.subplots(figsize=(7, 3.8))
+    ax.plot(t, result.error[:, 0], label=r"$x - x_d$")
+    ax.plot(t, result.error[:, 1], label=r"$y - y_d$")
+    ax.set(xlabel="t [s]", ylabel="tracking error [m]",
+           title=f"{title}: tracking errors (paper Fig. {numbers['tracking_error']})")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    paths["tracking_error"] = _save(fig, out / f"{name}_tracking_error.png")
+
+    fig, ax = plt.subplots(figsize=(7, 3.8))
+    ax.plot(t, result.e_R, color="C2")
+    ax.set(xlabel="t [s]", ylabel=r"$e_R$",
+           title=f"{title}: attitude error (paper Fig. {numbers['attitude_error']})")
+    ax.grid(True, alpha=0.3)
+    paths["attitude_error"] = _save(fig, out / f"{name}_attitude_error.png")
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 5.2), sharex=True)
+    a1.plot(t, result.v, color="C0")
+    a1.set(ylabel="v [m/s]", title=f"{title}: controls (paper Fig. {numbers['controls']})")
+    a2.plot(t, result.r, color="C3")
+    a2.set(xlabel="t [s]", ylabel="r [rad/s]")
+    for a in (a1, a2):
+        a.grid(True, alpha=0.3)
+    paths["controls"] = _save(fig, out / f"{name}_controls.png")
+
+    fig, ax = plt.subplots(figsize=(6, 6))
+    ax.plot(result.X_d[:, 0], result.X_d[:, 1], "k--", lw=1.2, label="reference $X_d$")
+    ax.plot(result.X[:, 0], result.X[:, 1], color="C0", lw=1.5, label="robot $X$")
+    ax.plot(result.X[0, 0], result.X[0, 1], "o", color="C0")
+    step = max(1, len(t) // 12)
+    ax.quiver(result.X[::step, 0], result.X[::step, 1], np.cos(result.theta[::step]),
+              np.sin(result.theta[::step]), color="C1", width=0.004, scale=25, label="heading")
+    ax.set(xlabel="x [m]", ylabel="y [m]", title=f"{title}: path (paper Fig. {numbers['path']})")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    paths["path"] = _save(fig, out / f"{name}_path.png")
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 5.2), sharex=True)
+    for axis, (a, label) in enumerate(((a1, "x"), (a2, "y"))):
+        a.plot(t, result.delta[:, axis], "k--", lw=1.2, label=rf"true $\delta_{label}$")
+        a.plot(t, result.delta_hat[:, axis], color=f"C{axis}", label=rf"estimate $\hat\delta_{label} = \eta_1 - \beta_1$")
+        a.set(ylabel=f"[m/s]")
+        a.grid(True, alpha=0.3)
+        a.legend(loc="best", fontsize=8)
+    a1.set_title(f"{title}: disturbance and its estimate (paper Fig. {numbers['disturbance']})")
+    a2.set_xlabel("t [s]")
+    paths["disturbance"] = _save(fig, out / f"{name}_disturbance.png")
+    return paths

@@ -1,0 +1,89 @@
+"""The result of a run as NumPy arrays, with CSV and NPZ export."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Union
+
+import numpy as np
+
+from ._core import Circle, ClosedLoopSimulation, PiecewisePolynomial, SimulationConfig
+
+Reference = Union[PiecewisePolynomial, Circle]
+
+
+@dataclasses.dataclass(frozen=True)
+class SimulationResult:
+    """Arrays of one run, one row per recorded instant.
+
+    ``error`` is ``X - X_d``; ``delta`` the true disturbance, ``delta_hat`` its estimate
+    ``η1 − β1(X)``.
+    """
+
+    t: np.ndarray
+    X: np.ndarray
+    theta: np.ndarray
+    X_d: np.ndarray
+    e_R: np.ndarray
+    v: np.ndarray
+    r: np.ndarray
+    delta: np.ndarray
+    delta_hat: np.ndarray
+    status: np.ndarray
+
+    @property
+    def error(self) -> np.ndarray:
+        return self.X - self.X_d
+
+    @classmethod
+    def from_log(cls, log) -> "SimulationResult":
+        return cls(
+            t=np.asarray(log.time),
+            X=np.asarray(log.position),
+            theta=np.asarray(log.heading),
+            X_d=np.asarray(log.reference),
+            e_R=np.asarray(log.attitude_error),
+            v=np.asarray(log.speed),
+            r=np.asarray(log.yaw_rate),
+            delta=np.asarray(log.disturbance),
+            delta_hat=np.asarray(log.estimate),
+            status=np.asarray(log.status),
+        )
+
+    COLUMNS = (
+        "t", "x", "y", "theta", "x_d", "y_d", "error_x", "error_y", "e_R", "v", "r",
+        "delta_x", "delta_y", "delta_hat_x", "delta_hat_y", "status",
+    )
+
+    def table(self) -> np.ndarray:
+        """All series side by side, in the order of ``COLUMNS``."""
+        return np.column_stack([
+            self.t, self.X, self.theta, self.X_d, self.error, self.e_R, self.v, self.r,
+            self.delta, self.delta_hat, self.status,
+        ])
+
+    def to_csv(self, path: Union[str, Path]) -> Path:
+        path = Path(path)
+        np.savetxt(path, self.table(), delimiter=",", header=",".join(self.COLUMNS), comments="",
+                   fmt="%.17g")
+        return path
+
+    def to_npz(self, path: Union[str, Path]) -> Path:
+        path = Path(path)
+        np.savez(path, **{f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+        return path
+
+    @classmethod
+    def from_npz(cls, path: Union[str, Path]) -> "SimulationResult":
+        with np.load(path) as data:
+            return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls)})
+
+    def window(self, start: float, stop: float) -> np.ndarray:
+        """Boolean mask of the rows with start ≤ t < stop."""
+        return (self.t >= start) & (self.t < stop)
+
+
+def simulate(config: SimulationConfig, reference: Reference) -> SimulationResult:
+    """One whole closed-loop run in C++."""
+    return SimulationResult.from_log(ClosedLoopSimulation(config).run(reference))
