@@ -11,6 +11,8 @@ target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTe
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(unicycle_tests PRIVATE -Wall -Wextra)
 endif()
+target_compile_definitions(unicycle_tests PRIVATE
+  UNICYCLE_SCENARIO_CLAIMS="${CMAKE_CURRENT_SOURCE_DIR}/scenario_claims.txt")
 include(GoogleTest)
 gtest_discover_tests(unicycle_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,8 +1,32 @@
 // The paper's Section 4 with its gains, initial state and slip disturbance.
 #include "support.hpp"
 
+#include <fstream>
+#include <map>
+#include <sstream>
+
 namespace unicycle::test {
 namespace {
+
+// The thresholds live in tests/scenario_claims.txt, shared with the pytest suite.
+double claim(const std::string& key) {
+  static const std::map<std::string, double> claims = [] {
+    std::map<std::string, double> out;
+    std::ifstream in(UNICYCLE_SCENARIO_CLAIMS);
+    std::string line;
+    while (std::getline(in, line)) {
+      line = line.substr(0, line.find('#'));
+      std::istringstream words(line);
+      std::string name;
+      double value;
+      if (words >> name >> value) out[name] = value;
+    }
+    return out;
+  }();
+  const auto it = claims.find(key);
+  if (it == claims.end()) throw std::runtime_error("no claim " + key + " in " UNICYCLE_SCENARIO_CLAIMS);
+  return it->second;
+}
 
 struct Window {
   double max_position = 0, max_attitude = 0, max_estimate = 0;
@@ -23,9 +47,9 @@ Window over(const SimulationLog<double>& log, double from, double to) {
 template <class Scalar> class ScenarioTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ScenarioTest, Scalars);
 
-// Square (Table 1): over the last 10 s of every side the tracking error is below 5 mm, e_R below
-// 0.015 and the disturbance estimate within 1 mm/s of the true slip; each side ends better than
-// its 20th second, and the run ends below 1 mm.
+// Square (Table 1): over the last 10 s of every side the tracking error, e_R and the disturbance
+// estimate's error are small, each side settles well below its early error, and the run ends
+// with the estimate on the true slip.
 TYPED_TEST(ScenarioTest, SquareConvergesOnEverySide) {
   using S = TypeParam;
   const auto log = ClosedLoopSimulation<S>(SimulationConfig<S>::paper(120)).run(references::square<S>());
@@ -39,18 +63,18 @@ TYPED_TEST(ScenarioTest, SquareConvergesOnEverySide) {
   for (int side = 0; side < 4; ++side) {
     const double start = 30.0 * side;
     const Window tail = over(l, start + 20, start + 30);
-    EXPECT_LT(tail.max_position, 5e-3) << "side " << side;
-    EXPECT_LT(tail.max_attitude, 1.5e-2) << "side " << side;
-    EXPECT_LT(tail.max_estimate, 1e-3) << "side " << side;
+    EXPECT_LT(tail.max_position, claim("square.settled_position_max")) << "side " << side;
+    EXPECT_LT(tail.max_attitude, claim("square.settled_attitude_max")) << "side " << side;
+    EXPECT_LT(tail.max_estimate, claim("square.settled_estimate_max")) << "side " << side;
     const Window early = over(l, start + 5, start + 10);
-    EXPECT_LT(tail.max_position, early.max_position / 3) << "side " << side;
+    EXPECT_LT(tail.max_position, early.max_position / claim("square.settled_vs_early_ratio")) << "side " << side;
   }
   const Eigen::Index n = l.size() - 1;
-  EXPECT_LT((l.position.row(n) - l.reference.row(n)).norm(), 1e-3);
-  EXPECT_LT(std::abs(l.attitude_error(n)), 2e-3);
+  EXPECT_LT((l.position.row(n) - l.reference.row(n)).norm(), claim("square.final_position_max"));
+  EXPECT_LT(std::abs(l.attitude_error(n)), claim("square.final_attitude_max"));
   // δ = |v| diag(0.1, 0.1) R e2 has magnitude 0.1 · 0.15 at cruise; the estimate follows it.
-  EXPECT_NEAR(l.disturbance.row(n).norm(), 0.015, 1e-3);
-  EXPECT_LT((l.disturbance.row(n) - l.estimate.row(n)).norm(), 1e-4);
+  EXPECT_NEAR(l.disturbance.row(n).norm(), claim("square.final_disturbance_norm"), claim("square.final_disturbance_tolerance"));
+  EXPECT_LT((l.disturbance.row(n) - l.estimate.row(n)).norm(), claim("square.final_estimate_max"));
 }
 
 // Parabola (Table 2): the reference reverses at t = 50; the robot converges before and after.
@@ -66,13 +90,13 @@ TYPED_TEST(ScenarioTest, ParabolaConvergesBeforeAndAfterTheReversal) {
   l.estimate = log.estimate.template cast<double>();
   for (double start : {0.0, 50.0}) {
     const Window tail = over(l, start + 40, start + 50);
-    EXPECT_LT(tail.max_position, 5e-3) << start;
-    EXPECT_LT(tail.max_attitude, 1.5e-2) << start;
-    EXPECT_LT(tail.max_estimate, 1e-3) << start;
+    EXPECT_LT(tail.max_position, claim("parabola.settled_position_max")) << start;
+    EXPECT_LT(tail.max_attitude, claim("parabola.settled_attitude_max")) << start;
+    EXPECT_LT(tail.max_estimate, claim("parabola.settled_estimate_max")) << start;
   }
   const Eigen::Index n = l.size() - 1;
-  EXPECT_LT((l.position.row(n) - l.reference.row(n)).norm(), 1e-3);
-  EXPECT_LT((l.disturbance.row(n) - l.estimate.row(n)).norm(), 2e-4);
+  EXPECT_LT((l.position.row(n) - l.reference.row(n)).norm(), claim("parabola.final_position_max"));
+  EXPECT_LT((l.disturbance.row(n) - l.estimate.row(n)).norm(), claim("parabola.final_estimate_max"));
 }
 
 // Without the estimator's correction the same slip leaves a steady tracking error: the estimate

@@ -1,0 +1,87 @@
+"""An independent NumPy implementation of the controller, written from the specification's
+equations (rotation matrices, traces and vee maps as printed), not from the C++."""
+
+from __future__ import annotations
+
+import numpy as np
+
+E1 = np.array([1.0, 0.0])
+E2 = np.array([0.0, 1.0])
+J = np.array([[0.0, -1.0], [1.0, 0.0]])  # hat(1)
+
+
+def rot(theta: float) -> np.ndarray:
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+def vee(m: np.ndarray) -> float:
+    """Inverse of hat on so(2): the (1, 0) entry of a skew-symmetric matrix."""
+    assert abs(m[0, 0]) + abs(m[1, 1]) + abs(m[0, 1] + m[1, 0]) < 1e-9 * (1 + abs(m).max()), "not skew"
+    return m[1, 0]
+
+
+def tracker(X, R, Xd, Xd_dot, Xd_ddot, delta_hat, delta_rate_hat, KP, kr):
+    """Eqs. (3), (8), (9)-(11). Returns a dict with v, r, u, u_dot, e_R, tr, r_d."""
+    u = -KP @ (X - Xd) - delta_hat + Xd_dot                      # (8)
+    v = u @ (R @ E1)                                             # (3)
+    norm = np.linalg.norm(u)
+    Rd = np.column_stack([u, J @ u]) / norm                      # (3)
+    Rt = Rd.T @ R
+    e_R = vee(0.5 * (Rt - Rt.T))                                 # (9)
+    tr = np.trace(Rt)
+    u_dot = -KP @ (v * (R @ E1) + delta_hat - Xd_dot) - delta_rate_hat + Xd_ddot
+    # r_d = (R_dᵀ Ṙ_d)^∨ with Ṙ_d differentiated from R_d = [u, Ju]/‖u‖.
+    norm_dot = u @ u_dot / norm
+    Rd_dot = np.column_stack([u_dot, J @ u_dot]) / norm - Rd * norm_dot / norm
+    r_d = vee(Rd.T @ Rd_dot)
+    r = r_d - kr / 2 * tr / (1 + tr**2) * e_R                    # (11)
+    return {"v": v, "r": r, "u": u, "u_dot": u_dot, "e_R": e_R, "tr": tr, "r_d": r_d}
+
+
+def estimator_rates(eta, X, commanded_velocity, G1, G2):
+    """η̇ of eq. (6) with β1 = −Γ1 X, β2 = −Γ2 X (∂β/∂X = −Γ)."""
+    eta1, eta2 = eta[:2], eta[2:]
+    beta1, beta2 = -G1 @ X, -G2 @ X
+    eta1_dot = eta2 - beta2 + (-G1) @ (commanded_velocity + eta1 - beta1)
+    eta2_dot = (-G2) @ (commanded_velocity + eta1 - beta1)
+    return np.concatenate([eta1_dot, eta2_dot])
+
+
+def slip(v, R, dx=0.1, dy=0.1):
+    """The paper's δ = |v| diag(δx, δy) R e2."""
+    return abs(v) * np.diag([dx, dy]) @ (R @ E2)
+
+
+def closed_loop_rhs(t, state, reference, KP, kr, G1, G2, disturbance):
+    """State (x, y, θ, η1, η2). reference(t) -> (X_d, Ẋ_d, Ẍ_d)."""
+    X, theta, eta = state[:2], state[2], state[3:]
+    R = rot(theta)
+    Xd, Xd_dot, Xd_ddot = reference(t)
+    delta_hat = eta[:2] + G1 @ X
+    delta_rate_hat = eta[2:] + G2 @ X
+    out = tracker(X, R, Xd, Xd_dot, Xd_ddot, delta_hat, delta_rate_hat, KP, kr)
+    v, r = out["v"], out["r"]
+    commanded = v * (R @ E1)
+    delta = disturbance(v, R)
+    return np.concatenate([commanded + delta, [r], estimator_rates(eta, X, commanded, G1, G2)])
+
+
+# The paper's references, from Tables 1 and 2, each as a list of (start, stop, f(t)).
+
+def square_pieces(A=0.15):
+    z = np.zeros(2)
+    return [
+        (0.0, 30.0, lambda t: (np.array([A * t, 0.0]), np.array([A, 0.0]), z)),
+        (30.0, 60.0, lambda t: (np.array([30 * A, A * (t - 30)]), np.array([0.0, A]), z)),
+        (60.0, 90.0, lambda t: (np.array([A * (90 - t), 30 * A]), np.array([-A, 0.0]), z)),
+        (90.0, 120.0, lambda t: (np.array([0.0, A * (120 - t)]), np.array([0.0, -A]), z)),
+    ]
+
+
+def parabola_pieces(A=0.05, B=0.001):
+    return [
+        (0.0, 50.0, lambda t: (np.array([A * t, B * t * t]), np.array([A, 2 * B * t]), np.array([0.0, 2 * B]))),
+        (50.0, 100.0, lambda t: (np.array([100 * A - A * t, B * (100 - t) ** 2]),
+                                 np.array([-A, -2 * B * (100 - t)]), np.array([0.0, 2 * B]))),
+    ]

@@ -1,0 +1,121 @@
+"""The binding itself: shapes and dtypes checked, errors that name the argument, pickling,
+reprs, and the group and estimator properties seen from Python."""
+
+import pickle
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import unicycle as uc
+
+
+@pytest.mark.parametrize("call,exc,needle", [
+    (lambda: uc.GeometricTracker().compute([0, 0, 0], 0.0, [0, 0], [1, 0]), ValueError, "position must have shape (2,)"),
+    (lambda: uc.GeometricTracker().compute([0, 0], 0.0, [[0, 0]], [1, 0]), ValueError, "reference_position"),
+    (lambda: uc.GeometricTracker().compute(["a", "b"], 0.0, [0, 0], [1, 0]), TypeError, "position"),
+    (lambda: uc.GeometricTracker().compute([0, 0], 0.0, [0, 0], [1, 0], disturbance_estimate=[1j, 0]), TypeError, "disturbance_estimate"),
+    (lambda: uc.TrackerGains(kp=[[1, 0.5], [0, 1]]), ValueError, "kp must be symmetric"),
+    (lambda: uc.TrackerGains(kp=-1.0), ValueError, "kp must be positive definite"),
+    (lambda: uc.TrackerGains(kp=np.eye(3)), ValueError, "kp must be a scalar or have shape (2, 2)"),
+    (lambda: uc.TrackerGains(kr=0.0), ValueError, "kr must be > 0"),
+    (lambda: uc.EstimatorGains(gamma1=[[1, 0], [0, -1]]), ValueError, "gamma1 must be positive definite"),
+    (lambda: uc.EstimatorGains(gamma2=float("nan")), ValueError, "gamma2 must have only finite entries"),
+    (lambda: uc.SampledIIEstimator(uc.EstimatorGains(), 0.0), ValueError, "period must be > 0"),
+    (lambda: uc.SO2.from_matrix([[1, 0], [0, -1]]), ValueError, "determinant"),
+    (lambda: uc.SO2.from_matrix([[2, 0], [0, 2]]), ValueError, "tolerance"),
+    (lambda: uc.SO2(float("inf")), ValueError, "angle must be finite"),
+    (lambda: uc.SimulationConfig(step=-0.1), ValueError, "step must be > 0"),
+    (lambda: uc.SimulationConfig(duration=float("nan")), ValueError, "duration must be finite"),
+    (lambda: uc.circle([0, 0], -1.0, 1.0), ValueError, "radius must be > 0"),
+    (lambda: uc.from_samples([0, 1, 1], [[0, 0], [1, 0], [2, 0]]), ValueError, "times must be strictly increasing"),
+    (lambda: uc.from_samples([0, 1, 2], [[0, 0], [1, 0]]), ValueError, "positions must have shape (3, 2)"),
+    (lambda: uc.GeometricTracker().compute_batch(np.zeros((3, 2)), np.zeros(2), np.zeros((3, 2)), np.zeros((3, 2))), ValueError, "headings must have shape (3,)"),
+    (lambda: uc.PiecewisePolynomial([0, 1], np.zeros((1, 3, 2))), ValueError, "coefficients must have shape (1, 2, k)"),
+])
+def test_bad_input_raises_naming_the_argument(call, exc, needle):
+    with pytest.raises(exc) as info:
+        call()
+    assert needle in str(info.value)
+
+
+def test_rejected_reset_keeps_estimator_state():
+    est = uc.IIEstimator()
+    est.reset([1.0, 2.0], [0.1, -0.1])
+    before = est.state.copy()
+    with pytest.raises(ValueError):
+        est.reset([np.nan, 0.0])
+    np.testing.assert_array_equal(est.state, before)
+
+
+@pytest.mark.parametrize("obj", [
+    uc.SO2(0.3), uc.TrackerGains(np.array([[1.0, 0.2], [0.2, 0.8]]), 3.0), uc.EstimatorGains(0.4, 0.05),
+    uc.Disturbance.paper(), uc.Disturbance.constant([0.1, 0.2]), uc.Pose([1.0, 2.0], 0.5),
+    uc.square(), uc.parabola(), uc.circle([1.0, 0.0], 2.0, 0.1, 0.3), uc.GeometricTracker(),
+    uc.SimulationConfig.paper(120.0),
+])
+def test_pickle_round_trip_and_repr(obj):
+    copy = pickle.loads(pickle.dumps(obj))
+    assert repr(copy) == repr(obj)
+    assert type(obj).__name__ in repr(obj)
+
+
+def test_pickled_simulation_reproduces_the_run():
+    sim = uc.ClosedLoopSimulation(uc.SimulationConfig.paper(30.0))
+    again = pickle.loads(pickle.dumps(sim))
+    a, b = sim.run(uc.square()), again.run(pickle.loads(pickle.dumps(uc.square())))
+    np.testing.assert_array_equal(a.position, b.position)
+
+
+def test_every_public_name_has_a_docstring():
+    for name in uc.__all__:
+        obj = getattr(uc, name)
+        if isinstance(obj, type) or callable(obj):
+            assert obj.__doc__, name
+
+
+angles = st.floats(-50, 50, allow_nan=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(angles, angles)
+def test_so2_log_exp_and_composition(a, b):
+    r = uc.SO2(a) * uc.SO2(b)
+    assert -np.pi < r.log() <= np.pi
+    assert abs(np.angle(np.exp(1j * (a + b))) - r.log()) < 1e-9 or abs(abs(r.log()) - np.pi) < 1e-9
+    m = r.matrix()
+    np.testing.assert_allclose(m.T @ m, np.eye(2), atol=1e-14)
+    np.testing.assert_allclose(r * np.array([1.0, 0.0]), m[:, 0], atol=1e-15)
+
+
+def test_log_at_minus_pi_is_plus_pi():
+    assert uc.SO2.from_cos_sin(-1.0, -0.0).log() == np.pi
+
+
+def test_sampled_estimator_poles_are_exponentials():
+    gains = uc.EstimatorGains(0.5, 0.0625)
+    est = uc.SampledIIEstimator(gains, 0.05)
+    poles = np.sort_complex(np.array(est.discrete_poles()))
+    expected = np.exp(np.array(gains.poles()) * 0.05)
+    np.testing.assert_allclose(np.abs(poles), np.abs(expected), atol=1e-6)
+    from scipy.linalg import expm
+    np.testing.assert_allclose(est.transition(), expm(gains.error_matrix() * 0.05), atol=1e-14)
+
+
+def test_sampled_estimator_zero_steady_state_while_turning():
+    """20 Hz, exact plant under zero-order hold, constant δ, on a circle (as in the C++ suite)."""
+    h, delta = 0.05, np.array([0.12, -0.07])
+    plant = uc.Unicycle(uc.Disturbance.constant(delta))
+    tracker = uc.GeometricTracker()
+    est = uc.SampledIIEstimator(uc.EstimatorGains.paper(), h)
+    ref = uc.circle([0.0, 0.0], 1.5, 0.4)
+    pose = uc.Pose([1.5, 0.0], 1.0)
+    est.reset(pose.position, pose.heading)
+    for k in range(4000):
+        s = ref.evaluate(k * h)
+        out = tracker.compute(pose.position, pose.heading, s.position, s.velocity, s.acceleration,
+                              est.disturbance(), est.disturbance_rate())
+        pose = plant.exact_step(pose, out.speed, out.yaw_rate, h)
+        assert est.update(pose.position, pose.heading, out.speed, out.yaw_rate) == uc.Status.OK
+    assert abs(out.yaw_rate) > 0.3
+    assert np.linalg.norm(est.disturbance() - delta) < 1e-9

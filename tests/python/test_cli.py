@@ -1,0 +1,92 @@
+"""The command line end to end: files written, printed figures equal to the arrays."""
+
+import json
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import unicycle as uc
+from unicycle.cli import main
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "unicycle", *args], capture_output=True, text=True)
+
+
+def test_reproduce_square_writes_figures_and_summary(tmp_path):
+    proc = run("reproduce", "square", "--out", str(tmp_path))
+    assert proc.returncode == 0, proc.stderr
+    for kind in ("tracking_error", "attitude_error", "controls", "path", "disturbance"):
+        png = tmp_path / f"square_{kind}.png"
+        assert png.stat().st_size > 10_000
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    printed = dict(re.findall(r"^\s+(\w+)\s+([-+0-9.e]+)$", proc.stdout, flags=re.M))
+    saved = json.loads((tmp_path / "summary.json").read_text())["square"]
+    result = uc.SimulationResult.from_npz(tmp_path / "square.npz")
+    recomputed = uc.paper_square.summary(result)
+    assert set(printed) == set(recomputed)
+    for key, value in recomputed.items():
+        assert float(printed[key]) == pytest.approx(value, rel=1e-6), key
+        assert saved[key] == value
+    # The CSV holds the same series as the NPZ.
+    table = np.loadtxt(tmp_path / "square.csv", delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(table[:, 0], result.t)
+    np.testing.assert_array_equal(table[:, 6:8], result.error)
+    assert (tmp_path / "square.csv").read_text().splitlines()[0] == ",".join(uc.SimulationResult.COLUMNS)
+
+
+def test_console_script_and_module_agree(tmp_path):
+    assert main(["reproduce", "parabola", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "parabola_path.png").exists()
+
+
+SCENARIO = """
+duration = 20.0
+step = 0.01
+[reference]
+type = "circle"
+center = [0.0, 0.0]
+radius = 1.0
+angular_rate = 0.25
+[gains]
+kp = 0.9
+kr = 2.0
+[disturbance]
+type = "constant"
+delta = [0.05, -0.02]
+[initial]
+position = [1.3, 0.2]
+heading_deg = 45
+"""
+
+
+def test_simulate_a_user_scenario(tmp_path):
+    path = tmp_path / "circle.toml"
+    path.write_text(SCENARIO)
+    proc = run("simulate", str(path), "--out", str(tmp_path / "out"))
+    assert proc.returncode == 0, proc.stderr
+    result = uc.SimulationResult.from_npz(tmp_path / "out" / "circle.npz")
+    assert result.t[-1] == pytest.approx(20.0)
+    final = float(re.search(r"final tracking error\s+([-+0-9.e]+)", proc.stdout).group(1))
+    assert final == pytest.approx(np.linalg.norm(result.error[-1]), rel=1e-6)
+    assert np.linalg.norm(result.error[-1]) < np.linalg.norm(result.error[0])
+
+
+@pytest.mark.parametrize("edit,needle", [
+    (lambda s: s.replace("radius = 1.0\n", ""), "missing key 'radius'"),
+    (lambda s: s.replace("kr = 2.0", "kr = 2.0\nki = 1.0"), "unknown key 'ki' in [gains]"),
+    (lambda s: s.replace('type = "circle"', 'type = "spiral"'), "reference.type"),
+    (lambda s: s.replace("duration = 20.0\n", ""), "missing key 'duration'"),
+    (lambda s: s.replace("kr = 2.0", "kr = -2.0"), "kr must be > 0"),
+    (lambda s: s.replace("radius = 1.0", "radius = 1.0\nA = 0.1"), "reference.A does not apply"),
+    (lambda s: s.replace("delta = [0.05, -0.02]", "delta = [0.05]"), "delta must have shape (2,)"),
+])
+def test_simulate_names_the_bad_key(tmp_path, edit, needle):
+    path = tmp_path / "bad.toml"
+    path.write_text(edit(SCENARIO))
+    proc = run("simulate", str(path))
+    assert proc.returncode == 2
+    assert needle in proc.stderr, proc.stderr
