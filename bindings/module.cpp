@@ -230,7 +230,7 @@ PYBIND11_MODULE(_core, m) {
                       }));
 
   py::class_<IIEstimatord>(m, "IIEstimator", "Continuous-time I&I estimator (eqs. 5–7), state η = (η1, η2).")
-      .def(py::init<const EstimatorGainsd&>(), py::arg("gains") = EstimatorGainsd::paper())
+      .def(py::init<const EstimatorGainsd&>(), py::arg_v("gains", EstimatorGainsd::paper(), "EstimatorGains.paper()"))
       .def_property_readonly("gains", &IIEstimatord::gains)
       .def("reset", [](IIEstimatord& e, const py::handle& x, const py::handle& prior, const py::handle& rate) {
              e.reset(vec2(x, "position"), prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
@@ -320,7 +320,7 @@ PYBIND11_MODULE(_core, m) {
       });
 
   py::class_<GeometricTrackerd>(m, "GeometricTracker", "The geometric tracker on SO(2), eqs. (3), (8), (11).")
-      .def(py::init<const TrackerGainsd&, double>(), py::arg("gains") = TrackerGainsd::paper(),
+      .def(py::init<const TrackerGainsd&, double>(), py::arg_v("gains", TrackerGainsd::paper(), "TrackerGains.paper()"),
            py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed())
       .def_property_readonly("gains", &GeometricTrackerd::gains)
       .def_property_readonly("minimum_speed", &GeometricTrackerd::minimumSpeed)
@@ -409,7 +409,7 @@ PYBIND11_MODULE(_core, m) {
                       [](const py::tuple& t) { return Posed{t[0].cast<Vec2>(), t[1].cast<SO2d>()}; }));
 
   py::class_<Unicycled>(m, "Unicycle", "Plant: Ẋ = v R e1 + δ, Ṙ = R hat(r).")
-      .def(py::init<const Disturbanced&>(), py::arg("disturbance") = Disturbanced::none())
+      .def(py::init<const Disturbanced&>(), py::arg_v("disturbance", Disturbanced::none(), "Disturbance.none()"))
       .def_property_readonly("disturbance", &Unicycled::disturbance)
       .def("velocity", [](const Unicycled& u, const Posed& s, double v) { return toArray(u.velocity(s, v)); }, py::arg("pose"), py::arg("speed"))
       .def("rk4_step", &Unicycled::rk4Step, py::arg("pose"), py::arg("speed"), py::arg("yaw_rate"), py::arg("h"))
@@ -442,11 +442,11 @@ PYBIND11_MODULE(_core, m) {
                segs.push_back({b[i], b[i + 1], co});
              }
              return PiecewisePolynomiald(std::move(segs), after);
-           }), py::arg("breakpoints"), py::arg("coefficients"), py::arg("after_end") = AfterEnd::kExtrapolate,
+           }), py::arg("breakpoints"), py::arg("coefficients"), py::arg_v("after_end", AfterEnd::kExtrapolate, "AfterEnd.EXTRAPOLATE"),
            "coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i.")
-      .def("evaluate", &PiecewisePolynomiald::evaluate, py::arg("t"), py::arg("side") = Side::kLeft)
+      .def("evaluate", &PiecewisePolynomiald::evaluate, py::arg("t"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
       .def("evaluate_many", [](const PiecewisePolynomiald& r, const py::handle& t, Side s) { return evaluateMany(r, t, s); },
-           py::arg("times"), py::arg("side") = Side::kLeft)
+           py::arg("times"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
       .def("breakpoints", &PiecewisePolynomiald::breakpoints)
       .def_property_readonly("start_time", &PiecewisePolynomiald::startTime)
       .def_property_readonly("end_time", &PiecewisePolynomiald::endTime)
@@ -483,9 +483,9 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init([](const py::handle& c, double radius, double rate, double phase) {
              return Circled(vec2(c, "center"), radius, rate, phase);
            }), py::arg("center"), py::arg("radius"), py::arg("angular_rate"), py::arg("phase") = 0.0)
-      .def("evaluate", &Circled::evaluate, py::arg("t"), py::arg("side") = Side::kLeft)
+      .def("evaluate", &Circled::evaluate, py::arg("t"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
       .def("evaluate_many", [](const Circled& r, const py::handle& t, Side s) { return evaluateMany(r, t, s); },
-           py::arg("times"), py::arg("side") = Side::kLeft)
+           py::arg("times"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
       .def("breakpoints", &Circled::breakpoints)
       .def_property_readonly("center", [](const Circled& c) { return toArray(c.center()); })
       .def_property_readonly("radius", &Circled::radius)
@@ -511,7 +511,7 @@ PYBIND11_MODULE(_core, m) {
           return references::fromSamples<double>(times, rows2(p, "positions", n), rows2(v, "velocities", n),
                                                  rows2(a, "accelerations", n), after);
         }, py::arg("times"), py::arg("positions"), py::arg("velocities") = py::none(), py::arg("accelerations") = py::none(),
-        py::arg("after_end") = AfterEnd::kHold,
+        py::arg_v("after_end", AfterEnd::kHold, "AfterEnd.HOLD"),
         "Reference through sampled points: quintic Hermite (p, v, a), cubic Hermite (p, v) or natural spline (p).");
 
   // --- Simulation ----------------------------------------------------------------------------
@@ -534,8 +534,8 @@ PYBIND11_MODULE(_core, m) {
              c.validate();
              return c;
            }),
-           py::arg("tracker") = TrackerGainsd::paper(), py::arg("estimator") = EstimatorGainsd::paper(),
-           py::arg("disturbance") = Disturbanced::none(), py::arg("initial_position") = py::make_tuple(0.0, 0.0),
+           py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"), py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+           py::arg_v("disturbance", Disturbanced::none(), "Disturbance.none()"), py::arg("initial_position") = py::make_tuple(0.0, 0.0),
            py::arg("initial_heading") = 0.0, py::arg("disturbance_prior") = py::none(), py::arg("rate_prior") = py::none(),
            py::arg("start_time") = 0.0, py::arg("duration") = 1.0, py::arg("step") = 0.01,
            py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed())
@@ -575,6 +575,20 @@ PYBIND11_MODULE(_core, m) {
                         return c;
                       }));
 
+  py::class_<SimulationLog<double>>(m, "SimulationLog", "Time series of a run: one row per step boundary.")
+      .def_readonly("time", &SimulationLog<double>::time)
+      .def_readonly("position", &SimulationLog<double>::position)
+      .def_readonly("heading", &SimulationLog<double>::heading)
+      .def_readonly("reference", &SimulationLog<double>::reference)
+      .def_readonly("attitude_error", &SimulationLog<double>::attitude_error)
+      .def_readonly("speed", &SimulationLog<double>::speed)
+      .def_readonly("yaw_rate", &SimulationLog<double>::yaw_rate)
+      .def_readonly("disturbance", &SimulationLog<double>::disturbance)
+      .def_readonly("estimate", &SimulationLog<double>::estimate)
+      .def_readonly("status", &SimulationLog<double>::status)
+      .def("__len__", &SimulationLog<double>::size)
+      .def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; });
+
   py::class_<ClosedLoopSimulationd>(m, "ClosedLoopSimulation",
                                     "The continuous closed loop by RK4, steps aligned to the reference's breakpoints.")
       .def(py::init<const SimulationConfigd&>(), py::arg("config"))
@@ -601,17 +615,4 @@ PYBIND11_MODULE(_core, m) {
       .def(py::pickle([](const ClosedLoopSimulationd& s) { return py::make_tuple(s.config()); },
                       [](const py::tuple& t) { return ClosedLoopSimulationd(t[0].cast<SimulationConfigd>()); }));
 
-  py::class_<SimulationLog<double>>(m, "SimulationLog", "Time series of a run: one row per step boundary.")
-      .def_readonly("time", &SimulationLog<double>::time)
-      .def_readonly("position", &SimulationLog<double>::position)
-      .def_readonly("heading", &SimulationLog<double>::heading)
-      .def_readonly("reference", &SimulationLog<double>::reference)
-      .def_readonly("attitude_error", &SimulationLog<double>::attitude_error)
-      .def_readonly("speed", &SimulationLog<double>::speed)
-      .def_readonly("yaw_rate", &SimulationLog<double>::yaw_rate)
-      .def_readonly("disturbance", &SimulationLog<double>::disturbance)
-      .def_readonly("estimate", &SimulationLog<double>::estimate)
-      .def_readonly("status", &SimulationLog<double>::status)
-      .def("__len__", &SimulationLog<double>::size)
-      .def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; });
 }

@@ -119,3 +119,17 @@ def test_sampled_estimator_zero_steady_state_while_turning():
         assert est.update(pose.position, pose.heading, out.speed, out.yaw_rate) == uc.Status.OK
     assert abs(out.yaw_rate) > 0.3
     assert np.linalg.norm(est.disturbance() - delta) < 1e-9
+
+
+def test_stubs_list_every_name_of_the_module():
+    import ast
+    from pathlib import Path
+
+    import unicycle._core as core
+
+    stub = Path(uc.__file__).with_name("_core.pyi")
+    tree = ast.parse(stub.read_text())
+    declared = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    public = {n for n in dir(core) if not n.startswith("_")}
+    assert public == declared
+    assert (stub.parent / "py.typed").exists()

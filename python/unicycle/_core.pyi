@@ -1,0 +1,772 @@
+"""
+Geometric trajectory tracking on SO(2) with I&I disturbance rejection (compiled core).
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'IIEstimator', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'circle', 'from_samples', 'line', 'parabola', 'square']
+class Status:
+    """
+    Outcome of a per-step call.
+    
+    Members:
+    
+      OK
+    
+      DEGENERATE_REFERENCE
+    
+      NON_FINITE_INPUT
+    """
+    DEGENERATE_REFERENCE: typing.ClassVar[Status]
+    NON_FINITE_INPUT: typing.ClassVar[Status]
+    OK: typing.ClassVar[Status]
+    __members__: typing.ClassVar[dict[str, Status]]
+    @typing.overload
+    def __eq__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Side:
+    """
+    One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).
+    
+    Members:
+    
+      LEFT
+    
+      RIGHT
+    """
+    LEFT: typing.ClassVar[Side]
+    RIGHT: typing.ClassVar[Side]
+    __members__: typing.ClassVar[dict[str, Side]]
+    @typing.overload
+    def __eq__(self, other: Side) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Side) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AfterEnd:
+    """
+    What a piecewise reference does after its last segment.
+    
+    Members:
+    
+      EXTRAPOLATE
+    
+      HOLD
+    """
+    EXTRAPOLATE: typing.ClassVar[AfterEnd]
+    HOLD: typing.ClassVar[AfterEnd]
+    __members__: typing.ClassVar[dict[str, AfterEnd]]
+    @typing.overload
+    def __eq__(self, other: AfterEnd) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: AfterEnd) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DisturbanceKind:
+    """
+    Members:
+    
+      NONE
+    
+      CONSTANT
+    
+      SPEED_PROPORTIONAL_SLIP
+    """
+    CONSTANT: typing.ClassVar[DisturbanceKind]
+    NONE: typing.ClassVar[DisturbanceKind]
+    SPEED_PROPORTIONAL_SLIP: typing.ClassVar[DisturbanceKind]
+    __members__: typing.ClassVar[dict[str, DisturbanceKind]]
+    @typing.overload
+    def __eq__(self, other: DisturbanceKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: DisturbanceKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SO2:
+    """
+    A planar rotation, stored as (cos θ, sin θ). R e1 is the forward direction.
+    """
+    @staticmethod
+    def exp(angle: typing.SupportsFloat | typing.SupportsIndex) -> SO2:
+        ...
+    @staticmethod
+    def from_cos_sin(cos: typing.SupportsFloat | typing.SupportsIndex, sin: typing.SupportsFloat | typing.SupportsIndex) -> SO2:
+        """
+        From (cos θ, sin θ), scaled onto the unit circle.
+        """
+    @staticmethod
+    def from_matrix(matrix: typing.Any, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> SO2:
+        """
+        From a rotation matrix: max|MᵀM − I| ≤ tolerance and det > 0, else ValueError.
+        """
+    @staticmethod
+    def hat(w: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        hat(w) = [[0, -w], [w, 0]].
+        """
+    @staticmethod
+    def vee(matrix: typing.Any) -> float:
+        """
+        vee(M) = (M10 − M01)/2.
+        """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, angle: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        exp(hat(angle)).
+        """
+    @typing.overload
+    def __mul__(self, arg0: SO2) -> SO2:
+        ...
+    @typing.overload
+    def __mul__(self, arg0: numpy.ndarray) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def act(self, vector: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def angle(self) -> float:
+        """
+        The angle, in (−π, π].
+        """
+    def forward(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        R e1.
+        """
+    def inverse(self) -> SO2:
+        ...
+    def is_approx(self, other: SO2, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> bool:
+        ...
+    def left(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        R e2.
+        """
+    def log(self) -> float:
+        """
+        The angle, in (−π, π].
+        """
+    def matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    def minus(self, other: SO2) -> float:
+        """
+        log(other⁻¹ R), in (−π, π].
+        """
+    def norm_error(self) -> float:
+        ...
+    def normalize(self) -> SO2:
+        """
+        A copy rescaled to unit norm.
+        """
+    def plus(self, angle: typing.SupportsFloat | typing.SupportsIndex) -> SO2:
+        """
+        R exp(hat(angle)).
+        """
+    @property
+    def cos(self) -> float:
+        ...
+    @property
+    def sin(self) -> float:
+        ...
+class EstimatorGains:
+    """
+    Γ1, Γ2: symmetric positive definite 2x2 (a scalar s means s·I).
+    """
+    @staticmethod
+    def paper() -> EstimatorGains:
+        """
+        Γ1 = 0.5 I, Γ2 = 0.0625 I.
+        """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]]:
+        ...
+    def __init__(self, gamma1: typing.Any = 0.5, gamma2: typing.Any = 0.0625) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def error_matrix(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        A_Z = [[−Γ1, I], [−Γ2, 0]].
+        """
+    def poles(self) -> list:
+        """
+        Eigenvalues of A_Z.
+        """
+    @property
+    def gamma1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @property
+    def gamma2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+class IIEstimator:
+    """
+    Continuous-time I&I estimator (eqs. 5–7), state η = (η1, η2).
+    """
+    def __getstate__(self) -> tuple[EstimatorGains, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]]:
+        ...
+    def __init__(self, gains: EstimatorGains = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def derivative(self, position: typing.Any, commanded_velocity: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        η̇ for the applied v R e1 (eq. 6).
+        """
+    def disturbance(self, position: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        δ̂ = η1 + Γ1 X.
+        """
+    def disturbance_rate(self, position: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        δ̂' = η2 + Γ2 X.
+        """
+    def reset(self, position: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
+        ...
+    @property
+    def gains(self) -> EstimatorGains:
+        ...
+    @property
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        η = (η1, η2).
+        """
+    @state.setter
+    def state(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"]) -> None:
+        ...
+class SampledIIEstimator:
+    """
+    Sampled-data I&I estimator: exact over each period of a zero-order-hold command.
+    """
+    def __init__(self, gains: EstimatorGains, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def discrete_poles(self) -> list:
+        ...
+    def disturbance(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def disturbance_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
+        ...
+    def transition(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        Φ = exp(A_Z h).
+        """
+    def update(self, position: typing.Any, heading: typing.Any, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> Status:
+        """
+        New measured pose and the (v, r) held over the period that just ended.
+        """
+    @property
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        ...
+    @property
+    def eta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        ...
+    @property
+    def gains(self) -> EstimatorGains:
+        ...
+    @property
+    def period(self) -> float:
+        ...
+class TrackerGains:
+    """
+    K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.
+    """
+    @staticmethod
+    def paper() -> TrackerGains:
+        """
+        K_P = 0.7 I, k_r = 2.5.
+        """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], float]:
+        ...
+    def __init__(self, kp: typing.Any = 0.7, kr: typing.SupportsFloat | typing.SupportsIndex = 2.5) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @property
+    def kr(self) -> float:
+        ...
+class TrackerOutput:
+    """
+    The command (v, r) and every intermediate of the law.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attitude_error(self) -> float:
+        """
+        e_R = sin θ̃
+        """
+    @property
+    def desired_heading(self) -> SO2:
+        """
+        R_d
+        """
+    @property
+    def desired_yaw_rate(self) -> float:
+        """
+        r_d
+        """
+    @property
+    def speed(self) -> float:
+        """
+        v
+        """
+    @property
+    def status(self) -> Status:
+        ...
+    @property
+    def trace(self) -> float:
+        """
+        tr(R̃) = 2 cos θ̃
+        """
+    @property
+    def u(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        u, eq. (8)
+        """
+    @property
+    def u_dot(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def yaw_rate(self) -> float:
+        """
+        r
+        """
+class GeometricTracker:
+    """
+    The geometric tracker on SO(2), eqs. (3), (8), (11).
+    """
+    def __getstate__(self) -> tuple[TrackerGains, float]:
+        ...
+    def __init__(self, gains: TrackerGains = ..., minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, disturbance_estimate: typing.Any = None, disturbance_rate_estimate: typing.Any = None) -> TrackerOutput:
+        """
+        The law at one instant.
+        """
+    def compute_batch(self, positions: typing.Any, headings: typing.Any, reference_positions: typing.Any, reference_velocities: typing.Any, reference_accelerations: typing.Any = None, disturbance_estimates: typing.Any = None, disturbance_rate_estimates: typing.Any = None) -> dict:
+        """
+        The law at n instants at once (arrays of shape (n, 2) and headings (n,)); returns a dict of arrays.
+        """
+    @property
+    def gains(self) -> TrackerGains:
+        ...
+    @property
+    def minimum_speed(self) -> float:
+        ...
+class Disturbance:
+    """
+    Translational disturbance models: none, constant, speed-proportional slip.
+    """
+    @staticmethod
+    def constant(delta: typing.Any) -> Disturbance:
+        ...
+    @staticmethod
+    def none() -> Disturbance:
+        ...
+    @staticmethod
+    def paper() -> Disturbance:
+        """
+        δx = δy = 0.1.
+        """
+    @staticmethod
+    def speed_proportional_slip(delta_x: typing.SupportsFloat | typing.SupportsIndex, delta_y: typing.SupportsFloat | typing.SupportsIndex) -> Disturbance:
+        """
+        δ = |v| diag(δx, δy) R e2.
+        """
+    def __call__(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def __getstate__(self) -> tuple[DisturbanceKind, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def kind(self) -> DisturbanceKind:
+        ...
+    @property
+    def parameters(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class Pose:
+    """
+    Position X and heading R.
+    """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2]:
+        ...
+    def __init__(self, position: typing.Any = (0.0, 0.0), heading: typing.Any = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def heading(self) -> SO2:
+        ...
+    @property
+    def position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class Unicycle:
+    """
+    Plant: Ẋ = v R e1 + δ, Ṙ = R hat(r).
+    """
+    def __getstate__(self) -> tuple[Disturbance]:
+        ...
+    def __init__(self, disturbance: Disturbance = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def exact_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> Pose:
+        ...
+    def rk4_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> Pose:
+        ...
+    def velocity(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def disturbance(self) -> Disturbance:
+        ...
+class ReferenceState:
+    """
+    X_d, Ẋ_d, Ẍ_d at one instant.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class PiecewisePolynomial:
+    """
+    Piecewise polynomial reference, degree ≤ 5, local time per segment.
+    """
+    def __getstate__(self) -> tuple[list[float], typing.Any, AfterEnd]:
+        ...
+    def __init__(self, breakpoints: typing.Any, coefficients: typing.Any, after_end: AfterEnd = ...) -> None:
+        """
+        coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def breakpoints(self) -> list[float]:
+        ...
+    def coefficients(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex, side: Side = ...) -> ReferenceState:
+        ...
+    def evaluate_many(self, times: typing.Any, side: Side = ...) -> dict:
+        ...
+    @property
+    def after_end(self) -> AfterEnd:
+        ...
+    @property
+    def end_time(self) -> float:
+        ...
+    @property
+    def start_time(self) -> float:
+        ...
+class Circle:
+    """
+    X_d = c + ρ (cos(ωt + φ), sin(ωt + φ)).
+    """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float]:
+        ...
+    def __init__(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, angular_rate: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def breakpoints(self) -> list[float]:
+        ...
+    def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex, side: Side = ...) -> ReferenceState:
+        ...
+    def evaluate_many(self, times: typing.Any, side: Side = ...) -> dict:
+        ...
+    @property
+    def angular_rate(self) -> float:
+        ...
+    @property
+    def center(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def phase(self) -> float:
+        ...
+    @property
+    def radius(self) -> float:
+        ...
+class SimulationConfig:
+    """
+    Gains, disturbance, initial state, duration and step of a run.
+    """
+    @staticmethod
+    def paper(duration: typing.SupportsFloat | typing.SupportsIndex) -> SimulationConfig:
+        """
+        The paper's Section 4 set-up.
+        """
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float]:
+        ...
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def disturbance(self) -> Disturbance:
+        ...
+    @property
+    def disturbance_prior(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def estimator(self) -> EstimatorGains:
+        ...
+    @property
+    def initial_heading(self) -> SO2:
+        ...
+    @property
+    def initial_position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def minimum_speed(self) -> float:
+        ...
+    @property
+    def rate_prior(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def start_time(self) -> float:
+        ...
+    @property
+    def step(self) -> float:
+        ...
+    @property
+    def tracker(self) -> TrackerGains:
+        ...
+class SimulationLog:
+    """
+    Time series of a run: one row per step boundary.
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attitude_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def disturbance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def heading(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def speed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        ...
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def yaw_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class ClosedLoopSimulation:
+    """
+    The continuous closed loop by RK4, steps aligned to the reference's breakpoints.
+    """
+    def __getstate__(self) -> tuple[SimulationConfig]:
+        ...
+    def __init__(self, config: SimulationConfig) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @typing.overload
+    def run(self, reference: PiecewisePolynomial) -> SimulationLog:
+        """
+        The whole run in one call; returns a SimulationLog.
+        """
+    @typing.overload
+    def run(self, reference: Circle) -> SimulationLog:
+        ...
+    @typing.overload
+    def time_grid(self, reference: PiecewisePolynomial) -> list[float]:
+        ...
+    @typing.overload
+    def time_grid(self, reference: Circle) -> list[float]:
+        ...
+    @property
+    def config(self) -> SimulationConfig:
+        ...
+def circle(center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, angular_rate: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Circle:
+    ...
+def from_samples(times: typing.Any, positions: typing.Any, velocities: typing.Any = None, accelerations: typing.Any = None, after_end: AfterEnd = ...) -> PiecewisePolynomial:
+    """
+    Reference through sampled points: quintic Hermite (p, v, a), cubic Hermite (p, v) or natural spline (p).
+    """
+def line(start: typing.Any, velocity: typing.Any, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> PiecewisePolynomial:
+    ...
+def parabola(A: typing.SupportsFloat | typing.SupportsIndex = 0.05, B: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> PiecewisePolynomial:
+    """
+    The paper's Table 2.
+    """
+def square(A: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> PiecewisePolynomial:
+    """
+    The paper's Table 1.
+    """
+__version__: str = '0.1.0'
