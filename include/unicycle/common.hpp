@@ -27,6 +27,12 @@ enum class Status : int {
   /// A measurement, reference or estimate was NaN or infinite; the command is zero and
   /// no state was changed.
   kNonFiniteInput = 2,
+  /// A measured heading was not a rotation (‖(cos, sin)‖ off 1 by more than the tolerance);
+  /// the command is zero and no state was changed.
+  kInvalidHeading = 3,
+  /// The reference is at rest and the robot within the stop tolerance: the desired heading is
+  /// held and the robot only drives along its heading (see Controller).
+  kStopped = 4,
 };
 
 inline const char* toString(Status status) noexcept {
@@ -34,6 +40,8 @@ inline const char* toString(Status status) noexcept {
     case Status::kOk: return "ok";
     case Status::kDegenerateReference: return "degenerate_reference";
     case Status::kNonFiniteInput: return "non_finite_input";
+    case Status::kInvalidHeading: return "invalid_heading";
+    case Status::kStopped: return "stopped";
   }
   return "unknown";
 }

@@ -197,6 +197,17 @@ template <class Scalar_> class SampledIIEstimator {
     estimate_ << disturbance_prior, rate_prior;
   }
 
+  /// Takes the pose as the new start of a period without touching the estimates: for a
+  /// controller resuming after a rejected measurement, when the command held since the last
+  /// accepted one is not known.
+  Status rebase(const Vector& position, const Rotation& heading) noexcept {
+    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) || !std::isfinite(heading.sin()))
+      return Status::kNonFiniteInput;
+    position_ = position;
+    heading_ = heading;
+    return Status::kOk;
+  }
+
   /// One period: the new measured pose, and the command (v, r) that was held over the period
   /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing.
   Status update(const Vector& position, const Rotation& heading, Scalar speed,

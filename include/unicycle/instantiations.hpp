@@ -3,7 +3,10 @@
 // code that uses the headers alone (unicycle::headers) instantiates them itself.
 #pragma once
 
+#include "unicycle/controller.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/limits.hpp"
+#include "unicycle/sampled_simulation.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/simulation.hpp"
@@ -24,14 +27,28 @@
   PREFIX template class unicycle::Reference<S>;                                                  \
   PREFIX template struct unicycle::SimulationConfig<S>;                                          \
   PREFIX template struct unicycle::SimulationLog<S>;                                             \
-  PREFIX template class unicycle::ClosedLoopSimulation<S>;
+  PREFIX template class unicycle::ClosedLoopSimulation<S>;                                      \
+  PREFIX template class unicycle::CommandLimiter<S>;                                             \
+  PREFIX template struct unicycle::CommandLimits<S>;                                             \
+  PREFIX template struct unicycle::ControllerConfig<S>;                                          \
+  PREFIX template class unicycle::Controller<S>;                                                 \
+  PREFIX template struct unicycle::SampledSimulationConfig<S>;                                   \
+  PREFIX template struct unicycle::SampledLog<S>;                                                \
+  PREFIX template class unicycle::SampledSimulation<S>;
 
 #define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                 \
   PREFIX template void unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&,                   \
                                                                    unicycle::SimulationLog<S>&) const;
 
+#define UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, REF)                                             \
+  PREFIX template void unicycle::SampledSimulation<S>::run<REF>(const REF&,                      \
+                                                                unicycle::SampledLog<S>&) const;
+
 #define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                                      \
   UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                        \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)                                \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>)                      \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)                                   \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)                                    \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)                          \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)

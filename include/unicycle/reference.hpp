@@ -311,6 +311,46 @@ PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times,
   return PP(std::move(segments), after);
 }
 
+/// Rest-to-rest motion through waypoints: from each waypoint to the next along a straight
+/// line with the quintic time law s(σ) = 10σ³ − 15σ⁴ + 6σ⁵ (σ = τ/T: zero velocity and
+/// acceleration at both ends), pausing `dwell` seconds at each intermediate waypoint, and
+/// holding the last one for ever after. durations[i] is the time of move i.
+template <class Scalar>
+PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypoints,
+                                       const std::vector<Scalar>& durations, Scalar dwell = 0) {
+  using PP = PiecewisePolynomial<Scalar>;
+  if (waypoints.size() < 2)
+    detail::fail("waypoints", "must hold at least 2 points, got " + std::to_string(waypoints.size()));
+  if (durations.size() + 1 != waypoints.size())
+    detail::fail("durations", "must hold one time per move (" + std::to_string(waypoints.size() - 1) +
+                                  "), got " + std::to_string(durations.size()));
+  detail::requireFinite("dwell", dwell);
+  if (dwell < 0) detail::fail("dwell", "must be ≥ 0, got " + detail::toText(dwell));
+  std::vector<typename PP::Segment> segments;
+  Scalar t = 0;
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    detail::requireFinite("waypoints", waypoints[i]);
+    detail::requireFinite("waypoints", waypoints[i + 1]);
+    detail::requirePositive("durations", durations[i]);
+    const Scalar T = durations[i];
+    const Vector2<Scalar> d = waypoints[i + 1] - waypoints[i];
+    typename PP::Coefficients c = PP::Coefficients::Zero();
+    c.col(0) = waypoints[i];
+    c.col(3) = 10 * d / (T * T * T);
+    c.col(4) = -15 * d / (T * T * T * T);
+    c.col(5) = 6 * d / (T * T * T * T * T);
+    segments.push_back({t, t + T, c});
+    t += T;
+    if (dwell > 0 && i + 2 < waypoints.size()) {
+      typename PP::Coefficients hold = PP::Coefficients::Zero();
+      hold.col(0) = waypoints[i + 1];
+      segments.push_back({t, t + dwell, hold});
+      t += dwell;
+    }
+  }
+  return PP(std::move(segments), AfterEnd::kHold);
+}
+
 template <class Scalar>
 Circle<Scalar> circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate,
                       Scalar phase = 0) {

@@ -28,6 +28,7 @@ template <class Scalar> struct SimulationConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
   Scalar minimum_speed = GeometricTracker<Scalar>::defaultMinimumSpeed();
+  HeadingMode mode = HeadingMode::kBidirectional;
   Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
   Pose<Scalar> initial_pose;
   Vector2<Scalar> disturbance_prior = Vector2<Scalar>::Zero();
@@ -119,7 +120,7 @@ template <class Scalar_> class ClosedLoopSimulation {
 
   explicit ClosedLoopSimulation(const Config& config)
       : config_((config.validate(), config)),
-        tracker_(config.tracker, config.minimum_speed),
+        tracker_(config.tracker, config.minimum_speed, config.mode),
         estimator_(config.estimator),
         plant_(config.disturbance) {}
 

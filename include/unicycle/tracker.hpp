@@ -22,6 +22,23 @@
 
 namespace unicycle {
 
+/// Which heading equilibria the law stabilises.
+enum class HeadingMode : int {
+  /// The paper's law (11): θ̃ = 0 and θ̃ = π both stable; the robot may track driving backwards.
+  kBidirectional = 0,
+  /// Never v < 0; θ̃ = 0 the only stable heading equilibrium (θ̃ = π repels):
+  ///   v = max(0, uᵀ R e1),
+  ///   r = r_d − (2 k_r / 5) · e_R              when tr(R̃) ≥ 0 (|θ̃| ≤ π/2),
+  ///   r = r_d − (2 k_r / 5) · sign(e_R)        otherwise (sign(0) = +1: turn left when exactly
+  ///                                             reversed).
+  /// With exact estimates θ̃' = −(2k_r/5) sin θ̃ inside the quarter turns, the paper's own local
+  /// rate at θ̃ = 0 (its gain (k_r/2)·tr/(1+tr²) is k_r/5 at tr = 2, and ė_R = cos θ̃ · θ̃').
+  /// Outside, the robot turns in place at the constant rate 2k_r/5 (v = 0) and reaches
+  /// |θ̃| = π/2 in finite time. V = 1 − cos θ̃ then decreases, θ̃ → 0, Ψ → 0 and the
+  /// translational loop converges as in the paper's cascade argument.
+  kForwardOnly = 1,
+};
+
 template <class Scalar> struct TrackerGains {
   Matrix2<Scalar> kp = Matrix2<Scalar>::Identity() * Scalar(0.7);  ///< K_P, symmetric positive definite
   Scalar kr = Scalar(2.5);                                          ///< k_r > 0
@@ -69,23 +86,39 @@ template <class Scalar_> class GeometricTracker {
   }
 
   explicit GeometricTracker(const Gains& gains = Gains::paper(),
-                            Scalar minimum_speed = defaultMinimumSpeed())
-      : gains_(gains), minimum_speed_(minimum_speed) {
+                            Scalar minimum_speed = defaultMinimumSpeed(),
+                            HeadingMode mode = HeadingMode::kBidirectional)
+      : gains_(gains), minimum_speed_(minimum_speed), mode_(mode) {
     gains_.validate();
     detail::requirePositive("minimum_speed", minimum_speed);
+    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly)
+      detail::fail("mode", "must be kBidirectional or kForwardOnly");
   }
 
   const Gains& gains() const noexcept { return gains_; }
   Scalar minimumSpeed() const noexcept { return minimum_speed_; }
+  HeadingMode mode() const noexcept { return mode_; }
 
   /// The law at one instant. Never throws or allocates.
   ///
-  /// Below ‖u‖ = minimum_speed the desired heading is undefined; the output is then
-  /// R_d = R (so e_R = 0, tr(R̃) = 2), r_d = r = 0, v = uᵀ R e1, with kDegenerateReference.
+  /// Below ‖u‖ = minimum_speed the desired heading is undefined. The tracker then keeps
+  /// R_d = held_heading (a controller passes the last R_d it had; the default is R itself),
+  /// sets r_d = 0, steers R towards R_d with the feedback term alone, and keeps v = uᵀ R e1,
+  /// which goes to zero continuously with u; the status is kDegenerateReference. No division
+  /// by ‖u‖ happens there, so the command stays finite however small u gets. `hold` asks for
+  /// the same branch whatever ‖u‖ (a controller at a stop), with status kStopped.
   /// Non-finite input gives a zero command with kNonFiniteInput.
   Output compute(const Vector& position, const SO2<Scalar>& heading,
                  const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                  const Vector& disturbance_rate_estimate) const noexcept {
+    return compute(position, heading, reference, disturbance_estimate, disturbance_rate_estimate,
+                   heading, false);
+  }
+
+  Output compute(const Vector& position, const SO2<Scalar>& heading,
+                 const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
+                 const Vector& disturbance_rate_estimate,
+                 const SO2<Scalar>& held_heading, bool hold) const noexcept {
     Output out;
     if (!detail::allFinite(position) || !std::isfinite(heading.cos()) ||
         !std::isfinite(heading.sin()) || !detail::allFinite(reference.position) ||
@@ -98,35 +131,47 @@ template <class Scalar_> class GeometricTracker {
     const Vector forward = heading.forward();  // R e1
     // u = −K_P (X − X_d) − δ̂ + Ẋ_d, eq. (8)
     out.u = -gains_.kp * (position - reference.position) - disturbance_estimate + reference.velocity;
-    // v = uᵀ R e1, eq. (3)
+    // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
     out.speed = out.u.dot(forward);
+    if (mode_ == HeadingMode::kForwardOnly) out.speed = std::max(out.speed, Scalar(0));
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
     const Scalar norm2 = out.u.squaredNorm();
-    if (!(norm2 > minimum_speed_ * minimum_speed_)) {
-      out.desired_heading = heading;
-      out.status = Status::kDegenerateReference;
-      return out;
+    if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
+      out.desired_heading = held_heading;
+      out.status = hold ? Status::kStopped : Status::kDegenerateReference;
+    } else {
+      const Scalar norm = std::sqrt(norm2);
+      // R_d e1 = u / ‖u‖, eq. (3)
+      out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() / norm, out.u.y() / norm);
+      // r_d = (R_dᵀ Ṙ_d)^∨
+      out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
     }
-    const Scalar norm = std::sqrt(norm2);
-    // R_d e1 = u / ‖u‖, eq. (3)
-    out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() / norm, out.u.y() / norm);
     // R̃ = R_dᵀ R = [[tr/2, −e_R], [e_R, tr/2]]
     const SO2<Scalar> error = out.desired_heading.inverse() * heading;
     out.trace = 2 * error.cos();
     out.attitude_error = error.sin();  // ½ (R̃ − R̃ᵀ)^∨, eq. (9)
-    // r_d = (R_dᵀ Ṙ_d)^∨
-    out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
-    // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
-    out.yaw_rate = out.desired_yaw_rate - gains_.kr / 2 * out.trace /
-                                              (1 + out.trace * out.trace) * out.attitude_error;
+    out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     return out;
+  }
+
+  /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
+  /// forward-only law's (2k_r/5) e_R (quarter turns) and (2k_r/5) sign(e_R) (beyond).
+  Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
+    if (mode_ == HeadingMode::kForwardOnly) {
+      const Scalar gain = Scalar(2) * gains_.kr / Scalar(5);
+      if (trace >= Scalar(0)) return gain * attitude_error;
+      return attitude_error >= Scalar(0) ? gain : -gain;
+    }
+    // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
+    return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
   }
 
  private:
   Gains gains_;
   Scalar minimum_speed_;
+  HeadingMode mode_;
 };
 
 using TrackerGainsd = TrackerGains<double>;

@@ -2,9 +2,12 @@
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/controller.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/limits.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
+#include "unicycle/sampled_simulation.hpp"
 #include "unicycle/simulation.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"

@@ -1,0 +1,208 @@
+// The sampled-data controller for a real-time loop: the I&I estimator, the geometric tracker and
+// the actuator limits, run once per period h with the command held in between (zero-order hold).
+//
+// Per period, step(t, X, R):
+//   1. reject a non-finite or non-rotation measurement: zero command, fault status, no state
+//      touched (the estimator's state stays bit for bit as it was);
+//   2. update the estimator with the pose and the command that was actually applied over the
+//      period that just ended (after a fault: re-anchor on the pose instead);
+//   3. run the tracker with the estimates; at a stop (reference at rest, robot close to it) it
+//      holds the last desired heading (stop and go, see ControllerConfig::stop_speed);
+//   4. limit the command (magnitudes, then rates against the previous applied command).
+// The estimator is always fed the limited command, never the requested one: feeding it the
+// request would read the saturation as a disturbance and bias the estimate.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/estimator.hpp"
+#include "unicycle/limits.hpp"
+#include "unicycle/reference.hpp"
+#include "unicycle/so2.hpp"
+#include "unicycle/tracker.hpp"
+
+#include <array>
+
+namespace unicycle {
+
+template <class Scalar> struct ControllerConfig {
+  static constexpr int kMaxInputDelay = 16;
+
+  TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
+  EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
+  CommandLimits<Scalar> limits;
+  Scalar period = Scalar(0.01);      ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
+  /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
+  /// and the robot is within stop_tolerance [m] of it; it resumes when the reference moves
+  /// faster or the error exceeds twice the tolerance (hysteresis). Stopped, it keeps the heading
+  /// it stopped with and drives along it only (v = uᵀ R e1 → 0): a unicycle cannot remove a
+  /// sideways error at a standstill without manoeuvring, and trying makes it spin.
+  Scalar stop_speed = Scalar(0.01);
+  Scalar stop_tolerance = Scalar(0.05);
+  HeadingMode mode = HeadingMode::kBidirectional;
+  /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
+  /// estimator is fed the command that was in effect over each period.
+  int input_delay = 0;
+  /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected.
+  Scalar heading_tolerance = Scalar(1e-3);
+
+  void validate() const {
+    tracker.validate();
+    estimator.validate();
+    limits.validate();
+    detail::requireFinite("period", period);
+    if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
+      detail::fail("period", "must be in [0.001, 0.1] s (1000 Hz to 10 Hz), got " + detail::toText(period));
+    detail::requirePositive("stop_speed", stop_speed);
+    detail::requirePositive("stop_tolerance", stop_tolerance);
+    detail::requirePositive("heading_tolerance", heading_tolerance);
+    if (input_delay < 0 || input_delay > kMaxInputDelay)
+      detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
+                                      std::to_string(input_delay));
+  }
+};
+
+template <class Scalar> struct ControlOutput {
+  Command<Scalar> command;    ///< to the actuators: limited, zero on a fault
+  Command<Scalar> requested;  ///< the tracker's (v, r) before the limits
+  bool saturated = false;
+  TrackerOutput<Scalar> tracker;
+  Vector2<Scalar> disturbance_estimate = Vector2<Scalar>::Zero();       ///< δ̂
+  Vector2<Scalar> disturbance_rate_estimate = Vector2<Scalar>::Zero();  ///< δ̂'
+  Status status = Status::kOk;
+};
+
+template <class Scalar_> class Controller {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using Config = ControllerConfig<Scalar>;
+  using Output = ControlOutput<Scalar>;
+
+  explicit Controller(const Config& config)
+      : config_((config.validate(), config)),
+        tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(), config.mode),
+        estimator_(config.estimator, config.period),
+        limiter_(config.limits) {
+    reset(Vector::Zero(), SO2<Scalar>());
+  }
+
+  const Config& config() const noexcept { return config_; }
+  const SampledIIEstimator<Scalar>& estimator() const noexcept { return estimator_; }
+  const GeometricTracker<Scalar>& tracker() const noexcept { return tracker_; }
+  const CommandLimiter<Scalar>& limiter() const noexcept { return limiter_; }
+  /// The command now in effect at the actuators (the oldest of the delay line).
+  const Command<Scalar>& appliedCommand() const noexcept { return pipeline_[head_]; }
+  const SO2<Scalar>& heldHeading() const noexcept { return held_; }
+  bool stopped() const noexcept { return stopped_; }
+
+  /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
+  /// non-finite input and leaves the controller as it was.
+  void reset(const Vector& position, const SO2<Scalar>& heading,
+             const Vector& disturbance_prior = Vector::Zero(), const Vector& rate_prior = Vector::Zero()) {
+    detail::requireFinite("position", position);
+    detail::requireFinite("heading", heading.matrix());
+    if (!(std::abs(heading.normError()) <= config_.heading_tolerance))
+      detail::fail("heading", "must be a rotation: |‖(cos, sin)‖ − 1| = " +
+                                  detail::toText(std::abs(heading.normError())) + " exceeds " +
+                                  detail::toText(config_.heading_tolerance));
+    estimator_.reset(position, heading, disturbance_prior, rate_prior);
+    pipeline_.fill(Command<Scalar>{});
+    head_ = 0;
+    held_ = heading;
+    anchored_ = true;
+    stopped_ = false;
+  }
+
+  /// One period with the reference state at this instant.
+  Output step(const Vector& position, const SO2<Scalar>& heading,
+              const ReferenceState<Scalar>& reference) noexcept {
+    Output out;
+    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) || !std::isfinite(heading.sin()) ||
+        !detail::allFinite(reference.position) || !detail::allFinite(reference.velocity) ||
+        !detail::allFinite(reference.acceleration)) {
+      return fault(Status::kNonFiniteInput);
+    }
+    if (!(std::abs(heading.normError()) <= config_.heading_tolerance)) return fault(Status::kInvalidHeading);
+
+    // 2. The estimator sees the command in effect over the period that just ended.
+    if (anchored_) {
+      estimator_.update(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate);
+    } else {
+      estimator_.rebase(position, heading);
+      anchored_ = true;
+    }
+    out.disturbance_estimate = estimator_.disturbance();
+    out.disturbance_rate_estimate = estimator_.disturbanceRate();
+
+    // 3. The law; at a stop, the last desired heading held.
+    const Scalar speed_d = reference.velocity.norm(), error = (position - reference.position).norm();
+    const bool was_stopped = stopped_;
+    stopped_ = speed_d < config_.stop_speed &&
+               error <= (was_stopped ? 2 : 1) * config_.stop_tolerance;
+    if (stopped_ && !was_stopped) held_ = heading;  // freeze the heading the robot stopped with
+    out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
+                                   out.disturbance_rate_estimate, held_, stopped_);
+    if (out.tracker.status == Status::kOk) held_ = out.tracker.desired_heading;
+    out.status = out.tracker.status;
+    out.requested = {out.tracker.speed, out.tracker.yaw_rate};
+
+    // 4. Limits, the rates against the last command sent.
+    const LimitedCommand<Scalar> limited = limiter_.apply(out.requested, lastSent(), config_.period);
+    out.command = limited.command;
+    out.saturated = limited.saturated;
+    push(out.command);
+    return out;
+  }
+
+  /// One period on a reference held by the caller, evaluated at t (right-sided at a corner).
+  template <class Ref>
+  Output step(Scalar t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference) noexcept {
+    if (!std::isfinite(t)) return fault(Status::kNonFiniteInput);
+    return step(position, heading, reference.evaluate(t, Side::kRight));
+  }
+
+ private:
+  /// A rejected measurement: zero command, the estimator untouched; the next accepted
+  /// measurement re-anchors it, since the robot's motion since the last one is not known.
+  Output fault(Status status) noexcept {
+    Output out;
+    out.status = status;
+    out.tracker.status = status;
+    out.tracker.desired_heading = held_;
+    out.disturbance_estimate = estimator_.disturbance();
+    out.disturbance_rate_estimate = estimator_.disturbanceRate();
+    anchored_ = false;
+    push(Command<Scalar>{});
+    return out;
+  }
+
+  const Command<Scalar>& lastSent() const noexcept {
+    return pipeline_[(head_ + config_.input_delay) % (config_.input_delay + 1)];
+  }
+
+  /// The delay line: pipeline_[head_] is in effect now; a new command enters at the back.
+  void push(const Command<Scalar>& c) noexcept {
+    // The oldest leaves and the new one takes its slot; head_ moves on to the next oldest.
+    pipeline_[head_] = c;
+    head_ = (head_ + 1) % (config_.input_delay + 1);
+  }
+
+  Config config_;
+  GeometricTracker<Scalar> tracker_;
+  SampledIIEstimator<Scalar> estimator_;
+  CommandLimiter<Scalar> limiter_;
+  std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};
+  int head_ = 0;
+  SO2<Scalar> held_;
+  bool anchored_ = true;
+  bool stopped_ = false;
+};
+
+using ControllerConfigd = ControllerConfig<double>;
+using ControllerConfigf = ControllerConfig<float>;
+using ControlOutputd = ControlOutput<double>;
+using ControlOutputf = ControlOutput<float>;
+using Controllerd = Controller<double>;
+using Controllerf = Controller<float>;
+
+}  // namespace unicycle

@@ -1,0 +1,163 @@
+// Actuator limits: speed, yaw rate, differential-drive wheel speeds, and the rate of change of
+// both inputs between samples.
+//
+// Magnitude limits are met by scaling (v, r) by one factor s ∈ [0, 1], which keeps the commanded
+// curvature r/v: the robot slows down along the path it was asked to follow instead of leaving
+// it. Rate limits keep the curvature too whenever one factor can satisfy both; when none can
+// (the requested curvature differs too much from the previous one), each input is rate-limited
+// on its own, as a real drive would do.
+#pragma once
+
+#include "unicycle/common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace unicycle {
+
+template <class Scalar> struct Command {
+  Scalar speed = 0;     ///< v [m/s]
+  Scalar yaw_rate = 0;  ///< r [rad/s]
+};
+
+/// Every limit is > 0; +∞ means "no limit". Wheel limits apply when max_wheel_speed is finite,
+/// and then need track_width and wheel_radius.
+template <class Scalar> struct CommandLimits {
+  static constexpr Scalar kNone = std::numeric_limits<Scalar>::infinity();
+
+  Scalar max_speed = kNone;             ///< |v| ≤ v_max [m/s]
+  Scalar max_yaw_rate = kNone;          ///< |r| ≤ r_max [rad/s]
+  Scalar max_wheel_speed = kNone;       ///< |ω_left|, |ω_right| ≤ ω_max [rad/s]
+  Scalar track_width = 0;               ///< b, distance between the wheels [m]
+  Scalar wheel_radius = 0;              ///< ρ [m]
+  Scalar max_acceleration = kNone;      ///< |Δv| ≤ a_max h between samples [m/s²]
+  Scalar max_yaw_acceleration = kNone;  ///< |Δr| ≤ α_max h between samples [rad/s²]
+
+  bool hasWheelLimits() const noexcept { return std::isfinite(max_wheel_speed); }
+  bool hasRateLimits() const noexcept {
+    return std::isfinite(max_acceleration) || std::isfinite(max_yaw_acceleration);
+  }
+
+  void validate() const {
+    auto positive = [](const char* name, Scalar value) {
+      if (std::isnan(value) || !(value > Scalar(0)))
+        detail::fail(name, "must be > 0 (or infinite for no limit), got " + detail::toText(value));
+    };
+    positive("max_speed", max_speed);
+    positive("max_yaw_rate", max_yaw_rate);
+    positive("max_wheel_speed", max_wheel_speed);
+    positive("max_acceleration", max_acceleration);
+    positive("max_yaw_acceleration", max_yaw_acceleration);
+    if (hasWheelLimits()) {
+      detail::requirePositive("track_width", track_width);
+      detail::requirePositive("wheel_radius", wheel_radius);
+    }
+  }
+};
+
+template <class Scalar> struct LimitedCommand {
+  Command<Scalar> command;  ///< what the actuators receive
+  Scalar scale = 1;         ///< the common factor applied to (v, r); 1 when nothing limited
+  bool saturated = false;   ///< true when any limit changed the request
+  bool curvature_preserved = true;  ///< false when the rate limits had to act on each input alone
+};
+
+template <class Scalar_> class CommandLimiter {
+ public:
+  using Scalar = Scalar_;
+
+  explicit CommandLimiter(const CommandLimits<Scalar>& limits = {}) : limits_(limits) {
+    limits_.validate();
+  }
+  const CommandLimits<Scalar>& limits() const noexcept { return limits_; }
+
+  /// Wheel speeds (ω_left, ω_right) = ((v − r b/2)/ρ, (v + r b/2)/ρ).
+  Vector2<Scalar> wheelSpeeds(const Command<Scalar>& c) const noexcept {
+    const Scalar half = limits_.track_width / 2;
+    return Vector2<Scalar>((c.speed - c.yaw_rate * half) / limits_.wheel_radius,
+                           (c.speed + c.yaw_rate * half) / limits_.wheel_radius);
+  }
+
+  /// Largest s ≤ 1 such that s (v, r) meets the magnitude limits.
+  Scalar magnitudeScale(const Command<Scalar>& c) const noexcept {
+    Scalar s = 1;
+    const Scalar v = std::abs(c.speed), r = std::abs(c.yaw_rate);
+    if (v > limits_.max_speed) s = std::min(s, limits_.max_speed / v);
+    if (r > limits_.max_yaw_rate) s = std::min(s, limits_.max_yaw_rate / r);
+    if (limits_.hasWheelLimits()) {
+      const Scalar w = wheelSpeeds(c).cwiseAbs().maxCoeff();
+      if (w > limits_.max_wheel_speed) s = std::min(s, limits_.max_wheel_speed / w);
+    }
+    return s;
+  }
+
+  /// True when c meets every magnitude limit (to a relative rounding margin).
+  bool withinMagnitudeLimits(const Command<Scalar>& c) const noexcept {
+    return magnitudeScale(c) >= Scalar(1) - 8 * std::numeric_limits<Scalar>::epsilon();
+  }
+
+  /// Magnitude limits only.
+  LimitedCommand<Scalar> apply(const Command<Scalar>& requested) const noexcept {
+    LimitedCommand<Scalar> out;
+    out.scale = magnitudeScale(requested);
+    out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
+    out.saturated = out.scale < Scalar(1);
+    return out;
+  }
+
+  /// Magnitude and rate limits, the previous applied command being `previous`, `period` ago.
+  LimitedCommand<Scalar> apply(const Command<Scalar>& requested, const Command<Scalar>& previous,
+                               Scalar period) const noexcept {
+    LimitedCommand<Scalar> out = apply(requested);
+    if (!limits_.hasRateLimits()) return out;
+    const Scalar dv = limits_.max_acceleration * period, dr = limits_.max_yaw_acceleration * period;
+    // The factors s ∈ [0, scale] with |s v − v_prev| ≤ dv and |s r − r_prev| ≤ dr.
+    Scalar lo = 0, hi = out.scale;
+    auto constrain = [&](Scalar x, Scalar x_prev, Scalar d) {
+      if (!std::isfinite(d)) return;
+      if (x == Scalar(0)) {
+        if (std::abs(x_prev) > d) hi = -1;  // no factor reaches it
+        return;
+      }
+      Scalar a = (x_prev - d) / x, b = (x_prev + d) / x;
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, a);
+      hi = std::min(hi, b);
+    };
+    constrain(requested.speed, previous.speed, dv);
+    constrain(requested.yaw_rate, previous.yaw_rate, dr);
+    if (lo <= hi) {
+      if (hi < out.scale) {
+        out.scale = hi;
+        out.command = {hi * requested.speed, hi * requested.yaw_rate};
+        out.saturated = true;
+      }
+      return out;
+    }
+    // No common factor: limit each input's change on its own, then its magnitude.
+    auto step = [](Scalar target, Scalar prev, Scalar d) {
+      return std::isfinite(d) ? std::clamp(target, prev - d, prev + d) : target;
+    };
+    Command<Scalar> c{step(out.command.speed, previous.speed, dv),
+                      step(out.command.yaw_rate, previous.yaw_rate, dr)};
+    const Scalar s = magnitudeScale(c);
+    out.command = {s * c.speed, s * c.yaw_rate};
+    out.scale = s;
+    out.saturated = true;
+    out.curvature_preserved = false;
+    return out;
+  }
+
+ private:
+  CommandLimits<Scalar> limits_;
+};
+
+using Commandd = Command<double>;
+using Commandf = Command<float>;
+using CommandLimitsd = CommandLimits<double>;
+using CommandLimitsf = CommandLimits<float>;
+using CommandLimiterd = CommandLimiter<double>;
+using CommandLimiterf = CommandLimiter<float>;
+
+}  // namespace unicycle

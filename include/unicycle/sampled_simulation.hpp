@@ -1,0 +1,154 @@
+// A robot in the loop with the sampled-data Controller: the command is held over each period
+// (zero-order hold) and the plant is stepped exactly in between, with optional measurement
+// noise and the controller's input delay.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/controller.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/reference.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace unicycle {
+
+template <class Scalar> struct SampledSimulationConfig {
+  ControllerConfig<Scalar> controller;
+  Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
+  Pose<Scalar> initial_pose;
+  Vector2<Scalar> disturbance_prior = Vector2<Scalar>::Zero();
+  Scalar start_time = 0;
+  Scalar duration = 1;
+  Scalar position_noise = 0;  ///< standard deviation of each measured coordinate [m]
+  Scalar heading_noise = 0;   ///< standard deviation of the measured heading [rad]
+  unsigned long long seed = 1;
+
+  void validate() const {
+    controller.validate();
+    detail::requireFinite("disturbance.parameters", disturbance.parameters);
+    detail::requireFinite("initial_pose.position", initial_pose.position);
+    detail::requireFinite("initial_pose.heading", initial_pose.heading.matrix());
+    detail::requireFinite("disturbance_prior", disturbance_prior);
+    detail::requireFinite("start_time", start_time);
+    detail::requirePositive("duration", duration);
+    detail::requireFinite("position_noise", position_noise);
+    detail::requireFinite("heading_noise", heading_noise);
+    if (position_noise < 0) detail::fail("position_noise", "must be ≥ 0, got " + detail::toText(position_noise));
+    if (heading_noise < 0) detail::fail("heading_noise", "must be ≥ 0, got " + detail::toText(heading_noise));
+  }
+};
+
+/// One row per sample. Commands are those in effect over the period that starts there.
+template <class Scalar> struct SampledLog {
+  using Column = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using Planar = Eigen::Matrix<Scalar, Eigen::Dynamic, 2, Eigen::RowMajor>;
+  Column time;
+  Planar position;          ///< true X
+  Column heading;           ///< true θ
+  Planar reference;         ///< X_d
+  Column attitude_error;    ///< e_R of the controller (from the measurement)
+  Column speed;             ///< applied v
+  Column yaw_rate;          ///< applied r
+  Column requested_speed;   ///< the tracker's v before the limits
+  Column requested_yaw_rate;
+  Planar disturbance;       ///< true δ at the sample
+  Planar estimate;          ///< δ̂
+  Eigen::Matrix<int, Eigen::Dynamic, 1> status;
+  Eigen::Matrix<int, Eigen::Dynamic, 1> saturated;
+
+  void resize(Eigen::Index n) {
+    time.resize(n);
+    position.resize(n, 2);
+    heading.resize(n);
+    reference.resize(n, 2);
+    attitude_error.resize(n);
+    speed.resize(n);
+    yaw_rate.resize(n);
+    requested_speed.resize(n);
+    requested_yaw_rate.resize(n);
+    disturbance.resize(n, 2);
+    estimate.resize(n, 2);
+    status.resize(n);
+    saturated.resize(n);
+  }
+  Eigen::Index size() const noexcept { return time.size(); }
+};
+
+template <class Scalar_> class SampledSimulation {
+ public:
+  using Scalar = Scalar_;
+  using Config = SampledSimulationConfig<Scalar>;
+  using Log = SampledLog<Scalar>;
+
+  explicit SampledSimulation(const Config& config)
+      : config_((config.validate(), config)), plant_(config.disturbance) {}
+
+  const Config& config() const noexcept { return config_; }
+
+  /// Number of samples: one per period over [start, start + duration], both ends included.
+  Eigen::Index samples() const noexcept {
+    return static_cast<Eigen::Index>(std::floor(config_.duration / config_.controller.period * (1 + 1e-12))) + 1;
+  }
+
+  template <class Ref> void run(const Ref& reference, Log& log) const {
+    const Eigen::Index n = samples();
+    log.resize(n);
+    Controller<Scalar> controller(config_.controller);
+    std::mt19937_64 rng(config_.seed);
+    std::normal_distribution<Scalar> normal(0, 1);
+    Pose<Scalar> pose = config_.initial_pose;
+    auto measure = [&](const Pose<Scalar>& p) {
+      Pose<Scalar> m = p;
+      if (config_.position_noise > 0)
+        m.position += config_.position_noise * Vector2<Scalar>(normal(rng), normal(rng));
+      if (config_.heading_noise > 0) m.heading = m.heading.plus(config_.heading_noise * normal(rng));
+      return m;
+    };
+    const Pose<Scalar> first = measure(pose);
+    controller.reset(first.position, first.heading, config_.disturbance_prior);
+    const Scalar h = config_.controller.period;
+    bool measured = true;
+    Pose<Scalar> m = first;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Scalar t = config_.start_time + Scalar(k) * h;
+      if (!measured) m = measure(pose);
+      measured = false;
+      const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
+      const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
+      const Command<Scalar> applied = controller.appliedCommand();
+      log.time(k) = t;
+      log.position.row(k) = pose.position.transpose();
+      log.heading(k) = pose.heading.angle();
+      log.reference.row(k) = ref.position.transpose();
+      log.attitude_error(k) = out.tracker.attitude_error;
+      log.speed(k) = applied.speed;
+      log.yaw_rate(k) = applied.yaw_rate;
+      log.requested_speed(k) = out.requested.speed;
+      log.requested_yaw_rate(k) = out.requested.yaw_rate;
+      log.disturbance.row(k) = plant_.disturbance()(applied.speed, pose.heading).transpose();
+      log.estimate.row(k) = out.disturbance_estimate.transpose();
+      log.status(k) = static_cast<int>(out.status);
+      log.saturated(k) = out.saturated ? 1 : 0;
+      pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h);
+    }
+  }
+  template <class Ref> Log run(const Ref& reference) const {
+    Log log;
+    run(reference, log);
+    return log;
+  }
+
+ private:
+  Config config_;
+  Unicycle<Scalar> plant_;
+};
+
+using SampledSimulationConfigd = SampledSimulationConfig<double>;
+using SampledSimulationConfigf = SampledSimulationConfig<float>;
+using SampledLogd = SampledLog<double>;
+using SampledLogf = SampledLog<float>;
+using SampledSimulationd = SampledSimulation<double>;
+using SampledSimulationf = SampledSimulation<float>;
+
+}  // namespace unicycle

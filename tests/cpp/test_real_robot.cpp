@@ -1,0 +1,439 @@
+// Limits, sampled-data control, stop and go, forward-only mode and bad input.
+#include "support.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cstring>
+
+namespace unicycle::test {
+namespace {
+
+CommandLimitsd robotLimits() {
+  CommandLimitsd l;
+  l.max_speed = 0.25;
+  l.max_yaw_rate = 0.8;
+  l.max_wheel_speed = 6.0;  // rad/s
+  l.track_width = 0.3;
+  l.wheel_radius = 0.05;
+  l.max_acceleration = 0.5;
+  l.max_yaw_acceleration = 3.0;
+  return l;
+}
+
+// --- Limits ------------------------------------------------------------------------------
+
+TEST(Limits, ScalingMeetsEveryLimitAndKeepsCurvature) {
+  Random rng(41);
+  for (int i = 0; i < randomCases(5000); ++i) {
+    CommandLimitsd l;
+    l.max_speed = rng.uniform(0.05, 2);
+    l.max_yaw_rate = rng.uniform(0.1, 3);
+    l.max_wheel_speed = rng.uniform(1, 20);
+    l.track_width = rng.uniform(0.1, 0.8);
+    l.wheel_radius = rng.uniform(0.02, 0.2);
+    const CommandLimiterd limiter(l);
+    const Commandd request{rng.uniform(-5, 5), rng.uniform(-8, 8)};
+    const auto out = limiter.apply(request);
+    EXPECT_LE(std::abs(out.command.speed), l.max_speed * (1 + 1e-12));
+    EXPECT_LE(std::abs(out.command.yaw_rate), l.max_yaw_rate * (1 + 1e-12));
+    EXPECT_LE(limiter.wheelSpeeds(out.command).cwiseAbs().maxCoeff(), l.max_wheel_speed * (1 + 1e-12));
+    // Same curvature: r v' − v r' = 0, and the same direction (scale > 0).
+    EXPECT_NEAR(out.command.yaw_rate * request.speed - out.command.speed * request.yaw_rate, 0, 1e-12);
+    EXPECT_GT(out.scale, 0);
+    EXPECT_LE(out.scale, 1);
+    // The scale is the largest that fits: one of the limits is active when it is below 1.
+    if (out.saturated) EXPECT_NEAR(limiter.magnitudeScale(out.command), 1.0, 1e-12);
+    else EXPECT_EQ(out.scale, 1.0);
+  }
+}
+
+TEST(Limits, RateLimitsHoldBetweenSamples) {
+  Random rng(42);
+  const CommandLimiterd limiter(robotLimits());
+  const double h = 0.01;
+  Commandd previous{0.1, 0.0};
+  for (int i = 0; i < randomCases(5000); ++i) {
+    const Commandd request{rng.uniform(-1, 1), rng.uniform(-3, 3)};
+    const auto out = limiter.apply(request, previous, h);
+    EXPECT_LE(std::abs(out.command.speed - previous.speed), 0.5 * h * (1 + 1e-9));
+    EXPECT_LE(std::abs(out.command.yaw_rate - previous.yaw_rate), 3.0 * h * (1 + 1e-9));
+    EXPECT_TRUE(limiter.withinMagnitudeLimits(out.command));
+    if (out.curvature_preserved)
+      EXPECT_NEAR(out.command.yaw_rate * request.speed - out.command.speed * request.yaw_rate, 0, 1e-12);
+    previous = out.command;
+  }
+}
+
+TEST(Limits, RejectsNonPositiveLimitsNamingThem) {
+  auto message = [](CommandLimitsd l) {
+    try {
+      CommandLimiterd c(l);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CommandLimitsd l;
+  l.max_speed = 0;
+  EXPECT_NE(message(l).find("max_speed must be > 0"), std::string::npos);
+  l = CommandLimitsd();
+  l.max_yaw_acceleration = -1;
+  EXPECT_NE(message(l).find("max_yaw_acceleration must be > 0"), std::string::npos);
+  l = CommandLimitsd();
+  l.max_wheel_speed = 10;  // needs the geometry
+  EXPECT_NE(message(l).find("track_width must be > 0"), std::string::npos);
+  l.track_width = 0.3;
+  l.wheel_radius = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(l).find("wheel_radius must be finite"), std::string::npos);
+}
+
+// With a constant δ the sampled estimator's error obeys z_{k+1} = Φ z_k whatever the command,
+// so saturating the command at the square's corners leaves it exactly on Φ^k z_0, provided
+// the estimator is fed the applied command. Fed the requested one, the corners excite it.
+TEST(Limits, EstimatorFedTheAppliedCommandIsBlindToSaturation) {
+  const double h = 0.01;
+  const Eigen::Vector2d delta(0.04, -0.03);
+  const Unicycled plant(Disturbanced::constant(delta));
+  const GeometricTrackerd tracker(TrackerGainsd::paper(), 1e-3);
+  const CommandLimiterd limiter(robotLimits());
+  const auto reference = references::square<double>();
+  for (bool feed_applied : {true, false}) {
+    SampledIIEstimatord estimator(EstimatorGainsd::paper(), h);
+    Posed pose;
+    pose.heading = SO2d(M_PI / 3);
+    estimator.reset(pose.position, pose.heading);
+    Commandd last;
+    int saturated = 0;
+    double worst_vs_closed_form = 0, worst_tail = 0;
+    const Eigen::Matrix4d phi = estimator.transition();
+    Eigen::Vector4d z;
+    z << delta, 0, 0;
+    for (int k = 0; k < 12000; ++k) {
+      const auto out = tracker.compute(pose.position, pose.heading, reference.evaluate(k * h, Side::kRight),
+                                       estimator.disturbance(), estimator.disturbanceRate());
+      const Commandd requested{out.speed, out.yaw_rate};
+      const auto limited = limiter.apply(requested, last, h);
+      saturated += limited.saturated;
+      pose = plant.exactStep(pose, limited.command.speed, limited.command.yaw_rate, h);
+      const Commandd fed = feed_applied ? limited.command : requested;
+      estimator.update(pose.position, pose.heading, fed.speed, fed.yaw_rate);
+      last = limited.command;
+      z = phi * z;
+      worst_vs_closed_form = std::max(worst_vs_closed_form, (delta - estimator.disturbance() - z.head<2>()).norm());
+      if (k * h >= 100) worst_tail = std::max(worst_tail, (delta - estimator.disturbance()).norm());
+    }
+    EXPECT_GT(saturated, 100);  // the limits really acted, through every corner
+    if (feed_applied) {
+      EXPECT_LT(worst_vs_closed_form, 1e-12);
+      EXPECT_LT(worst_tail, 1e-9);
+    } else {
+      EXPECT_GT(worst_vs_closed_form, 1e-3);  // corner saturation read as disturbance
+    }
+  }
+}
+
+// The paper's slip with limits active at the corners: the estimate still follows δ.
+TEST(Limits, SlipEstimateConvergesWithLimitsThroughTheCorners) {
+  SampledSimulationConfigd config;
+  config.controller.limits = robotLimits();
+  config.controller.period = 0.01;
+  config.disturbance = Disturbanced::paper();
+  config.initial_pose.heading = SO2d(M_PI / 3);
+  config.duration = 120;
+  const auto log = SampledSimulationd(config).run(references::square<double>());
+  int saturated = 0;
+  double tail = 0;
+  for (Eigen::Index k = 0; k < log.size(); ++k) {
+    saturated += log.saturated(k);
+    const double t = log.time(k), side = std::fmod(t, 30.0);
+    if (side >= 20.0 && t < 120) tail = std::max(tail, (log.disturbance.row(k) - log.estimate.row(k)).norm());
+  }
+  EXPECT_GT(saturated, 50);
+  EXPECT_LT(tail, 1e-3);
+}
+
+// --- Sampled-data control ------------------------------------------------------------------
+
+SampledLogd sampledSquare(double h) {
+  SampledSimulationConfigd config;
+  config.controller.period = h;
+  config.disturbance = Disturbanced::paper();
+  config.initial_pose.heading = SO2d::fromMatrix((Eigen::Matrix2d() << 0.5, -0.8660, 0.8660, 0.5).finished(), 1e-4);
+  config.duration = 120;
+  return SampledSimulationd(config).run(references::square<double>());
+}
+
+// The sampled loop (zero-order hold) departs from the continuous loop of the paper by O(h):
+// the largest distance between the two robots grows with h, about tenfold from 1 ms to 10 ms.
+TEST(SampledData, DepartsFromTheContinuousLoopAtFirstOrderInThePeriod) {
+  const auto cont = ClosedLoopSimulationd(SimulationConfigd::paper(120)).run(references::square<double>());
+  auto gap = [&](double h) {
+    const auto log = sampledSquare(h);
+    double worst = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      // The continuous log has a row every 0.01 s; compare where both have one.
+      const double t = log.time(k);
+      const Eigen::Index j = static_cast<Eigen::Index>(std::llround(t / 0.01));
+      if (std::abs(cont.time(j) - t) > 1e-9) continue;
+      worst = std::max(worst, (log.position.row(k) - cont.position.row(j)).norm());
+    }
+    return worst;
+  };
+  const double g1 = gap(0.001), g10 = gap(0.01), g50 = gap(0.05), g100 = gap(0.1);
+  EXPECT_LT(g1, g10);
+  EXPECT_LT(g10, g50);
+  EXPECT_LT(g50, g100);
+  EXPECT_GT(g10 / g1, 6.0);   // first order: 10 in the limit
+  EXPECT_LT(g10 / g1, 14.0);
+  EXPECT_LT(g1, 1e-3);
+}
+
+TEST(SampledData, TracksThePaperSquareAtEveryRate) {
+  for (double h : {0.001, 0.01, 0.05, 0.1}) {
+    const auto log = sampledSquare(h);
+    double worst = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k)
+      if (std::fmod(log.time(k) + 1e-9, 30.0) >= 20.0 && log.time(k) < 120 - 1e-9)
+        worst = std::max(worst, (log.position.row(k) - log.reference.row(k)).norm());
+    EXPECT_LT(worst, 1e-2) << h;  // settled error over the last 10 s of each side
+  }
+}
+
+TEST(SampledData, InputDelayIsModelledAndTheEstimateStaysUnbiased) {
+  const Eigen::Vector2d delta(0.03, 0.02);
+  for (int delay : {0, 1, 3}) {
+    SampledSimulationConfigd config;
+    config.controller.period = 0.02;
+    config.controller.input_delay = delay;
+    config.disturbance = Disturbanced::constant(delta);
+    config.initial_pose.position = Eigen::Vector2d(1.5, 0);
+    config.initial_pose.heading = SO2d(M_PI / 2);
+    config.duration = 150;
+    const auto log = SampledSimulationd(config).run(Circled(Eigen::Vector2d::Zero(), 1.5, 0.2));
+    const Eigen::Index n = log.size() - 1;
+    EXPECT_LT((log.estimate.row(n).transpose() - delta).norm(), 1e-8) << delay;
+    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), 2e-2) << delay;
+    // The command in effect at sample k is the one requested `delay` samples before (no limits).
+    for (Eigen::Index k = delay + 1; k < 50; ++k) EXPECT_EQ(log.speed(k), log.requested_speed(k - delay)) << delay;
+  }
+}
+
+TEST(SampledData, MeasurementNoiseKeepsTrackingBounded) {
+  SampledSimulationConfigd config;
+  config.controller.period = 0.01;
+  config.controller.limits = robotLimits();
+  config.disturbance = Disturbanced::paper();
+  config.initial_pose.heading = SO2d(M_PI / 3);
+  config.duration = 120;
+  config.position_noise = 0.002;
+  config.heading_noise = 0.01;
+  config.seed = 7;
+  const auto log = SampledSimulationd(config).run(references::square<double>());
+  double worst = 0;
+  for (Eigen::Index k = 0; k < log.size(); ++k) {
+    ASSERT_TRUE(std::isfinite(log.speed(k)) && std::isfinite(log.yaw_rate(k)));
+    if (std::fmod(log.time(k), 30.0) >= 20.0 && log.time(k) < 120)
+      worst = std::max(worst, (log.position.row(k) - log.reference.row(k)).norm());
+  }
+  EXPECT_LT(worst, 0.02);  // 2 cm with 2 mm / 0.6° noise
+}
+
+// --- Stop and go ------------------------------------------------------------------------------
+
+TEST(StopAndGo, StartsAndEndsAtRestWithinLimits) {
+  const std::vector<Eigen::Vector2d> waypoints{{0, 0}, {2, 0}, {2, 1.5}, {0.5, 1.5}};
+  // Peak reference speeds 0.19 m/s (15/8 · distance / time), under the robot's 0.25 m/s.
+  const auto reference = references::restToRest<double>(waypoints, {20, 15, 16}, 4.0);
+  for (HeadingMode mode : {HeadingMode::kBidirectional, HeadingMode::kForwardOnly}) {
+    SampledSimulationConfigd config;
+    config.controller.period = 0.01;
+    config.controller.limits = robotLimits();
+    config.controller.mode = mode;
+    config.disturbance = Disturbanced::paper();
+    config.duration = 70;  // the reference comes to rest at 59 s and holds
+    const auto log = SampledSimulationd(config).run(reference);
+    const CommandLimiterd limiter(robotLimits());
+    double final_hold_turn = 0;
+    const double theta_end_of_move = log.heading(5900);
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      ASSERT_TRUE(std::isfinite(log.speed(k)) && std::isfinite(log.yaw_rate(k))) << k;
+      ASSERT_TRUE(std::isfinite(log.requested_speed(k)) && std::isfinite(log.requested_yaw_rate(k))) << k;
+      ASSERT_TRUE(limiter.withinMagnitudeLimits({log.speed(k), log.yaw_rate(k)})) << k;
+      if (mode == HeadingMode::kForwardOnly) ASSERT_GE(log.speed(k), 0.0) << k;
+      if (log.time(k) >= 59) final_hold_turn = std::max(final_hold_turn, std::abs(SO2d(log.heading(k)).minus(SO2d(theta_end_of_move))));
+    }
+    const Eigen::Index n = log.size() - 1;
+    // Within 2 cm: what is left is sideways, from the slip while braking, which a unicycle at a
+    // standstill cannot remove without manoeuvring.
+    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), 2e-2) << int(mode);
+    for (Eigen::Index k = n - 200; k <= n; ++k) {  // the last 2 s: at rest
+      EXPECT_LT(std::abs(log.speed(k)), 1e-3) << int(mode);
+      EXPECT_LT(std::abs(log.yaw_rate(k)), 1e-2) << int(mode);
+    }
+    EXPECT_LT(final_hold_turn, 0.2) << int(mode);  // no heading spin at the stop
+    EXPECT_EQ(log.status(n), static_cast<int>(Status::kStopped));
+  }
+}
+
+TEST(StopAndGo, RestToRestReferenceStartsAndEndsAtRest) {
+  const auto r = references::restToRest<double>({{0, 0}, {1, 2}}, {5});
+  EXPECT_EQ(r.evaluate(0, Side::kRight).velocity, Eigen::Vector2d::Zero());
+  EXPECT_LT(r.evaluate(5, Side::kLeft).velocity.norm(), 1e-14);  // rounding of the quintic sum
+  EXPECT_LT(r.evaluate(5, Side::kLeft).acceleration.norm(), 1e-13);
+  EXPECT_LT((r.evaluate(5).position - Eigen::Vector2d(1, 2)).norm(), 1e-14);
+  EXPECT_EQ(r.evaluate(100).position, r.evaluate(5).position);
+  EXPECT_NEAR(r.evaluate(2.5).velocity.norm(), 1.875 * std::sqrt(5.0) / 5, 1e-12);  // peak 15/8 · d/T
+}
+
+// --- Forward-only --------------------------------------------------------------------------
+
+TEST(ForwardOnly, EveryInitialHeadingEndsDrivingForwards) {
+  const auto reference = Circled(Eigen::Vector2d::Zero(), 2.0, 0.1);
+  for (int i = -17; i <= 18; ++i) {  // (−π, π] in steps of 10°, π included
+    const double theta0 = i * M_PI / 18;
+    SampledSimulationConfigd config;
+    config.controller.mode = HeadingMode::kForwardOnly;
+    config.controller.limits = robotLimits();
+    config.disturbance = Disturbanced::paper();
+    config.initial_pose.position = Eigen::Vector2d(2.0, 0.0);
+    config.initial_pose.heading = SO2d(theta0);
+    config.duration = 80;
+    const auto log = SampledSimulationd(config).run(reference);
+    double min_speed = 1e9;
+    for (Eigen::Index k = 0; k < log.size(); ++k) min_speed = std::min(min_speed, log.speed(k));
+    const Eigen::Index n = log.size() - 1;
+    const double theta_d = std::atan2(reference.evaluate(log.time(n)).velocity.y(), reference.evaluate(log.time(n)).velocity.x());
+    EXPECT_GE(min_speed, 0.0) << theta0;
+    EXPECT_GT(log.speed(n), 0.15) << theta0;
+    // Along the reference, crabbing into the sideways slip by atan(0.1) ≈ 0.0997 rad.
+    EXPECT_LT(std::abs(SO2d(log.heading(n)).minus(SO2d(theta_d))), std::atan(0.1) + 0.02) << theta0;
+    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), 1e-2) << theta0;
+  }
+}
+
+TEST(ForwardOnly, ContinuousLoopHasOnlyTheForwardEquilibrium) {
+  const auto reference = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0), 60);
+  for (double theta0 : {M_PI, 3.0, 2.0, -2.0, -3.0}) {
+    SimulationConfigd config;
+    config.initial_pose.heading = SO2d(theta0);
+    config.duration = 40;
+    config.mode = HeadingMode::kForwardOnly;
+    const auto fwd = ClosedLoopSimulationd(config).run(reference);
+    config.mode = HeadingMode::kBidirectional;
+    const auto bi = ClosedLoopSimulationd(config).run(reference);
+    const Eigen::Index n = fwd.size() - 1;
+    EXPECT_NEAR(fwd.speed(n), 0.3, 1e-4) << theta0;
+    EXPECT_GT(std::cos(fwd.heading(n)), 0.9999) << theta0;
+    EXPECT_NEAR(bi.speed(n), -0.3, 1e-4) << theta0;  // the paper's law reverses instead
+    for (Eigen::Index k = 0; k < fwd.size(); ++k) ASSERT_GE(fwd.speed(k), 0.0);
+  }
+}
+
+TEST(ForwardOnly, HeadingErrorDecaysLikeMinusSine) {
+  const GeometricTrackerd tracker(TrackerGainsd::paper(), 1e-8, HeadingMode::kForwardOnly);
+  ReferenceState<double> ref;
+  ref.velocity = Eigen::Vector2d(0.4, 0.0);
+  for (double tt : {-3.0, -2.0, -1.0, -0.1, 0.1, 1.0, 1.5, 2.0, 3.0, M_PI}) {
+    const auto out = tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    const double rate = out.yaw_rate - out.desired_yaw_rate;  // θ̃' with exact estimates
+    const double gain = 2 * 2.5 / 5;
+    if (std::cos(tt) >= 0) EXPECT_NEAR(rate, -gain * std::sin(tt), 1e-12) << tt;
+    else EXPECT_NEAR(rate, std::sin(tt) > 0 || tt == M_PI ? -gain : gain, 1e-12) << tt;
+    EXPECT_GE(out.speed, 0.0);
+  }
+}
+
+// --- Bad input -------------------------------------------------------------------------------
+
+TEST(BadInput, ControllerRejectsMeasurementsAndKeepsItsStateBitForBit) {
+  ControllerConfigd config;
+  config.limits = robotLimits();
+  Controllerd controller(config);
+  controller.reset(Eigen::Vector2d(0, 0), SO2d(0.3));
+  const auto reference = Circled(Eigen::Vector2d::Zero(), 1.0, 0.2);
+  for (int k = 0; k < 50; ++k) controller.step(k * 0.01, Eigen::Vector2d(0.01 * k, 0.0), SO2d(0.3), reference);
+  unsigned char before[sizeof(SampledIIEstimatord)];
+  std::memcpy(before, &controller.estimator(), sizeof before);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const ControlOutputd a = controller.step(0.5, Eigen::Vector2d(nan, 0.0), SO2d(0.3), reference);
+  const ControlOutputd b = controller.step(0.5, Eigen::Vector2d(0.5, inf), SO2d(0.3), reference);
+  const ControlOutputd c = controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(2.0, 0.0), reference);
+  const ControlOutputd d = controller.step(nan, Eigen::Vector2d(0.5, 0.0), SO2d(0.3), reference);
+  const ControlOutputd e = controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(nan, 0.0), reference);
+  EXPECT_EQ(a.status, Status::kNonFiniteInput);
+  EXPECT_EQ(b.status, Status::kNonFiniteInput);
+  EXPECT_EQ(c.status, Status::kInvalidHeading);
+  EXPECT_EQ(d.status, Status::kNonFiniteInput);
+  EXPECT_EQ(e.status, Status::kNonFiniteInput);
+  for (const auto& o : {a, b, c, d, e}) {
+    EXPECT_EQ(o.command.speed, 0.0);
+    EXPECT_EQ(o.command.yaw_rate, 0.0);
+  }
+  EXPECT_EQ(std::memcmp(before, &controller.estimator(), sizeof before), 0);
+  // The next good measurement re-anchors and control resumes.
+  const auto ok = controller.step(0.51, Eigen::Vector2d(0.5, 0.0), SO2d(0.3), reference);
+  EXPECT_EQ(ok.status, Status::kOk);
+  EXPECT_TRUE(std::isfinite(ok.command.speed));
+}
+
+TEST(BadInput, ConfigurationErrorsNameTheParameterAndTheBound) {
+  auto message = [](const ControllerConfigd& c) {
+    try {
+      Controllerd controller(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ControllerConfigd c;
+  c.period = 0.5;
+  EXPECT_NE(message(c).find("period must be in [0.001, 0.1]"), std::string::npos) << message(c);
+  c.period = -1;
+  EXPECT_NE(message(c).find("period"), std::string::npos);
+  c = ControllerConfigd();
+  c.input_delay = 40;
+  EXPECT_NE(message(c).find("input_delay must be in [0, 16]"), std::string::npos);
+  c = ControllerConfigd();
+  c.limits.max_speed = -0.1;
+  EXPECT_NE(message(c).find("max_speed must be > 0"), std::string::npos);
+  c = ControllerConfigd();
+  c.tracker.kp << 1, 0, 0, -1;
+  EXPECT_NE(message(c).find("kp must be positive definite"), std::string::npos);
+  Controllerd ok{ControllerConfigd()};
+  EXPECT_THROW(ok.reset(Eigen::Vector2d(0, 0), SO2d::fromCosSinUnchecked(0.5, 0.0)), std::invalid_argument);
+}
+
+// Seeded random states, gains, limits and inputs: commands finite and within limits, |e_R| ≤ 1.
+TEST(BadInput, RandomStatesGiveFiniteLimitedCommands) {
+  Random rng(43);
+  for (int i = 0; i < randomCases(300); ++i) {
+    ControllerConfigd c;
+    c.tracker.kp = rng.spd(0.05, 5);
+    c.tracker.kr = rng.uniform(0.1, 10);
+    c.estimator.gamma1 = rng.spd(0.05, 3);
+    c.estimator.gamma2 = rng.spd(0.001, 1);
+    c.limits.max_speed = rng.uniform(0.05, 2);
+    c.limits.max_yaw_rate = rng.uniform(0.1, 5);
+    c.limits.max_acceleration = rng.uniform(0.1, 5);
+    c.period = rng.uniform(0.001, 0.1);
+    c.mode = i % 2 ? HeadingMode::kForwardOnly : HeadingMode::kBidirectional;
+    Controllerd controller(c);
+    const CommandLimiterd limiter(c.limits);
+    controller.reset(rng.vector(-10, 10), SO2d(rng.uniform(-M_PI, M_PI)));
+    for (int k = 0; k < 50; ++k) {
+      ReferenceState<double> ref{rng.vector(-10, 10), rng.vector(-3, 3), rng.vector(-2, 2)};
+      if (k % 7 == 0) ref.velocity.setZero();  // stops, ‖u‖ near 0
+      if (k % 11 == 0) ref.position = Eigen::Vector2d::Zero();
+      const Eigen::Vector2d x = k % 11 == 0 ? rng.vector(-1e-9, 1e-9) : rng.vector(-10, 10);
+      const auto out = controller.step(x, SO2d(rng.uniform(-10, 10)), ref);
+      ASSERT_TRUE(std::isfinite(out.command.speed) && std::isfinite(out.command.yaw_rate));
+      ASSERT_TRUE(limiter.withinMagnitudeLimits(out.command));
+      ASSERT_LE(std::abs(out.tracker.attitude_error), 1.0);
+      if (c.mode == HeadingMode::kForwardOnly) ASSERT_GE(out.command.speed, 0.0);
+      ASSERT_LE(std::abs(controller.heldHeading().normError()), 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace unicycle::test
