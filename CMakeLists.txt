@@ -6,12 +6,18 @@ option(UNICYCLE_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
 option(UNICYCLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(UNICYCLE_BUILD_PYTHON "Build the pybind11 module unicycle._core" OFF)
 option(UNICYCLE_INSTALL "Install headers, library and CMake package" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 include(GNUInstallDirs)
+
+if(UNICYCLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 CONFIG REQUIRED)

@@ -1,142 +1,10 @@
 // unicycle._core: a thin pybind11 layer over the double instantiation of the library.
 // Every loop over time runs in C++; inputs are validated here only for shape and dtype, and
 // the library itself validates values.
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-#include <pybind11/eigen.h>
 
-#include <unicycle/unicycle.hpp>
+#include "convert.hpp"
 
-#include <sstream>
-
-namespace py = pybind11;
-using namespace unicycle;
-using Vec2 = Eigen::Vector2d;
-using Mat2 = Eigen::Matrix2d;
-using RowsX2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
-
-namespace {
-
-std::string shapeText(const py::array& a) {
-  std::ostringstream out;
-  out << "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) out << (i ? ", " : "") << a.shape(i);
-  out << (a.ndim() == 1 ? ",)" : ")");
-  return out.str();
-}
-
-/// A real-valued array from any array-like; TypeError naming the argument otherwise.
-py::array_t<double> realArray(const py::handle& obj, const char* name) {
-  if (obj.is_none()) throw py::type_error(std::string(name) + " must be an array of real numbers, got None");
-  py::array raw;
-  try {
-    raw = py::array::ensure(obj);
-  } catch (const py::error_already_set&) {
-  }
-  if (!raw) throw py::type_error(std::string(name) + " must be an array of real numbers");
-  const char kind = raw.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u')
-    throw py::type_error(std::string(name) + " must hold real numbers, got dtype " +
-                         std::string(py::str(raw.dtype())));
-  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
-}
-
-Vec2 vec2(const py::handle& obj, const char* name) {
-  const auto a = realArray(obj, name);
-  if (a.ndim() != 1 || a.shape(0) != 2)
-    throw py::value_error(std::string(name) + " must have shape (2,), got " + shapeText(a));
-  return Vec2(a.at(0), a.at(1));
-}
-
-/// A 2x2 matrix, or a scalar s meaning s·I.
-Mat2 mat2(const py::handle& obj, const char* name) {
-  const auto a = realArray(obj, name);
-  if (a.ndim() == 0) return Mat2::Identity() * a.at();
-  if (a.ndim() != 2 || a.shape(0) != 2 || a.shape(1) != 2)
-    throw py::value_error(std::string(name) + " must be a scalar or have shape (2, 2), got " + shapeText(a));
-  Mat2 m;
-  m << a.at(0, 0), a.at(0, 1), a.at(1, 0), a.at(1, 1);
-  return m;
-}
-
-std::vector<double> vec1(const py::handle& obj, const char* name) {
-  const auto a = realArray(obj, name);
-  if (a.ndim() != 1) throw py::value_error(std::string(name) + " must have shape (n,), got " + shapeText(a));
-  return std::vector<double>(a.data(), a.data() + a.shape(0));
-}
-
-std::vector<Vec2> rows2(const py::handle& obj, const char* name, py::ssize_t n = -1) {
-  if (obj.is_none()) return {};
-  const auto a = realArray(obj, name);
-  if (a.ndim() != 2 || a.shape(1) != 2 || (n >= 0 && a.shape(0) != n))
-    throw py::value_error(std::string(name) + " must have shape (" + (n >= 0 ? std::to_string(n) : "n") +
-                          ", 2), got " + shapeText(a));
-  std::vector<Vec2> out(static_cast<std::size_t>(a.shape(0)));
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) out[i] = Vec2(a.at(i, 0), a.at(i, 1));
-  return out;
-}
-
-SO2d heading(const py::handle& obj, const char* name) {
-  if (py::isinstance<SO2d>(obj)) return obj.cast<SO2d>();
-  if (py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj)) {
-    const double a = obj.cast<double>();
-    detail::requireFinite(name, a);
-    return SO2d(a);
-  }
-  const auto arr = realArray(obj, name);
-  if (arr.ndim() == 0) return SO2d(arr.at());
-  return SO2d::fromMatrix(mat2(obj, name));
-}
-
-py::array_t<double> toArray(const Vec2& v) {
-  py::array_t<double> a(2);
-  a.mutable_at(0) = v.x();
-  a.mutable_at(1) = v.y();
-  return a;
-}
-
-std::string fmt(double x) {
-  std::ostringstream out;
-  out.precision(12);
-  out << x;
-  return out.str();
-}
-std::string fmt(const Vec2& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]"; }
-std::string fmt(const Mat2& m) { return "[" + fmt(Vec2(m.row(0).transpose())) + ", " + fmt(Vec2(m.row(1).transpose())) + "]"; }
-
-py::list polesList(const std::array<std::complex<double>, 4>& p) {
-  py::list out;
-  for (const auto& z : p) out.append(z);
-  return out;
-}
-
-ReferenceState<double> referenceState(const py::handle& position, const py::handle& velocity,
-                                      const py::handle& acceleration) {
-  ReferenceState<double> r;
-  r.position = vec2(position, "reference_position");
-  r.velocity = vec2(velocity, "reference_velocity");
-  r.acceleration = acceleration.is_none() ? Vec2::Zero() : vec2(acceleration, "reference_acceleration");
-  return r;
-}
-
-template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
-  const std::vector<double> t = vec1(times, "times");
-  RowsX2 p(t.size(), 2), v(t.size(), 2), a(t.size(), 2);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const auto s = ref.evaluate(t[i], side);
-    p.row(i) = s.position.transpose();
-    v.row(i) = s.velocity.transpose();
-    a.row(i) = s.acceleration.transpose();
-  }
-  py::dict out;
-  out["position"] = p;
-  out["velocity"] = v;
-  out["acceleration"] = a;
-  return out;
-}
-
-}  // namespace
+using namespace unicycle_py;
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Geometric trajectory tracking on SO(2) with I&I disturbance rejection (compiled core).";
@@ -153,7 +21,9 @@ PYBIND11_MODULE(_core, m) {
   py::enum_<Status>(m, "Status", "Outcome of a per-step call.")
       .value("OK", Status::kOk)
       .value("DEGENERATE_REFERENCE", Status::kDegenerateReference)
-      .value("NON_FINITE_INPUT", Status::kNonFiniteInput);
+      .value("NON_FINITE_INPUT", Status::kNonFiniteInput)
+      .value("INVALID_HEADING", Status::kInvalidHeading)
+      .value("STOPPED", Status::kStopped);
   py::enum_<Side>(m, "Side", "One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).")
       .value("LEFT", Side::kLeft)
       .value("RIGHT", Side::kRight);
@@ -164,6 +34,10 @@ PYBIND11_MODULE(_core, m) {
       .value("NONE", DisturbanceKind::kNone)
       .value("CONSTANT", DisturbanceKind::kConstant)
       .value("SPEED_PROPORTIONAL_SLIP", DisturbanceKind::kSpeedProportionalSlip);
+  py::enum_<HeadingMode>(m, "HeadingMode",
+                         "BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.")
+      .value("BIDIRECTIONAL", HeadingMode::kBidirectional)
+      .value("FORWARD_ONLY", HeadingMode::kForwardOnly);
 
   // --- SO(2) -------------------------------------------------------------------------------
   py::class_<SO2d>(m, "SO2", "A planar rotation, stored as (cos θ, sin θ). R e1 is the forward direction.")
@@ -320,9 +194,11 @@ PYBIND11_MODULE(_core, m) {
       });
 
   py::class_<GeometricTrackerd>(m, "GeometricTracker", "The geometric tracker on SO(2), eqs. (3), (8), (11).")
-      .def(py::init<const TrackerGainsd&, double>(), py::arg_v("gains", TrackerGainsd::paper(), "TrackerGains.paper()"),
-           py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed())
+      .def(py::init<const TrackerGainsd&, double, HeadingMode>(), py::arg_v("gains", TrackerGainsd::paper(), "TrackerGains.paper()"),
+           py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed(),
+           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"))
       .def_property_readonly("gains", &GeometricTrackerd::gains)
+      .def_property_readonly("mode", &GeometricTrackerd::mode)
       .def_property_readonly("minimum_speed", &GeometricTrackerd::minimumSpeed)
       .def("compute", [](const GeometricTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
                          const py::handle& rv, const py::handle& ra, const py::handle& d, const py::handle& dr) {
@@ -364,8 +240,10 @@ PYBIND11_MODULE(_core, m) {
       .def("__repr__", [](const GeometricTrackerd& t) {
         return "GeometricTracker(kp=" + fmt(t.gains().kp) + ", kr=" + fmt(t.gains().kr) + ")";
       })
-      .def(py::pickle([](const GeometricTrackerd& t) { return py::make_tuple(t.gains(), t.minimumSpeed()); },
-                      [](const py::tuple& t) { return GeometricTrackerd(t[0].cast<TrackerGainsd>(), t[1].cast<double>()); }));
+      .def(py::pickle([](const GeometricTrackerd& t) { return py::make_tuple(t.gains(), t.minimumSpeed(), t.mode()); },
+                      [](const py::tuple& t) {
+                        return GeometricTrackerd(t[0].cast<TrackerGainsd>(), t[1].cast<double>(), t[2].cast<HeadingMode>());
+                      }));
 
   // --- Plant ---------------------------------------------------------------------------------
   py::class_<Disturbanced>(m, "Disturbance", "Translational disturbance models: none, constant, speed-proportional slip.")
@@ -518,7 +396,7 @@ PYBIND11_MODULE(_core, m) {
   py::class_<SimulationConfigd>(m, "SimulationConfig", "Gains, disturbance, initial state, duration and step of a run.")
       .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const Disturbanced& d,
                        const py::handle& x0, const py::handle& h0, const py::handle& prior, const py::handle& rate,
-                       double start, double duration, double step, double min_speed) {
+                       double start, double duration, double step, double min_speed, HeadingMode mode) {
              SimulationConfigd c;
              c.tracker = tg;
              c.estimator = eg;
@@ -531,6 +409,7 @@ PYBIND11_MODULE(_core, m) {
              c.duration = duration;
              c.step = step;
              c.minimum_speed = min_speed;
+             c.mode = mode;
              c.validate();
              return c;
            }),
@@ -538,7 +417,8 @@ PYBIND11_MODULE(_core, m) {
            py::arg_v("disturbance", Disturbanced::none(), "Disturbance.none()"), py::arg("initial_position") = py::make_tuple(0.0, 0.0),
            py::arg("initial_heading") = 0.0, py::arg("disturbance_prior") = py::none(), py::arg("rate_prior") = py::none(),
            py::arg("start_time") = 0.0, py::arg("duration") = 1.0, py::arg("step") = 0.01,
-           py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed())
+           py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed(),
+           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"))
       .def_static("paper", &SimulationConfigd::paper, py::arg("duration"), "The paper's Section 4 set-up.")
       .def_readonly("tracker", &SimulationConfigd::tracker)
       .def_readonly("estimator", &SimulationConfigd::estimator)
@@ -551,13 +431,14 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("duration", &SimulationConfigd::duration)
       .def_readonly("step", &SimulationConfigd::step)
       .def_readonly("minimum_speed", &SimulationConfigd::minimum_speed)
+      .def_readonly("mode", &SimulationConfigd::mode)
       .def("__repr__", [](const SimulationConfigd& c) {
         return "SimulationConfig(duration=" + fmt(c.duration) + ", step=" + fmt(c.step) + ", initial_position=" +
                fmt(c.initial_pose.position) + ", initial_heading=" + fmt(c.initial_pose.heading.angle()) + ")";
       })
       .def(py::pickle([](const SimulationConfigd& c) {
                         return py::make_tuple(c.tracker, c.estimator, c.disturbance, c.initial_pose, c.disturbance_prior,
-                                              c.rate_prior, c.start_time, c.duration, c.step, c.minimum_speed);
+                                              c.rate_prior, c.start_time, c.duration, c.step, c.minimum_speed, c.mode);
                       },
                       [](const py::tuple& t) {
                         SimulationConfigd c;
@@ -571,6 +452,7 @@ PYBIND11_MODULE(_core, m) {
                         c.duration = t[7].cast<double>();
                         c.step = t[8].cast<double>();
                         c.minimum_speed = t[9].cast<double>();
+                        c.mode = t[10].cast<HeadingMode>();
                         c.validate();
                         return c;
                       }));
@@ -615,4 +497,6 @@ PYBIND11_MODULE(_core, m) {
       .def(py::pickle([](const ClosedLoopSimulationd& s) { return py::make_tuple(s.config()); },
                       [](const py::tuple& t) { return ClosedLoopSimulationd(t[0].cast<SimulationConfigd>()); }));
 
+
+  bindRealRobot(m);
 }

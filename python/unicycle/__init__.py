@@ -6,6 +6,18 @@ drives the identical code that C++ robot stacks include.
 """
 
 from ._core import (
+    Command,
+    CommandLimits,
+    CommandLimiter,
+    LimitedCommand,
+    ControllerConfig,
+    ControlOutput,
+    Controller,
+    HeadingMode,
+    SampledSimulationConfig,
+    SampledSimulation,
+    SampledLog,
+    rest_to_rest,
     AfterEnd,
     Circle,
     ClosedLoopSimulation,
@@ -37,6 +49,18 @@ from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
 
 __all__ = [
+    "Command",
+    "CommandLimits",
+    "CommandLimiter",
+    "LimitedCommand",
+    "ControllerConfig",
+    "ControlOutput",
+    "Controller",
+    "HeadingMode",
+    "SampledSimulationConfig",
+    "SampledSimulation",
+    "SampledLog",
+    "rest_to_rest",
     "AfterEnd",
     "Circle",
     "ClosedLoopSimulation",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'IIEstimator', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'circle', 'from_samples', 'line', 'parabola', 'square']
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'LimitedCommand', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class Status:
     """
     Outcome of a per-step call.
@@ -17,10 +17,16 @@ class Status:
       DEGENERATE_REFERENCE
     
       NON_FINITE_INPUT
+    
+      INVALID_HEADING
+    
+      STOPPED
     """
     DEGENERATE_REFERENCE: typing.ClassVar[Status]
+    INVALID_HEADING: typing.ClassVar[Status]
     NON_FINITE_INPUT: typing.ClassVar[Status]
     OK: typing.ClassVar[Status]
+    STOPPED: typing.ClassVar[Status]
     __members__: typing.ClassVar[dict[str, Status]]
     @typing.overload
     def __eq__(self, other: Status) -> bool:
@@ -182,6 +188,53 @@ class DisturbanceKind:
         ...
     @typing.overload
     def __ne__(self, other: DisturbanceKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class HeadingMode:
+    """
+    BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.
+    
+    Members:
+    
+      BIDIRECTIONAL
+    
+      FORWARD_ONLY
+    """
+    BIDIRECTIONAL: typing.ClassVar[HeadingMode]
+    FORWARD_ONLY: typing.ClassVar[HeadingMode]
+    __members__: typing.ClassVar[dict[str, HeadingMode]]
+    @typing.overload
+    def __eq__(self, other: HeadingMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HeadingMode) -> bool:
         ...
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
@@ -463,9 +516,9 @@ class GeometricTracker:
     """
     The geometric tracker on SO(2), eqs. (3), (8), (11).
     """
-    def __getstate__(self) -> tuple[TrackerGains, float]:
+    def __getstate__(self) -> tuple[TrackerGains, float, HeadingMode]:
         ...
-    def __init__(self, gains: TrackerGains = ..., minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> None:
+    def __init__(self, gains: TrackerGains = ..., minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08, mode: HeadingMode = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -484,6 +537,9 @@ class GeometricTracker:
         ...
     @property
     def minimum_speed(self) -> float:
+        ...
+    @property
+    def mode(self) -> HeadingMode:
         ...
 class Disturbance:
     """
@@ -645,9 +701,9 @@ class SimulationConfig:
         """
         The paper's Section 4 set-up.
         """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, HeadingMode]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, minimum_speed: typing.SupportsFloat | typing.SupportsIndex = 1e-08, mode: HeadingMode = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -673,6 +729,9 @@ class SimulationConfig:
         ...
     @property
     def minimum_speed(self) -> float:
+        ...
+    @property
+    def mode(self) -> HeadingMode:
         ...
     @property
     def rate_prior(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -753,6 +812,313 @@ class ClosedLoopSimulation:
     @property
     def config(self) -> SimulationConfig:
         ...
+class Command:
+    """
+    A command (v, r) to the drive.
+    """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate(self) -> float:
+        ...
+    @yaw_rate.setter
+    def yaw_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CommandLimits:
+    """
+    Actuator limits; None means no limit. Wheel limits need track_width and wheel_radius.
+    """
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float]:
+        ...
+    def __init__(self, max_speed: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.0, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_acceleration: typing.Any = None, max_yaw_acceleration: typing.Any = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def max_acceleration(self) -> typing.Any:
+        ...
+    @property
+    def max_speed(self) -> typing.Any:
+        ...
+    @property
+    def max_wheel_speed(self) -> typing.Any:
+        ...
+    @property
+    def max_yaw_acceleration(self) -> typing.Any:
+        ...
+    @property
+    def max_yaw_rate(self) -> typing.Any:
+        ...
+    @property
+    def track_width(self) -> float:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        ...
+class LimitedCommand:
+    """
+    A limited command and how it was limited.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def command(self) -> Command:
+        ...
+    @property
+    def curvature_preserved(self) -> bool:
+        ...
+    @property
+    def saturated(self) -> bool:
+        ...
+    @property
+    def scale(self) -> float:
+        ...
+class CommandLimiter:
+    """
+    Applies CommandLimits, keeping the curvature r/v.
+    """
+    def __init__(self, limits: CommandLimits) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def apply(self, requested: Command, previous: Command | None = None, period: typing.Any = None) -> LimitedCommand:
+        """
+        Magnitude limits; with previous and period, the rate limits too.
+        """
+    def wheel_speeds(self, command: Command) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    def within_limits(self, command: Command) -> bool:
+        ...
+    @property
+    def limits(self) -> CommandLimits:
+        ...
+class ControllerConfig:
+    """
+    Gains, limits and period of the sampled-data Controller.
+    """
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float]:
+        ...
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def estimator(self) -> EstimatorGains:
+        ...
+    @property
+    def heading_tolerance(self) -> float:
+        ...
+    @property
+    def input_delay(self) -> int:
+        ...
+    @property
+    def limits(self) -> CommandLimits:
+        ...
+    @property
+    def mode(self) -> HeadingMode:
+        ...
+    @property
+    def period(self) -> float:
+        ...
+    @property
+    def stop_speed(self) -> float:
+        ...
+    @property
+    def stop_tolerance(self) -> float:
+        ...
+    @property
+    def tracker(self) -> TrackerGains:
+        ...
+class ControlOutput:
+    """
+    One period of the Controller: the command and how it came about.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def command(self) -> Command:
+        """
+        to the actuators: limited, zero on a fault
+        """
+    @property
+    def disturbance_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def disturbance_rate_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def requested(self) -> Command:
+        """
+        the tracker's (v, r) before the limits
+        """
+    @property
+    def saturated(self) -> bool:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @property
+    def status(self) -> Status:
+        ...
+    @property
+    def tracker(self) -> TrackerOutput:
+        ...
+    @property
+    def yaw_rate(self) -> float:
+        ...
+class Controller:
+    """
+    The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
+    """
+    def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
+        """
+        Start from a measured pose, at rest.
+        """
+    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, position: typing.Any, heading: typing.Any) -> ControlOutput:
+        """
+        One period at time t with the measured pose; the reference is the one given at construction.
+        """
+    def step_with(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> ControlOutput:
+        """
+        One period with the reference state given directly.
+        """
+    @property
+    def applied_command(self) -> Command:
+        ...
+    @property
+    def config(self) -> ControllerConfig:
+        ...
+    @property
+    def estimator_state(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]]:
+        """
+        (δ̂, δ̂') and η of the sampled estimator.
+        """
+    @property
+    def held_heading(self) -> SO2:
+        ...
+    @property
+    def stopped(self) -> bool:
+        ...
+class SampledSimulationConfig:
+    """
+    A robot under the Controller: zero-order hold, exact plant, noise and delay.
+    """
+    def __getstate__(self) -> tuple[ControllerConfig, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, int]:
+        ...
+    def __init__(self, controller: ControllerConfig = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def controller(self) -> ControllerConfig:
+        ...
+    @property
+    def disturbance(self) -> Disturbance:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def heading_noise(self) -> float:
+        ...
+    @property
+    def initial_heading(self) -> SO2:
+        ...
+    @property
+    def initial_position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def position_noise(self) -> float:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+class SampledLog:
+    """
+    One row per sample; commands are those in effect from that sample on.
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attitude_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def disturbance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def estimate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def heading(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+    @property
+    def requested_speed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def requested_yaw_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def saturated(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        ...
+    @property
+    def speed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def status(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        ...
+    @property
+    def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def yaw_rate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class SampledSimulation:
+    """
+    Runs a SampledSimulationConfig on a reference, in C++.
+    """
+    def __getstate__(self) -> tuple[SampledSimulationConfig]:
+        ...
+    def __init__(self, config: SampledSimulationConfig) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def run(self, reference: typing.Any) -> SampledLog:
+        ...
+    @property
+    def config(self) -> SampledSimulationConfig:
+        ...
 def circle(center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, angular_rate: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Circle:
     ...
 def from_samples(times: typing.Any, positions: typing.Any, velocities: typing.Any = None, accelerations: typing.Any = None, after_end: AfterEnd = ...) -> PiecewisePolynomial:
@@ -764,6 +1130,10 @@ def line(start: typing.Any, velocity: typing.Any, duration: typing.SupportsFloat
 def parabola(A: typing.SupportsFloat | typing.SupportsIndex = 0.05, B: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> PiecewisePolynomial:
     """
     The paper's Table 2.
+    """
+def rest_to_rest(waypoints: typing.Any, durations: typing.Any, dwell: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PiecewisePolynomial:
+    """
+    Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.
     """
 def square(A: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> PiecewisePolynomial:
     """

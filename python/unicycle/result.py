@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
-from typing import Union
+from typing import Optional, Union
 
 import numpy as np
 
-from ._core import Circle, ClosedLoopSimulation, PiecewisePolynomial, SimulationConfig
+from ._core import (Circle, ClosedLoopSimulation, PiecewisePolynomial, SampledSimulation,
+                    SampledSimulationConfig, SimulationConfig)
 
 Reference = Union[PiecewisePolynomial, Circle]
 
@@ -31,6 +32,10 @@ class SimulationResult:
     delta: np.ndarray
     delta_hat: np.ndarray
     status: np.ndarray
+    #: sampled-data runs only: the tracker's request before the limits, and where they acted
+    v_requested: Optional[np.ndarray] = None
+    r_requested: Optional[np.ndarray] = None
+    saturated: Optional[np.ndarray] = None
 
     @property
     def error(self) -> np.ndarray:
@@ -38,6 +43,10 @@ class SimulationResult:
 
     @classmethod
     def from_log(cls, log) -> "SimulationResult":
+        extra = {}
+        if hasattr(log, "requested_speed"):
+            extra = dict(v_requested=np.asarray(log.requested_speed), r_requested=np.asarray(log.requested_yaw_rate),
+                         saturated=np.asarray(log.saturated).astype(bool))
         return cls(
             t=np.asarray(log.time),
             X=np.asarray(log.position),
@@ -49,6 +58,7 @@ class SimulationResult:
             delta=np.asarray(log.disturbance),
             delta_hat=np.asarray(log.estimate),
             status=np.asarray(log.status),
+            **extra,
         )
 
     COLUMNS = (
@@ -71,19 +81,23 @@ class SimulationResult:
 
     def to_npz(self, path: Union[str, Path]) -> Path:
         path = Path(path)
-        np.savez(path, **{f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+        np.savez(path, **{f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+                          if getattr(self, f.name) is not None})
         return path
 
     @classmethod
     def from_npz(cls, path: Union[str, Path]) -> "SimulationResult":
         with np.load(path) as data:
-            return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls)})
+            return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls) if f.name in data})
 
     def window(self, start: float, stop: float) -> np.ndarray:
         """Boolean mask of the rows with start ≤ t < stop."""
         return (self.t >= start) & (self.t < stop)
 
 
-def simulate(config: SimulationConfig, reference: Reference) -> SimulationResult:
-    """One whole closed-loop run in C++."""
+def simulate(config: Union[SimulationConfig, SampledSimulationConfig], reference: Reference) -> SimulationResult:
+    """One whole run in C++: the continuous closed loop of the paper for a SimulationConfig, the
+    sampled-data Controller with a zero-order hold for a SampledSimulationConfig."""
+    if isinstance(config, SampledSimulationConfig):
+        return SimulationResult.from_log(SampledSimulation(config).run(reference))
     return SimulationResult.from_log(ClosedLoopSimulation(config).run(reference))

@@ -5,7 +5,12 @@
 #include <unicycle/unicycle.hpp>
 
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace unicycle::test {
 
@@ -25,6 +30,26 @@ template <class Scalar> constexpr Scalar pick(double for_double, double for_floa
 inline int randomCases(int fallback = 1000) {
   if (const char* env = std::getenv("UNICYCLE_TEST_CASES")) return std::max(1, std::atoi(env));
   return fallback;
+}
+
+// The thresholds live in tests/scenario_claims.txt, shared with the pytest suite.
+inline double claim(const std::string& key) {
+  static const std::map<std::string, double> claims = [] {
+    std::map<std::string, double> out;
+    std::ifstream in(UNICYCLE_SCENARIO_CLAIMS);
+    std::string line;
+    while (std::getline(in, line)) {
+      line = line.substr(0, line.find('#'));
+      std::istringstream words(line);
+      std::string name;
+      double value;
+      if (words >> name >> value) out[name] = value;
+    }
+    return out;
+  }();
+  const auto it = claims.find(key);
+  if (it == claims.end()) throw std::runtime_error("no claim " + key + " in " UNICYCLE_SCENARIO_CLAIMS);
+  return it->second;
 }
 
 class Random {

@@ -265,12 +265,12 @@ TEST(StopAndGo, StartsAndEndsAtRestWithinLimits) {
     const Eigen::Index n = log.size() - 1;
     // Within 2 cm: what is left is sideways, from the slip while braking, which a unicycle at a
     // standstill cannot remove without manoeuvring.
-    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), 2e-2) << int(mode);
+    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), claim("stop_and_go.final_position_max")) << int(mode);
     for (Eigen::Index k = n - 200; k <= n; ++k) {  // the last 2 s: at rest
-      EXPECT_LT(std::abs(log.speed(k)), 1e-3) << int(mode);
-      EXPECT_LT(std::abs(log.yaw_rate(k)), 1e-2) << int(mode);
+      EXPECT_LT(std::abs(log.speed(k)), claim("stop_and_go.rest_speed_max")) << int(mode);
+      EXPECT_LT(std::abs(log.yaw_rate(k)), claim("stop_and_go.rest_yaw_rate_max")) << int(mode);
     }
-    EXPECT_LT(final_hold_turn, 0.2) << int(mode);  // no heading spin at the stop
+    EXPECT_LT(final_hold_turn, claim("stop_and_go.hold_turn_max")) << int(mode);  // no heading spin at the stop
     EXPECT_EQ(log.status(n), static_cast<int>(Status::kStopped));
   }
 }

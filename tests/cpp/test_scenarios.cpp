@@ -1,32 +1,9 @@
 // The paper's Section 4 with its gains, initial state and slip disturbance.
 #include "support.hpp"
 
-#include <fstream>
-#include <map>
-#include <sstream>
 
 namespace unicycle::test {
 namespace {
-
-// The thresholds live in tests/scenario_claims.txt, shared with the pytest suite.
-double claim(const std::string& key) {
-  static const std::map<std::string, double> claims = [] {
-    std::map<std::string, double> out;
-    std::ifstream in(UNICYCLE_SCENARIO_CLAIMS);
-    std::string line;
-    while (std::getline(in, line)) {
-      line = line.substr(0, line.find('#'));
-      std::istringstream words(line);
-      std::string name;
-      double value;
-      if (words >> name >> value) out[name] = value;
-    }
-    return out;
-  }();
-  const auto it = claims.find(key);
-  if (it == claims.end()) throw std::runtime_error("no claim " + key + " in " UNICYCLE_SCENARIO_CLAIMS);
-  return it->second;
-}
 
 struct Window {
   double max_position = 0, max_attitude = 0, max_estimate = 0;

@@ -1,0 +1,143 @@
+// Conversions shared by the binding's translation units: NumPy arrays in, checked for shape
+// and dtype with errors that name the argument.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/eigen.h>
+
+#include <unicycle/unicycle.hpp>
+
+#include <sstream>
+
+namespace py = pybind11;
+using namespace unicycle;
+using Vec2 = Eigen::Vector2d;
+using Mat2 = Eigen::Matrix2d;
+using RowsX2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+
+namespace unicycle_py {
+
+inline std::string shapeText(const py::array& a) {
+  std::ostringstream out;
+  out << "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) out << (i ? ", " : "") << a.shape(i);
+  out << (a.ndim() == 1 ? ",)" : ")");
+  return out.str();
+}
+
+/// A real-valued array from any array-like; TypeError naming the argument otherwise.
+inline py::array_t<double> realArray(const py::handle& obj, const char* name) {
+  if (obj.is_none()) throw py::type_error(std::string(name) + " must be an array of real numbers, got None");
+  py::array raw;
+  try {
+    raw = py::array::ensure(obj);
+  } catch (const py::error_already_set&) {
+  }
+  if (!raw) throw py::type_error(std::string(name) + " must be an array of real numbers");
+  const char kind = raw.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::type_error(std::string(name) + " must hold real numbers, got dtype " +
+                         std::string(py::str(raw.dtype())));
+  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+}
+
+inline Vec2 vec2(const py::handle& obj, const char* name) {
+  const auto a = realArray(obj, name);
+  if (a.ndim() != 1 || a.shape(0) != 2)
+    throw py::value_error(std::string(name) + " must have shape (2,), got " + shapeText(a));
+  return Vec2(a.at(0), a.at(1));
+}
+
+/// A 2x2 matrix, or a scalar s meaning s·I.
+inline Mat2 mat2(const py::handle& obj, const char* name) {
+  const auto a = realArray(obj, name);
+  if (a.ndim() == 0) return Mat2::Identity() * a.at();
+  if (a.ndim() != 2 || a.shape(0) != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(name) + " must be a scalar or have shape (2, 2), got " + shapeText(a));
+  Mat2 m;
+  m << a.at(0, 0), a.at(0, 1), a.at(1, 0), a.at(1, 1);
+  return m;
+}
+
+inline std::vector<double> vec1(const py::handle& obj, const char* name) {
+  const auto a = realArray(obj, name);
+  if (a.ndim() != 1) throw py::value_error(std::string(name) + " must have shape (n,), got " + shapeText(a));
+  return std::vector<double>(a.data(), a.data() + a.shape(0));
+}
+
+inline std::vector<Vec2> rows2(const py::handle& obj, const char* name, py::ssize_t n = -1) {
+  if (obj.is_none()) return {};
+  const auto a = realArray(obj, name);
+  if (a.ndim() != 2 || a.shape(1) != 2 || (n >= 0 && a.shape(0) != n))
+    throw py::value_error(std::string(name) + " must have shape (" + (n >= 0 ? std::to_string(n) : "n") +
+                          ", 2), got " + shapeText(a));
+  std::vector<Vec2> out(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out[i] = Vec2(a.at(i, 0), a.at(i, 1));
+  return out;
+}
+
+inline SO2d heading(const py::handle& obj, const char* name) {
+  if (py::isinstance<SO2d>(obj)) return obj.cast<SO2d>();
+  if (py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj)) {
+    const double a = obj.cast<double>();
+    detail::requireFinite(name, a);
+    return SO2d(a);
+  }
+  const auto arr = realArray(obj, name);
+  if (arr.ndim() == 0) return SO2d(arr.at());
+  return SO2d::fromMatrix(mat2(obj, name));
+}
+
+inline py::array_t<double> toArray(const Vec2& v) {
+  py::array_t<double> a(2);
+  a.mutable_at(0) = v.x();
+  a.mutable_at(1) = v.y();
+  return a;
+}
+
+inline std::string fmt(double x) {
+  std::ostringstream out;
+  out.precision(12);
+  out << x;
+  return out.str();
+}
+inline std::string fmt(const Vec2& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]"; }
+inline std::string fmt(const Mat2& m) { return "[" + fmt(Vec2(m.row(0).transpose())) + ", " + fmt(Vec2(m.row(1).transpose())) + "]"; }
+
+inline py::list polesList(const std::array<std::complex<double>, 4>& p) {
+  py::list out;
+  for (const auto& z : p) out.append(z);
+  return out;
+}
+
+inline ReferenceState<double> referenceState(const py::handle& position, const py::handle& velocity,
+                                      const py::handle& acceleration) {
+  ReferenceState<double> r;
+  r.position = vec2(position, "reference_position");
+  r.velocity = vec2(velocity, "reference_velocity");
+  r.acceleration = acceleration.is_none() ? Vec2::Zero() : vec2(acceleration, "reference_acceleration");
+  return r;
+}
+
+template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
+  const std::vector<double> t = vec1(times, "times");
+  RowsX2 p(t.size(), 2), v(t.size(), 2), a(t.size(), 2);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto s = ref.evaluate(t[i], side);
+    p.row(i) = s.position.transpose();
+    v.row(i) = s.velocity.transpose();
+    a.row(i) = s.acceleration.transpose();
+  }
+  py::dict out;
+  out["position"] = p;
+  out["velocity"] = v;
+  out["acceleration"] = a;
+  return out;
+}
+
+}  // namespace unicycle_py
+
+
+void bindRealRobot(py::module_& m);

@@ -1,0 +1,328 @@
+// Binding of what a real robot needs: limits, the sampled-data controller, its simulation and
+// rest-to-rest references.
+#include "convert.hpp"
+
+#include <optional>
+
+using namespace unicycle_py;
+
+namespace {
+
+double limitArg(const py::handle& value, const char* name) {
+  if (value.is_none()) return std::numeric_limits<double>::infinity();
+  const auto a = realArray(value, name);
+  if (a.ndim() != 0 && a.size() != 1) throw py::value_error(std::string(name) + " must be a scalar");
+  return a.size() == 1 ? *a.data() : a.at();
+}
+
+/// The controller as Python sees it: the C++ Controller, optionally with a reference it holds.
+struct PyController {
+  Controllerd controller;
+  std::optional<Referenced> reference;
+};
+
+CommandLimitsd makeLimits(const py::handle& v, const py::handle& r, const py::handle& w, double b, double rho,
+                          const py::handle& a, const py::handle& alpha) {
+  CommandLimitsd l;
+  l.max_speed = limitArg(v, "max_speed");
+  l.max_yaw_rate = limitArg(r, "max_yaw_rate");
+  l.max_wheel_speed = limitArg(w, "max_wheel_speed");
+  l.track_width = b;
+  l.wheel_radius = rho;
+  l.max_acceleration = limitArg(a, "max_acceleration");
+  l.max_yaw_acceleration = limitArg(alpha, "max_yaw_acceleration");
+  l.validate();
+  return l;
+}
+
+py::object optionalLimit(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }
+
+std::optional<Referenced> toReference(const py::handle& obj) {
+  if (obj.is_none()) return std::nullopt;
+  if (py::isinstance<PiecewisePolynomiald>(obj)) return Referenced(obj.cast<PiecewisePolynomiald>());
+  if (py::isinstance<Circled>(obj)) return Referenced(obj.cast<Circled>());
+  throw py::type_error("reference must be a PiecewisePolynomial or a Circle");
+}
+
+/// A measured heading for a per-step call: an SO2, an angle, or a 2x2 matrix. Values that are
+/// not a rotation are passed on so that the controller reports a fault status (never throws).
+SO2d measuredHeading(const py::handle& h) {
+  if (py::isinstance<SO2d>(h)) return h.cast<SO2d>();
+  const auto a = realArray(h, "heading");
+  if (a.ndim() == 0 || a.size() == 1) return SO2d(a.ndim() == 0 ? a.at() : *a.data());
+  const Mat2 m = mat2(h, "heading");
+  try {
+    return SO2d::fromMatrix(m);
+  } catch (const std::invalid_argument&) {
+    if (!detail::allFinite(m)) return SO2d::fromCosSinUnchecked(std::numeric_limits<double>::quiet_NaN(), 0.0);
+    return SO2d::fromCosSinUnchecked(2.0, 0.0);  // not a rotation: INVALID_HEADING
+  }
+}
+
+}  // namespace
+
+void bindRealRobot(py::module_& m) {
+  py::class_<Commandd>(m, "Command", "A command (v, r) to the drive.")
+      .def(py::init([](double v, double r) { return Commandd{v, r}; }), py::arg("speed") = 0.0, py::arg("yaw_rate") = 0.0)
+      .def_readwrite("speed", &Commandd::speed)
+      .def_readwrite("yaw_rate", &Commandd::yaw_rate)
+      .def("__repr__", [](const Commandd& c) { return "Command(speed=" + fmt(c.speed) + ", yaw_rate=" + fmt(c.yaw_rate) + ")"; })
+      .def(py::pickle([](const Commandd& c) { return py::make_tuple(c.speed, c.yaw_rate); },
+                      [](const py::tuple& t) { return Commandd{t[0].cast<double>(), t[1].cast<double>()}; }));
+
+  py::class_<CommandLimitsd>(m, "CommandLimits",
+                             "Actuator limits; None means no limit. Wheel limits need track_width and wheel_radius.")
+      .def(py::init(&makeLimits), py::arg("max_speed") = py::none(), py::arg("max_yaw_rate") = py::none(),
+           py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.0, py::arg("wheel_radius") = 0.0,
+           py::arg("max_acceleration") = py::none(), py::arg("max_yaw_acceleration") = py::none())
+      .def_property_readonly("max_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_speed); })
+      .def_property_readonly("max_yaw_rate", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_rate); })
+      .def_property_readonly("max_wheel_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_wheel_speed); })
+      .def_readonly("track_width", &CommandLimitsd::track_width)
+      .def_readonly("wheel_radius", &CommandLimitsd::wheel_radius)
+      .def_property_readonly("max_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_acceleration); })
+      .def_property_readonly("max_yaw_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_acceleration); })
+      .def("__repr__", [](const CommandLimitsd& l) {
+        return "CommandLimits(max_speed=" + fmt(l.max_speed) + ", max_yaw_rate=" + fmt(l.max_yaw_rate) +
+               ", max_wheel_speed=" + fmt(l.max_wheel_speed) + ", track_width=" + fmt(l.track_width) +
+               ", wheel_radius=" + fmt(l.wheel_radius) + ", max_acceleration=" + fmt(l.max_acceleration) +
+               ", max_yaw_acceleration=" + fmt(l.max_yaw_acceleration) + ")";
+      })
+      .def(py::pickle([](const CommandLimitsd& l) {
+                        return py::make_tuple(l.max_speed, l.max_yaw_rate, l.max_wheel_speed, l.track_width, l.wheel_radius,
+                                              l.max_acceleration, l.max_yaw_acceleration);
+                      },
+                      [](const py::tuple& t) {
+                        CommandLimitsd l;
+                        l.max_speed = t[0].cast<double>();
+                        l.max_yaw_rate = t[1].cast<double>();
+                        l.max_wheel_speed = t[2].cast<double>();
+                        l.track_width = t[3].cast<double>();
+                        l.wheel_radius = t[4].cast<double>();
+                        l.max_acceleration = t[5].cast<double>();
+                        l.max_yaw_acceleration = t[6].cast<double>();
+                        l.validate();
+                        return l;
+                      }));
+
+  py::class_<LimitedCommand<double>>(m, "LimitedCommand", "A limited command and how it was limited.")
+      .def_readonly("command", &LimitedCommand<double>::command)
+      .def_readonly("scale", &LimitedCommand<double>::scale)
+      .def_readonly("saturated", &LimitedCommand<double>::saturated)
+      .def_readonly("curvature_preserved", &LimitedCommand<double>::curvature_preserved)
+      .def("__repr__", [](const LimitedCommand<double>& l) {
+        return "LimitedCommand(speed=" + fmt(l.command.speed) + ", yaw_rate=" + fmt(l.command.yaw_rate) +
+               ", saturated=" + (l.saturated ? "True" : "False") + ")";
+      });
+
+  py::class_<CommandLimiterd>(m, "CommandLimiter", "Applies CommandLimits, keeping the curvature r/v.")
+      .def(py::init<const CommandLimitsd&>(), py::arg("limits"))
+      .def_property_readonly("limits", &CommandLimiterd::limits)
+      .def("apply", [](const CommandLimiterd& l, const Commandd& requested, const std::optional<Commandd>& previous,
+                       const py::handle& period) {
+             if (!previous) return l.apply(requested);
+             const double h = limitArg(period, "period");
+             detail::requirePositive("period", h);
+             return l.apply(requested, *previous, h);
+           }, py::arg("requested"), py::arg("previous") = py::none(), py::arg("period") = py::none(),
+           "Magnitude limits; with previous and period, the rate limits too.")
+      .def("wheel_speeds", [](const CommandLimiterd& l, const Commandd& c) { return toArray(l.wheelSpeeds(c)); }, py::arg("command"))
+      .def("within_limits", &CommandLimiterd::withinMagnitudeLimits, py::arg("command"))
+      .def("__repr__", [](const CommandLimiterd& l) { return "CommandLimiter(max_speed=" + fmt(l.limits().max_speed) + ")"; });
+
+  py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
+      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay, double heading_tolerance) {
+             ControllerConfigd c;
+             c.tracker = tg;
+             c.estimator = eg;
+             c.limits = limits;
+             c.period = period;
+             c.stop_speed = stop_speed;
+             c.stop_tolerance = stop_tolerance;
+             c.mode = mode;
+             c.input_delay = input_delay;
+             c.heading_tolerance = heading_tolerance;
+             c.validate();
+             return c;
+           }),
+           py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
+           py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
+           py::arg("heading_tolerance") = 1e-3)
+      .def_readonly("tracker", &ControllerConfigd::tracker)
+      .def_readonly("estimator", &ControllerConfigd::estimator)
+      .def_readonly("limits", &ControllerConfigd::limits)
+      .def_readonly("period", &ControllerConfigd::period)
+      .def_readonly("stop_speed", &ControllerConfigd::stop_speed)
+      .def_readonly("stop_tolerance", &ControllerConfigd::stop_tolerance)
+      .def_readonly("mode", &ControllerConfigd::mode)
+      .def_readonly("input_delay", &ControllerConfigd::input_delay)
+      .def_readonly("heading_tolerance", &ControllerConfigd::heading_tolerance)
+      .def("__repr__", [](const ControllerConfigd& c) {
+        return "ControllerConfig(period=" + fmt(c.period) + ", mode=" +
+               (c.mode == HeadingMode::kForwardOnly ? "FORWARD_ONLY" : "BIDIRECTIONAL") +
+               ", input_delay=" + std::to_string(c.input_delay) + ")";
+      })
+      .def(py::pickle([](const ControllerConfigd& c) {
+                        return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance,
+                                              c.mode, c.input_delay, c.heading_tolerance);
+                      },
+                      [](const py::tuple& t) {
+                        ControllerConfigd c;
+                        c.tracker = t[0].cast<TrackerGainsd>();
+                        c.estimator = t[1].cast<EstimatorGainsd>();
+                        c.limits = t[2].cast<CommandLimitsd>();
+                        c.period = t[3].cast<double>();
+                        c.stop_speed = t[4].cast<double>();
+                        c.stop_tolerance = t[5].cast<double>();
+                        c.mode = t[6].cast<HeadingMode>();
+                        c.input_delay = t[7].cast<int>();
+                        c.heading_tolerance = t[8].cast<double>();
+                        c.validate();
+                        return c;
+                      }));
+
+  py::class_<ControlOutputd>(m, "ControlOutput", "One period of the Controller: the command and how it came about.")
+      .def_readonly("command", &ControlOutputd::command, "to the actuators: limited, zero on a fault")
+      .def_readonly("requested", &ControlOutputd::requested, "the tracker's (v, r) before the limits")
+      .def_readonly("saturated", &ControlOutputd::saturated)
+      .def_readonly("tracker", &ControlOutputd::tracker)
+      .def_property_readonly("disturbance_estimate", [](const ControlOutputd& o) { return toArray(o.disturbance_estimate); })
+      .def_property_readonly("disturbance_rate_estimate", [](const ControlOutputd& o) { return toArray(o.disturbance_rate_estimate); })
+      .def_readonly("status", &ControlOutputd::status)
+      .def_property_readonly("speed", [](const ControlOutputd& o) { return o.command.speed; })
+      .def_property_readonly("yaw_rate", [](const ControlOutputd& o) { return o.command.yaw_rate; })
+      .def("__repr__", [](const ControlOutputd& o) {
+        return "ControlOutput(speed=" + fmt(o.command.speed) + ", yaw_rate=" + fmt(o.command.yaw_rate) +
+               ", status=" + toString(o.status) + ", saturated=" + (o.saturated ? "True" : "False") + ")";
+      });
+
+  py::class_<PyController>(m, "Controller",
+                           "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
+      .def(py::init([](const ControllerConfigd& c, const py::handle& reference) {
+             return PyController{Controllerd(c), toReference(reference)};
+           }), py::arg("config"), py::arg("reference") = py::none())
+      .def_property_readonly("config", [](const PyController& p) { return p.controller.config(); })
+      .def("reset", [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior, const py::handle& rate) {
+             p.controller.reset(vec2(x, "position"), heading(h, "heading"),
+                                prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
+                                rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+           }, py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
+           py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")
+      .def("step", [](PyController& p, double t, const py::handle& x, const py::handle& h) {
+             if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
+             // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a
+             // fault status; only shapes and dtypes raise here.
+             return p.controller.step(t, vec2(x, "position"), measuredHeading(h), *p.reference);
+           }, py::arg("t"), py::arg("position"), py::arg("heading"),
+           "One period at time t with the measured pose; the reference is the one given at construction.")
+      .def("step_with", [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& rp,
+                           const py::handle& rv, const py::handle& ra) {
+             return p.controller.step(vec2(x, "position"), measuredHeading(h), referenceState(rp, rv, ra));
+           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+           py::arg("reference_acceleration") = py::none(), "One period with the reference state given directly.")
+      .def_property_readonly("applied_command", [](const PyController& p) { return p.controller.appliedCommand(); })
+      .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
+      .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
+      .def_property_readonly("estimator_state", [](const PyController& p) {
+        return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()), Eigen::Vector4d(p.controller.estimator().eta()));
+      }, "(δ̂, δ̂') and η of the sampled estimator.")
+      .def("__repr__", [](const PyController& p) {
+        return "Controller(period=" + fmt(p.controller.config().period) + ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
+      });
+
+  py::class_<SampledSimulationConfigd>(m, "SampledSimulationConfig",
+                                       "A robot under the Controller: zero-order hold, exact plant, noise and delay.")
+      .def(py::init([](const ControllerConfigd& c, const Disturbanced& d, const py::handle& x0, const py::handle& h0,
+                       const py::handle& prior, double start, double duration, double pn, double hn, unsigned long long seed) {
+             SampledSimulationConfigd s;
+             s.controller = c;
+             s.disturbance = d;
+             s.initial_pose.position = vec2(x0, "initial_position");
+             s.initial_pose.heading = heading(h0, "initial_heading");
+             s.disturbance_prior = prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior");
+             s.start_time = start;
+             s.duration = duration;
+             s.position_noise = pn;
+             s.heading_noise = hn;
+             s.seed = seed;
+             s.validate();
+             return s;
+           }),
+           py::arg_v("controller", ControllerConfigd(), "ControllerConfig()"),
+           py::arg_v("disturbance", Disturbanced::none(), "Disturbance.none()"),
+           py::arg("initial_position") = py::make_tuple(0.0, 0.0), py::arg("initial_heading") = 0.0,
+           py::arg("disturbance_prior") = py::none(), py::arg("start_time") = 0.0, py::arg("duration") = 1.0,
+           py::arg("position_noise") = 0.0, py::arg("heading_noise") = 0.0, py::arg("seed") = 1)
+      .def_readonly("controller", &SampledSimulationConfigd::controller)
+      .def_readonly("disturbance", &SampledSimulationConfigd::disturbance)
+      .def_readonly("duration", &SampledSimulationConfigd::duration)
+      .def_readonly("position_noise", &SampledSimulationConfigd::position_noise)
+      .def_readonly("heading_noise", &SampledSimulationConfigd::heading_noise)
+      .def_readonly("seed", &SampledSimulationConfigd::seed)
+      .def_property_readonly("initial_position", [](const SampledSimulationConfigd& c) { return toArray(c.initial_pose.position); })
+      .def_property_readonly("initial_heading", [](const SampledSimulationConfigd& c) { return c.initial_pose.heading; })
+      .def("__repr__", [](const SampledSimulationConfigd& c) {
+        return "SampledSimulationConfig(period=" + fmt(c.controller.period) + ", duration=" + fmt(c.duration) + ")";
+      })
+      .def(py::pickle([](const SampledSimulationConfigd& c) {
+                        return py::make_tuple(c.controller, c.disturbance, c.initial_pose, c.disturbance_prior, c.start_time,
+                                              c.duration, c.position_noise, c.heading_noise, c.seed);
+                      },
+                      [](const py::tuple& t) {
+                        SampledSimulationConfigd c;
+                        c.controller = t[0].cast<ControllerConfigd>();
+                        c.disturbance = t[1].cast<Disturbanced>();
+                        c.initial_pose = t[2].cast<Posed>();
+                        c.disturbance_prior = t[3].cast<Vec2>();
+                        c.start_time = t[4].cast<double>();
+                        c.duration = t[5].cast<double>();
+                        c.position_noise = t[6].cast<double>();
+                        c.heading_noise = t[7].cast<double>();
+                        c.seed = t[8].cast<unsigned long long>();
+                        c.validate();
+                        return c;
+                      }));
+
+  py::class_<SampledLogd>(m, "SampledLog", "One row per sample; commands are those in effect from that sample on.")
+      .def_readonly("time", &SampledLogd::time)
+      .def_readonly("position", &SampledLogd::position)
+      .def_readonly("heading", &SampledLogd::heading)
+      .def_readonly("reference", &SampledLogd::reference)
+      .def_readonly("attitude_error", &SampledLogd::attitude_error)
+      .def_readonly("speed", &SampledLogd::speed)
+      .def_readonly("yaw_rate", &SampledLogd::yaw_rate)
+      .def_readonly("requested_speed", &SampledLogd::requested_speed)
+      .def_readonly("requested_yaw_rate", &SampledLogd::requested_yaw_rate)
+      .def_readonly("disturbance", &SampledLogd::disturbance)
+      .def_readonly("estimate", &SampledLogd::estimate)
+      .def_readonly("status", &SampledLogd::status)
+      .def_readonly("saturated", &SampledLogd::saturated)
+      .def("__len__", &SampledLogd::size)
+      .def("__repr__", [](const SampledLogd& l) { return "SampledLog(rows=" + std::to_string(l.size()) + ")"; });
+
+  py::class_<SampledSimulationd>(m, "SampledSimulation", "Runs a SampledSimulationConfig on a reference, in C++.")
+      .def(py::init<const SampledSimulationConfigd&>(), py::arg("config"))
+      .def_property_readonly("config", &SampledSimulationd::config)
+      .def("run", [](const SampledSimulationd& s, const py::handle& reference) {
+             const Referenced ref = *toReference(reference);
+             SampledLogd log;
+             {
+               py::gil_scoped_release release;
+               s.run(ref, log);
+             }
+             return log;
+           }, py::arg("reference"))
+      .def("__repr__", [](const SampledSimulationd& s) { return "SampledSimulation(period=" + fmt(s.config().controller.period) + ")"; })
+      .def(py::pickle([](const SampledSimulationd& s) { return py::make_tuple(s.config()); },
+                      [](const py::tuple& t) { return SampledSimulationd(t[0].cast<SampledSimulationConfigd>()); }));
+
+  m.def("rest_to_rest", [](const py::handle& waypoints, const py::handle& durations, double dwell) {
+          const auto w = rows2(waypoints, "waypoints");
+          return references::restToRest<double>(w, vec1(durations, "durations"), dwell);
+        }, py::arg("waypoints"), py::arg("durations"), py::arg("dwell") = 0.0,
+        "Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.");
+}

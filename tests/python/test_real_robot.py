@@ -1,0 +1,144 @@
+"""Limits, sampled-data control, stop and go, forward-only mode and bad input, from Python."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import unicycle as uc
+
+LIMITS = uc.CommandLimits(max_speed=0.25, max_yaw_rate=0.8, max_wheel_speed=6.0, track_width=0.3,
+                          wheel_radius=0.05, max_acceleration=0.5, max_yaw_acceleration=3.0)
+
+
+def test_limits_keep_curvature_and_bounds():
+    limiter = uc.CommandLimiter(LIMITS)
+    out = limiter.apply(uc.Command(1.0, 2.0))
+    assert out.saturated and out.curvature_preserved
+    assert out.command.yaw_rate / out.command.speed == pytest.approx(2.0, rel=1e-12)
+    assert abs(out.command.speed) <= 0.25 + 1e-12 and abs(out.command.yaw_rate) <= 0.8 + 1e-12
+    assert np.max(np.abs(limiter.wheel_speeds(out.command))) <= 6.0 + 1e-12
+    ramp = limiter.apply(uc.Command(0.25, 0.0), uc.Command(0.0, 0.0), 0.01)
+    assert ramp.command.speed == pytest.approx(0.005)  # 0.5 m/s² × 10 ms
+
+
+def test_estimator_is_fed_the_applied_command(claims):
+    """With the limits through the square's corners the estimate still follows the slip."""
+    cfg = uc.SampledSimulationConfig(controller=uc.ControllerConfig(limits=LIMITS), disturbance=uc.Disturbance.paper(),
+                                     initial_heading=np.pi / 3, duration=120.0)
+    r = uc.simulate(cfg, uc.square())
+    assert r.saturated.sum() > 50
+    side = np.mod(r.t, 30.0)
+    mask = (side >= 20.0) & (r.t < 120.0)
+    assert np.max(np.linalg.norm(r.delta - r.delta_hat, axis=1)[mask]) < claims["square.settled_estimate_max"]
+
+
+def test_stop_and_go(claims):
+    ref = uc.rest_to_rest([[0, 0], [2, 0], [2, 1.5], [0.5, 1.5]], [20, 15, 16], dwell=4.0)
+    for mode in (uc.HeadingMode.BIDIRECTIONAL, uc.HeadingMode.FORWARD_ONLY):
+        cfg = uc.SampledSimulationConfig(controller=uc.ControllerConfig(limits=LIMITS, mode=mode),
+                                         disturbance=uc.Disturbance.paper(), duration=70.0)
+        r = uc.simulate(cfg, ref)
+        limiter = uc.CommandLimiter(LIMITS)
+        assert np.all(np.isfinite(r.v)) and np.all(np.isfinite(r.r))
+        assert all(limiter.within_limits(uc.Command(v, w)) for v, w in zip(r.v, r.r))
+        if mode == uc.HeadingMode.FORWARD_ONLY:
+            assert r.v.min() >= 0.0
+        assert np.linalg.norm(r.error[-1]) < claims["stop_and_go.final_position_max"]
+        rest = r.t >= r.t[-1] - 2.0
+        assert np.max(np.abs(r.v[rest])) < claims["stop_and_go.rest_speed_max"]
+        assert np.max(np.abs(r.r[rest])) < claims["stop_and_go.rest_yaw_rate_max"]
+        after = r.t >= 59.0
+        turn = np.abs(np.angle(np.exp(1j * (r.theta[after] - r.theta[after][0]))))
+        assert turn.max() < claims["stop_and_go.hold_turn_max"]
+        assert r.status[-1] == int(uc.Status.STOPPED)
+
+
+@pytest.mark.parametrize("theta0", np.linspace(-np.pi, np.pi, 13)[1:])  # (−π, π]
+def test_forward_only_from_every_heading(theta0):
+    ref = uc.circle([0.0, 0.0], 2.0, 0.1)
+    cfg = uc.SampledSimulationConfig(controller=uc.ControllerConfig(limits=LIMITS, mode=uc.HeadingMode.FORWARD_ONLY),
+                                     disturbance=uc.Disturbance.paper(), initial_position=[2.0, 0.0],
+                                     initial_heading=float(theta0), duration=80.0)
+    r = uc.simulate(cfg, ref)
+    assert r.v.min() >= 0.0
+    vel = ref.evaluate(r.t[-1]).velocity
+    heading_gap = abs(np.angle(np.exp(1j * (r.theta[-1] - np.arctan2(vel[1], vel[0])))))
+    assert r.v[-1] > 0.15
+    assert heading_gap < np.arctan(0.1) + 0.02  # crabbing into the slip
+    assert np.linalg.norm(r.error[-1]) < 1e-2
+
+
+def test_fault_leaves_the_estimator_bit_for_bit():
+    c = uc.Controller(uc.ControllerConfig(limits=LIMITS), uc.circle([0.0, 0.0], 1.0, 0.2))
+    c.reset([0.0, 0.0], 0.3)
+    for k in range(50):
+        c.step(0.01 * k, [0.01 * k, 0.0], 0.3)
+    before = [a.copy() for a in c.estimator_state]
+    for bad in ([np.nan, 0.0], [0.0, np.inf]):
+        out = c.step(0.5, bad, 0.3)
+        assert out.status == uc.Status.NON_FINITE_INPUT
+        assert out.speed == 0.0 and out.yaw_rate == 0.0
+    out = c.step(0.5, [0.5, 0.0], np.array([[1.0, 0.0], [0.0, -1.0]]))
+    assert out.status == uc.Status.INVALID_HEADING
+    out = c.step(float("nan"), [0.5, 0.0], 0.3)
+    assert out.status == uc.Status.NON_FINITE_INPUT
+    after = c.estimator_state
+    for a, b in zip(before, after):
+        assert a.tobytes() == b.tobytes()
+
+
+@pytest.mark.parametrize("make,needle", [
+    (lambda: uc.ControllerConfig(period=0.5), "period must be in [0.001, 0.1]"),
+    (lambda: uc.ControllerConfig(period=0.0), "period must be in [0.001, 0.1]"),
+    (lambda: uc.ControllerConfig(input_delay=-1), "input_delay must be in [0, 16]"),
+    (lambda: uc.ControllerConfig(stop_speed=0.0), "stop_speed must be > 0"),
+    (lambda: uc.CommandLimits(max_speed=0.0), "max_speed must be > 0"),
+    (lambda: uc.CommandLimits(max_yaw_rate=-1.0), "max_yaw_rate must be > 0"),
+    (lambda: uc.CommandLimits(max_acceleration=float("nan")), "max_acceleration must be > 0"),
+    (lambda: uc.CommandLimits(max_wheel_speed=5.0), "track_width must be > 0"),
+    (lambda: uc.SampledSimulationConfig(position_noise=-1.0), "position_noise must be ≥ 0"),
+    (lambda: uc.rest_to_rest([[0, 0], [1, 0]], [0.0]), "durations must be > 0"),
+    (lambda: uc.rest_to_rest([[0, 0], [1, 0]], [1.0, 2.0]), "durations must hold one time per move"),
+    (lambda: uc.Controller(uc.ControllerConfig()).reset([0, 0], np.array([[1, 0], [0, -1]])), "determinant"),
+    (lambda: uc.Controller(uc.ControllerConfig()).step(0.0, [0, 0], 0.0), "reference"),
+])
+def test_configuration_errors_name_parameter_and_bound(make, needle):
+    with pytest.raises(ValueError) as info:
+        make()
+    assert needle in str(info.value)
+
+
+def test_wrong_shapes_and_dtypes_through_the_controller():
+    c = uc.Controller(uc.ControllerConfig(), uc.square())
+    with pytest.raises(ValueError, match="position must have shape"):
+        c.step(0.0, [0.0, 0.0, 0.0], 0.0)
+    with pytest.raises(TypeError, match="position"):
+        c.step(0.0, ["x", "y"], 0.0)
+    with pytest.raises(ValueError, match="heading must be a scalar or have shape"):
+        c.step(0.0, [0.0, 0.0], np.zeros(3))
+
+
+finite = st.floats(-1e3, 1e3, allow_nan=False)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    kp=st.floats(0.05, 10), kr=st.floats(0.05, 20), g1=st.floats(0.01, 5), g2=st.floats(0.001, 2),
+    vmax=st.floats(0.01, 3), rmax=st.floats(0.01, 6), period=st.floats(0.001, 0.1),
+    forward=st.booleans(), states=st.lists(st.tuples(finite, finite, finite, finite, finite, finite, finite),
+                                           min_size=1, max_size=20),
+)
+def test_commands_always_finite_and_within_limits(kp, kr, g1, g2, vmax, rmax, period, forward, states):
+    limits = uc.CommandLimits(max_speed=vmax, max_yaw_rate=rmax, max_acceleration=1.0)
+    mode = uc.HeadingMode.FORWARD_ONLY if forward else uc.HeadingMode.BIDIRECTIONAL
+    c = uc.Controller(uc.ControllerConfig(uc.TrackerGains(kp, kr), uc.EstimatorGains(g1, g2), limits, period, mode=mode))
+    limiter = uc.CommandLimiter(limits)
+    c.reset([0.0, 0.0], 0.0)
+    for x, y, th, xd, yd, vx, vy in states:
+        out = c.step_with([x, y], th, [xd, yd], [vx * 1e-3, vy * 1e-3])
+        assert np.isfinite(out.speed) and np.isfinite(out.yaw_rate)
+        assert limiter.within_limits(out.command)
+        assert abs(out.tracker.attitude_error) <= 1.0
+        assert abs(c.held_heading.norm_error()) < 1e-12
+        if forward:
+            assert out.speed >= 0.0
