@@ -10,7 +10,9 @@ add_executable(unicycle_tests
   cpp/test_real_robot.cpp)
 target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(unicycle_tests PRIVATE -Wall -Wextra)
+  target_compile_options(unicycle_tests PRIVATE -Wall -Wextra
+    # GCC 12 reports Eigen's 2-float packet loads as out of bounds (a known false positive).
+    -Wno-array-bounds)
 endif()
 target_compile_definitions(unicycle_tests PRIVATE
   UNICYCLE_SCENARIO_CLAIMS="${CMAKE_CURRENT_SOURCE_DIR}/scenario_claims.txt")

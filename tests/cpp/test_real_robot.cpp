@@ -42,8 +42,11 @@ TEST(Limits, ScalingMeetsEveryLimitAndKeepsCurvature) {
     EXPECT_GT(out.scale, 0);
     EXPECT_LE(out.scale, 1);
     // The scale is the largest that fits: one of the limits is active when it is below 1.
-    if (out.saturated) EXPECT_NEAR(limiter.magnitudeScale(out.command), 1.0, 1e-12);
-    else EXPECT_EQ(out.scale, 1.0);
+    if (out.saturated) {
+      EXPECT_NEAR(limiter.magnitudeScale(out.command), 1.0, 1e-12);
+    } else {
+      EXPECT_EQ(out.scale, 1.0);
+    }
   }
 }
 
@@ -58,8 +61,9 @@ TEST(Limits, RateLimitsHoldBetweenSamples) {
     EXPECT_LE(std::abs(out.command.speed - previous.speed), 0.5 * h * (1 + 1e-9));
     EXPECT_LE(std::abs(out.command.yaw_rate - previous.yaw_rate), 3.0 * h * (1 + 1e-9));
     EXPECT_TRUE(limiter.withinMagnitudeLimits(out.command));
-    if (out.curvature_preserved)
+    if (out.curvature_preserved) {
       EXPECT_NEAR(out.command.yaw_rate * request.speed - out.command.speed * request.yaw_rate, 0, 1e-12);
+    }
     previous = out.command;
   }
 }
@@ -259,7 +263,9 @@ TEST(StopAndGo, StartsAndEndsAtRestWithinLimits) {
       ASSERT_TRUE(std::isfinite(log.speed(k)) && std::isfinite(log.yaw_rate(k))) << k;
       ASSERT_TRUE(std::isfinite(log.requested_speed(k)) && std::isfinite(log.requested_yaw_rate(k))) << k;
       ASSERT_TRUE(limiter.withinMagnitudeLimits({log.speed(k), log.yaw_rate(k)})) << k;
-      if (mode == HeadingMode::kForwardOnly) ASSERT_GE(log.speed(k), 0.0) << k;
+      if (mode == HeadingMode::kForwardOnly) {
+        ASSERT_GE(log.speed(k), 0.0) << k;
+      }
       if (log.time(k) >= 59) final_hold_turn = std::max(final_hold_turn, std::abs(SO2d(log.heading(k)).minus(SO2d(theta_end_of_move))));
     }
     const Eigen::Index n = log.size() - 1;
@@ -337,8 +343,11 @@ TEST(ForwardOnly, HeadingErrorDecaysLikeMinusSine) {
     const auto out = tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     const double rate = out.yaw_rate - out.desired_yaw_rate;  // θ̃' with exact estimates
     const double gain = 2 * 2.5 / 5;
-    if (std::cos(tt) >= 0) EXPECT_NEAR(rate, -gain * std::sin(tt), 1e-12) << tt;
-    else EXPECT_NEAR(rate, std::sin(tt) > 0 || tt == M_PI ? -gain : gain, 1e-12) << tt;
+    if (std::cos(tt) >= 0) {
+      EXPECT_NEAR(rate, -gain * std::sin(tt), 1e-12) << tt;
+    } else {
+      EXPECT_NEAR(rate, std::sin(tt) > 0 || tt == M_PI ? -gain : gain, 1e-12) << tt;
+    }
     EXPECT_GE(out.speed, 0.0);
   }
 }
@@ -429,7 +438,9 @@ TEST(BadInput, RandomStatesGiveFiniteLimitedCommands) {
       ASSERT_TRUE(std::isfinite(out.command.speed) && std::isfinite(out.command.yaw_rate));
       ASSERT_TRUE(limiter.withinMagnitudeLimits(out.command));
       ASSERT_LE(std::abs(out.tracker.attitude_error), 1.0);
-      if (c.mode == HeadingMode::kForwardOnly) ASSERT_GE(out.command.speed, 0.0);
+      if (c.mode == HeadingMode::kForwardOnly) {
+        ASSERT_GE(out.command.speed, 0.0);
+      }
       ASSERT_LE(std::abs(controller.heldHeading().normError()), 1e-12);
     }
   }
