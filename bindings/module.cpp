@@ -153,7 +153,16 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("eta", [](const SampledIIEstimatord& e) { return Eigen::Vector4d(e.eta()); })
       .def("__repr__", [](const SampledIIEstimatord& e) {
         return "SampledIIEstimator(period=" + fmt(e.period()) + ", disturbance=" + fmt(e.disturbance()) + ")";
-      });
+      })
+      .def(py::pickle([](const SampledIIEstimatord& e) {
+                        const auto s = e.snapshot();
+                        return py::make_tuple(e.gains(), e.period(), Eigen::Vector4d(s.estimate), s.position, s.heading);
+                      },
+                      [](const py::tuple& t) {
+                        SampledIIEstimatord e(t[0].cast<EstimatorGainsd>(), t[1].cast<double>());
+                        e.restore({t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()});
+                        return e;
+                      }));
 
   // --- Tracker -------------------------------------------------------------------------------
   py::class_<TrackerGainsd>(m, "TrackerGains", "K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.")
@@ -191,7 +200,24 @@ PYBIND11_MODULE(_core, m) {
       .def("__repr__", [](const TrackerOutputd& o) {
         return "TrackerOutput(speed=" + fmt(o.speed) + ", yaw_rate=" + fmt(o.yaw_rate) +
                ", attitude_error=" + fmt(o.attitude_error) + ", status=" + toString(o.status) + ")";
-      });
+      })
+      .def(py::pickle([](const TrackerOutputd& o) {
+                        return py::make_tuple(o.speed, o.yaw_rate, o.u, o.u_dot, o.desired_heading, o.attitude_error,
+                                              o.trace, o.desired_yaw_rate, o.status);
+                      },
+                      [](const py::tuple& t) {
+                        TrackerOutputd o;
+                        o.speed = t[0].cast<double>();
+                        o.yaw_rate = t[1].cast<double>();
+                        o.u = t[2].cast<Vec2>();
+                        o.u_dot = t[3].cast<Vec2>();
+                        o.desired_heading = t[4].cast<SO2d>();
+                        o.attitude_error = t[5].cast<double>();
+                        o.trace = t[6].cast<double>();
+                        o.desired_yaw_rate = t[7].cast<double>();
+                        o.status = t[8].cast<Status>();
+                        return o;
+                      }));
 
   py::class_<GeometricTrackerd>(m, "GeometricTracker", "The geometric tracker on SO(2), eqs. (3), (8), (11).")
       .def(py::init<const TrackerGainsd&, double, HeadingMode>(), py::arg_v("gains", TrackerGainsd::paper(), "TrackerGains.paper()"),
@@ -301,9 +327,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("position", [](const ReferenceState<double>& r) { return toArray(r.position); })
       .def_property_readonly("velocity", [](const ReferenceState<double>& r) { return toArray(r.velocity); })
       .def_property_readonly("acceleration", [](const ReferenceState<double>& r) { return toArray(r.acceleration); })
+      .def(py::init([](const py::handle& p, const py::handle& v, const py::handle& a) { return referenceState(p, v, a); }),
+           py::arg("position"), py::arg("velocity"), py::arg("acceleration") = py::none())
       .def("__repr__", [](const ReferenceState<double>& r) {
         return "ReferenceState(position=" + fmt(r.position) + ", velocity=" + fmt(r.velocity) + ", acceleration=" + fmt(r.acceleration) + ")";
-      });
+      })
+      .def(py::pickle([](const ReferenceState<double>& r) { return py::make_tuple(r.position, r.velocity, r.acceleration); },
+                      [](const py::tuple& t) {
+                        return ReferenceState<double>{t[0].cast<Vec2>(), t[1].cast<Vec2>(), t[2].cast<Vec2>()};
+                      }));
 
   py::class_<PiecewisePolynomiald>(m, "PiecewisePolynomial", "Piecewise polynomial reference, degree ≤ 5, local time per segment.")
       .def(py::init([](const py::handle& bp, const py::handle& coeffs, AfterEnd after) {
@@ -469,7 +501,25 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("estimate", &SimulationLog<double>::estimate)
       .def_readonly("status", &SimulationLog<double>::status)
       .def("__len__", &SimulationLog<double>::size)
-      .def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; });
+      .def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; })
+      .def(py::pickle([](const SimulationLog<double>& l) {
+                        return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed,
+                                              l.yaw_rate, l.disturbance, l.estimate, l.status);
+                      },
+                      [](const py::tuple& t) {
+                        SimulationLog<double> l;
+                        l.time = t[0].cast<Eigen::VectorXd>();
+                        l.position = t[1].cast<RowsX2>();
+                        l.heading = t[2].cast<Eigen::VectorXd>();
+                        l.reference = t[3].cast<RowsX2>();
+                        l.attitude_error = t[4].cast<Eigen::VectorXd>();
+                        l.speed = t[5].cast<Eigen::VectorXd>();
+                        l.yaw_rate = t[6].cast<Eigen::VectorXd>();
+                        l.disturbance = t[7].cast<RowsX2>();
+                        l.estimate = t[8].cast<RowsX2>();
+                        l.status = t[9].cast<Eigen::VectorXi>();
+                        return l;
+                      }));
 
   py::class_<ClosedLoopSimulationd>(m, "ClosedLoopSimulation",
                                     "The continuous closed loop by RK4, steps aligned to the reference's breakpoints.")

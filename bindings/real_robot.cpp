@@ -113,7 +113,11 @@ void bindRealRobot(py::module_& m) {
       .def("__repr__", [](const LimitedCommand<double>& l) {
         return "LimitedCommand(speed=" + fmt(l.command.speed) + ", yaw_rate=" + fmt(l.command.yaw_rate) +
                ", saturated=" + (l.saturated ? "True" : "False") + ")";
-      });
+      })
+      .def(py::pickle([](const LimitedCommand<double>& l) { return py::make_tuple(l.command, l.scale, l.saturated, l.curvature_preserved); },
+                      [](const py::tuple& t) {
+                        return LimitedCommand<double>{t[0].cast<Commandd>(), t[1].cast<double>(), t[2].cast<bool>(), t[3].cast<bool>()};
+                      }));
 
   py::class_<CommandLimiterd>(m, "CommandLimiter", "Applies CommandLimits, keeping the curvature r/v.")
       .def(py::init<const CommandLimitsd&>(), py::arg("limits"))
@@ -128,7 +132,9 @@ void bindRealRobot(py::module_& m) {
            "Magnitude limits; with previous and period, the rate limits too.")
       .def("wheel_speeds", [](const CommandLimiterd& l, const Commandd& c) { return toArray(l.wheelSpeeds(c)); }, py::arg("command"))
       .def("within_limits", &CommandLimiterd::withinMagnitudeLimits, py::arg("command"))
-      .def("__repr__", [](const CommandLimiterd& l) { return "CommandLimiter(max_speed=" + fmt(l.limits().max_speed) + ")"; });
+      .def("__repr__", [](const CommandLimiterd& l) { return "CommandLimiter(max_speed=" + fmt(l.limits().max_speed) + ")"; })
+      .def(py::pickle([](const CommandLimiterd& l) { return py::make_tuple(l.limits()); },
+                      [](const py::tuple& t) { return CommandLimiterd(t[0].cast<CommandLimitsd>()); }));
 
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
       .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
@@ -198,7 +204,22 @@ void bindRealRobot(py::module_& m) {
       .def("__repr__", [](const ControlOutputd& o) {
         return "ControlOutput(speed=" + fmt(o.command.speed) + ", yaw_rate=" + fmt(o.command.yaw_rate) +
                ", status=" + toString(o.status) + ", saturated=" + (o.saturated ? "True" : "False") + ")";
-      });
+      })
+      .def(py::pickle([](const ControlOutputd& o) {
+                        return py::make_tuple(o.command, o.requested, o.saturated, o.tracker, o.disturbance_estimate,
+                                              o.disturbance_rate_estimate, o.status);
+                      },
+                      [](const py::tuple& t) {
+                        ControlOutputd o;
+                        o.command = t[0].cast<Commandd>();
+                        o.requested = t[1].cast<Commandd>();
+                        o.saturated = t[2].cast<bool>();
+                        o.tracker = t[3].cast<TrackerOutputd>();
+                        o.disturbance_estimate = t[4].cast<Vec2>();
+                        o.disturbance_rate_estimate = t[5].cast<Vec2>();
+                        o.status = t[6].cast<Status>();
+                        return o;
+                      }));
 
   py::class_<PyController>(m, "Controller",
                            "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
@@ -232,7 +253,29 @@ void bindRealRobot(py::module_& m) {
       }, "(δ̂, δ̂') and η of the sampled estimator.")
       .def("__repr__", [](const PyController& p) {
         return "Controller(period=" + fmt(p.controller.config().period) + ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
-      });
+      })
+      .def(py::pickle([](const PyController& p) {
+                        const auto s = p.controller.snapshot();
+                        py::list pipeline;
+                        for (const auto& c : s.pipeline) pipeline.append(c);
+                        py::object ref = py::none();
+                        if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
+                        return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate), s.estimator.position,
+                                              s.estimator.heading, pipeline, s.head, s.held, s.anchored, s.stopped);
+                      },
+                      [](const py::tuple& t) {
+                        PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
+                        Controllerd::Snapshot s;
+                        s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
+                        const auto pipeline = t[5].cast<py::list>();
+                        for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
+                        s.head = t[6].cast<int>();
+                        s.held = t[7].cast<SO2d>();
+                        s.anchored = t[8].cast<bool>();
+                        s.stopped = t[9].cast<bool>();
+                        p.controller.restore(s);
+                        return p;
+                      }));
 
   py::class_<SampledSimulationConfigd>(m, "SampledSimulationConfig",
                                        "A robot under the Controller: zero-order hold, exact plant, noise and delay.")
@@ -302,7 +345,29 @@ void bindRealRobot(py::module_& m) {
       .def_readonly("status", &SampledLogd::status)
       .def_readonly("saturated", &SampledLogd::saturated)
       .def("__len__", &SampledLogd::size)
-      .def("__repr__", [](const SampledLogd& l) { return "SampledLog(rows=" + std::to_string(l.size()) + ")"; });
+      .def("__repr__", [](const SampledLogd& l) { return "SampledLog(rows=" + std::to_string(l.size()) + ")"; })
+      .def(py::pickle([](const SampledLogd& l) {
+                        return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed, l.yaw_rate,
+                                              l.requested_speed, l.requested_yaw_rate, l.disturbance, l.estimate, l.status,
+                                              l.saturated);
+                      },
+                      [](const py::tuple& t) {
+                        SampledLogd l;
+                        l.time = t[0].cast<Eigen::VectorXd>();
+                        l.position = t[1].cast<RowsX2>();
+                        l.heading = t[2].cast<Eigen::VectorXd>();
+                        l.reference = t[3].cast<RowsX2>();
+                        l.attitude_error = t[4].cast<Eigen::VectorXd>();
+                        l.speed = t[5].cast<Eigen::VectorXd>();
+                        l.yaw_rate = t[6].cast<Eigen::VectorXd>();
+                        l.requested_speed = t[7].cast<Eigen::VectorXd>();
+                        l.requested_yaw_rate = t[8].cast<Eigen::VectorXd>();
+                        l.disturbance = t[9].cast<RowsX2>();
+                        l.estimate = t[10].cast<RowsX2>();
+                        l.status = t[11].cast<Eigen::VectorXi>();
+                        l.saturated = t[12].cast<Eigen::VectorXi>();
+                        return l;
+                      }));
 
   py::class_<SampledSimulationd>(m, "SampledSimulation", "Runs a SampledSimulationConfig on a reference, in C++.")
       .def(py::init<const SampledSimulationConfigd&>(), py::arg("config"))

@@ -95,6 +95,34 @@ template <class Scalar_> class Controller {
   const SO2<Scalar>& heldHeading() const noexcept { return held_; }
   bool stopped() const noexcept { return stopped_; }
 
+  /// Everything the controller remembers between periods, to checkpoint and restore it.
+  struct Snapshot {
+    typename SampledIIEstimator<Scalar>::Snapshot estimator;
+    std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline{};
+    int head = 0;
+    SO2<Scalar> held;
+    bool anchored = true;
+    bool stopped = false;
+  };
+  Snapshot snapshot() const noexcept {
+    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_};
+  }
+  void restore(const Snapshot& s) {
+    if (s.head < 0 || s.head > config_.input_delay)
+      detail::fail("head", "must be in [0, input_delay = " + std::to_string(config_.input_delay) + "]");
+    for (const auto& c : s.pipeline) {
+      detail::requireFinite("pipeline", c.speed);
+      detail::requireFinite("pipeline", c.yaw_rate);
+    }
+    detail::requireFinite("held", s.held.matrix());
+    estimator_.restore(s.estimator);  // validates before anything changes
+    pipeline_ = s.pipeline;
+    head_ = s.head;
+    held_ = s.held;
+    anchored_ = s.anchored;
+    stopped_ = s.stopped;
+  }
+
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
   /// non-finite input and leaves the controller as it was.
   void reset(const Vector& position, const SO2<Scalar>& heading,

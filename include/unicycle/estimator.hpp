@@ -223,6 +223,22 @@ template <class Scalar_> class SampledIIEstimator {
     return Status::kOk;
   }
 
+  /// Everything the estimator remembers between periods, to checkpoint and restore it.
+  struct Snapshot {
+    State estimate;   ///< (δ̂, δ̂')
+    Vector position;  ///< the pose at the start of the current period
+    Rotation heading;
+  };
+  Snapshot snapshot() const noexcept { return {estimate_, position_, heading_}; }
+  void restore(const Snapshot& s) {
+    detail::requireFinite("estimate", s.estimate);
+    detail::requireFinite("position", s.position);
+    detail::requireFinite("heading", s.heading.matrix());
+    estimate_ = s.estimate;
+    position_ = s.position;
+    heading_ = s.heading;
+  }
+
   Vector disturbance() const noexcept { return estimate_.template head<2>(); }
   Vector disturbanceRate() const noexcept { return estimate_.template tail<2>(); }
   /// (δ̂, δ̂').

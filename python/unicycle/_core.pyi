@@ -410,9 +410,13 @@ class SampledIIEstimator:
     """
     Sampled-data I&I estimator: exact over each period of a zero-order-hold command.
     """
+    def __getstate__(self) -> tuple[EstimatorGains, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2]:
+        ...
     def __init__(self, gains: EstimatorGains, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def discrete_poles(self) -> list:
         ...
@@ -469,7 +473,11 @@ class TrackerOutput:
     """
     The command (v, r) and every intermediate of the law.
     """
+    def __getstate__(self) -> tuple[float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, float, float, float, Status]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def attitude_error(self) -> float:
@@ -620,7 +628,13 @@ class ReferenceState:
     """
     X_d, Ẋ_d, Ẍ_d at one instant.
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        ...
+    def __init__(self, position: typing.Any, velocity: typing.Any, acceleration: typing.Any = None) -> None:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -749,9 +763,13 @@ class SimulationLog:
     """
     Time series of a run: one row per step boundary.
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]]:
+        ...
     def __len__(self) -> int:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def attitude_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -873,7 +891,11 @@ class LimitedCommand:
     """
     A limited command and how it was limited.
     """
+    def __getstate__(self) -> tuple[Command, float, bool, bool]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def command(self) -> Command:
@@ -891,9 +913,13 @@ class CommandLimiter:
     """
     Applies CommandLimits, keeping the curvature r/v.
     """
+    def __getstate__(self) -> tuple[CommandLimits]:
+        ...
     def __init__(self, limits: CommandLimits) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def apply(self, requested: Command, previous: Command | None = None, period: typing.Any = None) -> LimitedCommand:
         """
@@ -949,7 +975,11 @@ class ControlOutput:
     """
     One period of the Controller: the command and how it came about.
     """
+    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def command(self) -> Command:
@@ -986,9 +1016,13 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool]:
+        ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
         """
@@ -1059,9 +1093,13 @@ class SampledLog:
     """
     One row per sample; commands are those in effect from that sample on.
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]]:
+        ...
     def __len__(self) -> int:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def attitude_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -133,3 +133,52 @@ def test_stubs_list_every_name_of_the_module():
     public = {n for n in dir(core) if not n.startswith("_")}
     assert public == declared
     assert (stub.parent / "py.typed").exists()
+
+
+def _instances():
+    tracker_out = uc.GeometricTracker().compute([0.1, 0.0], 0.2, [0.0, 0.0], [0.3, 0.0])
+    est = uc.SampledIIEstimator(uc.EstimatorGains(), 0.01)
+    est.reset([0.0, 0.0], 0.1, [0.01, 0.0])
+    est.update([0.003, 0.0001], 0.1, 0.3, 0.0)
+    ctl = uc.Controller(uc.ControllerConfig(input_delay=2), uc.square())
+    ctl.reset([0.0, 0.0], 0.5)
+    ctl.step(0.0, [0.0, 0.0], 0.5)
+    return {
+        "SampledIIEstimator": est, "TrackerOutput": tracker_out,
+        "ReferenceState": uc.ReferenceState([1.0, 2.0], [0.1, 0.0], [0.0, 0.01]),
+        "SimulationLog": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=0.1)).run(uc.square()),
+        "Command": uc.Command(0.2, 0.1), "CommandLimits": uc.CommandLimits(max_speed=0.3),
+        "LimitedCommand": uc.CommandLimiter(uc.CommandLimits(max_speed=0.3)).apply(uc.Command(1.0, 1.0)),
+        "CommandLimiter": uc.CommandLimiter(uc.CommandLimits(max_speed=0.3)),
+        "ControllerConfig": uc.ControllerConfig(period=0.02), "ControlOutput": ctl.step(0.01, [0.001, 0.0], 0.5),
+        "Controller": ctl, "SampledSimulationConfig": uc.SampledSimulationConfig(duration=2.0),
+        "SampledLog": uc.SampledSimulation(uc.SampledSimulationConfig(duration=0.1)).run(uc.square()),
+        "SampledSimulation": uc.SampledSimulation(uc.SampledSimulationConfig(duration=0.1)),
+        "IIEstimator": uc.IIEstimator(), "Unicycle": uc.Unicycle(uc.Disturbance.paper()),
+        "ClosedLoopSimulation": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=1.0)),
+    }
+
+
+def test_every_class_pickles():
+    import unicycle._core as core
+
+    instances = _instances()
+    classes = [n for n in dir(core) if isinstance(getattr(core, n), type) and not issubclass(getattr(core, n), int)
+               and not hasattr(getattr(core, n), "__members__")]
+    covered = set(instances) | {"SO2", "TrackerGains", "EstimatorGains", "Disturbance", "Pose", "PiecewisePolynomial",
+                                "Circle", "SimulationConfig", "GeometricTracker"}
+    assert set(classes) <= covered, set(classes) - covered
+    for name, obj in instances.items():
+        copy = pickle.loads(pickle.dumps(obj))
+        assert repr(copy) == repr(obj), name
+
+
+def test_unpickled_controller_continues_identically():
+    ctl = _instances()["Controller"]
+    twin = pickle.loads(pickle.dumps(ctl))
+    for k in range(2, 40):
+        a = ctl.step(0.01 * k, [0.0015 * k, 0.0001 * k], 0.5 - 0.001 * k)
+        b = twin.step(0.01 * k, [0.0015 * k, 0.0001 * k], 0.5 - 0.001 * k)
+        assert (a.speed, a.yaw_rate) == (b.speed, b.yaw_rate)
+    for x, y in zip(ctl.estimator_state, twin.estimator_state):
+        assert x.tobytes() == y.tobytes()
