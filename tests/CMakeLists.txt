@@ -30,3 +30,8 @@ if(UNICYCLE_INSTALL)
       -DCONFIG=$<CONFIG>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
 endif()
+
+# Allocation counting replaces the global allocation functions: a binary of its own.
+add_executable(unicycle_allocation_tests cpp/test_allocation.cpp)
+target_link_libraries(unicycle_allocation_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
+gtest_discover_tests(unicycle_allocation_tests DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -68,12 +69,17 @@ template <class T> std::string toText(const T& value) {
   throw std::invalid_argument("unicycle: " + parameter + " " + what);
 }
 
+/// True when every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum
+/// of the x·0 is 0 exactly when all are finite (no branch per entry, and no overflow).
 template <class Derived> bool allFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
-  // Eigen's allFinite() relies on x - x == 0, which -ffast-math breaks; test explicitly.
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      if (!std::isfinite(m(i, j))) return false;
-  return true;
+  return (m.array() * typename Derived::Scalar(0)).sum() == typename Derived::Scalar(0);
+}
+
+/// The same for a list of scalars and fixed-size vectors.
+template <class Scalar> bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
+  Scalar sum = 0;
+  for (Scalar v : values) sum += v * Scalar(0);
+  return sum == Scalar(0);
 }
 
 template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>

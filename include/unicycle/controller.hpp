@@ -145,12 +145,13 @@ template <class Scalar_> class Controller {
   Output step(const Vector& position, const SO2<Scalar>& heading,
               const ReferenceState<Scalar>& reference) noexcept {
     Output out;
-    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) || !std::isfinite(heading.sin()) ||
-        !detail::allFinite(reference.position) || !detail::allFinite(reference.velocity) ||
-        !detail::allFinite(reference.acceleration)) {
+    if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(),
+                                           reference.position.x(), reference.position.y(),
+                                           reference.velocity.x(), reference.velocity.y(),
+                                           reference.acceleration.x(), reference.acceleration.y()})) {
       return fault(Status::kNonFiniteInput);
     }
-    if (!(std::abs(heading.normError()) <= config_.heading_tolerance)) return fault(Status::kInvalidHeading);
+    if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading);
 
     // 2. The estimator sees the command in effect over the period that just ended.
     if (anchored_) {
@@ -163,10 +164,10 @@ template <class Scalar_> class Controller {
     out.disturbance_rate_estimate = estimator_.disturbanceRate();
 
     // 3. The law; at a stop, the last desired heading held.
-    const Scalar speed_d = reference.velocity.norm(), error = (position - reference.position).norm();
     const bool was_stopped = stopped_;
-    stopped_ = speed_d < config_.stop_speed &&
-               error <= (was_stopped ? 2 : 1) * config_.stop_tolerance;
+    const Scalar tolerance = (was_stopped ? 2 : 1) * config_.stop_tolerance;
+    stopped_ = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
+               (position - reference.position).squaredNorm() <= tolerance * tolerance;
     if (stopped_ && !was_stopped) held_ = heading;  // freeze the heading the robot stopped with
     out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
                                    out.disturbance_rate_estimate, held_, stopped_);
@@ -204,15 +205,22 @@ template <class Scalar_> class Controller {
     return out;
   }
 
+  /// |‖(c, s)‖ − 1| ≤ tol, tested on the squared norm (no square root): ‖·‖² ∈ [(1−tol)², (1+tol)²].
+  bool headingIsRotation(const SO2<Scalar>& heading) const noexcept {
+    const Scalar n2 = heading.cos() * heading.cos() + heading.sin() * heading.sin();
+    const Scalar tol = config_.heading_tolerance;
+    return n2 >= (1 - tol) * (1 - tol) && n2 <= (1 + tol) * (1 + tol);
+  }
+
   const Command<Scalar>& lastSent() const noexcept {
-    return pipeline_[(head_ + config_.input_delay) % (config_.input_delay + 1)];
+    return pipeline_[head_ == 0 ? config_.input_delay : head_ - 1];
   }
 
   /// The delay line: pipeline_[head_] is in effect now; a new command enters at the back.
   void push(const Command<Scalar>& c) noexcept {
     // The oldest leaves and the new one takes its slot; head_ moves on to the next oldest.
     pipeline_[head_] = c;
-    head_ = (head_ + 1) % (config_.input_delay + 1);
+    head_ = head_ == config_.input_delay ? 0 : head_ + 1;  // no integer division per step
   }
 
   Config config_;

@@ -212,8 +212,7 @@ template <class Scalar_> class SampledIIEstimator {
   /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing.
   Status update(const Vector& position, const Rotation& heading, Scalar speed,
                 Scalar yaw_rate) noexcept {
-    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) ||
-        !std::isfinite(heading.sin()) || !std::isfinite(speed) || !std::isfinite(yaw_rate))
+    if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(), speed, yaw_rate}))
       return Status::kNonFiniteInput;
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄

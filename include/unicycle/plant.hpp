@@ -22,11 +22,22 @@ ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate,
                                 Scalar duration) noexcept {
   const Scalar phi = yaw_rate * duration;
   Scalar along, across;  // ∫ cos(r s) ds, ∫ sin(r s) ds over [0, h]
-  if (std::abs(phi) < Scalar(1e-3)) {
-    // Series to φ⁵: the truncation error is below φ⁶/5040 ≈ 2e-22 relative.
+  if (std::abs(phi) < Scalar(0.01)) {
+    // The turns of one control period at 100 Hz and faster: to φ⁴ and φ⁵, the first term left
+    // out below φ⁶/5040 < 2e-16 relative.
     const Scalar p2 = phi * phi;
-    along = duration * (Scalar(1) - p2 / 6 * (Scalar(1) - p2 / 20));
-    across = duration * phi * (Scalar(0.5) - p2 / 24 * (Scalar(1) - p2 / 30));
+    along = duration * (Scalar(1) + p2 * (Scalar(-1.0 / 6) + p2 * Scalar(1.0 / 120)));
+    across = duration * phi * (Scalar(0.5) + p2 * (Scalar(-1.0 / 24) + p2 * Scalar(1.0 / 720)));
+  } else if (std::abs(phi) < Scalar(0.1)) {
+    // sin(φ)/φ and (1 − cos φ)/φ by their series to φ⁸ and φ⁹: for |φ| < 0.1 the first term
+    // left out is below φ¹⁰/11! < 3e-18 relative, under double rounding, and no sin or cos is
+    // needed for the turns a controller makes within one period.
+    // Horner in φ² with the reciprocal factorials: multiplications only.
+    const Scalar p2 = phi * phi;
+    along = duration * (Scalar(1) + p2 * (Scalar(-1.0 / 6) + p2 * (Scalar(1.0 / 120) +
+                                          p2 * (Scalar(-1.0 / 5040) + p2 * Scalar(1.0 / 362880)))));
+    across = duration * phi * (Scalar(0.5) + p2 * (Scalar(-1.0 / 24) + p2 * (Scalar(1.0 / 720) +
+                                                   p2 * (Scalar(-1.0 / 40320) + p2 * Scalar(1.0 / 3628800)))));
   } else {
     along = std::sin(phi) / yaw_rate;
     across = (Scalar(1) - std::cos(phi)) / yaw_rate;

@@ -42,6 +42,7 @@ template <class Scalar_> class PiecewisePolynomial {
     Scalar start;
     Scalar end;
     Coefficients coefficients;
+    int degree = kMaxDegree;  ///< highest non-zero column; set by the constructor
   };
 
   /// Segments must be contiguous (each starts where the previous ends) with end > start.
@@ -60,6 +61,14 @@ template <class Scalar_> class PiecewisePolynomial {
       if (i > 0 && s.start != segments_[i - 1].end)
         detail::fail("segments[" + std::to_string(i) + "].start",
                      "must equal the previous segment's end " + detail::toText(segments_[i - 1].end));
+    }
+    for (Segment& s : segments_) {  // evaluate only up to the degree each segment has
+      s.degree = 0;
+      for (int k = kMaxDegree; k > 0; --k)
+        if (s.coefficients.col(k).cwiseAbs().maxCoeff() != Scalar(0)) {
+          s.degree = k;
+          break;
+        }
     }
   }
 
@@ -102,8 +111,8 @@ template <class Scalar_> class PiecewisePolynomial {
     const Scalar tau = t - s.start;
     const Coefficients& c = s.coefficients;
     // Horner for the value and its first two derivatives.
-    Vector2<Scalar> p = c.col(kMaxDegree), dp = Vector2<Scalar>::Zero(), ddp = Vector2<Scalar>::Zero();
-    for (int k = kMaxDegree - 1; k >= 0; --k) {
+    Vector2<Scalar> p = c.col(s.degree), dp = Vector2<Scalar>::Zero(), ddp = Vector2<Scalar>::Zero();
+    for (int k = s.degree - 1; k >= 0; --k) {
       ddp = ddp * tau + 2 * dp;
       dp = dp * tau + p;
       p = p * tau + c.col(k);

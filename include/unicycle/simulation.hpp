@@ -173,18 +173,28 @@ template <class Scalar_> class ClosedLoopSimulation {
   /// equal steps no longer than config.step.
   template <class Ref> std::vector<Scalar> timeGrid(const Ref& reference) const {
     const Scalar t0 = config_.start_time, t1 = config_.start_time + config_.duration;
-    std::vector<Scalar> cuts{t0};
-    for (Scalar b : reference.breakpoints())
+    const std::vector<Scalar> breakpoints = reference.breakpoints();
+    std::vector<Scalar> cuts;
+    cuts.reserve(breakpoints.size() + 2);
+    cuts.push_back(t0);
+    for (Scalar b : breakpoints)
       if (b > t0 && b < t1) cuts.push_back(b);
     cuts.push_back(t1);
     std::sort(cuts.begin(), cuts.end());
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-    std::vector<Scalar> grid{t0};
+    // A piece that is a whole number of steps long (to rounding) takes exactly that many.
+    auto steps = [&](Scalar a, Scalar b) {
+      return static_cast<long>(std::max<Scalar>(
+          1, std::ceil((b - a) / config_.step * (1 - 64 * std::numeric_limits<Scalar>::epsilon()))));
+    };
+    std::size_t total = 1;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) total += static_cast<std::size_t>(steps(cuts[i], cuts[i + 1]));
+    std::vector<Scalar> grid;
+    grid.reserve(total);
+    grid.push_back(t0);
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
       const Scalar a = cuts[i], b = cuts[i + 1];
-      // A piece that is a whole number of steps long (to rounding) takes exactly that many.
-      const auto n = static_cast<long>(std::max<Scalar>(
-          1, std::ceil((b - a) / config_.step * (1 - 64 * std::numeric_limits<Scalar>::epsilon()))));
+      const long n = steps(a, b);
       for (long j = 1; j < n; ++j) grid.push_back(a + (b - a) * Scalar(j) / Scalar(n));
       grid.push_back(b);
     }

@@ -120,10 +120,11 @@ template <class Scalar_> class GeometricTracker {
                  const Vector& disturbance_rate_estimate,
                  const SO2<Scalar>& held_heading, bool hold) const noexcept {
     Output out;
-    if (!detail::allFinite(position) || !std::isfinite(heading.cos()) ||
-        !std::isfinite(heading.sin()) || !detail::allFinite(reference.position) ||
-        !detail::allFinite(reference.velocity) || !detail::allFinite(reference.acceleration) ||
-        !detail::allFinite(disturbance_estimate) || !detail::allFinite(disturbance_rate_estimate)) {
+    if (!detail::allFiniteScalars<Scalar>(
+            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(),
+             reference.position.y(), reference.velocity.x(), reference.velocity.y(),
+             reference.acceleration.x(), reference.acceleration.y(), disturbance_estimate.x(),
+             disturbance_estimate.y(), disturbance_rate_estimate.x(), disturbance_rate_estimate.y()})) {
       out.desired_heading = heading;
       out.status = Status::kNonFiniteInput;
       return out;
@@ -132,8 +133,9 @@ template <class Scalar_> class GeometricTracker {
     // u = −K_P (X − X_d) − δ̂ + Ẋ_d, eq. (8)
     out.u = -gains_.kp * (position - reference.position) - disturbance_estimate + reference.velocity;
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
-    out.speed = out.u.dot(forward);
-    if (mode_ == HeadingMode::kForwardOnly) out.speed = std::max(out.speed, Scalar(0));
+    const Scalar along = out.u.dot(forward);                                 // ‖u‖ cos θ̃
+    const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
+    out.speed = mode_ == HeadingMode::kForwardOnly ? std::max(along, Scalar(0)) : along;
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
@@ -141,18 +143,29 @@ template <class Scalar_> class GeometricTracker {
     if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
       out.desired_heading = held_heading;
       out.status = hold ? Status::kStopped : Status::kDegenerateReference;
-    } else {
-      const Scalar norm = std::sqrt(norm2);
-      // R_d e1 = u / ‖u‖, eq. (3)
-      out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() / norm, out.u.y() / norm);
-      // r_d = (R_dᵀ Ṙ_d)^∨
-      out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
+      // R̃ = R_dᵀ R = [[tr/2, −e_R], [e_R, tr/2]]: cos θ̃ = c_d c + s_d s, sin θ̃ = c_d s − s_d c
+      const Scalar cd = held_heading.cos(), sd = held_heading.sin();
+      out.trace = 2 * (cd * heading.cos() + sd * heading.sin());
+      out.attitude_error = cd * heading.sin() - sd * heading.cos();
+      out.yaw_rate = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
+      return out;
     }
-    // R̃ = R_dᵀ R = [[tr/2, −e_R], [e_R, tr/2]]
-    const SO2<Scalar> error = out.desired_heading.inverse() * heading;
-    out.trace = 2 * error.cos();
-    out.attitude_error = error.sin();  // ½ (R̃ − R̃ᵀ)^∨, eq. (9)
-    out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
+    const Scalar inverse_norm = Scalar(1) / std::sqrt(norm2);
+    // R_d e1 = u / ‖u‖, eq. (3)
+    out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() * inverse_norm, out.u.y() * inverse_norm);
+    // tr(R̃) = 2 cos θ̃ and e_R = ½ (R̃ − R̃ᵀ)^∨ = sin θ̃, eq. (9)
+    out.trace = 2 * along * inverse_norm;
+    out.attitude_error = across * inverse_norm;
+    // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
+    out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
+    if (mode_ == HeadingMode::kForwardOnly) {
+      out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
+    } else {
+      // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11). With tr = 2 along/‖u‖ and
+      // e_R = across/‖u‖ the term is k_r · along · across / (‖u‖² + 4 along²): the same value,
+      // computed without the square root, so that r waits for no more than two divisions.
+      out.yaw_rate = out.desired_yaw_rate - gains_.kr * along * across / (norm2 + 4 * along * along);
+    }
     return out;
   }
 

@@ -1,0 +1,338 @@
+// Each operation of the library, paired in this binary with a flat hand-written loop of the
+// same formulas (plain doubles, no classes, no Eigen). The ratio library/flat is the cost of
+// the abstraction; run with --benchmark_repetitions to see the spread.
+//
+//   build/bench/benchmarks/unicycle_benchmarks --benchmark_min_time=0.2
+#include <unicycle/unicycle.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+using namespace unicycle;
+
+namespace flat {
+
+// ---- SO(2) composition with the same Newton renormalisation --------------------------------
+inline void compose(double& c, double& s, double c2, double s2) {
+  const double cn = c * c2 - s * s2, sn = s * c2 + c * s2;
+  const double k = (3.0 - (cn * cn + sn * sn)) * 0.5;
+  c = k * cn;
+  s = k * sn;
+}
+
+// ---- the tracker, eqs. (3), (8), (11) ----------------------------------------------------------
+struct Gains { double kp00, kp01, kp11, kr; };
+struct Diagnostics { double cd, sd, tr, er, rd; };
+inline void tracker(const Gains& g, double x, double y, double c, double s, double xd, double yd, double vxd,
+                    double vyd, double axd, double ayd, double dx, double dy, double drx, double dry, double& v,
+                    double& r, Diagnostics& diag) {
+  const double ex = x - xd, ey = y - yd;
+  const double ux = -(g.kp00 * ex + g.kp01 * ey) - dx + vxd;
+  const double uy = -(g.kp01 * ex + g.kp11 * ey) - dy + vyd;
+  const double along = ux * c + uy * s, across = ux * s - uy * c;
+  v = along;
+  const double wx = v * c + dx - vxd, wy = v * s + dy - vyd;
+  const double udx = -(g.kp00 * wx + g.kp01 * wy) - drx + axd;
+  const double udy = -(g.kp01 * wx + g.kp11 * wy) - dry + ayd;
+  const double n2 = ux * ux + uy * uy;
+  const double inv = 1.0 / std::sqrt(n2);
+  diag.cd = ux * inv;
+  diag.sd = uy * inv;
+  diag.tr = 2.0 * along * inv;
+  diag.er = across * inv;
+  diag.rd = (ux * udy - uy * udx) / n2;
+  r = diag.rd - g.kr * along * across / (n2 + 4.0 * along * along);
+}
+
+// ---- the sampled estimator: exact arc, then ξ = Φ ξ + G (ΔX − D) ------------------------------
+struct Estimator {
+  double phi[16], gain[8], xi[4], px, py, pc, ps, h;
+};
+inline void estimatorUpdate(Estimator& e, double x, double y, double c, double s, double v, double r) {
+  const double p = r * e.h;
+  double along, across;
+  if (std::abs(p) < 0.01) {
+    const double p2 = p * p;
+    along = e.h * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120)));
+    across = e.h * p * (0.5 + p2 * (-1.0 / 24 + p2 * (1.0 / 720)));
+  } else if (std::abs(p) < 0.1) {
+    const double p2 = p * p;
+    along = e.h * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880)))));
+    across = e.h * p * (0.5 + p2 * (-1.0 / 24 + p2 * (1.0 / 720 + p2 * (-1.0 / 40320 + p2 * (1.0 / 3628800)))));
+  } else {
+    along = std::sin(p) / r;
+    across = (1.0 - std::cos(p)) / r;
+  }
+  const double mx = v * (e.pc * along - e.ps * across), my = v * (e.ps * along + e.pc * across);
+  const double wx = x - e.px - mx, wy = y - e.py - my;
+  double next[4];
+  for (int i = 0; i < 4; ++i)
+    next[i] = e.phi[4 * i] * e.xi[0] + e.phi[4 * i + 1] * e.xi[1] + e.phi[4 * i + 2] * e.xi[2] +
+              e.phi[4 * i + 3] * e.xi[3] + e.gain[2 * i] * wx + e.gain[2 * i + 1] * wy;
+  for (int i = 0; i < 4; ++i) e.xi[i] = next[i];
+  e.px = x;
+  e.py = y;
+  e.pc = c;
+  e.ps = s;
+}
+
+// ---- magnitude limits by one factor ------------------------------------------------------------
+inline void limit(double vmax, double rmax, double& v, double& r) {
+  double k = 1.0;
+  if (std::abs(v) > vmax) k = std::min(k, vmax / std::abs(v));
+  if (std::abs(r) > rmax) k = std::min(k, rmax / std::abs(r));
+  v *= k;
+  r *= k;
+}
+
+// ---- one RK4 step of the continuous closed loop on a straight reference ---------------------
+struct Loop { Gains g; double g1, g2, slip; };
+inline void rhs(const Loop& L, double t, const double* z, double* dz) {
+  // z = (x, y, θ, η1x, η1y, η2x, η2y); reference X_d = (0.15 t, 0)
+  const double c = std::cos(z[2]), s = std::sin(z[2]);
+  const double dx = z[3] + L.g1 * z[0], dy = z[4] + L.g1 * z[1];
+  const double rx = z[5] + L.g2 * z[0], ry = z[6] + L.g2 * z[1];
+  double v, r;
+  Diagnostics diag;
+  tracker(L.g, z[0], z[1], c, s, 0.15 * t, 0.0, 0.15, 0.0, 0.0, 0.0, dx, dy, rx, ry, v, r, diag);
+  benchmark::DoNotOptimize(diag);
+  const double vx = v * c, vy = v * s, a = std::abs(v) * L.slip;
+  dz[0] = vx - a * s;
+  dz[1] = vy + a * c;
+  dz[2] = r;
+  const double px = vx + dx, py = vy + dy;
+  dz[3] = rx - L.g1 * px;
+  dz[4] = ry - L.g1 * py;
+  dz[5] = -L.g2 * px;
+  dz[6] = -L.g2 * py;
+}
+inline void rk4(const Loop& L, double t, double h, double* z) {
+  double k1[7], k2[7], k3[7], k4[7], w[7];
+  rhs(L, t, z, k1);
+  for (int i = 0; i < 7; ++i) w[i] = z[i] + 0.5 * h * k1[i];
+  rhs(L, t + 0.5 * h, w, k2);
+  for (int i = 0; i < 7; ++i) w[i] = z[i] + 0.5 * h * k2[i];
+  rhs(L, t + 0.5 * h, w, k3);
+  for (int i = 0; i < 7; ++i) w[i] = z[i] + h * k3[i];
+  rhs(L, t + h, w, k4);
+  for (int i = 0; i < 7; ++i) z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+}  // namespace flat
+
+// The inputs move a little every iteration so that nothing is hoisted out of the loop.
+static void SO2Compose_Library(benchmark::State& state) {
+  SO2d r(0.1);
+  const SO2d step(1e-3);
+  for (auto _ : state) {
+    r = r * step;
+    benchmark::DoNotOptimize(r);
+  }
+}
+static void SO2Compose_Flat(benchmark::State& state) {
+  double c = std::cos(0.1), s = std::sin(0.1);
+  const double c2 = std::cos(1e-3), s2 = std::sin(1e-3);
+  for (auto _ : state) {
+    flat::compose(c, s, c2, s2);
+    benchmark::DoNotOptimize(c);
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(SO2Compose_Library);
+BENCHMARK(SO2Compose_Flat);
+
+static void Tracker_Library(benchmark::State& state) {
+  const GeometricTrackerd tracker(TrackerGainsd::paper());
+  ReferenceState<double> ref{{1.0, 0.5}, {0.15, 0.02}, {0.0, 0.001}};
+  Eigen::Vector2d x(0.9, 0.4), d(0.01, -0.02), dr(0.001, 0.0);
+  double theta = 0.3;
+  for (auto _ : state) {
+    const auto out = tracker.compute(x, SO2d::fromCosSinUnchecked(std::cos(theta), std::sin(theta)), ref, d, dr);
+    theta += 1e-9 * out.yaw_rate;
+    x.x() += 1e-12 * out.speed;
+    benchmark::DoNotOptimize(out);
+  }
+}
+static void Tracker_Flat(benchmark::State& state) {
+  const flat::Gains g{0.7, 0.0, 0.7, 2.5};
+  double x = 0.9, theta = 0.3, v, r;
+  flat::Diagnostics diag;
+  for (auto _ : state) {
+    flat::tracker(g, x, 0.4, std::cos(theta), std::sin(theta), 1.0, 0.5, 0.15, 0.02, 0.0, 0.001, 0.01, -0.02, 0.001,
+                  0.0, v, r, diag);
+    benchmark::DoNotOptimize(diag);
+    theta += 1e-9 * r;
+    x += 1e-12 * v;
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(Tracker_Library);
+BENCHMARK(Tracker_Flat);
+
+static void EstimatorUpdate_Library(benchmark::State& state) {
+  SampledIIEstimatord e(EstimatorGainsd::paper(), 0.01);
+  e.reset({0.0, 0.0}, SO2d(0.3));
+  Eigen::Vector2d x(0.0, 0.0);
+  const SO2d heading(0.3);
+  for (auto _ : state) {
+    x.x() += 1.5e-3;
+    e.update(x, heading, 0.15, 0.05);
+    benchmark::DoNotOptimize(e.estimate());
+  }
+}
+static void EstimatorUpdate_Flat(benchmark::State& state) {
+  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
+  flat::Estimator e{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
+  // G = Ψ L / h, recovered from the library's response to a unit residual.
+  for (int j = 0; j < 2; ++j) {
+    SampledIIEstimatord probe(EstimatorGainsd::paper(), 0.01);
+    probe.reset({0.0, 0.0}, SO2d(0.0));
+    probe.update(Eigen::Vector2d(j == 0, j == 1), SO2d(0.0), 0.0, 0.0);
+    for (int i = 0; i < 4; ++i) e.gain[2 * i + j] = probe.estimate()(i);
+  }
+  e.h = 0.01;
+  e.pc = std::cos(0.3);
+  e.ps = std::sin(0.3);
+  double x = 0.0;
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for (auto _ : state) {
+    x += 1.5e-3;
+    flat::estimatorUpdate(e, x, 0.0, c, s, 0.15, 0.05);
+    benchmark::DoNotOptimize(e.xi);
+  }
+}
+BENCHMARK(EstimatorUpdate_Library);
+BENCHMARK(EstimatorUpdate_Flat);
+
+// Tracker and estimator together: what one control period costs before limits and checks.
+static void TrackerPlusEstimator_Library(benchmark::State& state) {
+  const GeometricTrackerd tracker(TrackerGainsd::paper());
+  SampledIIEstimatord e(EstimatorGainsd::paper(), 0.01);
+  e.reset({0.0, 0.0}, SO2d(0.3));
+  ReferenceState<double> ref{{1.0, 0.5}, {0.15, 0.02}, {0.0, 0.001}};
+  Eigen::Vector2d x(0.9, 0.4);
+  SO2d heading(0.3);
+  double v = 0.15, r = 0.0;
+  for (auto _ : state) {
+    x.x() += 1e-6;
+    e.update(x, heading, v, r);
+    const auto out = tracker.compute(x, heading, ref, e.disturbance(), e.disturbanceRate());
+    v = out.speed;
+    r = out.yaw_rate;
+    benchmark::DoNotOptimize(r);
+  }
+}
+static void TrackerPlusEstimator_Flat(benchmark::State& state) {
+  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
+  flat::Estimator e{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
+  for (int i = 0; i < 8; ++i) e.gain[i] = 0.01 * (i + 1);
+  e.h = 0.01;
+  e.pc = std::cos(0.3);
+  e.ps = std::sin(0.3);
+  const flat::Gains g{0.7, 0.0, 0.7, 2.5};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  double x = 0.9, v = 0.15, r = 0.0;
+  flat::Diagnostics diag;
+  for (auto _ : state) {
+    x += 1e-6;
+    flat::estimatorUpdate(e, x, 0.4, c, s, v, r);
+    flat::tracker(g, x, 0.4, c, s, 1.0, 0.5, 0.15, 0.02, 0.0, 0.001, e.xi[0], e.xi[1], e.xi[2], e.xi[3], v, r, diag);
+    benchmark::DoNotOptimize(diag);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(TrackerPlusEstimator_Library);
+BENCHMARK(TrackerPlusEstimator_Flat);
+
+// One period of the real-time Controller: checks, estimator, tracker, limits, delay line.
+static void ControllerStep_Library(benchmark::State& state) {
+  ControllerConfigd config;
+  config.limits.max_speed = 0.25;
+  config.limits.max_yaw_rate = 0.8;
+  Controllerd controller(config);
+  controller.reset({0.0, 0.0}, SO2d(0.3));
+  const ReferenceState<double> ref{{1.0, 0.5}, {0.15, 0.02}, {0.0, 0.001}};
+  Eigen::Vector2d x(0.9, 0.4);
+  const SO2d heading(0.3);
+  for (auto _ : state) {
+    x.x() += 1e-6;
+    const auto out = controller.step(x, heading, ref);
+    benchmark::DoNotOptimize(out.command);
+  }
+}
+static void ControllerStep_Flat(benchmark::State& state) {
+  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
+  flat::Estimator e{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
+  for (int i = 0; i < 8; ++i) e.gain[i] = 0.01 * (i + 1);
+  e.h = 0.01;
+  e.pc = std::cos(0.3);
+  e.ps = std::sin(0.3);
+  const flat::Gains g{0.7, 0.0, 0.7, 2.5};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  double x = 0.9, v = 0.0, r = 0.0, held_c = c, held_s = s;
+  bool stopped = false;
+  flat::Diagnostics diag;
+  for (auto _ : state) {
+    x += 1e-6;
+    // the same steps as Controller::step: input checks, rotation check, estimator, stop logic,
+    // tracker, magnitude limits, memory of the command sent
+    double sum = 0;
+    for (double q : {x, 0.4, c, s, 1.0, 0.5, 0.15, 0.02, 0.0, 0.001}) sum += q * 0.0;
+    const double n2 = c * c + s * s;
+    if (sum != 0.0 || n2 < 0.998001 || n2 > 1.002001) {
+      v = r = 0.0;
+      continue;
+    }
+    flat::estimatorUpdate(e, x, 0.4, c, s, v, r);
+    const double ex = x - 1.0, ey = 0.4 - 0.5;
+    stopped = 0.15 * 0.15 + 0.02 * 0.02 < 1e-4 && ex * ex + ey * ey <= (stopped ? 1e-2 : 2.5e-3);
+    flat::tracker(g, x, 0.4, c, s, 1.0, 0.5, 0.15, 0.02, 0.0, 0.001, e.xi[0], e.xi[1], e.xi[2], e.xi[3], v, r, diag);
+    if (!stopped) {
+      held_c = diag.cd;
+      held_s = diag.sd;
+    }
+    benchmark::DoNotOptimize(diag);
+    flat::limit(0.25, 0.8, v, r);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(held_c);
+    benchmark::DoNotOptimize(held_s);
+  }
+}
+BENCHMARK(ControllerStep_Library);
+BENCHMARK(ControllerStep_Flat);
+
+// One RK4 step of the paper's continuous closed loop (four evaluations of the whole loop).
+static void ClosedLoopRk4Step_Library(benchmark::State& state) {
+  SimulationConfigd config;
+  config.disturbance = Disturbanced::paper();
+  const ClosedLoopSimulationd sim(config);
+  const auto reference = references::line<double>({0.0, 0.0}, {0.15, 0.0}, 1e9);
+  auto s = sim.initialState();
+  double t = 0.0;
+  for (auto _ : state) {
+    s = sim.step(t, 0.01, s, reference);
+    t += 0.01;
+    benchmark::DoNotOptimize(s);
+  }
+}
+static void ClosedLoopRk4Step_Flat(benchmark::State& state) {
+  const flat::Loop loop{{0.7, 0.0, 0.7, 2.5}, 0.5, 0.0625, 0.1};
+  double z[7] = {0, 0, 0, 0, 0, 0, 0};
+  double t = 0.0;
+  for (auto _ : state) {
+    flat::rk4(loop, t, 0.01, z);
+    t += 0.01;
+    benchmark::DoNotOptimize(z);
+  }
+}
+BENCHMARK(ClosedLoopRk4Step_Library);
+BENCHMARK(ClosedLoopRk4Step_Flat);
+
+BENCHMARK_MAIN();
