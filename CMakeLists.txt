@@ -22,6 +22,7 @@ endif()
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 CONFIG REQUIRED)
 endif()
+find_package(Threads REQUIRED)  # the batch simulation
 
 configure_file(include/unicycle/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/unicycle/version.hpp @ONLY)
@@ -34,7 +35,7 @@ target_include_directories(unicycle_headers INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(unicycle_headers INTERFACE Eigen3::Eigen)
+target_link_libraries(unicycle_headers INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(unicycle_headers INTERFACE cxx_std_17)
 
 # The real-time library: every template instantiated for float and double.

@@ -3,6 +3,7 @@
 // code that uses the headers alone (unicycle::headers) instantiates them itself.
 #pragma once
 
+#include "unicycle/batch.hpp"
 #include "unicycle/controller.hpp"
 #include "unicycle/estimator.hpp"
 #include "unicycle/limits.hpp"
@@ -44,11 +45,19 @@
   PREFIX template void unicycle::SampledSimulation<S>::run<REF>(const REF&,                      \
                                                                 unicycle::SampledLog<S>&) const;
 
+#define UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, REF)                                               \
+  PREFIX template unicycle::BatchResult<S> unicycle::runBatch<S, REF>(                           \
+      const std::vector<unicycle::SampledSimulationConfig<S>>&, const REF&,                      \
+      const unicycle::BatchOptions<S>&);
+
 #define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                                      \
   UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                        \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)                                \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>)                      \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)                                   \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Reference<S>)                                  \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::PiecewisePolynomial<S>)                        \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Circle<S>)                                     \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)                                    \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)                          \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)

@@ -91,9 +91,20 @@ template <class Scalar_> class SampledSimulation {
     return static_cast<Eigen::Index>(std::floor(config_.duration / config_.controller.period * (1 + 1e-12))) + 1;
   }
 
-  template <class Ref> void run(const Ref& reference, Log& log) const {
+  /// Everything known at one sample, handed to an observer by runWith.
+  struct Sample {
+    Eigen::Index index;
+    Scalar time;
+    const Pose<Scalar>& pose;               ///< true pose
+    const ReferenceState<Scalar>& reference;
+    const ControlOutput<Scalar>& output;    ///< the controller's output at this sample
+    const Command<Scalar>& applied;         ///< the command in effect from this sample on
+    Vector2<Scalar> disturbance;            ///< true δ
+  };
+
+  /// Runs the loop, calling observe(const Sample&) at every sample; allocates nothing.
+  template <class Ref, class Observer> void runWith(const Ref& reference, Observer&& observe) const {
     const Eigen::Index n = samples();
-    log.resize(n);
     Controller<Scalar> controller(config_.controller);
     std::mt19937_64 rng(config_.seed);
     std::normal_distribution<Scalar> normal(0, 1);
@@ -105,33 +116,38 @@ template <class Scalar_> class SampledSimulation {
       if (config_.heading_noise > 0) m.heading = m.heading.plus(config_.heading_noise * normal(rng));
       return m;
     };
-    const Pose<Scalar> first = measure(pose);
-    controller.reset(first.position, first.heading, config_.disturbance_prior);
+    Pose<Scalar> m = measure(pose);
+    controller.reset(m.position, m.heading, config_.disturbance_prior);
     const Scalar h = config_.controller.period;
-    bool measured = true;
-    Pose<Scalar> m = first;
     for (Eigen::Index k = 0; k < n; ++k) {
       const Scalar t = config_.start_time + Scalar(k) * h;
-      if (!measured) m = measure(pose);
-      measured = false;
+      if (k > 0) m = measure(pose);
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
       const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
       const Command<Scalar> applied = controller.appliedCommand();
-      log.time(k) = t;
-      log.position.row(k) = pose.position.transpose();
-      log.heading(k) = pose.heading.angle();
-      log.reference.row(k) = ref.position.transpose();
-      log.attitude_error(k) = out.tracker.attitude_error;
-      log.speed(k) = applied.speed;
-      log.yaw_rate(k) = applied.yaw_rate;
-      log.requested_speed(k) = out.requested.speed;
-      log.requested_yaw_rate(k) = out.requested.yaw_rate;
-      log.disturbance.row(k) = plant_.disturbance()(applied.speed, pose.heading).transpose();
-      log.estimate.row(k) = out.disturbance_estimate.transpose();
-      log.status(k) = static_cast<int>(out.status);
-      log.saturated(k) = out.saturated ? 1 : 0;
+      observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading)});
       pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h);
     }
+  }
+
+  template <class Ref> void run(const Ref& reference, Log& log) const {
+    log.resize(samples());
+    runWith(reference, [&](const Sample& s) {
+      const Eigen::Index k = s.index;
+      log.time(k) = s.time;
+      log.position.row(k) = s.pose.position.transpose();
+      log.heading(k) = s.pose.heading.angle();
+      log.reference.row(k) = s.reference.position.transpose();
+      log.attitude_error(k) = s.output.tracker.attitude_error;
+      log.speed(k) = s.applied.speed;
+      log.yaw_rate(k) = s.applied.yaw_rate;
+      log.requested_speed(k) = s.output.requested.speed;
+      log.requested_yaw_rate(k) = s.output.requested.yaw_rate;
+      log.disturbance.row(k) = s.disturbance.transpose();
+      log.estimate.row(k) = s.output.disturbance_estimate.transpose();
+      log.status(k) = static_cast<int>(s.output.status);
+      log.saturated(k) = s.output.saturated ? 1 : 0;
+    });
   }
   template <class Ref> Log run(const Ref& reference) const {
     Log log;

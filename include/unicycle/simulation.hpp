@@ -156,7 +156,12 @@ template <class Scalar_> class ClosedLoopSimulation {
   /// One RK4 step from t to t + h, with t and t + h inside one segment of the reference.
   template <class Ref>
   State step(Scalar t, Scalar h, const State& s, const Ref& reference) const noexcept {
-    const Evaluation k1 = evaluate(t, s, reference, Side::kRight);
+    return step(t, h, s, reference, evaluate(t, s, reference, Side::kRight));
+  }
+
+  /// The same, given the first stage k1 = evaluate(t, s, reference, Side::kRight).
+  template <class Ref>
+  State step(Scalar t, Scalar h, const State& s, const Ref& reference, const Evaluation& k1) const noexcept {
     const Evaluation k2 = evaluate(t + h / 2, advance(s, k1, h / 2), reference, Side::kLeft);
     const Evaluation k3 = evaluate(t + h / 2, advance(s, k2, h / 2), reference, Side::kLeft);
     const Evaluation k4 = evaluate(t + h, advance(s, k3, h), reference, Side::kLeft);
@@ -208,8 +213,10 @@ template <class Scalar_> class ClosedLoopSimulation {
     State s = initialState();
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const bool last = k + 1 == grid.size();
-      record(log, static_cast<Eigen::Index>(k), grid[k], s, reference, last ? Side::kLeft : Side::kRight);
-      if (!last) s = step(grid[k], grid[k + 1] - grid[k], s, reference);
+      // The instant's evaluation is recorded and, from the right, is the next step's first stage.
+      const Evaluation e = evaluate(grid[k], s, reference, last ? Side::kLeft : Side::kRight);
+      record(log, static_cast<Eigen::Index>(k), grid[k], s, e);
+      if (!last) s = step(grid[k], grid[k + 1] - grid[k], s, reference, e);
     }
   }
   template <class Ref> Log run(const Ref& reference) const {
@@ -227,10 +234,7 @@ template <class Scalar_> class ClosedLoopSimulation {
     return out;
   }
 
-  template <class Ref>
-  void record(Log& log, Eigen::Index k, Scalar t, const State& s, const Ref& reference,
-              Side side) const noexcept {
-    const Evaluation e = evaluate(t, s, reference, side);
+  static void record(Log& log, Eigen::Index k, Scalar t, const State& s, const Evaluation& e) noexcept {
     log.time(k) = t;
     log.position.row(k) = s.position.transpose();
     log.heading(k) = s.heading.angle();

@@ -104,8 +104,18 @@ template <class Scalar_> class SO2 {
   }
   Vector act(const Vector& x) const noexcept { return *this * x; }
 
-  /// R exp(hat(w)): a right increment, as in Ṙ = R hat(r).
-  SO2 plus(Scalar w) const noexcept { return *this * SO2(w); }
+  /// R exp(hat(w)): a right increment, as in Ṙ = R hat(r). The increments of an integrator
+  /// step are small: below |w| = 0.01 cos w and sin w come from their series to w⁶ and w⁷
+  /// (the first term left out is below w⁸/8! < 3e-21), with no call to cos or sin.
+  SO2 plus(Scalar w) const noexcept {
+    if (std::abs(w) < Scalar(0.01)) {
+      const Scalar w2 = w * w;
+      const Scalar c = Scalar(1) + w2 * (Scalar(-0.5) + w2 * (Scalar(1.0 / 24) + w2 * Scalar(-1.0 / 720)));
+      const Scalar s = w * (Scalar(1) + w2 * (Scalar(-1.0 / 6) + w2 * (Scalar(1.0 / 120) + w2 * Scalar(-1.0 / 5040))));
+      return *this * SO2(c, s, RawTag{});
+    }
+    return *this * SO2(w);
+  }
   /// log(other⁻¹ R), in (−π, π]: the angle from other to this.
   Scalar minus(const SO2& other) const noexcept { return (other.inverse() * *this).log(); }
 

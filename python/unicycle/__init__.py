@@ -6,6 +6,7 @@ drives the identical code that C++ robot stacks include.
 """
 
 from ._core import (
+    batch_simulate,
     Command,
     CommandLimits,
     CommandLimiter,
@@ -49,6 +50,7 @@ from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
 
 __all__ = [
+    "batch_simulate",
     "Command",
     "CommandLimits",
     "CommandLimiter",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'LimitedCommand', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'LimitedCommand', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class Status:
     """
     Outcome of a per-step call.
@@ -1024,6 +1024,10 @@ class Controller:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def command(self, t: typing.SupportsFloat | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int]:
+        """
+        step() for a tight Python loop: plain floats in, (v, r, status) out.
+        """
     def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
         """
         Start from a measured pose, at rest.
@@ -1157,6 +1161,10 @@ class SampledSimulation:
     @property
     def config(self) -> SampledSimulationConfig:
         ...
+def batch_simulate(base: SampledSimulationConfig, reference: typing.Any, initial_positions: typing.Any = None, initial_headings: typing.Any = None, kp: typing.Any = None, kr: typing.Any = None, gamma1: typing.Any = None, gamma2: typing.Any = None, disturbances: typing.Any = None, seeds: typing.Any = None, settle_after: typing.SupportsFloat | typing.SupportsIndex = 0.0, settle_band: typing.SupportsFloat | typing.SupportsIndex = 0.01, threads: typing.SupportsInt | typing.SupportsIndex = 0, record_every: typing.SupportsInt | typing.SupportsIndex = 0) -> dict:
+    """
+    Many sampled-data runs of `base` on one reference in one call, spread over `threads` threads (0: all cores) with no Python in the loop. Each array (one row per run) replaces that part of `base`: initial_positions (n, 2), initial_headings (n,), kp, kr, gamma1, gamma2 (n,) isotropic gains, disturbances (n, 2) parameters of base's disturbance model, seeds (n,) for the noise. Returns a dict of arrays of metrics, one entry per run, and with record_every > 0 also t, X (n, records, 2), theta.
+    """
 def circle(center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, angular_rate: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Circle:
     ...
 def from_samples(times: typing.Any, positions: typing.Any, velocities: typing.Any = None, accelerations: typing.Any = None, after_end: AfterEnd = ...) -> PiecewisePolynomial:
