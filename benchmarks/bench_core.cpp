@@ -121,6 +121,19 @@ inline void rk4(const Loop& L, double t, double h, double* z) {
 
 }  // namespace flat
 
+// The flat estimator's matrices, taken from the library's (Φ) or made up (G: any values do).
+static flat::Estimator flatEstimator() {
+  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
+  flat::Estimator e{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
+  for (int i = 0; i < 8; ++i) e.gain[i] = 0.01 * (i + 1);
+  e.h = 0.01;
+  e.pc = std::cos(0.3);
+  e.ps = std::sin(0.3);
+  return e;
+}
+
 // The inputs move a little every iteration so that nothing is hoisted out of the loop.
 static void SO2Compose_Library(benchmark::State& state) {
   SO2d r(0.1);
@@ -226,14 +239,7 @@ static void TrackerPlusEstimator_Library(benchmark::State& state) {
   }
 }
 static void TrackerPlusEstimator_Flat(benchmark::State& state) {
-  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
-  flat::Estimator e{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
-  for (int i = 0; i < 8; ++i) e.gain[i] = 0.01 * (i + 1);
-  e.h = 0.01;
-  e.pc = std::cos(0.3);
-  e.ps = std::sin(0.3);
+  flat::Estimator e = flatEstimator();
   const flat::Gains g{0.7, 0.0, 0.7, 2.5};
   const double c = std::cos(0.3), s = std::sin(0.3);
   double x = 0.9, v = 0.15, r = 0.0;
@@ -266,14 +272,7 @@ static void ControllerStep_Library(benchmark::State& state) {
   }
 }
 static void ControllerStep_Flat(benchmark::State& state) {
-  const SampledIIEstimatord lib(EstimatorGainsd::paper(), 0.01);
-  flat::Estimator e{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) e.phi[4 * i + j] = lib.transition()(i, j);
-  for (int i = 0; i < 8; ++i) e.gain[i] = 0.01 * (i + 1);
-  e.h = 0.01;
-  e.pc = std::cos(0.3);
-  e.ps = std::sin(0.3);
+  flat::Estimator e = flatEstimator();
   const flat::Gains g{0.7, 0.0, 0.7, 2.5};
   const double c = std::cos(0.3), s = std::sin(0.3);
   double x = 0.9, v = 0.0, r = 0.0, held_c = c, held_s = s;

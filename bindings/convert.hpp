@@ -140,4 +140,38 @@ template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& tim
 }  // namespace unicycle_py
 
 
+/// The columns every log has, as read-only NumPy arrays.
+template <class Log, class Class> void bindLogColumns(Class& c) {
+  c.def_readonly("time", &Log::time)
+      .def_readonly("position", &Log::position)
+      .def_readonly("heading", &Log::heading)
+      .def_readonly("reference", &Log::reference)
+      .def_readonly("attitude_error", &Log::attitude_error)
+      .def_readonly("speed", &Log::speed)
+      .def_readonly("yaw_rate", &Log::yaw_rate)
+      .def_readonly("disturbance", &Log::disturbance)
+      .def_readonly("estimate", &Log::estimate)
+      .def_readonly("status", &Log::status)
+      .def("__len__", &Log::size);
+}
+template <class Class> void bindLogColumns(Class& c) { bindLogColumns<typename Class::type>(c); }
+
+/// Pickling of the common columns: state and restore.
+inline py::tuple logState(const SimulationLog<double>& l) {
+  return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed, l.yaw_rate,
+                        l.disturbance, l.estimate, l.status);
+}
+inline void restoreLog(SimulationLog<double>& l, const py::tuple& t) {
+  l.time = t[0].cast<Eigen::VectorXd>();
+  l.position = t[1].cast<RowsX2>();
+  l.heading = t[2].cast<Eigen::VectorXd>();
+  l.reference = t[3].cast<RowsX2>();
+  l.attitude_error = t[4].cast<Eigen::VectorXd>();
+  l.speed = t[5].cast<Eigen::VectorXd>();
+  l.yaw_rate = t[6].cast<Eigen::VectorXd>();
+  l.disturbance = t[7].cast<RowsX2>();
+  l.estimate = t[8].cast<RowsX2>();
+  l.status = t[9].cast<Eigen::VectorXi>();
+}
+
 void bindRealRobot(py::module_& m);

@@ -489,35 +489,13 @@ PYBIND11_MODULE(_core, m) {
                         return c;
                       }));
 
-  py::class_<SimulationLog<double>>(m, "SimulationLog", "Time series of a run: one row per step boundary.")
-      .def_readonly("time", &SimulationLog<double>::time)
-      .def_readonly("position", &SimulationLog<double>::position)
-      .def_readonly("heading", &SimulationLog<double>::heading)
-      .def_readonly("reference", &SimulationLog<double>::reference)
-      .def_readonly("attitude_error", &SimulationLog<double>::attitude_error)
-      .def_readonly("speed", &SimulationLog<double>::speed)
-      .def_readonly("yaw_rate", &SimulationLog<double>::yaw_rate)
-      .def_readonly("disturbance", &SimulationLog<double>::disturbance)
-      .def_readonly("estimate", &SimulationLog<double>::estimate)
-      .def_readonly("status", &SimulationLog<double>::status)
-      .def("__len__", &SimulationLog<double>::size)
-      .def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; })
-      .def(py::pickle([](const SimulationLog<double>& l) {
-                        return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed,
-                                              l.yaw_rate, l.disturbance, l.estimate, l.status);
-                      },
+  py::class_<SimulationLog<double>> simulation_log(m, "SimulationLog", "Time series of a run: one row per step boundary.");
+  bindLogColumns(simulation_log);
+  simulation_log.def("__repr__", [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; })
+      .def(py::pickle([](const SimulationLog<double>& l) { return logState(l); },
                       [](const py::tuple& t) {
                         SimulationLog<double> l;
-                        l.time = t[0].cast<Eigen::VectorXd>();
-                        l.position = t[1].cast<RowsX2>();
-                        l.heading = t[2].cast<Eigen::VectorXd>();
-                        l.reference = t[3].cast<RowsX2>();
-                        l.attitude_error = t[4].cast<Eigen::VectorXd>();
-                        l.speed = t[5].cast<Eigen::VectorXd>();
-                        l.yaw_rate = t[6].cast<Eigen::VectorXd>();
-                        l.disturbance = t[7].cast<RowsX2>();
-                        l.estimate = t[8].cast<RowsX2>();
-                        l.status = t[9].cast<Eigen::VectorXi>();
+                        restoreLog(l, t);
                         return l;
                       }));
 

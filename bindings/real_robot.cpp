@@ -336,42 +336,21 @@ void bindRealRobot(py::module_& m) {
                         return c;
                       }));
 
-  py::class_<SampledLogd>(m, "SampledLog", "One row per sample; commands are those in effect from that sample on.")
-      .def_readonly("time", &SampledLogd::time)
-      .def_readonly("position", &SampledLogd::position)
-      .def_readonly("heading", &SampledLogd::heading)
-      .def_readonly("reference", &SampledLogd::reference)
-      .def_readonly("attitude_error", &SampledLogd::attitude_error)
-      .def_readonly("speed", &SampledLogd::speed)
-      .def_readonly("yaw_rate", &SampledLogd::yaw_rate)
-      .def_readonly("requested_speed", &SampledLogd::requested_speed)
+  py::class_<SampledLogd, SimulationLog<double>> sampled_log(
+      m, "SampledLog", "One row per sample; commands are those in effect from that sample on.");
+  sampled_log.def_readonly("requested_speed", &SampledLogd::requested_speed)
       .def_readonly("requested_yaw_rate", &SampledLogd::requested_yaw_rate)
-      .def_readonly("disturbance", &SampledLogd::disturbance)
-      .def_readonly("estimate", &SampledLogd::estimate)
-      .def_readonly("status", &SampledLogd::status)
       .def_readonly("saturated", &SampledLogd::saturated)
-      .def("__len__", &SampledLogd::size)
       .def("__repr__", [](const SampledLogd& l) { return "SampledLog(rows=" + std::to_string(l.size()) + ")"; })
       .def(py::pickle([](const SampledLogd& l) {
-                        return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed, l.yaw_rate,
-                                              l.requested_speed, l.requested_yaw_rate, l.disturbance, l.estimate, l.status,
-                                              l.saturated);
+                        return py::make_tuple(logState(l), l.requested_speed, l.requested_yaw_rate, l.saturated);
                       },
                       [](const py::tuple& t) {
                         SampledLogd l;
-                        l.time = t[0].cast<Eigen::VectorXd>();
-                        l.position = t[1].cast<RowsX2>();
-                        l.heading = t[2].cast<Eigen::VectorXd>();
-                        l.reference = t[3].cast<RowsX2>();
-                        l.attitude_error = t[4].cast<Eigen::VectorXd>();
-                        l.speed = t[5].cast<Eigen::VectorXd>();
-                        l.yaw_rate = t[6].cast<Eigen::VectorXd>();
-                        l.requested_speed = t[7].cast<Eigen::VectorXd>();
-                        l.requested_yaw_rate = t[8].cast<Eigen::VectorXd>();
-                        l.disturbance = t[9].cast<RowsX2>();
-                        l.estimate = t[10].cast<RowsX2>();
-                        l.status = t[11].cast<Eigen::VectorXi>();
-                        l.saturated = t[12].cast<Eigen::VectorXi>();
+                        restoreLog(l, t[0].cast<py::tuple>());
+                        l.requested_speed = t[1].cast<Eigen::VectorXd>();
+                        l.requested_yaw_rate = t[2].cast<Eigen::VectorXd>();
+                        l.saturated = t[3].cast<Eigen::VectorXi>();
                         return l;
                       }));
 

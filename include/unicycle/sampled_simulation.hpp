@@ -7,6 +7,7 @@
 #include "unicycle/controller.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
+#include "unicycle/simulation.hpp"
 
 #include <cmath>
 #include <random>
@@ -39,40 +40,20 @@ template <class Scalar> struct SampledSimulationConfig {
   }
 };
 
-/// One row per sample. Commands are those in effect over the period that starts there.
-template <class Scalar> struct SampledLog {
-  using Column = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
-  using Planar = Eigen::Matrix<Scalar, Eigen::Dynamic, 2, Eigen::RowMajor>;
-  Column time;
-  Planar position;          ///< true X
-  Column heading;           ///< true θ
-  Planar reference;         ///< X_d
-  Column attitude_error;    ///< e_R of the controller (from the measurement)
-  Column speed;             ///< applied v
-  Column yaw_rate;          ///< applied r
+/// One row per sample: the columns of a continuous run, with the commands in effect over the
+/// period that starts there, and what the tracker requested before the limits.
+template <class Scalar> struct SampledLog : SimulationLog<Scalar> {
+  using Column = typename SimulationLog<Scalar>::Column;
   Column requested_speed;   ///< the tracker's v before the limits
   Column requested_yaw_rate;
-  Planar disturbance;       ///< true δ at the sample
-  Planar estimate;          ///< δ̂
-  Eigen::Matrix<int, Eigen::Dynamic, 1> status;
   Eigen::Matrix<int, Eigen::Dynamic, 1> saturated;
 
   void resize(Eigen::Index n) {
-    time.resize(n);
-    position.resize(n, 2);
-    heading.resize(n);
-    reference.resize(n, 2);
-    attitude_error.resize(n);
-    speed.resize(n);
-    yaw_rate.resize(n);
+    SimulationLog<Scalar>::resize(n);
     requested_speed.resize(n);
     requested_yaw_rate.resize(n);
-    disturbance.resize(n, 2);
-    estimate.resize(n, 2);
-    status.resize(n);
     saturated.resize(n);
   }
-  Eigen::Index size() const noexcept { return time.size(); }
 };
 
 template <class Scalar_> class SampledSimulation {

@@ -21,6 +21,18 @@ Window over(const SimulationLog<double>& log, double from, double to) {
   return w;
 }
 
+/// The columns the claims read, in double whatever the scalar of the run.
+template <class S> SimulationLog<double> inDouble(const SimulationLog<S>& log) {
+  SimulationLog<double> l;
+  l.time = log.time.template cast<double>();
+  l.position = log.position.template cast<double>();
+  l.reference = log.reference.template cast<double>();
+  l.attitude_error = log.attitude_error.template cast<double>();
+  l.disturbance = log.disturbance.template cast<double>();
+  l.estimate = log.estimate.template cast<double>();
+  return l;
+}
+
 template <class Scalar> class ScenarioTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ScenarioTest, Scalars);
 
@@ -30,13 +42,7 @@ TYPED_TEST_SUITE(ScenarioTest, Scalars);
 TYPED_TEST(ScenarioTest, SquareConvergesOnEverySide) {
   using S = TypeParam;
   const auto log = ClosedLoopSimulation<S>(SimulationConfig<S>::paper(120)).run(references::square<S>());
-  SimulationLog<double> l;
-  l.time = log.time.template cast<double>();
-  l.position = log.position.template cast<double>();
-  l.reference = log.reference.template cast<double>();
-  l.attitude_error = log.attitude_error.template cast<double>();
-  l.disturbance = log.disturbance.template cast<double>();
-  l.estimate = log.estimate.template cast<double>();
+  const SimulationLog<double> l = inDouble(log);
   for (int side = 0; side < 4; ++side) {
     const double start = 30.0 * side;
     const Window tail = over(l, start + 20, start + 30);
@@ -58,13 +64,7 @@ TYPED_TEST(ScenarioTest, SquareConvergesOnEverySide) {
 TYPED_TEST(ScenarioTest, ParabolaConvergesBeforeAndAfterTheReversal) {
   using S = TypeParam;
   const auto log = ClosedLoopSimulation<S>(SimulationConfig<S>::paper(100)).run(references::parabola<S>());
-  SimulationLog<double> l;
-  l.time = log.time.template cast<double>();
-  l.position = log.position.template cast<double>();
-  l.reference = log.reference.template cast<double>();
-  l.attitude_error = log.attitude_error.template cast<double>();
-  l.disturbance = log.disturbance.template cast<double>();
-  l.estimate = log.estimate.template cast<double>();
+  const SimulationLog<double> l = inDouble(log);
   for (double start : {0.0, 50.0}) {
     const Window tail = over(l, start + 40, start + 50);
     EXPECT_LT(tail.max_position, claim("parabola.settled_position_max")) << start;
