@@ -11,9 +11,10 @@ cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
 # The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer.
-cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNICYCLE_SANITIZE=ON \
+# -O1 without debug information keeps this build short; the sanitizers need neither.
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DUNICYCLE_SANITIZE=ON \
   -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
-cmake --build build/sanitize -j "$jobs"
+cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
 

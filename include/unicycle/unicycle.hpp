@@ -1,6 +1,7 @@
 // Umbrella header: the whole library.
 #pragma once
 
+#include "unicycle/baselines.hpp"
 #include "unicycle/batch.hpp"
 #include "unicycle/common.hpp"
 #include "unicycle/controller.hpp"
