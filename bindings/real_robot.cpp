@@ -136,10 +136,78 @@ void bindRealRobot(py::module_& m) {
       .def(py::pickle([](const CommandLimiterd& l) { return py::make_tuple(l.limits()); },
                       [](const py::tuple& t) { return CommandLimiterd(t[0].cast<CommandLimitsd>()); }));
 
+  py::enum_<Law>(m, "Law", "The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.")
+      .value("GEOMETRIC", Law::kGeometric)
+      .value("KANAYAMA", Law::kKanayama)
+      .value("SAMSON", Law::kSamson)
+      .value("OFFSET_POINT", Law::kOffsetPoint)
+      .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization);
+
+  py::class_<KanayamaTrackerd>(m, "KanayamaTracker", "Kanayama et al. 1990: v = v_r cos e_θ + K_x e_x, r = ω_r + v_r (K_y e_y + K_θ sin e_θ).")
+      .def(py::init([](double kx, double ky, double kt) { return KanayamaTrackerd({kx, ky, kt}); }),
+           py::arg("kx") = 1.0, py::arg("ky") = 4.0, py::arg("ktheta") = 2.0)
+      .def("compute", [](const KanayamaTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
+                         const py::handle& rv, const py::handle& ra) {
+             const auto o = t.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
+             return py::make_tuple(o.speed, o.yaw_rate, o.status);
+           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+           py::arg("reference_acceleration") = py::none(), "(v, r, status) at one instant.")
+      .def("__repr__", [](const KanayamaTrackerd& t) {
+        return "KanayamaTracker(kx=" + fmt(t.gains().kx) + ", ky=" + fmt(t.gains().ky) + ", ktheta=" + fmt(t.gains().ktheta) + ")";
+      })
+      .def(py::pickle([](const KanayamaTrackerd& t) { return py::make_tuple(t.gains().kx, t.gains().ky, t.gains().ktheta); },
+                      [](const py::tuple& t) { return KanayamaTrackerd({t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()}); }));
+
+  py::class_<SamsonTrackerd>(m, "SamsonTracker", "Samson-type law (Ramsete): v = v_r cos e_θ + k e_x, r = ω_r + k e_θ + b v_r sinc(e_θ) e_y.")
+      .def(py::init([](double b, double zeta) { return SamsonTrackerd({b, zeta}); }), py::arg("b") = 2.0, py::arg("zeta") = 0.7)
+      .def("compute", [](const SamsonTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
+                         const py::handle& rv, const py::handle& ra) {
+             const auto o = t.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
+             return py::make_tuple(o.speed, o.yaw_rate, o.status);
+           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+           py::arg("reference_acceleration") = py::none(), "(v, r, status) at one instant.")
+      .def("__repr__", [](const SamsonTrackerd& t) { return "SamsonTracker(b=" + fmt(t.gains().b) + ", zeta=" + fmt(t.gains().zeta) + ")"; })
+      .def(py::pickle([](const SamsonTrackerd& t) { return py::make_tuple(t.gains().b, t.gains().zeta); },
+                      [](const py::tuple& t) { return SamsonTrackerd({t[0].cast<double>(), t[1].cast<double>()}); }));
+
+  py::class_<OffsetPointTrackerd>(m, "OffsetPointTracker", "Input-output linearisation of the point X + b R e1.")
+      .def(py::init([](double b, double k) { return OffsetPointTrackerd({b, k}); }), py::arg("offset") = 0.2, py::arg("k") = 1.0)
+      .def("compute", [](const OffsetPointTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
+                         const py::handle& rv, const py::handle& ra) {
+             const auto o = t.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
+             return py::make_tuple(o.speed, o.yaw_rate, o.status);
+           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+           py::arg("reference_acceleration") = py::none(), "(v, r, status) at one instant.")
+      .def("__repr__", [](const OffsetPointTrackerd& t) { return "OffsetPointTracker(offset=" + fmt(t.gains().offset) + ", k=" + fmt(t.gains().k) + ")"; })
+      .def(py::pickle([](const OffsetPointTrackerd& t) { return py::make_tuple(t.gains().offset, t.gains().k); },
+                      [](const py::tuple& t) { return OffsetPointTrackerd({t[0].cast<double>(), t[1].cast<double>()}); }));
+
+  py::class_<DynamicFeedbackLinearizationd>(m, "DynamicFeedbackLinearization",
+                                            "Oriolo, De Luca, Vendittelli 2002: a compensator ξ = v makes ë + K_d ė + K_p e = 0.")
+      .def(py::init([](double kp, double kd) { return DynamicFeedbackLinearizationd({kp, kd}); }), py::arg("kp") = 1.0, py::arg("kd") = 2.0)
+      .def("compute", [](const DynamicFeedbackLinearizationd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
+                         const py::handle& rv, const py::handle& ra, double xi) {
+             const auto o = t.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra), xi);
+             return py::make_tuple(o.speed, o.yaw_rate, o.xi_rate, o.status);
+           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+           py::arg("reference_acceleration"), py::arg("xi"), "(v, r, ξ̇, status) for compensator state ξ.")
+      .def("__repr__", [](const DynamicFeedbackLinearizationd& t) {
+        return "DynamicFeedbackLinearization(kp=" + fmt(t.gains().kp) + ", kd=" + fmt(t.gains().kd) + ")";
+      })
+      .def(py::pickle([](const DynamicFeedbackLinearizationd& t) { return py::make_tuple(t.gains().kp, t.gains().kd); },
+                      [](const py::tuple& t) { return DynamicFeedbackLinearizationd({t[0].cast<double>(), t[1].cast<double>()}); }));
+
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
       .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay, double heading_tolerance) {
+                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay, double heading_tolerance,
+                       Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
+                       const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl) {
              ControllerConfigd c;
+             c.law = law;
+             c.kanayama = kanayama.gains();
+             c.samson = samson.gains();
+             c.offset_point = offset_point.gains();
+             c.dynamic_linearization = dfl.gains();
              c.tracker = tg;
              c.estimator = eg;
              c.limits = limits;
@@ -157,7 +225,11 @@ void bindRealRobot(py::module_& m) {
            py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
            py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
            py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
-           py::arg("heading_tolerance") = 1e-3)
+           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"), py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"))
+      .def_readonly("law", &ControllerConfigd::law)
       .def_readonly("tracker", &ControllerConfigd::tracker)
       .def_readonly("estimator", &ControllerConfigd::estimator)
       .def_readonly("limits", &ControllerConfigd::limits)
@@ -168,13 +240,16 @@ void bindRealRobot(py::module_& m) {
       .def_readonly("input_delay", &ControllerConfigd::input_delay)
       .def_readonly("heading_tolerance", &ControllerConfigd::heading_tolerance)
       .def("__repr__", [](const ControllerConfigd& c) {
-        return "ControllerConfig(period=" + fmt(c.period) + ", mode=" +
+        static const char* laws[] = {"GEOMETRIC", "KANAYAMA", "SAMSON", "OFFSET_POINT", "DYNAMIC_FEEDBACK_LINEARIZATION"};
+        return "ControllerConfig(law=" + std::string(laws[static_cast<int>(c.law)]) + ", period=" + fmt(c.period) + ", mode=" +
                (c.mode == HeadingMode::kForwardOnly ? "FORWARD_ONLY" : "BIDIRECTIONAL") +
                ", input_delay=" + std::to_string(c.input_delay) + ")";
       })
       .def(py::pickle([](const ControllerConfigd& c) {
                         return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance,
-                                              c.mode, c.input_delay, c.heading_tolerance);
+                                              c.mode, c.input_delay, c.heading_tolerance, c.law,
+                                              KanayamaTrackerd(c.kanayama), SamsonTrackerd(c.samson),
+                                              OffsetPointTrackerd(c.offset_point), DynamicFeedbackLinearizationd(c.dynamic_linearization));
                       },
                       [](const py::tuple& t) {
                         ControllerConfigd c;
@@ -187,6 +262,11 @@ void bindRealRobot(py::module_& m) {
                         c.mode = t[6].cast<HeadingMode>();
                         c.input_delay = t[7].cast<int>();
                         c.heading_tolerance = t[8].cast<double>();
+                        c.law = t[9].cast<Law>();
+                        c.kanayama = t[10].cast<KanayamaTrackerd>().gains();
+                        c.samson = t[11].cast<SamsonTrackerd>().gains();
+                        c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
+                        c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
                         c.validate();
                         return c;
                       }));
@@ -267,7 +347,8 @@ void bindRealRobot(py::module_& m) {
                         py::object ref = py::none();
                         if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
                         return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate), s.estimator.position,
-                                              s.estimator.heading, pipeline, s.head, s.held, s.anchored, s.stopped);
+                                              s.estimator.heading, pipeline, s.head, s.held, s.anchored, s.stopped, s.xi,
+                                              s.xi_started);
                       },
                       [](const py::tuple& t) {
                         PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -279,6 +360,8 @@ void bindRealRobot(py::module_& m) {
                         s.held = t[7].cast<SO2d>();
                         s.anchored = t[8].cast<bool>();
                         s.stopped = t[9].cast<bool>();
+                        s.xi = t[10].cast<double>();
+                        s.xi_started = t[11].cast<bool>();
                         p.controller.restore(s);
                         return p;
                       }));

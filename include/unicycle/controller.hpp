@@ -13,6 +13,7 @@
 // request would read the saturation as a disturbance and bias the estimate.
 #pragma once
 
+#include "unicycle/baselines.hpp"
 #include "unicycle/common.hpp"
 #include "unicycle/estimator.hpp"
 #include "unicycle/limits.hpp"
@@ -24,8 +25,25 @@
 
 namespace unicycle {
 
+/// The tracking law the Controller runs. kGeometric is the paper's; the others are the classic
+/// baselines of baselines.hpp, run with the same estimator (for its estimates, which they do not
+/// use), limits, delay line and fault handling, so that a comparison changes the law alone.
+enum class Law : int {
+  kGeometric = 0,
+  kKanayama = 1,
+  kSamson = 2,
+  kOffsetPoint = 3,
+  kDynamicFeedbackLinearization = 4,
+};
+
 template <class Scalar> struct ControllerConfig {
   static constexpr int kMaxInputDelay = 16;
+
+  Law law = Law::kGeometric;
+  typename KanayamaTracker<Scalar>::Gains kanayama;
+  typename SamsonTracker<Scalar>::Gains samson;
+  typename OffsetPointTracker<Scalar>::Gains offset_point;
+  typename DynamicFeedbackLinearization<Scalar>::Gains dynamic_linearization;
 
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
@@ -49,6 +67,14 @@ template <class Scalar> struct ControllerConfig {
     tracker.validate();
     estimator.validate();
     limits.validate();
+    switch (law) {
+      case Law::kGeometric: break;
+      case Law::kKanayama: KanayamaTracker<Scalar>{kanayama}; break;
+      case Law::kSamson: SamsonTracker<Scalar>{samson}; break;
+      case Law::kOffsetPoint: OffsetPointTracker<Scalar>{offset_point}; break;
+      case Law::kDynamicFeedbackLinearization: DynamicFeedbackLinearization<Scalar>{dynamic_linearization}; break;
+      default: detail::fail("law", "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization");
+    }
     detail::requireFinite("period", period);
     if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
       detail::fail("period", "must be in [0.001, 0.1] s (1000 Hz to 10 Hz), got " + detail::toText(period));
@@ -81,6 +107,10 @@ template <class Scalar_> class Controller {
   explicit Controller(const Config& config)
       : config_((config.validate(), config)),
         tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(), config.mode),
+        kanayama_(config.kanayama),
+        samson_(config.samson),
+        offset_point_(config.offset_point),
+        dynamic_linearization_(config.dynamic_linearization),
         estimator_(config.estimator, config.period),
         limiter_(config.limits) {
     reset(Vector::Zero(), SO2<Scalar>());
@@ -103,9 +133,11 @@ template <class Scalar_> class Controller {
     SO2<Scalar> held;
     bool anchored = true;
     bool stopped = false;
+    Scalar xi = 0;  ///< the dynamic linearisation's compensator state
+    bool xi_started = false;
   };
   Snapshot snapshot() const noexcept {
-    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_};
+    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_, xi_, xi_started_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -115,12 +147,15 @@ template <class Scalar_> class Controller {
       detail::requireFinite("pipeline", c.yaw_rate);
     }
     detail::requireFinite("held", s.held.matrix());
+    detail::requireFinite("xi", s.xi);
     estimator_.restore(s.estimator);  // validates before anything changes
     pipeline_ = s.pipeline;
     head_ = s.head;
     held_ = s.held;
     anchored_ = s.anchored;
     stopped_ = s.stopped;
+    xi_ = s.xi;
+    xi_started_ = s.xi_started;
   }
 
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
@@ -139,6 +174,8 @@ template <class Scalar_> class Controller {
     held_ = heading;
     anchored_ = true;
     stopped_ = false;
+    xi_ = 0;
+    xi_started_ = false;
   }
 
   /// One period with the reference state at this instant.
@@ -169,11 +206,21 @@ template <class Scalar_> class Controller {
     stopped_ = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
                (position - reference.position).squaredNorm() <= tolerance * tolerance;
     if (stopped_ && !was_stopped) held_ = heading;  // freeze the heading the robot stopped with
-    out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
-                                   out.disturbance_rate_estimate, held_, stopped_);
-    if (out.tracker.status == Status::kOk) held_ = out.tracker.desired_heading;
-    out.status = out.tracker.status;
-    out.requested = {out.tracker.speed, out.tracker.yaw_rate};
+    if (config_.law == Law::kGeometric) {
+      out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
+                                     out.disturbance_rate_estimate, held_, stopped_);
+      if (out.tracker.status == Status::kOk) held_ = out.tracker.desired_heading;
+      out.status = out.tracker.status;
+      out.requested = {out.tracker.speed, out.tracker.yaw_rate};
+    } else {
+      const BaselineOutput<Scalar> b = baseline(position, heading, reference);
+      out.tracker.speed = b.speed;
+      out.tracker.yaw_rate = b.yaw_rate;
+      out.tracker.desired_heading = heading;
+      out.tracker.status = b.status;
+      out.status = b.status;  // the baselines run as published, without the stop behaviour
+      out.requested = {b.speed, b.yaw_rate};
+    }
 
     // 4. Limits, the rates against the last command sent.
     const LimitedCommand<Scalar> limited = limiter_.apply(out.requested, lastSent(), config_.period);
@@ -191,6 +238,29 @@ template <class Scalar_> class Controller {
   }
 
  private:
+  /// The baseline law's command; the dynamic linearisation's compensator ξ is the speed it
+  /// commands, advanced over the period by its ξ̇ (ξ starts at the reference's speed).
+  BaselineOutput<Scalar> baseline(const Vector& position, const SO2<Scalar>& heading,
+                                  const ReferenceState<Scalar>& reference) noexcept {
+    switch (config_.law) {
+      case Law::kKanayama: return kanayama_.compute(position, heading, reference);
+      case Law::kSamson: return samson_.compute(position, heading, reference);
+      case Law::kOffsetPoint: return offset_point_.compute(position, heading, reference);
+      case Law::kDynamicFeedbackLinearization: {
+        if (!xi_started_) {
+          xi_ = reference.velocity.norm();
+          xi_started_ = true;
+        }
+        const auto d = dynamic_linearization_.compute(position, heading, reference, xi_);
+        BaselineOutput<Scalar> b{d.speed, d.yaw_rate, d.status};
+        if (d.status != Status::kNonFiniteInput) xi_ += config_.period * d.xi_rate;
+        return b;
+      }
+      case Law::kGeometric: break;
+    }
+    return {};
+  }
+
   /// A rejected measurement: zero command, the estimator untouched; the next accepted
   /// measurement re-anchors it, since the robot's motion since the last one is not known.
   Output fault(Status status) noexcept {
@@ -225,6 +295,12 @@ template <class Scalar_> class Controller {
 
   Config config_;
   GeometricTracker<Scalar> tracker_;
+  KanayamaTracker<Scalar> kanayama_;
+  SamsonTracker<Scalar> samson_;
+  OffsetPointTracker<Scalar> offset_point_;
+  DynamicFeedbackLinearization<Scalar> dynamic_linearization_;
+  Scalar xi_ = 0;
+  bool xi_started_ = false;
   SampledIIEstimator<Scalar> estimator_;
   CommandLimiter<Scalar> limiter_;
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};

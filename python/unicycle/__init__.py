@@ -6,6 +6,11 @@ drives the identical code that C++ robot stacks include.
 """
 
 from ._core import (
+    Law,
+    KanayamaTracker,
+    SamsonTracker,
+    OffsetPointTracker,
+    DynamicFeedbackLinearization,
     batch_simulate,
     Command,
     CommandLimits,
@@ -50,6 +55,11 @@ from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
 
 __all__ = [
+    "Law",
+    "KanayamaTracker",
+    "SamsonTracker",
+    "OffsetPointTracker",
+    "DynamicFeedbackLinearization",
     "batch_simulate",
     "Command",
     "CommandLimits",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'LimitedCommand', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class Status:
     """
     Outcome of a per-step call.
@@ -932,13 +932,133 @@ class CommandLimiter:
     @property
     def limits(self) -> CommandLimits:
         ...
+class Law:
+    """
+    The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.
+    
+    Members:
+    
+      GEOMETRIC
+    
+      KANAYAMA
+    
+      SAMSON
+    
+      OFFSET_POINT
+    
+      DYNAMIC_FEEDBACK_LINEARIZATION
+    """
+    DYNAMIC_FEEDBACK_LINEARIZATION: typing.ClassVar[Law]
+    GEOMETRIC: typing.ClassVar[Law]
+    KANAYAMA: typing.ClassVar[Law]
+    OFFSET_POINT: typing.ClassVar[Law]
+    SAMSON: typing.ClassVar[Law]
+    __members__: typing.ClassVar[dict[str, Law]]
+    @typing.overload
+    def __eq__(self, other: Law) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Law) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class KanayamaTracker:
+    """
+    Kanayama et al. 1990: v = v_r cos e_θ + K_x e_x, r = ω_r + v_r (K_y e_y + K_θ sin e_θ).
+    """
+    def __getstate__(self) -> tuple[float, float, float]:
+        ...
+    def __init__(self, kx: typing.SupportsFloat | typing.SupportsIndex = 1.0, ky: typing.SupportsFloat | typing.SupportsIndex = 4.0, ktheta: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+        """
+        (v, r, status) at one instant.
+        """
+class SamsonTracker:
+    """
+    Samson-type law (Ramsete): v = v_r cos e_θ + k e_x, r = ω_r + k e_θ + b v_r sinc(e_θ) e_y.
+    """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, b: typing.SupportsFloat | typing.SupportsIndex = 2.0, zeta: typing.SupportsFloat | typing.SupportsIndex = 0.7) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+        """
+        (v, r, status) at one instant.
+        """
+class OffsetPointTracker:
+    """
+    Input-output linearisation of the point X + b R e1.
+    """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, offset: typing.SupportsFloat | typing.SupportsIndex = 0.2, k: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+        """
+        (v, r, status) at one instant.
+        """
+class DynamicFeedbackLinearization:
+    """
+    Oriolo, De Luca, Vendittelli 2002: a compensator ξ = v makes ë + K_d ė + K_p e = 0.
+    """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, kp: typing.SupportsFloat | typing.SupportsIndex = 1.0, kd: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any, xi: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float, Status]:
+        """
+        (v, r, ξ̇, status) for compensator state ξ.
+        """
 class ControllerConfig:
     """
     Gains, limits and period of the sampled-data Controller.
     """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ...) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -952,6 +1072,9 @@ class ControllerConfig:
         ...
     @property
     def input_delay(self) -> int:
+        ...
+    @property
+    def law(self) -> Law:
         ...
     @property
     def limits(self) -> CommandLimits:
@@ -1016,7 +1139,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...

@@ -166,7 +166,8 @@ def test_every_class_pickles():
     classes = [n for n in dir(core) if isinstance(getattr(core, n), type) and not issubclass(getattr(core, n), int)
                and not hasattr(getattr(core, n), "__members__")]
     covered = set(instances) | {"SO2", "TrackerGains", "EstimatorGains", "Disturbance", "Pose", "PiecewisePolynomial",
-                                "Circle", "SimulationConfig", "GeometricTracker"}
+                                "Circle", "SimulationConfig", "GeometricTracker", "KanayamaTracker", "SamsonTracker",
+                                "OffsetPointTracker", "DynamicFeedbackLinearization"}  # pickled in test_baselines
     assert set(classes) <= covered, set(classes) - covered
     for name, obj in instances.items():
         copy = pickle.loads(pickle.dumps(obj))
