@@ -44,6 +44,22 @@ template <class Scalar> struct ReferencePosture {
   }
 };
 
+/// The posture error in the robot frame: e = Rᵀ (X_d − X) and exp(e_θ) = Rᵀ R_d.
+template <class Scalar> struct PostureError {
+  ReferencePosture<Scalar> reference;
+  Vector2<Scalar> e;
+  SO2<Scalar> e_theta;
+
+  static PostureError of(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
+                         const ReferenceState<Scalar>& ref, Scalar minimum_speed) noexcept {
+    PostureError p;
+    p.reference = ReferencePosture<Scalar>::from(ref, heading, minimum_speed);
+    p.e = heading.inverse() * (ref.position - position);
+    p.e_theta = heading.inverse() * p.reference.heading;
+    return p;
+  }
+};
+
 namespace detail {
 template <class Scalar>
 bool finiteInputs(const Vector2<Scalar>& x, const SO2<Scalar>& h, const ReferenceState<Scalar>& r) noexcept {
@@ -79,9 +95,8 @@ template <class Scalar_> class KanayamaTracker {
   /// V = (e_x² + e_y²)/2 + (1 − cos e_θ)/K_y, the paper's Lyapunov function.
   Scalar lyapunov(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
                   const ReferenceState<Scalar>& reference) const noexcept {
-    const auto p = ReferencePosture<Scalar>::from(reference, heading, minimum_speed_);
-    const Vector2<Scalar> e = heading.inverse() * (reference.position - position);
-    return e.squaredNorm() / 2 + (1 - (heading.inverse() * p.heading).cos()) / gains_.ky;
+    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    return p.e.squaredNorm() / 2 + (1 - p.e_theta.cos()) / gains_.ky;
   }
 
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
@@ -91,12 +106,11 @@ template <class Scalar_> class KanayamaTracker {
       out.status = Status::kNonFiniteInput;
       return out;
     }
-    const auto p = ReferencePosture<Scalar>::from(reference, heading, minimum_speed_);
-    if (!p.defined) out.status = Status::kDegenerateReference;
-    const Vector2<Scalar> e = heading.inverse() * (reference.position - position);  // (e_x, e_y)
-    const SO2<Scalar> e_theta = heading.inverse() * p.heading;                      // exp(e_θ)
-    out.speed = p.speed * e_theta.cos() + gains_.kx * e.x();
-    out.yaw_rate = p.yaw_rate + p.speed * (gains_.ky * e.y() + gains_.ktheta * e_theta.sin());
+    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    const ReferencePosture<Scalar>& r = p.reference;
+    if (!r.defined) out.status = Status::kDegenerateReference;
+    out.speed = r.speed * p.e_theta.cos() + gains_.kx * p.e.x();
+    out.yaw_rate = r.yaw_rate + r.speed * (gains_.ky * p.e.y() + gains_.ktheta * p.e_theta.sin());
     return out;
   }
 
@@ -130,10 +144,9 @@ template <class Scalar_> class SamsonTracker {
   /// V = (b/2)(e_x² + e_y²) + e_θ²/2.
   Scalar lyapunov(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
                   const ReferenceState<Scalar>& reference) const noexcept {
-    const auto p = ReferencePosture<Scalar>::from(reference, heading, minimum_speed_);
-    const Vector2<Scalar> e = heading.inverse() * (reference.position - position);
-    const Scalar et = p.heading.minus(heading);
-    return gains_.b / 2 * e.squaredNorm() + et * et / 2;
+    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    const Scalar et = p.e_theta.log();
+    return gains_.b / 2 * p.e.squaredNorm() + et * et / 2;
   }
 
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
@@ -143,14 +156,14 @@ template <class Scalar_> class SamsonTracker {
       out.status = Status::kNonFiniteInput;
       return out;
     }
-    const auto p = ReferencePosture<Scalar>::from(reference, heading, minimum_speed_);
-    if (!p.defined) out.status = Status::kDegenerateReference;
-    const Vector2<Scalar> e = heading.inverse() * (reference.position - position);
-    const Scalar et = p.heading.minus(heading);  // e_θ in (−π, π]
-    const Scalar k = 2 * gains_.zeta * std::sqrt(p.yaw_rate * p.yaw_rate + gains_.b * p.speed * p.speed);
+    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    const ReferencePosture<Scalar>& r = p.reference;
+    if (!r.defined) out.status = Status::kDegenerateReference;
+    const Scalar et = p.e_theta.log();  // e_θ in (−π, π]
+    const Scalar k = 2 * gains_.zeta * std::sqrt(r.yaw_rate * r.yaw_rate + gains_.b * r.speed * r.speed);
     const Scalar sinc = std::abs(et) < Scalar(1e-4) ? Scalar(1) - et * et / 6 : std::sin(et) / et;
-    out.speed = p.speed * std::cos(et) + k * e.x();
-    out.yaw_rate = p.yaw_rate + k * et + gains_.b * p.speed * sinc * e.y();
+    out.speed = r.speed * p.e_theta.cos() + k * p.e.x();
+    out.yaw_rate = r.yaw_rate + k * et + gains_.b * r.speed * sinc * p.e.y();
     return out;
   }
 

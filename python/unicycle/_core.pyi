@@ -1000,7 +1000,7 @@ class KanayamaTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
         """
         (v, r, status) at one instant.
         """
@@ -1016,7 +1016,7 @@ class SamsonTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
         """
         (v, r, status) at one instant.
         """
@@ -1032,7 +1032,7 @@ class OffsetPointTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple[float, float, Status]:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
         """
         (v, r, status) at one instant.
         """
