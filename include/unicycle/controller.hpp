@@ -164,7 +164,7 @@ template <class Scalar_> class Controller {
              const Vector& disturbance_prior = Vector::Zero(), const Vector& rate_prior = Vector::Zero()) {
     detail::requireFinite("position", position);
     detail::requireFinite("heading", heading.matrix());
-    if (!(std::abs(heading.normError()) <= config_.heading_tolerance))
+    if (!headingIsRotation(heading))
       detail::fail("heading", "must be a rotation: |‖(cos, sin)‖ − 1| = " +
                                   detail::toText(std::abs(heading.normError())) + " exceeds " +
                                   detail::toText(config_.heading_tolerance));

@@ -206,10 +206,7 @@ def main(argv: Optional[List[str]] = None) -> int:
             reproduce(args.scenario, args.out, args.step)
         else:
             run_config_file(args.config, args.out)
-    except ConfigError as e:
-        print(f"unicycle: error: {e}", file=sys.stderr)
-        return 2
-    except ValueError as e:
+    except ValueError as e:  # ConfigError included
         print(f"unicycle: error: {e}", file=sys.stderr)
         return 2
     return 0

@@ -7,7 +7,7 @@ printed in the paper, and the slip δ = |v| diag(0.1, 0.1) R e2.
 from __future__ import annotations
 
 import dataclasses
-from typing import Callable, Dict, List, Tuple
+from typing import Callable, Dict, Tuple
 
 import numpy as np
 
@@ -78,6 +78,3 @@ paper_parabola = Scenario(
 
 SCENARIOS: Dict[str, Scenario] = {s.name: s for s in (paper_square, paper_parabola)}
 
-
-def names() -> List[str]:
-    return list(SCENARIOS)
