@@ -55,12 +55,18 @@ enum class DisturbanceKind : int {
   kConstant = 1,
   /// δ = |v| diag(δx, δy) R e2: sideways slip proportional to speed (the paper's Section 4).
   kSpeedProportionalSlip = 2,
+  /// δ(t) = exp(ω t) δ0: a drift of constant magnitude whose direction turns at ω (a current
+  /// or a wind that veers). Not constant, so the estimator (exact for δ̈ = 0) lags it: with
+  /// isotropic gains the estimate error settles at ω² |δ0| / √((γ2 − ω²)² + ω² γ1²).
+  kRotatingDrift = 3,
 };
 
 template <class Scalar> struct Disturbance {
   DisturbanceKind kind = DisturbanceKind::kNone;
-  /// δ for kConstant, (δx, δy) for kSpeedProportionalSlip.
+  /// δ for kConstant, (δx, δy) for kSpeedProportionalSlip, δ0 for kRotatingDrift.
   Vector2<Scalar> parameters = Vector2<Scalar>::Zero();
+  /// ω of kRotatingDrift [rad/s]; 0 for the other kinds.
+  Scalar rate = 0;
 
   static Disturbance none() noexcept { return {}; }
   static Disturbance constant(const Vector2<Scalar>& delta) {
@@ -72,27 +78,38 @@ template <class Scalar> struct Disturbance {
     detail::requireFinite("delta_y", delta_y);
     return {DisturbanceKind::kSpeedProportionalSlip, Vector2<Scalar>(delta_x, delta_y)};
   }
+  static Disturbance rotatingDrift(const Vector2<Scalar>& delta0, Scalar rate) {
+    detail::requireFinite("delta0", delta0);
+    detail::requireFinite("rate", rate);
+    return {DisturbanceKind::kRotatingDrift, delta0, rate};
+  }
   /// δx = δy = 0.1, the paper's simulations.
   static Disturbance paper() { return speedProportionalSlip(Scalar(0.1), Scalar(0.1)); }
 
-  /// δ at forward speed v and heading R.
-  Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading) const noexcept {
+  /// δ at forward speed v, heading R and time t.
+  Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading, Scalar time = 0) const noexcept {
     switch (kind) {
       case DisturbanceKind::kConstant: return parameters;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(heading.left());
+      case DisturbanceKind::kRotatingDrift: return SO2<Scalar>(rate * time) * parameters;
       case DisturbanceKind::kNone: break;
     }
     return Vector2<Scalar>::Zero();
   }
 
-  /// ∫ δ dt over a period with constant (v, r), from heading R at its start.
-  Vector2<Scalar> integral(Scalar speed, const ArcIntegral<Scalar>& arc,
-                           Scalar duration) const noexcept {
+  /// ∫ δ dt over a period [t, t + duration] with constant (v, r), from heading R at its start.
+  Vector2<Scalar> integral(Scalar speed, const ArcIntegral<Scalar>& arc, Scalar duration,
+                           Scalar time = 0) const noexcept {
     switch (kind) {
       case DisturbanceKind::kConstant: return parameters * duration;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(arc.left);
+      case DisturbanceKind::kRotatingDrift: {
+        // ∫ exp(ω s) δ0 ds: the arc integral of the drift's own rotation.
+        const ArcIntegral<Scalar> turn = arcIntegral(SO2<Scalar>(rate * time), rate, duration);
+        return parameters.x() * turn.forward + parameters.y() * turn.left;
+      }
       case DisturbanceKind::kNone: break;
     }
     return Vector2<Scalar>::Zero();
@@ -116,19 +133,20 @@ template <class Scalar_> class Unicycle {
 
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
 
-  /// Ẋ = v R e1 + δ(v, R).
-  Vector velocity(const State& state, Scalar speed) const noexcept {
-    return speed * state.heading.forward() + disturbance_(speed, state.heading);
+  /// Ẋ = v R e1 + δ(v, R, t).
+  Vector velocity(const State& state, Scalar speed, Scalar time = 0) const noexcept {
+    return speed * state.heading.forward() + disturbance_(speed, state.heading, time);
   }
 
   /// One classical RK4 step for a command (v, r) held over h. The heading is advanced on the
   /// group; the position by RK4 (exact to O(h⁵) per step for the smooth disturbance models).
-  State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h) const noexcept {
+  /// `time` is t at the start of the step (it matters for kRotatingDrift only).
+  State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Scalar time = 0) const noexcept {
     const SO2<Scalar> mid = state.heading.plus(yaw_rate * h / 2);
     const SO2<Scalar> end = state.heading.plus(yaw_rate * h);
-    const Vector k1 = velocity(state, speed);
-    const Vector k2 = velocity({state.position, mid}, speed);  // X does not enter Ẋ
-    const Vector k4 = velocity({state.position, end}, speed);
+    const Vector k1 = velocity(state, speed, time);
+    const Vector k2 = velocity({state.position, mid}, speed, time + h / 2);  // X does not enter Ẋ
+    const Vector k4 = velocity({state.position, end}, speed, time + h);
     State next;
     next.position = state.position + h / 6 * (k1 + 4 * k2 + k4);
     next.heading = end;
@@ -136,10 +154,10 @@ template <class Scalar_> class Unicycle {
   }
 
   /// The exact step for a command (v, r) held over h: the arc plus the integrated disturbance.
-  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h) const noexcept {
+  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Scalar time = 0) const noexcept {
     const ArcIntegral<Scalar> arc = arcIntegral(state.heading, yaw_rate, h);
     State next;
-    next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h);
+    next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h, time);
     next.heading = state.heading.plus(yaw_rate * h);
     return next;
   }

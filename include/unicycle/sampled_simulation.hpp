@@ -28,6 +28,7 @@ template <class Scalar> struct SampledSimulationConfig {
   void validate() const {
     controller.validate();
     detail::requireFinite("disturbance.parameters", disturbance.parameters);
+    detail::requireFinite("disturbance.rate", disturbance.rate);
     detail::requireFinite("initial_pose.position", initial_pose.position);
     detail::requireFinite("initial_pose.heading", initial_pose.heading.matrix());
     detail::requireFinite("disturbance_prior", disturbance_prior);
@@ -106,8 +107,8 @@ template <class Scalar_> class SampledSimulation {
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
       const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
       const Command<Scalar> applied = controller.appliedCommand();
-      observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading)});
-      pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h);
+      observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading, t)});
+      pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h, t);
     }
   }
 

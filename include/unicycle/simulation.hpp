@@ -53,6 +53,7 @@ template <class Scalar> struct SimulationConfig {
     estimator.validate();
     detail::requirePositive("minimum_speed", minimum_speed);
     detail::requireFinite("disturbance.parameters", disturbance.parameters);
+    detail::requireFinite("disturbance.rate", disturbance.rate);
     detail::requireFinite("initial_pose.position", initial_pose.position);
     detail::requireFinite("initial_pose.heading", initial_pose.heading.matrix());
     detail::requireFinite("disturbance_prior", disturbance_prior);
@@ -147,7 +148,7 @@ template <class Scalar_> class ClosedLoopSimulation {
     e.command = tracker_.compute(s.position, s.heading, ref, e.estimate,
                                  estimator_.disturbanceRate(s.eta, s.position));
     const Vector commanded = e.command.speed * s.heading.forward();  // v R e1
-    e.disturbance = plant_.disturbance()(e.command.speed, s.heading);
+    e.disturbance = plant_.disturbance()(e.command.speed, s.heading, t);
     e.velocity = commanded + e.disturbance;
     e.eta_rate = estimator_.derivative(s.eta, s.position, commanded);
     return e;

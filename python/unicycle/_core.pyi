@@ -165,9 +165,12 @@ class DisturbanceKind:
       CONSTANT
     
       SPEED_PROPORTIONAL_SLIP
+    
+      ROTATING_DRIFT
     """
     CONSTANT: typing.ClassVar[DisturbanceKind]
     NONE: typing.ClassVar[DisturbanceKind]
+    ROTATING_DRIFT: typing.ClassVar[DisturbanceKind]
     SPEED_PROPORTIONAL_SLIP: typing.ClassVar[DisturbanceKind]
     __members__: typing.ClassVar[dict[str, DisturbanceKind]]
     @typing.overload
@@ -551,7 +554,7 @@ class GeometricTracker:
         ...
 class Disturbance:
     """
-    Translational disturbance models: none, constant, speed-proportional slip.
+    Translational disturbance models: none, constant, speed-proportional slip, rotating drift.
     """
     @staticmethod
     def constant(delta: typing.Any) -> Disturbance:
@@ -565,13 +568,18 @@ class Disturbance:
         δx = δy = 0.1.
         """
     @staticmethod
+    def rotating_drift(delta0: typing.Any, rate: typing.SupportsFloat | typing.SupportsIndex) -> Disturbance:
+        """
+        δ(t) = exp(ω t) δ0: a drift whose direction turns at ω = rate [rad/s].
+        """
+    @staticmethod
     def speed_proportional_slip(delta_x: typing.SupportsFloat | typing.SupportsIndex, delta_y: typing.SupportsFloat | typing.SupportsIndex) -> Disturbance:
         """
         δ = |v| diag(δx, δy) R e2.
         """
-    def __call__(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def __call__(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.float64]:
         ...
-    def __getstate__(self) -> tuple[DisturbanceKind, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+    def __getstate__(self) -> tuple[DisturbanceKind, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
         ...
     def __init__(self) -> None:
         ...
@@ -584,6 +592,9 @@ class Disturbance:
         ...
     @property
     def parameters(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def rate(self) -> float:
         ...
 class Pose:
     """
@@ -615,11 +626,11 @@ class Unicycle:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def exact_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> Pose:
+    def exact_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Pose:
         ...
-    def rk4_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> Pose:
+    def rk4_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Pose:
         ...
-    def velocity(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    def velocity(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
     def disturbance(self) -> Disturbance:

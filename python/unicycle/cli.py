@@ -60,7 +60,7 @@ _SCHEMA = {
     "reference": {"type", "A", "B", "start", "velocity", "duration", "center", "radius",
                   "angular_rate", "phase", "times", "positions", "velocities", "accelerations"},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
-    "disturbance": {"type", "delta", "delta_x", "delta_y"},
+    "disturbance": {"type", "delta", "delta_x", "delta_y", "rate"},
     "initial": {"position", "heading", "heading_deg", "disturbance_prior"},
 }
 _REFERENCE_KEYS = {
@@ -148,8 +148,12 @@ def build_config(data: Dict[str, Any]):
         disturbance = _wrap("disturbance", "delta_x/delta_y", _core.Disturbance.speed_proportional_slip,
                             float(_get(dist, "delta_x", "disturbance", required=True)),
                             float(_get(dist, "delta_y", "disturbance", required=True)))
+    elif dkind == "drift":
+        disturbance = _wrap("disturbance", "delta/rate", _core.Disturbance.rotating_drift,
+                            np.asarray(_get(dist, "delta", "disturbance", required=True), float),
+                            float(_get(dist, "rate", "disturbance", required=True)))
     else:
-        raise ConfigError(f"disturbance.type must be one of none, constant, slip, got '{dkind}'")
+        raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got '{dkind}'")
 
     init = data.get("initial", {})
     if "heading" in init and "heading_deg" in init:

@@ -167,6 +167,31 @@ TYPED_TEST(EstimatorTest, SampledUpdateRejectsNonFiniteMeasurementAndKeepsState)
 }
 
 // η̇ as eq. (6): compared with the estimate dynamics it implies, d/dt δ̂ = δ̂' + Γ1 (δ − δ̂).
+// The estimator is exact for δ̈ = 0 (eq. 7). A drift turning at ω has δ̈ = −ω² δ, and with
+// isotropic gains z1 = δ − δ̂ obeys z̈1 + γ1 ż1 + γ2 z1 = δ̈, so in closed loop, whatever the
+// tracker does, |z1| settles at ω² |δ0| / √((γ2 − ω²)² + ω² γ1²).
+TYPED_TEST(EstimatorTest, RotatingDriftLeavesThePredictedLag) {
+  using S = TypeParam;
+  for (double omega : {0.02, 0.1, 0.3}) {
+    SimulationConfig<S> config;
+    config.disturbance = Disturbance<S>::rotatingDrift(Vector2<S>(S(0.03), S(-0.04)), S(omega));
+    config.duration = 160;
+    config.step = S(0.02);
+    const auto log = ClosedLoopSimulation<S>(config).run(references::circle<S>(Vector2<S>::Zero(), S(1), S(0.2)));
+    const double g1 = 0.5, g2 = 0.0625, w2 = omega * omega;
+    const double expected = w2 * 0.05 / std::sqrt((g2 - w2) * (g2 - w2) + w2 * g1 * g1);
+    double lo = 1e9, hi = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      if (log.time(k) < 120) continue;
+      const double z = double((log.disturbance.row(k) - log.estimate.row(k)).norm());
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+    EXPECT_NEAR(lo, expected, pick<S>(1e-3, 1e-2) * expected) << omega;
+    EXPECT_NEAR(hi, expected, pick<S>(1e-3, 1e-2) * expected) << omega;
+  }
+}
+
 TEST(EstimatorDerivative, ImpliesTheLinearErrorDynamics) {
   Random rng(13);
   for (int i = 0; i < randomCases(); ++i) {

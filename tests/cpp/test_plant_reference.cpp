@@ -13,17 +13,19 @@ TYPED_TEST(PlantTest, ExactStepIsTheLimitOfRk4) {
   Random rng(31);
   const Disturbance<S> models[] = {Disturbance<S>::none(),
                                    Disturbance<S>::constant(Vector2<S>(S(0.1), S(-0.2))),
-                                   Disturbance<S>::paper()};
+                                   Disturbance<S>::paper(),
+                                   Disturbance<S>::rotatingDrift(Vector2<S>(S(0.2), S(-0.1)), S(0.3)),
+                                   Disturbance<S>::rotatingDrift(Vector2<S>(S(-0.1), S(0.3)), S(-4e-3))};
   for (const auto& d : models) {
     const Unicycle<S> plant(d);
     for (double r : {0.0, 1e-7, -3e-4, 9.9e-3, 1.01e-2, 0.5, -2.0}) {
       Pose<S> p;
       p.position = rng.vector(-1, 1).cast<S>();
       p.heading = SO2<S>(S(rng.uniform(-3, 3)));
-      const S v = S(rng.uniform(-1, 1)), h = S(0.1);
-      const Pose<S> exact = plant.exactStep(p, v, S(r), h);
+      const S v = S(rng.uniform(-1, 1)), h = S(0.1), t0 = S(rng.uniform(0, 3));
+      const Pose<S> exact = plant.exactStep(p, v, S(r), h, t0);
       Pose<S> fine = p;
-      for (int k = 0; k < 100; ++k) fine = plant.rk4Step(fine, v, S(r), h / 100);
+      for (int k = 0; k < 100; ++k) fine = plant.rk4Step(fine, v, S(r), h / 100, t0 + S(k) * h / 100);
       // Bound: the 100 rounded additions of the fine reference, 4 ulps of |X| each.
       EXPECT_LT((exact.position - fine.position).norm(), 400 * std::numeric_limits<S>::epsilon()) << r;
       EXPECT_TRUE(exact.heading.isApprox(fine.heading, Tol<S>::value));
@@ -39,6 +41,22 @@ TYPED_TEST(PlantTest, PaperSlipIsSidewaysAndProportionalToSpeed) {
   const Vector2<S> expected = S(2) * Vector2<S>(S(0.1) * -std::sin(S(0.8)), S(0.3) * std::cos(S(0.8)));
   EXPECT_LE((slip - expected).cwiseAbs().maxCoeff(), Tol<S>::value);
   EXPECT_EQ(d(S(0), heading), Vector2<S>::Zero());
+}
+
+TYPED_TEST(PlantTest, RotatingDriftKeepsItsMagnitudeAndTurnsAtItsRate) {
+  using S = TypeParam;
+  const Vector2<S> d0(S(0.03), S(0.04));
+  const auto d = Disturbance<S>::rotatingDrift(d0, S(0.05));
+  const SO2<S> heading(S(1.1));
+  for (double t : {0.0, 1.0, 31.4159, 200.0}) {
+    const Vector2<S> delta = d(S(0.7), heading, S(t));
+    EXPECT_NEAR(delta.norm(), S(0.05), Tol<S>::value) << t;
+    // The angle from δ0 is ω t (mod 2π), whatever the robot does.
+    const S turned = std::atan2(d0.x() * delta.y() - d0.y() * delta.x(), d0.dot(delta));
+    EXPECT_NEAR(turned, std::remainder(S(0.05 * t), S(2 * M_PI)), pick<S>(1e-12, 2e-5)) << t;
+    EXPECT_EQ(delta, d(S(-3), SO2<S>(S(-2)), S(t)));
+  }
+  EXPECT_THROW(Disturbance<S>::rotatingDrift(d0, std::numeric_limits<S>::quiet_NaN()), std::invalid_argument);
 }
 
 TEST(References, SquareMatchesTableOne) {

@@ -50,7 +50,8 @@ def test_rejected_reset_keeps_estimator_state():
 
 @pytest.mark.parametrize("obj", [
     uc.SO2(0.3), uc.TrackerGains(np.array([[1.0, 0.2], [0.2, 0.8]]), 3.0), uc.EstimatorGains(0.4, 0.05),
-    uc.Disturbance.paper(), uc.Disturbance.constant([0.1, 0.2]), uc.Pose([1.0, 2.0], 0.5),
+    uc.Disturbance.paper(), uc.Disturbance.constant([0.1, 0.2]), uc.Disturbance.rotating_drift([0.1, 0.2], -0.05),
+    uc.Pose([1.0, 2.0], 0.5),
     uc.square(), uc.parabola(), uc.circle([1.0, 0.0], 2.0, 0.1, 0.3), uc.GeometricTracker(),
     uc.SimulationConfig.paper(120.0),
 ])
@@ -119,6 +120,36 @@ def test_sampled_estimator_zero_steady_state_while_turning():
         assert est.update(pose.position, pose.heading, out.speed, out.yaw_rate) == uc.Status.OK
     assert abs(out.yaw_rate) > 0.3
     assert np.linalg.norm(est.disturbance() - delta) < 1e-9
+
+
+def test_rotating_drift_exact_step_matches_scipy():
+    """δ(t) = exp(ωt) δ0 integrated by SciPy from an independent formula, against the exact step."""
+    from scipy.integrate import solve_ivp
+
+    d0, omega, v, r, t0, h = np.array([0.2, -0.1]), 0.3, 0.8, -1.3, 2.5, 0.7
+    plant = uc.Unicycle(uc.Disturbance.rotating_drift(d0, omega))
+    pose = uc.Pose([0.3, -0.4], 0.9)
+
+    def rhs(t, y):
+        c, s = np.cos(omega * t), np.sin(omega * t)
+        drift = np.array([c * d0[0] - s * d0[1], s * d0[0] + c * d0[1]])
+        return [v * np.cos(y[2]) + drift[0], v * np.sin(y[2]) + drift[1], r]
+
+    sol = solve_ivp(rhs, (t0, t0 + h), [0.3, -0.4, 0.9], method="DOP853", rtol=1e-13, atol=1e-14)
+    step = plant.exact_step(pose, v, r, h, t0)
+    np.testing.assert_allclose(step.position, sol.y[:2, -1], atol=1e-12)
+    assert abs(step.heading.log() - sol.y[2, -1]) < 1e-12
+
+
+def test_sampled_estimator_lags_a_rotating_drift_as_predicted():
+    """z1 obeys z̈1 + γ1 ż1 + γ2 z1 = δ̈ = −ω² δ: |z1| → ω²|δ0| / √((γ2 − ω²)² + ω²γ1²)."""
+    omega, d0 = 0.1, np.array([0.03, 0.04])
+    cfg = uc.SampledSimulationConfig(uc.ControllerConfig(period=0.01), uc.Disturbance.rotating_drift(d0, omega),
+                                     [1.0, 0.0], np.pi / 2, duration=150.0)
+    log = uc.SampledSimulation(cfg).run(uc.circle([0.0, 0.0], 1.0, 0.2))
+    z = np.linalg.norm(np.asarray(log.disturbance) - np.asarray(log.estimate), axis=1)[np.asarray(log.time) > 110]
+    expected = omega**2 * 0.05 / np.hypot(0.0625 - omega**2, omega * 0.5)
+    np.testing.assert_allclose([z.min(), z.max()], expected, rtol=5e-3)
 
 
 def test_stubs_list_every_name_of_the_module():
