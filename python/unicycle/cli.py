@@ -1,5 +1,5 @@
-"""Command line: ``unicycle reproduce square|parabola|all --out DIR`` and
-``unicycle simulate CONFIG.toml``."""
+"""Command line: ``unicycle reproduce square|parabola|all --out DIR``,
+``unicycle simulate CONFIG.toml`` and ``unicycle compare``."""
 
 from __future__ import annotations
 
@@ -96,16 +96,18 @@ def _wrap(section: str, key: str, fn, *args):
         raise ConfigError(f"{name}: {e}") from None
 
 
-def build_config(data: Dict[str, Any]):
-    """Turns a parsed scenario file into (SimulationConfig, reference)."""
-    _check_keys(data, "", _SCHEMA[""])
-    for section in ("reference", "gains", "disturbance", "initial"):
-        if section in data:
+def check_sections(data: Dict[str, Any], schema: Dict[str, set]) -> None:
+    """Unknown keys at the top level or in a table, and tables that are not tables, are errors."""
+    _check_keys(data, "", schema[""])
+    for section in schema:
+        if section and section in data:
             if not isinstance(data[section], dict):
                 raise ConfigError(f"'{section}' must be a table [{section}]")
-            _check_keys(data[section], section, _SCHEMA[section])
+            _check_keys(data[section], section, schema[section])
 
-    ref = _get(data, "reference", "", required=True)
+
+def build_reference(ref: Dict[str, Any]):
+    """The [reference] table as a reference trajectory."""
     kind = _get(ref, "type", "reference", required=True)
     if kind not in _REFERENCE_KEYS:
         raise ConfigError(f"reference.type must be one of {', '.join(_REFERENCE_KEYS)}, got '{kind}'")
@@ -116,66 +118,87 @@ def build_config(data: Dict[str, Any]):
         if key not in required | optional:
             raise ConfigError(f"reference.{key} does not apply to reference.type = '{kind}'")
     if kind == "square":
-        reference = _wrap("reference", "A", _core.square, ref.get("A", 0.15))
-    elif kind == "parabola":
-        reference = _wrap("reference", "A/B", _core.parabola, ref.get("A", 0.05), ref.get("B", 0.001))
-    elif kind == "line":
-        reference = _wrap("reference", "start/velocity", _core.line, np.asarray(ref["start"], float),
-                          np.asarray(ref["velocity"], float), float(ref.get("duration", 1.0)))
-    elif kind == "circle":
-        reference = _wrap("reference", "circle", _core.circle, np.asarray(ref["center"], float),
-                          ref["radius"], ref["angular_rate"], ref.get("phase", 0.0))
-    else:
-        arrays = {k: (np.asarray(ref[k], float) if k in ref else None)
-                  for k in ("times", "positions", "velocities", "accelerations")}
-        reference = _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],
-                          arrays["velocities"], arrays["accelerations"])
+        return _wrap("reference", "A", _core.square, ref.get("A", 0.15))
+    if kind == "parabola":
+        return _wrap("reference", "A/B", _core.parabola, ref.get("A", 0.05), ref.get("B", 0.001))
+    if kind == "line":
+        return _wrap("reference", "start/velocity", _core.line, np.asarray(ref["start"], float),
+                     np.asarray(ref["velocity"], float), float(ref.get("duration", 1.0)))
+    if kind == "circle":
+        return _wrap("reference", "circle", _core.circle, np.asarray(ref["center"], float),
+                     ref["radius"], ref["angular_rate"], ref.get("phase", 0.0))
+    arrays = {k: (np.asarray(ref[k], float) if k in ref else None)
+              for k in ("times", "positions", "velocities", "accelerations")}
+    return _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],
+                 arrays["velocities"], arrays["accelerations"])
 
-    gains = data.get("gains", {})
+
+def build_gains(gains: Dict[str, Any]):
+    """The [gains] table as (TrackerGains, EstimatorGains), the paper's where a key is missing."""
     tracker = _wrap("gains", "kp/kr", _core.TrackerGains, np.asarray(gains.get("kp", 0.7), float),
                     float(gains.get("kr", 2.5)))
     estimator = _wrap("gains", "gamma1/gamma2", _core.EstimatorGains,
                       np.asarray(gains.get("gamma1", 0.5), float), np.asarray(gains.get("gamma2", 0.0625), float))
+    return tracker, estimator
 
-    dist = data.get("disturbance", {"type": "none"})
+
+def build_disturbance(dist: Dict[str, Any]):
+    """The [disturbance] table as a Disturbance."""
     dkind = _get(dist, "type", "disturbance", required=True)
     if dkind == "none":
-        disturbance = _core.Disturbance.none()
-    elif dkind == "constant":
-        disturbance = _wrap("disturbance", "delta", _core.Disturbance.constant,
-                            np.asarray(_get(dist, "delta", "disturbance", required=True), float))
-    elif dkind == "slip":
-        disturbance = _wrap("disturbance", "delta_x/delta_y", _core.Disturbance.speed_proportional_slip,
-                            float(_get(dist, "delta_x", "disturbance", required=True)),
-                            float(_get(dist, "delta_y", "disturbance", required=True)))
-    elif dkind == "drift":
-        disturbance = _wrap("disturbance", "delta/rate", _core.Disturbance.rotating_drift,
-                            np.asarray(_get(dist, "delta", "disturbance", required=True), float),
-                            float(_get(dist, "rate", "disturbance", required=True)))
-    else:
-        raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got '{dkind}'")
+        return _core.Disturbance.none()
+    if dkind == "constant":
+        return _wrap("disturbance", "delta", _core.Disturbance.constant,
+                     np.asarray(_get(dist, "delta", "disturbance", required=True), float))
+    if dkind == "slip":
+        return _wrap("disturbance", "delta_x/delta_y", _core.Disturbance.speed_proportional_slip,
+                     float(_get(dist, "delta_x", "disturbance", required=True)),
+                     float(_get(dist, "delta_y", "disturbance", required=True)))
+    if dkind == "drift":
+        return _wrap("disturbance", "delta/rate", _core.Disturbance.rotating_drift,
+                     np.asarray(_get(dist, "delta", "disturbance", required=True), float),
+                     float(_get(dist, "rate", "disturbance", required=True)))
+    raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got '{dkind}'")
 
-    init = data.get("initial", {})
+
+def build_initial(init: Dict[str, Any]):
+    """The [initial] table as (position, heading [rad], disturbance prior or None)."""
     if "heading" in init and "heading_deg" in init:
         raise ConfigError("initial.heading and initial.heading_deg exclude each other")
     heading = float(init["heading"]) if "heading" in init else math.radians(float(init.get("heading_deg", 0.0)))
+    position = np.asarray(init.get("position", [0.0, 0.0]), float)
+    if position.shape != (2,) or not np.all(np.isfinite(position)):
+        raise ConfigError(f"initial.position must be two finite numbers, got {init.get('position')}")
+    if not math.isfinite(heading):
+        raise ConfigError("initial.heading must be finite")
     prior = init.get("disturbance_prior")
+    return position, heading, None if prior is None else np.asarray(prior, float)
+
+
+def build_config(data: Dict[str, Any]):
+    """Turns a parsed scenario file into (SimulationConfig, reference)."""
+    check_sections(data, _SCHEMA)
+    reference = build_reference(_get(data, "reference", "", required=True))
+    tracker, estimator = build_gains(data.get("gains", {}))
+    disturbance = build_disturbance(data.get("disturbance", {"type": "none"}))
+    position, heading, prior = build_initial(data.get("initial", {}))
     duration = _get(data, "duration", "", required=True)
     config = _wrap("", "duration/step/initial", _core.SimulationConfig, tracker, estimator, disturbance,
-                   np.asarray(init.get("position", [0.0, 0.0]), float), heading,
-                   None if prior is None else np.asarray(prior, float), None, 0.0, float(duration),
-                   float(data.get("step", 0.01)))
+                   position, heading, prior, None, 0.0, float(duration), float(data.get("step", 0.01)))
     return config, reference
 
 
-def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
+def load_toml(path: Path) -> Dict[str, Any]:
     try:
-        data = tomllib.loads(Path(path).read_text())
+        return tomllib.loads(Path(path).read_text())
     except FileNotFoundError:
         raise ConfigError(f"no such scenario file: {path}") from None
     except tomllib.TOMLDecodeError as e:
         raise ConfigError(f"{path}: not valid TOML: {e}") from None
-    config, reference = build_config(data)
+
+
+def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
+    config, reference = build_config(load_toml(path))
     result = simulate(config, reference)
     error = np.linalg.norm(result.error, axis=1)
     print(f"{path}: {len(result.t)} rows, t = {result.t[0]:g} … {result.t[-1]:g} s")
@@ -194,6 +217,48 @@ def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
     return result
 
 
+def compare(args) -> None:
+    from . import compare as cmp
+
+    names = args.scenario or ([] if args.scenario_file else list(cmp.SUITE))
+    for n in names:
+        if n not in cmp.SUITE:
+            raise ConfigError(f"--scenario: unknown '{n}'; choose from {', '.join(cmp.SUITE)}")
+    cases = [cmp.SUITE[n] for n in dict.fromkeys(names)]
+    cases += [cmp.case_from_file(Path(f)) for f in args.scenario_file or []]
+    if len({c.name for c in cases}) != len(cases):
+        raise ConfigError("two scenarios have the same name (a scenario file is named by its stem)")
+    runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads)
+    plot_conditions = [] if args.no_plots else [c for c in args.plot_conditions.split(",") if c]
+    for c in plot_conditions:
+        if c not in cmp.CONDITIONS:
+            raise ConfigError(f"--plot-conditions: unknown '{c}'; choose from {', '.join(cmp.CONDITIONS)}")
+    paths = cmp.write_report(runs, cases, args.out, plot_conditions)
+    for cond in dict.fromkeys(r.condition for r in runs):
+        print("\n".join(cmp.summary_table(runs, cond)))
+        print("rows won: " + ", ".join(f"{k} {v}" for k, v in cmp.wins(runs, cond).items()) + "\n")
+    if not args.no_roa:
+        roa_names = args.roa if args.roa else [n for n in ("circle", "figure_eight") if n in names] + \
+            [c.name for c in cases if c.name not in cmp.SUITE]
+        by_name = {c.name: c for c in cases}
+        for n in roa_names:
+            if n not in by_name:
+                raise ConfigError(f"--roa: '{n}' is not among the scenarios run ({', '.join(by_name)})")
+        roa_conditions = [c for c in args.roa_conditions.split(",") if c]
+        for c in roa_conditions:
+            if c not in cmp.CONDITIONS:
+                raise ConfigError(f"--roa-conditions: unknown '{c}'; choose from {', '.join(cmp.CONDITIONS)}")
+        sweeps = [s for n in roa_names for c in roa_conditions
+                  for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads)]
+        if sweeps:
+            paths.update(cmp.write_roa(sweeps, args.out, plot=not args.no_plots))
+            print((args.out / "roa.md").read_text())
+    figures = sum(1 for k in paths if "figure" in k)
+    print(f"{len(runs)} runs; written: {paths['markdown']}, {paths['csv']}"
+          + (f", {paths['roa_markdown']}, {paths['roa_csv']}" if "roa_markdown" in paths else "")
+          + f" and {figures} figures in {args.out / 'figures'}")
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="unicycle", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -204,10 +269,34 @@ def main(argv: Optional[List[str]] = None) -> int:
     simp = sub.add_parser("simulate", help="a scenario from a TOML file")
     simp.add_argument("config", type=Path)
     simp.add_argument("--out", type=Path, default=None, help="write CSV, NPZ and figures here")
+    cmpp = sub.add_parser("compare", help="the paper's law against the classic trackers on a scenario suite",
+                          description="Runs every (scenario, disturbance, condition, controller) and writes "
+                                      "comparison.md, comparison.csv, figures, and region-of-attraction maps.")
+    cmpp.add_argument("--scenario", action="append", help="a scenario of the suite (repeatable; default: all)")
+    cmpp.add_argument("--scenario-file", action="append", type=Path,
+                      help="a scenario of one's own, as for 'simulate' plus settle_after (repeatable)")
+    cmpp.add_argument("--disturbance", action="append", help="none, slip, constant or drift (repeatable; default: all)")
+    cmpp.add_argument("--condition", action="append",
+                      help="ideal, limited, noisy, delayed or real (repeatable; default: all)")
+    cmpp.add_argument("--controller", action="append",
+                      help="geometric, geometric_forward, kanayama, samson, offset_point or dfl (repeatable; default: all)")
+    cmpp.add_argument("--out", type=Path, default=Path("comparison"), help="output folder (default: comparison)")
+    cmpp.add_argument("--plot-conditions", default="ideal,real", help="conditions to plot (default: ideal,real)")
+    cmpp.add_argument("--no-plots", action="store_true", help="tables and CSVs only")
+    cmpp.add_argument("--roa", action="append",
+                      help="scenario for the region of attraction (repeatable; default: circle, figure_eight "
+                           "and every scenario file)")
+    cmpp.add_argument("--roa-conditions", default="ideal,real", help="conditions of the sweeps (default: ideal,real)")
+    cmpp.add_argument("--no-roa", action="store_true", help="skip the region-of-attraction sweeps")
+    cmpp.add_argument("--threads", type=int, default=0, help="threads (default 0: every core)")
     args = parser.parse_args(argv)
     try:
         if args.command == "reproduce":
             reproduce(args.scenario, args.out, args.step)
+        elif args.command == "compare":
+            if args.threads < 0:
+                raise ConfigError(f"--threads must be ≥ 0 (0: every core), got {args.threads}")
+            compare(args)
         else:
             run_config_file(args.config, args.out)
     except ValueError as e:  # ConfigError included
