@@ -217,42 +217,49 @@ def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
     return result
 
 
+def _conditions_option(option: str, text: str, known) -> List[str]:
+    chosen = [c for c in text.split(",") if c]
+    for c in chosen:
+        if c not in known:
+            raise ConfigError(f"{option}: unknown '{c}'; choose from {', '.join(known)}")
+    return chosen
+
+
 def compare(args) -> None:
     from . import compare as cmp
 
+    # Every option is checked before the first run.
     names = args.scenario or ([] if args.scenario_file else list(cmp.SUITE))
     for n in names:
         if n not in cmp.SUITE:
             raise ConfigError(f"--scenario: unknown '{n}'; choose from {', '.join(cmp.SUITE)}")
     cases = [cmp.SUITE[n] for n in dict.fromkeys(names)]
     cases += [cmp.case_from_file(Path(f)) for f in args.scenario_file or []]
-    if len({c.name for c in cases}) != len(cases):
+    by_name = {c.name: c for c in cases}
+    if len(by_name) != len(cases):
         raise ConfigError("two scenarios have the same name (a scenario file is named by its stem)")
+    plot_conditions = _conditions_option("--plot-conditions", args.plot_conditions, cmp.CONDITIONS)
+    roa_conditions = _conditions_option("--roa-conditions", args.roa_conditions, cmp.CONDITIONS)
+    roa_names = args.roa if args.roa else [n for n in ("circle", "figure_eight") if n in names] + \
+        [c.name for c in cases if c.name not in cmp.SUITE]
+    for n in roa_names:
+        if n not in by_name:
+            raise ConfigError(f"--roa: '{n}' is not among the scenarios run ({', '.join(by_name)})")
+    if args.no_plots:
+        plot_conditions = []
+    if args.no_roa:
+        roa_names = []
+
     runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads)
-    plot_conditions = [] if args.no_plots else [c for c in args.plot_conditions.split(",") if c]
-    for c in plot_conditions:
-        if c not in cmp.CONDITIONS:
-            raise ConfigError(f"--plot-conditions: unknown '{c}'; choose from {', '.join(cmp.CONDITIONS)}")
     paths = cmp.write_report(runs, cases, args.out, plot_conditions)
     for cond in dict.fromkeys(r.condition for r in runs):
         print("\n".join(cmp.summary_table(runs, cond)))
         print("rows won: " + ", ".join(f"{k} {v}" for k, v in cmp.wins(runs, cond).items()) + "\n")
-    if not args.no_roa:
-        roa_names = args.roa if args.roa else [n for n in ("circle", "figure_eight") if n in names] + \
-            [c.name for c in cases if c.name not in cmp.SUITE]
-        by_name = {c.name: c for c in cases}
-        for n in roa_names:
-            if n not in by_name:
-                raise ConfigError(f"--roa: '{n}' is not among the scenarios run ({', '.join(by_name)})")
-        roa_conditions = [c for c in args.roa_conditions.split(",") if c]
-        for c in roa_conditions:
-            if c not in cmp.CONDITIONS:
-                raise ConfigError(f"--roa-conditions: unknown '{c}'; choose from {', '.join(cmp.CONDITIONS)}")
-        sweeps = [s for n in roa_names for c in roa_conditions
-                  for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads)]
-        if sweeps:
-            paths.update(cmp.write_roa(sweeps, args.out, plot=not args.no_plots))
-            print((args.out / "roa.md").read_text())
+    sweeps = [s for n in roa_names for c in roa_conditions
+              for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads)]
+    if sweeps:
+        paths.update(cmp.write_roa(sweeps, args.out, plot=not args.no_plots))
+        print((args.out / "roa.md").read_text())
     figures = sum(1 for k in paths if "figure" in k)
     print(f"{len(runs)} runs; written: {paths['markdown']}, {paths['csv']}"
           + (f", {paths['roa_markdown']}, {paths['roa_csv']}" if "roa_markdown" in paths else "")
