@@ -28,12 +28,13 @@ enum class HeadingMode : int {
   kBidirectional = 0,
   /// Never v < 0; θ̃ = 0 the only stable heading equilibrium (θ̃ = π repels):
   ///   v = max(0, uᵀ R e1),
-  ///   r = r_d − (2 k_r / 5) · e_R              when tr(R̃) ≥ 0 (|θ̃| ≤ π/2),
-  ///   r = r_d − (2 k_r / 5) · sign(e_R)        otherwise (sign(0) = +1: turn left when exactly
+  ///   r = r_d − (k_r / 5) · e_R                when tr(R̃) ≥ 0 (|θ̃| ≤ π/2),
+  ///   r = r_d − (k_r / 5) · sign(e_R)          otherwise (sign(0) = +1: turn left when exactly
   ///                                             reversed).
-  /// With exact estimates θ̃' = −(2k_r/5) sin θ̃ inside the quarter turns, the paper's own local
-  /// rate at θ̃ = 0 (its gain (k_r/2)·tr/(1+tr²) is k_r/5 at tr = 2, and ė_R = cos θ̃ · θ̃').
-  /// Outside, the robot turns in place at the constant rate 2k_r/5 (v = 0) and reaches
+  /// With exact estimates θ̃' = −(k_r/5) sin θ̃ inside the quarter turns: the paper's law's own
+  /// local rate at θ̃ = 0 (its gain (k_r/2)·tr/(1+tr²) is k_r/5 at tr = 2), so the two modes
+  /// agree to first order near alignment and differ only where the paper's law would reverse.
+  /// Outside, the robot turns in place at the constant rate k_r/5 (v = 0) and reaches
   /// |θ̃| = π/2 in finite time. V = 1 − cos θ̃ then decreases, θ̃ → 0, Ψ → 0 and the
   /// translational loop converges as in the paper's cascade argument.
   kForwardOnly = 1,
@@ -170,10 +171,10 @@ template <class Scalar_> class GeometricTracker {
   }
 
   /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
-  /// forward-only law's (2k_r/5) e_R (quarter turns) and (2k_r/5) sign(e_R) (beyond).
+  /// forward-only law's (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond).
   Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
     if (mode_ == HeadingMode::kForwardOnly) {
-      const Scalar gain = Scalar(2) * gains_.kr / Scalar(5);
+      const Scalar gain = gains_.kr / Scalar(5);
       if (trace >= Scalar(0)) return gain * attitude_error;
       return attitude_error >= Scalar(0) ? gain : -gain;
     }

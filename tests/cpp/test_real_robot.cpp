@@ -342,13 +342,33 @@ TEST(ForwardOnly, HeadingErrorDecaysLikeMinusSine) {
   for (double tt : {-3.0, -2.0, -1.0, -0.1, 0.1, 1.0, 1.5, 2.0, 3.0, M_PI}) {
     const auto out = tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     const double rate = out.yaw_rate - out.desired_yaw_rate;  // θ̃' with exact estimates
-    const double gain = 2 * 2.5 / 5;
+    const double gain = 2.5 / 5;
     if (std::cos(tt) >= 0) {
       EXPECT_NEAR(rate, -gain * std::sin(tt), 1e-12) << tt;
     } else {
       EXPECT_NEAR(rate, std::sin(tt) > 0 || tt == M_PI ? -gain : gain, 1e-12) << tt;
     }
     EXPECT_GE(out.speed, 0.0);
+  }
+}
+
+// Near alignment the forward-only law is the paper's law: the same r to first order in θ̃, so
+// that choosing the mode changes what happens beyond a quarter turn and nothing else.
+TEST(ForwardOnly, AgreesWithThePapersLawNearAlignment) {
+  const GeometricTrackerd forward(TrackerGainsd::paper(), 1e-8, HeadingMode::kForwardOnly);
+  const GeometricTrackerd paper(TrackerGainsd::paper(), 1e-8, HeadingMode::kBidirectional);
+  ReferenceState<double> ref;
+  ref.velocity = Eigen::Vector2d(0.3, 0.1);
+  ref.acceleration = Eigen::Vector2d(-0.02, 0.05);
+  const double psi = std::atan2(0.1, 0.3);
+  for (double tt : {-1e-3, -1e-4, 1e-5, 1e-3}) {
+    const auto f = forward.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(),
+                                   Eigen::Vector2d::Zero());
+    const auto p = paper.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(),
+                                 Eigen::Vector2d::Zero());
+    const double feedback = p.yaw_rate - p.desired_yaw_rate;
+    EXPECT_NEAR(f.yaw_rate - f.desired_yaw_rate, feedback, 1e-5 * std::abs(feedback)) << tt;
+    EXPECT_EQ(f.speed, p.speed) << tt;
   }
 }
 
