@@ -307,6 +307,8 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
 # --- Output ---------------------------------------------------------------------------------
 
 def _fmt(value: float) -> str:
+    if value == math.inf:
+        return "never"
     if not math.isfinite(value):
         return str(value)
     if value == 0:
@@ -332,37 +334,45 @@ def read_csv(path: Path) -> List[Run]:
                     {k: float(v) for k, v in row.items()}) for row in csv.DictReader(f)]
 
 
-def summary_table(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> List[str]:
-    """Markdown: one row per (scenario, disturbance), one column per controller, the best in bold."""
-    scale = {k: s for k, _, s in METRICS}[metric]
-    label = {k: l for k, l, _ in METRICS}[metric]
-    lnames = list(dict.fromkeys(r.controller for r in runs))
+def shown_value(run: Run, metric: str) -> float:
+    """The value the tables show: scaled to the table's unit; a settling time is infinite
+    ("never") when the run ends outside the band."""
+    if metric == "settling_time" and run.metrics["final_position_error"] > SETTLE_BAND:
+        return math.inf
+    return run.metrics[metric] * {k: s for k, _, s in METRICS}[metric]
+
+
+def _rows(runs: Sequence[Run], condition: str, metric: str) -> Dict[Tuple[str, str], Dict[str, float]]:
     rows: Dict[Tuple[str, str], Dict[str, float]] = {}
     for r in runs:
         if r.condition == condition:
-            rows.setdefault((r.scenario, r.disturbance), {})[r.controller] = r.metrics[metric] * scale
+            rows.setdefault((r.scenario, r.disturbance), {})[r.controller] = shown_value(r, metric)
+    return rows
+
+
+def summary_table(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> List[str]:
+    """Markdown: one row per (scenario, disturbance), one column per controller, the best in bold."""
+    label = {k: l for k, l, _ in METRICS}[metric]
+    lnames = list(dict.fromkeys(r.controller for r in runs))
     lines = [f"| scenario | disturbance | {' | '.join(lnames)} |",
              "|---|---|" + "---:|" * len(lnames)]
-    for (scen, dist), values in rows.items():
+    for (scen, dist), values in _rows(runs, condition, metric).items():
         best = min(values.values())
-        cells = [(f"**{_fmt(values[n])}**" if values[n] == best else _fmt(values[n])) if n in values else ""
-                 for n in lnames]
+        cells = [(f"**{_fmt(values[n])}**" if values[n] == best and best < math.inf else _fmt(values[n]))
+                 if n in values else "" for n in lnames]
         lines.append(f"| {scen} | {dist} | {' | '.join(cells)} |")
     return [f"{label}, condition `{condition}` (best in bold):", "", *lines]
 
 
 def wins(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> Dict[str, int]:
-    """How many (scenario, disturbance) rows each controller has the smallest value of `metric` in."""
-    rows: Dict[Tuple[str, str], List[Run]] = {}
-    for r in runs:
-        if r.condition == condition:
-            rows.setdefault((r.scenario, r.disturbance), []).append(r)
+    """How many (scenario, disturbance) rows each controller has the smallest value of `metric`
+    in (ties count for each; a row where no run settles counts for none)."""
     count = {r.controller: 0 for r in runs}
-    for group in rows.values():
-        best = min(g.metrics[metric] for g in group)
-        for g in group:
-            if g.metrics[metric] == best:
-                count[g.controller] += 1
+    for values in _rows(runs, condition, metric).values():
+        best = min(values.values())
+        for name, value in values.items():
+            if value == best and best < math.inf:
+                count[name] += 1
     return count
 
 
@@ -409,8 +419,9 @@ def plot_case(case: Case, disturbance: str, condition: str, controllers: Sequenc
         if not reference_drawn:
             a1.plot(r.X_d[:, 0], r.X_d[:, 1], "k--", lw=1.2, label="reference")
             reference_drawn = True
-        a1.plot(r.X[:, 0], r.X[:, 1], lw=1, label=name)
-        a2.semilogy(r.t, np.maximum(np.linalg.norm(r.error, axis=1), 1e-7), lw=1, label=name)
+        style = "--" if name == "geometric_forward" else "-"  # it often overlays the paper's law
+        a1.plot(r.X[:, 0], r.X[:, 1], style, lw=1, label=name)
+        a2.semilogy(r.t, np.maximum(np.linalg.norm(r.error, axis=1), 1e-7), style, lw=1, label=name)
     a1.plot(*case.initial_position, "ko", ms=4)
     a1.set_aspect("equal", adjustable="datalim")
     a1.set_xlabel("x [m]")
@@ -472,15 +483,7 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
     lines = ["# Region of attraction", "",
              f"Starts offset from the reference's initial posture by a heading and a sideways distance, "
              f"no disturbance. Converged: final ‖X − X_d‖ within {ROA_BAND * 100:g} cm of the law's own "
-             f"final error from a start on the reference.", "",
-             "| scenario | condition | controller | starts | converged [%] | settling median [s] | "
-             "settling 95% [s] | settling max [s] | nominal final err [mm] | worst final err [m] |",
-             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
-    for s in sweeps:
-        lines.append(f"| {s.scenario} | {s.condition} | {s.controller} | {s.converged.size} | "
-                     f"{100 * s.share:.1f} | {_fmt(s.settling_percentile(50))} | {_fmt(s.settling_percentile(95))} | "
-                     f"{_fmt(s.settling_percentile(100))} | {_fmt(1e3 * s.nominal_error)} | "
-                     f"{_fmt(float(s.final_error.max()))} |")
+             f"final error from a start on the reference.", "", *roa_table(sweeps)]
     md = out / "roa.md"
     md.write_text("\n".join(lines) + "\n")
     paths = {"roa_csv": csv_path, "roa_markdown": md}
@@ -552,3 +555,57 @@ def case_from_file(path: Path) -> Case:
     gains = build_gains(data["gains"]) if "gains" in data else None
     return Case(Path(path).stem, str(data.get("title", Path(path).stem)), lambda: build_reference(reference_table),
                 duration, (float(position[0]), float(position[1])), heading, settle, disturbances, gains)
+
+
+# --- The report's generated blocks ----------------------------------------------------------
+
+#: The blocks of docs/comparison.md written from a fresh run: (name, condition, metric).
+REPORT_TABLES: Tuple[Tuple[str, str, str], ...] = (
+    *((f"rms:{c}", c, "rms_position_error") for c in CONDITIONS),
+    ("settle:ideal", "ideal", "settling_time"),
+    ("yaw:real", "real", "max_abs_yaw_rate"),
+    ("saturated:real", "real", "saturated_fraction"),
+)
+#: The report's region-of-attraction sweeps: (scenario, condition).
+REPORT_ROA: Tuple[Tuple[str, str], ...] = (("circle", "ideal"), ("circle", "real"),
+                                           ("figure_eight", "ideal"), ("figure_eight", "real"))
+
+
+def roa_table(sweeps: Sequence[RoaSweep]) -> List[str]:
+    lines = ["| scenario | condition | controller | starts | converged [%] | settling median [s] | "
+             "settling 95% [s] | settling max [s] | nominal final err [mm] | worst final err [mm] |",
+             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for s in sweeps:
+        lines.append(f"| {s.scenario} | {s.condition} | {s.controller} | {s.converged.size} | "
+                     f"{100 * s.share:.1f} | {_fmt(s.settling_percentile(50))} | {_fmt(s.settling_percentile(95))} | "
+                     f"{_fmt(s.settling_percentile(100))} | {_fmt(1e3 * s.nominal_error)} | "
+                     f"{_fmt(1e3 * float(s.final_error.max()))} |")
+    return lines
+
+
+def report_blocks(runs: Sequence[Run], sweeps: Sequence[RoaSweep]) -> Dict[str, str]:
+    """The generated blocks of the report, by name."""
+    blocks = {}
+    for name, condition, metric in REPORT_TABLES:
+        lines = summary_table(runs, condition, metric)
+        lines += ["", "Rows won: " + ", ".join(f"`{k}` {v}" for k, v in wins(runs, condition, metric).items()) + "."]
+        blocks[name] = "\n".join(lines)
+    blocks["roa"] = "\n".join(roa_table(sweeps))
+    return blocks
+
+
+def report_sweeps(threads: int = 0) -> List[RoaSweep]:
+    return [s for scen, cond in REPORT_ROA for s in region_of_attraction(SUITE[scen], cond, threads=threads)]
+
+
+def fill_report(text: str, blocks: Dict[str, str]) -> str:
+    """Replaces every <!-- BEGIN name --> … <!-- END name --> of `text` by its block."""
+    import re
+
+    def one(match):
+        name = match.group(1)
+        if name not in blocks:
+            raise ValueError(f"report block '{name}' is not generated; known: {', '.join(blocks)}")
+        return f"<!-- BEGIN {name} -->\n{blocks[name]}\n<!-- END {name} -->"
+
+    return re.sub(r"<!-- BEGIN (\S+) -->\n.*?<!-- END \1 -->", one, text, flags=re.S)
