@@ -1,0 +1,227 @@
+"""docs/comparison.md against a fresh run: its generated tables hold the numbers the command
+prints, and each claim of its prose holds."""
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import unicycle as uc
+from unicycle import compare as cmp
+
+REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
+BASELINES = ("kanayama", "samson", "offset_point", "dfl")
+SMOOTH = ("circle", "figure_eight", "heading_+179", "heading_-179")
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return cmp.run_suite(list(cmp.SUITE.values()))
+
+
+@pytest.fixture(scope="module")
+def R(runs):
+    return {(r.scenario, r.disturbance, r.condition, r.controller): r.metrics for r in runs}
+
+
+@pytest.fixture(scope="module")
+def sweeps():
+    return {(s.scenario, s.condition, s.controller): s for s in cmp.report_sweeps()}
+
+
+def rms(R, s, d, c, law):
+    return R[(s, d, c, law)]["rms_position_error"]
+
+
+def best_baseline(R, s, d, c, metric="rms_position_error"):
+    return min(R[(s, d, c, b)][metric] for b in BASELINES)
+
+
+def printed(x: float, text: str) -> bool:
+    """x, printed with the digits of `text`, reads `text` (3 significant digits, as the tables)."""
+    return cmp._fmt(x) == text
+
+
+def _tokens(block: str):
+    return re.findall(r"\*\*[^*|]+\*\*|[^|\s][^|]*?(?=\s*\||\s*$)", block, flags=re.M)
+
+
+def _number(token: str):
+    try:
+        return float(token.strip("*`., "))
+    except ValueError:
+        return None
+
+
+def test_generated_tables_hold_the_numbers_of_a_fresh_run(runs, sweeps):
+    fresh = cmp.report_blocks(runs, list(sweeps.values()))
+    text = REPORT.read_text()
+    found = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", text, flags=re.S)
+    assert {name for name, _ in found} == set(fresh)
+    for name, block in found:
+        if block == fresh[name]:
+            continue
+        # Otherwise every cell must agree to the printed precision (a last-digit rounding flip).
+        mine, theirs = block.splitlines(), fresh[name].splitlines()
+        assert len(mine) == len(theirs), name
+        for a, b in zip(mine, theirs):
+            ta, tb = _tokens(a), _tokens(b)
+            assert len(ta) == len(tb), (name, a, b)
+            for x, y in zip(ta, tb):
+                if x == y:
+                    continue
+                nx, ny = _number(x), _number(y)
+                assert nx is not None and ny is not None, (name, x, y)
+                digits = re.sub(r"[^0-9.e+-]", "", x.strip("*"))
+                unit = 10 ** (math.floor(math.log10(abs(nx))) - 2) if nx else 1e-12
+                assert abs(nx - ny) <= unit * 1.01 or "e" in digits and abs(nx - ny) <= abs(nx) * 0.01, (name, x, y)
+
+
+def test_every_figure_of_the_report_exists():
+    for path in re.findall(r"\]\((figures/comparison/[^)]+)\)", REPORT.read_text()):
+        png = REPORT.parent / path
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+
+
+def test_constant_drift_claims(R):
+    rows = [(s, c) for s in cmp.SUITE for c in cmp.CONDITIONS]
+    assert len(rows) == 40
+    for s, c in rows:
+        assert rms(R, s, "constant", c, "geometric") < best_baseline(R, s, "constant", c), (s, c)
+    ratios = [best_baseline(R, s, "constant", c) / rms(R, s, "constant", c, "geometric")
+              for s in SMOOTH for c in cmp.CONDITIONS]
+    assert f"{min(ratios):.1f}" == "21.8" and f"{max(ratios):.0f}" == "261"
+    assert printed(1e3 * rms(R, "circle", "constant", "ideal", "geometric"), "0.29")
+    assert printed(1e3 * rms(R, "circle", "constant", "ideal", "kanayama"), "52.5")
+
+
+def test_slowly_varying_drift_claims(R):
+    won = sum(rms(R, s, "drift", c, "geometric") < best_baseline(R, s, "drift", c)
+              for s in cmp.SUITE for c in cmp.CONDITIONS)
+    assert won == 36
+    assert min(best_baseline(R, s, "drift", c) / rms(R, s, "drift", c, "geometric")
+               for s in SMOOTH for c in cmp.CONDITIONS) >= 10
+    w, g1, g2, d0 = 0.05, 0.5, 0.0625, 0.03
+    predicted = w * w * d0 / math.hypot(g2 - w * w, w * g1)
+    assert f"{1e3 * predicted:.3f}" == "1.154"
+    assert f"{1e3 * R[('circle', 'drift', 'ideal', 'geometric')]['final_estimate_error']:.3f}" == "1.154"
+
+
+def test_paper_slip_claims(R):
+    won = sum(rms(R, s, "slip", c, "geometric") < best_baseline(R, s, "slip", c)
+              for s in cmp.SUITE for c in cmp.CONDITIONS)
+    assert won == 26
+    ratios = [best_baseline(R, s, "slip", c) / rms(R, s, "slip", c, "geometric") for s in SMOOTH for c in cmp.CONDITIONS]
+    assert f"{min(ratios):.1f}" == "2.1" and f"{max(ratios):.0f}" == "19"
+    assert f"{1e3 * R[('circle', 'slip', 'ideal', 'geometric')]['final_estimate_error']:.1f}" == "11.7"
+    assert printed(1e3 * rms(R, "circle", "slip", "ideal", "geometric"), "19.3")
+    assert printed(1e3 * rms(R, "circle", "slip", "ideal", "kanayama"), "46.2")
+
+
+def test_starting_backwards_claims(R):
+    settle = {law: cmp.shown_value(cmp.Run("heading_+179", "none", "ideal", law,
+                                           R[("heading_+179", "none", "ideal", law)]), "settling_time")
+              for law in cmp.CONTROLLERS}
+    assert settle["geometric"] == 0
+    assert [cmp._fmt(settle[k]) for k in ("samson", "kanayama", "dfl")] == ["10.7", "15.5", "5.01"]
+    # It backs along the line; the forward-only mode never reverses.
+    assert R[("heading_+179", "slip", "ideal", "geometric")]["min_speed"] < -0.25
+    assert R[("heading_+179", "slip", "ideal", "geometric_forward")]["min_speed"] >= 0
+
+
+def test_region_of_attraction_claims(sweeps):
+    assert len(sweeps) == 4 * len(cmp.CONTROLLERS)
+    for s in sweeps.values():
+        assert s.converged.size == 777 and s.converged.all(), (s.scenario, s.condition, s.controller)
+    median = {k[2]: s.settling_percentile(50) for k, s in sweeps.items() if k[:2] == ("circle", "ideal")}
+    assert [cmp._fmt(median[k]) for k in ("geometric", "kanayama", "samson", "dfl", "geometric_forward")] == \
+        ["7.4", "11.1", "11.9", "5.92", "9.43"]
+    assert median["geometric"] < min(median["kanayama"], median["samson"])
+    assert median["dfl"] < median["geometric"]
+
+
+def test_half_turn_symmetry_of_the_papers_law():
+    """θ0 and θ0 + π give the same closed-loop path (v changes sign, v R e1 does not), under a
+    disturbance that does not depend on the heading (the paper's slip, |v| R e2, does)."""
+    case = cmp.SUITE["circle"]
+    config = cmp.run_config(case, uc.Disturbance.constant([0.03, -0.02]), "limited", cmp.CONTROLLERS["geometric"])
+    heads = np.radians([-170.0, -100.0, -35.0, 20.0, 80.0, 150.0])
+    starts = np.array([[1.0, -0.3], [2.0, 0.5], [0.0, -1.0], [1.5, 0.0], [-0.5, 0.2], [1.2, 1.2]])
+    out = uc.batch_simulate(config, case.reference(), initial_positions=np.vstack([starts, starts]),
+                            initial_headings=np.concatenate([heads, heads + np.pi]), record_every=10)
+    np.testing.assert_allclose(out["X"][:6], out["X"][6:], atol=1e-9)
+    assert np.all(np.abs(out["X"][:6] - out["X"][6:]).max(axis=(1, 2)) < 1e-9)
+
+
+def test_corners_reversals_and_stops_claims(R):
+    for s in ("square", "back_and_forth", "stop_and_go"):
+        for c in cmp.CONDITIONS:
+            assert rms(R, s, "none", c, "dfl") < rms(R, s, "none", c, "geometric"), (s, c)
+    for s in ("square", "back_and_forth"):
+        for c in cmp.CONDITIONS:
+            assert rms(R, s, "slip", c, "dfl") < rms(R, s, "slip", c, "geometric"), (s, c)
+    pairs = {"square": ("231", "18.3"), "back_and_forth": ("19.4", "0.666"), "stop_and_go": ("45.9", "0.598")}
+    for s, (geo, dfl) in pairs.items():
+        assert printed(1e3 * rms(R, s, "none", "ideal", "geometric"), geo)
+        assert printed(1e3 * rms(R, s, "none", "ideal", "dfl"), dfl)
+    assert printed(1e3 * rms(R, "square", "none", "ideal", "geometric_forward"), "61.2")
+    trace = cmp.trace(cmp.SUITE["square"], "none", "ideal", "geometric")
+    error = np.linalg.norm(trace.error, axis=1)
+    assert f"{error[trace.t >= 20].max():.2f}" == "0.80"
+    assert trace.v[(trace.t > 30) & (trace.t < 35)].max() < 0  # it reverses at the first corner
+
+
+def test_noise_claims(R):
+    def jitter(law):
+        r = cmp.trace(cmp.SUITE["circle"], "none", "noisy", law).r
+        return math.sqrt(np.mean(np.diff(r) ** 2))
+
+    assert [f"{jitter(k):.3f}" for k in ("geometric", "samson", "kanayama", "dfl")] == ["0.030", "0.010", "0.012", "0.037"]
+    assert f"{jitter('offset_point'):.2f}" == "0.05"
+
+    def saturated(law):
+        v = [R[(s, d, "real", law)]["saturated_fraction"] * 100 for s in cmp.SUITE for d in cmp.DISTURBANCES]
+        return min(v), max(v)
+
+    assert [f"{x:.0f}" for x in saturated("geometric")] == ["43", "82"]
+    assert f"{saturated('samson')[1]:.1f}" == "10.5"
+    assert [f"{x:.0f}" for x in saturated("kanayama")] == ["15", "43"]
+    for s in cmp.SUITE:
+        lower = best_baseline(R, s, "none", "noisy") < rms(R, s, "none", "noisy", "geometric")
+        assert lower == (s != "parabola"), s
+
+
+def test_forward_only_and_smooth_claims(R):
+    assert f"{rms(R, 'parabola', 'slip', 'ideal', 'geometric_forward') / rms(R, 'parabola', 'slip', 'ideal', 'geometric'):.1f}" == "35.6"
+    assert f"{rms(R, 'back_and_forth', 'none', 'ideal', 'geometric_forward') / rms(R, 'back_and_forth', 'none', 'ideal', 'geometric'):.2f}" == "8.95"
+    assert printed(1e3 * rms(R, "circle", "none", "ideal", "geometric"), "2.61e-05")
+    assert printed(1e3 * rms(R, "circle", "none", "ideal", "dfl"), "2.4e-10")
+    offset = [m["rms_position_error"] for k, m in R.items() if k[3] == "offset_point"]
+    assert f"{1e3 * min(offset):.0f}" == "173" and f"{1e3 * max(offset):.0f}" == "225"
+
+
+def test_rows_won_and_figure_captions(runs, R):
+    ideal, real = cmp.wins(runs, "ideal"), cmp.wins(runs, "real")
+    assert (ideal["geometric"], real["geometric"]) == (18, 14)
+    assert (ideal["dfl"], real["dfl"]) == (8, 10)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (6, 6)
+    assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
+    assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
+    # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
+    final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
+    assert final["geometric"] < 2e-3 and min(final[b] for b in BASELINES) > 0.04
+    # Stop and go, slip, real.
+    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "dfl"), "35")
+    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "geometric"), "57.1")
+
+
+def test_smooth_references_without_disturbance_claims(R):
+    rows = [(s, c) for s in SMOOTH for c in cmp.CONDITIONS]
+    assert len(rows) == 20
+    for s, c in rows:
+        for law in cmp.CONTROLLERS:
+            if law != "offset_point":
+                assert rms(R, s, "none", c, law) < 2e-3, (s, c, law)
+    assert sum(best_baseline(R, s, "none", c) < rms(R, s, "none", c, "geometric") for s, c in rows) == 18
