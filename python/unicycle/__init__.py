@@ -53,6 +53,7 @@ from ._core import (
 )
 from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
+from . import compare
 
 __all__ = [
     "Law",
@@ -105,4 +106,5 @@ __all__ = [
     "parabola",
     "simulate",
     "square",
+    "compare",
 ]
