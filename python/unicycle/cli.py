@@ -240,6 +240,7 @@ def compare(args) -> None:
         raise ConfigError("two scenarios have the same name (a scenario file is named by its stem)")
     plot_conditions = _conditions_option("--plot-conditions", args.plot_conditions, cmp.CONDITIONS)
     roa_conditions = _conditions_option("--roa-conditions", args.roa_conditions, cmp.CONDITIONS)
+    roa_axes = _conditions_option("--roa-offsets", args.roa_offsets, cmp.ROA_AXES)
     roa_names = args.roa if args.roa else [n for n in ("circle", "figure_eight") if n in names] + \
         [c.name for c in cases if c.name not in cmp.SUITE]
     for n in roa_names:
@@ -255,8 +256,8 @@ def compare(args) -> None:
     for cond in dict.fromkeys(r.condition for r in runs):
         print("\n".join(cmp.summary_table(runs, cond)))
         print("rows won: " + ", ".join(f"{k} {v}" for k, v in cmp.wins(runs, cond).items()) + "\n")
-    sweeps = [s for n in roa_names for c in roa_conditions
-              for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads)]
+    sweeps = [s for n in roa_names for c in roa_conditions for axis in roa_axes
+              for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads, axis=axis)]
     if sweeps:
         paths.update(cmp.write_roa(sweeps, args.out, plot=not args.no_plots))
         print((args.out / "roa.md").read_text())
@@ -294,6 +295,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                       help="scenario for the region of attraction (repeatable; default: circle, figure_eight "
                            "and every scenario file)")
     cmpp.add_argument("--roa-conditions", default="ideal,real", help="conditions of the sweeps (default: ideal,real)")
+    cmpp.add_argument("--roa-offsets", default="lateral",
+                      help="directions of the position offsets: lateral, longitudinal or both, comma-separated "
+                           "(default: lateral)")
     cmpp.add_argument("--no-roa", action="store_true", help="skip the region-of-attraction sweeps")
     cmpp.add_argument("--threads", type=int, default=0, help="threads (default 0: every core)")
     args = parser.parse_args(argv)

@@ -4,8 +4,8 @@ suite of scenarios, disturbances and robot conditions, every law run by the same
 table changes the law alone.
 
 ``run_suite`` returns one ``Run`` per (scenario, disturbance, condition, controller) with the
-metrics of ``batch_simulate``; ``region_of_attraction`` sweeps initial heading and lateral
-offsets; ``write_report`` and ``write_roa`` write the Markdown tables, the CSVs and the figures.
+metrics of ``batch_simulate``; ``region_of_attraction`` sweeps initial heading and position
+(sideways or along-track) offsets; ``write_report`` and ``write_roa`` write the Markdown tables, the CSVs and the figures.
 """
 
 from __future__ import annotations
@@ -248,12 +248,14 @@ class RoaSweep:
     condition: str
     controller: str
     heading_offsets: np.ndarray   #: [rad], columns of the maps
-    lateral_offsets: np.ndarray   #: [m], rows of the maps (to the left of the reference)
-    final_error: np.ndarray       #: [m], lateral × heading
+    position_offsets: np.ndarray  #: [m], rows of the maps, along `axis`
+    final_error: np.ndarray       #: [m], position offset × heading
     settling_time: np.ndarray     #: [s], the last time the error left nominal_error + band
     nominal_error: float          #: the final error from a start on the reference
     converged: np.ndarray         #: final_error ≤ nominal_error + band
     duration: float
+    #: "lateral": offsets to the left of the reference's direction; "longitudinal": ahead of it
+    axis: str = "lateral"
 
     @property
     def share(self) -> float:
@@ -265,6 +267,9 @@ class RoaSweep:
         return float(np.percentile(t, q)) if t.size else math.inf
 
 
+#: The directions of the position offsets of a sweep.
+ROA_AXES = ("lateral", "longitudinal")
+
 #: Converged: the final error is within this of the law's own final error from a perfect start
 #: (for the offset-point law, whose axle centre stays about b off the path, that error is b) [m].
 ROA_BAND = SETTLE_BAND
@@ -272,22 +277,26 @@ ROA_BAND = SETTLE_BAND
 
 def region_of_attraction(case: Case, condition: str, controllers: Optional[Sequence[str]] = None,
                          heading_offsets_deg: Optional[np.ndarray] = None,
-                         lateral_offsets: Optional[np.ndarray] = None, threads: int = 0) -> List[RoaSweep]:
-    """Starts offset from the reference's initial posture by a heading and a sideways distance,
-    without disturbance, one batch of runs per controller. Each law is first run from the
+                         position_offsets: Optional[np.ndarray] = None, threads: int = 0,
+                         axis: str = "lateral") -> List[RoaSweep]:
+    """Starts offset from the reference's initial posture by a heading and a distance along
+    `axis` (sideways or along the track), without disturbance, one batch of runs per controller. Each law is first run from the
     reference's own posture; a start converges if it ends within ROA_BAND of that run's final
     error, and its settling time is the last time it was further."""
     lnames = _select("controllers", controllers, CONTROLLERS)
     headings = np.radians(np.linspace(-179.0, 179.0, 37) if heading_offsets_deg is None
                           else np.asarray(heading_offsets_deg, float))
-    lateral = np.linspace(-2.0, 2.0, 21) if lateral_offsets is None else np.asarray(lateral_offsets, float)
+    if axis not in ROA_AXES:
+        raise ValueError(f"axis: unknown '{axis}'; choose from {', '.join(ROA_AXES)}")
+    offsets = np.linspace(-2.0, 2.0, 21) if position_offsets is None else np.asarray(position_offsets, float)
     reference = case.reference()
     s0 = reference.evaluate(0.0)
     v0 = np.asarray(s0.velocity)
     psi0 = math.atan2(v0[1], v0[0]) if np.linalg.norm(v0) > 1e-9 else case.initial_heading
-    left = np.array([-math.sin(psi0), math.cos(psi0)])
-    L, H = np.meshgrid(lateral, headings, indexing="ij")
-    positions = np.asarray(s0.position)[None, :] + L.reshape(-1, 1) * left[None, :]
+    direction = (np.array([-math.sin(psi0), math.cos(psi0)]) if axis == "lateral"
+                 else np.array([math.cos(psi0), math.sin(psi0)]))
+    L, H = np.meshgrid(offsets, headings, indexing="ij")
+    positions = np.asarray(s0.position)[None, :] + L.reshape(-1, 1) * direction[None, :]
     heads = psi0 + H.reshape(-1)
     sweeps = []
     for lname in lnames:
@@ -299,8 +308,8 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
                                    settle_after=case.settle_after, settle_band=nominal + ROA_BAND, threads=threads)
         final = np.asarray(out["final_position_error"]).reshape(L.shape)
         settle = np.asarray(out["settling_time"]).reshape(L.shape)
-        sweeps.append(RoaSweep(case.name, condition, lname, headings, lateral, final, settle, nominal,
-                               final <= nominal + ROA_BAND, case.duration))
+        sweeps.append(RoaSweep(case.name, condition, lname, headings, offsets, final, settle, nominal,
+                               final <= nominal + ROA_BAND, case.duration, axis))
     return sweeps
 
 
@@ -469,20 +478,20 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
     csv_path = out / "roa.csv"
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["scenario", "condition", "controller", "heading_offset_deg", "lateral_offset",
+        w.writerow(["scenario", "condition", "controller", "axis", "heading_offset_deg", "position_offset",
                     "final_position_error", "settling_time", "converged"])
         for s in sweeps:
-            for i, d in enumerate(s.lateral_offsets):
+            for i, d in enumerate(s.position_offsets):
                 for j, h in enumerate(s.heading_offsets):
-                    w.writerow([s.scenario, s.condition, s.controller, f"{math.degrees(h):.6g}", f"{d:.6g}",
+                    w.writerow([s.scenario, s.condition, s.controller, s.axis, f"{math.degrees(h):.6g}", f"{d:.6g}",
                                 repr(float(s.final_error[i, j])), repr(float(s.settling_time[i, j])),
                                 int(s.converged[i, j])])
-    groups: Dict[Tuple[str, str], List[RoaSweep]] = {}
+    groups: Dict[Tuple[str, str, str], List[RoaSweep]] = {}
     for s in sweeps:
-        groups.setdefault((s.scenario, s.condition), []).append(s)
+        groups.setdefault((s.scenario, s.condition, s.axis), []).append(s)
     lines = ["# Region of attraction", "",
-             f"Starts offset from the reference's initial posture by a heading and a sideways distance, "
-             f"no disturbance. Converged: final ‖X − X_d‖ within {ROA_BAND * 100:g} cm of the law's own "
+             f"Starts offset from the reference's initial posture by a heading and a distance sideways "
+             f"(lateral) or along the track (longitudinal), no disturbance. Converged: final ‖X − X_d‖ within {ROA_BAND * 100:g} cm of the law's own "
              f"final error from a start on the reference.", "", *roa_table(sweeps)]
     md = out / "roa.md"
     md.write_text("\n".join(lines) + "\n")
@@ -494,7 +503,7 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
 
         fig_dir = out / "figures"
         fig_dir.mkdir(exist_ok=True)
-        for (scen, cond), group in groups.items():
+        for (scen, cond, axis), group in groups.items():
             cols = min(3, len(group))
             rows = (len(group) + cols - 1) // cols
             fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 3.9 * rows), squeeze=False,
@@ -503,24 +512,24 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
             image = None
             for ax, s in zip(axes.flat, group):
                 shown = np.where(s.converged, s.settling_time, np.nan)
-                image = ax.pcolormesh(np.degrees(s.heading_offsets), s.lateral_offsets, shown, vmin=0,
+                image = ax.pcolormesh(np.degrees(s.heading_offsets), s.position_offsets, shown, vmin=0,
                                       vmax=top, cmap="viridis", shading="nearest")
                 if not s.converged.all():
-                    ax.contourf(np.degrees(s.heading_offsets), s.lateral_offsets, (~s.converged).astype(float),
+                    ax.contourf(np.degrees(s.heading_offsets), s.position_offsets, (~s.converged).astype(float),
                                 levels=[0.5, 1.5], colors="red", alpha=0.6)
                 ax.set_title(f"{s.controller}\n{100 * s.share:.0f}% converge, "
                              f"median settling {s.settling_percentile(50):.1f} s", fontsize=9)
                 ax.set_xlabel("initial heading offset [°]")
-                ax.set_ylabel("initial lateral offset [m]")
+                ax.set_ylabel(f"initial {axis} offset [m]")
             for ax in list(axes.flat)[len(group):]:
                 ax.set_visible(False)
             fig.colorbar(image, ax=axes.ravel().tolist(), label="settling time [s]")
             fig.suptitle(f"Region of attraction: {scen}, condition {cond}\n"
                          f"(colour: settling time; red: no convergence)", fontsize=10)
-            path = fig_dir / f"roa_{scen}_{cond}.png"
+            path = fig_dir / (f"roa_{scen}_{cond}.png" if axis == "lateral" else f"roa_{scen}_{cond}_{axis}.png")
             fig.savefig(path, dpi=100)
             plt.close(fig)
-            paths[f"roa figure {scen}/{cond}"] = path
+            paths[f"roa figure {scen}/{cond}/{axis}"] = path
     return paths
 
 
@@ -572,11 +581,11 @@ REPORT_ROA: Tuple[Tuple[str, str], ...] = (("circle", "ideal"), ("circle", "real
 
 
 def roa_table(sweeps: Sequence[RoaSweep]) -> List[str]:
-    lines = ["| scenario | condition | controller | starts | converged [%] | settling median [s] | "
+    lines = ["| scenario | condition | offsets | controller | starts | converged [%] | settling median [s] | "
              "settling 95% [s] | settling max [s] | nominal final err [mm] | worst final err [mm] |",
-             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+             "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for s in sweeps:
-        lines.append(f"| {s.scenario} | {s.condition} | {s.controller} | {s.converged.size} | "
+        lines.append(f"| {s.scenario} | {s.condition} | {s.axis} | {s.controller} | {s.converged.size} | "
                      f"{100 * s.share:.1f} | {_fmt(s.settling_percentile(50))} | {_fmt(s.settling_percentile(95))} | "
                      f"{_fmt(s.settling_percentile(100))} | {_fmt(1e3 * s.nominal_error)} | "
                      f"{_fmt(1e3 * float(s.final_error.max()))} |")

@@ -122,7 +122,7 @@ def test_command_on_a_suite_scenario_and_on_one_it_does_not_contain(tmp_path):
     out = tmp_path / "out"
     proc = run("compare", "--scenario", "circle", "--scenario-file", str(spec), "--disturbance", "slip",
                "--condition", "ideal", "--condition", "real", "--roa", "s_bend", "--roa-conditions", "ideal",
-               "--out", str(out))
+               "--roa-offsets", "lateral,longitudinal", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     with open(out / "comparison.csv", newline="") as f:
         rows = list(csv.DictReader(f))
@@ -141,13 +141,14 @@ def test_command_on_a_suite_scenario_and_on_one_it_does_not_contain(tmp_path):
     # A path and error figure per (scenario, disturbance, plotted condition), and the maps.
     pngs = sorted(p.name for p in (out / "figures").glob("*.png"))
     assert pngs == ["circle_slip_ideal.png", "circle_slip_real.png", "roa_s_bend_ideal.png",
-                    "s_bend_drift_ideal.png", "s_bend_drift_real.png"]
+                    "roa_s_bend_ideal_longitudinal.png", "s_bend_drift_ideal.png", "s_bend_drift_real.png"]
     for p in (out / "figures").glob("*.png"):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 20_000
     with open(out / "roa.csv", newline="") as f:
         roa = list(csv.DictReader(f))
-    assert len(roa) == 37 * 21 * len(cmp.CONTROLLERS)
+    assert len(roa) == 2 * 37 * 21 * len(cmp.CONTROLLERS)
     assert {r["scenario"] for r in roa} == {"s_bend"}
+    assert {r["axis"] for r in roa} == {"lateral", "longitudinal"}
     # The file's scenario is the file's: its reference, start and disturbance.
     case = cmp.case_from_file(spec)
     assert case.initial_position == (0.0, -0.4) and math.degrees(case.initial_heading) == pytest.approx(120)
@@ -163,6 +164,7 @@ def test_command_on_a_suite_scenario_and_on_one_it_does_not_contain(tmp_path):
     (["--controller", "pid"], "controllers: unknown 'pid'"),
     (["--scenario", "circle", "--roa", "square"], "--roa: 'square' is not among the scenarios run"),
     (["--plot-conditions", "ideal,foggy"], "--plot-conditions: unknown 'foggy'"),
+    (["--roa-offsets", "diagonal"], "--roa-offsets: unknown 'diagonal'"),
     (["--threads", "-1"], "--threads must be ≥ 0"),
     (["--scenario-file", "no/such.toml"], "no such scenario file"),
 ])
@@ -185,3 +187,17 @@ def test_bad_scenario_file_is_an_error_naming_the_key(tmp_path, edit, needle):
     proc = run("compare", "--scenario-file", str(spec), "--no-plots", "--no-roa", "--out", str(tmp_path / "o"))
     assert proc.returncode == 2
     assert needle in proc.stderr
+
+
+def test_longitudinal_offsets_start_ahead_and_behind_on_the_track():
+    """On a line along x, starts 1 m behind and ahead on the track, with the reference's heading,
+    converge, and sooner than a start 1 m to the side, which must turn first."""
+    case = cmp.SUITE["heading_+179"]
+    [ahead] = cmp.region_of_attraction(case, "ideal", ["geometric"], heading_offsets_deg=[0.0],
+                                       position_offsets=[-1.0, 1.0], axis="longitudinal")
+    assert ahead.final_error.shape == (2, 1) and ahead.converged.all()
+    [side] = cmp.region_of_attraction(case, "ideal", ["geometric"], heading_offsets_deg=[0.0],
+                                      position_offsets=[1.0], axis="lateral")
+    assert ahead.settling_time.max() < side.settling_time.max()
+    with pytest.raises(ValueError, match="axis: unknown 'up'"):
+        cmp.region_of_attraction(case, "ideal", ["geometric"], axis="up")
