@@ -121,5 +121,34 @@ TEST(Baselines, BadGainsAndInputs) {
   EXPECT_TRUE(std::isfinite(stand.yaw_rate));
 }
 
+// The comparison study's circle (r = 1.5 m, 0.3 m/s, start 0.58 m off at 30°) with a constant
+// drift, every law in the Controller at 100 Hz: only the paper's law, with its estimate, removes
+// the drift; every baseline keeps an error set by |δ| over its gains. The same thresholds are
+// asserted by the pytest suite on `unicycle compare`'s runs.
+TEST(Comparison, OnlyThePapersLawRemovesAConstantDrift) {
+  const auto circle = references::circle<double>(Eigen::Vector2d::Zero(), 1.5, 0.2);
+  std::vector<SampledSimulationConfigd> configs;
+  for (Law law : {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint, Law::kDynamicFeedbackLinearization}) {
+    SampledSimulationConfigd c;
+    c.controller.law = law;
+    c.controller.period = 0.01;
+    c.disturbance = Disturbanced::constant(Eigen::Vector2d(0.03, -0.02));
+    c.initial_pose.position = Eigen::Vector2d(1.0, -0.3);
+    c.initial_pose.heading = SO2d(M_PI / 6);
+    c.duration = 60;
+    configs.push_back(c);
+  }
+  BatchOptions<double> options;
+  options.settle_after = 30;
+  const auto result = runBatch(configs, circle, options);
+  const double geometric = result.metrics[0].rms_position_error;
+  EXPECT_LT(geometric, claim("comparison.constant_drift_geometric_rms_max"));
+  for (std::size_t i = 1; i < configs.size(); ++i)
+    EXPECT_GT(result.metrics[i].rms_position_error, claim("comparison.constant_drift_baseline_ratio_min") * geometric)
+        << "law " << static_cast<int>(configs[i].controller.law);
+  // And its estimate is on the drift at the end.
+  EXPECT_LT(result.metrics[0].final_estimate_error, 1e-6);
+}
+
 }  // namespace
 }  // namespace unicycle::test

@@ -201,3 +201,13 @@ def test_longitudinal_offsets_start_ahead_and_behind_on_the_track():
     assert ahead.settling_time.max() < side.settling_time.max()
     with pytest.raises(ValueError, match="axis: unknown 'up'"):
         cmp.region_of_attraction(case, "ideal", ["geometric"], axis="up")
+
+
+def test_constant_drift_thresholds_shared_with_the_cpp_suite(claims):
+    """The GoogleTest Comparison.OnlyThePapersLawRemovesAConstantDrift, on the study's own runs."""
+    runs = {r.controller: r.metrics for r in cmp.run_suite([cmp.SUITE["circle"]], ["constant"], ["ideal"])}
+    geometric = runs["geometric"]["rms_position_error"]
+    assert geometric < claims["comparison.constant_drift_geometric_rms_max"]
+    for law in ("kanayama", "samson", "offset_point", "dfl"):
+        assert runs[law]["rms_position_error"] > claims["comparison.constant_drift_baseline_ratio_min"] * geometric, law
+    assert runs["geometric"]["final_estimate_error"] < 1e-6
