@@ -158,6 +158,9 @@ METRICS: Tuple[Tuple[str, str, float], ...] = (
     ("faults", "faults", 1.0),
 )
 
+#: The metrics comparison.md tabulates per condition (every metric is in its table of every run).
+SUMMARY_METRICS = ("rms_position_error", "settling_time", "max_abs_yaw_rate", "saturated_fraction")
+
 #: A run "settles" when its position error stays within this band [m].
 SETTLE_BAND = 0.02
 
@@ -389,7 +392,7 @@ def full_table(runs: Sequence[Run]) -> List[str]:
     head = ["scenario", "disturbance", "condition", "controller", *[l for _, l, _ in METRICS]]
     lines = ["| " + " | ".join(head) + " |", "|---|---|---|---|" + "---:|" * len(METRICS)]
     for r in runs:
-        cells = [_fmt(r.metrics[k] * s) for k, _, s in METRICS]
+        cells = [_fmt(shown_value(r, k)) for k, _, _ in METRICS]
         lines.append(f"| {r.scenario} | {r.disturbance} | {r.condition} | {r.controller} | {' | '.join(cells)} |")
     return lines
 
@@ -408,9 +411,11 @@ def markdown(runs: Sequence[Run], cases: Sequence[Case]) -> str:
     out += ["", "Controllers: " + ", ".join(f"`{n}` ({CONTROLLERS[n].title})"
                                              for n in dict.fromkeys(r.controller for r in runs)) + ".", ""]
     for cond in conditions:
-        out += ["## Condition `" + cond + "`", "", *summary_table(runs, cond), ""]
-        w = wins(runs, cond)
-        out += ["Rows won: " + ", ".join(f"`{k}` {v}" for k, v in w.items()) + ".", ""]
+        out += ["## Condition `" + cond + "`", ""]
+        for metric in SUMMARY_METRICS:
+            out += [*summary_table(runs, cond, metric), ""]
+            w = wins(runs, cond, metric)
+            out += ["Rows won: " + ", ".join(f"`{k}` {v}" for k, v in w.items()) + ".", ""]
     out += ["## Every run", "", *full_table(runs), ""]
     return "\n".join(out)
 

@@ -225,3 +225,21 @@ def test_smooth_references_without_disturbance_claims(R):
             if law != "offset_point":
                 assert rms(R, s, "none", c, law) < 2e-3, (s, c, law)
     assert sum(best_baseline(R, s, "none", c) < rms(R, s, "none", c, "geometric") for s, c in rows) == 18
+
+
+def test_every_table_of_the_report_is_in_what_the_command_writes(tmp_path):
+    """`unicycle compare` itself (not the library behind it) writes each of the report's tables."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(tmp_path), "--no-plots",
+                           "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    written = (tmp_path / "comparison.md").read_text()
+    roa = (tmp_path / "roa.md").read_text()
+    blocks = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", REPORT.read_text(), flags=re.S)
+    for name, block in blocks:
+        assert block in (roa if name == "roa" else written), name
+        if name.startswith("rms:"):
+            assert block.split("\n\nRows won")[0] in proc.stdout, name  # and prints the RMS tables
