@@ -540,8 +540,10 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
 
 def case_from_file(path: Path) -> Case:
     """A scenario of one's own from a TOML file: the tables of ``unicycle simulate`` plus an
-    optional top-level ``settle_after``. Its [disturbance], if given, replaces the suite's four;
-    its [gains] are the paper's law's."""
+    optional top-level ``settle_after`` (default: half the duration) and ``title``. Its
+    [disturbance], if given, replaces the suite's four; its [gains] are the paper's law's. Its
+    ``step`` and ``initial.disturbance_prior`` are read and checked but not used: every run of
+    the study is the Controller at 100 Hz starting with a zero estimate, as for the suite."""
     from .cli import _SCHEMA, ConfigError, build_disturbance, build_gains, build_initial, build_reference, \
         check_sections, load_toml
 
