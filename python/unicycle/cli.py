@@ -172,7 +172,11 @@ def build_initial(init: Dict[str, Any]):
     if not math.isfinite(heading):
         raise ConfigError("initial.heading must be finite")
     prior = init.get("disturbance_prior")
-    return position, heading, None if prior is None else np.asarray(prior, float)
+    if prior is not None:
+        prior = np.asarray(prior, float)
+        if prior.shape != (2,) or not np.all(np.isfinite(prior)):
+            raise ConfigError(f"initial.disturbance_prior must be two finite numbers, got {init['disturbance_prior']}")
+    return position, heading, prior
 
 
 def build_config(data: Dict[str, Any]):

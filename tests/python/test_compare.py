@@ -180,6 +180,8 @@ def test_bad_options_exit_2_naming_the_option(tmp_path, args, needle):
     (lambda s: s.replace("rate = 0.1", "rate = nan"), "rate"),
     (lambda s: s.replace('title = "S-bend from samples, drift"', "colour = 3"), "unknown key 'colour'"),
     (lambda s: s.replace('type = "samples"', 'type = "spiral"'), "reference.type must be one of"),
+    (lambda s: s.replace("heading_deg = 120.0", "heading_deg = 120.0\ndisturbance_prior = [0.1]"),
+     "initial.disturbance_prior must be two finite numbers"),
 ])
 def test_bad_scenario_file_is_an_error_naming_the_key(tmp_path, edit, needle):
     spec = tmp_path / "bad.toml"
