@@ -83,6 +83,13 @@ template <class Scalar> struct Disturbance {
     detail::requireFinite("rate", rate);
     return {DisturbanceKind::kRotatingDrift, delta0, rate};
   }
+  /// Throws std::invalid_argument naming disturbance.parameters or disturbance.rate if either is
+  /// not finite (the factories check this; a struct filled by hand may not be).
+  void validate() const {
+    detail::requireFinite("disturbance.parameters", parameters);
+    detail::requireFinite("disturbance.rate", rate);
+  }
+
   /// δx = δy = 0.1, the paper's simulations.
   static Disturbance paper() { return speedProportionalSlip(Scalar(0.1), Scalar(0.1)); }
 
@@ -119,6 +126,12 @@ template <class Scalar> struct Disturbance {
 template <class Scalar> struct Pose {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   SO2<Scalar> heading;
+
+  /// Throws std::invalid_argument naming `name`.position or `name`.heading if not finite.
+  void validate(const std::string& name) const {
+    detail::requireFinite(name + ".position", position);
+    detail::requireFinite(name + ".heading", heading.matrix());
+  }
 };
 
 /// The plant. A value type: the disturbance model is its only parameter.

@@ -27,10 +27,8 @@ template <class Scalar> struct SampledSimulationConfig {
 
   void validate() const {
     controller.validate();
-    detail::requireFinite("disturbance.parameters", disturbance.parameters);
-    detail::requireFinite("disturbance.rate", disturbance.rate);
-    detail::requireFinite("initial_pose.position", initial_pose.position);
-    detail::requireFinite("initial_pose.heading", initial_pose.heading.matrix());
+    disturbance.validate();
+    initial_pose.validate("initial_pose");
     detail::requireFinite("disturbance_prior", disturbance_prior);
     detail::requireFinite("start_time", start_time);
     detail::requirePositive("duration", duration);

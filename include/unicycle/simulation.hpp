@@ -52,10 +52,8 @@ template <class Scalar> struct SimulationConfig {
     tracker.validate();
     estimator.validate();
     detail::requirePositive("minimum_speed", minimum_speed);
-    detail::requireFinite("disturbance.parameters", disturbance.parameters);
-    detail::requireFinite("disturbance.rate", disturbance.rate);
-    detail::requireFinite("initial_pose.position", initial_pose.position);
-    detail::requireFinite("initial_pose.heading", initial_pose.heading.matrix());
+    disturbance.validate();
+    initial_pose.validate("initial_pose");
     detail::requireFinite("disturbance_prior", disturbance_prior);
     detail::requireFinite("rate_prior", rate_prior);
     detail::requireFinite("start_time", start_time);

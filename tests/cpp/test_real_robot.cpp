@@ -374,6 +374,33 @@ TEST(ForwardOnly, AgreesWithThePapersLawNearAlignment) {
 
 // --- Bad input -------------------------------------------------------------------------------
 
+// Both simulations' configurations name the field of the disturbance or the initial pose that
+// is not finite (a struct filled by hand bypasses the factories' checks).
+TEST(BadInput, SimulationConfigsNameTheDisturbanceAndPoseField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto message = [](const auto& config) -> std::string {
+    try {
+      config.validate();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  SimulationConfigd continuous;
+  SampledSimulationConfigd sampled;
+  continuous.disturbance = sampled.disturbance = Disturbanced::rotatingDrift(Eigen::Vector2d(0.1, 0), 0.1);
+  continuous.disturbance.rate = sampled.disturbance.rate = nan;
+  EXPECT_NE(message(continuous).find("disturbance.rate"), std::string::npos) << message(continuous);
+  EXPECT_NE(message(sampled).find("disturbance.rate"), std::string::npos) << message(sampled);
+  continuous.disturbance = sampled.disturbance = Disturbanced::none();
+  continuous.initial_pose.position.x() = sampled.initial_pose.position.x() = nan;
+  EXPECT_NE(message(continuous).find("initial_pose.position"), std::string::npos) << message(continuous);
+  EXPECT_NE(message(sampled).find("initial_pose.position"), std::string::npos) << message(sampled);
+  continuous.initial_pose.position.x() = sampled.initial_pose.position.x() = 0;
+  EXPECT_EQ(message(continuous), "accepted");
+  EXPECT_EQ(message(sampled), "accepted");
+}
+
 TEST(BadInput, ControllerRejectsMeasurementsAndKeepsItsStateBitForBit) {
   ControllerConfigd config;
   config.limits = robotLimits();
