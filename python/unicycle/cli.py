@@ -58,7 +58,8 @@ def reproduce(which: str, out: Path, step: float = 0.01) -> Dict[str, Dict[str, 
 _SCHEMA = {
     "": {"duration", "step", "reference", "gains", "disturbance", "initial"},
     "reference": {"type", "A", "B", "start", "velocity", "duration", "center", "radius",
-                  "angular_rate", "phase", "times", "positions", "velocities", "accelerations"},
+                  "angular_rate", "phase", "times", "positions", "velocities", "accelerations",
+                  "waypoints", "durations", "dwell", "half_width", "lap", "laps"},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
     "disturbance": {"type", "delta", "delta_x", "delta_y", "rate"},
     "initial": {"position", "heading", "heading_deg", "disturbance_prior"},
@@ -69,6 +70,8 @@ _REFERENCE_KEYS = {
     "line": ({"type", "start", "velocity"}, {"duration"}),
     "circle": ({"type", "center", "radius", "angular_rate"}, {"phase"}),
     "samples": ({"type", "times", "positions"}, {"velocities", "accelerations"}),
+    "waypoints": ({"type", "waypoints", "durations"}, {"dwell"}),
+    "figure_eight": ({"type"}, {"half_width", "lap", "laps"}),
 }
 
 
@@ -127,6 +130,18 @@ def build_reference(ref: Dict[str, Any]):
     if kind == "circle":
         return _wrap("reference", "circle", _core.circle, np.asarray(ref["center"], float),
                      ref["radius"], ref["angular_rate"], ref.get("phase", 0.0))
+    if kind == "waypoints":
+        return _wrap("reference", "waypoints/durations/dwell", _core.rest_to_rest, np.asarray(ref["waypoints"], float),
+                     np.asarray(ref["durations"], float), float(ref.get("dwell", 0.0)))
+    if kind == "figure_eight":
+        from .compare import figure_eight
+
+        half_width, lap, laps = float(ref.get("half_width", 1.5)), float(ref.get("lap", 40.0)), ref.get("laps", 2)
+        if not (half_width > 0 and lap > 0 and math.isfinite(half_width) and math.isfinite(lap)):
+            raise ConfigError(f"reference.half_width and reference.lap must be > 0, got {half_width}, {lap}")
+        if not isinstance(laps, int) or laps < 1:
+            raise ConfigError(f"reference.laps must be a whole number ≥ 1, got {laps}")
+        return figure_eight(half_width, lap, laps)
     arrays = {k: (np.asarray(ref[k], float) if k in ref else None)
               for k in ("times", "positions", "velocities", "accelerations")}
     return _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],

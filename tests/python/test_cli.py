@@ -90,3 +90,27 @@ def test_simulate_names_the_bad_key(tmp_path, edit, needle):
     proc = run("simulate", str(path))
     assert proc.returncode == 2
     assert needle in proc.stderr, proc.stderr
+
+
+def test_waypoints_and_figure_eight_references_from_a_file():
+    """The two reference types of the comparison suite that a file can name, equal to the library's."""
+    from unicycle.cli import ConfigError, build_reference
+    from unicycle.compare import figure_eight
+
+    moves = build_reference({"type": "waypoints", "waypoints": [[0, 0], [2, 0], [2, 1]], "durations": [5, 4],
+                             "dwell": 1.5})
+    library = uc.rest_to_rest([[0, 0], [2, 0], [2, 1]], [5, 4], 1.5)
+    for t in (0.0, 2.5, 5.0, 5.7, 6.5, 9.0, 11.0, 30.0):
+        np.testing.assert_array_equal(moves.evaluate(t).position, library.evaluate(t).position)
+    # At rest at each waypoint for the dwell, moving between.
+    assert np.allclose(moves.evaluate(5.7).position, [2, 0]) and np.linalg.norm(moves.evaluate(5.7).velocity) == 0
+    assert np.linalg.norm(moves.evaluate(2.5).velocity) > 0.3
+    eight = build_reference({"type": "figure_eight", "half_width": 2.0, "lap": 30.0, "laps": 1})
+    np.testing.assert_array_equal(eight.evaluate(7.5).position, figure_eight(2.0, 30.0, 1).evaluate(7.5).position)
+    assert eight.evaluate(7.5).position == pytest.approx([2.0, 0.0], abs=1e-6)  # a quarter lap: the right end
+    for bad, needle in (({"type": "figure_eight", "lap": 0.0}, "reference.half_width and reference.lap must be > 0"),
+                        ({"type": "figure_eight", "laps": 1.5}, "reference.laps must be a whole number"),
+                        ({"type": "waypoints", "waypoints": [[0, 0], [1, 0]]}, "missing key 'durations'"),
+                        ({"type": "waypoints", "waypoints": [[0, 0], [1, 0]], "durations": [-1.0]}, "durations")):
+        with pytest.raises(ConfigError, match=re.escape(needle)):
+            build_reference(bad)
