@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import Any, Dict, List, Optional
@@ -270,15 +271,18 @@ def compare(args) -> None:
     if args.no_roa:
         roa_names = []
 
+    # Everything is computed and written before the first line is printed, so that a reader who
+    # stops reading (a closed pipe) loses nothing.
     runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads)
     paths = cmp.write_report(runs, cases, args.out, plot_conditions)
-    for cond in dict.fromkeys(r.condition for r in runs):
-        print("\n".join(cmp.summary_table(runs, cond)))
-        print("rows won: " + ", ".join(f"{k} {v}" for k, v in cmp.wins(runs, cond).items()) + "\n")
     sweeps = [s for n in roa_names for c in roa_conditions for axis in roa_axes
               for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads, axis=axis)]
     if sweeps:
         paths.update(cmp.write_roa(sweeps, args.out, plot=not args.no_plots))
+    for cond in dict.fromkeys(r.condition for r in runs):
+        print("\n".join(cmp.summary_table(runs, cond)))
+        print("rows won: " + ", ".join(f"{k} {v}" for k, v in cmp.wins(runs, cond).items()) + "\n")
+    if sweeps:
         print((args.out / "roa.md").read_text())
     figures = sum(1 for k in paths if "figure" in k)
     print(f"{len(runs)} runs; written: {paths['markdown']}, {paths['csv']}"
@@ -332,6 +336,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     except ValueError as e:  # ConfigError included
         print(f"unicycle: error: {e}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader closed the pipe (`| head`): the files are written; say nothing more.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     return 0
 
 

@@ -213,3 +213,17 @@ def test_constant_drift_thresholds_shared_with_the_cpp_suite(claims):
     for law in ("kanayama", "samson", "offset_point", "dfl"):
         assert runs[law]["rms_position_error"] > claims["comparison.constant_drift_baseline_ratio_min"] * geometric, law
     assert runs["geometric"]["final_estimate_error"] < 1e-6
+
+
+def test_a_closed_pipe_loses_nothing(tmp_path):
+    """`unicycle compare ... | head -3`: every file written, no traceback, exit 0."""
+    proc = subprocess.Popen([sys.executable, "-m", "unicycle", "compare", "--scenario", "circle", "--condition",
+                             "ideal", "--no-plots", "--roa-conditions", "ideal", "--out", str(tmp_path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.read(10)
+    proc.stdout.close()  # the reader goes away
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 0, err
+    assert "Traceback" not in err
+    for name in ("comparison.md", "comparison.csv", "roa.md", "roa.csv"):
+        assert (tmp_path / name).stat().st_size > 0, name
