@@ -237,7 +237,7 @@ def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
     return result
 
 
-def _conditions_option(option: str, text: str, known) -> List[str]:
+def _list_option(option: str, text: str, known) -> List[str]:
     chosen = [c for c in text.split(",") if c]
     for c in chosen:
         if c not in known:
@@ -258,9 +258,9 @@ def compare(args) -> None:
     by_name = {c.name: c for c in cases}
     if len(by_name) != len(cases):
         raise ConfigError("two scenarios have the same name (a scenario file is named by its stem)")
-    plot_conditions = _conditions_option("--plot-conditions", args.plot_conditions, cmp.CONDITIONS)
-    roa_conditions = _conditions_option("--roa-conditions", args.roa_conditions, cmp.CONDITIONS)
-    roa_axes = _conditions_option("--roa-offsets", args.roa_offsets, cmp.ROA_AXES)
+    plot_conditions = _list_option("--plot-conditions", args.plot_conditions, cmp.CONDITIONS)
+    roa_conditions = _list_option("--roa-conditions", args.roa_conditions, cmp.CONDITIONS)
+    roa_axes = _list_option("--roa-offsets", args.roa_offsets, cmp.ROA_AXES)
     roa_names = args.roa if args.roa else [n for n in ("circle", "figure_eight") if n in names] + \
         [c.name for c in cases if c.name not in cmp.SUITE]
     for n in roa_names:

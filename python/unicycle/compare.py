@@ -255,10 +255,14 @@ class RoaSweep:
     final_error: np.ndarray       #: [m], position offset × heading
     settling_time: np.ndarray     #: [s], the last time the error left nominal_error + band
     nominal_error: float          #: the final error from a start on the reference
-    converged: np.ndarray         #: final_error ≤ nominal_error + band
     duration: float
     #: "lateral": offsets to the left of the reference's direction; "longitudinal": ahead of it
     axis: str = "lateral"
+
+    @property
+    def converged(self) -> np.ndarray:
+        """final_error ≤ nominal_error + ROA_BAND, per start."""
+        return self.final_error <= self.nominal_error + ROA_BAND
 
     @property
     def share(self) -> float:
@@ -283,9 +287,10 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
                          position_offsets: Optional[np.ndarray] = None, threads: int = 0,
                          axis: str = "lateral") -> List[RoaSweep]:
     """Starts offset from the reference's initial posture by a heading and a distance along
-    `axis` (sideways or along the track), without disturbance, one batch of runs per controller. Each law is first run from the
-    reference's own posture; a start converges if it ends within ROA_BAND of that run's final
-    error, and its settling time is the last time it was further."""
+    `axis` (sideways or along the track), without disturbance, one batch of runs per
+    controller. Each law is first run from the reference's own posture; a start converges if it
+    ends within ROA_BAND of that run's final error, and its settling time is the last time it
+    was further."""
     lnames = _select("controllers", controllers, CONTROLLERS)
     headings = np.radians(np.linspace(-179.0, 179.0, 37) if heading_offsets_deg is None
                           else np.asarray(heading_offsets_deg, float))
@@ -312,7 +317,7 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
         final = np.asarray(out["final_position_error"]).reshape(L.shape)
         settle = np.asarray(out["settling_time"]).reshape(L.shape)
         sweeps.append(RoaSweep(case.name, condition, lname, headings, offsets, final, settle, nominal,
-                               final <= nominal + ROA_BAND, case.duration, axis))
+                               case.duration, axis))
     return sweeps
 
 
@@ -388,6 +393,13 @@ def wins(runs: Sequence[Run], condition: str, metric: str = "rms_position_error"
     return count
 
 
+def summary_block(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> List[str]:
+    """The summary table and its line of rows won, as comparison.md and the report show them."""
+    w = wins(runs, condition, metric)
+    return [*summary_table(runs, condition, metric), "",
+            "Rows won: " + ", ".join(f"`{k}` {v}" for k, v in w.items()) + "."]
+
+
 def full_table(runs: Sequence[Run]) -> List[str]:
     head = ["scenario", "disturbance", "condition", "controller", *[l for _, l, _ in METRICS]]
     lines = ["| " + " | ".join(head) + " |", "|---|---|---|---|" + "---:|" * len(METRICS)]
@@ -413,9 +425,7 @@ def markdown(runs: Sequence[Run], cases: Sequence[Case]) -> str:
     for cond in conditions:
         out += ["## Condition `" + cond + "`", ""]
         for metric in SUMMARY_METRICS:
-            out += [*summary_table(runs, cond, metric), ""]
-            w = wins(runs, cond, metric)
-            out += ["Rows won: " + ", ".join(f"`{k}` {v}" for k, v in w.items()) + ".", ""]
+            out += [*summary_block(runs, cond, metric), ""]
     out += ["## Every run", "", *full_table(runs), ""]
     return "\n".join(out)
 
@@ -544,21 +554,17 @@ def case_from_file(path: Path) -> Case:
     [disturbance], if given, replaces the suite's four; its [gains] are the paper's law's. Its
     ``step`` and ``initial.disturbance_prior`` are read and checked but not used: every run of
     the study is the Controller at 100 Hz starting with a zero estimate, as for the suite."""
-    from .cli import _SCHEMA, ConfigError, build_disturbance, build_gains, build_initial, build_reference, \
+    from .cli import _SCHEMA, ConfigError, _get, build_disturbance, build_gains, build_initial, build_reference, \
         check_sections, load_toml
 
     data = load_toml(path)
     schema = dict(_SCHEMA)
     schema[""] = set(_SCHEMA[""]) | {"settle_after", "title"}
     check_sections(data, schema)
-    if "reference" not in data:
-        raise ConfigError("missing key 'reference' in the top level")
-    if "duration" not in data:
-        raise ConfigError("missing key 'duration' in the top level")
-    reference_table = data["reference"]
+    reference_table = _get(data, "reference", "", required=True)
     build_reference(reference_table)  # fail now, with the key named, rather than in a worker
     position, heading, _ = build_initial(data.get("initial", {}))
-    duration = float(data["duration"])
+    duration = float(_get(data, "duration", "", required=True))
     if not duration > 0:
         raise ConfigError(f"duration must be > 0, got {duration}")
     settle = float(data.get("settle_after", duration / 2))
@@ -566,8 +572,8 @@ def case_from_file(path: Path) -> Case:
         raise ConfigError(f"settle_after must be in [0, duration), got {settle}")
     disturbances = None
     if "disturbance" in data:
-        disturbances = {data["disturbance"]["type"] if "type" in data["disturbance"] else "custom":
-                        build_disturbance(data["disturbance"])}
+        disturbance = build_disturbance(data["disturbance"])  # requires its type
+        disturbances = {data["disturbance"]["type"]: disturbance}
     gains = build_gains(data["gains"]) if "gains" in data else None
     return Case(Path(path).stem, str(data.get("title", Path(path).stem)), lambda: build_reference(reference_table),
                 duration, (float(position[0]), float(position[1])), heading, settle, disturbances, gains)
@@ -603,9 +609,7 @@ def report_blocks(runs: Sequence[Run], sweeps: Sequence[RoaSweep]) -> Dict[str, 
     """The generated blocks of the report, by name."""
     blocks = {}
     for name, condition, metric in REPORT_TABLES:
-        lines = summary_table(runs, condition, metric)
-        lines += ["", "Rows won: " + ", ".join(f"`{k}` {v}" for k, v in wins(runs, condition, metric).items()) + "."]
-        blocks[name] = "\n".join(lines)
+        blocks[name] = "\n".join(summary_block(runs, condition, metric))
     blocks["roa"] = "\n".join(roa_table(sweeps))
     return blocks
 
