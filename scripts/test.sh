@@ -1,21 +1,47 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
-# (including the installed-package consumer), and the pytest suite against the compiled module.
+# (including the installed-package consumer), the same suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer, and the pytest suite against the compiled module. Prints the time
+# of each stage at the end.
+#
+# UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+stages=()
+stage_start=$SECONDS
+stage() {  # stage NAME: closes the stage that ran since the last call
+  stages+=("$(printf '%-34s %4d s' "$1" $((SECONDS - stage_start)))")
+  stage_start=$SECONDS
+}
+report() {
+  echo
+  echo "stage times:"
+  for s in "${stages[@]}"; do echo "  $s"; done
+  echo "  $(printf '%-34s %4d s' total "$SECONDS")"
+}
+trap report EXIT
+
 bash scripts/install.sh
+stage "install"
 
 jobs=$(nproc)
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DUNICYCLE_BUILD_BENCHMARKS=ON
 cmake --build build/release -j "$jobs"
+stage "build (release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
+stage "GoogleTest (release)"
 
-# The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer.
-# -O1 without debug information keeps this build short; the sanitizers need neither.
+# The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer. -O1 without
+# debug information keeps this build short, and its typed tests run for double alone (the release
+# build runs them for float too: the same code at another width).
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DUNICYCLE_SANITIZE=ON \
-  -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
+  -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
 cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests
+stage "build (sanitizers)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+stage "GoogleTest (sanitizers)"
 
-.venv/bin/python -m pytest tests/python -q
+.venv/bin/python -m pytest tests/python -q -n "$jobs"
+stage "pytest"

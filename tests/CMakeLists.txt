@@ -18,6 +18,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_compile_definitions(unicycle_tests PRIVATE
   UNICYCLE_SCENARIO_CLAIMS="${CMAKE_CURRENT_SOURCE_DIR}/scenario_claims.txt")
+if(UNICYCLE_TEST_DOUBLE_ONLY)
+  target_compile_definitions(unicycle_tests PRIVATE UNICYCLE_TEST_DOUBLE_ONLY)
+endif()
 include(GoogleTest)
 gtest_discover_tests(unicycle_tests DISCOVERY_TIMEOUT 60)
 

@@ -14,7 +14,14 @@
 
 namespace unicycle::test {
 
+// Every typed test runs for double and float. A build that only re-checks memory and undefined
+// behaviour (the sanitizer build of the test command) may run double alone: the float cases are
+// the same code paths at another width, and the release build runs them.
+#if defined(UNICYCLE_TEST_DOUBLE_ONLY)
+using Scalars = ::testing::Types<double>;
+#else
 using Scalars = ::testing::Types<double, float>;
+#endif
 
 /// Per-scalar tolerances (manif's convention: 1e-8 double, 1e-4 float).
 template <class Scalar> struct Tol;
