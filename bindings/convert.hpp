@@ -9,7 +9,11 @@
 
 #include <unicycle/unicycle.hpp>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace py = pybind11;
 using namespace unicycle;
@@ -124,17 +128,89 @@ inline ReferenceState<double> referenceState(const py::handle& position, const p
 template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
   const std::vector<double> t = vec1(times, "times");
   RowsX2 p(t.size(), 2), v(t.size(), 2), a(t.size(), 2);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const auto s = ref.evaluate(t[i], side);
-    p.row(i) = s.position.transpose();
-    v.row(i) = s.velocity.transpose();
-    a.row(i) = s.acceleration.transpose();
+  {
+    py::gil_scoped_release release;  // t may hold millions of instants
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const auto s = ref.evaluate(t[i], side);
+      p.row(i) = s.position.transpose();
+      v.row(i) = s.velocity.transpose();
+      a.row(i) = s.acceleration.transpose();
+    }
   }
   py::dict out;
   out["position"] = p;
   out["velocity"] = v;
   out["acceleration"] = a;
   return out;
+}
+
+/// Runs work(RunControl&) (a long C++ run) on a worker thread while this thread waits without
+/// the GIL and, every 50 ms, takes it to look for a signal (Ctrl-C: PyErr_CheckSignals) and to
+/// call progress(done, total) when given. A signal, or an exception from progress, cancels the
+/// work at its next chunk, waits for it and is raised; an exception of the work is rethrown.
+/// Where the system refuses the worker thread, the work runs here, without the checks.
+template <class Work> void runInterruptible(Work&& work, const py::handle& progress, long long total) {
+  RunControl control;
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool finished = false;
+  auto body = [&] {
+    try {
+      work(control);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+    }
+    changed.notify_all();
+  };
+  std::thread worker;
+  try {
+    worker = std::thread(body);
+  } catch (const std::system_error&) {
+    py::gil_scoped_release release;
+    body();
+  }
+  std::unique_ptr<py::error_already_set> raised;
+  if (worker.joinable()) {
+    for (;;) {
+      bool done;
+      {
+        py::gil_scoped_release release;
+        std::unique_lock<std::mutex> lock(mutex);
+        done = changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; });
+      }
+      if (done) break;
+      if (PyErr_CheckSignals() != 0) {
+        raised = std::make_unique<py::error_already_set>();
+        break;
+      }
+      if (!progress.is_none()) {
+        try {
+          progress(control.done.load(), total);
+        } catch (py::error_already_set& e) {
+          raised = std::make_unique<py::error_already_set>(std::move(e));
+          break;
+        }
+      }
+    }
+    if (raised) control.cancel = true;
+    {
+      py::gil_scoped_release release;
+      worker.join();
+    }
+  }
+  if (raised) throw std::move(*raised);
+  if (error) std::rethrow_exception(error);
+  if (!progress.is_none()) progress(total, total);
+}
+
+/// A count for a progress bar: samples or steps, as a whole number.
+inline long long sampleTotal(double duration, double period) {
+  return static_cast<long long>(std::min(duration / period, kLargestSampleCount)) + 1;
 }
 
 }  // namespace unicycle_py

@@ -10,11 +10,24 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "Geometric trajectory tracking on SO(2) with I&I disturbance rejection (compiled core).";
   m.attr("__version__") = UNICYCLE_VERSION_INFO;
 
+  // The library's own error type, a ValueError in Python: a caller catches it by name, and a
+  // bug anywhere else still shows its traceback.
+  py::register_exception<InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
+  m.attr("InvalidArgument").attr("__doc__") =
+      "A value outside its documented bounds; the message names the argument and the bound.";
+  static PyObject* invalid_argument = m.attr("InvalidArgument").ptr();  // the module keeps it alive
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const InvalidArgument& e) {
+      PyErr_SetString(invalid_argument, e.what());
     } catch (const std::invalid_argument& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(invalid_argument, e.what());
+    } catch (const std::length_error& e) {
+      PyErr_SetString(PyExc_MemoryError, (std::string("the result is too large to hold in memory (") + e.what() +
+                                          "); shorten the run or record less").c_str());
+    } catch (const std::bad_alloc&) {
+      PyErr_SetString(PyExc_MemoryError, "the result is too large to hold in memory; shorten the run or record less");
     }
   });
 
@@ -23,7 +36,9 @@ PYBIND11_MODULE(_core, m) {
       .value("DEGENERATE_REFERENCE", Status::kDegenerateReference)
       .value("NON_FINITE_INPUT", Status::kNonFiniteInput)
       .value("INVALID_HEADING", Status::kInvalidHeading)
-      .value("STOPPED", Status::kStopped);
+      .value("STOPPED", Status::kStopped)
+      .value("OUT_OF_RANGE", Status::kOutOfRange)
+      .value("TIME_NOT_INCREASING", Status::kTimeNotIncreasing);
   py::enum_<Side>(m, "Side", "One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).")
       .value("LEFT", Side::kLeft)
       .value("RIGHT", Side::kRight);
@@ -248,6 +263,7 @@ PYBIND11_MODULE(_core, m) {
              Eigen::VectorXd speed(n), rate(n), er(n), tr(n), rd(n);
              RowsX2 u(n, 2), udot(n, 2);
              Eigen::VectorXi status(n);
+             py::gil_scoped_release release;  // n may be millions
              for (py::ssize_t i = 0; i < n; ++i) {
                ReferenceState<double> ref{p[i], v[i], a.empty() ? Vec2::Zero() : a[i]};
                const auto o = t.compute(pos[i], SO2d(ang[i]), ref, de.empty() ? Vec2::Zero() : de[i],
@@ -256,6 +272,7 @@ PYBIND11_MODULE(_core, m) {
                rd(i) = o.desired_yaw_rate; u.row(i) = o.u.transpose(); udot.row(i) = o.u_dot.transpose();
                status(i) = static_cast<int>(o.status);
              }
+             py::gil_scoped_acquire acquire;
              py::dict out;
              out["speed"] = speed; out["yaw_rate"] = rate; out["attitude_error"] = er; out["trace"] = tr;
              out["desired_yaw_rate"] = rd; out["u"] = u; out["u_dot"] = udot; out["status"] = status;
@@ -515,26 +532,37 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("config", &ClosedLoopSimulationd::config)
       .def("time_grid", [](const ClosedLoopSimulationd& s, const PiecewisePolynomiald& r) { return s.timeGrid(r); }, py::arg("reference"))
       .def("time_grid", [](const ClosedLoopSimulationd& s, const Circled& r) { return s.timeGrid(r); }, py::arg("reference"))
-      .def("run", [](const ClosedLoopSimulationd& s, const PiecewisePolynomiald& r) {
+      .def("run", [](const ClosedLoopSimulationd& s, const PiecewisePolynomiald& r, const py::handle& progress) {
              SimulationLog<double> log;
-             {
-               py::gil_scoped_release release;
-               s.run(r, log);
-             }
+             runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress,
+                              sampleTotal(s.config().duration, s.config().step));
              return log;
-           }, py::arg("reference"), "The whole run in one call; returns a SimulationLog.")
-      .def("run", [](const ClosedLoopSimulationd& s, const Circled& r) {
+           }, py::arg("reference"), py::arg("progress") = py::none(), "The whole run in one call; returns a SimulationLog.")
+      .def("run", [](const ClosedLoopSimulationd& s, const Circled& r, const py::handle& progress) {
              SimulationLog<double> log;
-             {
-               py::gil_scoped_release release;
-               s.run(r, log);
-             }
+             runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress,
+                              sampleTotal(s.config().duration, s.config().step));
              return log;
-           }, py::arg("reference"))
+           }, py::arg("reference"), py::arg("progress") = py::none())
       .def("__repr__", [](const ClosedLoopSimulationd& s) { return "ClosedLoopSimulation(duration=" + fmt(s.config().duration) + ")"; })
       .def(py::pickle([](const ClosedLoopSimulationd& s) { return py::make_tuple(s.config()); },
                       [](const py::tuple& t) { return ClosedLoopSimulationd(t[0].cast<SimulationConfigd>()); }));
 
 
   bindRealRobot(m);
+
+  // Pickling under every protocol: protocols 0 and 1 go through copyreg._reduce_ex, which cannot
+  // make a pybind11 instance (it aborts the interpreter); every class with state reduces the way
+  // protocol 2 does instead: a new instance, then __setstate__ with its state.
+  py::dict ns;
+  ns["_newobj"] = py::module_::import("copyreg").attr("__newobj__");
+  py::exec(R"(
+def __reduce_ex__(self, protocol):
+    return (_newobj, (type(self),), self.__getstate__())
+)", ns);
+  for (const auto& item : m.attr("__dict__").cast<py::dict>()) {
+    const py::handle value = item.second;
+    if (PyType_Check(value.ptr()) && py::hasattr(value, "__setstate__") && py::hasattr(value, "__getstate__"))
+      py::setattr(value, "__reduce_ex__", ns["__reduce_ex__"]);
+  }
 }

@@ -41,22 +41,37 @@ std::optional<Referenced> toReference(const py::handle& obj) {
   if (obj.is_none()) return std::nullopt;
   if (py::isinstance<PiecewisePolynomiald>(obj)) return Referenced(obj.cast<PiecewisePolynomiald>());
   if (py::isinstance<Circled>(obj)) return Referenced(obj.cast<Circled>());
-  throw py::type_error("reference must be a PiecewisePolynomial or a Circle");
+  throw py::type_error("reference must be a PiecewisePolynomial or a Circle, got " +
+                       std::string(py::str(py::type::of(obj).attr("__name__"))));
+}
+
+/// A reference that must be given: TypeError naming the argument for None or another type.
+Referenced requireReference(const py::handle& obj) {
+  if (obj.is_none()) throw py::type_error("reference must be a PiecewisePolynomial or a Circle, got None");
+  return *toReference(obj);
+}
+
+/// A seed for the noise: a whole number in [0, 2^53] (every such number is exact in a double).
+unsigned long long seedValue(double x, const char* name) {
+  if (!(x >= 0 && x <= 9007199254740992.0) || std::floor(x) != x)
+    throw py::value_error(std::string(name) + " must be whole numbers in [0, 2^53], got " + fmt(x));
+  return static_cast<unsigned long long>(x);
 }
 
 /// A measured heading for a per-step call: an SO2, an angle, or a 2x2 matrix. Values that are
 /// not a rotation are passed on so that the controller reports a fault status (never throws).
-SO2d measuredHeading(const py::handle& h) {
+/// A matrix must have a rotation's form [[c, −s], [s, c]] to within `tolerance` (the
+/// controller's heading_tolerance); its norm ‖(c, s)‖ is then the controller's to check, with
+/// the same tolerance as for any other heading.
+SO2d measuredHeading(const py::handle& h, double tolerance) {
   if (py::isinstance<SO2d>(h)) return h.cast<SO2d>();
   const auto a = realArray(h, "heading");
   if (a.ndim() == 0 || a.size() == 1) return SO2d(a.ndim() == 0 ? a.at() : *a.data());
   const Mat2 m = mat2(h, "heading");
-  try {
-    return SO2d::fromMatrix(m);
-  } catch (const std::invalid_argument&) {
-    if (!detail::allFinite(m)) return SO2d::fromCosSinUnchecked(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  if (!detail::allFinite(m)) return SO2d::fromCosSinUnchecked(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  if (!(std::abs(m(0, 0) - m(1, 1)) <= tolerance && std::abs(m(0, 1) + m(1, 0)) <= tolerance))
     return SO2d::fromCosSinUnchecked(2.0, 0.0);  // not a rotation: INVALID_HEADING
-  }
+  return SO2d::fromCosSinUnchecked((m(0, 0) + m(1, 1)) / 2, (m(1, 0) - m(0, 1)) / 2);
 }
 
 /// compute() of a stateless baseline: (v, r, status) at one instant.
@@ -118,13 +133,22 @@ void bindRealRobot(py::module_& m) {
       .def_readonly("scale", &LimitedCommand<double>::scale)
       .def_readonly("saturated", &LimitedCommand<double>::saturated)
       .def_readonly("curvature_preserved", &LimitedCommand<double>::curvature_preserved)
+      .def_readonly("status", &LimitedCommand<double>::status)
       .def("__repr__", [](const LimitedCommand<double>& l) {
         return "LimitedCommand(speed=" + fmt(l.command.speed) + ", yaw_rate=" + fmt(l.command.yaw_rate) +
                ", saturated=" + (l.saturated ? "True" : "False") + ")";
       })
-      .def(py::pickle([](const LimitedCommand<double>& l) { return py::make_tuple(l.command, l.scale, l.saturated, l.curvature_preserved); },
+      .def(py::pickle([](const LimitedCommand<double>& l) {
+                        return py::make_tuple(l.command, l.scale, l.saturated, l.curvature_preserved, l.status);
+                      },
                       [](const py::tuple& t) {
-                        return LimitedCommand<double>{t[0].cast<Commandd>(), t[1].cast<double>(), t[2].cast<bool>(), t[3].cast<bool>()};
+                        LimitedCommand<double> l;
+                        l.command = t[0].cast<Commandd>();
+                        l.scale = t[1].cast<double>();
+                        l.saturated = t[2].cast<bool>();
+                        l.curvature_preserved = t[3].cast<bool>();
+                        if (t.size() > 4) l.status = t[4].cast<Status>();
+                        return l;
                       }));
 
   py::class_<CommandLimiterd>(m, "CommandLimiter", "Applies CommandLimits, keeping the curvature r/v.")
@@ -313,7 +337,7 @@ void bindRealRobot(py::module_& m) {
              if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
              // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a
              // fault status; only shapes and dtypes raise here.
-             return p.controller.step(t, vec2(x, "position"), measuredHeading(h), *p.reference);
+             return p.controller.step(t, vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance), *p.reference);
            }, py::arg("t"), py::arg("position"), py::arg("heading"),
            "One period at time t with the measured pose; the reference is the one given at construction.")
       .def("command", [](PyController& p, double t, double x, double y, double theta) {
@@ -324,7 +348,7 @@ void bindRealRobot(py::module_& m) {
            "step() for a tight Python loop: plain floats in, (v, r, status) out.")
       .def("step_with", [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& rp,
                            const py::handle& rv, const py::handle& ra) {
-             return p.controller.step(vec2(x, "position"), measuredHeading(h), referenceState(rp, rv, ra));
+             return p.controller.step(vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance), referenceState(rp, rv, ra));
            }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
            py::arg("reference_acceleration") = py::none(), "One period with the reference state given directly.")
       .def_property_readonly("applied_command", [](const PyController& p) { return p.controller.appliedCommand(); })
@@ -358,6 +382,7 @@ void bindRealRobot(py::module_& m) {
                         s.stopped = t[9].cast<bool>();
                         s.xi = t[10].cast<double>();
                         s.xi_started = t[11].cast<bool>();
+                        if (t.size() > 12) s.last_time = t[12].cast<double>();
                         p.controller.restore(s);
                         return p;
                       }));
@@ -436,15 +461,14 @@ void bindRealRobot(py::module_& m) {
   py::class_<SampledSimulationd>(m, "SampledSimulation", "Runs a SampledSimulationConfig on a reference, in C++.")
       .def(py::init<const SampledSimulationConfigd&>(), py::arg("config"))
       .def_property_readonly("config", &SampledSimulationd::config)
-      .def("run", [](const SampledSimulationd& s, const py::handle& reference) {
-             const Referenced ref = *toReference(reference);
+      .def("run", [](const SampledSimulationd& s, const py::handle& reference, const py::handle& progress) {
+             const Referenced ref = requireReference(reference);
              SampledLogd log;
-             {
-               py::gil_scoped_release release;
-               s.run(ref, log);
-             }
+             runInterruptible([&](RunControl& control) { s.run(ref, log, &control); }, progress, s.samples());
              return log;
-           }, py::arg("reference"))
+           }, py::arg("reference"), py::arg("progress") = py::none(),
+           "The whole run in one call; returns a SampledLog. Ctrl-C stops it (KeyboardInterrupt); "
+           "progress(done, total), when given, is called with the samples done every 50 ms.")
       .def("__repr__", [](const SampledSimulationd& s) { return "SampledSimulation(period=" + fmt(s.config().controller.period) + ")"; })
       .def(py::pickle([](const SampledSimulationd& s) { return py::make_tuple(s.config()); },
                       [](const py::tuple& t) { return SampledSimulationd(t[0].cast<SampledSimulationConfigd>()); }));
@@ -453,7 +477,8 @@ void bindRealRobot(py::module_& m) {
         [](const SampledSimulationConfigd& base, const py::handle& reference, const py::handle& positions,
            const py::handle& headings, const py::handle& kp, const py::handle& kr, const py::handle& gamma1,
            const py::handle& gamma2, const py::handle& disturbances, const py::handle& seeds, double settle_after,
-           double settle_band, int threads, int record_every) {
+           double settle_band, int threads, int record_every, const py::handle& progress) {
+          const Referenced ref = requireReference(reference);  // before any other argument
           // The number of runs: the length of the first array given.
           py::ssize_t n = -1;
           auto length = [&](const py::handle& a, const char* name) {
@@ -495,19 +520,18 @@ void bindRealRobot(py::module_& m) {
             if (!g1.empty()) c.controller.estimator.gamma1 = Mat2::Identity() * g1[i];
             if (!g2.empty()) c.controller.estimator.gamma2 = Mat2::Identity() * g2[i];
             if (!D.empty()) c.disturbance.parameters = D[i];
-            if (!sd.empty()) c.seed = static_cast<unsigned long long>(sd[i]);
+            if (!sd.empty()) c.seed = seedValue(sd[i], "seeds");
           }
           BatchOptions<double> options;
           options.settle_after = settle_after;
           options.settle_band = settle_band;
           options.threads = threads;
           options.record_every = record_every;
-          const Referenced ref = *toReference(reference);
           BatchResult<double> result;
-          {
-            py::gil_scoped_release release;
-            result = runBatch(configs, ref, options);
-          }
+          long long total = 0;
+          for (const auto& c : configs) total += SampledSimulationd(c).samples();
+          runInterruptible([&](RunControl& control) { result = runBatch(configs, ref, options, &control); },
+                           progress, total);
           py::dict out;
           const std::size_t runs = result.metrics.size();
           auto column = [&](auto member) {
@@ -547,12 +571,14 @@ void bindRealRobot(py::module_& m) {
         py::arg("initial_headings") = py::none(), py::arg("kp") = py::none(), py::arg("kr") = py::none(),
         py::arg("gamma1") = py::none(), py::arg("gamma2") = py::none(), py::arg("disturbances") = py::none(),
         py::arg("seeds") = py::none(), py::arg("settle_after") = 0.0, py::arg("settle_band") = 0.01,
-        py::arg("threads") = 0, py::arg("record_every") = 0,
+        py::arg("threads") = 0, py::arg("record_every") = 0, py::arg("progress") = py::none(),
         "Many sampled-data runs of `base` on one reference in one call, spread over `threads` threads (0: all "
         "cores) with no Python in the loop. Each array (one row per run) replaces that part of `base`: "
         "initial_positions (n, 2), initial_headings (n,), kp, kr, gamma1, gamma2 (n,) isotropic gains, "
         "disturbances (n, 2) parameters of base's disturbance model, seeds (n,) for the noise. Returns a dict "
-        "of arrays of metrics, one entry per run, and with record_every > 0 also t, X (n, records, 2), theta.");
+        "of arrays of metrics, one entry per run, and with record_every > 0 also t, X (n, records, 2), theta. "
+        "Ctrl-C stops it (KeyboardInterrupt); progress(done, total), when given, is called with the samples "
+        "done over all runs every 50 ms.");
 
   m.def("rest_to_rest", [](const py::handle& waypoints, const py::handle& durations, double dwell) {
           const auto w = rows2(waypoints, "waypoints");

@@ -66,6 +66,15 @@ bool finiteInputs(const Vector2<Scalar>& x, const SO2<Scalar>& h, const Referenc
   return allFiniteScalars<Scalar>({x.x(), x.y(), h.cos(), h.sin(), r.position.x(), r.position.y(), r.velocity.x(),
                                    r.velocity.y(), r.acceleration.x(), r.acceleration.y()});
 }
+
+/// The command if it is within the library's range, otherwise a zero command with kOutOfRange
+/// (finite inputs whose consequences overflow): a baseline never returns a non-finite command.
+template <class Scalar> BaselineOutput<Scalar> checkedCommand(const BaselineOutput<Scalar>& out) noexcept {
+  if (allInRange<Scalar>({out.speed, out.yaw_rate})) return out;
+  BaselineOutput<Scalar> rejected;
+  rejected.status = Status::kOutOfRange;
+  return rejected;
+}
 }  // namespace detail
 
 /// Kanayama, Kimura, Miyazaki, Noguchi, "A stable tracking control method for an autonomous
@@ -85,10 +94,11 @@ template <class Scalar_> class KanayamaTracker {
 
   explicit KanayamaTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6)) : gains_(gains),
                                                                                      minimum_speed_(minimum_speed) {
-    detail::requirePositive("kx", gains.kx);
-    detail::requirePositive("ky", gains.ky);
-    detail::requirePositive("ktheta", gains.ktheta);
+    detail::requireGain("kx", gains.kx);
+    detail::requireGain("ky", gains.ky);
+    detail::requireGain("ktheta", gains.ktheta);
     detail::requirePositive("minimum_speed", minimum_speed);
+    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -111,7 +121,7 @@ template <class Scalar_> class KanayamaTracker {
     if (!r.defined) out.status = Status::kDegenerateReference;
     out.speed = r.speed * p.e_theta.cos() + gains_.kx * p.e.x();
     out.yaw_rate = r.yaw_rate + r.speed * (gains_.ky * p.e.y() + gains_.ktheta * p.e_theta.sin());
-    return out;
+    return detail::checkedCommand(out);
   }
 
  private:
@@ -134,10 +144,11 @@ template <class Scalar_> class SamsonTracker {
 
   explicit SamsonTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6)) : gains_(gains),
                                                                                    minimum_speed_(minimum_speed) {
-    detail::requirePositive("b", gains.b);
-    detail::requirePositive("zeta", gains.zeta);
+    detail::requireGain("b", gains.b);
+    detail::requireGain("zeta", gains.zeta);
     if (!(gains.zeta < Scalar(1))) detail::fail("zeta", "must be < 1, got " + detail::toText(gains.zeta));
     detail::requirePositive("minimum_speed", minimum_speed);
+    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -164,7 +175,7 @@ template <class Scalar_> class SamsonTracker {
     const Scalar sinc = std::abs(et) < Scalar(1e-4) ? Scalar(1) - et * et / 6 : std::sin(et) / et;
     out.speed = r.speed * p.e_theta.cos() + k * p.e.x();
     out.yaw_rate = r.yaw_rate + k * et + gains_.b * r.speed * sinc * p.e.y();
-    return out;
+    return detail::checkedCommand(out);
   }
 
  private:
@@ -189,8 +200,8 @@ template <class Scalar_> class OffsetPointTracker {
   };
 
   explicit OffsetPointTracker(const Gains& gains = {}) : gains_(gains) {
-    detail::requirePositive("offset", gains.offset);
-    detail::requirePositive("k", gains.k);
+    detail::requireGain("offset", gains.offset);
+    detail::requireGain("k", gains.k);
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -209,7 +220,7 @@ template <class Scalar_> class OffsetPointTracker {
                               (reference.velocity + gains_.k * (reference.position - point(position, heading)));
     out.speed = w.x();
     out.yaw_rate = w.y() / gains_.offset;
-    return out;
+    return detail::checkedCommand(out);
   }
 
  private:
@@ -239,9 +250,10 @@ template <class Scalar_> class DynamicFeedbackLinearization {
 
   explicit DynamicFeedbackLinearization(const Gains& gains = {}, Scalar minimum_xi = Scalar(1e-3))
       : gains_(gains), minimum_xi_(minimum_xi) {
-    detail::requirePositive("kp", gains.kp);
-    detail::requirePositive("kd", gains.kd);
+    detail::requireGain("kp", gains.kp);
+    detail::requireGain("kd", gains.kd);
     detail::requirePositive("minimum_xi", minimum_xi);
+    detail::requireAtMost("minimum_xi", minimum_xi, kLargestMagnitude);
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -264,6 +276,11 @@ template <class Scalar_> class DynamicFeedbackLinearization {
     out.speed = xi;
     out.xi_rate = u.dot(heading.forward());
     out.yaw_rate = (u.y() * heading.cos() - u.x() * heading.sin()) / divisor;
+    if (!detail::allInRange<Scalar>({out.speed, out.yaw_rate, out.xi_rate})) {
+      Output rejected;
+      rejected.status = Status::kOutOfRange;
+      return rejected;
+    }
     return out;
   }
 

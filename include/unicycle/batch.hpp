@@ -11,6 +11,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -35,10 +36,13 @@ template <class Scalar> struct RunMetrics {
   Scalar min_speed = 0;              ///< lowest applied v (negative: the robot reversed) [m/s]
 };
 
+/// The most threads a batch starts.
+constexpr int kMaxBatchThreads = 1024;
+
 template <class Scalar> struct BatchOptions {
   Scalar settle_after = 0;      ///< start of the settled window [s]
   Scalar settle_band = Scalar(0.01);  ///< band for the settling time [m]
-  int threads = 0;              ///< 0: every hardware thread
+  int threads = 0;              ///< 0: every hardware thread; at most kMaxThreads
   int record_every = 0;         ///< > 0: record X and θ every this many samples
 };
 
@@ -49,12 +53,16 @@ template <class Scalar> struct BatchResult {
   std::vector<Scalar> time;      ///< the recorded instants (the same for every run)
   std::vector<Scalar> position;  ///< runs × records × 2
   std::vector<Scalar> heading;   ///< runs × records
+  /// False when a RunControl cancelled the batch: the runs not finished then hold zero metrics.
+  bool completed = true;
+  int threads = 0;  ///< the threads that ran (fewer than asked when the system refused more)
 };
 
 namespace detail {
 template <class Scalar, class Ref>
 RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const Ref& reference,
-                          const BatchOptions<Scalar>& options, Scalar* position, Scalar* heading) {
+                          const BatchOptions<Scalar>& options, Scalar* position, Scalar* heading,
+                          RunControl* control, bool& completed) {
   const SampledSimulation<Scalar> simulation(config);
   RunMetrics<Scalar> m;
   m.min_speed = std::numeric_limits<Scalar>::infinity();
@@ -62,7 +70,7 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
   long settled = 0, saturated = 0;
   const Eigen::Index n = simulation.samples();
   const Scalar h = config.controller.period;
-  simulation.runWith(reference, [&](const auto& s) {
+  completed = simulation.runWith(reference, [&](const auto& s) {
     const Scalar e = (s.pose.position - s.reference.position).norm();
     const Scalar z = (s.disturbance - s.output.disturbance_estimate).norm();
     m.iae += e * h;
@@ -72,14 +80,14 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
       sum_e2 += e * e;
       ++settled;
     }
-    if (e > options.settle_band) m.settling_time = s.time - config.start_time;
+    if (e > options.settle_band) m.settling_time = static_cast<Scalar>(s.time - Time(config.start_time));
     sum_v2 += s.applied.speed * s.applied.speed;
     sum_r2 += s.applied.yaw_rate * s.applied.yaw_rate;
     m.max_abs_speed = std::max(m.max_abs_speed, std::abs(s.applied.speed));
     m.max_abs_yaw_rate = std::max(m.max_abs_yaw_rate, std::abs(s.applied.yaw_rate));
     m.min_speed = std::min(m.min_speed, s.applied.speed);
     saturated += s.output.saturated;
-    m.faults += s.output.status == Status::kNonFiniteInput || s.output.status == Status::kInvalidHeading;
+    m.faults += isFault(s.output.status);
     if (s.index == n - 1) {
       m.final_position_error = e;
       m.final_attitude_error = std::abs(s.output.tracker.attitude_error);
@@ -91,7 +99,7 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
       position[2 * j + 1] = s.pose.position.y();
       heading[j] = s.pose.heading.angle();
     }
-  });
+  }, control);
   m.rms_position_error = settled ? std::sqrt(sum_e2 / Scalar(settled)) : Scalar(0);
   m.rms_speed = std::sqrt(sum_v2 / Scalar(n));
   m.rms_yaw_rate = std::sqrt(sum_r2 / Scalar(n));
@@ -102,10 +110,15 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
 
 /// Runs every configuration on the reference, spread over options.threads threads. The configs
 /// are validated before any run starts (std::invalid_argument names the run and the parameter).
+/// When the system refuses a thread, the batch runs on the threads it has (at least the
+/// caller's). With a control, progress counts every run's samples and a cancellation stops
+/// every run at its next chunk (result.completed is then false).
 template <class Scalar, class Ref>
 BatchResult<Scalar> runBatch(const std::vector<SampledSimulationConfig<Scalar>>& configs, const Ref& reference,
-                             const BatchOptions<Scalar>& options = {}) {
-  if (options.threads < 0) detail::fail("threads", "must be ≥ 0 (0: all cores), got " + std::to_string(options.threads));
+                             const BatchOptions<Scalar>& options = {}, RunControl* control = nullptr) {
+  if (options.threads < 0 || options.threads > kMaxBatchThreads)
+    detail::fail("threads", "must be in [0, " + std::to_string(kMaxBatchThreads) + "] (0: all cores), got " +
+                                std::to_string(options.threads));
   if (options.record_every < 0) detail::fail("record_every", "must be ≥ 0, got " + std::to_string(options.record_every));
   detail::requireFinite("settle_after", options.settle_after);
   detail::requirePositive("settle_band", options.settle_band);
@@ -135,16 +148,23 @@ BatchResult<Scalar> runBatch(const std::vector<SampledSimulationConfig<Scalar>>&
                                                                      : int(std::max(1u, std::thread::hardware_concurrency())),
                                                 int(std::max<std::size_t>(1, configs.size()))));
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> cancelled{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   auto worker = [&] {
     for (;;) {
+      if (cancelled) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= configs.size()) return;
       try {
         Scalar* pos = result.records ? result.position.data() + i * std::size_t(result.records) * 2 : nullptr;
         Scalar* head = result.records ? result.heading.data() + i * std::size_t(result.records) : nullptr;
-        result.metrics[i] = detail::runOne(configs[i], reference, options, pos, head);
+        bool completed = true;
+        result.metrics[i] = detail::runOne(configs[i], reference, options, pos, head, control, completed);
+        if (!completed) {
+          result.metrics[i] = RunMetrics<Scalar>{};
+          cancelled = true;
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -153,10 +173,18 @@ BatchResult<Scalar> runBatch(const std::vector<SampledSimulationConfig<Scalar>>&
   };
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads - 1));
-  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  for (int k = 1; k < threads; ++k) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // the system has no more threads to give: the ones started share the work
+    }
+  }
+  result.threads = int(pool.size()) + 1;
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  result.completed = !cancelled;
   return result;
 }
 

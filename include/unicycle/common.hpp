@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <atomic>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -34,6 +35,14 @@ enum class Status : int {
   /// The reference is at rest and the robot within the stop tolerance: the desired heading is
   /// held and the robot only drives along its heading (see Controller).
   kStopped = 4,
+  /// An input or an intermediate of the law (an estimate, u, u̇, the command) was beyond the
+  /// library's range (magnitude above kLargestMagnitude, or not finite): the command is zero and
+  /// no state was changed. Finite inputs reach this status when their consequences would
+  /// overflow, e.g. a measured position of 1e160.
+  kOutOfRange = 5,
+  /// The time of a step was not later than the time of the step before: the command is zero and
+  /// no state was changed (no period is integrated that did not happen).
+  kTimeNotIncreasing = 6,
 };
 
 inline const char* toString(Status status) noexcept {
@@ -43,14 +52,55 @@ inline const char* toString(Status status) noexcept {
     case Status::kNonFiniteInput: return "non_finite_input";
     case Status::kInvalidHeading: return "invalid_heading";
     case Status::kStopped: return "stopped";
+    case Status::kOutOfRange: return "out_of_range";
+    case Status::kTimeNotIncreasing: return "time_not_increasing";
   }
   return "unknown";
 }
+
+/// True for the statuses that reject the call: zero command, no state changed.
+constexpr bool isFault(Status status) noexcept {
+  return status == Status::kNonFiniteInput || status == Status::kInvalidHeading ||
+         status == Status::kOutOfRange || status == Status::kTimeNotIncreasing;
+}
+
+/// Time is kept in double for every scalar type: a float controller running for a day at 1 kHz
+/// (8.64e7 samples) would otherwise lose the sample spacing (float's spacing at 86400 s is
+/// 7.8 ms). References and plants turn it into local time (τ = t − segment start, angles reduced
+/// to one turn) before anything is computed in Scalar.
+using Time = double;
+
+/// The range of every per-step quantity: positions [m], velocities [m/s], accelerations,
+/// estimates and commands whose magnitude exceeds this are out of range (Status::kOutOfRange).
+/// With gains up to kLargestGain, every intermediate of the law stays finite in float
+/// (1e9 · 1e6 = 1e15, its square 1e30 < 3.4e38).
+constexpr double kLargestMagnitude = 1e9;
+/// The largest gain (K_P, k_r, Γ1, Γ2 eigenvalues) the configuration accepts [1/s, 1/s²].
+constexpr double kLargestGain = 1e6;
+/// The largest number of samples (or integration steps) of one run: 2^40 ≈ 1.1e12, so that
+/// sample counts and their products never overflow a 64-bit index.
+constexpr double kLargestSampleCount = 1099511627776.0;
+
+/// Progress and cancellation of a long run, shared with another thread (a binding that keeps
+/// an interpreter responsive, a GUI): the run adds to `done` and looks at `cancel` once every
+/// kChunk samples, never per sample.
+struct RunControl {
+  static constexpr long long kChunk = 4096;
+  std::atomic<long long> done{0};   ///< samples completed so far, every run of a batch added up
+  std::atomic<bool> cancel{false};  ///< set by another thread: the run stops at its next chunk
+};
 
 /// Default comparison tolerance per scalar type (manif's convention).
 template <class Scalar> constexpr Scalar defaultTolerance() noexcept;
 template <> constexpr double defaultTolerance<double>() noexcept { return 1e-9; }
 template <> constexpr float defaultTolerance<float>() noexcept { return 1e-5f; }
+
+/// The library's error for a value outside its documented bounds, thrown at construction and
+/// configuration (never on a per-step path); its message names the parameter and the bound.
+class InvalidArgument : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 namespace detail {
 
@@ -66,7 +116,7 @@ template <class T> std::string toText(const T& value) {
 }
 
 [[noreturn]] inline void fail(const std::string& parameter, const std::string& what) {
-  throw std::invalid_argument("unicycle: " + parameter + " " + what);
+  throw InvalidArgument("unicycle: " + parameter + " " + what);
 }
 
 /// True when every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum
@@ -80,6 +130,14 @@ template <class Scalar> bool allFiniteScalars(std::initializer_list<Scalar> valu
   Scalar sum = 0;
   for (Scalar v : values) sum += v * Scalar(0);
   return sum == Scalar(0);
+}
+
+/// True when every value's magnitude is at most kLargestMagnitude (false for NaN and ±∞), with
+/// no branch per entry.
+template <class Scalar> bool allInRange(std::initializer_list<Scalar> values) noexcept {
+  bool ok = true;
+  for (Scalar v : values) ok &= std::abs(v) <= static_cast<Scalar>(kLargestMagnitude);
+  return ok;
 }
 
 template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>
@@ -97,6 +155,17 @@ template <class Scalar> void requirePositive(const std::string& parameter, Scala
   if (!(value > Scalar(0))) fail(parameter, "must be > 0, got " + toText(value));
 }
 
+template <class Scalar> void requireAtMost(const std::string& parameter, Scalar value, double bound) {
+  if (!(value <= static_cast<Scalar>(bound)))
+    fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
+}
+
+/// A gain: finite, > 0 and at most kLargestGain.
+template <class Scalar> void requireGain(const std::string& parameter, Scalar value) {
+  requirePositive(parameter, value);
+  requireAtMost(parameter, value, kLargestGain);
+}
+
 /// Throws unless m is finite, symmetric (relative tolerance) and positive definite.
 template <class Scalar>
 void requireSymmetricPositiveDefinite(const std::string& parameter, const Matrix2<Scalar>& m) {
@@ -112,6 +181,33 @@ void requireSymmetricPositiveDefinite(const std::string& parameter, const Matrix
     const Scalar radius = std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
     fail(parameter, "must be positive definite (smallest eigenvalue > 0), got smallest eigenvalue " +
                         toText(mean - radius));
+  }
+}
+
+/// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
+template <class Scalar> void requireGainMatrix(const std::string& parameter, const Matrix2<Scalar>& m) {
+  requireSymmetricPositiveDefinite(parameter, m);
+  const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
+  if (!(largest <= static_cast<Scalar>(kLargestGain)))
+    fail(parameter, "must have its largest eigenvalue ≤ " + toText(kLargestGain) + ", got " + toText(largest));
+}
+
+/// A count of samples or steps, duration / period, within kLargestSampleCount.
+template <class Scalar> void requireSampleCount(const std::string& parameter, Scalar duration, Scalar period) {
+  const double count = double(duration) / double(period);
+  if (!(count <= kLargestSampleCount))
+    fail(parameter, "must be at most " + toText(kLargestSampleCount) + " periods of " + toText(period) +
+                        " s, got " + toText(count) + " periods");
+}
+
+/// An angle rate · t in double, reduced to (−π, π] for float so that a float angle keeps its
+/// precision over long runs (double keeps the plain product, bit for bit as before).
+template <class Scalar> Scalar angleAt(Scalar rate, Time t, Scalar phase = 0) noexcept {
+  const Time a = Time(rate) * t + Time(phase);
+  if constexpr (std::is_same_v<Scalar, double>) {
+    return a;
+  } else {
+    return static_cast<Scalar>(std::remainder(a, 2 * pi<Time>()));
   }
 }
 

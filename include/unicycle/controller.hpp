@@ -60,7 +60,7 @@ template <class Scalar> struct ControllerConfig {
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
   int input_delay = 0;
-  /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected.
+  /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected, in (0, 0.5].
   Scalar heading_tolerance = Scalar(1e-3);
 
   void validate() const {
@@ -81,6 +81,12 @@ template <class Scalar> struct ControllerConfig {
     detail::requirePositive("stop_speed", stop_speed);
     detail::requirePositive("stop_tolerance", stop_tolerance);
     detail::requirePositive("heading_tolerance", heading_tolerance);
+    // At 1 or more, a heading of norm 0 would pass; beyond 0.5 the check no longer tells a
+    // rotation from a matrix that is not one.
+    detail::requireAtMost("heading_tolerance", heading_tolerance, 0.5);
+    detail::requirePositive("stop_speed", stop_speed);
+    detail::requireAtMost("stop_speed", stop_speed, kLargestMagnitude);
+    detail::requireAtMost("stop_tolerance", stop_tolerance, kLargestMagnitude);
     if (input_delay < 0 || input_delay > kMaxInputDelay)
       detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
                                       std::to_string(input_delay));
@@ -135,9 +141,11 @@ template <class Scalar_> class Controller {
     bool stopped = false;
     Scalar xi = 0;  ///< the dynamic linearisation's compensator state
     bool xi_started = false;
+    /// The time of the last accepted step(t, ...); NaN before the first one.
+    Time last_time = std::numeric_limits<Time>::quiet_NaN();
   };
   Snapshot snapshot() const noexcept {
-    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_, xi_, xi_started_};
+    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_, xi_, xi_started_, last_time_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -148,6 +156,7 @@ template <class Scalar_> class Controller {
     }
     detail::requireFinite("held", s.held.matrix());
     detail::requireFinite("xi", s.xi);
+    if (std::isinf(s.last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
     estimator_.restore(s.estimator);  // validates before anything changes
     pipeline_ = s.pipeline;
     head_ = s.head;
@@ -156,6 +165,7 @@ template <class Scalar_> class Controller {
     stopped_ = s.stopped;
     xi_ = s.xi;
     xi_started_ = s.xi_started;
+    last_time_ = s.last_time;
   }
 
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
@@ -176,9 +186,17 @@ template <class Scalar_> class Controller {
     stopped_ = false;
     xi_ = 0;
     xi_started_ = false;
+    last_time_ = std::numeric_limits<Time>::quiet_NaN();
   }
 
   /// One period with the reference state at this instant.
+  ///
+  /// The rule of every per-step call: the command is always finite. A non-finite input gives
+  /// kNonFiniteInput, a heading that is not a rotation kInvalidHeading, and an input or an
+  /// intermediate beyond the library's range (kLargestMagnitude: the new estimate, u, u̇, the
+  /// command) kOutOfRange; each gives a zero command and leaves the estimator, the stop state and
+  /// the held heading exactly as they were (the step is committed only once everything in it is
+  /// in range).
   Output step(const Vector& position, const SO2<Scalar>& heading,
               const ReferenceState<Scalar>& reference) noexcept {
     Output out;
@@ -189,31 +207,39 @@ template <class Scalar_> class Controller {
       return fault(Status::kNonFiniteInput);
     }
     if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading);
+    if (!detail::allInRange<Scalar>({position.x(), position.y(), reference.position.x(), reference.position.y(),
+                                     reference.velocity.x(), reference.velocity.y(),
+                                     reference.acceleration.x(), reference.acceleration.y()})) {
+      return fault(Status::kOutOfRange);
+    }
 
-    // 2. The estimator sees the command in effect over the period that just ended.
+    // 2. The estimator sees the command in effect over the period that just ended. Its state
+    // before the step is kept to be put back if anything later in the step is out of range.
+    const typename SampledIIEstimator<Scalar>::Snapshot before = estimator_.snapshot();
     if (anchored_) {
-      estimator_.update(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate);
+      if (estimator_.update(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate) != Status::kOk)
+        return fault(Status::kOutOfRange);  // the estimator changed nothing
     } else {
       estimator_.rebase(position, heading);
-      anchored_ = true;
     }
     out.disturbance_estimate = estimator_.disturbance();
     out.disturbance_rate_estimate = estimator_.disturbanceRate();
 
     // 3. The law; at a stop, the last desired heading held.
-    const bool was_stopped = stopped_;
-    const Scalar tolerance = (was_stopped ? 2 : 1) * config_.stop_tolerance;
-    stopped_ = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
-               (position - reference.position).squaredNorm() <= tolerance * tolerance;
-    if (stopped_ && !was_stopped) held_ = heading;  // freeze the heading the robot stopped with
+    const Scalar tolerance = (stopped_ ? 2 : 1) * config_.stop_tolerance;
+    const bool stopped = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
+                         (position - reference.position).squaredNorm() <= tolerance * tolerance;
+    const SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
+    SO2<Scalar> next_held = held;
+    Scalar next_xi = xi_;
     if (config_.law == Law::kGeometric) {
       out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
-                                     out.disturbance_rate_estimate, held_, stopped_);
-      if (out.tracker.status == Status::kOk) held_ = out.tracker.desired_heading;
+                                     out.disturbance_rate_estimate, held, stopped);
+      if (out.tracker.status == Status::kOk) next_held = out.tracker.desired_heading;
       out.status = out.tracker.status;
       out.requested = {out.tracker.speed, out.tracker.yaw_rate};
     } else {
-      const BaselineOutput<Scalar> b = baseline(position, heading, reference);
+      const BaselineOutput<Scalar> b = baseline(position, heading, reference, next_xi);
       out.tracker.speed = b.speed;
       out.tracker.yaw_rate = b.yaw_rate;
       out.tracker.desired_heading = heading;
@@ -224,6 +250,18 @@ template <class Scalar_> class Controller {
 
     // 4. Limits, the rates against the last command sent.
     const LimitedCommand<Scalar> limited = limiter_.apply(out.requested, lastSent(), config_.period);
+    if (isFault(out.status) || limited.status != Status::kOk) {
+      estimator_.restoreUnchecked(before);
+      return fault(Status::kOutOfRange);
+    }
+    // Everything is in range: the step is committed.
+    anchored_ = true;
+    stopped_ = stopped;
+    held_ = next_held;
+    if (config_.law == Law::kDynamicFeedbackLinearization) {
+      xi_ = next_xi;
+      xi_started_ = true;
+    }
     out.command = limited.command;
     out.saturated = limited.saturated;
     push(out.command);
@@ -231,29 +269,36 @@ template <class Scalar_> class Controller {
   }
 
   /// One period on a reference held by the caller, evaluated at t (right-sided at a corner).
+  /// t must be later than the last accepted step's; otherwise the status is kTimeNotIncreasing
+  /// (zero command, nothing changed): a repeated or backward time would integrate a period that
+  /// did not happen.
   template <class Ref>
-  Output step(Scalar t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference) noexcept {
+  Output step(Time t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference) noexcept {
     if (!std::isfinite(t)) return fault(Status::kNonFiniteInput);
-    return step(position, heading, reference.evaluate(t, Side::kRight));
+    if (t <= last_time_) return fault(Status::kTimeNotIncreasing);
+    Output out = step(position, heading, reference.evaluate(t, Side::kRight));
+    if (!isFault(out.status)) last_time_ = t;
+    return out;
   }
+
+  /// The time of the last accepted step(t, ...); NaN before the first one since a reset.
+  Time lastTime() const noexcept { return last_time_; }
 
  private:
   /// The baseline law's command; the dynamic linearisation's compensator ξ is the speed it
   /// commands, advanced over the period by its ξ̇ (ξ starts at the reference's speed).
   BaselineOutput<Scalar> baseline(const Vector& position, const SO2<Scalar>& heading,
-                                  const ReferenceState<Scalar>& reference) noexcept {
+                                  const ReferenceState<Scalar>& reference, Scalar& xi) const noexcept {
     switch (config_.law) {
       case Law::kKanayama: return kanayama_.compute(position, heading, reference);
       case Law::kSamson: return samson_.compute(position, heading, reference);
       case Law::kOffsetPoint: return offset_point_.compute(position, heading, reference);
       case Law::kDynamicFeedbackLinearization: {
-        if (!xi_started_) {
-          xi_ = reference.velocity.norm();
-          xi_started_ = true;
-        }
-        const auto d = dynamic_linearization_.compute(position, heading, reference, xi_);
+        if (!xi_started_) xi = reference.velocity.norm();
+        const auto d = dynamic_linearization_.compute(position, heading, reference, xi);
         BaselineOutput<Scalar> b{d.speed, d.yaw_rate, d.status};
-        if (d.status != Status::kNonFiniteInput) xi_ += config_.period * d.xi_rate;
+        if (!isFault(d.status)) xi += config_.period * d.xi_rate;
+        if (!detail::allInRange<Scalar>({xi})) b.status = Status::kOutOfRange;
         return b;
       }
       case Law::kGeometric: break;
@@ -308,6 +353,7 @@ template <class Scalar_> class Controller {
   SO2<Scalar> held_;
   bool anchored_ = true;
   bool stopped_ = false;
+  Time last_time_ = std::numeric_limits<Time>::quiet_NaN();
 };
 
 using ControllerConfigd = ControllerConfig<double>;

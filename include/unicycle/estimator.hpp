@@ -27,8 +27,8 @@ template <class Scalar> struct EstimatorGains {
 
   /// Γ1 = γ1 I, Γ2 = γ2 I: error poles are the roots of s² + γ1 s + γ2.
   static EstimatorGains isotropic(Scalar gamma1, Scalar gamma2) {
-    detail::requirePositive("gamma1", gamma1);
-    detail::requirePositive("gamma2", gamma2);
+    detail::requireGain("gamma1", gamma1);
+    detail::requireGain("gamma2", gamma2);
     EstimatorGains g;
     g.gamma1 = Matrix2<Scalar>::Identity() * gamma1;
     g.gamma2 = Matrix2<Scalar>::Identity() * gamma2;
@@ -57,9 +57,10 @@ template <class Scalar> struct EstimatorGains {
   /// Throws std::invalid_argument unless Γ1, Γ2 are symmetric positive definite and A_Z is
   /// Hurwitz. (For symmetric positive definite gains A_Z is always Hurwitz: z1 obeys
   /// z̈1 + Γ1 ż1 + Γ2 z1 = 0, a damped oscillator. The check stays as a guard.)
+  /// Both gains' largest eigenvalues must be at most kLargestGain.
   void validate() const {
-    detail::requireSymmetricPositiveDefinite("gamma1", gamma1);
-    detail::requireSymmetricPositiveDefinite("gamma2", gamma2);
+    detail::requireGainMatrix("gamma1", gamma1);
+    detail::requireGainMatrix("gamma2", gamma2);
     Scalar largest = -std::numeric_limits<Scalar>::infinity();
     for (const auto& p : poles()) largest = std::max(largest, p.real());
     if (!(largest < Scalar(0)))
@@ -169,6 +170,18 @@ template <class Scalar_> class SampledIIEstimator {
     const Eigen::Matrix<double, 6, 6> e = (augmented * double(period)).exp();
     transition_ = e.template topLeftCorner<4, 4>().template cast<Scalar>();
     input_gain_ = (e.template topRightCorner<4, 2>() / double(period)).template cast<Scalar>();
+    // Gains and period that are each valid can still give a transition that is not finite, or
+    // poles that round onto the unit circle (γ h below rounding): such an estimator would not
+    // converge or would overflow, so it is refused.
+    if (!detail::allFinite(transition_) || !detail::allFinite(input_gain_))
+      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
+                                        " give a transition exp(A_Z h) that is not finite in this scalar type");
+    Scalar radius = 0;
+    for (const auto& p : discretePoles()) radius = std::max(radius, std::abs(p));
+    if (!(radius < Scalar(1)))
+      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
+                                        " give discrete poles of modulus " + detail::toText(radius) +
+                                        ", which must be < 1 in this scalar type");
     reset(Vector::Zero(), Rotation());
   }
 
@@ -209,14 +222,18 @@ template <class Scalar_> class SampledIIEstimator {
   }
 
   /// One period: the new measured pose, and the command (v, r) that was held over the period
-  /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing.
+  /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing; finite
+  /// input whose new estimate would leave the library's range (kLargestMagnitude) returns
+  /// kOutOfRange and changes nothing either.
   Status update(const Vector& position, const Rotation& heading, Scalar speed,
                 Scalar yaw_rate) noexcept {
     if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(), speed, yaw_rate}))
       return Status::kNonFiniteInput;
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄
-    estimate_ = transition_ * estimate_ + input_gain_ * residual;
+    const State next = transition_ * estimate_ + input_gain_ * residual;
+    if (!detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)})) return Status::kOutOfRange;
+    estimate_ = next;
     position_ = position;
     heading_ = heading;
     return Status::kOk;
@@ -233,6 +250,13 @@ template <class Scalar_> class SampledIIEstimator {
     detail::requireFinite("estimate", s.estimate);
     detail::requireFinite("position", s.position);
     detail::requireFinite("heading", s.heading.matrix());
+    estimate_ = s.estimate;
+    position_ = s.position;
+    heading_ = s.heading;
+  }
+
+  /// Puts back a snapshot this estimator took itself (no checks: for a caller undoing a step).
+  void restoreUnchecked(const Snapshot& s) noexcept {
     estimate_ = s.estimate;
     position_ = s.position;
     heading_ = s.heading;

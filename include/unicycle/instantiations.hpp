@@ -38,17 +38,17 @@
   PREFIX template class unicycle::SampledSimulation<S>;
 
 #define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                 \
-  PREFIX template void unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&,                   \
-                                                                   unicycle::SimulationLog<S>&) const;
+  PREFIX template bool unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&, unicycle::SimulationLog<S>&, \
+                                                                   unicycle::RunControl*) const;
 
 #define UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, REF)                                             \
-  PREFIX template void unicycle::SampledSimulation<S>::run<REF>(const REF&,                      \
-                                                                unicycle::SampledLog<S>&) const;
+  PREFIX template bool unicycle::SampledSimulation<S>::run<REF>(const REF&, unicycle::SampledLog<S>&, \
+                                                                unicycle::RunControl*) const;
 
 #define UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, REF)                                               \
   PREFIX template unicycle::BatchResult<S> unicycle::runBatch<S, REF>(                           \
       const std::vector<unicycle::SampledSimulationConfig<S>>&, const REF&,                      \
-      const unicycle::BatchOptions<S>&);
+      const unicycle::BatchOptions<S>&, unicycle::RunControl*);
 
 #define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                                      \
   UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                        \

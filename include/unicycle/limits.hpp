@@ -43,6 +43,9 @@ template <class Scalar> struct CommandLimits {
     auto positive = [](const char* name, Scalar value) {
       if (std::isnan(value) || !(value > Scalar(0)))
         detail::fail(name, "must be > 0 (or infinite for no limit), got " + detail::toText(value));
+      if (std::isfinite(value) && !(value <= Scalar(kLargestMagnitude)))
+        detail::fail(name, "must be ≤ " + detail::toText(kLargestMagnitude) + " (or infinite for no limit), got " +
+                               detail::toText(value));
     };
     positive("max_speed", max_speed);
     positive("max_yaw_rate", max_yaw_rate);
@@ -52,12 +55,21 @@ template <class Scalar> struct CommandLimits {
     if (hasWheelLimits()) {
       detail::requirePositive("track_width", track_width);
       detail::requirePositive("wheel_radius", wheel_radius);
+      detail::requireAtMost("track_width", track_width, kLargestMagnitude);
+      // ρ ω_max is the wheel's ground speed; below 1/kLargestMagnitude of a metre the wheel
+      // speeds (v ± r b/2)/ρ could overflow.
+      if (!(wheel_radius >= Scalar(1) / Scalar(kLargestMagnitude)))
+        detail::fail("wheel_radius", "must be ≥ " + detail::toText(1 / kLargestMagnitude) + " m, got " +
+                                         detail::toText(wheel_radius));
     }
   }
 };
 
 template <class Scalar> struct LimitedCommand {
-  Command<Scalar> command;  ///< what the actuators receive
+  Command<Scalar> command;  ///< what the actuators receive; always finite
+  /// kOk, or kOutOfRange when the request or the previous command was not finite or beyond
+  /// kLargestMagnitude (the command is then zero).
+  Status status = Status::kOk;
   Scalar scale = 1;         ///< the common factor applied to (v, r); 1 when nothing limited
   bool saturated = false;   ///< true when any limit changed the request
   bool curvature_preserved = true;  ///< false when the rate limits had to act on each input alone
@@ -100,6 +112,7 @@ template <class Scalar_> class CommandLimiter {
   /// Magnitude limits only.
   LimitedCommand<Scalar> apply(const Command<Scalar>& requested) const noexcept {
     LimitedCommand<Scalar> out;
+    if (!detail::allInRange<Scalar>({requested.speed, requested.yaw_rate})) return rejected();
     out.scale = magnitudeScale(requested);
     out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
     out.saturated = out.scale < Scalar(1);
@@ -109,8 +122,11 @@ template <class Scalar_> class CommandLimiter {
   /// Magnitude and rate limits, the previous applied command being `previous`, `period` ago.
   LimitedCommand<Scalar> apply(const Command<Scalar>& requested, const Command<Scalar>& previous,
                                Scalar period) const noexcept {
+    if (!detail::allInRange<Scalar>({previous.speed, previous.yaw_rate}) || !(period >= Scalar(0)) ||
+        !(period <= Scalar(kLargestMagnitude)))
+      return rejected();
     LimitedCommand<Scalar> out = apply(requested);
-    if (!limits_.hasRateLimits()) return out;
+    if (out.status != Status::kOk || !limits_.hasRateLimits()) return out;
     const Scalar dv = limits_.max_acceleration * period, dr = limits_.max_yaw_acceleration * period;
     // The factors s ∈ [0, scale] with |s v − v_prev| ≤ dv and |s r − r_prev| ≤ dr.
     Scalar lo = 0, hi = out.scale;
@@ -135,21 +151,65 @@ template <class Scalar_> class CommandLimiter {
       }
       return out;
     }
-    // No common factor: limit each input's change on its own, then its magnitude.
+    // No common factor: limit each input's change on its own (the box B of commands within one
+    // period's change of the previous one), then, if that leaves the magnitude limits (the
+    // polytope P), move back towards the previous command along the segment between them. The
+    // previous command lies in B (its centre) and, having been limited, in P; both are convex,
+    // so the point found lies in both: every limit holds at once.
     auto step = [](Scalar target, Scalar prev, Scalar d) {
       return std::isfinite(d) ? std::clamp(target, prev - d, prev + d) : target;
     };
-    Command<Scalar> c{step(out.command.speed, previous.speed, dv),
-                      step(out.command.yaw_rate, previous.yaw_rate, dr)};
-    const Scalar s = magnitudeScale(c);
-    out.command = {s * c.speed, s * c.yaw_rate};
-    out.scale = s;
+    const Command<Scalar> c{step(out.command.speed, previous.speed, dv),
+                            step(out.command.yaw_rate, previous.yaw_rate, dr)};
     out.saturated = true;
     out.curvature_preserved = false;
+    out.scale = 1;
+    if (withinMagnitudeLimits(c)) {
+      out.command = c;
+      return out;
+    }
+    if (!withinMagnitudeLimits(previous)) {
+      // The previous command broke the magnitude limits (limits changed, or a restored state):
+      // the magnitude limits come first.
+      const Scalar s = magnitudeScale(c);
+      out.command = {s * c.speed, s * c.yaw_rate};
+      return out;
+    }
+    const Scalar lambda = segmentFraction(previous, {c.speed - previous.speed, c.yaw_rate - previous.yaw_rate});
+    out.command = {previous.speed + lambda * (c.speed - previous.speed),
+                   previous.yaw_rate + lambda * (c.yaw_rate - previous.yaw_rate)};
     return out;
   }
 
  private:
+  static LimitedCommand<Scalar> rejected() noexcept {
+    LimitedCommand<Scalar> out;
+    out.scale = 0;
+    out.saturated = true;
+    out.status = Status::kOutOfRange;
+    return out;
+  }
+
+  /// The largest λ ∈ [0, 1] with p + λ d within every magnitude limit, for p within them: each
+  /// limit is |aᵀ (p + λ d)| ≤ m, linear in λ.
+  Scalar segmentFraction(const Command<Scalar>& p, const Command<Scalar>& d) const noexcept {
+    Scalar lambda = 1;
+    auto bound = [&](Scalar a_v, Scalar a_r, Scalar m) {
+      if (!std::isfinite(m)) return;
+      const Scalar at = a_v * p.speed + a_r * p.yaw_rate, slope = a_v * d.speed + a_r * d.yaw_rate;
+      if (slope > 0) lambda = std::min(lambda, (m - at) / slope);
+      if (slope < 0) lambda = std::min(lambda, (-m - at) / slope);
+    };
+    bound(1, 0, limits_.max_speed);
+    bound(0, 1, limits_.max_yaw_rate);
+    if (limits_.hasWheelLimits()) {
+      const Scalar half = limits_.track_width / 2, m = limits_.max_wheel_speed * limits_.wheel_radius;
+      bound(1, -half, m);
+      bound(1, half, m);
+    }
+    return std::clamp(lambda, Scalar(0), Scalar(1));
+  }
+
   CommandLimits<Scalar> limits_;
 };
 

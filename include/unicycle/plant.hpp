@@ -94,12 +94,12 @@ template <class Scalar> struct Disturbance {
   static Disturbance paper() { return speedProportionalSlip(Scalar(0.1), Scalar(0.1)); }
 
   /// δ at forward speed v, heading R and time t.
-  Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading, Scalar time = 0) const noexcept {
+  Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading, Time time = 0) const noexcept {
     switch (kind) {
       case DisturbanceKind::kConstant: return parameters;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(heading.left());
-      case DisturbanceKind::kRotatingDrift: return SO2<Scalar>(rate * time) * parameters;
+      case DisturbanceKind::kRotatingDrift: return SO2<Scalar>(detail::angleAt(rate, time)) * parameters;
       case DisturbanceKind::kNone: break;
     }
     return Vector2<Scalar>::Zero();
@@ -107,14 +107,14 @@ template <class Scalar> struct Disturbance {
 
   /// ∫ δ dt over a period [t, t + duration] with constant (v, r), from heading R at its start.
   Vector2<Scalar> integral(Scalar speed, const ArcIntegral<Scalar>& arc, Scalar duration,
-                           Scalar time = 0) const noexcept {
+                           Time time = 0) const noexcept {
     switch (kind) {
       case DisturbanceKind::kConstant: return parameters * duration;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(arc.left);
       case DisturbanceKind::kRotatingDrift: {
         // ∫ exp(ω s) δ0 ds: the arc integral of the drift's own rotation.
-        const ArcIntegral<Scalar> turn = arcIntegral(SO2<Scalar>(rate * time), rate, duration);
+        const ArcIntegral<Scalar> turn = arcIntegral(SO2<Scalar>(detail::angleAt(rate, time)), rate, duration);
         return parameters.x() * turn.forward + parameters.y() * turn.left;
       }
       case DisturbanceKind::kNone: break;
@@ -147,14 +147,14 @@ template <class Scalar_> class Unicycle {
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
 
   /// Ẋ = v R e1 + δ(v, R, t).
-  Vector velocity(const State& state, Scalar speed, Scalar time = 0) const noexcept {
+  Vector velocity(const State& state, Scalar speed, Time time = 0) const noexcept {
     return speed * state.heading.forward() + disturbance_(speed, state.heading, time);
   }
 
   /// One classical RK4 step for a command (v, r) held over h. The heading is advanced on the
   /// group; the position by RK4 (exact to O(h⁵) per step for the smooth disturbance models).
   /// `time` is t at the start of the step (it matters for kRotatingDrift only).
-  State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Scalar time = 0) const noexcept {
+  State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Time time = 0) const noexcept {
     const SO2<Scalar> mid = state.heading.plus(yaw_rate * h / 2);
     const SO2<Scalar> end = state.heading.plus(yaw_rate * h);
     const Vector k1 = velocity(state, speed, time);
@@ -167,7 +167,7 @@ template <class Scalar_> class Unicycle {
   }
 
   /// The exact step for a command (v, r) held over h: the arc plus the integrated disturbance.
-  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Scalar time = 0) const noexcept {
+  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Time time = 0) const noexcept {
     const ArcIntegral<Scalar> arc = arcIntegral(state.heading, yaw_rate, h);
     State next;
     next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h, time);

@@ -86,7 +86,9 @@ template <class Scalar_> class PiecewisePolynomial {
     return out;
   }
 
-  ReferenceState<Scalar> evaluate(Scalar t, Side side = Side::kLeft) const noexcept {
+  /// The state at time t (kept in double for every Scalar; the polynomial is evaluated in the
+  /// segment's local time τ = t − start, so a float reference keeps its precision late in a run).
+  ReferenceState<Scalar> evaluate(Time t, Side side = Side::kLeft) const noexcept {
     if (after_ == AfterEnd::kHold && (t > endTime() || (t == endTime() && side == Side::kRight))) {
       ReferenceState<Scalar> rest;
       rest.position = evaluateSegment(segments_.back(), endTime()).position;
@@ -96,19 +98,19 @@ template <class Scalar_> class PiecewisePolynomial {
   }
 
  private:
-  std::size_t findSegment(Scalar t, Side side) const noexcept {
+  std::size_t findSegment(Time t, Side side) const noexcept {
     // First segment whose end is ≥ t (kLeft) or > t (kRight); clamp to the ends.
     const auto it = side == Side::kLeft
                         ? std::lower_bound(segments_.begin(), segments_.end(), t,
-                                           [](const Segment& s, Scalar x) { return s.end < x; })
+                                           [](const Segment& s, Time x) { return Time(s.end) < x; })
                         : std::upper_bound(segments_.begin(), segments_.end(), t,
-                                           [](Scalar x, const Segment& s) { return x < s.end; });
+                                           [](Time x, const Segment& s) { return x < Time(s.end); });
     if (it == segments_.end()) return segments_.size() - 1;
     return static_cast<std::size_t>(it - segments_.begin());
   }
 
-  static ReferenceState<Scalar> evaluateSegment(const Segment& s, Scalar t) noexcept {
-    const Scalar tau = t - s.start;
+  static ReferenceState<Scalar> evaluateSegment(const Segment& s, Time t) noexcept {
+    const Scalar tau = static_cast<Scalar>(t - Time(s.start));
     const Coefficients& c = s.coefficients;
     // Horner for the value and its first two derivatives.
     Vector2<Scalar> p = c.col(s.degree), dp = Vector2<Scalar>::Zero(), ddp = Vector2<Scalar>::Zero();
@@ -144,8 +146,8 @@ template <class Scalar_> class Circle {
   Scalar phase() const noexcept { return phase_; }
   std::vector<Scalar> breakpoints() const { return {}; }
 
-  ReferenceState<Scalar> evaluate(Scalar t, Side = Side::kLeft) const noexcept {
-    const Scalar a = rate_ * t + phase_;
+  ReferenceState<Scalar> evaluate(Time t, Side = Side::kLeft) const noexcept {
+    const Scalar a = detail::angleAt(rate_, t, phase_);  // ω t + φ
     const Vector2<Scalar> radial(std::cos(a), std::sin(a));
     const Vector2<Scalar> tangent(-radial.y(), radial.x());
     return {center_ + radius_ * radial, radius_ * rate_ * tangent,
@@ -164,7 +166,7 @@ template <class Scalar_> class Reference {
   Reference(PiecewisePolynomial<Scalar> p) : impl_(std::move(p)) {}  // NOLINT: implicit on purpose
   Reference(Circle<Scalar> c) : impl_(std::move(c)) {}                // NOLINT
 
-  ReferenceState<Scalar> evaluate(Scalar t, Side side = Side::kLeft) const noexcept {
+  ReferenceState<Scalar> evaluate(Time t, Side side = Side::kLeft) const noexcept {
     return std::visit([&](const auto& r) { return r.evaluate(t, side); }, impl_);
   }
   std::vector<Scalar> breakpoints() const {

@@ -32,6 +32,7 @@ template <class Scalar> struct SampledSimulationConfig {
     detail::requireFinite("disturbance_prior", disturbance_prior);
     detail::requireFinite("start_time", start_time);
     detail::requirePositive("duration", duration);
+    detail::requireSampleCount("duration", duration, controller.period);
     detail::requireFinite("position_noise", position_noise);
     detail::requireFinite("heading_noise", heading_noise);
     if (position_noise < 0) detail::fail("position_noise", "must be ≥ 0, got " + detail::toText(position_noise));
@@ -66,7 +67,8 @@ template <class Scalar_> class SampledSimulation {
 
   const Config& config() const noexcept { return config_; }
 
-  /// Number of samples: one per period over [start, start + duration], both ends included.
+  /// Number of samples: one per period over [start, start + duration], both ends included (at
+  /// most kLargestSampleCount + 1, which the configuration guarantees).
   Eigen::Index samples() const noexcept {
     return static_cast<Eigen::Index>(std::floor(config_.duration / config_.controller.period * (1 + 1e-12))) + 1;
   }
@@ -74,7 +76,7 @@ template <class Scalar_> class SampledSimulation {
   /// Everything known at one sample, handed to an observer by runWith.
   struct Sample {
     Eigen::Index index;
-    Scalar time;
+    Time time;  ///< start_time + index · period, computed in double from the integer index
     const Pose<Scalar>& pose;               ///< true pose
     const ReferenceState<Scalar>& reference;
     const ControlOutput<Scalar>& output;    ///< the controller's output at this sample
@@ -82,8 +84,11 @@ template <class Scalar_> class SampledSimulation {
     Vector2<Scalar> disturbance;            ///< true δ
   };
 
-  /// Runs the loop, calling observe(const Sample&) at every sample; allocates nothing.
-  template <class Ref, class Observer> void runWith(const Ref& reference, Observer&& observe) const {
+  /// Runs the loop, calling observe(const Sample&) at every sample; allocates nothing. With a
+  /// control, progress is reported and a cancellation honoured every RunControl::kChunk samples;
+  /// returns false when the run was cancelled before its end.
+  template <class Ref, class Observer>
+  bool runWith(const Ref& reference, Observer&& observe, RunControl* control = nullptr) const {
     const Eigen::Index n = samples();
     Controller<Scalar> controller(config_.controller);
     std::mt19937_64 rng(config_.seed);
@@ -100,21 +105,31 @@ template <class Scalar_> class SampledSimulation {
     controller.reset(m.position, m.heading, config_.disturbance_prior);
     const Scalar h = config_.controller.period;
     for (Eigen::Index k = 0; k < n; ++k) {
-      const Scalar t = config_.start_time + Scalar(k) * h;
+      // Time from the integer sample count, in double: a float run keeps the period exactly
+      // for as long as it lasts.
+      const Time t = Time(config_.start_time) + Time(k) * Time(h);
       if (k > 0) m = measure(pose);
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
       const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
       const Command<Scalar> applied = controller.appliedCommand();
       observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading, t)});
       pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h, t);
+      if (control && (k + 1) % RunControl::kChunk == 0) {
+        control->done += RunControl::kChunk;
+        if (control->cancel) return false;
+      }
     }
+    if (control) control->done += n % RunControl::kChunk;
+    return true;
   }
 
-  template <class Ref> void run(const Ref& reference, Log& log) const {
+  /// Runs the loop into `log` (resized once, before the first sample); false when cancelled
+  /// through `control` (the log then holds the samples up to the stop).
+  template <class Ref> bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     log.resize(samples());
-    runWith(reference, [&](const Sample& s) {
+    return runWith(reference, [&](const Sample& s) {
       const Eigen::Index k = s.index;
-      log.time(k) = s.time;
+      log.time(k) = static_cast<Scalar>(s.time);
       log.position.row(k) = s.pose.position.transpose();
       log.heading(k) = s.pose.heading.angle();
       log.reference.row(k) = s.reference.position.transpose();
@@ -127,7 +142,7 @@ template <class Scalar_> class SampledSimulation {
       log.estimate.row(k) = s.output.disturbance_estimate.transpose();
       log.status(k) = static_cast<int>(s.output.status);
       log.saturated(k) = s.output.saturated ? 1 : 0;
-    });
+    }, control);
   }
   template <class Ref> Log run(const Ref& reference) const {
     Log log;

@@ -52,6 +52,7 @@ template <class Scalar> struct SimulationConfig {
     tracker.validate();
     estimator.validate();
     detail::requirePositive("minimum_speed", minimum_speed);
+    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
     disturbance.validate();
     initial_pose.validate("initial_pose");
     detail::requireFinite("disturbance_prior", disturbance_prior);
@@ -59,6 +60,7 @@ template <class Scalar> struct SimulationConfig {
     detail::requireFinite("start_time", start_time);
     detail::requirePositive("duration", duration);
     detail::requirePositive("step", step);
+    detail::requireSampleCount("duration", duration, step);
   }
 };
 
@@ -206,7 +208,9 @@ template <class Scalar_> class ClosedLoopSimulation {
   }
 
   /// Runs the whole closed loop, writing into `log` (resized once, before the first step).
-  template <class Ref> void run(const Ref& reference, Log& log) const {
+  /// With a control, progress is reported and a cancellation honoured every RunControl::kChunk
+  /// steps; returns false when cancelled (the log then holds the rows up to the stop).
+  template <class Ref> bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     const std::vector<Scalar> grid = timeGrid(reference);
     log.resize(static_cast<Eigen::Index>(grid.size()));
     State s = initialState();
@@ -216,7 +220,13 @@ template <class Scalar_> class ClosedLoopSimulation {
       const Evaluation e = evaluate(grid[k], s, reference, last ? Side::kLeft : Side::kRight);
       record(log, static_cast<Eigen::Index>(k), grid[k], s, e);
       if (!last) s = step(grid[k], grid[k + 1] - grid[k], s, reference, e);
+      if (control && (k + 1) % RunControl::kChunk == 0) {
+        control->done += RunControl::kChunk;
+        if (control->cancel) return false;
+      }
     }
+    if (control) control->done += static_cast<long long>(grid.size() % RunControl::kChunk);
+    return true;
   }
   template <class Ref> Log run(const Ref& reference) const {
     Log log;

@@ -45,8 +45,8 @@ template <class Scalar> struct TrackerGains {
   Scalar kr = Scalar(2.5);                                          ///< k_r > 0
 
   static TrackerGains isotropic(Scalar kp, Scalar kr) {
-    detail::requirePositive("kp", kp);
-    detail::requirePositive("kr", kr);
+    detail::requireGain("kp", kp);
+    detail::requireGain("kr", kr);
     TrackerGains g;
     g.kp = Matrix2<Scalar>::Identity() * kp;
     g.kr = kr;
@@ -55,9 +55,11 @@ template <class Scalar> struct TrackerGains {
   /// The paper's Section 4: K_P = 0.7 I, k_r = 2.5.
   static TrackerGains paper() { return isotropic(Scalar(0.7), Scalar(2.5)); }
 
+  /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
+  /// most kLargestGain.
   void validate() const {
-    detail::requireSymmetricPositiveDefinite("kp", kp);
-    detail::requirePositive("kr", kr);
+    detail::requireGainMatrix("kp", kp);
+    detail::requireGain("kr", kr);
   }
 };
 
@@ -92,6 +94,7 @@ template <class Scalar_> class GeometricTracker {
       : gains_(gains), minimum_speed_(minimum_speed), mode_(mode) {
     gains_.validate();
     detail::requirePositive("minimum_speed", minimum_speed);
+    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
     if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly)
       detail::fail("mode", "must be kBidirectional or kForwardOnly");
   }
@@ -108,7 +111,9 @@ template <class Scalar_> class GeometricTracker {
   /// which goes to zero continuously with u; the status is kDegenerateReference. No division
   /// by ‖u‖ happens there, so the command stays finite however small u gets. `hold` asks for
   /// the same branch whatever ‖u‖ (a controller at a stop), with status kStopped.
-  /// Non-finite input gives a zero command with kNonFiniteInput.
+  /// Non-finite input gives a zero command with kNonFiniteInput; finite input whose command or
+  /// intermediates would leave the library's range (kLargestMagnitude) gives a zero command with
+  /// kOutOfRange. The command is therefore always finite.
   Output compute(const Vector& position, const SO2<Scalar>& heading,
                  const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                  const Vector& disturbance_rate_estimate) const noexcept {
@@ -120,6 +125,38 @@ template <class Scalar_> class GeometricTracker {
                  const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                  const Vector& disturbance_rate_estimate,
                  const SO2<Scalar>& held_heading, bool hold) const noexcept {
+    Output out = law(position, heading, reference, disturbance_estimate, disturbance_rate_estimate,
+                     held_heading, hold);
+    // Finite inputs can still overflow (a position of 1e160 squares to ∞): every intermediate
+    // that reaches the command is checked, and an out-of-range one gives a zero command.
+    if (out.status != Status::kNonFiniteInput &&
+        !detail::allInRange<Scalar>({out.speed, out.yaw_rate, out.u.x(), out.u.y(), out.u_dot.x(),
+                                     out.u_dot.y(), out.desired_yaw_rate, out.attitude_error, out.trace})) {
+      Output rejected;
+      rejected.desired_heading = held_heading;
+      rejected.status = Status::kOutOfRange;
+      return rejected;
+    }
+    return out;
+  }
+
+  /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
+  /// forward-only law's (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond).
+  Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
+    if (mode_ == HeadingMode::kForwardOnly) {
+      const Scalar gain = gains_.kr / Scalar(5);
+      if (trace >= Scalar(0)) return gain * attitude_error;
+      return attitude_error >= Scalar(0) ? gain : -gain;
+    }
+    // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
+    return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
+  }
+
+ private:
+  Output law(const Vector& position, const SO2<Scalar>& heading,
+             const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
+             const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
+             bool hold) const noexcept {
     Output out;
     if (!detail::allFiniteScalars<Scalar>(
             {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(),
@@ -170,19 +207,6 @@ template <class Scalar_> class GeometricTracker {
     return out;
   }
 
-  /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
-  /// forward-only law's (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond).
-  Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
-    if (mode_ == HeadingMode::kForwardOnly) {
-      const Scalar gain = gains_.kr / Scalar(5);
-      if (trace >= Scalar(0)) return gain * attitude_error;
-      return attitude_error >= Scalar(0) ? gain : -gain;
-    }
-    // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
-    return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
-  }
-
- private:
   Gains gains_;
   Scalar minimum_speed_;
   HeadingMode mode_;
