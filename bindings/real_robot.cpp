@@ -528,8 +528,7 @@ void bindRealRobot(py::module_& m) {
           options.threads = threads;
           options.record_every = record_every;
           BatchResult<double> result;
-          long long total = 0;
-          for (const auto& c : configs) total += SampledSimulationd(c).samples();
+          const long long total = batchSamples(configs).total;  // validates each run, naming it
           runInterruptible([&](RunControl& control) { result = runBatch(configs, ref, options, &control); },
                            progress, total);
           py::dict out;

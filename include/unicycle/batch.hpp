@@ -108,6 +108,32 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
 }
 }  // namespace detail
 
+/// The samples of a batch: each run's (when all are equal, else -1) and all runs' together.
+struct BatchSamples {
+  Eigen::Index per_run = -1;
+  long long total = 0;
+};
+
+/// Validates every configuration (std::invalid_argument names the run and the parameter) and
+/// counts the samples; with `equal`, the runs must all have the same number of samples.
+template <class Scalar>
+BatchSamples batchSamples(const std::vector<SampledSimulationConfig<Scalar>>& configs, bool equal = false) {
+  BatchSamples out;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    try {
+      configs[i].validate();
+    } catch (const std::invalid_argument& e) {
+      throw InvalidArgument("run " + std::to_string(i) + ": " + e.what());
+    }
+    const Eigen::Index n = SampledSimulation<Scalar>(configs[i]).samples();
+    if (equal && out.per_run >= 0 && n != out.per_run)
+      detail::fail("configs", "must all have the same number of samples to be recorded together");
+    out.per_run = i == 0 || n == out.per_run ? n : -1;
+    out.total += static_cast<long long>(n);
+  }
+  return out;
+}
+
 /// Runs every configuration on the reference, spread over options.threads threads. The configs
 /// are validated before any run starts (std::invalid_argument names the run and the parameter).
 /// When the system refuses a thread, the batch runs on the threads it has (at least the
@@ -122,18 +148,7 @@ BatchResult<Scalar> runBatch(const std::vector<SampledSimulationConfig<Scalar>>&
   if (options.record_every < 0) detail::fail("record_every", "must be ≥ 0, got " + std::to_string(options.record_every));
   detail::requireFinite("settle_after", options.settle_after);
   detail::requirePositive("settle_band", options.settle_band);
-  Eigen::Index samples = -1;
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    try {
-      configs[i].validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("run " + std::to_string(i) + ": " + e.what());
-    }
-    const Eigen::Index n = SampledSimulation<Scalar>(configs[i]).samples();
-    if (options.record_every > 0 && samples >= 0 && n != samples)
-      detail::fail("configs", "must all have the same number of samples to be recorded together");
-    samples = n;
-  }
+  const Eigen::Index samples = batchSamples(configs, options.record_every > 0).per_run;
   BatchResult<Scalar> result;
   result.metrics.resize(configs.size());
   if (options.record_every > 0 && !configs.empty()) {

@@ -195,14 +195,16 @@ def test_every_class_pickles():
 
     instances = _instances()
     classes = [n for n in dir(core) if isinstance(getattr(core, n), type) and not issubclass(getattr(core, n), int)
-               and not hasattr(getattr(core, n), "__members__")]
+               and not issubclass(getattr(core, n), BaseException) and not hasattr(getattr(core, n), "__members__")]
     covered = set(instances) | {"SO2", "TrackerGains", "EstimatorGains", "Disturbance", "Pose", "PiecewisePolynomial",
                                 "Circle", "SimulationConfig", "GeometricTracker", "KanayamaTracker", "SamsonTracker",
                                 "OffsetPointTracker", "DynamicFeedbackLinearization"}  # pickled in test_baselines
     assert set(classes) <= covered, set(classes) - covered
     for name, obj in instances.items():
-        copy = pickle.loads(pickle.dumps(obj))
-        assert repr(copy) == repr(obj), name
+        # Every protocol: 0 and 1 reduce through copyreg, which once aborted the interpreter.
+        for protocol in range(pickle.HIGHEST_PROTOCOL + 1):
+            copy = pickle.loads(pickle.dumps(obj, protocol=protocol))
+            assert repr(copy) == repr(obj), (name, protocol)
 
 
 def test_unpickled_controller_continues_identically():
