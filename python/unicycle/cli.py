@@ -23,8 +23,10 @@ except ModuleNotFoundError:  # pragma: no cover
     import tomli as tomllib  # type: ignore
 
 
-class ConfigError(ValueError):
-    """A scenario file with a missing, unknown or invalid key; the message names it."""
+class ConfigError(_core.InvalidArgument):
+    """A scenario file or an option with a missing, unknown or invalid value; the message names
+    the key or the option. The command line turns it (and the library's own InvalidArgument) into
+    one line on stderr and exit status 2; anything else is a bug and shows its traceback."""
 
 
 def _print_summary(name: str, summary: Dict[str, float]) -> None:
@@ -92,6 +94,58 @@ def _get(table: Dict[str, Any], key: str, section: str, default: Any = None, req
     return default
 
 
+def _name(section: str, key: str) -> str:
+    return f"{section}.{key}" if section else key
+
+
+def _describe(value: Any) -> str:
+    kind = {bool: "a boolean", str: "a string", list: "an array", dict: "a table"}.get(type(value))
+    if kind is None and hasattr(value, "isoformat"):
+        kind = "a date or time"
+    return f"{kind or type(value).__name__} ({value!r})"
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _number(table: Dict[str, Any], key: str, section: str, default: Any = None, required: bool = False) -> float:
+    """A TOML number (integer or float; not a boolean, a string, an array or a table)."""
+    value = _get(table, key, section, default, required)
+    if not _is_number(value):
+        raise ConfigError(f"{_name(section, key)} must be a number, got {_describe(value)}")
+    return float(value)
+
+
+def _integer(table: Dict[str, Any], key: str, section: str, default: Any = None) -> int:
+    value = _get(table, key, section, default)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ConfigError(f"{_name(section, key)} must be a whole number, got {_describe(value)}")
+    return value
+
+
+def _numbers(table: Dict[str, Any], key: str, section: str, default: Any = None, required: bool = False,
+             scalar: bool = False) -> np.ndarray:
+    """A number or a (nested) array of numbers as a float array; `scalar` admits a single number."""
+    value = _get(table, key, section, default, required)
+
+    def check(v: Any) -> None:
+        if isinstance(v, list):
+            for item in v:
+                check(item)
+        elif not _is_number(v):
+            raise ConfigError(f"{_name(section, key)} must be {'a number or ' if scalar else ''}an array of numbers, "
+                              f"got {_describe(value)}")
+
+    if not isinstance(value, list) and not scalar:
+        raise ConfigError(f"{_name(section, key)} must be an array of numbers, got {_describe(value)}")
+    check(value)
+    try:
+        return np.asarray(value, float)
+    except ValueError:
+        raise ConfigError(f"{_name(section, key)} must be a regular array (rows of equal length), got {value!r}") from None
+
+
 def _wrap(section: str, key: str, fn, *args):
     try:
         return fn(*args)
@@ -113,7 +167,7 @@ def check_sections(data: Dict[str, Any], schema: Dict[str, set]) -> None:
 def build_reference(ref: Dict[str, Any]):
     """The [reference] table as a reference trajectory."""
     kind = _get(ref, "type", "reference", required=True)
-    if kind not in _REFERENCE_KEYS:
+    if not isinstance(kind, str) or kind not in _REFERENCE_KEYS:
         raise ConfigError(f"reference.type must be one of {', '.join(_REFERENCE_KEYS)}, got '{kind}'")
     required, optional = _REFERENCE_KEYS[kind]
     for key in required:
@@ -121,29 +175,31 @@ def build_reference(ref: Dict[str, Any]):
     for key in ref:
         if key not in required | optional:
             raise ConfigError(f"reference.{key} does not apply to reference.type = '{kind}'")
+    r = "reference"
     if kind == "square":
-        return _wrap("reference", "A", _core.square, ref.get("A", 0.15))
+        return _wrap(r, "A", _core.square, _number(ref, "A", r, 0.15))
     if kind == "parabola":
-        return _wrap("reference", "A/B", _core.parabola, ref.get("A", 0.05), ref.get("B", 0.001))
+        return _wrap(r, "A/B", _core.parabola, _number(ref, "A", r, 0.05), _number(ref, "B", r, 0.001))
     if kind == "line":
-        return _wrap("reference", "start/velocity", _core.line, np.asarray(ref["start"], float),
-                     np.asarray(ref["velocity"], float), float(ref.get("duration", 1.0)))
+        return _wrap(r, "start/velocity", _core.line, _numbers(ref, "start", r), _numbers(ref, "velocity", r),
+                     _number(ref, "duration", r, 1.0))
     if kind == "circle":
-        return _wrap("reference", "circle", _core.circle, np.asarray(ref["center"], float),
-                     ref["radius"], ref["angular_rate"], ref.get("phase", 0.0))
+        return _wrap(r, "circle", _core.circle, _numbers(ref, "center", r), _number(ref, "radius", r),
+                     _number(ref, "angular_rate", r), _number(ref, "phase", r, 0.0))
     if kind == "waypoints":
-        return _wrap("reference", "waypoints/durations/dwell", _core.rest_to_rest, np.asarray(ref["waypoints"], float),
-                     np.asarray(ref["durations"], float), float(ref.get("dwell", 0.0)))
+        return _wrap(r, "waypoints/durations/dwell", _core.rest_to_rest, _numbers(ref, "waypoints", r),
+                     _numbers(ref, "durations", r), _number(ref, "dwell", r, 0.0))
     if kind == "figure_eight":
         from .compare import figure_eight
 
-        half_width, lap, laps = float(ref.get("half_width", 1.5)), float(ref.get("lap", 40.0)), ref.get("laps", 2)
+        half_width, lap = _number(ref, "half_width", r, 1.5), _number(ref, "lap", r, 40.0)
+        laps = _integer(ref, "laps", r, 2)
         if not (half_width > 0 and lap > 0 and math.isfinite(half_width) and math.isfinite(lap)):
             raise ConfigError(f"reference.half_width and reference.lap must be > 0, got {half_width}, {lap}")
-        if not isinstance(laps, int) or laps < 1:
-            raise ConfigError(f"reference.laps must be a whole number ≥ 1, got {laps}")
+        if not 1 <= laps <= 1_000_000:
+            raise ConfigError(f"reference.laps must be a whole number in [1, 1000000], got {laps}")
         return figure_eight(half_width, lap, laps)
-    arrays = {k: (np.asarray(ref[k], float) if k in ref else None)
+    arrays = {k: (_numbers(ref, k, r) if k in ref else None)
               for k in ("times", "positions", "velocities", "accelerations")}
     return _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],
                  arrays["velocities"], arrays["accelerations"])
@@ -151,45 +207,45 @@ def build_reference(ref: Dict[str, Any]):
 
 def build_gains(gains: Dict[str, Any]):
     """The [gains] table as (TrackerGains, EstimatorGains), the paper's where a key is missing."""
-    tracker = _wrap("gains", "kp/kr", _core.TrackerGains, np.asarray(gains.get("kp", 0.7), float),
-                    float(gains.get("kr", 2.5)))
-    estimator = _wrap("gains", "gamma1/gamma2", _core.EstimatorGains,
-                      np.asarray(gains.get("gamma1", 0.5), float), np.asarray(gains.get("gamma2", 0.0625), float))
+    g = "gains"
+    tracker = _wrap(g, "kp/kr", _core.TrackerGains, _numbers(gains, "kp", g, 0.7, scalar=True),
+                    _number(gains, "kr", g, 2.5))
+    estimator = _wrap(g, "gamma1/gamma2", _core.EstimatorGains, _numbers(gains, "gamma1", g, 0.5, scalar=True),
+                      _numbers(gains, "gamma2", g, 0.0625, scalar=True))
     return tracker, estimator
 
 
 def build_disturbance(dist: Dict[str, Any]):
     """The [disturbance] table as a Disturbance."""
-    dkind = _get(dist, "type", "disturbance", required=True)
+    d = "disturbance"
+    dkind = _get(dist, "type", d, required=True)
     if dkind == "none":
         return _core.Disturbance.none()
     if dkind == "constant":
-        return _wrap("disturbance", "delta", _core.Disturbance.constant,
-                     np.asarray(_get(dist, "delta", "disturbance", required=True), float))
+        return _wrap(d, "delta", _core.Disturbance.constant, _numbers(dist, "delta", d, required=True))
     if dkind == "slip":
-        return _wrap("disturbance", "delta_x/delta_y", _core.Disturbance.speed_proportional_slip,
-                     float(_get(dist, "delta_x", "disturbance", required=True)),
-                     float(_get(dist, "delta_y", "disturbance", required=True)))
+        return _wrap(d, "delta_x/delta_y", _core.Disturbance.speed_proportional_slip,
+                     _number(dist, "delta_x", d, required=True), _number(dist, "delta_y", d, required=True))
     if dkind == "drift":
-        return _wrap("disturbance", "delta/rate", _core.Disturbance.rotating_drift,
-                     np.asarray(_get(dist, "delta", "disturbance", required=True), float),
-                     float(_get(dist, "rate", "disturbance", required=True)))
-    raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got '{dkind}'")
+        return _wrap(d, "delta/rate", _core.Disturbance.rotating_drift, _numbers(dist, "delta", d, required=True),
+                     _number(dist, "rate", d, required=True))
+    raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got {dkind!r}")
 
 
 def build_initial(init: Dict[str, Any]):
     """The [initial] table as (position, heading [rad], disturbance prior or None)."""
     if "heading" in init and "heading_deg" in init:
         raise ConfigError("initial.heading and initial.heading_deg exclude each other")
-    heading = float(init["heading"]) if "heading" in init else math.radians(float(init.get("heading_deg", 0.0)))
-    position = np.asarray(init.get("position", [0.0, 0.0]), float)
+    i = "initial"
+    heading = _number(init, "heading", i) if "heading" in init else math.radians(_number(init, "heading_deg", i, 0.0))
+    position = _numbers(init, "position", i, [0.0, 0.0])
     if position.shape != (2,) or not np.all(np.isfinite(position)):
         raise ConfigError(f"initial.position must be two finite numbers, got {init.get('position')}")
     if not math.isfinite(heading):
         raise ConfigError("initial.heading must be finite")
     prior = init.get("disturbance_prior")
     if prior is not None:
-        prior = np.asarray(prior, float)
+        prior = _numbers(init, "disturbance_prior", i)
         if prior.shape != (2,) or not np.all(np.isfinite(prior)):
             raise ConfigError(f"initial.disturbance_prior must be two finite numbers, got {init['disturbance_prior']}")
     return position, heading, prior
@@ -202,10 +258,28 @@ def build_config(data: Dict[str, Any]):
     tracker, estimator = build_gains(data.get("gains", {}))
     disturbance = build_disturbance(data.get("disturbance", {"type": "none"}))
     position, heading, prior = build_initial(data.get("initial", {}))
-    duration = _get(data, "duration", "", required=True)
+    duration = _number(data, "duration", "", required=True)
+    step = _number(data, "step", "", 0.01)
     config = _wrap("", "duration/step/initial", _core.SimulationConfig, tracker, estimator, disturbance,
-                   position, heading, prior, None, 0.0, float(duration), float(data.get("step", 0.01)))
+                   position, heading, prior, None, 0.0, duration, step)
+    _check_log_memory(duration / step, "duration / step")
     return config, reference
+
+
+#: Bytes per row of a run's log and its table (the binding's columns and their CSV/NPZ copies).
+_LOG_ROW_BYTES = 8 * 16 * 3
+
+
+def _check_log_memory(rows: float, what: str) -> None:
+    """Refuses a run whose log could not be held in this machine's memory, before it starts."""
+    try:
+        memory = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not POSIX
+        return
+    need = rows * _LOG_ROW_BYTES
+    if need > memory:
+        raise ConfigError(f"{what}: {rows:.3g} rows would need {need / 2**30:.3g} GiB for the log, more than this "
+                          f"machine's {memory / 2**30:.3g} GiB; shorten the duration or lengthen the step")
 
 
 def load_toml(path: Path) -> Dict[str, Any]:
@@ -213,13 +287,64 @@ def load_toml(path: Path) -> Dict[str, Any]:
         return tomllib.loads(Path(path).read_text())
     except FileNotFoundError:
         raise ConfigError(f"no such scenario file: {path}") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path}: is a directory, not a scenario file") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a text file (TOML is UTF-8)") from None
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot read it: {e.strerror or e}") from None
     except tomllib.TOMLDecodeError as e:
         raise ConfigError(f"{path}: not valid TOML: {e}") from None
 
 
+def check_output_folder(out: Path, option: str = "--out") -> None:
+    """Makes sure that `out` is a folder that can be written, before any run: an existing file,
+    a path below a file, a name too long or a folder without write permission is an error
+    naming the option."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"{option}: {out} is a file, not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".unicycle-write-check"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise ConfigError(f"{option}: cannot write to {out}: {e.strerror or e}") from None
+
+
+class _Progress:
+    """A progress bar on stderr (tqdm) for work that lasts longer than a second; none on a
+    stream that is not a terminal."""
+
+    def __init__(self, total: Optional[int], unit: str, desc: str):
+        from tqdm import tqdm
+
+        self._bar = tqdm(total=total, unit=unit, desc=desc, delay=1.0, disable=None, leave=False,
+                         unit_scale=True, dynamic_ncols=True)
+        self._done = 0
+
+    def samples(self, done: int, total: int) -> None:
+        """For the binding's progress(done, total)."""
+        self._bar.update(done - self._done)
+        self._done = done
+
+    def step(self, n: int = 1) -> None:
+        self._bar.update(n)
+
+    def __enter__(self) -> "_Progress":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._bar.close()
+
+
 def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
     config, reference = build_config(load_toml(path))
-    result = simulate(config, reference)
+    if out is not None:
+        check_output_folder(out)
+    with _Progress(int(config.duration / config.step) + 1, "steps", Path(path).name) as bar:
+        result = simulate(config, reference, bar.samples)
     error = np.linalg.norm(result.error, axis=1)
     print(f"{path}: {len(result.t)} rows, t = {result.t[0]:g} … {result.t[-1]:g} s")
     print(f"  final tracking error {error[-1]: .6e} m, final e_R {result.e_R[-1]: .6e}, "
@@ -273,7 +398,9 @@ def compare(args) -> None:
 
     # Everything is computed and written before the first line is printed, so that a reader who
     # stops reading (a closed pipe) loses nothing.
-    runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads)
+    check_output_folder(args.out)
+    with _Progress(None, "runs", "comparison") as bar:
+        runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads, bar.step)
     paths = cmp.write_report(runs, cases, args.out, plot_conditions)
     sweeps = [s for n in roa_names for c in roa_conditions for axis in roa_axes
               for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads, axis=axis)]
@@ -326,6 +453,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     args = parser.parse_args(argv)
     try:
         if args.command == "reproduce":
+            check_output_folder(args.out)
             reproduce(args.scenario, args.out, args.step)
         elif args.command == "compare":
             if args.threads < 0:
@@ -333,9 +461,15 @@ def main(argv: Optional[List[str]] = None) -> int:
             compare(args)
         else:
             run_config_file(args.config, args.out)
-    except ValueError as e:  # ConfigError included
+    except _core.InvalidArgument as e:  # ConfigError included; any other error is a bug
         print(f"unicycle: error: {e}", file=sys.stderr)
         return 2
+    except MemoryError as e:
+        print(f"unicycle: error: out of memory: {e or 'the run is too large for this machine'}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("unicycle: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:
         # The reader closed the pipe (`| head`): the files are written; say nothing more.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

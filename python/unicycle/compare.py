@@ -205,15 +205,15 @@ def _select(name: str, given: Optional[Sequence[str]], known: Iterable[str]) -> 
         return known
     for g in given:
         if g not in known:
-            raise ValueError(f"{name}: unknown '{g}'; choose from {', '.join(known)}")
+            raise _core.InvalidArgument(f"{name}: unknown '{g}'; choose from {', '.join(known)}")
     return list(dict.fromkeys(given))
 
 
 def run_suite(cases: Sequence[Case], disturbances: Optional[Sequence[str]] = None,
               conditions: Optional[Sequence[str]] = None, controllers: Optional[Sequence[str]] = None,
-              threads: int = 0) -> List[Run]:
+              threads: int = 0, progress: Optional[Callable[[int], None]] = None) -> List[Run]:
     """Every (scenario, disturbance, condition, controller) of the selection, one C++ run each,
-    the runs spread over `threads` threads (0: every core)."""
+    the runs spread over `threads` threads (0: every core); progress(1), when given, after each."""
     dnames = _select("disturbances", disturbances, DISTURBANCES)
     cnames = _select("conditions", conditions, CONDITIONS)
     lnames = _select("controllers", controllers, CONTROLLERS)
@@ -230,6 +230,8 @@ def run_suite(cases: Sequence[Case], disturbances: Optional[Sequence[str]] = Non
         config = run_config(case, dist, cond, CONTROLLERS[lname])
         out = _core.batch_simulate(config, reference, seeds=[1], settle_after=case.settle_after,
                                    settle_band=SETTLE_BAND, threads=1)
+        if progress is not None:
+            progress(1)
         return Run(case.name, dname, cond, lname, {k: float(out[k][0]) for k, _, _ in METRICS})
 
     workers = threads if threads > 0 else (os.cpu_count() or 1)
@@ -295,7 +297,7 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
     headings = np.radians(np.linspace(-179.0, 179.0, 37) if heading_offsets_deg is None
                           else np.asarray(heading_offsets_deg, float))
     if axis not in ROA_AXES:
-        raise ValueError(f"axis: unknown '{axis}'; choose from {', '.join(ROA_AXES)}")
+        raise _core.InvalidArgument(f"axis: unknown '{axis}'; choose from {', '.join(ROA_AXES)}")
     offsets = np.linspace(-2.0, 2.0, 21) if position_offsets is None else np.asarray(position_offsets, float)
     reference = case.reference()
     s0 = reference.evaluate(0.0)
@@ -554,8 +556,8 @@ def case_from_file(path: Path) -> Case:
     [disturbance], if given, replaces the suite's four; its [gains] are the paper's law's. Its
     ``step`` and ``initial.disturbance_prior`` are read and checked but not used: every run of
     the study is the Controller at 100 Hz starting with a zero estimate, as for the suite."""
-    from .cli import _SCHEMA, ConfigError, _get, build_disturbance, build_gains, build_initial, build_reference, \
-        check_sections, load_toml
+    from .cli import _SCHEMA, ConfigError, _check_log_memory, _get, _number, build_disturbance, build_gains, \
+        build_initial, build_reference, check_sections, load_toml
 
     data = load_toml(path)
     schema = dict(_SCHEMA)
@@ -564,10 +566,13 @@ def case_from_file(path: Path) -> Case:
     reference_table = _get(data, "reference", "", required=True)
     build_reference(reference_table)  # fail now, with the key named, rather than in a worker
     position, heading, _ = build_initial(data.get("initial", {}))
-    duration = float(_get(data, "duration", "", required=True))
-    if not duration > 0:
-        raise ConfigError(f"duration must be > 0, got {duration}")
-    settle = float(data.get("settle_after", duration / 2))
+    duration = _number(data, "duration", "", required=True)
+    if not 0 < duration <= 1e7:
+        raise ConfigError(f"duration must be in (0, 1e7] s, got {duration}")
+    _check_log_memory(duration / 0.01, "duration")  # the study's plots hold each run's series
+    if "title" in data and not isinstance(data["title"], str):
+        raise ConfigError(f"title must be a string, got {data['title']!r}")
+    settle = _number(data, "settle_after", "", duration / 2)
     if not 0 <= settle < duration:
         raise ConfigError(f"settle_after must be in [0, duration), got {settle}")
     disturbances = None

@@ -95,9 +95,16 @@ class SimulationResult:
         return (self.t >= start) & (self.t < stop)
 
 
-def simulate(config: Union[SimulationConfig, SampledSimulationConfig], reference: Reference) -> SimulationResult:
+def simulate(config: Union[SimulationConfig, SampledSimulationConfig], reference: Reference,
+             progress=None) -> SimulationResult:
     """One whole run in C++: the continuous closed loop of the paper for a SimulationConfig, the
-    sampled-data Controller with a zero-order hold for a SampledSimulationConfig."""
+    sampled-data Controller with a zero-order hold for a SampledSimulationConfig. Ctrl-C stops
+    it (KeyboardInterrupt); progress(done, total), when given, is called every 50 ms with the
+    steps done. TypeError when config or reference is not one of the types named."""
+    if not isinstance(config, (SimulationConfig, SampledSimulationConfig)):
+        raise TypeError(f"config must be a SimulationConfig or a SampledSimulationConfig, got {type(config).__name__}")
+    if not isinstance(reference, (PiecewisePolynomial, Circle)):
+        raise TypeError(f"reference must be a PiecewisePolynomial or a Circle, got {type(reference).__name__}")
     if isinstance(config, SampledSimulationConfig):
-        return SimulationResult.from_log(SampledSimulation(config).run(reference))
-    return SimulationResult.from_log(ClosedLoopSimulation(config).run(reference))
+        return SimulationResult.from_log(SampledSimulation(config).run(reference, progress))
+    return SimulationResult.from_log(ClosedLoopSimulation(config).run(reference, progress))
