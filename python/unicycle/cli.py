@@ -302,9 +302,9 @@ def check_output_folder(out: Path, option: str = "--out") -> None:
     a path below a file, a name too long or a folder without write permission is an error
     naming the option."""
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ConfigError(f"{option}: {out} is a file, not a folder")
     try:
+        if out.exists() and not out.is_dir():
+            raise ConfigError(f"{option}: {out} is a file, not a folder")
         out.mkdir(parents=True, exist_ok=True)
         probe = out / ".unicycle-write-check"
         probe.write_bytes(b"")

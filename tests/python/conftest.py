@@ -35,3 +35,11 @@ def random_spd(rng, lo, hi):
     m = q @ np.diag(rng.uniform(lo, hi, 2)) @ q.T
     m[1, 0] = m[0, 1]
     return m
+
+
+# Property-based tests: a short profile in the test command, a long one behind UNICYCLE_LONG=1.
+from hypothesis import HealthCheck, settings  # noqa: E402
+
+settings.register_profile("short", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("long", max_examples=5000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("long" if os.environ.get("UNICYCLE_LONG") else "short")
