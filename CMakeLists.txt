@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
-option(UNICYCLE_TEST_DOUBLE_ONLY "Run the typed GoogleTest cases for double only (the sanitizer build)" OFF)
+option(UNICYCLE_TEST_DOUBLE_ONLY "Typed GoogleTest cases and the compiled library for double only (the sanitizer build)" OFF)
 
 # ccache, when the machine has it and nobody chose a launcher: rebuilds of an unchanged tree
 # (the test command run twice, the module and the tests built from the same sources) take
@@ -50,7 +50,14 @@ target_link_libraries(unicycle_headers INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(unicycle_headers INTERFACE cxx_std_17)
 
 # The real-time library: every template instantiated for float and double.
-add_library(unicycle src/instantiations_double.cpp src/instantiations_float.cpp)
+if(UNICYCLE_TEST_DOUBLE_ONLY)
+  # A test build for double alone (the sanitizers): the library holds the double instantiations
+  # and the few float uses of the tests instantiate what they need.
+  add_library(unicycle src/instantiations_double.cpp)
+  target_compile_definitions(unicycle PUBLIC UNICYCLE_LIBRARY_DOUBLE_ONLY)
+else()
+  add_library(unicycle src/instantiations_double.cpp src/instantiations_float.cpp)
+endif()
 add_library(unicycle::unicycle ALIAS unicycle)
 set_target_properties(unicycle PROPERTIES EXPORT_NAME unicycle POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

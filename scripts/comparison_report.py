@@ -7,7 +7,7 @@ that every number in the tables is what a fresh run prints, and each claim the p
 
 from pathlib import Path
 
-from unicycle import compare as cmp
+from unicycle import study as cmp
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORT = ROOT / "docs" / "comparison.md"

@@ -7,6 +7,9 @@
 # UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache (when installed) keyed on paths relative to the repository, so that another clone of
+# the same sources hits the same cache.
+export CCACHE_BASEDIR="$PWD"
 
 stages=()
 stage_start=$SECONDS

@@ -64,5 +64,9 @@
 
 #if defined(UNICYCLE_EXTERN_TEMPLATES)
 UNICYCLE_INSTANTIATE_ALL(extern, double)
+// A library built for double alone (the sanitizer build of the test command) leaves float to
+// be instantiated where it is used.
+#if !defined(UNICYCLE_LIBRARY_DOUBLE_ONLY)
 UNICYCLE_INSTANTIATE_ALL(extern, float)
+#endif
 #endif

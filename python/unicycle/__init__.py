@@ -52,9 +52,18 @@ from ._core import (
     parabola,
     square,
 )
+from .references import back_and_forth, figure_eight, stop_and_go
 from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
-from . import compare
+
+
+def __getattr__(name):
+    # The study (and its deprecated name) load on first use: `import unicycle` stays light.
+    if name in ("study", "compare"):
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'unicycle' has no attribute {name!r}")
 
 __all__ = [
     "Law",
@@ -108,5 +117,8 @@ __all__ = [
     "parabola",
     "simulate",
     "square",
-    "compare",
+    "back_and_forth",
+    "figure_eight",
+    "stop_and_go",
+    "study",
 ]

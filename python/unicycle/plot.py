@@ -70,7 +70,7 @@ def figures(result: SimulationResult, out_dir, name: str, title: str, numbers: D
     for axis, (a, label) in enumerate(((a1, "x"), (a2, "y"))):
         a.plot(t, result.delta[:, axis], "k--", lw=1.2, label=rf"true $\delta_{label}$")
         a.plot(t, result.delta_hat[:, axis], color=f"C{axis}", label=rf"estimate $\hat\delta_{label} = \eta_1 - \beta_1$")
-        a.set(ylabel=f"[m/s]")
+        a.set(ylabel="[m/s]")
         a.grid(True, alpha=0.3)
         a.legend(loc="best", fontsize=8)
     a1.set_title(f"{title}: disturbance and its estimate (paper Fig. {numbers['disturbance']})")

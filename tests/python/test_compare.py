@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import unicycle as uc
-from unicycle import compare as cmp
+from unicycle import study as cmp
 
 
 def run(*args):

@@ -2,7 +2,6 @@
 makes the command line print a traceback. Each test names the failure it guards against."""
 
 import math
-import os
 import pickle
 import signal
 import subprocess

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import unicycle as uc
-from unicycle import compare as cmp
+from unicycle import study as cmp
 
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
 BASELINES = ("kanayama", "samson", "offset_point", "dfl")
