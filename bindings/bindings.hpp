@@ -1,5 +1,6 @@
-// Conversions shared by the binding's translation units: NumPy arrays in, checked for shape
-// and dtype with errors that name the argument.
+// What the binding's translation units share: conversions of NumPy arrays and Python objects
+// (checked for shape and dtype, with errors that name the argument), the interruptible run of
+// long C++ calls, and the declarations of the bind functions, one per header of the library.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -13,16 +14,17 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
+
+namespace unicycle_py {
 
 namespace py = pybind11;
 using namespace unicycle;
 using Vec2 = Eigen::Vector2d;
 using Mat2 = Eigen::Matrix2d;
 using RowsX2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
-
-namespace unicycle_py {
 
 inline std::string shapeText(const py::array& a) {
   std::ostringstream out;
@@ -214,8 +216,6 @@ inline long long sampleTotal(double duration, double period) {
   return static_cast<long long>(std::min(duration / period, kLargestSampleCount)) + 1;
 }
 
-}  // namespace unicycle_py
-
 
 /// The columns every log has, as read-only NumPy arrays.
 template <class Log, class Class> void bindLogColumns(Class& c) {
@@ -251,4 +251,94 @@ inline void restoreLog(SimulationLog<double>& l, const py::tuple& t) {
   l.status = t[9].cast<Eigen::VectorXi>();
 }
 
-void bindRealRobot(py::module_& m);
+// --- What the Controller's and the simulations' bindings share -----------------------------
+
+inline double limitArg(const py::handle& value, const char* name) {
+  if (value.is_none()) return std::numeric_limits<double>::infinity();
+  const auto a = realArray(value, name);
+  if (a.ndim() != 0 && a.size() != 1) throw py::value_error(std::string(name) + " must be a scalar");
+  return a.size() == 1 ? *a.data() : a.at();
+}
+
+/// The controller as Python sees it: the C++ Controller, optionally with a reference it holds.
+struct PyController {
+  Controllerd controller;
+  std::optional<Referenced> reference;
+};
+
+inline CommandLimitsd makeLimits(const py::handle& v, const py::handle& r, const py::handle& w, double b, double rho,
+                          const py::handle& a, const py::handle& alpha) {
+  CommandLimitsd l;
+  l.max_speed = limitArg(v, "max_speed");
+  l.max_yaw_rate = limitArg(r, "max_yaw_rate");
+  l.max_wheel_speed = limitArg(w, "max_wheel_speed");
+  l.track_width = b;
+  l.wheel_radius = rho;
+  l.max_acceleration = limitArg(a, "max_acceleration");
+  l.max_yaw_acceleration = limitArg(alpha, "max_yaw_acceleration");
+  l.validate();
+  return l;
+}
+
+inline py::object optionalLimit(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }
+
+inline std::optional<Referenced> toReference(const py::handle& obj) {
+  if (obj.is_none()) return std::nullopt;
+  if (py::isinstance<PiecewisePolynomiald>(obj)) return Referenced(obj.cast<PiecewisePolynomiald>());
+  if (py::isinstance<Circled>(obj)) return Referenced(obj.cast<Circled>());
+  throw py::type_error("reference must be a PiecewisePolynomial or a Circle, got " +
+                       std::string(py::str(py::type::of(obj).attr("__name__"))));
+}
+
+/// A reference that must be given: TypeError naming the argument for None or another type.
+inline Referenced requireReference(const py::handle& obj) {
+  if (obj.is_none()) throw py::type_error("reference must be a PiecewisePolynomial or a Circle, got None");
+  return *toReference(obj);
+}
+
+/// A seed for the noise: a whole number in [0, 2^53] (every such number is exact in a double).
+inline unsigned long long seedValue(double x, const char* name) {
+  if (!(x >= 0 && x <= 9007199254740992.0) || std::floor(x) != x)
+    throw py::value_error(std::string(name) + " must be whole numbers in [0, 2^53], got " + fmt(x));
+  return static_cast<unsigned long long>(x);
+}
+
+/// A measured heading for a per-step call: an SO2, an angle, or a 2x2 matrix. Values that are
+/// not a rotation are passed on so that the controller reports a fault status (never throws).
+/// A matrix must have a rotation's form [[c, −s], [s, c]] to within `tolerance` (the
+/// controller's heading_tolerance); its norm ‖(c, s)‖ is then the controller's to check, with
+/// the same tolerance as for any other heading.
+inline SO2d measuredHeading(const py::handle& h, double tolerance) {
+  if (py::isinstance<SO2d>(h)) return h.cast<SO2d>();
+  const auto a = realArray(h, "heading");
+  if (a.ndim() == 0 || a.size() == 1) return SO2d(a.ndim() == 0 ? a.at() : *a.data());
+  const Mat2 m = mat2(h, "heading");
+  if (!detail::allFinite(m)) return SO2d::fromCosSinUnchecked(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  if (!(std::abs(m(0, 0) - m(1, 1)) <= tolerance && std::abs(m(0, 1) + m(1, 0)) <= tolerance))
+    return SO2d::fromCosSinUnchecked(2.0, 0.0);  // not a rotation: INVALID_HEADING
+  return SO2d::fromCosSinUnchecked((m(0, 0) + m(1, 1)) / 2, (m(1, 0) - m(0, 1)) / 2);
+}
+
+/// compute() of a stateless baseline: (v, r, status) at one instant.
+template <class Law>
+py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle& h, const py::handle& rp,
+                          const py::handle& rv, const py::handle& ra) {
+  const auto o = law.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
+  return py::make_tuple(o.speed, o.yaw_rate, o.status);
+}
+
+// --- One bind function per header, called in this order by module.cpp ----------------------
+void bindCommon(py::module_& m);
+void bindSo2(py::module_& m);
+void bindEstimator(py::module_& m);
+void bindTracker(py::module_& m);
+void bindPlant(py::module_& m);
+void bindReference(py::module_& m);
+void bindSimulation(py::module_& m);
+void bindLimits(py::module_& m);
+void bindBaselines(py::module_& m);
+void bindController(py::module_& m);
+void bindSampledSimulation(py::module_& m);
+void bindBatch(py::module_& m);
+
+}  // namespace unicycle_py

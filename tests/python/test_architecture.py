@@ -1,0 +1,117 @@
+"""The layout of docs/ARCHITECTURE.md holds: imports in one direction, no file too long to read
+in one pass, each reference builder in one place, the README's examples running as written."""
+
+import ast
+import re
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import pytest
+
+import unicycle as uc
+
+ROOT = Path(__file__).parents[2]
+PACKAGE = ROOT / "python" / "unicycle"
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _imports(path: Path):
+    """The package modules a module imports (at any level: a function-level import is still one)."""
+    name = _module_name(path)
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            base = package.split(".")
+            base = base[:len(base) - node.level + 1]
+            target = ".".join(base + ([node.module] if node.module else []))
+            names = [f"{target}.{a.name}" for a in node.names]
+            out.update(n for n in names if (PACKAGE.parent / Path(*n.split("."))).with_suffix(".py").exists()
+                       or (PACKAGE.parent / Path(*n.split(".")) / "__init__.py").exists())
+            out.add(target)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names if a.name.startswith("unicycle"))
+        elif isinstance(node, ast.Call) and getattr(node.func, "attr", "") == "import_module":
+            # importlib.import_module(f".{name}", __name__): the lazy study of __init__
+            continue
+    out.discard(name)
+    return {m for m in out if m.startswith("unicycle") and m != "unicycle._core"}
+
+
+def test_no_module_of_the_package_imports_another_in_a_circle():
+    modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+    graph = {m: {i for i in _imports(p) if i in modules and i != "unicycle"} for m, p in modules.items()}
+    # A package's __init__ re-exports its modules; a module importing its own package's name
+    # (`from .. import scenario_file`) imports that module, not the package.
+    state = {}
+
+    def visit(m, path):
+        state[m] = "open"
+        for n in sorted(graph[m]):
+            if n == m or (m.startswith(n + ".") and n in modules and modules[n].name == "__init__.py"):
+                continue  # a module of a package runs its package's __init__ first: not a cycle of ours
+            if state.get(n) == "open":
+                pytest.fail("import cycle: " + " → ".join(path + [n]))
+            if n not in state:
+                visit(n, path + [n])
+        state[m] = "done"
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m, [m])
+
+
+def test_no_module_or_binding_file_is_over_400_lines():
+    files = [p for p in PACKAGE.rglob("*.py")] + list((ROOT / "bindings").glob("*.[ch]pp"))
+    long = {str(p.relative_to(ROOT)): n for p in files if (n := len(p.read_text().splitlines())) > 400}
+    assert not long, long
+
+
+def test_each_reference_builder_exists_once_and_is_reachable():
+    builders = ["square", "parabola", "line", "circle", "from_samples", "rest_to_rest", "figure_eight",
+                "back_and_forth", "stop_and_go"]
+    for name in builders:
+        assert callable(getattr(uc, name)), name
+        assert getattr(uc, name) is getattr(uc.references, name), name
+    # Defined in Python once, in references.py, and nowhere else in the package.
+    for name in ("figure_eight", "back_and_forth", "stop_and_go"):
+        homes = [p.name for p in PACKAGE.rglob("*.py") if re.search(rf"^def {name}\(", p.read_text(), re.M)]
+        assert homes == ["references.py"], (name, homes)
+
+
+def test_import_unicycle_does_not_import_the_study():
+    code = "import sys, unicycle; print(any(m.startswith('unicycle.study') for m in sys.modules))"
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout.strip() == "False"
+    assert uc.study.run_suite is not None
+
+
+def test_the_old_study_name_still_works_with_a_warning():
+    sys.modules.pop("unicycle.compare", None)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        from unicycle import compare
+    assert any(issubclass(w.category, DeprecationWarning) for w in caught)
+    assert compare.run_suite is uc.study.run_suite and compare.figure_eight is uc.figure_eight
+
+
+def test_command_line_errors_are_the_librarys_error_type():
+    from unicycle.scenario_file import ConfigError
+
+    assert issubclass(ConfigError, uc.InvalidArgument) and issubclass(uc.InvalidArgument, ValueError)
+    with pytest.raises(uc.InvalidArgument, match="kr must be > 0"):
+        uc.TrackerGains(0.7, -1.0)
+
+
+def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch):
+    text = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert blocks
+    monkeypatch.chdir(tmp_path)
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), {})
