@@ -43,16 +43,16 @@ void bindController(py::module_& m) {
            py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"), py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
            py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
            py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"))
-      .def_readonly("law", &ControllerConfigd::law)
-      .def_readonly("tracker", &ControllerConfigd::tracker)
-      .def_readonly("estimator", &ControllerConfigd::estimator)
-      .def_readonly("limits", &ControllerConfigd::limits)
-      .def_readonly("period", &ControllerConfigd::period)
-      .def_readonly("stop_speed", &ControllerConfigd::stop_speed)
-      .def_readonly("stop_tolerance", &ControllerConfigd::stop_tolerance)
-      .def_readonly("mode", &ControllerConfigd::mode)
-      .def_readonly("input_delay", &ControllerConfigd::input_delay)
-      .def_readonly("heading_tolerance", &ControllerConfigd::heading_tolerance)
+      .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
+      .def_property("tracker", fieldGetter(&ControllerConfigd::tracker), validatedSetter(&ControllerConfigd::tracker))
+      .def_property("estimator", fieldGetter(&ControllerConfigd::estimator), validatedSetter(&ControllerConfigd::estimator))
+      .def_property("limits", fieldGetter(&ControllerConfigd::limits), validatedSetter(&ControllerConfigd::limits))
+      .def_property("period", fieldGetter(&ControllerConfigd::period), validatedSetter(&ControllerConfigd::period))
+      .def_property("stop_speed", fieldGetter(&ControllerConfigd::stop_speed), validatedSetter(&ControllerConfigd::stop_speed))
+      .def_property("stop_tolerance", fieldGetter(&ControllerConfigd::stop_tolerance), validatedSetter(&ControllerConfigd::stop_tolerance))
+      .def_property("mode", fieldGetter(&ControllerConfigd::mode), validatedSetter(&ControllerConfigd::mode))
+      .def_property("input_delay", fieldGetter(&ControllerConfigd::input_delay), validatedSetter(&ControllerConfigd::input_delay))
+      .def_property("heading_tolerance", fieldGetter(&ControllerConfigd::heading_tolerance), validatedSetter(&ControllerConfigd::heading_tolerance))
       .def("__repr__", [](const ControllerConfigd& c) {
         static const char* laws[] = {"GEOMETRIC", "KANAYAMA", "SAMSON", "OFFSET_POINT", "DYNAMIC_FEEDBACK_LINEARIZATION"};
         return "ControllerConfig(law=" + std::string(laws[static_cast<int>(c.law)]) + ", period=" + fmt(c.period) + ", mode=" +

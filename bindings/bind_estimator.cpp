@@ -14,8 +14,10 @@ void bindEstimator(py::module_& m) {
            }),
            py::arg("gamma1") = 0.5, py::arg("gamma2") = 0.0625)
       .def_static("paper", &EstimatorGainsd::paper, "Γ1 = 0.5 I, Γ2 = 0.0625 I.")
-      .def_property_readonly("gamma1", [](const EstimatorGainsd& g) { return g.gamma1; })
-      .def_property_readonly("gamma2", [](const EstimatorGainsd& g) { return g.gamma2; })
+      .def_property("gamma1", [](const EstimatorGainsd& g) { return g.gamma1; },
+                    validatedSetterWith<EstimatorGainsd>([](EstimatorGainsd& g, const py::handle& v) { g.gamma1 = mat2(v, "gamma1"); }))
+      .def_property("gamma2", [](const EstimatorGainsd& g) { return g.gamma2; },
+                    validatedSetterWith<EstimatorGainsd>([](EstimatorGainsd& g, const py::handle& v) { g.gamma2 = mat2(v, "gamma2"); }))
       .def("error_matrix", &EstimatorGainsd::errorMatrix, "A_Z = [[−Γ1, I], [−Γ2, 0]].")
       .def("poles", [](const EstimatorGainsd& g) { return polesList(g.poles()); }, "Eigenvalues of A_Z.")
       .def("__repr__", [](const EstimatorGainsd& g) {

@@ -17,13 +17,18 @@ void bindLimits(py::module_& m) {
       .def(py::init(&makeLimits), py::arg("max_speed") = py::none(), py::arg("max_yaw_rate") = py::none(),
            py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.0, py::arg("wheel_radius") = 0.0,
            py::arg("max_acceleration") = py::none(), py::arg("max_yaw_acceleration") = py::none())
-      .def_property_readonly("max_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_speed); })
-      .def_property_readonly("max_yaw_rate", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_rate); })
-      .def_property_readonly("max_wheel_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_wheel_speed); })
-      .def_readonly("track_width", &CommandLimitsd::track_width)
-      .def_readonly("wheel_radius", &CommandLimitsd::wheel_radius)
-      .def_property_readonly("max_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_acceleration); })
-      .def_property_readonly("max_yaw_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_acceleration); })
+      .def_property("max_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_speed); },
+                    validatedSetterWith<CommandLimitsd>([](CommandLimitsd& l, const py::handle& v) { l.max_speed = limitArg(v, "max_speed"); }))
+      .def_property("max_yaw_rate", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_rate); },
+                    validatedSetterWith<CommandLimitsd>([](CommandLimitsd& l, const py::handle& v) { l.max_yaw_rate = limitArg(v, "max_yaw_rate"); }))
+      .def_property("max_wheel_speed", [](const CommandLimitsd& l) { return optionalLimit(l.max_wheel_speed); },
+                    validatedSetterWith<CommandLimitsd>([](CommandLimitsd& l, const py::handle& v) { l.max_wheel_speed = limitArg(v, "max_wheel_speed"); }))
+      .def_property("track_width", fieldGetter(&CommandLimitsd::track_width), validatedSetter(&CommandLimitsd::track_width))
+      .def_property("wheel_radius", fieldGetter(&CommandLimitsd::wheel_radius), validatedSetter(&CommandLimitsd::wheel_radius))
+      .def_property("max_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_acceleration); },
+                    validatedSetterWith<CommandLimitsd>([](CommandLimitsd& l, const py::handle& v) { l.max_acceleration = limitArg(v, "max_acceleration"); }))
+      .def_property("max_yaw_acceleration", [](const CommandLimitsd& l) { return optionalLimit(l.max_yaw_acceleration); },
+                    validatedSetterWith<CommandLimitsd>([](CommandLimitsd& l, const py::handle& v) { l.max_yaw_acceleration = limitArg(v, "max_yaw_acceleration"); }))
       .def("__repr__", [](const CommandLimitsd& l) {
         return "CommandLimits(max_speed=" + fmt(l.max_speed) + ", max_yaw_rate=" + fmt(l.max_yaw_rate) +
                ", max_wheel_speed=" + fmt(l.max_wheel_speed) + ", track_width=" + fmt(l.track_width) +

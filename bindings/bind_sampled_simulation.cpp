@@ -27,14 +27,19 @@ void bindSampledSimulation(py::module_& m) {
            py::arg("initial_position") = py::make_tuple(0.0, 0.0), py::arg("initial_heading") = 0.0,
            py::arg("disturbance_prior") = py::none(), py::arg("start_time") = 0.0, py::arg("duration") = 1.0,
            py::arg("position_noise") = 0.0, py::arg("heading_noise") = 0.0, py::arg("seed") = 1)
-      .def_readonly("controller", &SampledSimulationConfigd::controller)
-      .def_readonly("disturbance", &SampledSimulationConfigd::disturbance)
-      .def_readonly("duration", &SampledSimulationConfigd::duration)
-      .def_readonly("position_noise", &SampledSimulationConfigd::position_noise)
-      .def_readonly("heading_noise", &SampledSimulationConfigd::heading_noise)
-      .def_readonly("seed", &SampledSimulationConfigd::seed)
-      .def_property_readonly("initial_position", [](const SampledSimulationConfigd& c) { return toArray(c.initial_pose.position); })
-      .def_property_readonly("initial_heading", [](const SampledSimulationConfigd& c) { return c.initial_pose.heading; })
+      .def_property("controller", fieldGetter(&SampledSimulationConfigd::controller), validatedSetter(&SampledSimulationConfigd::controller))
+      .def_property("disturbance", fieldGetter(&SampledSimulationConfigd::disturbance), validatedSetter(&SampledSimulationConfigd::disturbance))
+      .def_property("start_time", fieldGetter(&SampledSimulationConfigd::start_time), validatedSetter(&SampledSimulationConfigd::start_time))
+      .def_property("duration", fieldGetter(&SampledSimulationConfigd::duration), validatedSetter(&SampledSimulationConfigd::duration))
+      .def_property("disturbance_prior", [](const SampledSimulationConfigd& c) { return toArray(c.disturbance_prior); },
+                    validatedSetterWith<SampledSimulationConfigd>([](SampledSimulationConfigd& c, const py::handle& v) { c.disturbance_prior = vec2(v, "disturbance_prior"); }))
+      .def_property("position_noise", fieldGetter(&SampledSimulationConfigd::position_noise), validatedSetter(&SampledSimulationConfigd::position_noise))
+      .def_property("heading_noise", fieldGetter(&SampledSimulationConfigd::heading_noise), validatedSetter(&SampledSimulationConfigd::heading_noise))
+      .def_property("seed", fieldGetter(&SampledSimulationConfigd::seed), validatedSetter(&SampledSimulationConfigd::seed))
+      .def_property("initial_position", [](const SampledSimulationConfigd& c) { return toArray(c.initial_pose.position); },
+                    validatedSetterWith<SampledSimulationConfigd>([](SampledSimulationConfigd& c, const py::handle& v) { c.initial_pose.position = vec2(v, "initial_position"); }))
+      .def_property("initial_heading", [](const SampledSimulationConfigd& c) { return c.initial_pose.heading; },
+                    validatedSetterWith<SampledSimulationConfigd>([](SampledSimulationConfigd& c, const py::handle& v) { c.initial_pose.heading = heading(v, "initial_heading"); }))
       .def("__repr__", [](const SampledSimulationConfigd& c) {
         return "SampledSimulationConfig(period=" + fmt(c.controller.period) + ", duration=" + fmt(c.duration) + ")";
       })

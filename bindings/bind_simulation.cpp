@@ -31,18 +31,22 @@ void bindSimulation(py::module_& m) {
            py::arg("minimum_speed") = GeometricTrackerd::defaultMinimumSpeed(),
            py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"))
       .def_static("paper", &SimulationConfigd::paper, py::arg("duration"), "The paper's Section 4 set-up.")
-      .def_readonly("tracker", &SimulationConfigd::tracker)
-      .def_readonly("estimator", &SimulationConfigd::estimator)
-      .def_readonly("disturbance", &SimulationConfigd::disturbance)
-      .def_property_readonly("initial_position", [](const SimulationConfigd& c) { return toArray(c.initial_pose.position); })
-      .def_property_readonly("initial_heading", [](const SimulationConfigd& c) { return c.initial_pose.heading; })
-      .def_property_readonly("disturbance_prior", [](const SimulationConfigd& c) { return toArray(c.disturbance_prior); })
-      .def_property_readonly("rate_prior", [](const SimulationConfigd& c) { return toArray(c.rate_prior); })
-      .def_readonly("start_time", &SimulationConfigd::start_time)
-      .def_readonly("duration", &SimulationConfigd::duration)
-      .def_readonly("step", &SimulationConfigd::step)
-      .def_readonly("minimum_speed", &SimulationConfigd::minimum_speed)
-      .def_readonly("mode", &SimulationConfigd::mode)
+      .def_property("tracker", fieldGetter(&SimulationConfigd::tracker), validatedSetter(&SimulationConfigd::tracker))
+      .def_property("estimator", fieldGetter(&SimulationConfigd::estimator), validatedSetter(&SimulationConfigd::estimator))
+      .def_property("disturbance", fieldGetter(&SimulationConfigd::disturbance), validatedSetter(&SimulationConfigd::disturbance))
+      .def_property("initial_position", [](const SimulationConfigd& c) { return toArray(c.initial_pose.position); },
+                    validatedSetterWith<SimulationConfigd>([](SimulationConfigd& c, const py::handle& v) { c.initial_pose.position = vec2(v, "initial_position"); }))
+      .def_property("initial_heading", [](const SimulationConfigd& c) { return c.initial_pose.heading; },
+                    validatedSetterWith<SimulationConfigd>([](SimulationConfigd& c, const py::handle& v) { c.initial_pose.heading = heading(v, "initial_heading"); }))
+      .def_property("disturbance_prior", [](const SimulationConfigd& c) { return toArray(c.disturbance_prior); },
+                    validatedSetterWith<SimulationConfigd>([](SimulationConfigd& c, const py::handle& v) { c.disturbance_prior = vec2(v, "disturbance_prior"); }))
+      .def_property("rate_prior", [](const SimulationConfigd& c) { return toArray(c.rate_prior); },
+                    validatedSetterWith<SimulationConfigd>([](SimulationConfigd& c, const py::handle& v) { c.rate_prior = vec2(v, "rate_prior"); }))
+      .def_property("start_time", fieldGetter(&SimulationConfigd::start_time), validatedSetter(&SimulationConfigd::start_time))
+      .def_property("duration", fieldGetter(&SimulationConfigd::duration), validatedSetter(&SimulationConfigd::duration))
+      .def_property("step", fieldGetter(&SimulationConfigd::step), validatedSetter(&SimulationConfigd::step))
+      .def_property("minimum_speed", fieldGetter(&SimulationConfigd::minimum_speed), validatedSetter(&SimulationConfigd::minimum_speed))
+      .def_property("mode", fieldGetter(&SimulationConfigd::mode), validatedSetter(&SimulationConfigd::mode))
       .def("__repr__", [](const SimulationConfigd& c) {
         return "SimulationConfig(duration=" + fmt(c.duration) + ", step=" + fmt(c.step) + ", initial_position=" +
                fmt(c.initial_pose.position) + ", initial_heading=" + fmt(c.initial_pose.heading.angle()) + ")";

@@ -19,8 +19,9 @@ void bindTracker(py::module_& m) {
            }),
            py::arg("kp") = 0.7, py::arg("kr") = 2.5)
       .def_static("paper", &TrackerGainsd::paper, "K_P = 0.7 I, k_r = 2.5.")
-      .def_property_readonly("kp", [](const TrackerGainsd& g) { return g.kp; })
-      .def_property_readonly("kr", [](const TrackerGainsd& g) { return g.kr; })
+      .def_property("kp", [](const TrackerGainsd& g) { return g.kp; },
+                    validatedSetterWith<TrackerGainsd>([](TrackerGainsd& g, const py::handle& v) { g.kp = mat2(v, "kp"); }))
+      .def_property("kr", [](const TrackerGainsd& g) { return g.kr; }, validatedSetter(&TrackerGainsd::kr))
       .def("__repr__", [](const TrackerGainsd& g) { return "TrackerGains(kp=" + fmt(g.kp) + ", kr=" + fmt(g.kr) + ")"; })
       .def(py::pickle([](const TrackerGainsd& g) { return py::make_tuple(g.kp, g.kr); },
                       [](const py::tuple& t) {

@@ -327,6 +327,35 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
   return py::make_tuple(o.speed, o.yaw_rate, o.status);
 }
 
+// --- Configurations: read-write from Python, valid at all times -----------------------------
+
+/// The setter of a configuration field that keeps the struct valid: the value is set on a copy,
+/// the copy is validated (T::validate names the field and the bound) and only then kept, so a
+/// rejected value changes nothing.
+template <class T, class V> auto validatedSetter(V T::*member) {
+  return [member](T& self, const V& value) {
+    T copy = self;
+    copy.*member = value;
+    copy.validate();
+    self = std::move(copy);
+  };
+}
+
+/// The same for a field converted from Python by `assign(T&, value)` (arrays, optional limits).
+template <class T, class Assign> auto validatedSetterWith(Assign assign) {
+  return [assign](T& self, const py::handle& value) {
+    T copy = self;
+    assign(copy, value);
+    copy.validate();
+    self = std::move(copy);
+  };
+}
+
+/// A field read in place, so that `config.limits.max_speed = 0.25` changes `config` itself.
+template <class T, class V> py::cpp_function fieldGetter(V T::*member) {
+  return py::cpp_function([member](T& self) -> V& { return self.*member; }, py::return_value_policy::reference_internal);
+}
+
 // --- One bind function per header, called in this order by module.cpp ----------------------
 void bindCommon(py::module_& m);
 void bindSo2(py::module_& m);

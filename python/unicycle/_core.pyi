@@ -76,206 +76,6 @@ class Status:
     @property
     def value(self) -> int:
         ...
-class Side:
-    """
-    One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).
-    
-    Members:
-    
-      LEFT
-    
-      RIGHT
-    """
-    LEFT: typing.ClassVar[Side]
-    RIGHT: typing.ClassVar[Side]
-    __members__: typing.ClassVar[dict[str, Side]]
-    @typing.overload
-    def __eq__(self, other: Side) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Side) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class AfterEnd:
-    """
-    What a piecewise reference does after its last segment.
-    
-    Members:
-    
-      EXTRAPOLATE
-    
-      HOLD
-    """
-    EXTRAPOLATE: typing.ClassVar[AfterEnd]
-    HOLD: typing.ClassVar[AfterEnd]
-    __members__: typing.ClassVar[dict[str, AfterEnd]]
-    @typing.overload
-    def __eq__(self, other: AfterEnd) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: AfterEnd) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class DisturbanceKind:
-    """
-    Members:
-    
-      NONE
-    
-      CONSTANT
-    
-      SPEED_PROPORTIONAL_SLIP
-    
-      ROTATING_DRIFT
-    """
-    CONSTANT: typing.ClassVar[DisturbanceKind]
-    NONE: typing.ClassVar[DisturbanceKind]
-    ROTATING_DRIFT: typing.ClassVar[DisturbanceKind]
-    SPEED_PROPORTIONAL_SLIP: typing.ClassVar[DisturbanceKind]
-    __members__: typing.ClassVar[dict[str, DisturbanceKind]]
-    @typing.overload
-    def __eq__(self, other: DisturbanceKind) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: DisturbanceKind) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class HeadingMode:
-    """
-    BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.
-    
-    Members:
-    
-      BIDIRECTIONAL
-    
-      FORWARD_ONLY
-    """
-    BIDIRECTIONAL: typing.ClassVar[HeadingMode]
-    FORWARD_ONLY: typing.ClassVar[HeadingMode]
-    __members__: typing.ClassVar[dict[str, HeadingMode]]
-    @typing.overload
-    def __eq__(self, other: HeadingMode) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: HeadingMode) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class SO2:
     """
     A planar rotation, stored as (cos θ, sin θ). R e1 is the forward direction.
@@ -395,8 +195,14 @@ class EstimatorGains:
     @property
     def gamma1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
+    @gamma1.setter
+    def gamma1(self, arg1: typing.Any) -> None:
+        ...
     @property
     def gamma2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @gamma2.setter
+    def gamma2(self, arg1: typing.Any) -> None:
         ...
 class IIEstimator:
     """
@@ -479,6 +285,55 @@ class SampledIIEstimator:
     @property
     def period(self) -> float:
         ...
+class HeadingMode:
+    """
+    BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.
+    
+    Members:
+    
+      BIDIRECTIONAL
+    
+      FORWARD_ONLY
+    """
+    BIDIRECTIONAL: typing.ClassVar[HeadingMode]
+    FORWARD_ONLY: typing.ClassVar[HeadingMode]
+    __members__: typing.ClassVar[dict[str, HeadingMode]]
+    @typing.overload
+    def __eq__(self, other: HeadingMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HeadingMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class TrackerGains:
     """
     K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.
@@ -501,8 +356,14 @@ class TrackerGains:
     @property
     def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
+    @kp.setter
+    def kp(self, arg1: typing.Any) -> None:
+        ...
     @property
     def kr(self) -> float:
+        ...
+    @kr.setter
+    def kr(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TrackerOutput:
     """
@@ -587,6 +448,59 @@ class GeometricTracker:
         ...
     @property
     def mode(self) -> HeadingMode:
+        ...
+class DisturbanceKind:
+    """
+    Members:
+    
+      NONE
+    
+      CONSTANT
+    
+      SPEED_PROPORTIONAL_SLIP
+    
+      ROTATING_DRIFT
+    """
+    CONSTANT: typing.ClassVar[DisturbanceKind]
+    NONE: typing.ClassVar[DisturbanceKind]
+    ROTATING_DRIFT: typing.ClassVar[DisturbanceKind]
+    SPEED_PROPORTIONAL_SLIP: typing.ClassVar[DisturbanceKind]
+    __members__: typing.ClassVar[dict[str, DisturbanceKind]]
+    @typing.overload
+    def __eq__(self, other: DisturbanceKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: DisturbanceKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
         ...
 class Disturbance:
     """
@@ -676,6 +590,104 @@ class Unicycle:
         ...
     @property
     def disturbance(self) -> Disturbance:
+        ...
+class Side:
+    """
+    One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).
+    
+    Members:
+    
+      LEFT
+    
+      RIGHT
+    """
+    LEFT: typing.ClassVar[Side]
+    RIGHT: typing.ClassVar[Side]
+    __members__: typing.ClassVar[dict[str, Side]]
+    @typing.overload
+    def __eq__(self, other: Side) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Side) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class AfterEnd:
+    """
+    What a piecewise reference does after its last segment.
+    
+    Members:
+    
+      EXTRAPOLATE
+    
+      HOLD
+    """
+    EXTRAPOLATE: typing.ClassVar[AfterEnd]
+    HOLD: typing.ClassVar[AfterEnd]
+    __members__: typing.ClassVar[dict[str, AfterEnd]]
+    @typing.overload
+    def __eq__(self, other: AfterEnd) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: AfterEnd) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
         ...
 class ReferenceState:
     """
@@ -769,6 +781,10 @@ class SimulationConfig:
     """
     Gains, disturbance, initial state, duration and step of a run.
     """
+    disturbance: Disturbance
+    estimator: EstimatorGains
+    mode: HeadingMode
+    tracker: TrackerGains
     @staticmethod
     def paper(duration: typing.SupportsFloat | typing.SupportsIndex) -> SimulationConfig:
         """
@@ -785,40 +801,52 @@ class SimulationConfig:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def disturbance(self) -> Disturbance:
-        ...
-    @property
     def disturbance_prior(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @disturbance_prior.setter
+    def disturbance_prior(self, arg1: typing.Any) -> None:
         ...
     @property
     def duration(self) -> float:
         ...
-    @property
-    def estimator(self) -> EstimatorGains:
+    @duration.setter
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_heading(self) -> SO2:
         ...
+    @initial_heading.setter
+    def initial_heading(self, arg1: typing.Any) -> None:
+        ...
     @property
     def initial_position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @initial_position.setter
+    def initial_position(self, arg1: typing.Any) -> None:
         ...
     @property
     def minimum_speed(self) -> float:
         ...
-    @property
-    def mode(self) -> HeadingMode:
+    @minimum_speed.setter
+    def minimum_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def rate_prior(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    @rate_prior.setter
+    def rate_prior(self, arg1: typing.Any) -> None:
+        ...
     @property
     def start_time(self) -> float:
+        ...
+    @start_time.setter
+    def start_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def step(self) -> float:
         ...
-    @property
-    def tracker(self) -> TrackerGains:
+    @step.setter
+    def step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SimulationLog:
     """
@@ -925,6 +953,11 @@ class CommandLimits:
     """
     Actuator limits; None means no limit. Wheel limits need track_width and wheel_radius.
     """
+    max_acceleration: typing.Any
+    max_speed: typing.Any
+    max_wheel_speed: typing.Any
+    max_yaw_acceleration: typing.Any
+    max_yaw_rate: typing.Any
     def __getstate__(self) -> tuple[float, float, float, float, float, float, float]:
         ...
     def __init__(self, max_speed: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.0, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_acceleration: typing.Any = None, max_yaw_acceleration: typing.Any = None) -> None:
@@ -936,25 +969,16 @@ class CommandLimits:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def max_acceleration(self) -> typing.Any:
-        ...
-    @property
-    def max_speed(self) -> typing.Any:
-        ...
-    @property
-    def max_wheel_speed(self) -> typing.Any:
-        ...
-    @property
-    def max_yaw_acceleration(self) -> typing.Any:
-        ...
-    @property
-    def max_yaw_rate(self) -> typing.Any:
-        ...
-    @property
     def track_width(self) -> float:
+        ...
+    @track_width.setter
+    def track_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wheel_radius(self) -> float:
+        ...
+    @wheel_radius.setter
+    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LimitedCommand:
     """
@@ -1007,64 +1031,6 @@ class CommandLimiter:
         ...
     @property
     def limits(self) -> CommandLimits:
-        ...
-class Law:
-    """
-    The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.
-    
-    Members:
-    
-      GEOMETRIC
-    
-      KANAYAMA
-    
-      SAMSON
-    
-      OFFSET_POINT
-    
-      DYNAMIC_FEEDBACK_LINEARIZATION
-    """
-    DYNAMIC_FEEDBACK_LINEARIZATION: typing.ClassVar[Law]
-    GEOMETRIC: typing.ClassVar[Law]
-    KANAYAMA: typing.ClassVar[Law]
-    OFFSET_POINT: typing.ClassVar[Law]
-    SAMSON: typing.ClassVar[Law]
-    __members__: typing.ClassVar[dict[str, Law]]
-    @typing.overload
-    def __eq__(self, other: Law) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Law) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
         ...
 class KanayamaTracker:
     """
@@ -1138,10 +1104,73 @@ class DynamicFeedbackLinearization:
         """
         (v, r, ξ̇, status) for compensator state ξ.
         """
+class Law:
+    """
+    The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.
+    
+    Members:
+    
+      GEOMETRIC
+    
+      KANAYAMA
+    
+      SAMSON
+    
+      OFFSET_POINT
+    
+      DYNAMIC_FEEDBACK_LINEARIZATION
+    """
+    DYNAMIC_FEEDBACK_LINEARIZATION: typing.ClassVar[Law]
+    GEOMETRIC: typing.ClassVar[Law]
+    KANAYAMA: typing.ClassVar[Law]
+    OFFSET_POINT: typing.ClassVar[Law]
+    SAMSON: typing.ClassVar[Law]
+    __members__: typing.ClassVar[dict[str, Law]]
+    @typing.overload
+    def __eq__(self, other: Law) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Law) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class ControllerConfig:
     """
     Gains, limits and period of the sampled-data Controller.
     """
+    estimator: EstimatorGains
+    law: Law
+    limits: CommandLimits
+    mode: HeadingMode
+    tracker: TrackerGains
     def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization]:
         ...
     def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ...) -> None:
@@ -1153,34 +1182,34 @@ class ControllerConfig:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def estimator(self) -> EstimatorGains:
-        ...
-    @property
     def heading_tolerance(self) -> float:
+        ...
+    @heading_tolerance.setter
+    def heading_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def input_delay(self) -> int:
         ...
-    @property
-    def law(self) -> Law:
-        ...
-    @property
-    def limits(self) -> CommandLimits:
-        ...
-    @property
-    def mode(self) -> HeadingMode:
+    @input_delay.setter
+    def input_delay(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def period(self) -> float:
         ...
+    @period.setter
+    def period(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def stop_speed(self) -> float:
+        ...
+    @stop_speed.setter
+    def stop_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_tolerance(self) -> float:
         ...
-    @property
-    def tracker(self) -> TrackerGains:
+    @stop_tolerance.setter
+    def stop_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControlOutput:
     """
@@ -1276,6 +1305,8 @@ class SampledSimulationConfig:
     """
     A robot under the Controller: zero-order hold, exact plant, noise and delay.
     """
+    controller: ControllerConfig
+    disturbance: Disturbance
     def __getstate__(self) -> tuple[ControllerConfig, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, int]:
         ...
     def __init__(self, controller: ControllerConfig = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
@@ -1287,28 +1318,52 @@ class SampledSimulationConfig:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def controller(self) -> ControllerConfig:
+    def disturbance_prior(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
-    @property
-    def disturbance(self) -> Disturbance:
+    @disturbance_prior.setter
+    def disturbance_prior(self, arg1: typing.Any) -> None:
         ...
     @property
     def duration(self) -> float:
         ...
+    @duration.setter
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def heading_noise(self) -> float:
+        ...
+    @heading_noise.setter
+    def heading_noise(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial_heading(self) -> SO2:
         ...
+    @initial_heading.setter
+    def initial_heading(self, arg1: typing.Any) -> None:
+        ...
     @property
     def initial_position(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @initial_position.setter
+    def initial_position(self, arg1: typing.Any) -> None:
         ...
     @property
     def position_noise(self) -> float:
         ...
+    @position_noise.setter
+    def position_noise(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
     @property
     def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start_time(self) -> float:
+        ...
+    @start_time.setter
+    def start_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SampledLog(SimulationLog):
     """

@@ -115,3 +115,41 @@ def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {})
+
+
+def test_configs_are_read_write_and_validate_on_assignment():
+    config = uc.ControllerConfig()
+    config.limits.max_speed = 0.25        # in place, as in C++
+    config.period = 0.02
+    config.tracker.kr = 3.0
+    config.estimator.gamma1 = [[0.6, 0.0], [0.0, 0.6]]
+    assert config.limits.max_speed == 0.25 and config.period == 0.02 and config.tracker.kr == 3.0
+    assert uc.Controller(config).config.limits.max_speed == 0.25
+    config.limits.max_speed = None        # no limit again
+    assert config.limits.max_speed is None
+    for assign, message in [(lambda: setattr(config, "period", 0.5), r"period must be in \[0.001, 0.1\]"),
+                            (lambda: setattr(config.limits, "max_speed", -1.0), "max_speed must be > 0"),
+                            (lambda: setattr(config.tracker, "kp", [[1.0, 0.0], [0.0, -1.0]]), "kp must be positive definite"),
+                            (lambda: setattr(config, "heading_tolerance", 2.0), "heading_tolerance must be ≤ 0.5")]:
+        before = repr(config), config.period, config.heading_tolerance, config.tracker.kp.tolist()
+        with pytest.raises(uc.InvalidArgument, match=message):
+            assign()
+        assert (repr(config), config.period, config.heading_tolerance, config.tracker.kp.tolist()) == before
+    with pytest.raises(TypeError):
+        config.input_delay = "two"
+    sim = uc.SampledSimulationConfig()
+    sim.duration = 5.0
+    sim.initial_position = [1.0, 2.0]
+    sim.controller.limits.max_yaw_rate = 1.5
+    sim.seed = 7
+    assert sim.duration == 5.0 and list(sim.initial_position) == [1.0, 2.0] and sim.seed == 7
+    assert sim.controller.limits.max_yaw_rate == 1.5
+    with pytest.raises(uc.InvalidArgument, match="duration must be at most"):
+        sim.duration = 1e17
+    assert sim.duration == 5.0
+    with pytest.raises(ValueError, match=r"initial_position must have shape \(2,\)"):
+        sim.initial_position = [1.0, 2.0, 3.0]
+    cont = uc.SimulationConfig()
+    cont.step = 0.005
+    cont.initial_heading = 0.3
+    assert cont.step == 0.005 and abs(cont.initial_heading.log() - 0.3) < 1e-12
