@@ -22,8 +22,12 @@ inline void compose(double& c, double& s, double c2, double s2) {
 }
 
 // ---- the tracker, eqs. (3), (8), (11) ----------------------------------------------------------
-struct Gains { double kp00, kp01, kp11, kr; };
-struct Diagnostics { double cd, sd, tr, er, rd; };
+struct Gains {
+  double kp00, kp01, kp11, kr;
+};
+struct Diagnostics {
+  double cd, sd, tr, er, rd;
+};
 inline void tracker(const Gains& g, double x, double y, double c, double s, double xd, double yd, double vxd,
                     double vyd, double axd, double ayd, double dx, double dy, double drx, double dry, double& v,
                     double& r, Diagnostics& diag) {
@@ -87,7 +91,10 @@ inline void limit(double vmax, double rmax, double& v, double& r) {
 }
 
 // ---- one RK4 step of the continuous closed loop on a straight reference ---------------------
-struct Loop { Gains g; double g1, g2, slip; };
+struct Loop {
+  Gains g;
+  double g1, g2, slip;
+};
 inline void rhs(const Loop& L, double t, const double* z, double* dz) {
   // z = (x, y, θ, η1x, η1y, η2x, η2y); reference X_d = (0.15 t, 0)
   const double c = std::cos(z[2]), s = std::sin(z[2]);

@@ -18,9 +18,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests" / "python"))
-from model import closed_loop_rhs, slip, square_pieces  # noqa: E402  (the independent NumPy model)
-
 import unicycle as uc  # noqa: E402
+from model import closed_loop_rhs, slip, square_pieces  # noqa: E402  (the independent NumPy model)
 
 KP, KR, G1, G2 = 0.7 * np.eye(2), 2.5, 0.5 * np.eye(2), 0.0625 * np.eye(2)
 ARGS = (KP, KR, G1, G2, slip)

@@ -8,7 +8,6 @@ h → 0 limit. Prints a Markdown table (the one in docs/real-robots.md).
 """
 
 import numpy as np
-
 import unicycle as uc
 
 PERIODS = (0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1)

@@ -19,7 +19,8 @@ void bindCommon(py::module_& m) {
       PyErr_SetString(invalid_argument, e.what());
     } catch (const std::length_error& e) {
       PyErr_SetString(PyExc_MemoryError, (std::string("the result is too large to hold in memory (") + e.what() +
-                                          "); shorten the run or record less").c_str());
+                                          "); shorten the run or record less")
+                                             .c_str());
     } catch (const std::bad_alloc&) {
       PyErr_SetString(PyExc_MemoryError, "the result is too large to hold in memory; shorten the run or record less");
     }

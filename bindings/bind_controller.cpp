@@ -12,174 +12,196 @@ void bindController(py::module_& m) {
       .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization);
 
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
-      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay, double heading_tolerance,
-                       Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
-                       const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl) {
-             ControllerConfigd c;
-             c.law = law;
-             c.kanayama = kanayama.gains();
-             c.samson = samson.gains();
-             c.offset_point = offset_point.gains();
-             c.dynamic_linearization = dfl.gains();
-             c.tracker = tg;
-             c.estimator = eg;
-             c.limits = limits;
-             c.period = period;
-             c.stop_speed = stop_speed;
-             c.stop_tolerance = stop_tolerance;
-             c.mode = mode;
-             c.input_delay = input_delay;
-             c.heading_tolerance = heading_tolerance;
-             c.validate();
-             return c;
-           }),
-           py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
-           py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
-           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
-           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
-           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
-           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
-           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"), py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
-           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
-           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"))
+      .def(
+          py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                      double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
+                      double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
+                      const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl) {
+            ControllerConfigd c;
+            c.law = law;
+            c.kanayama = kanayama.gains();
+            c.samson = samson.gains();
+            c.offset_point = offset_point.gains();
+            c.dynamic_linearization = dfl.gains();
+            c.tracker = tg;
+            c.estimator = eg;
+            c.limits = limits;
+            c.period = period;
+            c.stop_speed = stop_speed;
+            c.stop_tolerance = stop_tolerance;
+            c.mode = mode;
+            c.input_delay = input_delay;
+            c.heading_tolerance = heading_tolerance;
+            c.validate();
+            return c;
+          }),
+          py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
+          py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+          py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+          py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+          py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
+          py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+          py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
+          py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+          py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+          py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"))
       .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
       .def_property("tracker", fieldGetter(&ControllerConfigd::tracker), validatedSetter(&ControllerConfigd::tracker))
-      .def_property("estimator", fieldGetter(&ControllerConfigd::estimator), validatedSetter(&ControllerConfigd::estimator))
+      .def_property("estimator", fieldGetter(&ControllerConfigd::estimator),
+                    validatedSetter(&ControllerConfigd::estimator))
       .def_property("limits", fieldGetter(&ControllerConfigd::limits), validatedSetter(&ControllerConfigd::limits))
       .def_property("period", fieldGetter(&ControllerConfigd::period), validatedSetter(&ControllerConfigd::period))
-      .def_property("stop_speed", fieldGetter(&ControllerConfigd::stop_speed), validatedSetter(&ControllerConfigd::stop_speed))
-      .def_property("stop_tolerance", fieldGetter(&ControllerConfigd::stop_tolerance), validatedSetter(&ControllerConfigd::stop_tolerance))
+      .def_property("stop_speed", fieldGetter(&ControllerConfigd::stop_speed),
+                    validatedSetter(&ControllerConfigd::stop_speed))
+      .def_property("stop_tolerance", fieldGetter(&ControllerConfigd::stop_tolerance),
+                    validatedSetter(&ControllerConfigd::stop_tolerance))
       .def_property("mode", fieldGetter(&ControllerConfigd::mode), validatedSetter(&ControllerConfigd::mode))
-      .def_property("input_delay", fieldGetter(&ControllerConfigd::input_delay), validatedSetter(&ControllerConfigd::input_delay))
-      .def_property("heading_tolerance", fieldGetter(&ControllerConfigd::heading_tolerance), validatedSetter(&ControllerConfigd::heading_tolerance))
-      .def("__repr__", [](const ControllerConfigd& c) {
-        static const char* laws[] = {"GEOMETRIC", "KANAYAMA", "SAMSON", "OFFSET_POINT", "DYNAMIC_FEEDBACK_LINEARIZATION"};
-        return "ControllerConfig(law=" + std::string(laws[static_cast<int>(c.law)]) + ", period=" + fmt(c.period) + ", mode=" +
-               (c.mode == HeadingMode::kForwardOnly ? "FORWARD_ONLY" : "BIDIRECTIONAL") +
-               ", input_delay=" + std::to_string(c.input_delay) + ")";
-      })
-      .def(py::pickle([](const ControllerConfigd& c) {
-                        return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance,
-                                              c.mode, c.input_delay, c.heading_tolerance, c.law,
-                                              KanayamaTrackerd(c.kanayama), SamsonTrackerd(c.samson),
-                                              OffsetPointTrackerd(c.offset_point), DynamicFeedbackLinearizationd(c.dynamic_linearization));
-                      },
-                      [](const py::tuple& t) {
-                        ControllerConfigd c;
-                        c.tracker = t[0].cast<TrackerGainsd>();
-                        c.estimator = t[1].cast<EstimatorGainsd>();
-                        c.limits = t[2].cast<CommandLimitsd>();
-                        c.period = t[3].cast<double>();
-                        c.stop_speed = t[4].cast<double>();
-                        c.stop_tolerance = t[5].cast<double>();
-                        c.mode = t[6].cast<HeadingMode>();
-                        c.input_delay = t[7].cast<int>();
-                        c.heading_tolerance = t[8].cast<double>();
-                        c.law = t[9].cast<Law>();
-                        c.kanayama = t[10].cast<KanayamaTrackerd>().gains();
-                        c.samson = t[11].cast<SamsonTrackerd>().gains();
-                        c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
-                        c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
-                        c.validate();
-                        return c;
-                      }));
+      .def_property("input_delay", fieldGetter(&ControllerConfigd::input_delay),
+                    validatedSetter(&ControllerConfigd::input_delay))
+      .def_property("heading_tolerance", fieldGetter(&ControllerConfigd::heading_tolerance),
+                    validatedSetter(&ControllerConfigd::heading_tolerance))
+      .def("__repr__",
+           [](const ControllerConfigd& c) {
+             return "ControllerConfig(law=" + enumName(c.law) + ", period=" + fmt(c.period) +
+                    ", mode=" + enumName(c.mode) + ", input_delay=" + std::to_string(c.input_delay) + ")";
+           })
+      .def(py::pickle(
+          [](const ControllerConfigd& c) {
+            return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode,
+                                  c.input_delay, c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama),
+                                  SamsonTrackerd(c.samson), OffsetPointTrackerd(c.offset_point),
+                                  DynamicFeedbackLinearizationd(c.dynamic_linearization));
+          },
+          [](const py::tuple& t) {
+            ControllerConfigd c;
+            c.tracker = t[0].cast<TrackerGainsd>();
+            c.estimator = t[1].cast<EstimatorGainsd>();
+            c.limits = t[2].cast<CommandLimitsd>();
+            c.period = t[3].cast<double>();
+            c.stop_speed = t[4].cast<double>();
+            c.stop_tolerance = t[5].cast<double>();
+            c.mode = t[6].cast<HeadingMode>();
+            c.input_delay = t[7].cast<int>();
+            c.heading_tolerance = t[8].cast<double>();
+            c.law = t[9].cast<Law>();
+            c.kanayama = t[10].cast<KanayamaTrackerd>().gains();
+            c.samson = t[11].cast<SamsonTrackerd>().gains();
+            c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
+            c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
+            c.validate();
+            return c;
+          }));
 
   py::class_<ControlOutputd>(m, "ControlOutput", "One period of the Controller: the command and how it came about.")
       .def_readonly("command", &ControlOutputd::command, "to the actuators: limited, zero on a fault")
       .def_readonly("requested", &ControlOutputd::requested, "the tracker's (v, r) before the limits")
       .def_readonly("saturated", &ControlOutputd::saturated)
       .def_readonly("tracker", &ControlOutputd::tracker)
-      .def_property_readonly("disturbance_estimate", [](const ControlOutputd& o) { return toArray(o.disturbance_estimate); })
-      .def_property_readonly("disturbance_rate_estimate", [](const ControlOutputd& o) { return toArray(o.disturbance_rate_estimate); })
+      .def_property_readonly("disturbance_estimate",
+                             [](const ControlOutputd& o) { return toArray(o.disturbance_estimate); })
+      .def_property_readonly("disturbance_rate_estimate",
+                             [](const ControlOutputd& o) { return toArray(o.disturbance_rate_estimate); })
       .def_readonly("status", &ControlOutputd::status)
       .def_property_readonly("speed", [](const ControlOutputd& o) { return o.command.speed; })
       .def_property_readonly("yaw_rate", [](const ControlOutputd& o) { return o.command.yaw_rate; })
-      .def("__repr__", [](const ControlOutputd& o) {
-        return "ControlOutput(speed=" + fmt(o.command.speed) + ", yaw_rate=" + fmt(o.command.yaw_rate) +
-               ", status=" + toString(o.status) + ", saturated=" + (o.saturated ? "True" : "False") + ")";
-      })
-      .def(py::pickle([](const ControlOutputd& o) {
-                        return py::make_tuple(o.command, o.requested, o.saturated, o.tracker, o.disturbance_estimate,
-                                              o.disturbance_rate_estimate, o.status);
-                      },
-                      [](const py::tuple& t) {
-                        ControlOutputd o;
-                        o.command = t[0].cast<Commandd>();
-                        o.requested = t[1].cast<Commandd>();
-                        o.saturated = t[2].cast<bool>();
-                        o.tracker = t[3].cast<TrackerOutputd>();
-                        o.disturbance_estimate = t[4].cast<Vec2>();
-                        o.disturbance_rate_estimate = t[5].cast<Vec2>();
-                        o.status = t[6].cast<Status>();
-                        return o;
-                      }));
+      .def("__repr__",
+           [](const ControlOutputd& o) {
+             return "ControlOutput(speed=" + fmt(o.command.speed) + ", yaw_rate=" + fmt(o.command.yaw_rate) +
+                    ", status=" + toString(o.status) + ", saturated=" + (o.saturated ? "True" : "False") + ")";
+           })
+      .def(fieldPickle(&ControlOutputd::command, &ControlOutputd::requested, &ControlOutputd::saturated,
+                       &ControlOutputd::tracker, &ControlOutputd::disturbance_estimate,
+                       &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status));
 
-  py::class_<PyController>(m, "Controller",
-                           "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
+  py::class_<PyController>(
+      m, "Controller",
+      "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
       .def(py::init([](const ControllerConfigd& c, const py::handle& reference) {
              return PyController{Controllerd(c), toReference(reference)};
-           }), py::arg("config"), py::arg("reference") = py::none())
+           }),
+           py::arg("config"), py::arg("reference") = py::none())
       .def_property_readonly("config", [](const PyController& p) { return p.controller.config(); })
-      .def("reset", [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior, const py::handle& rate) {
-             p.controller.reset(vec2(x, "position"), heading(h, "heading"),
-                                prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                                rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
-           }, py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
-           py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")
-      .def("step", [](PyController& p, double t, const py::handle& x, const py::handle& h) {
-             if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
-             // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a
-             // fault status; only shapes and dtypes raise here.
-             return p.controller.step(t, vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance), *p.reference);
-           }, py::arg("t"), py::arg("position"), py::arg("heading"),
-           "One period at time t with the measured pose; the reference is the one given at construction.")
-      .def("command", [](PyController& p, double t, double x, double y, double theta) {
-             if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
-             const auto out = p.controller.step(t, Vec2(x, y), SO2d(theta), *p.reference);
-             return py::make_tuple(out.command.speed, out.command.yaw_rate, static_cast<int>(out.status));
-           }, py::arg("t"), py::arg("x"), py::arg("y"), py::arg("theta"),
-           "step() for a tight Python loop: plain floats in, (v, r, status) out.")
-      .def("step_with", [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& rp,
-                           const py::handle& rv, const py::handle& ra) {
-             return p.controller.step(vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance), referenceState(rp, rv, ra));
-           }, py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
-           py::arg("reference_acceleration") = py::none(), "One period with the reference state given directly.")
+      .def(
+          "reset",
+          [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior,
+             const py::handle& rate) {
+            p.controller.reset(vec2(x, "position"), heading(h, "heading"),
+                               prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
+                               rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+          },
+          py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
+          py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")
+      .def(
+          "step",
+          [](PyController& p, double t, const py::handle& x, const py::handle& h) {
+            if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
+            // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a
+            // fault status; only shapes and dtypes raise here.
+            return p.controller.step(t, vec2(x, "position"),
+                                     measuredHeading(h, p.controller.config().heading_tolerance), *p.reference);
+          },
+          py::arg("t"), py::arg("position"), py::arg("heading"),
+          "One period at time t with the measured pose; the reference is the one given at construction.")
+      .def(
+          "command",
+          [](PyController& p, double t, double x, double y, double theta) {
+            if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
+            const auto out = p.controller.step(t, Vec2(x, y), SO2d(theta), *p.reference);
+            return py::make_tuple(out.command.speed, out.command.yaw_rate, static_cast<int>(out.status));
+          },
+          py::arg("t"), py::arg("x"), py::arg("y"), py::arg("theta"),
+          "step() for a tight Python loop: plain floats in, (v, r, status) out.")
+      .def(
+          "step_with",
+          [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& rp, const py::handle& rv,
+             const py::handle& ra) {
+            return p.controller.step(vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance),
+                                     referenceState(rp, rv, ra));
+          },
+          py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+          py::arg("reference_acceleration") = py::none(), "One period with the reference state given directly.")
       .def_property_readonly("applied_command", [](const PyController& p) { return p.controller.appliedCommand(); })
       .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
       .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
-      .def_property_readonly("estimator_state", [](const PyController& p) {
-        return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()), Eigen::Vector4d(p.controller.estimator().eta()));
-      }, "(δ̂, δ̂') and η of the sampled estimator.")
-      .def("__repr__", [](const PyController& p) {
-        return "Controller(period=" + fmt(p.controller.config().period) + ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
-      })
-      .def(py::pickle([](const PyController& p) {
-                        const auto s = p.controller.snapshot();
-                        py::list pipeline;
-                        for (const auto& c : s.pipeline) pipeline.append(c);
-                        py::object ref = py::none();
-                        if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
-                        return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate), s.estimator.position,
-                                              s.estimator.heading, pipeline, s.head, s.held, s.anchored, s.stopped, s.xi,
-                                              s.xi_started);
-                      },
-                      [](const py::tuple& t) {
-                        PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
-                        Controllerd::Snapshot s;
-                        s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
-                        const auto pipeline = t[5].cast<py::list>();
-                        for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
-                        s.head = t[6].cast<int>();
-                        s.held = t[7].cast<SO2d>();
-                        s.anchored = t[8].cast<bool>();
-                        s.stopped = t[9].cast<bool>();
-                        s.xi = t[10].cast<double>();
-                        s.xi_started = t[11].cast<bool>();
-                        if (t.size() > 12) s.last_time = t[12].cast<double>();
-                        p.controller.restore(s);
-                        return p;
-                      }));
+      .def_property_readonly(
+          "estimator_state",
+          [](const PyController& p) {
+            return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()),
+                                  Eigen::Vector4d(p.controller.estimator().eta()));
+          },
+          "(δ̂, δ̂') and η of the sampled estimator.")
+      .def("__repr__",
+           [](const PyController& p) {
+             return "Controller(period=" + fmt(p.controller.config().period) +
+                    ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
+           })
+      .def(py::pickle(
+          [](const PyController& p) {
+            const auto s = p.controller.snapshot();
+            py::list pipeline;
+            for (const auto& c : s.pipeline) pipeline.append(c);
+            py::object ref = py::none();
+            if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
+            return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
+                                  s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
+                                  s.stopped, s.xi, s.xi_started);
+          },
+          [](const py::tuple& t) {
+            PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
+            Controllerd::Snapshot s;
+            s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
+            const auto pipeline = t[5].cast<py::list>();
+            for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
+            s.head = t[6].cast<int>();
+            s.held = t[7].cast<SO2d>();
+            s.anchored = t[8].cast<bool>();
+            s.stopped = t[9].cast<bool>();
+            s.xi = t[10].cast<double>();
+            s.xi_started = t[11].cast<bool>();
+            if (t.size() > 12) s.last_time = t[12].cast<double>();
+            p.controller.restore(s);
+            return p;
+          }));
 }
 
 }  // namespace unicycle_py

@@ -3,13 +3,15 @@
 // long C++ calls, and the declarations of the bind functions, one per header of the library.
 #pragma once
 
+#include <pybind11/eigen.h>
+#include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
-#include <pybind11/eigen.h>
-#include <pybind11/eval.h>
 
 #include <unicycle/unicycle.hpp>
+
+#include "fields.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -17,6 +19,8 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 namespace unicycle_py {
 
@@ -45,8 +49,7 @@ inline py::array_t<double> realArray(const py::handle& obj, const char* name) {
   if (!raw) throw py::type_error(std::string(name) + " must be an array of real numbers");
   const char kind = raw.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u')
-    throw py::type_error(std::string(name) + " must hold real numbers, got dtype " +
-                         std::string(py::str(raw.dtype())));
+    throw py::type_error(std::string(name) + " must hold real numbers, got dtype " + std::string(py::str(raw.dtype())));
   return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
 }
 
@@ -78,8 +81,8 @@ inline std::vector<Vec2> rows2(const py::handle& obj, const char* name, py::ssiz
   if (obj.is_none()) return {};
   const auto a = realArray(obj, name);
   if (a.ndim() != 2 || a.shape(1) != 2 || (n >= 0 && a.shape(0) != n))
-    throw py::value_error(std::string(name) + " must have shape (" + (n >= 0 ? std::to_string(n) : "n") +
-                          ", 2), got " + shapeText(a));
+    throw py::value_error(std::string(name) + " must have shape (" + (n >= 0 ? std::to_string(n) : "n") + ", 2), got " +
+                          shapeText(a));
   std::vector<Vec2> out(static_cast<std::size_t>(a.shape(0)));
   for (py::ssize_t i = 0; i < a.shape(0); ++i) out[i] = Vec2(a.at(i, 0), a.at(i, 1));
   return out;
@@ -111,7 +114,16 @@ inline std::string fmt(double x) {
   return out.str();
 }
 inline std::string fmt(const Vec2& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]"; }
-inline std::string fmt(const Mat2& m) { return "[" + fmt(Vec2(m.row(0).transpose())) + ", " + fmt(Vec2(m.row(1).transpose())) + "]"; }
+inline std::string fmt(const Mat2& m) {
+  return "[" + fmt(Vec2(m.row(0).transpose())) + ", " + fmt(Vec2(m.row(1).transpose())) + "]";
+}
+
+/// The name of a bound enum's value, as Python spells it (the names live in one place: the
+/// py::enum_ that binds them).
+template <class Enum>
+std::string enumName(Enum value) {
+  return py::cast(value).attr("name").template cast<std::string>();
+}
 
 inline py::list polesList(const std::array<std::complex<double>, 4>& p) {
   py::list out;
@@ -120,7 +132,7 @@ inline py::list polesList(const std::array<std::complex<double>, 4>& p) {
 }
 
 inline ReferenceState<double> referenceState(const py::handle& position, const py::handle& velocity,
-                                      const py::handle& acceleration) {
+                                             const py::handle& acceleration) {
   ReferenceState<double> r;
   r.position = vec2(position, "reference_position");
   r.velocity = vec2(velocity, "reference_velocity");
@@ -128,7 +140,8 @@ inline ReferenceState<double> referenceState(const py::handle& position, const p
   return r;
 }
 
-template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
+template <class Ref>
+py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
   const std::vector<double> t = vec1(times, "times");
   RowsX2 p(t.size(), 2), v(t.size(), 2), a(t.size(), 2);
   {
@@ -152,7 +165,8 @@ template <class Ref> py::dict evaluateMany(const Ref& ref, const py::handle& tim
 /// call progress(done, total) when given. A signal, or an exception from progress, cancels the
 /// work at its next chunk, waits for it and is raised; an exception of the work is rethrown.
 /// Where the system refuses the worker thread, the work runs here, without the checks.
-template <class Work> void runInterruptible(Work&& work, const py::handle& progress, long long total) {
+template <class Work>
+void runInterruptible(Work&& work, const py::handle& progress, long long total) {
   RunControl control;
   std::exception_ptr error;
   std::mutex mutex;
@@ -216,9 +230,9 @@ inline long long sampleTotal(double duration, double period) {
   return static_cast<long long>(std::min(duration / period, kLargestSampleCount)) + 1;
 }
 
-
 /// The columns every log has, as read-only NumPy arrays.
-template <class Log, class Class> void bindLogColumns(Class& c) {
+template <class Log, class Class>
+void bindLogColumns(Class& c) {
   c.def_readonly("time", &Log::time)
       .def_readonly("position", &Log::position)
       .def_readonly("heading", &Log::heading)
@@ -231,7 +245,10 @@ template <class Log, class Class> void bindLogColumns(Class& c) {
       .def_readonly("status", &Log::status)
       .def("__len__", &Log::size);
 }
-template <class Class> void bindLogColumns(Class& c) { bindLogColumns<typename Class::type>(c); }
+template <class Class>
+void bindLogColumns(Class& c) {
+  bindLogColumns<typename Class::type>(c);
+}
 
 /// Pickling of the common columns: state and restore.
 inline py::tuple logState(const SimulationLog<double>& l) {
@@ -267,7 +284,7 @@ struct PyController {
 };
 
 inline CommandLimitsd makeLimits(const py::handle& v, const py::handle& r, const py::handle& w, double b, double rho,
-                          const py::handle& a, const py::handle& alpha) {
+                                 const py::handle& a, const py::handle& alpha) {
   CommandLimitsd l;
   l.max_speed = limitArg(v, "max_speed");
   l.max_yaw_rate = limitArg(r, "max_yaw_rate");
@@ -280,7 +297,9 @@ inline CommandLimitsd makeLimits(const py::handle& v, const py::handle& r, const
   return l;
 }
 
-inline py::object optionalLimit(double x) { return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none()); }
+inline py::object optionalLimit(double x) {
+  return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none());
+}
 
 inline std::optional<Referenced> toReference(const py::handle& obj) {
   if (obj.is_none()) return std::nullopt;
@@ -325,35 +344,6 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
                           const py::handle& rv, const py::handle& ra) {
   const auto o = law.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
   return py::make_tuple(o.speed, o.yaw_rate, o.status);
-}
-
-// --- Configurations: read-write from Python, valid at all times -----------------------------
-
-/// The setter of a configuration field that keeps the struct valid: the value is set on a copy,
-/// the copy is validated (T::validate names the field and the bound) and only then kept, so a
-/// rejected value changes nothing.
-template <class T, class V> auto validatedSetter(V T::*member) {
-  return [member](T& self, const V& value) {
-    T copy = self;
-    copy.*member = value;
-    copy.validate();
-    self = std::move(copy);
-  };
-}
-
-/// The same for a field converted from Python by `assign(T&, value)` (arrays, optional limits).
-template <class T, class Assign> auto validatedSetterWith(Assign assign) {
-  return [assign](T& self, const py::handle& value) {
-    T copy = self;
-    assign(copy, value);
-    copy.validate();
-    self = std::move(copy);
-  };
-}
-
-/// A field read in place, so that `config.limits.max_speed = 0.25` changes `config` itself.
-template <class T, class V> py::cpp_function fieldGetter(V T::*member) {
-  return py::cpp_function([member](T& self) -> V& { return self.*member; }, py::return_value_policy::reference_internal);
 }
 
 // --- One bind function per header, called in this order by module.cpp ----------------------

@@ -31,7 +31,8 @@ PYBIND11_MODULE(_core, m) {
   py::exec(R"(
 def __reduce_ex__(self, protocol):
     return (_newobj, (type(self),), self.__getstate__())
-)", ns);
+)",
+           ns);
   for (const auto& item : m.attr("__dict__").cast<py::dict>()) {
     const py::handle value = item.second;
     if (PyType_Check(value.ptr()) && py::hasattr(value, "__setstate__") && py::hasattr(value, "__getstate__"))

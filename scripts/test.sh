@@ -48,3 +48,7 @@ stage "GoogleTest (sanitizers)"
 
 .venv/bin/python -m pytest tests/python -q -n "$jobs"
 stage "pytest"
+
+# The API reference builds with warnings as errors (Doxygen and Sphinx).
+bash scripts/docs.sh
+stage "API reference"

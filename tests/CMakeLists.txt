@@ -7,7 +7,7 @@ add_executable(unicycle_tests
   cpp/test_plant_reference.cpp
   cpp/test_scenarios.cpp
   cpp/test_instantiation.cpp
-  cpp/test_real_robot.cpp
+  cpp/test_controller.cpp
   cpp/test_batch.cpp
   cpp/test_baselines.cpp
   cpp/test_reliability.cpp)

@@ -14,7 +14,8 @@
 
 namespace unicycle {
 
-template <class Scalar> struct BaselineOutput {
+template <class Scalar>
+struct BaselineOutput {
   Scalar speed = 0;     ///< v
   Scalar yaw_rate = 0;  ///< r
   Status status = Status::kOk;
@@ -22,7 +23,8 @@ template <class Scalar> struct BaselineOutput {
 
 /// The reference as a moving unicycle posture: (θ_d, v_r, ω_r). Below v_r = minimum_speed the
 /// heading is undefined; θ_d is then `fallback` and ω_r = 0.
-template <class Scalar> struct ReferencePosture {
+template <class Scalar>
+struct ReferencePosture {
   SO2<Scalar> heading;
   Scalar speed = 0;
   Scalar yaw_rate = 0;
@@ -45,13 +47,14 @@ template <class Scalar> struct ReferencePosture {
 };
 
 /// The posture error in the robot frame: e = Rᵀ (X_d − X) and exp(e_θ) = Rᵀ R_d.
-template <class Scalar> struct PostureError {
+template <class Scalar>
+struct PostureError {
   ReferencePosture<Scalar> reference;
   Vector2<Scalar> e;
   SO2<Scalar> e_theta;
 
-  static PostureError of(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
-                         const ReferenceState<Scalar>& ref, Scalar minimum_speed) noexcept {
+  static PostureError of(const Vector2<Scalar>& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& ref,
+                         Scalar minimum_speed) noexcept {
     PostureError p;
     p.reference = ReferencePosture<Scalar>::from(ref, heading, minimum_speed);
     p.e = heading.inverse() * (ref.position - position);
@@ -69,7 +72,8 @@ bool finiteInputs(const Vector2<Scalar>& x, const SO2<Scalar>& h, const Referenc
 
 /// The command if it is within the library's range, otherwise a zero command with kOutOfRange
 /// (finite inputs whose consequences overflow): a baseline never returns a non-finite command.
-template <class Scalar> BaselineOutput<Scalar> checkedCommand(const BaselineOutput<Scalar>& out) noexcept {
+template <class Scalar>
+BaselineOutput<Scalar> checkedCommand(const BaselineOutput<Scalar>& out) noexcept {
   if (allInRange<Scalar>({out.speed, out.yaw_rate})) return out;
   BaselineOutput<Scalar> rejected;
   rejected.status = Status::kOutOfRange;
@@ -85,15 +89,16 @@ template <class Scalar> BaselineOutput<Scalar> checkedCommand(const BaselineOutp
 /// For v_r > 0 and K_x, K_y, K_θ > 0, V = (e_x² + e_y²)/2 + (1 − cos e_θ)/K_y has
 /// V̇ = −K_x e_x² − v_r K_θ sin² e_θ / K_y ≤ 0 along the closed loop (the paper's Lyapunov
 /// function), and the reference posture is asymptotically stable.
-template <class Scalar_> class KanayamaTracker {
+template <class Scalar_>
+class KanayamaTracker {
  public:
   using Scalar = Scalar_;
   struct Gains {
     Scalar kx = Scalar(1), ky = Scalar(4), ktheta = Scalar(2);
   };
 
-  explicit KanayamaTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6)) : gains_(gains),
-                                                                                     minimum_speed_(minimum_speed) {
+  explicit KanayamaTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6))
+      : gains_(gains), minimum_speed_(minimum_speed) {
     detail::requireGain("kx", gains.kx);
     detail::requireGain("ky", gains.ky);
     detail::requireGain("ktheta", gains.ktheta);
@@ -135,15 +140,16 @@ template <class Scalar_> class KanayamaTracker {
 ///   v = v_r cos e_θ + k e_x,   r = ω_r + k e_θ + b v_r sinc(e_θ) e_y,   k = 2ζ √(ω_r² + b v_r²),
 ///
 /// with b > 0, 0 < ζ < 1. With V = (b/2)(e_x² + e_y²) + e_θ²/2, V̇ = −k b e_x² − k e_θ² ≤ 0.
-template <class Scalar_> class SamsonTracker {
+template <class Scalar_>
+class SamsonTracker {
  public:
   using Scalar = Scalar_;
   struct Gains {
     Scalar b = Scalar(2), zeta = Scalar(0.7);
   };
 
-  explicit SamsonTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6)) : gains_(gains),
-                                                                                   minimum_speed_(minimum_speed) {
+  explicit SamsonTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6))
+      : gains_(gains), minimum_speed_(minimum_speed) {
     detail::requireGain("b", gains.b);
     detail::requireGain("zeta", gains.zeta);
     if (!(gains.zeta < Scalar(1))) detail::fail("zeta", "must be < 1, got " + detail::toText(gains.zeta));
@@ -191,7 +197,8 @@ template <class Scalar_> class SamsonTracker {
 ///
 /// makes P track X_d exactly: Ṗ − Ẋ_d = −K (P − X_d), an exponential decay at rate K for any
 /// initial heading. The wheel-axle centre itself stays within b of the reference.
-template <class Scalar_> class OffsetPointTracker {
+template <class Scalar_>
+class OffsetPointTracker {
  public:
   using Scalar = Scalar_;
   struct Gains {
@@ -216,8 +223,8 @@ template <class Scalar_> class OffsetPointTracker {
       out.status = Status::kNonFiniteInput;
       return out;
     }
-    const Vector2<Scalar> w = heading.inverse() *
-                              (reference.velocity + gains_.k * (reference.position - point(position, heading)));
+    const Vector2<Scalar> w =
+        heading.inverse() * (reference.velocity + gains_.k * (reference.position - point(position, heading)));
     out.speed = w.x();
     out.yaw_rate = w.y() / gains_.offset;
     return detail::checkedCommand(out);
@@ -236,7 +243,8 @@ template <class Scalar_> class OffsetPointTracker {
 ///
 /// the position error obeys ë + K_d ė + K_p e = 0 exactly, as long as ξ ≠ 0 (the law is
 /// singular at ξ = 0, where the robot stands still; it must start moving, ξ(0) ≠ 0).
-template <class Scalar_> class DynamicFeedbackLinearization {
+template <class Scalar_>
+class DynamicFeedbackLinearization {
  public:
   using Scalar = Scalar_;
   struct Gains {

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <atomic>
 #include <cmath>
@@ -15,10 +14,14 @@
 
 namespace unicycle {
 
-template <class Scalar> using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
-template <class Scalar> using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
-template <class Scalar> using Matrix2 = Eigen::Matrix<Scalar, 2, 2>;
-template <class Scalar> using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
+template <class Scalar>
+using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+template <class Scalar>
+using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
+template <class Scalar>
+using Matrix2 = Eigen::Matrix<Scalar, 2, 2>;
+template <class Scalar>
+using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
 
 /// Outcome of a per-step call. Per-step paths never throw; they report here.
 enum class Status : int {
@@ -47,21 +50,28 @@ enum class Status : int {
 
 inline const char* toString(Status status) noexcept {
   switch (status) {
-    case Status::kOk: return "ok";
-    case Status::kDegenerateReference: return "degenerate_reference";
-    case Status::kNonFiniteInput: return "non_finite_input";
-    case Status::kInvalidHeading: return "invalid_heading";
-    case Status::kStopped: return "stopped";
-    case Status::kOutOfRange: return "out_of_range";
-    case Status::kTimeNotIncreasing: return "time_not_increasing";
+    case Status::kOk:
+      return "ok";
+    case Status::kDegenerateReference:
+      return "degenerate_reference";
+    case Status::kNonFiniteInput:
+      return "non_finite_input";
+    case Status::kInvalidHeading:
+      return "invalid_heading";
+    case Status::kStopped:
+      return "stopped";
+    case Status::kOutOfRange:
+      return "out_of_range";
+    case Status::kTimeNotIncreasing:
+      return "time_not_increasing";
   }
   return "unknown";
 }
 
 /// True for the statuses that reject the call: zero command, no state changed.
 constexpr bool isFault(Status status) noexcept {
-  return status == Status::kNonFiniteInput || status == Status::kInvalidHeading ||
-         status == Status::kOutOfRange || status == Status::kTimeNotIncreasing;
+  return status == Status::kNonFiniteInput || status == Status::kInvalidHeading || status == Status::kOutOfRange ||
+         status == Status::kTimeNotIncreasing;
 }
 
 /// Time is kept in double for every scalar type: a float controller running for a day at 1 kHz
@@ -91,9 +101,16 @@ struct RunControl {
 };
 
 /// Default comparison tolerance per scalar type (manif's convention).
-template <class Scalar> constexpr Scalar defaultTolerance() noexcept;
-template <> constexpr double defaultTolerance<double>() noexcept { return 1e-9; }
-template <> constexpr float defaultTolerance<float>() noexcept { return 1e-5f; }
+template <class Scalar>
+constexpr Scalar defaultTolerance() noexcept;
+template <>
+constexpr double defaultTolerance<double>() noexcept {
+  return 1e-9;
+}
+template <>
+constexpr float defaultTolerance<float>() noexcept {
+  return 1e-5f;
+}
 
 /// The library's error for a value outside its documented bounds, thrown at construction and
 /// configuration (never on a per-step path); its message names the parameter and the bound.
@@ -104,11 +121,13 @@ class InvalidArgument : public std::invalid_argument {
 
 namespace detail {
 
-template <class Scalar> constexpr Scalar pi() noexcept {
+template <class Scalar>
+constexpr Scalar pi() noexcept {
   return static_cast<Scalar>(3.141592653589793238462643383279502884L);
 }
 
-template <class T> std::string toText(const T& value) {
+template <class T>
+std::string toText(const T& value) {
   std::ostringstream out;
   out.precision(17);
   out << value;
@@ -121,12 +140,14 @@ template <class T> std::string toText(const T& value) {
 
 /// True when every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum
 /// of the x·0 is 0 exactly when all are finite (no branch per entry, and no overflow).
-template <class Derived> bool allFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
+template <class Derived>
+bool allFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
   return (m.array() * typename Derived::Scalar(0)).sum() == typename Derived::Scalar(0);
 }
 
 /// The same for a list of scalars and fixed-size vectors.
-template <class Scalar> bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
+template <class Scalar>
+bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
   Scalar sum = 0;
   for (Scalar v : values) sum += v * Scalar(0);
   return sum == Scalar(0);
@@ -134,7 +155,8 @@ template <class Scalar> bool allFiniteScalars(std::initializer_list<Scalar> valu
 
 /// True when every value's magnitude is at most kLargestMagnitude (false for NaN and ±∞), with
 /// no branch per entry.
-template <class Scalar> bool allInRange(std::initializer_list<Scalar> values) noexcept {
+template <class Scalar>
+bool allInRange(std::initializer_list<Scalar> values) noexcept {
   bool ok = true;
   for (Scalar v : values) ok &= std::abs(v) <= static_cast<Scalar>(kLargestMagnitude);
   return ok;
@@ -150,18 +172,20 @@ void requireFinite(const std::string& parameter, const Eigen::MatrixBase<Derived
   if (!allFinite(m)) fail(parameter, "must have only finite entries");
 }
 
-template <class Scalar> void requirePositive(const std::string& parameter, Scalar value) {
+template <class Scalar>
+void requirePositive(const std::string& parameter, Scalar value) {
   requireFinite(parameter, value);
   if (!(value > Scalar(0))) fail(parameter, "must be > 0, got " + toText(value));
 }
 
-template <class Scalar> void requireAtMost(const std::string& parameter, Scalar value, double bound) {
-  if (!(value <= static_cast<Scalar>(bound)))
-    fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
+template <class Scalar>
+void requireAtMost(const std::string& parameter, Scalar value, double bound) {
+  if (!(value <= static_cast<Scalar>(bound))) fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
 }
 
 /// A gain: finite, > 0 and at most kLargestGain.
-template <class Scalar> void requireGain(const std::string& parameter, Scalar value) {
+template <class Scalar>
+void requireGain(const std::string& parameter, Scalar value) {
   requirePositive(parameter, value);
   requireAtMost(parameter, value, kLargestGain);
 }
@@ -172,20 +196,20 @@ void requireSymmetricPositiveDefinite(const std::string& parameter, const Matrix
   requireFinite(parameter, m);
   const Scalar scale = m.cwiseAbs().maxCoeff();
   if (std::abs(m(0, 1) - m(1, 0)) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * scale)
-    fail(parameter, "must be symmetric, got off-diagonal entries " + toText(m(0, 1)) + " and " +
-                        toText(m(1, 0)));
+    fail(parameter, "must be symmetric, got off-diagonal entries " + toText(m(0, 1)) + " and " + toText(m(1, 0)));
   // A symmetric 2x2 matrix is positive definite iff m00 > 0 and det > 0 (Sylvester).
   const Scalar det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
   if (!(m(0, 0) > Scalar(0)) || !(det > Scalar(0))) {
     const Scalar mean = (m(0, 0) + m(1, 1)) / 2;
     const Scalar radius = std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
-    fail(parameter, "must be positive definite (smallest eigenvalue > 0), got smallest eigenvalue " +
-                        toText(mean - radius));
+    fail(parameter,
+         "must be positive definite (smallest eigenvalue > 0), got smallest eigenvalue " + toText(mean - radius));
   }
 }
 
 /// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
-template <class Scalar> void requireGainMatrix(const std::string& parameter, const Matrix2<Scalar>& m) {
+template <class Scalar>
+void requireGainMatrix(const std::string& parameter, const Matrix2<Scalar>& m) {
   requireSymmetricPositiveDefinite(parameter, m);
   const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
   if (!(largest <= static_cast<Scalar>(kLargestGain)))
@@ -193,16 +217,18 @@ template <class Scalar> void requireGainMatrix(const std::string& parameter, con
 }
 
 /// A count of samples or steps, duration / period, within kLargestSampleCount.
-template <class Scalar> void requireSampleCount(const std::string& parameter, Scalar duration, Scalar period) {
+template <class Scalar>
+void requireSampleCount(const std::string& parameter, Scalar duration, Scalar period) {
   const double count = double(duration) / double(period);
   if (!(count <= kLargestSampleCount))
-    fail(parameter, "must be at most " + toText(kLargestSampleCount) + " periods of " + toText(period) +
-                        " s, got " + toText(count) + " periods");
+    fail(parameter, "must be at most " + toText(kLargestSampleCount) + " periods of " + toText(period) + " s, got " +
+                        toText(count) + " periods");
 }
 
 /// An angle rate · t in double, reduced to (−π, π] for float so that a float angle keeps its
 /// precision over long runs (double keeps the plain product, bit for bit as before).
-template <class Scalar> Scalar angleAt(Scalar rate, Time t, Scalar phase = 0) noexcept {
+template <class Scalar>
+Scalar angleAt(Scalar rate, Time t, Scalar phase = 0) noexcept {
   const Time a = Time(rate) * t + Time(phase);
   if constexpr (std::is_same_v<Scalar, double>) {
     return a;

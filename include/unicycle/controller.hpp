@@ -36,7 +36,8 @@ enum class Law : int {
   kDynamicFeedbackLinearization = 4,
 };
 
-template <class Scalar> struct ControllerConfig {
+template <class Scalar>
+struct ControllerConfig {
   static constexpr int kMaxInputDelay = 16;
 
   Law law = Law::kGeometric;
@@ -48,7 +49,7 @@ template <class Scalar> struct ControllerConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
   CommandLimits<Scalar> limits;
-  Scalar period = Scalar(0.01);      ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
+  Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
   /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
   /// and the robot is within stop_tolerance [m] of it; it resumes when the reference moves
   /// faster or the error exceeds twice the tolerance (hysteresis). Stopped, it keeps the heading
@@ -68,12 +69,23 @@ template <class Scalar> struct ControllerConfig {
     estimator.validate();
     limits.validate();
     switch (law) {
-      case Law::kGeometric: break;
-      case Law::kKanayama: KanayamaTracker<Scalar>{kanayama}; break;
-      case Law::kSamson: SamsonTracker<Scalar>{samson}; break;
-      case Law::kOffsetPoint: OffsetPointTracker<Scalar>{offset_point}; break;
-      case Law::kDynamicFeedbackLinearization: DynamicFeedbackLinearization<Scalar>{dynamic_linearization}; break;
-      default: detail::fail("law", "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization");
+      case Law::kGeometric:
+        break;
+      case Law::kKanayama:
+        KanayamaTracker<Scalar>{kanayama};
+        break;
+      case Law::kSamson:
+        SamsonTracker<Scalar>{samson};
+        break;
+      case Law::kOffsetPoint:
+        OffsetPointTracker<Scalar>{offset_point};
+        break;
+      case Law::kDynamicFeedbackLinearization:
+        DynamicFeedbackLinearization<Scalar>{dynamic_linearization};
+        break;
+      default:
+        detail::fail("law",
+                     "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization");
     }
     detail::requireFinite("period", period);
     if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
@@ -93,7 +105,8 @@ template <class Scalar> struct ControllerConfig {
   }
 };
 
-template <class Scalar> struct ControlOutput {
+template <class Scalar>
+struct ControlOutput {
   Command<Scalar> command;    ///< to the actuators: limited, zero on a fault
   Command<Scalar> requested;  ///< the tracker's (v, r) before the limits
   bool saturated = false;
@@ -103,7 +116,8 @@ template <class Scalar> struct ControlOutput {
   Status status = Status::kOk;
 };
 
-template <class Scalar_> class Controller {
+template <class Scalar_>
+class Controller {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -170,14 +184,14 @@ template <class Scalar_> class Controller {
 
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
   /// non-finite input and leaves the controller as it was.
-  void reset(const Vector& position, const SO2<Scalar>& heading,
-             const Vector& disturbance_prior = Vector::Zero(), const Vector& rate_prior = Vector::Zero()) {
+  void reset(const Vector& position, const SO2<Scalar>& heading, const Vector& disturbance_prior = Vector::Zero(),
+             const Vector& rate_prior = Vector::Zero()) {
     detail::requireFinite("position", position);
     detail::requireFinite("heading", heading.matrix());
     if (!headingIsRotation(heading))
-      detail::fail("heading", "must be a rotation: |‖(cos, sin)‖ − 1| = " +
-                                  detail::toText(std::abs(heading.normError())) + " exceeds " +
-                                  detail::toText(config_.heading_tolerance));
+      detail::fail("heading",
+                   "must be a rotation: |‖(cos, sin)‖ − 1| = " + detail::toText(std::abs(heading.normError())) +
+                       " exceeds " + detail::toText(config_.heading_tolerance));
     estimator_.reset(position, heading, disturbance_prior, rate_prior);
     pipeline_.fill(Command<Scalar>{});
     head_ = 0;
@@ -197,19 +211,17 @@ template <class Scalar_> class Controller {
   /// command) kOutOfRange; each gives a zero command and leaves the estimator, the stop state and
   /// the held heading exactly as they were (the step is committed only once everything in it is
   /// in range).
-  Output step(const Vector& position, const SO2<Scalar>& heading,
-              const ReferenceState<Scalar>& reference) noexcept {
+  Output step(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference) noexcept {
     Output out;
-    if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(),
-                                           reference.position.x(), reference.position.y(),
-                                           reference.velocity.x(), reference.velocity.y(),
-                                           reference.acceleration.x(), reference.acceleration.y()})) {
+    if (!detail::allFiniteScalars<Scalar>(
+            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
+             reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y()})) {
       return fault(Status::kNonFiniteInput);
     }
     if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading);
     if (!detail::allInRange<Scalar>({position.x(), position.y(), reference.position.x(), reference.position.y(),
-                                     reference.velocity.x(), reference.velocity.y(),
-                                     reference.acceleration.x(), reference.acceleration.y()})) {
+                                     reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(),
+                                     reference.acceleration.y()})) {
       return fault(Status::kOutOfRange);
     }
 
@@ -233,8 +245,9 @@ template <class Scalar_> class Controller {
     SO2<Scalar> next_held = held;
     Scalar next_xi = xi_;
     if (config_.law == Law::kGeometric) {
-      out.tracker = tracker_.compute(position, heading, reference, out.disturbance_estimate,
-                                     out.disturbance_rate_estimate, held, stopped);
+      out.tracker =
+          tracker_.compute(position, heading, reference, out.disturbance_estimate, out.disturbance_rate_estimate, held,
+                           stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
       if (out.tracker.status == Status::kOk) next_held = out.tracker.desired_heading;
       out.status = out.tracker.status;
       out.requested = {out.tracker.speed, out.tracker.yaw_rate};
@@ -290,9 +303,12 @@ template <class Scalar_> class Controller {
   BaselineOutput<Scalar> baseline(const Vector& position, const SO2<Scalar>& heading,
                                   const ReferenceState<Scalar>& reference, Scalar& xi) const noexcept {
     switch (config_.law) {
-      case Law::kKanayama: return kanayama_.compute(position, heading, reference);
-      case Law::kSamson: return samson_.compute(position, heading, reference);
-      case Law::kOffsetPoint: return offset_point_.compute(position, heading, reference);
+      case Law::kKanayama:
+        return kanayama_.compute(position, heading, reference);
+      case Law::kSamson:
+        return samson_.compute(position, heading, reference);
+      case Law::kOffsetPoint:
+        return offset_point_.compute(position, heading, reference);
       case Law::kDynamicFeedbackLinearization: {
         if (!xi_started_) xi = reference.velocity.norm();
         const auto d = dynamic_linearization_.compute(position, heading, reference, xi);
@@ -301,7 +317,8 @@ template <class Scalar_> class Controller {
         if (!detail::allInRange<Scalar>({xi})) b.status = Status::kOutOfRange;
         return b;
       }
-      case Law::kGeometric: break;
+      case Law::kGeometric:
+        break;
     }
     return {};
   }
@@ -327,9 +344,7 @@ template <class Scalar_> class Controller {
     return n2 >= (1 - tol) * (1 - tol) && n2 <= (1 + tol) * (1 + tol);
   }
 
-  const Command<Scalar>& lastSent() const noexcept {
-    return pipeline_[head_ == 0 ? config_.input_delay : head_ - 1];
-  }
+  const Command<Scalar>& lastSent() const noexcept { return pipeline_[head_ == 0 ? config_.input_delay : head_ - 1]; }
 
   /// The delay line: pipeline_[head_] is in effect now; a new command enters at the back.
   void push(const Command<Scalar>& c) noexcept {

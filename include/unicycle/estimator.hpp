@@ -13,6 +13,7 @@
 #include "unicycle/plant.hpp"
 #include "unicycle/so2.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <array>
@@ -21,7 +22,8 @@
 namespace unicycle {
 
 /// Gains Γ1, Γ2 of the estimator: symmetric positive definite 2x2 matrices.
-template <class Scalar> struct EstimatorGains {
+template <class Scalar>
+struct EstimatorGains {
   Matrix2<Scalar> gamma1 = Matrix2<Scalar>::Identity() * Scalar(0.5);
   Matrix2<Scalar> gamma2 = Matrix2<Scalar>::Identity() * Scalar(0.0625);
 
@@ -64,14 +66,14 @@ template <class Scalar> struct EstimatorGains {
     Scalar largest = -std::numeric_limits<Scalar>::infinity();
     for (const auto& p : poles()) largest = std::max(largest, p.real());
     if (!(largest < Scalar(0)))
-      detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " +
-                                        detail::toText(largest));
+      detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " + detail::toText(largest));
   }
 };
 
 /// Continuous-time I&I estimator. Holds η = (η1, η2); its derivative is exposed so that a
 /// simulation can integrate it together with the plant.
-template <class Scalar_> class IIEstimator {
+template <class Scalar_>
+class IIEstimator {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -117,13 +119,10 @@ template <class Scalar_> class IIEstimator {
     return eta.template tail<2>() + gains_.gamma2 * position;
   }
   Vector disturbance(const Vector& position) const noexcept { return disturbance(eta_, position); }
-  Vector disturbanceRate(const Vector& position) const noexcept {
-    return disturbanceRate(eta_, position);
-  }
+  Vector disturbanceRate(const Vector& position) const noexcept { return disturbanceRate(eta_, position); }
 
   /// η̇ at (η, X) for the applied velocity command v R e1 (eq. 6).
-  State derivative(const State& eta, const Vector& position,
-                   const Vector& commanded_velocity) const noexcept {
+  State derivative(const State& eta, const Vector& position, const Vector& commanded_velocity) const noexcept {
     const Vector predicted = commanded_velocity + disturbance(eta, position);  // v R e1 + δ̂
     State d;
     d.template head<2>() = disturbanceRate(eta, position) - gains_.gamma1 * predicted;
@@ -151,7 +150,8 @@ template <class Scalar_> class IIEstimator {
 ///
 /// For constant δ the error obeys z_{k+1} = Φ z_k: poles exp(λ_i h), inside the unit circle for
 /// every h > 0, and zero steady-state error at any h.
-template <class Scalar_> class SampledIIEstimator {
+template <class Scalar_>
+class SampledIIEstimator {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -179,9 +179,8 @@ template <class Scalar_> class SampledIIEstimator {
     Scalar radius = 0;
     for (const auto& p : discretePoles()) radius = std::max(radius, std::abs(p));
     if (!(radius < Scalar(1)))
-      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
-                                        " give discrete poles of modulus " + detail::toText(radius) +
-                                        ", which must be < 1 in this scalar type");
+      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) + " give discrete poles of modulus " +
+                                        detail::toText(radius) + ", which must be < 1 in this scalar type");
     reset(Vector::Zero(), Rotation());
   }
 
@@ -199,8 +198,7 @@ template <class Scalar_> class SampledIIEstimator {
   }
 
   /// Starts from the measured pose with the given prior estimates.
-  void reset(const Vector& position, const Rotation& heading,
-             const Vector& disturbance_prior = Vector::Zero(),
+  void reset(const Vector& position, const Rotation& heading, const Vector& disturbance_prior = Vector::Zero(),
              const Vector& rate_prior = Vector::Zero()) {
     detail::requireFinite("position", position);
     detail::requireFinite("disturbance_prior", disturbance_prior);
@@ -225,8 +223,7 @@ template <class Scalar_> class SampledIIEstimator {
   /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing; finite
   /// input whose new estimate would leave the library's range (kLargestMagnitude) returns
   /// kOutOfRange and changes nothing either.
-  Status update(const Vector& position, const Rotation& heading, Scalar speed,
-                Scalar yaw_rate) noexcept {
+  Status update(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate) noexcept {
     if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(), speed, yaw_rate}))
       return Status::kNonFiniteInput;
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;

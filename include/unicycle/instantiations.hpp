@@ -7,59 +7,59 @@
 #include "unicycle/controller.hpp"
 #include "unicycle/estimator.hpp"
 #include "unicycle/limits.hpp"
-#include "unicycle/sampled_simulation.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
+#include "unicycle/sampled_simulation.hpp"
 #include "unicycle/simulation.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
 
-#define UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                  \
-  PREFIX template class unicycle::SO2<S>;                                                        \
-  PREFIX template struct unicycle::EstimatorGains<S>;                                            \
-  PREFIX template class unicycle::IIEstimator<S>;                                                \
-  PREFIX template class unicycle::SampledIIEstimator<S>;                                         \
-  PREFIX template struct unicycle::TrackerGains<S>;                                              \
-  PREFIX template class unicycle::GeometricTracker<S>;                                           \
-  PREFIX template struct unicycle::Disturbance<S>;                                               \
-  PREFIX template class unicycle::Unicycle<S>;                                                   \
-  PREFIX template class unicycle::PiecewisePolynomial<S>;                                        \
-  PREFIX template class unicycle::Circle<S>;                                                     \
-  PREFIX template class unicycle::Reference<S>;                                                  \
-  PREFIX template struct unicycle::SimulationConfig<S>;                                          \
-  PREFIX template struct unicycle::SimulationLog<S>;                                             \
-  PREFIX template class unicycle::ClosedLoopSimulation<S>;                                      \
-  PREFIX template class unicycle::CommandLimiter<S>;                                             \
-  PREFIX template struct unicycle::CommandLimits<S>;                                             \
-  PREFIX template struct unicycle::ControllerConfig<S>;                                          \
-  PREFIX template class unicycle::Controller<S>;                                                 \
-  PREFIX template struct unicycle::SampledSimulationConfig<S>;                                   \
-  PREFIX template struct unicycle::SampledLog<S>;                                                \
+#define UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                \
+  PREFIX template class unicycle::SO2<S>;                      \
+  PREFIX template struct unicycle::EstimatorGains<S>;          \
+  PREFIX template class unicycle::IIEstimator<S>;              \
+  PREFIX template class unicycle::SampledIIEstimator<S>;       \
+  PREFIX template struct unicycle::TrackerGains<S>;            \
+  PREFIX template class unicycle::GeometricTracker<S>;         \
+  PREFIX template struct unicycle::Disturbance<S>;             \
+  PREFIX template class unicycle::Unicycle<S>;                 \
+  PREFIX template class unicycle::PiecewisePolynomial<S>;      \
+  PREFIX template class unicycle::Circle<S>;                   \
+  PREFIX template class unicycle::Reference<S>;                \
+  PREFIX template struct unicycle::SimulationConfig<S>;        \
+  PREFIX template struct unicycle::SimulationLog<S>;           \
+  PREFIX template class unicycle::ClosedLoopSimulation<S>;     \
+  PREFIX template class unicycle::CommandLimiter<S>;           \
+  PREFIX template struct unicycle::CommandLimits<S>;           \
+  PREFIX template struct unicycle::ControllerConfig<S>;        \
+  PREFIX template class unicycle::Controller<S>;               \
+  PREFIX template struct unicycle::SampledSimulationConfig<S>; \
+  PREFIX template struct unicycle::SampledLog<S>;              \
   PREFIX template class unicycle::SampledSimulation<S>;
 
-#define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                 \
+#define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                            \
   PREFIX template bool unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&, unicycle::SimulationLog<S>&, \
                                                                    unicycle::RunControl*) const;
 
-#define UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, REF)                                             \
+#define UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, REF)                                                  \
   PREFIX template bool unicycle::SampledSimulation<S>::run<REF>(const REF&, unicycle::SampledLog<S>&, \
                                                                 unicycle::RunControl*) const;
 
-#define UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, REF)                                               \
-  PREFIX template unicycle::BatchResult<S> unicycle::runBatch<S, REF>(                           \
-      const std::vector<unicycle::SampledSimulationConfig<S>>&, const REF&,                      \
-      const unicycle::BatchOptions<S>&, unicycle::RunControl*);
+#define UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, REF)                                                            \
+  PREFIX template unicycle::BatchResult<S> unicycle::runBatch<S, REF>(                                        \
+      const std::vector<unicycle::SampledSimulationConfig<S>>&, const REF&, const unicycle::BatchOptions<S>&, \
+      unicycle::RunControl*);
 
-#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                                      \
-  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                                        \
-  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)                                \
-  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>)                      \
-  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)                                   \
-  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Reference<S>)                                  \
-  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::PiecewisePolynomial<S>)                        \
-  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Circle<S>)                                     \
-  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)                                    \
-  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)                          \
+#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                 \
+  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                   \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)           \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>) \
+  UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)              \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Reference<S>)             \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::PiecewisePolynomial<S>)   \
+  UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Circle<S>)                \
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)               \
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)     \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)
 
 #if defined(UNICYCLE_EXTERN_TEMPLATES)

@@ -16,14 +16,16 @@
 
 namespace unicycle {
 
-template <class Scalar> struct Command {
+template <class Scalar>
+struct Command {
   Scalar speed = 0;     ///< v [m/s]
   Scalar yaw_rate = 0;  ///< r [rad/s]
 };
 
 /// Every limit is > 0; +∞ means "no limit". Wheel limits apply when max_wheel_speed is finite,
 /// and then need track_width and wheel_radius.
-template <class Scalar> struct CommandLimits {
+template <class Scalar>
+struct CommandLimits {
   static constexpr Scalar kNone = std::numeric_limits<Scalar>::infinity();
 
   Scalar max_speed = kNone;             ///< |v| ≤ v_max [m/s]
@@ -35,9 +37,7 @@ template <class Scalar> struct CommandLimits {
   Scalar max_yaw_acceleration = kNone;  ///< |Δr| ≤ α_max h between samples [rad/s²]
 
   bool hasWheelLimits() const noexcept { return std::isfinite(max_wheel_speed); }
-  bool hasRateLimits() const noexcept {
-    return std::isfinite(max_acceleration) || std::isfinite(max_yaw_acceleration);
-  }
+  bool hasRateLimits() const noexcept { return std::isfinite(max_acceleration) || std::isfinite(max_yaw_acceleration); }
 
   void validate() const {
     auto positive = [](const char* name, Scalar value) {
@@ -59,29 +59,29 @@ template <class Scalar> struct CommandLimits {
       // ρ ω_max is the wheel's ground speed; below 1/kLargestMagnitude of a metre the wheel
       // speeds (v ± r b/2)/ρ could overflow.
       if (!(wheel_radius >= Scalar(1) / Scalar(kLargestMagnitude)))
-        detail::fail("wheel_radius", "must be ≥ " + detail::toText(1 / kLargestMagnitude) + " m, got " +
-                                         detail::toText(wheel_radius));
+        detail::fail("wheel_radius",
+                     "must be ≥ " + detail::toText(1 / kLargestMagnitude) + " m, got " + detail::toText(wheel_radius));
     }
   }
 };
 
-template <class Scalar> struct LimitedCommand {
+template <class Scalar>
+struct LimitedCommand {
   Command<Scalar> command;  ///< what the actuators receive; always finite
   /// kOk, or kOutOfRange when the request or the previous command was not finite or beyond
   /// kLargestMagnitude (the command is then zero).
   Status status = Status::kOk;
-  Scalar scale = 1;         ///< the common factor applied to (v, r); 1 when nothing limited
-  bool saturated = false;   ///< true when any limit changed the request
+  Scalar scale = 1;                 ///< the common factor applied to (v, r); 1 when nothing limited
+  bool saturated = false;           ///< true when any limit changed the request
   bool curvature_preserved = true;  ///< false when the rate limits had to act on each input alone
 };
 
-template <class Scalar_> class CommandLimiter {
+template <class Scalar_>
+class CommandLimiter {
  public:
   using Scalar = Scalar_;
 
-  explicit CommandLimiter(const CommandLimits<Scalar>& limits = {}) : limits_(limits) {
-    limits_.validate();
-  }
+  explicit CommandLimiter(const CommandLimits<Scalar>& limits = {}) : limits_(limits) { limits_.validate(); }
   const CommandLimits<Scalar>& limits() const noexcept { return limits_; }
 
   /// Wheel speeds (ω_left, ω_right) = ((v − r b/2)/ρ, (v + r b/2)/ρ).

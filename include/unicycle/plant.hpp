@@ -12,14 +12,14 @@ namespace unicycle {
 
 /// ∫₀ʰ R exp(r s) e1 ds and ∫₀ʰ R exp(r s) e2 ds: the exact displacement directions over a
 /// period with constant yaw rate r, from the heading R at its start.
-template <class Scalar> struct ArcIntegral {
+template <class Scalar>
+struct ArcIntegral {
   Vector2<Scalar> forward;
   Vector2<Scalar> left;
 };
 
 template <class Scalar>
-ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate,
-                                Scalar duration) noexcept {
+ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate, Scalar duration) noexcept {
   const Scalar phi = yaw_rate * duration;
   Scalar along, across;  // ∫ cos(r s) ds, ∫ sin(r s) ds over [0, h]
   if (std::abs(phi) < Scalar(0.01)) {
@@ -34,10 +34,12 @@ ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate,
     // needed for the turns a controller makes within one period.
     // Horner in φ² with the reciprocal factorials: multiplications only.
     const Scalar p2 = phi * phi;
-    along = duration * (Scalar(1) + p2 * (Scalar(-1.0 / 6) + p2 * (Scalar(1.0 / 120) +
-                                          p2 * (Scalar(-1.0 / 5040) + p2 * Scalar(1.0 / 362880)))));
-    across = duration * phi * (Scalar(0.5) + p2 * (Scalar(-1.0 / 24) + p2 * (Scalar(1.0 / 720) +
-                                                   p2 * (Scalar(-1.0 / 40320) + p2 * Scalar(1.0 / 3628800)))));
+    along = duration *
+            (Scalar(1) + p2 * (Scalar(-1.0 / 6) +
+                               p2 * (Scalar(1.0 / 120) + p2 * (Scalar(-1.0 / 5040) + p2 * Scalar(1.0 / 362880)))));
+    across = duration * phi *
+             (Scalar(0.5) + p2 * (Scalar(-1.0 / 24) +
+                                  p2 * (Scalar(1.0 / 720) + p2 * (Scalar(-1.0 / 40320) + p2 * Scalar(1.0 / 3628800)))));
   } else {
     along = std::sin(phi) / yaw_rate;
     across = (Scalar(1) - std::cos(phi)) / yaw_rate;
@@ -61,7 +63,8 @@ enum class DisturbanceKind : int {
   kRotatingDrift = 3,
 };
 
-template <class Scalar> struct Disturbance {
+template <class Scalar>
+struct Disturbance {
   DisturbanceKind kind = DisturbanceKind::kNone;
   /// δ for kConstant, (δx, δy) for kSpeedProportionalSlip, δ0 for kRotatingDrift.
   Vector2<Scalar> parameters = Vector2<Scalar>::Zero();
@@ -96,11 +99,14 @@ template <class Scalar> struct Disturbance {
   /// δ at forward speed v, heading R and time t.
   Vector2<Scalar> operator()(Scalar speed, const SO2<Scalar>& heading, Time time = 0) const noexcept {
     switch (kind) {
-      case DisturbanceKind::kConstant: return parameters;
+      case DisturbanceKind::kConstant:
+        return parameters;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(heading.left());
-      case DisturbanceKind::kRotatingDrift: return SO2<Scalar>(detail::angleAt(rate, time)) * parameters;
-      case DisturbanceKind::kNone: break;
+      case DisturbanceKind::kRotatingDrift:
+        return SO2<Scalar>(detail::angleAt(rate, time)) * parameters;
+      case DisturbanceKind::kNone:
+        break;
     }
     return Vector2<Scalar>::Zero();
   }
@@ -109,7 +115,8 @@ template <class Scalar> struct Disturbance {
   Vector2<Scalar> integral(Scalar speed, const ArcIntegral<Scalar>& arc, Scalar duration,
                            Time time = 0) const noexcept {
     switch (kind) {
-      case DisturbanceKind::kConstant: return parameters * duration;
+      case DisturbanceKind::kConstant:
+        return parameters * duration;
       case DisturbanceKind::kSpeedProportionalSlip:
         return std::abs(speed) * parameters.cwiseProduct(arc.left);
       case DisturbanceKind::kRotatingDrift: {
@@ -117,13 +124,15 @@ template <class Scalar> struct Disturbance {
         const ArcIntegral<Scalar> turn = arcIntegral(SO2<Scalar>(detail::angleAt(rate, time)), rate, duration);
         return parameters.x() * turn.forward + parameters.y() * turn.left;
       }
-      case DisturbanceKind::kNone: break;
+      case DisturbanceKind::kNone:
+        break;
     }
     return Vector2<Scalar>::Zero();
   }
 };
 
-template <class Scalar> struct Pose {
+template <class Scalar>
+struct Pose {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   SO2<Scalar> heading;
 
@@ -135,14 +144,14 @@ template <class Scalar> struct Pose {
 };
 
 /// The plant. A value type: the disturbance model is its only parameter.
-template <class Scalar_> class Unicycle {
+template <class Scalar_>
+class Unicycle {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
   using State = Pose<Scalar>;
 
-  explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none())
-      : disturbance_(disturbance) {}
+  explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none()) : disturbance_(disturbance) {}
 
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
 

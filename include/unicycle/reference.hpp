@@ -15,7 +15,8 @@
 namespace unicycle {
 
 /// X_d, Ẋ_d, Ẍ_d at one instant.
-template <class Scalar> struct ReferenceState {
+template <class Scalar>
+struct ReferenceState {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   Vector2<Scalar> velocity = Vector2<Scalar>::Zero();
   Vector2<Scalar> acceleration = Vector2<Scalar>::Zero();
@@ -32,7 +33,8 @@ enum class AfterEnd : int {
 };
 
 /// A piecewise polynomial reference of degree ≤ 5 per segment, in local time τ = t − start.
-template <class Scalar_> class PiecewisePolynomial {
+template <class Scalar_>
+class PiecewisePolynomial {
  public:
   using Scalar = Scalar_;
   static constexpr int kMaxDegree = 5;
@@ -56,8 +58,7 @@ template <class Scalar_> class PiecewisePolynomial {
       detail::requireFinite("segments[" + std::to_string(i) + "].coefficients", s.coefficients);
       if (!(s.end > s.start))
         detail::fail("segments[" + std::to_string(i) + "]",
-                     "must have end > start, got [" + detail::toText(s.start) + ", " +
-                         detail::toText(s.end) + "]");
+                     "must have end > start, got [" + detail::toText(s.start) + ", " + detail::toText(s.end) + "]");
       if (i > 0 && s.start != segments_[i - 1].end)
         detail::fail("segments[" + std::to_string(i) + "].start",
                      "must equal the previous segment's end " + detail::toText(segments_[i - 1].end));
@@ -100,11 +101,10 @@ template <class Scalar_> class PiecewisePolynomial {
  private:
   std::size_t findSegment(Time t, Side side) const noexcept {
     // First segment whose end is ≥ t (kLeft) or > t (kRight); clamp to the ends.
-    const auto it = side == Side::kLeft
-                        ? std::lower_bound(segments_.begin(), segments_.end(), t,
-                                           [](const Segment& s, Time x) { return Time(s.end) < x; })
-                        : std::upper_bound(segments_.begin(), segments_.end(), t,
-                                           [](Time x, const Segment& s) { return x < Time(s.end); });
+    const auto it = side == Side::kLeft ? std::lower_bound(segments_.begin(), segments_.end(), t,
+                                                           [](const Segment& s, Time x) { return Time(s.end) < x; })
+                                        : std::upper_bound(segments_.begin(), segments_.end(), t,
+                                                           [](Time x, const Segment& s) { return x < Time(s.end); });
     if (it == segments_.end()) return segments_.size() - 1;
     return static_cast<std::size_t>(it - segments_.begin());
   }
@@ -127,7 +127,8 @@ template <class Scalar_> class PiecewisePolynomial {
 };
 
 /// X_d = c + ρ (cos(ω t + φ), sin(ω t + φ)): a circle at constant speed |ω| ρ.
-template <class Scalar_> class Circle {
+template <class Scalar_>
+class Circle {
  public:
   using Scalar = Scalar_;
 
@@ -150,8 +151,7 @@ template <class Scalar_> class Circle {
     const Scalar a = detail::angleAt(rate_, t, phase_);  // ω t + φ
     const Vector2<Scalar> radial(std::cos(a), std::sin(a));
     const Vector2<Scalar> tangent(-radial.y(), radial.x());
-    return {center_ + radius_ * radial, radius_ * rate_ * tangent,
-            -radius_ * rate_ * rate_ * radial};
+    return {center_ + radius_ * radial, radius_ * rate_ * tangent, -radius_ * rate_ * rate_ * radial};
   }
 
  private:
@@ -160,11 +160,12 @@ template <class Scalar_> class Circle {
 };
 
 /// Any of the library's references, dispatched without virtual calls.
-template <class Scalar_> class Reference {
+template <class Scalar_>
+class Reference {
  public:
   using Scalar = Scalar_;
   Reference(PiecewisePolynomial<Scalar> p) : impl_(std::move(p)) {}  // NOLINT: implicit on purpose
-  Reference(Circle<Scalar> c) : impl_(std::move(c)) {}                // NOLINT
+  Reference(Circle<Scalar> c) : impl_(std::move(c)) {}               // NOLINT
 
   ReferenceState<Scalar> evaluate(Time t, Side side = Side::kLeft) const noexcept {
     return std::visit([&](const auto& r) { return r.evaluate(t, side); }, impl_);
@@ -172,9 +173,7 @@ template <class Scalar_> class Reference {
   std::vector<Scalar> breakpoints() const {
     return std::visit([](const auto& r) { return r.breakpoints(); }, impl_);
   }
-  const std::variant<PiecewisePolynomial<Scalar>, Circle<Scalar>>& variant() const noexcept {
-    return impl_;
-  }
+  const std::variant<PiecewisePolynomial<Scalar>, Circle<Scalar>>& variant() const noexcept { return impl_; }
 
  private:
   std::variant<PiecewisePolynomial<Scalar>, Circle<Scalar>> impl_;
@@ -186,8 +185,7 @@ namespace detail_ {
 template <class Scalar>
 typename PiecewisePolynomial<Scalar>::Segment segment(Scalar start, Scalar end,
                                                       std::initializer_list<Vector2<Scalar>> c) {
-  typename PiecewisePolynomial<Scalar>::Segment s{start, end,
-                                                  PiecewisePolynomial<Scalar>::Coefficients::Zero()};
+  typename PiecewisePolynomial<Scalar>::Segment s{start, end, PiecewisePolynomial<Scalar>::Coefficients::Zero()};
   int k = 0;
   for (const auto& col : c) s.coefficients.col(k++) = col;
   return s;
@@ -196,7 +194,8 @@ typename PiecewisePolynomial<Scalar>::Segment segment(Scalar start, Scalar end,
 
 /// The paper's Table 1: a square of side 30 A traversed at speed A, one side per 30 s.
 ///   0<t≤30: [At, 0];  30<t≤60: [30A, A(t−30)];  60<t≤90: [A(90−t), 30A];  90<t≤120: [0, A(120−t)].
-template <class Scalar> PiecewisePolynomial<Scalar> square(Scalar a = Scalar(0.15)) {
+template <class Scalar>
+PiecewisePolynomial<Scalar> square(Scalar a = Scalar(0.15)) {
   detail::requirePositive("A", a);
   using V = Vector2<Scalar>;
   const Scalar side = 30 * a;
@@ -238,8 +237,7 @@ PiecewisePolynomial<Scalar> line(const Vector2<Scalar>& start, const Vector2<Sca
 ///   positions alone → natural cubic spline (C², zero acceleration at both ends).
 /// `times` must be finite and strictly increasing, with at least two samples.
 template <class Scalar>
-PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times,
-                                        const std::vector<Vector2<Scalar>>& positions,
+PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times, const std::vector<Vector2<Scalar>>& positions,
                                         const std::vector<Vector2<Scalar>>& velocities = {},
                                         const std::vector<Vector2<Scalar>>& accelerations = {},
                                         AfterEnd after = AfterEnd::kHold) {
@@ -248,24 +246,23 @@ PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times,
   const std::size_t n = times.size();
   if (n < 2) detail::fail("times", "must hold at least 2 samples, got " + std::to_string(n));
   if (positions.size() != n)
-    detail::fail("positions", "must hold one row per time (" + std::to_string(n) + "), got " +
-                                  std::to_string(positions.size()));
+    detail::fail("positions",
+                 "must hold one row per time (" + std::to_string(n) + "), got " + std::to_string(positions.size()));
   if (!velocities.empty() && velocities.size() != n)
-    detail::fail("velocities", "must hold one row per time (" + std::to_string(n) + "), got " +
-                                   std::to_string(velocities.size()));
-  if (!accelerations.empty() && velocities.empty())
-    detail::fail("accelerations", "need velocities as well");
+    detail::fail("velocities",
+                 "must hold one row per time (" + std::to_string(n) + "), got " + std::to_string(velocities.size()));
+  if (!accelerations.empty() && velocities.empty()) detail::fail("accelerations", "need velocities as well");
   if (!accelerations.empty() && accelerations.size() != n)
-    detail::fail("accelerations", "must hold one row per time (" + std::to_string(n) + "), got " +
-                                      std::to_string(accelerations.size()));
+    detail::fail("accelerations",
+                 "must hold one row per time (" + std::to_string(n) + "), got " + std::to_string(accelerations.size()));
   for (std::size_t i = 0; i < n; ++i) {
     detail::requireFinite("times", times[i]);
     detail::requireFinite("positions", positions[i]);
     if (!velocities.empty()) detail::requireFinite("velocities", velocities[i]);
     if (!accelerations.empty()) detail::requireFinite("accelerations", accelerations[i]);
     if (i > 0 && !(times[i] > times[i - 1]))
-      detail::fail("times", "must be strictly increasing, got " + detail::toText(times[i - 1]) +
-                                " then " + detail::toText(times[i]));
+      detail::fail("times", "must be strictly increasing, got " + detail::toText(times[i - 1]) + " then " +
+                                detail::toText(times[i]));
   }
   std::vector<V> second(n, V::Zero());  // second derivatives at the samples (spline case)
   if (velocities.empty() && n > 2) {
@@ -333,8 +330,8 @@ PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypo
   if (waypoints.size() < 2)
     detail::fail("waypoints", "must hold at least 2 points, got " + std::to_string(waypoints.size()));
   if (durations.size() + 1 != waypoints.size())
-    detail::fail("durations", "must hold one time per move (" + std::to_string(waypoints.size() - 1) +
-                                  "), got " + std::to_string(durations.size()));
+    detail::fail("durations", "must hold one time per move (" + std::to_string(waypoints.size() - 1) + "), got " +
+                                  std::to_string(durations.size()));
   detail::requireFinite("dwell", dwell);
   if (dwell < 0) detail::fail("dwell", "must be ≥ 0, got " + detail::toText(dwell));
   std::vector<typename PP::Segment> segments;
@@ -363,8 +360,7 @@ PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypo
 }
 
 template <class Scalar>
-Circle<Scalar> circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate,
-                      Scalar phase = 0) {
+Circle<Scalar> circle(const Vector2<Scalar>& center, Scalar radius, Scalar angular_rate, Scalar phase = 0) {
   return Circle<Scalar>(center, radius, angular_rate, phase);
 }
 

@@ -14,7 +14,8 @@
 
 namespace unicycle {
 
-template <class Scalar> struct SampledSimulationConfig {
+template <class Scalar>
+struct SampledSimulationConfig {
   ControllerConfig<Scalar> controller;
   Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
   Pose<Scalar> initial_pose;
@@ -42,9 +43,10 @@ template <class Scalar> struct SampledSimulationConfig {
 
 /// One row per sample: the columns of a continuous run, with the commands in effect over the
 /// period that starts there, and what the tracker requested before the limits.
-template <class Scalar> struct SampledLog : SimulationLog<Scalar> {
+template <class Scalar>
+struct SampledLog : SimulationLog<Scalar> {
   using Column = typename SimulationLog<Scalar>::Column;
-  Column requested_speed;   ///< the tracker's v before the limits
+  Column requested_speed;  ///< the tracker's v before the limits
   Column requested_yaw_rate;
   Eigen::Matrix<int, Eigen::Dynamic, 1> saturated;
 
@@ -56,14 +58,14 @@ template <class Scalar> struct SampledLog : SimulationLog<Scalar> {
   }
 };
 
-template <class Scalar_> class SampledSimulation {
+template <class Scalar_>
+class SampledSimulation {
  public:
   using Scalar = Scalar_;
   using Config = SampledSimulationConfig<Scalar>;
   using Log = SampledLog<Scalar>;
 
-  explicit SampledSimulation(const Config& config)
-      : config_((config.validate(), config)), plant_(config.disturbance) {}
+  explicit SampledSimulation(const Config& config) : config_((config.validate(), config)), plant_(config.disturbance) {}
 
   const Config& config() const noexcept { return config_; }
 
@@ -76,12 +78,12 @@ template <class Scalar_> class SampledSimulation {
   /// Everything known at one sample, handed to an observer by runWith.
   struct Sample {
     Eigen::Index index;
-    Time time;  ///< start_time + index · period, computed in double from the integer index
-    const Pose<Scalar>& pose;               ///< true pose
+    Time time;                 ///< start_time + index · period, computed in double from the integer index
+    const Pose<Scalar>& pose;  ///< true pose
     const ReferenceState<Scalar>& reference;
-    const ControlOutput<Scalar>& output;    ///< the controller's output at this sample
-    const Command<Scalar>& applied;         ///< the command in effect from this sample on
-    Vector2<Scalar> disturbance;            ///< true δ
+    const ControlOutput<Scalar>& output;  ///< the controller's output at this sample
+    const Command<Scalar>& applied;       ///< the command in effect from this sample on
+    Vector2<Scalar> disturbance;          ///< true δ
   };
 
   /// Runs the loop, calling observe(const Sample&) at every sample; allocates nothing. With a
@@ -96,8 +98,7 @@ template <class Scalar_> class SampledSimulation {
     Pose<Scalar> pose = config_.initial_pose;
     auto measure = [&](const Pose<Scalar>& p) {
       Pose<Scalar> m = p;
-      if (config_.position_noise > 0)
-        m.position += config_.position_noise * Vector2<Scalar>(normal(rng), normal(rng));
+      if (config_.position_noise > 0) m.position += config_.position_noise * Vector2<Scalar>(normal(rng), normal(rng));
       if (config_.heading_noise > 0) m.heading = m.heading.plus(config_.heading_noise * normal(rng));
       return m;
     };
@@ -125,26 +126,31 @@ template <class Scalar_> class SampledSimulation {
 
   /// Runs the loop into `log` (resized once, before the first sample); false when cancelled
   /// through `control` (the log then holds the samples up to the stop).
-  template <class Ref> bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
+  template <class Ref>
+  bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     log.resize(samples());
-    return runWith(reference, [&](const Sample& s) {
-      const Eigen::Index k = s.index;
-      log.time(k) = static_cast<Scalar>(s.time);
-      log.position.row(k) = s.pose.position.transpose();
-      log.heading(k) = s.pose.heading.angle();
-      log.reference.row(k) = s.reference.position.transpose();
-      log.attitude_error(k) = s.output.tracker.attitude_error;
-      log.speed(k) = s.applied.speed;
-      log.yaw_rate(k) = s.applied.yaw_rate;
-      log.requested_speed(k) = s.output.requested.speed;
-      log.requested_yaw_rate(k) = s.output.requested.yaw_rate;
-      log.disturbance.row(k) = s.disturbance.transpose();
-      log.estimate.row(k) = s.output.disturbance_estimate.transpose();
-      log.status(k) = static_cast<int>(s.output.status);
-      log.saturated(k) = s.output.saturated ? 1 : 0;
-    }, control);
+    return runWith(
+        reference,
+        [&](const Sample& s) {
+          const Eigen::Index k = s.index;
+          log.time(k) = static_cast<Scalar>(s.time);
+          log.position.row(k) = s.pose.position.transpose();
+          log.heading(k) = s.pose.heading.angle();
+          log.reference.row(k) = s.reference.position.transpose();
+          log.attitude_error(k) = s.output.tracker.attitude_error;
+          log.speed(k) = s.applied.speed;
+          log.yaw_rate(k) = s.applied.yaw_rate;
+          log.requested_speed(k) = s.output.requested.speed;
+          log.requested_yaw_rate(k) = s.output.requested.yaw_rate;
+          log.disturbance.row(k) = s.disturbance.transpose();
+          log.estimate.row(k) = s.output.disturbance_estimate.transpose();
+          log.status(k) = static_cast<int>(s.output.status);
+          log.saturated(k) = s.output.saturated ? 1 : 0;
+        },
+        control);
   }
-  template <class Ref> Log run(const Ref& reference) const {
+  template <class Ref>
+  Log run(const Ref& reference) const {
     Log log;
     run(reference, log);
     return log;

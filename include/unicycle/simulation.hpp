@@ -24,7 +24,8 @@
 
 namespace unicycle {
 
-template <class Scalar> struct SimulationConfig {
+template <class Scalar>
+struct SimulationConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
   Scalar minimum_speed = GeometricTracker<Scalar>::defaultMinimumSpeed();
@@ -65,19 +66,20 @@ template <class Scalar> struct SimulationConfig {
 };
 
 /// Time series of one run, one row per recorded instant (the step boundaries).
-template <class Scalar> struct SimulationLog {
+template <class Scalar>
+struct SimulationLog {
   using Column = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   using Planar = Eigen::Matrix<Scalar, Eigen::Dynamic, 2, Eigen::RowMajor>;
 
-  Column time;             ///< t
-  Planar position;         ///< X
-  Column heading;          ///< θ in (−π, π]
-  Planar reference;        ///< X_d
-  Column attitude_error;   ///< e_R
-  Column speed;            ///< v
-  Column yaw_rate;         ///< r
-  Planar disturbance;      ///< δ (true)
-  Planar estimate;         ///< δ̂ = η1 + Γ1 X
+  Column time;                                   ///< t
+  Planar position;                               ///< X
+  Column heading;                                ///< θ in (−π, π]
+  Planar reference;                              ///< X_d
+  Column attitude_error;                         ///< e_R
+  Column speed;                                  ///< v
+  Column yaw_rate;                               ///< r
+  Planar disturbance;                            ///< δ (true)
+  Planar estimate;                               ///< δ̂ = η1 + Γ1 X
   Eigen::Matrix<int, Eigen::Dynamic, 1> status;  ///< Status of the tracker, as int
 
   void resize(Eigen::Index n) {
@@ -95,13 +97,15 @@ template <class Scalar> struct SimulationLog {
   Eigen::Index size() const noexcept { return time.size(); }
 };
 
-template <class Scalar> struct ClosedLoopState {
+template <class Scalar>
+struct ClosedLoopState {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   SO2<Scalar> heading;
   Vector4<Scalar> eta = Vector4<Scalar>::Zero();
 };
 
-template <class Scalar_> class ClosedLoopSimulation {
+template <class Scalar_>
+class ClosedLoopSimulation {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -112,11 +116,11 @@ template <class Scalar_> class ClosedLoopSimulation {
   /// Everything the closed loop computes at one (t, state).
   struct Evaluation {
     TrackerOutput<Scalar> command;
-    Vector disturbance;           ///< δ
-    Vector estimate;              ///< δ̂
-    Vector velocity;              ///< Ẋ
-    Vector4<Scalar> eta_rate;     ///< η̇
-    Vector2<Scalar> reference;    ///< X_d
+    Vector disturbance;         ///< δ
+    Vector estimate;            ///< δ̂
+    Vector velocity;            ///< Ẋ
+    Vector4<Scalar> eta_rate;   ///< η̇
+    Vector2<Scalar> reference;  ///< X_d
   };
 
   explicit ClosedLoopSimulation(const Config& config)
@@ -145,8 +149,7 @@ template <class Scalar_> class ClosedLoopSimulation {
     const ReferenceState<Scalar> ref = reference.evaluate(t, side);
     e.reference = ref.position;
     e.estimate = estimator_.disturbance(s.eta, s.position);
-    e.command = tracker_.compute(s.position, s.heading, ref, e.estimate,
-                                 estimator_.disturbanceRate(s.eta, s.position));
+    e.command = tracker_.compute(s.position, s.heading, ref, e.estimate, estimator_.disturbanceRate(s.eta, s.position));
     const Vector commanded = e.command.speed * s.heading.forward();  // v R e1
     e.disturbance = plant_.disturbance()(e.command.speed, s.heading, t);
     e.velocity = commanded + e.disturbance;
@@ -168,16 +171,16 @@ template <class Scalar_> class ClosedLoopSimulation {
     const Evaluation k4 = evaluate(t + h, advance(s, k3, h), reference, Side::kLeft);
     State next;
     next.position = s.position + h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
-    next.heading = s.heading.plus(h / 6 *
-                                  (k1.command.yaw_rate + 2 * k2.command.yaw_rate +
-                                   2 * k3.command.yaw_rate + k4.command.yaw_rate));
+    next.heading = s.heading.plus(
+        h / 6 * (k1.command.yaw_rate + 2 * k2.command.yaw_rate + 2 * k3.command.yaw_rate + k4.command.yaw_rate));
     next.eta = s.eta + h / 6 * (k1.eta_rate + 2 * k2.eta_rate + 2 * k3.eta_rate + k4.eta_rate);
     return next;
   }
 
   /// The step boundaries: [start, end] cut at the reference's breakpoints, each piece into
   /// equal steps no longer than config.step.
-  template <class Ref> std::vector<Scalar> timeGrid(const Ref& reference) const {
+  template <class Ref>
+  std::vector<Scalar> timeGrid(const Ref& reference) const {
     const Scalar t0 = config_.start_time, t1 = config_.start_time + config_.duration;
     const std::vector<Scalar> breakpoints = reference.breakpoints();
     std::vector<Scalar> cuts;
@@ -190,8 +193,8 @@ template <class Scalar_> class ClosedLoopSimulation {
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
     // A piece that is a whole number of steps long (to rounding) takes exactly that many.
     auto steps = [&](Scalar a, Scalar b) {
-      return static_cast<long>(std::max<Scalar>(
-          1, std::ceil((b - a) / config_.step * (1 - 64 * std::numeric_limits<Scalar>::epsilon()))));
+      return static_cast<long>(
+          std::max<Scalar>(1, std::ceil((b - a) / config_.step * (1 - 64 * std::numeric_limits<Scalar>::epsilon()))));
     };
     std::size_t total = 1;
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) total += static_cast<std::size_t>(steps(cuts[i], cuts[i + 1]));
@@ -210,7 +213,8 @@ template <class Scalar_> class ClosedLoopSimulation {
   /// Runs the whole closed loop, writing into `log` (resized once, before the first step).
   /// With a control, progress is reported and a cancellation honoured every RunControl::kChunk
   /// steps; returns false when cancelled (the log then holds the rows up to the stop).
-  template <class Ref> bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
+  template <class Ref>
+  bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     const std::vector<Scalar> grid = timeGrid(reference);
     log.resize(static_cast<Eigen::Index>(grid.size()));
     State s = initialState();
@@ -228,7 +232,8 @@ template <class Scalar_> class ClosedLoopSimulation {
     if (control) control->done += static_cast<long long>(grid.size() % RunControl::kChunk);
     return true;
   }
-  template <class Ref> Log run(const Ref& reference) const {
+  template <class Ref>
+  Log run(const Ref& reference) const {
     Log log;
     run(reference, log);
     return log;

@@ -11,7 +11,8 @@
 
 namespace unicycle {
 
-template <class Scalar_> class SO2 {
+template <class Scalar_>
+class SO2 {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -30,8 +31,8 @@ template <class Scalar_> class SO2 {
     detail::requireFinite("sin", s);
     const Scalar norm = std::hypot(c, s);
     if (!(norm > std::numeric_limits<Scalar>::min()))
-      detail::fail("(cos, sin)", "must have a non-zero norm, got (" + detail::toText(c) + ", " +
-                                     detail::toText(s) + ")");
+      detail::fail("(cos, sin)",
+                   "must have a non-zero norm, got (" + detail::toText(c) + ", " + detail::toText(s) + ")");
     return SO2(c / norm, s / norm, RawTag{});
   }
 
@@ -41,12 +42,11 @@ template <class Scalar_> class SO2 {
     detail::requireFinite("matrix", m);
     const Scalar orth = (m.transpose() * m - Matrix::Identity()).cwiseAbs().maxCoeff();
     if (!(orth <= tolerance))
-      detail::fail("matrix", "must be orthonormal: max|MᵀM − I| = " + detail::toText(orth) +
-                                 " exceeds tolerance " + detail::toText(tolerance));
+      detail::fail("matrix", "must be orthonormal: max|MᵀM − I| = " + detail::toText(orth) + " exceeds tolerance " +
+                                 detail::toText(tolerance));
     const Scalar det = m.determinant();
     if (!(det > Scalar(0)))
-      detail::fail("matrix", "must have determinant +1 (a rotation, not a reflection), got " +
-                                 detail::toText(det));
+      detail::fail("matrix", "must have determinant +1 (a rotation, not a reflection), got " + detail::toText(det));
     // Nearest rotation in the Frobenius norm: the rotation part of m.
     return fromCosSin((m(0, 0) + m(1, 1)) / 2, (m(1, 0) - m(0, 1)) / 2);
   }
@@ -99,9 +99,7 @@ template <class Scalar_> class SO2 {
   SO2& operator*=(const SO2& other) noexcept { return *this = *this * other; }
 
   /// Action on a vector: R x.
-  Vector operator*(const Vector& x) const noexcept {
-    return Vector(c_ * x.x() - s_ * x.y(), s_ * x.x() + c_ * x.y());
-  }
+  Vector operator*(const Vector& x) const noexcept { return Vector(c_ * x.x() - s_ * x.y(), s_ * x.x() + c_ * x.y()); }
   Vector act(const Vector& x) const noexcept { return *this * x; }
 
   /// R exp(hat(w)): a right increment, as in Ṙ = R hat(r). The increments of an integrator
@@ -135,7 +133,8 @@ template <class Scalar_> class SO2 {
     return std::abs(minus(other)) <= tolerance;
   }
 
-  template <class Other> SO2<Other> cast() const noexcept {
+  template <class Other>
+  SO2<Other> cast() const noexcept {
     return SO2<Other>::fromCosSinUnchecked(Other(c_), Other(s_));
   }
 

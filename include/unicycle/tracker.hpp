@@ -40,9 +40,18 @@ enum class HeadingMode : int {
   kForwardOnly = 1,
 };
 
-template <class Scalar> struct TrackerGains {
+/// When the tracker holds the given heading instead of R_d = u/‖u‖.
+enum class HeadingHold : int {
+  /// Only where R_d is undefined (‖u‖ below the minimum speed): status kDegenerateReference.
+  kWhenDegenerate = 0,
+  /// Whatever ‖u‖ (a controller at a stop): status kStopped.
+  kAlways = 1,
+};
+
+template <class Scalar>
+struct TrackerGains {
   Matrix2<Scalar> kp = Matrix2<Scalar>::Identity() * Scalar(0.7);  ///< K_P, symmetric positive definite
-  Scalar kr = Scalar(2.5);                                          ///< k_r > 0
+  Scalar kr = Scalar(2.5);                                         ///< k_r > 0
 
   static TrackerGains isotropic(Scalar kp, Scalar kr) {
     detail::requireGain("kp", kp);
@@ -64,19 +73,21 @@ template <class Scalar> struct TrackerGains {
 };
 
 /// The command and every intermediate quantity of the law, for logging and analysis.
-template <class Scalar> struct TrackerOutput {
-  Scalar speed = 0;                                  ///< v
-  Scalar yaw_rate = 0;                               ///< r
-  Vector2<Scalar> u = Vector2<Scalar>::Zero();       ///< virtual input u, eq. (8)
-  Vector2<Scalar> u_dot = Vector2<Scalar>::Zero();   ///< u̇ with the estimates for δ, δ̇
-  SO2<Scalar> desired_heading;                       ///< R_d
-  Scalar attitude_error = 0;                         ///< e_R = sin θ̃
-  Scalar trace = 2;                                  ///< tr(R̃) = 2 cos θ̃
-  Scalar desired_yaw_rate = 0;                       ///< r_d
+template <class Scalar>
+struct TrackerOutput {
+  Scalar speed = 0;                                 ///< v
+  Scalar yaw_rate = 0;                              ///< r
+  Vector2<Scalar> u = Vector2<Scalar>::Zero();      ///< virtual input u, eq. (8)
+  Vector2<Scalar> u_dot = Vector2<Scalar>::Zero();  ///< u̇ with the estimates for δ, δ̇
+  SO2<Scalar> desired_heading;                      ///< R_d
+  Scalar attitude_error = 0;                        ///< e_R = sin θ̃
+  Scalar trace = 2;                                 ///< tr(R̃) = 2 cos θ̃
+  Scalar desired_yaw_rate = 0;                      ///< r_d
   Status status = Status::kOk;
 };
 
-template <class Scalar_> class GeometricTracker {
+template <class Scalar_>
+class GeometricTracker {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
@@ -88,8 +99,7 @@ template <class Scalar_> class GeometricTracker {
     return std::numeric_limits<Scalar>::epsilon() > Scalar(1e-10) ? Scalar(1e-4) : Scalar(1e-8);
   }
 
-  explicit GeometricTracker(const Gains& gains = Gains::paper(),
-                            Scalar minimum_speed = defaultMinimumSpeed(),
+  explicit GeometricTracker(const Gains& gains = Gains::paper(), Scalar minimum_speed = defaultMinimumSpeed(),
                             HeadingMode mode = HeadingMode::kBidirectional)
       : gains_(gains), minimum_speed_(minimum_speed), mode_(mode) {
     gains_.validate();
@@ -110,34 +120,41 @@ template <class Scalar_> class GeometricTracker {
   /// sets r_d = 0, steers R towards R_d with the feedback term alone, and keeps v = uᵀ R e1,
   /// which goes to zero continuously with u; the status is kDegenerateReference. No division
   /// by ‖u‖ happens there, so the command stays finite however small u gets. `hold` asks for
-  /// the same branch whatever ‖u‖ (a controller at a stop), with status kStopped.
+  /// the same branch whatever ‖u‖ (HeadingHold::kAlways: a controller at a stop), with status
+  /// kStopped.
   /// Non-finite input gives a zero command with kNonFiniteInput; finite input whose command or
   /// intermediates would leave the library's range (kLargestMagnitude) gives a zero command with
   /// kOutOfRange. The command is therefore always finite.
-  Output compute(const Vector& position, const SO2<Scalar>& heading,
-                 const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
-                 const Vector& disturbance_rate_estimate) const noexcept {
-    return compute(position, heading, reference, disturbance_estimate, disturbance_rate_estimate,
-                   heading, false);
+  Output compute(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+                 const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate) const noexcept {
+    return compute(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, heading,
+                   HeadingHold::kWhenDegenerate);
   }
 
-  Output compute(const Vector& position, const SO2<Scalar>& heading,
-                 const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
-                 const Vector& disturbance_rate_estimate,
-                 const SO2<Scalar>& held_heading, bool hold) const noexcept {
-    Output out = law(position, heading, reference, disturbance_estimate, disturbance_rate_estimate,
-                     held_heading, hold);
+  Output compute(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+                 const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate,
+                 const SO2<Scalar>& held_heading, HeadingHold hold) const noexcept {
+    Output out = law(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold);
     // Finite inputs can still overflow (a position of 1e160 squares to ∞): every intermediate
     // that reaches the command is checked, and an out-of-range one gives a zero command.
     if (out.status != Status::kNonFiniteInput &&
-        !detail::allInRange<Scalar>({out.speed, out.yaw_rate, out.u.x(), out.u.y(), out.u_dot.x(),
-                                     out.u_dot.y(), out.desired_yaw_rate, out.attitude_error, out.trace})) {
+        !detail::allInRange<Scalar>({out.speed, out.yaw_rate, out.u.x(), out.u.y(), out.u_dot.x(), out.u_dot.y(),
+                                     out.desired_yaw_rate, out.attitude_error, out.trace})) {
       Output rejected;
       rejected.desired_heading = held_heading;
       rejected.status = Status::kOutOfRange;
       return rejected;
     }
     return out;
+  }
+
+  /// Deprecated: the bool `hold` is HeadingHold::kAlways when true.
+  [[deprecated("pass HeadingHold::kAlways or HeadingHold::kWhenDegenerate")]] Output compute(
+      const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+      const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
+      bool hold) const noexcept {
+    return compute(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading,
+                   hold ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
   }
 
   /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
@@ -153,16 +170,16 @@ template <class Scalar_> class GeometricTracker {
   }
 
  private:
-  Output law(const Vector& position, const SO2<Scalar>& heading,
-             const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
-             const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
-             bool hold) const noexcept {
+  Output law(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+             const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate,
+             const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
+    const bool hold = hold_mode == HeadingHold::kAlways;
     Output out;
     if (!detail::allFiniteScalars<Scalar>(
-            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(),
-             reference.position.y(), reference.velocity.x(), reference.velocity.y(),
-             reference.acceleration.x(), reference.acceleration.y(), disturbance_estimate.x(),
-             disturbance_estimate.y(), disturbance_rate_estimate.x(), disturbance_rate_estimate.y()})) {
+            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
+             reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y(),
+             disturbance_estimate.x(), disturbance_estimate.y(), disturbance_rate_estimate.x(),
+             disturbance_rate_estimate.y()})) {
       out.desired_heading = heading;
       out.status = Status::kNonFiniteInput;
       return out;
@@ -171,7 +188,7 @@ template <class Scalar_> class GeometricTracker {
     // u = −K_P (X − X_d) − δ̂ + Ẋ_d, eq. (8)
     out.u = -gains_.kp * (position - reference.position) - disturbance_estimate + reference.velocity;
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
-    const Scalar along = out.u.dot(forward);                                 // ‖u‖ cos θ̃
+    const Scalar along = out.u.dot(forward);                                      // ‖u‖ cos θ̃
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
     out.speed = mode_ == HeadingMode::kForwardOnly ? std::max(along, Scalar(0)) : along;
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d

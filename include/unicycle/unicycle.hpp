@@ -6,6 +6,7 @@
 #include "unicycle/common.hpp"
 #include "unicycle/controller.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/instantiations.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
@@ -14,4 +15,3 @@
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
 #include "unicycle/version.hpp"
-#include "unicycle/instantiations.hpp"

@@ -525,7 +525,7 @@ class Disturbance:
     @staticmethod
     def speed_proportional_slip(delta_x: typing.SupportsFloat | typing.SupportsIndex, delta_y: typing.SupportsFloat | typing.SupportsIndex) -> Disturbance:
         """
-        δ = |v| diag(δx, δy) R e2.
+        δ = ‖v‖ diag(δx, δy) R e2 (‖v‖ the absolute forward speed).
         """
     def __call__(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.float64]:
         ...

@@ -16,8 +16,16 @@ import numpy as np
 
 from . import _core
 from .result import SimulationResult, simulate
-from .scenario_file import (ConfigError, build_config, build_disturbance, build_gains, build_initial,  # noqa: F401
-                            build_reference, check_output_folder, load_toml)
+from .scenario_file import (  # noqa: F401
+    ConfigError,
+    build_config,
+    build_disturbance,
+    build_gains,
+    build_initial,
+    build_reference,
+    check_output_folder,
+    load_toml,
+)
 from .scenarios import SCENARIOS
 
 
@@ -67,7 +75,7 @@ class _Progress:
     def step(self, n: int = 1) -> None:
         self._bar.update(n)
 
-    def __enter__(self) -> "_Progress":
+    def __enter__(self) -> _Progress:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -13,8 +13,19 @@ import math
 import numpy as np
 
 from . import _core
-from ._core import (AfterEnd, Circle, PiecewisePolynomial, ReferenceState, Side, circle, from_samples, line, parabola,
-                    rest_to_rest, square)
+from ._core import (
+    AfterEnd,
+    Circle,
+    PiecewisePolynomial,
+    ReferenceState,
+    Side,
+    circle,
+    from_samples,
+    line,
+    parabola,
+    rest_to_rest,
+    square,
+)
 
 __all__ = ["AfterEnd", "Circle", "PiecewisePolynomial", "ReferenceState", "Side", "back_and_forth", "circle",
            "figure_eight", "from_samples", "line", "parabola", "rest_to_rest", "square", "stop_and_go"]

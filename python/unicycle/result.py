@@ -8,8 +8,14 @@ from typing import Optional, Union
 
 import numpy as np
 
-from ._core import (Circle, ClosedLoopSimulation, PiecewisePolynomial, SampledSimulation,
-                    SampledSimulationConfig, SimulationConfig)
+from ._core import (
+    Circle,
+    ClosedLoopSimulation,
+    PiecewisePolynomial,
+    SampledSimulation,
+    SampledSimulationConfig,
+    SimulationConfig,
+)
 
 Reference = Union[PiecewisePolynomial, Circle]
 
@@ -42,7 +48,7 @@ class SimulationResult:
         return self.X - self.X_d
 
     @classmethod
-    def from_log(cls, log) -> "SimulationResult":
+    def from_log(cls, log) -> SimulationResult:
         extra = {}
         if hasattr(log, "requested_speed"):
             extra = dict(v_requested=np.asarray(log.requested_speed), r_requested=np.asarray(log.requested_yaw_rate),
@@ -86,7 +92,7 @@ class SimulationResult:
         return path
 
     @classmethod
-    def from_npz(cls, path: Union[str, Path]) -> "SimulationResult":
+    def from_npz(cls, path: Union[str, Path]) -> SimulationResult:
         with np.load(path) as data:
             return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls) if f.name in data})
 

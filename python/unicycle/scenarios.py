@@ -1,7 +1,7 @@
 """The paper's two simulations (Section 4), exactly as the specification states them.
 
 Both use K_P = 0.7 I, k_r = 2.5, Γ1 = 0.5 I, Γ2 = 0.0625 I, X(0) = 0, θ(0) = 60° with R(0) as
-printed in the paper, and the slip δ = |v| diag(0.1, 0.1) R e2.
+printed in the paper, and the slip δ = ‖v‖ diag(0.1, 0.1) R e2.
 """
 
 from __future__ import annotations

@@ -25,12 +25,20 @@ using Scalars = ::testing::Types<double, float>;
 #endif
 
 /// Per-scalar tolerances (manif's convention: 1e-8 double, 1e-4 float).
-template <class Scalar> struct Tol;
-template <> struct Tol<double> { static constexpr double value = 1e-8; };
-template <> struct Tol<float> { static constexpr float value = 1e-4f; };
+template <class Scalar>
+struct Tol;
+template <>
+struct Tol<double> {
+  static constexpr double value = 1e-8;
+};
+template <>
+struct Tol<float> {
+  static constexpr float value = 1e-4f;
+};
 
 /// A per-scalar threshold: the first for double, the second for float.
-template <class Scalar> constexpr Scalar pick(double for_double, double for_float) {
+template <class Scalar>
+constexpr Scalar pick(double for_double, double for_float) {
   return static_cast<Scalar>(std::is_same_v<Scalar, double> ? for_double : for_float);
 }
 

@@ -52,7 +52,10 @@ void* operator new[](std::size_t n) {
 }
 void* operator new(std::size_t n, std::align_val_t a) {
   count();
-  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a), (n + static_cast<std::size_t>(a) - 1) / static_cast<std::size_t>(a) * static_cast<std::size_t>(a))) return p;
+  if (void* p = std::aligned_alloc(
+          static_cast<std::size_t>(a),
+          (n + static_cast<std::size_t>(a) - 1) / static_cast<std::size_t>(a) * static_cast<std::size_t>(a)))
+    return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
@@ -65,12 +68,12 @@ void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
-
 namespace {
 
 using namespace unicycle;
 
-template <class F> long allocationsDuring(F&& f) {
+template <class F>
+long allocationsDuring(F&& f) {
   g_allocations = 0;
   g_counting = true;
   f();
@@ -82,9 +85,14 @@ TEST(Allocation, TheHookCountsBothNewAndMalloc) {
   EXPECT_EQ(allocationsDuring([] {
               int* volatile p = new int(3);  // volatile: the pair may not be elided
               delete p;
-            }), 1);
+            }),
+            1);
   if (kCountsMalloc) EXPECT_EQ(allocationsDuring([] { std::free(std::malloc(16)); }), 1);
-  EXPECT_GE(allocationsDuring([] { std::vector<double> v(100); (void)v; }), 1);
+  EXPECT_GE(allocationsDuring([] {
+              std::vector<double> v(100);
+              (void)v;
+            }),
+            1);
 }
 
 TEST(Allocation, NoneInTrackerEstimatorControllerOrSimulationSteps) {
@@ -110,7 +118,8 @@ TEST(Allocation, NoneInTrackerEstimatorControllerOrSimulationSteps) {
     for (int k = 0; k < 2000; ++k) {
       const double t = 0.01 * k;
       const auto ref = square.evaluate(t);
-      const auto out = tracker.compute(pose.position, pose.heading, ref, sampled.disturbance(), sampled.disturbanceRate());
+      const auto out =
+          tracker.compute(pose.position, pose.heading, ref, sampled.disturbance(), sampled.disturbanceRate());
       sampled.update(pose.position, pose.heading, out.speed, out.yaw_rate);
       sink += estimator.derivative(pose.position, out.speed * pose.heading.forward()).sum();
       const auto c = controller.step(t, pose.position, pose.heading, any);

@@ -11,7 +11,8 @@ namespace {
 using State = std::array<double, 4>;  // x, y, θ, ξ (compensator, dynamic feedback linearisation only)
 
 // The continuous closed loop, the law evaluated at every RK4 stage.
-template <class F> State rk4(const F& f, double t, const State& z, double h) {
+template <class F>
+State rk4(const F& f, double t, const State& z, double h) {
   auto add = [](const State& a, const State& b, double s) {
     State o;
     for (int i = 0; i < 4; ++i) o[i] = a[i] + s * b[i];
@@ -24,7 +25,8 @@ template <class F> State rk4(const F& f, double t, const State& z, double h) {
   return o;
 }
 
-template <class Law> auto unicycleField(const Law& law, const Circled& ref) {
+template <class Law>
+auto unicycleField(const Law& law, const Circled& ref) {
   return [&law, &ref](double t, const State& z) {
     const auto out = law.compute(Eigen::Vector2d(z[0], z[1]), SO2d(z[2]), ref.evaluate(t));
     return State{out.speed * std::cos(z[2]), out.speed * std::sin(z[2]), out.yaw_rate, 0.0};
@@ -128,7 +130,8 @@ TEST(Baselines, BadGainsAndInputs) {
 TEST(Comparison, OnlyThePapersLawRemovesAConstantDrift) {
   const auto circle = references::circle<double>(Eigen::Vector2d::Zero(), 1.5, 0.2);
   std::vector<SampledSimulationConfigd> configs;
-  for (Law law : {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint, Law::kDynamicFeedbackLinearization}) {
+  for (Law law :
+       {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint, Law::kDynamicFeedbackLinearization}) {
     SampledSimulationConfigd c;
     c.controller.law = law;
     c.controller.period = 0.01;

@@ -7,10 +7,12 @@
 namespace unicycle::test {
 namespace {
 
-template <class Scalar> class EstimatorTest : public ::testing::Test {};
+template <class Scalar>
+class EstimatorTest : public ::testing::Test {};
 TYPED_TEST_SUITE(EstimatorTest, Scalars);
 
-template <class S> EstimatorGains<S> randomGains(Random& rng) {
+template <class S>
+EstimatorGains<S> randomGains(Random& rng) {
   EstimatorGains<S> g;
   g.gamma1 = rng.spd(0.3, 1.5).cast<S>();
   g.gamma2 = rng.spd(0.02, 0.4).cast<S>();
@@ -138,8 +140,8 @@ TYPED_TEST(EstimatorTest, SampledDataHasZeroSteadyStateErrorWhileTurning) {
   const int steps = 4000;  // 200 s
   for (int k = 0; k < steps; ++k) {
     const S t = S(k) * h;
-    const auto out = tracker.compute(pose.position, pose.heading, reference.evaluate(t),
-                                     estimator.disturbance(), estimator.disturbanceRate());
+    const auto out = tracker.compute(pose.position, pose.heading, reference.evaluate(t), estimator.disturbance(),
+                                     estimator.disturbanceRate());
     ASSERT_EQ(out.status, Status::kOk);
     pose = plant.exactStep(pose, out.speed, out.yaw_rate, h);
     ASSERT_EQ(estimator.update(pose.position, pose.heading, out.speed, out.yaw_rate), Status::kOk);

@@ -3,7 +3,8 @@
 namespace unicycle::test {
 namespace {
 
-template <class Scalar> class PlantTest : public ::testing::Test {};
+template <class Scalar>
+class PlantTest : public ::testing::Test {};
 TYPED_TEST_SUITE(PlantTest, Scalars);
 
 // The exact step equals the limit of many RK4 steps, for every disturbance model, including
@@ -11,8 +12,7 @@ TYPED_TEST_SUITE(PlantTest, Scalars);
 TYPED_TEST(PlantTest, ExactStepIsTheLimitOfRk4) {
   using S = TypeParam;
   Random rng(31);
-  const Disturbance<S> models[] = {Disturbance<S>::none(),
-                                   Disturbance<S>::constant(Vector2<S>(S(0.1), S(-0.2))),
+  const Disturbance<S> models[] = {Disturbance<S>::none(), Disturbance<S>::constant(Vector2<S>(S(0.1), S(-0.2))),
                                    Disturbance<S>::paper(),
                                    Disturbance<S>::rotatingDrift(Vector2<S>(S(0.2), S(-0.1)), S(0.3)),
                                    Disturbance<S>::rotatingDrift(Vector2<S>(S(-0.1), S(0.3)), S(-4e-3))};
@@ -66,10 +66,19 @@ TEST(References, SquareMatchesTableOne) {
   for (int i = 0; i < 200; ++i) {
     const double t = rng.uniform(0, 120);
     Eigen::Vector2d expected, velocity;
-    if (t <= 30) { expected << a * t, 0; velocity << a, 0; }
-    else if (t <= 60) { expected << 30 * a, a * (t - 30); velocity << 0, a; }
-    else if (t <= 90) { expected << a * (90 - t), 30 * a; velocity << -a, 0; }
-    else { expected << 0, a * (120 - t); velocity << 0, -a; }
+    if (t <= 30) {
+      expected << a * t, 0;
+      velocity << a, 0;
+    } else if (t <= 60) {
+      expected << 30 * a, a * (t - 30);
+      velocity << 0, a;
+    } else if (t <= 90) {
+      expected << a * (90 - t), 30 * a;
+      velocity << -a, 0;
+    } else {
+      expected << 0, a * (120 - t);
+      velocity << 0, -a;
+    }
     const auto s = sq.evaluate(t);
     EXPECT_LT((s.position - expected).norm(), 1e-14);
     EXPECT_LT((s.velocity - velocity).norm(), 1e-15);
@@ -90,8 +99,15 @@ TEST(References, ParabolaMatchesTableTwo) {
   for (int i = 0; i < 200; ++i) {
     const double t = rng.uniform(0, 100);
     Eigen::Vector2d x, v, acc;
-    if (t <= 50) { x << a * t, b * t * t; v << a, 2 * b * t; acc << 0, 2 * b; }
-    else { x << 100 * a - a * t, b * (100 - t) * (100 - t); v << -a, -2 * b * (100 - t); acc << 0, 2 * b; }
+    if (t <= 50) {
+      x << a * t, b * t * t;
+      v << a, 2 * b * t;
+      acc << 0, 2 * b;
+    } else {
+      x << 100 * a - a * t, b * (100 - t) * (100 - t);
+      v << -a, -2 * b * (100 - t);
+      acc << 0, 2 * b;
+    }
     const auto s = p.evaluate(t);
     EXPECT_LT((s.position - x).norm(), 1e-13);
     EXPECT_LT((s.velocity - v).norm(), 1e-14);
@@ -141,12 +157,18 @@ TEST(References, RejectsBadSegments) {
 // (p, v, a), a cubic from (p, v), and a natural spline passes through the samples with
 // continuous first and second derivatives.
 TEST(References, FromSamplesReproducesPolynomials) {
-  auto f = [](double t) { return Eigen::Vector2d(1 - 2 * t + 0.3 * std::pow(t, 5), 0.5 * t * t - 0.1 * std::pow(t, 4)); };
+  auto f = [](double t) {
+    return Eigen::Vector2d(1 - 2 * t + 0.3 * std::pow(t, 5), 0.5 * t * t - 0.1 * std::pow(t, 4));
+  };
   auto df = [](double t) { return Eigen::Vector2d(-2 + 1.5 * std::pow(t, 4), t - 0.4 * std::pow(t, 3)); };
   auto ddf = [](double t) { return Eigen::Vector2d(6 * std::pow(t, 3), 1 - 1.2 * t * t); };
   std::vector<double> ts{0, 0.4, 1.1, 1.5, 2.0};
   std::vector<Eigen::Vector2d> p, v, a;
-  for (double t : ts) { p.push_back(f(t)); v.push_back(df(t)); a.push_back(ddf(t)); }
+  for (double t : ts) {
+    p.push_back(f(t));
+    v.push_back(df(t));
+    a.push_back(ddf(t));
+  }
   const auto quintic = references::fromSamples<double>(ts, p, v, a);
   for (double t : {0.1, 0.7, 1.3, 1.9}) {
     EXPECT_LT((quintic.evaluate(t).position - f(t)).norm(), 1e-12) << t;
@@ -156,7 +178,10 @@ TEST(References, FromSamplesReproducesPolynomials) {
   auto g = [](double t) { return Eigen::Vector2d(2 * t * t * t - t, 1 + t * t); };
   auto dg = [](double t) { return Eigen::Vector2d(6 * t * t - 1, 2 * t); };
   std::vector<Eigen::Vector2d> gp, gv;
-  for (double t : ts) { gp.push_back(g(t)); gv.push_back(dg(t)); }
+  for (double t : ts) {
+    gp.push_back(g(t));
+    gv.push_back(dg(t));
+  }
   const auto cubic = references::fromSamples<double>(ts, gp, gv);
   for (double t : {0.1, 0.7, 1.3, 1.9}) EXPECT_LT((cubic.evaluate(t).position - g(t)).norm(), 1e-12) << t;
   const auto spline = references::fromSamples<double>(ts, gp);

@@ -10,28 +10,40 @@
 namespace unicycle::test {
 namespace {
 
-template <class Scalar> class ReliabilityTest : public ::testing::Test {};
+template <class Scalar>
+class ReliabilityTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ReliabilityTest, Scalars);
 
 /// Values a hostile caller passes: zeros of both signs, subnormals, the extremes of the type,
 /// infinities, NaN, and ordinary numbers at every scale.
-template <class S> class Extreme {
+template <class S>
+class Extreme {
  public:
   explicit Extreme(unsigned seed) : rng_(seed) {}
   S scalar() {
     using L = std::numeric_limits<S>;
     const S sign = rng_.uniform(0, 1) < 0.5 ? S(-1) : S(1);
     switch (static_cast<int>(rng_.uniform(0, 14))) {
-      case 0: return sign * S(0);
-      case 1: return sign * L::denorm_min();
-      case 2: return sign * L::min();
-      case 3: return sign * L::max();
-      case 4: return sign * L::infinity();
-      case 5: return L::quiet_NaN();
-      case 6: return sign * S(1e9);
-      case 7: return sign * static_cast<S>(std::pow(10.0, rng_.uniform(-30, 30)));
-      case 8: return sign * static_cast<S>(std::pow(10.0, rng_.uniform(-300, 300)));  // ±∞ or 0 in float
-      default: return static_cast<S>(rng_.uniform(-10, 10));  // ordinary values, half the time
+      case 0:
+        return sign * S(0);
+      case 1:
+        return sign * L::denorm_min();
+      case 2:
+        return sign * L::min();
+      case 3:
+        return sign * L::max();
+      case 4:
+        return sign * L::infinity();
+      case 5:
+        return L::quiet_NaN();
+      case 6:
+        return sign * S(1e9);
+      case 7:
+        return sign * static_cast<S>(std::pow(10.0, rng_.uniform(-30, 30)));
+      case 8:
+        return sign * static_cast<S>(std::pow(10.0, rng_.uniform(-300, 300)));  // ±∞ or 0 in float
+      default:
+        return static_cast<S>(rng_.uniform(-10, 10));  // ordinary values, half the time
     }
   }
   Vector2<S> vector() { return {scalar(), scalar()}; }
@@ -46,7 +58,10 @@ template <class S> class Extreme {
   Random rng_;
 };
 
-template <class S> bool finite(const Command<S>& c) { return std::isfinite(c.speed) && std::isfinite(c.yaw_rate); }
+template <class S>
+bool finite(const Command<S>& c) {
+  return std::isfinite(c.speed) && std::isfinite(c.yaw_rate);
+}
 
 TYPED_TEST(ReliabilityTest, ControllerCommandsAreFiniteAndRejectedStepsChangeNothing) {
   using S = TypeParam;
@@ -263,8 +278,9 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
   EXPECT_NE(controller([](auto& c) { c.limits.max_speed = 1e300; }).find("max_speed must be ≤"), std::string::npos);
   EXPECT_EQ(controller([](auto& c) { c.limits.max_speed = CommandLimitsd::kNone; }), "accepted");
   // A period and gains that are valid alone but whose poles round onto the unit circle.
-  EXPECT_NE(errorOf([] { SampledIIEstimatorf(EstimatorGainsf::isotropic(1e-9f, 1e-12f), 0.001f); })
-                .find("discrete poles of modulus 1"),
+  EXPECT_NE(errorOf([] {
+              SampledIIEstimatorf(EstimatorGainsf::isotropic(1e-9f, 1e-12f), 0.001f);
+            }).find("discrete poles of modulus 1"),
             std::string::npos);
   // Durations whose sample count would overflow.
   EXPECT_NE(errorOf([] {
@@ -281,8 +297,9 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
             std::string::npos);
   BatchOptions<double> options;
   options.threads = 2000;
-  EXPECT_NE(errorOf([&] { runBatch(std::vector<SampledSimulationConfigd>(1), references::square<double>(), options); })
-                .find("threads must be in [0, 1024]"),
+  EXPECT_NE(errorOf([&] {
+              runBatch(std::vector<SampledSimulationConfigd>(1), references::square<double>(), options);
+            }).find("threads must be in [0, 1024]"),
             std::string::npos);
 }
 

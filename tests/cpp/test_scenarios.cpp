@@ -1,7 +1,6 @@
 // The paper's Section 4 with its gains, initial state and slip disturbance.
 #include "support.hpp"
 
-
 namespace unicycle::test {
 namespace {
 
@@ -22,7 +21,8 @@ Window over(const SimulationLog<double>& log, double from, double to) {
 }
 
 /// The columns the claims read, in double whatever the scalar of the run.
-template <class S> SimulationLog<double> inDouble(const SimulationLog<S>& log) {
+template <class S>
+SimulationLog<double> inDouble(const SimulationLog<S>& log) {
   SimulationLog<double> l;
   l.time = log.time.template cast<double>();
   l.position = log.position.template cast<double>();
@@ -33,7 +33,8 @@ template <class S> SimulationLog<double> inDouble(const SimulationLog<S>& log) {
   return l;
 }
 
-template <class Scalar> class ScenarioTest : public ::testing::Test {};
+template <class Scalar>
+class ScenarioTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ScenarioTest, Scalars);
 
 // Square (Table 1): over the last 10 s of every side the tracking error, e_R and the disturbance
@@ -56,7 +57,8 @@ TYPED_TEST(ScenarioTest, SquareConvergesOnEverySide) {
   EXPECT_LT((l.position.row(n) - l.reference.row(n)).norm(), claim("square.final_position_max"));
   EXPECT_LT(std::abs(l.attitude_error(n)), claim("square.final_attitude_max"));
   // δ = |v| diag(0.1, 0.1) R e2 has magnitude 0.1 · 0.15 at cruise; the estimate follows it.
-  EXPECT_NEAR(l.disturbance.row(n).norm(), claim("square.final_disturbance_norm"), claim("square.final_disturbance_tolerance"));
+  EXPECT_NEAR(l.disturbance.row(n).norm(), claim("square.final_disturbance_norm"),
+              claim("square.final_disturbance_tolerance"));
   EXPECT_LT((l.disturbance.row(n) - l.estimate.row(n)).norm(), claim("square.final_estimate_max"));
 }
 

@@ -5,7 +5,8 @@
 namespace unicycle::test {
 namespace {
 
-template <class Scalar> class SO2Test : public ::testing::Test {};
+template <class Scalar>
+class SO2Test : public ::testing::Test {};
 TYPED_TEST_SUITE(SO2Test, Scalars);
 
 TYPED_TEST(SO2Test, GroupAxioms) {
@@ -51,7 +52,7 @@ TYPED_TEST(SO2Test, ExpLogRoundTripIncludingNextToPi) {
   }
   EXPECT_EQ(G::fromCosSin(S(-1), S(0)).log(), pi);
   EXPECT_EQ(G::fromCosSin(S(-1), -S(0)).log(), pi);  // atan2(−0, −1) = −π is mapped to +π
-  const S wrapped = G(S(3) * pi / 2).log();           // 3π/2 ↦ −π/2
+  const S wrapped = G(S(3) * pi / 2).log();          // 3π/2 ↦ −π/2
   EXPECT_NEAR(wrapped, -pi / 2, 8 * eps);
   for (int i = 0; i < randomCases(); ++i) {
     const S l = G(S(rng.uniform(-50, 50))).log();

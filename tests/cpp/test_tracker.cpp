@@ -88,18 +88,18 @@ TEST(Tracker, HeadingEquilibriaZeroAndPiAttractQuarterTurnsRepel) {
   ref.velocity = Eigen::Vector2d(0.3, 0.4);
   const double theta_d = std::atan2(0.4, 0.3);
   auto drift = [&](double theta_tilde) {
-    const auto out = tracker.compute(ref.position, SO2d(theta_d + theta_tilde), ref,
-                                     Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    const auto out = tracker.compute(ref.position, SO2d(theta_d + theta_tilde), ref, Eigen::Vector2d::Zero(),
+                                     Eigen::Vector2d::Zero());
     return out.yaw_rate - out.desired_yaw_rate;
   };
   for (double eps : {1e-3, 1e-2, 0.2}) {
-    EXPECT_LT(drift(eps), 0);               // toward 0
+    EXPECT_LT(drift(eps), 0);  // toward 0
     EXPECT_GT(drift(-eps), 0);
-    EXPECT_LT(drift(M_PI + eps), 0);        // toward π
+    EXPECT_LT(drift(M_PI + eps), 0);  // toward π
     EXPECT_GT(drift(M_PI - eps), 0);
-    EXPECT_GT(drift(M_PI / 2 + eps), 0);    // away from π/2
+    EXPECT_GT(drift(M_PI / 2 + eps), 0);  // away from π/2
     EXPECT_LT(drift(M_PI / 2 - eps), 0);
-    EXPECT_GT(drift(-M_PI / 2 + eps), 0);   // away from −π/2
+    EXPECT_GT(drift(-M_PI / 2 + eps), 0);  // away from −π/2
     EXPECT_LT(drift(-M_PI / 2 - eps), 0);
   }
   EXPECT_NEAR(drift(0), 0, 1e-15);
@@ -129,21 +129,21 @@ TEST(Tracker, ClosedLoopConvergesToTheNearerOfZeroAndPi) {
 TEST(Tracker, DegenerateAndNonFiniteInputGiveFiniteOutputAndStatus) {
   const GeometricTrackerd tracker(TrackerGainsd::paper());
   ReferenceState<double> ref;  // at rest at the origin
-  const auto out = tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(),
-                                   Eigen::Vector2d::Zero());
+  const auto out =
+      tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
   EXPECT_EQ(out.status, Status::kDegenerateReference);
   EXPECT_TRUE(std::isfinite(out.speed) && std::isfinite(out.yaw_rate));
   EXPECT_EQ(out.yaw_rate, 0.0);
   EXPECT_EQ(out.attitude_error, 0.0);
   // Just above the threshold the law is back, and still finite.
   ref.velocity = Eigen::Vector2d(2 * tracker.minimumSpeed(), 0);
-  const auto near = tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(),
-                                    Eigen::Vector2d::Zero());
+  const auto near =
+      tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
   EXPECT_EQ(near.status, Status::kOk);
   EXPECT_TRUE(std::isfinite(near.yaw_rate));
   ref.position(0) = std::numeric_limits<double>::quiet_NaN();
-  const auto bad = tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(),
-                                   Eigen::Vector2d::Zero());
+  const auto bad =
+      tracker.compute(Eigen::Vector2d::Zero(), SO2d(0.4), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
   EXPECT_EQ(bad.status, Status::kNonFiniteInput);
   EXPECT_EQ(bad.speed, 0.0);
   EXPECT_EQ(bad.yaw_rate, 0.0);
@@ -180,7 +180,8 @@ TEST(Tracker, FloatAgreesWithDouble) {
     const double th = rng.uniform(-M_PI, M_PI);
     const auto od = td.compute(x, SO2d(th), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     ReferenceState<float> reff{ref.position.cast<float>(), ref.velocity.cast<float>(), ref.acceleration.cast<float>()};
-    const auto of = tf.compute(x.cast<float>(), SO2f(float(th)), reff, Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero());
+    const auto of =
+        tf.compute(x.cast<float>(), SO2f(float(th)), reff, Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero());
     if (od.u.norm() < 0.1) continue;
     EXPECT_NEAR(of.speed, od.speed, 1e-4 * (1 + std::abs(od.speed)));
     EXPECT_NEAR(of.yaw_rate, od.yaw_rate, 1e-3 * (1 + std::abs(od.yaw_rate)) / od.u.squaredNorm());

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 import unicycle as uc
 from conftest import random_spd
 from model import estimator_rates, rot, tracker

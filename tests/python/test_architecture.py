@@ -9,7 +9,6 @@ import warnings
 from pathlib import Path
 
 import pytest
-
 import unicycle as uc
 
 ROOT = Path(__file__).parents[2]

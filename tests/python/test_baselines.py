@@ -5,7 +5,6 @@ import pickle
 
 import numpy as np
 import pytest
-
 import unicycle as uc
 
 BASELINES = [uc.Law.KANAYAMA, uc.Law.SAMSON, uc.Law.OFFSET_POINT, uc.Law.DYNAMIC_FEEDBACK_LINEARIZATION]

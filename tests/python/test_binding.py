@@ -5,9 +5,9 @@ import pickle
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
-
 import unicycle as uc
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 
 @pytest.mark.parametrize("call,exc,needle", [

@@ -7,7 +7,6 @@ import sys
 
 import numpy as np
 import pytest
-
 import unicycle as uc
 from unicycle.cli import main
 
@@ -94,8 +93,8 @@ def test_simulate_names_the_bad_key(tmp_path, edit, needle):
 
 def test_waypoints_and_figure_eight_references_from_a_file():
     """The two reference types of the comparison suite that a file can name, equal to the library's."""
-    from unicycle.scenario_file import ConfigError, build_reference
     from unicycle.references import figure_eight
+    from unicycle.scenario_file import ConfigError, build_reference
 
     moves = build_reference({"type": "waypoints", "waypoints": [[0, 0], [2, 0], [2, 1]], "durations": [5, 4],
                              "dwell": 1.5})

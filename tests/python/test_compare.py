@@ -8,7 +8,6 @@ import sys
 
 import numpy as np
 import pytest
-
 import unicycle as uc
 from unicycle import study as cmp
 

@@ -12,10 +12,9 @@ import time
 
 import numpy as np
 import pytest
+import unicycle as uc
 from hypothesis import given
 from hypothesis import strategies as st
-
-import unicycle as uc
 
 FAULTS = {uc.Status.NON_FINITE_INPUT, uc.Status.INVALID_HEADING, uc.Status.OUT_OF_RANGE,
           uc.Status.TIME_NOT_INCREASING}
@@ -265,10 +264,10 @@ def test_constructors_and_configs_validate_or_raise_documented_errors(a, b, c, d
 @given(SCALAR, VECTOR, SCALAR)
 def test_references_evaluate_to_finite_states_or_out_of_range_commands(t, x, h):
     for ref in (uc.square(), uc.parabola(), uc.circle([0.0, 0.0], 2.0, 0.1)):
-        state = _finite_or_documented(lambda: ref.evaluate(t))
+        state = _finite_or_documented(ref.evaluate, t)
         if state is not None:
             ctl = uc.Controller(uc.ControllerConfig(), ref)
-            out = _finite_or_documented(lambda: ctl.step(t, x, h))
+            out = _finite_or_documented(ctl.step, t, x, h)
             assert out is None or (math.isfinite(out.speed) and math.isfinite(out.yaw_rate))
 
 

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import unicycle as uc
 from unicycle import study as cmp
 

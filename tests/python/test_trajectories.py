@@ -3,10 +3,9 @@ and the paper's scenario claims (shared with the GoogleTest suite)."""
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-
 import unicycle as uc
 from model import closed_loop_rhs, parabola_pieces, slip, square_pieces
+from scipy.integrate import solve_ivp
 
 KP, KR = 0.7 * np.eye(2), 2.5
 G1, G2 = 0.5 * np.eye(2), 0.0625 * np.eye(2)

@@ -10,13 +10,44 @@ the CSVs and the figures.
 
 from ..references import back_and_forth, figure_eight, stop_and_go
 from .plots import plot_case, plot_roa
-from .report import (REPORT_ROA, REPORT_TABLES, _fmt, fill_report, full_table, markdown, read_csv, report_blocks,
-                     report_sweeps, roa_table, shown_value, summary_block, summary_table, wins, write_csv, write_report,
-                     write_roa)
+from .report import (
+                     REPORT_ROA,
+                     REPORT_TABLES,
+                     _fmt,
+                     fill_report,
+                     full_table,
+                     markdown,
+                     read_csv,
+                     report_blocks,
+                     report_sweeps,
+                     roa_table,
+                     shown_value,
+                     summary_block,
+                     summary_table,
+                     wins,
+                     write_csv,
+                     write_report,
+                     write_roa,
+)
 from .run import ROA_AXES, ROA_BAND, RoaSweep, Run, region_of_attraction, run_suite, trace
-from .suite import (CONDITIONS, CONTROLLERS, DISTURBANCE_TABLES, DISTURBANCES, LIMITS, METRICS, NOISE, PERIOD,
-                    SETTLE_BAND, SUITE, SUMMARY_METRICS, Case, ControllerSpec, case_from_file, controller_config,
-                    run_config)
+from .suite import (
+                     CONDITIONS,
+                     CONTROLLERS,
+                     DISTURBANCE_TABLES,
+                     DISTURBANCES,
+                     LIMITS,
+                     METRICS,
+                     NOISE,
+                     PERIOD,
+                     SETTLE_BAND,
+                     SUITE,
+                     SUMMARY_METRICS,
+                     Case,
+                     ControllerSpec,
+                     case_from_file,
+                     controller_config,
+                     run_config,
+)
 
 __all__ = [
     "CONDITIONS", "CONTROLLERS", "DISTURBANCE_TABLES", "DISTURBANCES", "LIMITS", "METRICS", "NOISE", "PERIOD",

@@ -54,7 +54,7 @@ def _rows(runs: Sequence[Run], condition: str, metric: str) -> Dict[Tuple[str, s
 
 def summary_table(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> List[str]:
     """Markdown: one row per (scenario, disturbance), one column per controller, the best in bold."""
-    label = {k: l for k, l, _ in METRICS}[metric]
+    label = {key: text for key, text, _ in METRICS}[metric]
     lnames = list(dict.fromkeys(r.controller for r in runs))
     lines = [f"| scenario | disturbance | {' | '.join(lnames)} |",
              "|---|---|" + "---:|" * len(lnames)]
@@ -83,7 +83,7 @@ def summary_block(runs: Sequence[Run], condition: str, metric: str = "rms_positi
             "Rows won: " + ", ".join(f"`{k}` {v}" for k, v in w.items()) + "."]
 
 def full_table(runs: Sequence[Run]) -> List[str]:
-    head = ["scenario", "disturbance", "condition", "controller", *[l for _, l, _ in METRICS]]
+    head = ["scenario", "disturbance", "condition", "controller", *[text for _, text, _ in METRICS]]
     lines = ["| " + " | ".join(head) + " |", "|---|---|---|---|" + "---:|" * len(METRICS)]
     for r in runs:
         cells = [_fmt(shown_value(r, k)) for k, _, _ in METRICS]

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import _core
 from ..result import SimulationResult, simulate
-from .suite import CONTROLLERS, CONDITIONS, DISTURBANCES, METRICS, SETTLE_BAND, Case, run_config
+from .suite import CONDITIONS, CONTROLLERS, DISTURBANCES, METRICS, SETTLE_BAND, Case, run_config
 
 
 @dataclasses.dataclass

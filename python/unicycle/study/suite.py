@@ -10,10 +10,8 @@ import math
 from pathlib import Path
 from typing import Callable, Dict, Optional, Tuple
 
-from .. import _core
-from .. import scenario_file
+from .. import _core, scenario_file
 from ..references import back_and_forth, figure_eight, stop_and_go
-
 
 #: The control period of every run of the study [s].
 PERIOD = 0.01
@@ -146,8 +144,19 @@ def case_from_file(path: Path) -> Case:
     [disturbance], if given, replaces the suite's four; its [gains] are the paper's law's. Its
     ``step`` and ``initial.disturbance_prior`` are read and checked but not used: every run of
     the study is the Controller at 100 Hz starting with a zero estimate, as for the suite."""
-    from ..scenario_file import (_SCHEMA, ConfigError, _check_log_memory, _get, _number, build_disturbance,
-                                 build_gains, build_initial, build_reference, check_sections, load_toml)
+    from ..scenario_file import (
+        _SCHEMA,
+        ConfigError,
+        _check_log_memory,
+        _get,
+        _number,
+        build_disturbance,
+        build_gains,
+        build_initial,
+        build_reference,
+        check_sections,
+        load_toml,
+    )
 
     data = load_toml(path)
     schema = dict(_SCHEMA)

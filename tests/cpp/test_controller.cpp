@@ -187,7 +187,7 @@ TEST(SampledData, DepartsFromTheContinuousLoopAtFirstOrderInThePeriod) {
   EXPECT_LT(g1, g10);
   EXPECT_LT(g10, g50);
   EXPECT_LT(g50, g100);
-  EXPECT_GT(g10 / g1, 6.0);   // first order: 10 in the limit
+  EXPECT_GT(g10 / g1, 6.0);  // first order: 10 in the limit
   EXPECT_LT(g10 / g1, 14.0);
   EXPECT_LT(g1, 1e-3);
 }
@@ -266,12 +266,14 @@ TEST(StopAndGo, StartsAndEndsAtRestWithinLimits) {
       if (mode == HeadingMode::kForwardOnly) {
         ASSERT_GE(log.speed(k), 0.0) << k;
       }
-      if (log.time(k) >= 59) final_hold_turn = std::max(final_hold_turn, std::abs(SO2d(log.heading(k)).minus(SO2d(theta_end_of_move))));
+      if (log.time(k) >= 59)
+        final_hold_turn = std::max(final_hold_turn, std::abs(SO2d(log.heading(k)).minus(SO2d(theta_end_of_move))));
     }
     const Eigen::Index n = log.size() - 1;
     // Within 2 cm: what is left is sideways, from the slip while braking, which a unicycle at a
     // standstill cannot remove without manoeuvring.
-    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), claim("stop_and_go.final_position_max")) << int(mode);
+    EXPECT_LT((log.position.row(n) - log.reference.row(n)).norm(), claim("stop_and_go.final_position_max"))
+        << int(mode);
     for (Eigen::Index k = n - 200; k <= n; ++k) {  // the last 2 s: at rest
       EXPECT_LT(std::abs(log.speed(k)), claim("stop_and_go.rest_speed_max")) << int(mode);
       EXPECT_LT(std::abs(log.yaw_rate(k)), claim("stop_and_go.rest_yaw_rate_max")) << int(mode);
@@ -308,7 +310,8 @@ TEST(ForwardOnly, EveryInitialHeadingEndsDrivingForwards) {
     double min_speed = 1e9;
     for (Eigen::Index k = 0; k < log.size(); ++k) min_speed = std::min(min_speed, log.speed(k));
     const Eigen::Index n = log.size() - 1;
-    const double theta_d = std::atan2(reference.evaluate(log.time(n)).velocity.y(), reference.evaluate(log.time(n)).velocity.x());
+    const double theta_d =
+        std::atan2(reference.evaluate(log.time(n)).velocity.y(), reference.evaluate(log.time(n)).velocity.x());
     EXPECT_GE(min_speed, 0.0) << theta0;
     EXPECT_GT(log.speed(n), 0.15) << theta0;
     // Along the reference, crabbing into the sideways slip by atan(0.1) ≈ 0.0997 rad.
@@ -340,7 +343,8 @@ TEST(ForwardOnly, HeadingErrorDecaysLikeMinusSine) {
   ReferenceState<double> ref;
   ref.velocity = Eigen::Vector2d(0.4, 0.0);
   for (double tt : {-3.0, -2.0, -1.0, -0.1, 0.1, 1.0, 1.5, 2.0, 3.0, M_PI}) {
-    const auto out = tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    const auto out =
+        tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     const double rate = out.yaw_rate - out.desired_yaw_rate;  // θ̃' with exact estimates
     const double gain = 2.5 / 5;
     if (std::cos(tt) >= 0) {
@@ -362,10 +366,10 @@ TEST(ForwardOnly, AgreesWithThePapersLawNearAlignment) {
   ref.acceleration = Eigen::Vector2d(-0.02, 0.05);
   const double psi = std::atan2(0.1, 0.3);
   for (double tt : {-1e-3, -1e-4, 1e-5, 1e-3}) {
-    const auto f = forward.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(),
-                                   Eigen::Vector2d::Zero());
-    const auto p = paper.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(),
-                                 Eigen::Vector2d::Zero());
+    const auto f =
+        forward.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    const auto p =
+        paper.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     const double feedback = p.yaw_rate - p.desired_yaw_rate;
     EXPECT_NEAR(f.yaw_rate - f.desired_yaw_rate, feedback, 1e-5 * std::abs(feedback)) << tt;
     EXPECT_EQ(f.speed, p.speed) << tt;
@@ -413,9 +417,11 @@ TEST(BadInput, ControllerRejectsMeasurementsAndKeepsItsStateBitForBit) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const ControlOutputd a = controller.step(0.5, Eigen::Vector2d(nan, 0.0), SO2d(0.3), reference);
   const ControlOutputd b = controller.step(0.5, Eigen::Vector2d(0.5, inf), SO2d(0.3), reference);
-  const ControlOutputd c = controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(2.0, 0.0), reference);
+  const ControlOutputd c =
+      controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(2.0, 0.0), reference);
   const ControlOutputd d = controller.step(nan, Eigen::Vector2d(0.5, 0.0), SO2d(0.3), reference);
-  const ControlOutputd e = controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(nan, 0.0), reference);
+  const ControlOutputd e =
+      controller.step(0.5, Eigen::Vector2d(0.5, 0.0), SO2d::fromCosSinUnchecked(nan, 0.0), reference);
   EXPECT_EQ(a.status, Status::kNonFiniteInput);
   EXPECT_EQ(b.status, Status::kNonFiniteInput);
   EXPECT_EQ(c.status, Status::kInvalidHeading);

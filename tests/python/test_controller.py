@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
-
 import unicycle as uc
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 LIMITS = uc.CommandLimits(max_speed=0.25, max_yaw_rate=0.8, max_wheel_speed=6.0, track_width=0.3,
                           wheel_radius=0.05, max_acceleration=0.5, max_yaw_acceleration=3.0)
