@@ -22,6 +22,8 @@ namespace unicycle::test {
 using Scalars = ::testing::Types<double>;
 #else
 using Scalars = ::testing::Types<double, float>;
+/// Set where float runs: tests written for float alone are compiled only then.
+#define UNICYCLE_TEST_FLOAT 1
 #endif
 
 /// Per-scalar tolerances (manif's convention: 1e-8 double, 1e-4 float).

@@ -277,11 +277,6 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
             std::string::npos);
   EXPECT_NE(controller([](auto& c) { c.limits.max_speed = 1e300; }).find("max_speed must be ≤"), std::string::npos);
   EXPECT_EQ(controller([](auto& c) { c.limits.max_speed = CommandLimitsd::kNone; }), "accepted");
-  // A period and gains that are valid alone but whose poles round onto the unit circle.
-  EXPECT_NE(errorOf([] {
-              SampledIIEstimatorf(EstimatorGainsf::isotropic(1e-9f, 1e-12f), 0.001f);
-            }).find("discrete poles of modulus 1"),
-            std::string::npos);
   // Durations whose sample count would overflow.
   EXPECT_NE(errorOf([] {
               SampledSimulationConfigd c;
@@ -300,6 +295,15 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
   EXPECT_NE(errorOf([&] {
               runBatch(std::vector<SampledSimulationConfigd>(1), references::square<double>(), options);
             }).find("threads must be in [0, 1024]"),
+            std::string::npos);
+}
+
+#if defined(UNICYCLE_TEST_FLOAT)
+// A period and gains that are valid alone but whose poles round onto the unit circle in float.
+TEST(Reliability, EstimatorPolesThatRoundOntoTheUnitCircleAreRefused) {
+  EXPECT_NE(errorOf([] {
+              SampledIIEstimatorf(EstimatorGainsf::isotropic(1e-9f, 1e-12f), 0.001f);
+            }).find("discrete poles of modulus 1"),
             std::string::npos);
 }
 
@@ -327,6 +331,7 @@ TEST(Reliability, FloatRunsKeepTheirPrecisionLateInTime) {
   EXPECT_LT(early, 1e-4);
   EXPECT_LT(late, 1e-4) << "early " << early << " late " << late;
 }
+#endif
 
 TEST(Reliability, CancelledRunsStopAtTheirNextChunkAndCountProgress) {
   SampledSimulationConfigd c;

@@ -170,6 +170,7 @@ TEST(Tracker, RejectsBadGainsNamingTheParameter) {
   EXPECT_NE(message(TrackerGainsd(), 0.0).find("minimum_speed"), std::string::npos);
 }
 
+#if defined(UNICYCLE_TEST_FLOAT)
 TEST(Tracker, FloatAgreesWithDouble) {
   Random rng(23);
   const GeometricTrackerd td(TrackerGainsd::paper());
@@ -187,6 +188,7 @@ TEST(Tracker, FloatAgreesWithDouble) {
     EXPECT_NEAR(of.yaw_rate, od.yaw_rate, 1e-3 * (1 + std::abs(od.yaw_rate)) / od.u.squaredNorm());
   }
 }
+#endif
 
 }  // namespace
 }  // namespace unicycle::test
