@@ -136,26 +136,38 @@ def test_limiter_meets_the_yaw_acceleration_limit_when_a_wheel_limit_binds():
 
 # --- The GIL, long runs, Ctrl-C and progress ------------------------------------------------
 
-def test_long_array_calls_release_the_gil():
-    t = np.linspace(0.0, 120.0, 3_000_000)
-    square = uc.square()
+@pytest.mark.parametrize("call", ["evaluate_many", "compute_batch"])
+def test_long_array_calls_release_the_gil(call):
+    n = 3_000_000 if call == "evaluate_many" else 1_000_000
+    square, tracker = uc.square(), uc.GeometricTracker()
+    x, zeros, ones = np.random.default_rng(1).normal(size=(n, 2)), np.zeros(n), np.ones((n, 2))
     running = threading.Event()
-    counted = []
 
     def work():
         running.set()
-        square.evaluate_many(t)
+        if call == "evaluate_many":
+            square.evaluate_many(np.linspace(0.0, 120.0, n))
+        else:
+            tracker.compute_batch(x, zeros, np.zeros((n, 2)), ones)
         running.clear()
 
     worker = threading.Thread(target=work)
     worker.start()
     running.wait()
-    n = 0
+    count = 0
     while running.is_set():
-        n += 1
+        count += 1
     worker.join()
-    counted.append(n)
-    assert counted[0] > 1000  # this thread ran while the C++ loop did
+    assert count > 1000  # this thread ran while the C++ loop did
+
+
+def test_results_too_large_for_memory_are_a_memory_error_that_says_so():
+    # 1e11 steps are within the sample-count bound but not within any machine's memory; the C++
+    # vector's length_error / bad_alloc used to surface as "vector::_M_default_append".
+    with pytest.raises(MemoryError, match="too large to hold in memory"):
+        uc.ClosedLoopSimulation(uc.SimulationConfig(duration=1e9, step=0.01)).run(uc.square())
+    with pytest.raises(MemoryError, match="too large to hold in memory"):
+        uc.batch_simulate(uc.SampledSimulationConfig(duration=1e9), uc.square(), seeds=[1, 2], record_every=1)
 
 
 def test_progress_is_reported_and_reaches_the_total():
