@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace unicycle;
 
@@ -313,6 +314,40 @@ static void ControllerStep_Flat(benchmark::State& state) {
 }
 BENCHMARK(ControllerStep_Library);
 BENCHMARK(ControllerStep_Flat);
+
+// Many robots per call: one ControllerBank step of 1000 robots against 1000 Controller steps
+// (the "flat" side here is the single-robot library call, N times: the bank's own overhead).
+constexpr std::size_t kRobots = 1000;
+static void ControllerBankStep1000_Library(benchmark::State& state) {
+  ControllerBankd bank(ControllerConfigd(), kRobots);
+  const Referenced reference(references::square<double>());
+  std::vector<Eigen::Vector2d> x(kRobots, Eigen::Vector2d(0.1, 0.0));
+  std::vector<double> th(kRobots, 0.3);
+  std::vector<Commandd> commands(kRobots);
+  std::vector<Status> statuses(kRobots);
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.01;
+    bank.step(t, x.data(), th.data(), reference, commands.data(), statuses.data());
+    benchmark::DoNotOptimize(commands.data());
+  }
+}
+static void ControllerBankStep1000_Flat(benchmark::State& state) {
+  std::vector<Controllerd> controllers(kRobots, Controllerd(ControllerConfigd()));
+  const Referenced reference(references::square<double>());
+  std::vector<Eigen::Vector2d> x(kRobots, Eigen::Vector2d(0.1, 0.0));
+  std::vector<double> th(kRobots, 0.3);
+  std::vector<Commandd> commands(kRobots);
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.01;
+    for (std::size_t i = 0; i < kRobots; ++i)
+      commands[i] = controllers[i].step(t, x[i], SO2d(th[i]), reference).command;
+    benchmark::DoNotOptimize(commands.data());
+  }
+}
+BENCHMARK(ControllerBankStep1000_Library);
+BENCHMARK(ControllerBankStep1000_Flat);
 
 // One RK4 step of the paper's continuous closed loop (four evaluations of the whole loop).
 static void ClosedLoopRk4Step_Library(benchmark::State& state) {

@@ -357,6 +357,7 @@ void bindSimulation(py::module_& m);
 void bindLimits(py::module_& m);
 void bindBaselines(py::module_& m);
 void bindController(py::module_& m);
+void bindControllerBank(py::module_& m);
 void bindSampledSimulation(py::module_& m);
 void bindBatch(py::module_& m);
 

@@ -5,6 +5,7 @@
 
 #include "unicycle/batch.hpp"
 #include "unicycle/controller.hpp"
+#include "unicycle/controller_bank.hpp"
 #include "unicycle/estimator.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/plant.hpp"
@@ -50,6 +51,11 @@
       const std::vector<unicycle::SampledSimulationConfig<S>>&, const REF&, const unicycle::BatchOptions<S>&, \
       unicycle::RunControl*);
 
+#define UNICYCLE_INSTANTIATE_BANK(PREFIX, S, REF)                                                                    \
+  PREFIX template void unicycle::ControllerBank<S>::step<REF>(unicycle::Time, const unicycle::Vector2<S>*, const S*, \
+                                                              const REF&, unicycle::Command<S>*,                     \
+                                                              unicycle::Status*) noexcept;
+
 #define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                 \
   UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                   \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)           \
@@ -60,7 +66,8 @@
   UNICYCLE_INSTANTIATE_BATCH(PREFIX, S, unicycle::Circle<S>)                \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Reference<S>)               \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)     \
-  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)
+  UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)                  \
+  UNICYCLE_INSTANTIATE_BANK(PREFIX, S, unicycle::Reference<S>)
 
 #if defined(UNICYCLE_EXTERN_TEMPLATES)
 UNICYCLE_INSTANTIATE_ALL(extern, double)

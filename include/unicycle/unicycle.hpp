@@ -5,6 +5,7 @@
 #include "unicycle/batch.hpp"
 #include "unicycle/common.hpp"
 #include "unicycle/controller.hpp"
+#include "unicycle/controller_bank.hpp"
 #include "unicycle/estimator.hpp"
 #include "unicycle/instantiations.hpp"
 #include "unicycle/limits.hpp"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -1300,6 +1300,33 @@ class Controller:
         ...
     @property
     def stopped(self) -> bool:
+        ...
+class ControllerBank:
+    """
+    N Controllers with one configuration on one reference, stepped from arrays in one call without the GIL. Robot i is exactly the Controller it would be alone.
+    """
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, list]:
+        ...
+    def __init__(self, config: ControllerConfig, robots: typing.SupportsInt | typing.SupportsIndex, reference: typing.Any) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def reset(self, positions: typing.Any, headings: typing.Any) -> None:
+        """
+        Start every robot from its measured pose, at rest.
+        """
+    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, positions: typing.Any, headings: typing.Any) -> dict:
+        """
+        One period for every robot: positions (n, 2) and headings (n,) in; a dict of arrays speed, yaw_rate and status (the Status values as integers) out.
+        """
+    @property
+    def config(self) -> ControllerConfig:
         ...
 class SampledSimulationConfig:
     """
