@@ -23,6 +23,11 @@ target_compile_definitions(unicycle_tests PRIVATE
 if(UNICYCLE_TEST_DOUBLE_ONLY)
   target_compile_definitions(unicycle_tests PRIVATE UNICYCLE_TEST_DOUBLE_ONLY)
 endif()
+# The test programs' own code at -O2 in Release (the library they link stays at -O3): it compiles
+# a fifth faster, and the suite runs in seconds either way.
+foreach(target unicycle_tests)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
+endforeach()
 include(GoogleTest)
 gtest_discover_tests(unicycle_tests DISCOVERY_TIMEOUT 60)
 
