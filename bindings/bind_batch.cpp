@@ -59,9 +59,7 @@ void bindBatch(py::module_& m) {
         options.threads = threads;
         options.record_every = record_every;
         BatchResult<double> result;
-        const long long total = batchSamples(configs).total;  // validates each run, naming it
-        runInterruptible([&](RunControl& control) { result = runBatch(configs, ref, options, &control); }, progress,
-                         total);
+        runInterruptible([&](RunControl& control) { result = runBatch(configs, ref, options, &control); }, progress);
         py::dict out;
         const std::size_t runs = result.metrics.size();
         auto column = [&](auto member) {

@@ -109,7 +109,7 @@ void bindSampledSimulation(py::module_& m) {
           [](const SampledSimulationd& s, const py::handle& reference, const py::handle& progress) {
             const Referenced ref = requireReference(reference);
             SampledLogd log;
-            runInterruptible([&](RunControl& control) { s.run(ref, log, &control); }, progress, s.samples());
+            runInterruptible([&](RunControl& control) { s.run(ref, log, &control); }, progress);
             return log;
           },
           py::arg("reference"), py::arg("progress") = py::none(),

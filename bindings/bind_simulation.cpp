@@ -118,8 +118,7 @@ void bindSimulation(py::module_& m) {
           "run",
           [](const ClosedLoopSimulationd& s, const PiecewisePolynomiald& r, const py::handle& progress) {
             SimulationLog<double> log;
-            runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress,
-                             sampleTotal(s.config().duration, s.config().step));
+            runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress);
             return log;
           },
           py::arg("reference"), py::arg("progress") = py::none(), "The whole run in one call; returns a SimulationLog.")
@@ -127,8 +126,7 @@ void bindSimulation(py::module_& m) {
           "run",
           [](const ClosedLoopSimulationd& s, const Circled& r, const py::handle& progress) {
             SimulationLog<double> log;
-            runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress,
-                             sampleTotal(s.config().duration, s.config().step));
+            runInterruptible([&](RunControl& control) { s.run(r, log, &control); }, progress);
             return log;
           },
           py::arg("reference"), py::arg("progress") = py::none())

@@ -162,11 +162,11 @@ py::dict evaluateMany(const Ref& ref, const py::handle& times, Side side) {
 
 /// Runs work(RunControl&) (a long C++ run) on a worker thread while this thread waits without
 /// the GIL and, every 50 ms, takes it to look for a signal (Ctrl-C: PyErr_CheckSignals) and to
-/// call progress(done, total) when given. A signal, or an exception from progress, cancels the
-/// work at its next chunk, waits for it and is raised; an exception of the work is rethrown.
+/// call progress(done, total) when given (the run sets the total as it starts). A signal, or an exception from
+/// progress, cancels the work at its next chunk, waits for it and is raised; an exception of the work is rethrown.
 /// Where the system refuses the worker thread, the work runs here, without the checks.
 template <class Work>
-void runInterruptible(Work&& work, const py::handle& progress, long long total) {
+void runInterruptible(Work&& work, const py::handle& progress) {
   RunControl control;
   std::exception_ptr error;
   std::mutex mutex;
@@ -207,7 +207,7 @@ void runInterruptible(Work&& work, const py::handle& progress, long long total) 
       }
       if (!progress.is_none()) {
         try {
-          progress(control.done.load(), total);
+          progress(control.done.load(), control.total.load());
         } catch (py::error_already_set& e) {
           raised = std::make_unique<py::error_already_set>(std::move(e));
           break;
@@ -222,12 +222,7 @@ void runInterruptible(Work&& work, const py::handle& progress, long long total) 
   }
   if (raised) throw std::move(*raised);
   if (error) std::rethrow_exception(error);
-  if (!progress.is_none()) progress(total, total);
-}
-
-/// A count for a progress bar: samples or steps, as a whole number.
-inline long long sampleTotal(double duration, double period) {
-  return static_cast<long long>(std::min(duration / period, kLargestSampleCount)) + 1;
+  if (!progress.is_none()) progress(control.total.load(), control.total.load());
 }
 
 /// The columns every log has, as read-only NumPy arrays.

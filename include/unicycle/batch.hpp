@@ -201,7 +201,9 @@ BatchResult<Scalar> runBatch(const std::vector<SampledSimulationConfig<Scalar>>&
     detail::fail("record_every", "must be ≥ 0, got " + std::to_string(options.record_every));
   detail::requireFinite("settle_after", options.settle_after);
   detail::requirePositive("settle_band", options.settle_band);
-  const Eigen::Index samples = batchSamples(configs, options.record_every > 0).per_run;
+  const BatchSamples counted = batchSamples(configs, options.record_every > 0);
+  const Eigen::Index samples = counted.per_run;
+  if (control) control->total = counted.total;
   BatchResult<Scalar> result;
   result.metrics.resize(configs.size());
   if (options.record_every > 0 && !configs.empty()) {

@@ -96,8 +96,19 @@ constexpr double kLargestSampleCount = 1099511627776.0;
 /// kChunk samples, never per sample.
 struct RunControl {
   static constexpr long long kChunk = 4096;
+  std::atomic<long long> total{0};  ///< the samples the run will do, set by the run as it starts
   std::atomic<long long> done{0};   ///< samples completed so far, every run of a batch added up
   std::atomic<bool> cancel{false};  ///< set by another thread: the run stops at its next chunk
+
+  /// For a run's loop after its sample k (from 0): adds a completed chunk to `done`; false when
+  /// the run is to stop.
+  bool completed(long long k) noexcept {
+    if ((k + 1) % kChunk != 0) return true;
+    done += kChunk;
+    return !cancel;
+  }
+  /// For a run of n samples that reached its end: adds the last, partial chunk.
+  void finish(long long n) noexcept { done += n % kChunk; }
 };
 
 /// Default comparison tolerance per scalar type (manif's convention).

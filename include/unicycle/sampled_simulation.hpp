@@ -115,12 +115,9 @@ class SampledSimulation {
       const Command<Scalar> applied = controller.appliedCommand();
       observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading, t)});
       pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h, t);
-      if (control && (k + 1) % RunControl::kChunk == 0) {
-        control->done += RunControl::kChunk;
-        if (control->cancel) return false;
-      }
+      if (control && !control->completed(k)) return false;
     }
-    if (control) control->done += n % RunControl::kChunk;
+    if (control) control->finish(n);
     return true;
   }
 
@@ -129,6 +126,7 @@ class SampledSimulation {
   template <class Ref>
   bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     log.resize(samples());
+    if (control) control->total = samples();
     return runWith(
         reference,
         [&](const Sample& s) {

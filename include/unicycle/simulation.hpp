@@ -217,6 +217,7 @@ class ClosedLoopSimulation {
   bool run(const Ref& reference, Log& log, RunControl* control = nullptr) const {
     const std::vector<Scalar> grid = timeGrid(reference);
     log.resize(static_cast<Eigen::Index>(grid.size()));
+    if (control) control->total = static_cast<long long>(grid.size());
     State s = initialState();
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const bool last = k + 1 == grid.size();
@@ -224,12 +225,9 @@ class ClosedLoopSimulation {
       const Evaluation e = evaluate(grid[k], s, reference, last ? Side::kLeft : Side::kRight);
       record(log, static_cast<Eigen::Index>(k), grid[k], s, e);
       if (!last) s = step(grid[k], grid[k + 1] - grid[k], s, reference, e);
-      if (control && (k + 1) % RunControl::kChunk == 0) {
-        control->done += RunControl::kChunk;
-        if (control->cancel) return false;
-      }
+      if (control && !control->completed(static_cast<long long>(k))) return false;
     }
-    if (control) control->done += static_cast<long long>(grid.size() % RunControl::kChunk);
+    if (control) control->finish(static_cast<long long>(grid.size()));
     return true;
   }
   template <class Ref>

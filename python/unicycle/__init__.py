@@ -46,14 +46,20 @@ from ._core import (
     Unicycle,
     __version__,
     batch_simulate,
+)
+
+# every reference builder from its one home
+from .references import (
+    back_and_forth,
     circle,
+    figure_eight,
     from_samples,
     line,
     parabola,
     rest_to_rest,
     square,
+    stop_and_go,
 )
-from .references import back_and_forth, figure_eight, stop_and_go
 from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
 

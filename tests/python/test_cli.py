@@ -2,17 +2,14 @@
 
 import json
 import re
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 import unicycle as uc
+from command_line import run_cli
 from unicycle.cli import main
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "unicycle", *args], capture_output=True, text=True)
+run = run_cli
 
 
 def test_reproduce_square_writes_figures_and_summary(tmp_path):

@@ -9,11 +9,10 @@ import sys
 import numpy as np
 import pytest
 import unicycle as uc
+from command_line import run_cli
 from unicycle import study as cmp
 
-
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "unicycle", *args], capture_output=True, text=True)
+run = run_cli
 
 
 def metrics_from_trace(r: uc.SimulationResult, settle_after: float, band: float):

@@ -13,6 +13,7 @@ import time
 import numpy as np
 import pytest
 import unicycle as uc
+from command_line import run_cli
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -310,8 +311,7 @@ def test_huge_arrays_and_wrong_dtypes_are_named():
 
 # --- The command line: one line naming the key or the option, exit status 2 -----------------
 
-def cli(*args):
-    return subprocess.run([sys.executable, "-m", "unicycle", *args], capture_output=True, text=True, timeout=120)
+cli = run_cli
 
 
 def assert_one_line_error(result, *words):
