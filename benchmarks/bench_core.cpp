@@ -3,6 +3,8 @@
 // the abstraction; run with --benchmark_repetitions to see the spread.
 //
 //   build/bench/benchmarks/unicycle_benchmarks --benchmark_min_time=0.2
+#include "closed_loop.hpp"
+
 #include <unicycle/unicycle.hpp>
 
 #include <benchmark/benchmark.h>
@@ -125,6 +127,96 @@ inline void rk4(const Loop& L, double t, double h, double* z) {
   for (int i = 0; i < 7; ++i) w[i] = z[i] + h * k3[i];
   rhs(L, t + h, w, k4);
   for (int i = 0; i < 7; ++i) z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+// ---- a robot's closed loop: the Controller's period, then the plant held over it -------------
+// The same work as closed_loop.hpp's library loop, written out: the time and input checks, the
+// circle's state at t, the estimator update with the command held over the last period, the stop
+// test, the law with its range checks, the magnitude limits, and the plant's exact step with the
+// paper's slip (arc by its series, heading by the group's increment).
+struct Robot {
+  double x, y, c, s;
+};
+inline bool inRange(double q) { return std::abs(q) <= 1e9; }
+inline void arc(double r, double h, double& along, double& across) {
+  const double p = r * h;
+  if (std::abs(p) < 0.01) {
+    const double p2 = p * p;
+    along = h * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120)));
+    across = h * p * (0.5 + p2 * (-1.0 / 24 + p2 * (1.0 / 720)));
+  } else if (std::abs(p) < 0.1) {
+    const double p2 = p * p;
+    along = h * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880)))));
+    across = h * p * (0.5 + p2 * (-1.0 / 24 + p2 * (1.0 / 720 + p2 * (-1.0 / 40320 + p2 * (1.0 / 3628800)))));
+  } else {
+    along = std::sin(p) / r;
+    across = (1.0 - std::cos(p)) / r;
+  }
+}
+inline void turn(double& c, double& s, double w) {
+  double cw, sw;
+  if (std::abs(w) < 0.01) {
+    const double w2 = w * w;
+    cw = 1.0 + w2 * (-0.5 + w2 * (1.0 / 24 + w2 * (-1.0 / 720)));
+    sw = w * (1.0 + w2 * (-1.0 / 6 + w2 * (1.0 / 120 + w2 * (-1.0 / 5040))));
+  } else {
+    cw = std::cos(w);
+    sw = std::sin(w);
+  }
+  compose(c, s, cw, sw);
+}
+struct Loop2 {
+  Gains g;
+  Estimator e;
+  double vmax, rmax, h, slip;
+  double v = 0, r = 0, last_t = -1e300, held_c = 1, held_s = 0;
+  bool stopped = false;
+};
+// One period; false on a fault (not reached here: the inputs stay in range).
+inline bool period(Loop2& L, double t, Robot& robot) {
+  if (!std::isfinite(t) || !(t > L.last_t)) return false;
+  // the circle X_d = (cos ωt, sin ωt), ω = 0.15
+  const double a = 0.15 * t, ca = std::cos(a), sa = std::sin(a);
+  const double xd = ca, yd = sa, vxd = -0.15 * sa, vyd = 0.15 * ca, axd = -0.0225 * ca, ayd = -0.0225 * sa;
+  double finite = 0;
+  for (double q : {robot.x, robot.y, robot.c, robot.s, xd, yd, vxd, vyd, axd, ayd}) finite += q * 0.0;
+  const double n2 = robot.c * robot.c + robot.s * robot.s;
+  if (finite != 0.0 || n2 < 0.998001 || n2 > 1.002001) return false;
+  for (double q : {robot.x, robot.y, xd, yd, vxd, vyd, axd, ayd})
+    if (!inRange(q)) return false;
+  // the estimator, with the command held over the period that ended
+  const double saved[4] = {L.e.xi[0], L.e.xi[1], L.e.xi[2], L.e.xi[3]};
+  estimatorUpdate(L.e, robot.x, robot.y, robot.c, robot.s, L.v, L.r);
+  for (double q : L.e.xi)
+    if (!inRange(q)) return false;
+  const double ex = robot.x - xd, ey = robot.y - yd;
+  const bool stopped = vxd * vxd + vyd * vyd < 1e-4 && ex * ex + ey * ey <= (L.stopped ? 1e-2 : 2.5e-3);
+  double v, r;
+  Diagnostics diag;
+  tracker(L.g, robot.x, robot.y, robot.c, robot.s, xd, yd, vxd, vyd, axd, ayd, L.e.xi[0], L.e.xi[1], L.e.xi[2],
+          L.e.xi[3], v, r, diag);
+  if (!inRange(v) || !inRange(r) || !inRange(diag.rd) || !inRange(diag.tr) || !inRange(diag.er)) {
+    for (int i = 0; i < 4; ++i) L.e.xi[i] = saved[i];
+    return false;
+  }
+  limit(L.vmax, L.rmax, v, r);
+  L.stopped = stopped;
+  L.held_c = diag.cd;
+  L.held_s = diag.sd;
+  L.v = v;
+  L.r = r;
+  L.last_t = t;
+  return true;
+}
+inline void plantStep(const Loop2& L, Robot& robot) {
+  double along, across;
+  arc(L.r, L.h, along, across);
+  const double fx = robot.c * along - robot.s * across, fy = robot.s * along + robot.c * across;
+  const double lx = -robot.c * across - robot.s * along, ly = -robot.s * across + robot.c * along;
+  const double a = std::abs(L.v) * L.slip;
+  robot.x += L.v * fx + a * lx;
+  robot.y += L.v * fy + a * ly;
+  turn(robot.c, robot.s, L.r * L.h);
 }
 
 }  // namespace flat
@@ -375,5 +467,37 @@ static void ClosedLoopRk4Step_Flat(benchmark::State& state) {
 }
 BENCHMARK(ClosedLoopRk4Step_Library);
 BENCHMARK(ClosedLoopRk4Step_Flat);
+
+// A robot's closed loop (closed_loop.hpp): the controller on a moving reference and heading, then
+// the plant. _Library goes through the compiled library (extern templates), _HeaderOnly (in
+// bench_header_only.cpp) instantiates the headers itself; Step returns the full ControlOutput,
+// Command the lean StepResult.
+static void ClosedLoopStep_Library(benchmark::State& state) { closed_loop::runStep(state); }
+static void ClosedLoopCommand_Library(benchmark::State& state) { closed_loop::runCommand(state); }
+static void ClosedLoop_Flat(benchmark::State& state) {
+  const SampledIIEstimatord lib(EstimatorGainsd::paper(), closed_loop::kPeriod);
+  flat::Loop2 loop{{0.7, 0.0, 0.7, 2.5}, {}, 0.5, 2.0, closed_loop::kPeriod, 0.1};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) loop.e.phi[4 * i + j] = lib.transition()(i, j);
+    for (int j = 0; j < 2; ++j) loop.e.gain[2 * i + j] = lib.inputGain()(i, j);
+  }
+  const auto start = closed_loop::start();
+  flat::Robot robot{start.position.x(), start.position.y(), start.heading.cos(), start.heading.sin()};
+  loop.e.h = closed_loop::kPeriod;
+  loop.e.px = robot.x;
+  loop.e.py = robot.y;
+  loop.e.pc = robot.c;
+  loop.e.ps = robot.s;
+  double t = 0;
+  for (auto _ : state) {
+    t += closed_loop::kPeriod;
+    if (!flat::period(loop, t, robot)) loop.v = loop.r = 0;
+    flat::plantStep(loop, robot);
+    benchmark::DoNotOptimize(robot);
+  }
+}
+BENCHMARK(ClosedLoopStep_Library);
+BENCHMARK(ClosedLoopCommand_Library);
+BENCHMARK(ClosedLoop_Flat);
 
 BENCHMARK_MAIN();

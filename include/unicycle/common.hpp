@@ -12,6 +12,15 @@
 #include <string>
 #include <type_traits>
 
+/// On the functions of one control period (the Controller's step and what it calls): inlined
+/// into the caller even when the caller links the compiled library, where the explicit
+/// instantiations would otherwise leave every one of them a call.
+#if defined(__GNUC__) || defined(__clang__)
+#define UNICYCLE_HOT_INLINE __attribute__((always_inline)) inline
+#else
+#define UNICYCLE_HOT_INLINE inline
+#endif
+
 namespace unicycle {
 
 template <class Scalar>
@@ -156,18 +165,25 @@ bool allFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
   return (m.array() * typename Derived::Scalar(0)).sum() == typename Derived::Scalar(0);
 }
 
+/// A tag for the per-step calls of a caller that has checked their inputs itself (the
+/// Controller, for its estimator, tracker and limiter): the same result without the tests
+/// repeated. What "checked" means is stated at each such overload.
+struct CheckedInputs {};
+
 /// The same for a list of scalars and fixed-size vectors.
 template <class Scalar>
-bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
-  Scalar sum = 0;
-  for (Scalar v : values) sum += v * Scalar(0);
-  return sum == Scalar(0);
+UNICYCLE_HOT_INLINE bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
+  // v − v is 0 for a finite v and NaN otherwise; the tests are independent of each other (no
+  // chain of additions through every value), so they overlap with the rest of the step.
+  bool ok = true;
+  for (Scalar v : values) ok &= (v - v) == Scalar(0);
+  return ok;
 }
 
 /// True when every value's magnitude is at most kLargestMagnitude (false for NaN and ±∞), with
 /// no branch per entry.
 template <class Scalar>
-bool allInRange(std::initializer_list<Scalar> values) noexcept {
+UNICYCLE_HOT_INLINE bool allInRange(std::initializer_list<Scalar> values) noexcept {
   bool ok = true;
   for (Scalar v : values) ok &= std::abs(v) <= static_cast<Scalar>(kLargestMagnitude);
   return ok;

@@ -116,6 +116,15 @@ struct ControlOutput {
   Status status = Status::kOk;
 };
 
+/// The lean result of one period (Controller::command): what a real-time loop acts on. The
+/// full ControlOutput, with every intermediate of the law, comes from Controller::step.
+template <class Scalar>
+struct StepResult {
+  Command<Scalar> command;  ///< to the actuators: limited, zero on a fault
+  Status status = Status::kOk;
+  bool saturated = false;
+};
+
 template <class Scalar_>
 class Controller {
  public:
@@ -123,6 +132,7 @@ class Controller {
   using Vector = Vector2<Scalar>;
   using Config = ControllerConfig<Scalar>;
   using Output = ControlOutput<Scalar>;
+  using Result = StepResult<Scalar>;
 
   explicit Controller(const Config& config)
       : config_((config.validate(), config)),
@@ -211,31 +221,92 @@ class Controller {
   /// command) kOutOfRange; each gives a zero command and leaves the estimator, the stop state and
   /// the held heading exactly as they were (the step is committed only once everything in it is
   /// in range).
-  Output step(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference) noexcept {
+  UNICYCLE_HOT_INLINE Output step(const Vector& position, const SO2<Scalar>& heading,
+                                  const ReferenceState<Scalar>& reference) noexcept {
     Output out;
-    if (!detail::allFiniteScalars<Scalar>(
-            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
-             reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y()})) {
-      return fault(Status::kNonFiniteInput);
+    Result result;
+    advance(position, heading, reference, &out, result);
+    return out;
+  }
+
+  /// step() with the lean result: the command, its status and whether a limit acted, without
+  /// the law's intermediates (the same state change, bit for bit the same command).
+  UNICYCLE_HOT_INLINE Result command(const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference) noexcept {
+    Result result;
+    result.status = advance(position, heading, reference, nullptr, result);
+    return result;
+  }
+
+  /// One period on a reference held by the caller, evaluated at t (right-sided at a corner).
+  /// t must be later than the last accepted step's; otherwise the status is kTimeNotIncreasing
+  /// (zero command, nothing changed): a repeated or backward time would integrate a period that
+  /// did not happen.
+  template <class Ref>
+  UNICYCLE_HOT_INLINE Output step(Time t, const Vector& position, const SO2<Scalar>& heading,
+                                  const Ref& reference) noexcept {
+    Output out;
+    advanceAt(t, position, heading, reference, &out);
+    return out;
+  }
+
+  /// step(t, ...) with the lean result.
+  template <class Ref>
+  UNICYCLE_HOT_INLINE Result command(Time t, const Vector& position, const SO2<Scalar>& heading,
+                                     const Ref& reference) noexcept {
+    return advanceAt(t, position, heading, reference, nullptr);
+  }
+
+  /// The time of the last accepted step(t, ...); NaN before the first one since a reset.
+  Time lastTime() const noexcept { return last_time_; }
+
+ private:
+  template <class Ref>
+  UNICYCLE_HOT_INLINE Result advanceAt(Time t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference,
+                                       Output* diagnostics) noexcept {
+    // One result, filled field by field on every path: merging whole results returned from
+    // several paths made the compiler assemble them in memory.
+    Result result;
+    if (!std::isfinite(t)) {
+      result.status = fault(Status::kNonFiniteInput, diagnostics);
+    } else if (t <= last_time_) {
+      result.status = fault(Status::kTimeNotIncreasing, diagnostics);
+    } else {
+      result.status = advance(position, heading, reference.evaluate(t, Side::kRight), diagnostics, result);
+      if (!isFault(result.status)) last_time_ = t;
     }
-    if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading);
+    return result;
+  }
+
+  /// One period (steps 1 to 4 of the file's comment); its status is returned, the command and
+  /// saturation written to `result` when it is accepted (left zero otherwise). `diagnostics`,
+  /// when not null, receives the full ControlOutput; the lean call passes null and the law's
+  /// intermediates stay local.
+  UNICYCLE_HOT_INLINE Status advance(const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                     Result& result) noexcept {
+    // In range and a rotation implies finite (both tests are false for NaN and ±∞): the hot path
+    // tests once, and only a rejected input is looked at again for the status that names it.
     if (!detail::allInRange<Scalar>({position.x(), position.y(), reference.position.x(), reference.position.y(),
                                      reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(),
-                                     reference.acceleration.y()})) {
-      return fault(Status::kOutOfRange);
+                                     reference.acceleration.y()}) ||
+        !headingIsRotation(heading)) {
+      if (!detail::allFiniteScalars<Scalar>(
+              {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
+               reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y()}))
+        return fault(Status::kNonFiniteInput, diagnostics);
+      if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading, diagnostics);
+      return fault(Status::kOutOfRange, diagnostics);
     }
 
-    // 2. The estimator sees the command in effect over the period that just ended. Its state
-    // before the step is kept to be put back if anything later in the step is out of range.
-    const typename SampledIIEstimator<Scalar>::Snapshot before = estimator_.snapshot();
-    if (anchored_) {
-      if (estimator_.update(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate) != Status::kOk)
-        return fault(Status::kOutOfRange);  // the estimator changed nothing
-    } else {
-      estimator_.rebase(position, heading);
-    }
-    out.disturbance_estimate = estimator_.disturbance();
-    out.disturbance_rate_estimate = estimator_.disturbanceRate();
+    // 2. The estimator sees the command in effect over the period that just ended. Its new
+    // estimate is taken only once everything later in the step is in range (after a fault the
+    // estimate stays and the pose re-anchors it).
+    typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
+    if (anchored_ &&
+        estimator_.propose(position, pipeline_[head_].speed, pipeline_[head_].yaw_rate, estimate) != Status::kOk)
+      return fault(Status::kOutOfRange, diagnostics);  // the estimator changed nothing
+    const Vector disturbance = estimate.template head<2>(), disturbance_rate = estimate.template tail<2>();
 
     // 3. The law; at a stop, the last desired heading held.
     const Scalar tolerance = (stopped_ ? 2 : 1) * config_.stop_tolerance;
@@ -244,30 +315,26 @@ class Controller {
     const SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
     SO2<Scalar> next_held = held;
     Scalar next_xi = xi_;
+    TrackerOutput<Scalar> law;
     if (config_.law == Law::kGeometric) {
-      out.tracker =
-          tracker_.compute(position, heading, reference, out.disturbance_estimate, out.disturbance_rate_estimate, held,
-                           stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
-      if (out.tracker.status == Status::kOk) next_held = out.tracker.desired_heading;
-      out.status = out.tracker.status;
-      out.requested = {out.tracker.speed, out.tracker.yaw_rate};
+      law = tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate, held,
+                             stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
+      if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
       const BaselineOutput<Scalar> b = baseline(position, heading, reference, next_xi);
-      out.tracker.speed = b.speed;
-      out.tracker.yaw_rate = b.yaw_rate;
-      out.tracker.desired_heading = heading;
-      out.tracker.status = b.status;
-      out.status = b.status;  // the baselines run as published, without the stop behaviour
-      out.requested = {b.speed, b.yaw_rate};
+      law.speed = b.speed;
+      law.yaw_rate = b.yaw_rate;
+      law.desired_heading = heading;
+      law.status = b.status;  // the baselines run as published, without the stop behaviour
     }
+    const Command<Scalar> requested{law.speed, law.yaw_rate};
 
     // 4. Limits, the rates against the last command sent.
-    const LimitedCommand<Scalar> limited = limiter_.apply(out.requested, lastSent(), config_.period);
-    if (isFault(out.status) || limited.status != Status::kOk) {
-      estimator_.restoreUnchecked(before);
-      return fault(Status::kOutOfRange);
-    }
+    const LimitedCommand<Scalar> limited =
+        limiter_.apply(detail::CheckedInputs{}, requested, lastSent(), config_.period);
+    if (isFault(law.status) || limited.status != Status::kOk) return fault(Status::kOutOfRange, diagnostics);
     // Everything is in range: the step is committed.
+    estimator_.accept(estimate, position, heading);
     anchored_ = true;
     stopped_ = stopped;
     held_ = next_held;
@@ -275,29 +342,21 @@ class Controller {
       xi_ = next_xi;
       xi_started_ = true;
     }
-    out.command = limited.command;
-    out.saturated = limited.saturated;
-    push(out.command);
-    return out;
+    push(limited.command);
+    if (diagnostics) {
+      diagnostics->command = limited.command;
+      diagnostics->requested = requested;
+      diagnostics->saturated = limited.saturated;
+      diagnostics->tracker = law;
+      diagnostics->disturbance_estimate = disturbance;
+      diagnostics->disturbance_rate_estimate = disturbance_rate;
+      diagnostics->status = law.status;
+    }
+    result.command = limited.command;
+    result.saturated = limited.saturated;
+    return law.status;
   }
 
-  /// One period on a reference held by the caller, evaluated at t (right-sided at a corner).
-  /// t must be later than the last accepted step's; otherwise the status is kTimeNotIncreasing
-  /// (zero command, nothing changed): a repeated or backward time would integrate a period that
-  /// did not happen.
-  template <class Ref>
-  Output step(Time t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference) noexcept {
-    if (!std::isfinite(t)) return fault(Status::kNonFiniteInput);
-    if (t <= last_time_) return fault(Status::kTimeNotIncreasing);
-    Output out = step(position, heading, reference.evaluate(t, Side::kRight));
-    if (!isFault(out.status)) last_time_ = t;
-    return out;
-  }
-
-  /// The time of the last accepted step(t, ...); NaN before the first one since a reset.
-  Time lastTime() const noexcept { return last_time_; }
-
- private:
   /// The baseline law's command; the dynamic linearisation's compensator ξ is the speed it
   /// commands, advanced over the period by its ξ̇ (ξ starts at the reference's speed).
   BaselineOutput<Scalar> baseline(const Vector& position, const SO2<Scalar>& heading,
@@ -325,16 +384,18 @@ class Controller {
 
   /// A rejected measurement: zero command, the estimator untouched; the next accepted
   /// measurement re-anchors it, since the robot's motion since the last one is not known.
-  Output fault(Status status) noexcept {
-    Output out;
-    out.status = status;
-    out.tracker.status = status;
-    out.tracker.desired_heading = held_;
-    out.disturbance_estimate = estimator_.disturbance();
-    out.disturbance_rate_estimate = estimator_.disturbanceRate();
+  Status fault(Status status, Output* diagnostics) noexcept {
+    if (diagnostics) {
+      *diagnostics = Output{};
+      diagnostics->status = status;
+      diagnostics->tracker.status = status;
+      diagnostics->tracker.desired_heading = held_;
+      diagnostics->disturbance_estimate = estimator_.disturbance();
+      diagnostics->disturbance_rate_estimate = estimator_.disturbanceRate();
+    }
     anchored_ = false;
     push(Command<Scalar>{});
-    return out;
+    return status;
   }
 
   /// |‖(c, s)‖ − 1| ≤ tol, tested on the squared norm (no square root): ‖·‖² ∈ [(1−tol)², (1+tol)²].
@@ -375,6 +436,8 @@ using ControllerConfigd = ControllerConfig<double>;
 using ControllerConfigf = ControllerConfig<float>;
 using ControlOutputd = ControlOutput<double>;
 using ControlOutputf = ControlOutput<float>;
+using StepResultd = StepResult<double>;
+using StepResultf = StepResult<float>;
 using Controllerd = Controller<double>;
 using Controllerf = Controller<float>;
 

@@ -47,7 +47,7 @@ class ControllerBank {
             Status* statuses) noexcept {
     const ReferenceState<Scalar> state = reference.evaluate(t, Side::kRight);  // once for all robots
     for (std::size_t i = 0; i < controllers_.size(); ++i) {
-      const ControlOutput<Scalar> out = controllers_[i].step(t, positions[i], SO2<Scalar>(headings[i]), Fixed{state});
+      const StepResult<Scalar> out = controllers_[i].command(t, positions[i], SO2<Scalar>(headings[i]), Fixed{state});
       commands[i] = out.command;
       statuses[i] = out.status;
     }
@@ -58,7 +58,7 @@ class ControllerBank {
   void stepEach(Time t, const Vector* positions, const Scalar* headings, const Ref* references,
                 Command<Scalar>* commands, Status* statuses) noexcept {
     for (std::size_t i = 0; i < controllers_.size(); ++i) {
-      const ControlOutput<Scalar> out = controllers_[i].step(t, positions[i], SO2<Scalar>(headings[i]), references[i]);
+      const StepResult<Scalar> out = controllers_[i].command(t, positions[i], SO2<Scalar>(headings[i]), references[i]);
       commands[i] = out.command;
       statuses[i] = out.status;
     }

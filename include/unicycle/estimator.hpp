@@ -188,6 +188,8 @@ class SampledIIEstimator {
   Scalar period() const noexcept { return period_; }
   /// Φ = exp(A_Z h): the error transition over one period for constant δ.
   const Matrix4<Scalar>& transition() const noexcept { return transition_; }
+  /// G = Ψ L / h: the update is ξ ← Φ ξ + G (X_k − X_{k−1} − v ∫ R e1), with Ψ = ∫₀ʰ exp(A_Z s) ds.
+  const Eigen::Matrix<Scalar, 4, 2>& inputGain() const noexcept { return input_gain_; }
 
   /// Eigenvalues of Φ, i.e. exp(λ_i h) for the continuous poles λ_i.
   std::array<std::complex<Scalar>, 4> discretePoles() const {
@@ -223,17 +225,42 @@ class SampledIIEstimator {
   /// that just ended. A non-finite input returns kNonFiniteInput and changes nothing; finite
   /// input whose new estimate would leave the library's range (kLargestMagnitude) returns
   /// kOutOfRange and changes nothing either.
-  Status update(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate) noexcept {
+  UNICYCLE_HOT_INLINE Status update(const Vector& position, const Rotation& heading, Scalar speed,
+                                    Scalar yaw_rate) noexcept {
     if (!detail::allFiniteScalars<Scalar>({position.x(), position.y(), heading.cos(), heading.sin(), speed, yaw_rate}))
       return Status::kNonFiniteInput;
+    return update(detail::CheckedInputs{}, position, heading, speed, yaw_rate);
+  }
+
+  /// update() for a caller that has checked the inputs finite.
+  UNICYCLE_HOT_INLINE Status update(detail::CheckedInputs, const Vector& position, const Rotation& heading,
+                                    Scalar speed, Scalar yaw_rate) noexcept {
+    State next;
+    const Status status = propose(position, speed, yaw_rate, next);
+    if (status == Status::kOk) accept(next, position, heading);
+    return status;
+  }
+
+  /// The estimate update() would reach from finite inputs, in `next`, without taking it: for a
+  /// caller that commits a step only once all of it is in range (the Controller). kOutOfRange
+  /// when it leaves the library's range.
+  UNICYCLE_HOT_INLINE Status propose(const Vector& position, Scalar speed, Scalar yaw_rate,
+                                     State& next) const noexcept {
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄
-    const State next = transition_ * estimate_ + input_gain_ * residual;
-    if (!detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)})) return Status::kOutOfRange;
+    // ξ ← Φ ξ + G h w̄, written out by rows: products this small gain nothing from Eigen's
+    // kernels, and the loop inlines into the caller's step where Eigen's assignment would not.
+    for (int i = 0; i < 4; ++i)
+      next(i) = transition_(i, 0) * estimate_(0) + transition_(i, 1) * estimate_(1) + transition_(i, 2) * estimate_(2) +
+                transition_(i, 3) * estimate_(3) + input_gain_(i, 0) * residual.x() + input_gain_(i, 1) * residual.y();
+    return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;
+  }
+
+  /// Takes an estimate from propose() with the pose it was made from.
+  UNICYCLE_HOT_INLINE void accept(const State& next, const Vector& position, const Rotation& heading) noexcept {
     estimate_ = next;
     position_ = position;
     heading_ = heading;
-    return Status::kOk;
   }
 
   /// Everything the estimator remembers between periods, to checkpoint and restore it.

@@ -81,7 +81,10 @@ class CommandLimiter {
  public:
   using Scalar = Scalar_;
 
-  explicit CommandLimiter(const CommandLimits<Scalar>& limits = {}) : limits_(limits) { limits_.validate(); }
+  explicit CommandLimiter(const CommandLimits<Scalar>& limits = {})
+      : limits_((limits.validate(), limits)),
+        wheel_limits_(limits.hasWheelLimits()),
+        rate_limits_(limits.hasRateLimits()) {}
   const CommandLimits<Scalar>& limits() const noexcept { return limits_; }
 
   /// Wheel speeds (ω_left, ω_right) = ((v − r b/2)/ρ, (v + r b/2)/ρ).
@@ -92,12 +95,12 @@ class CommandLimiter {
   }
 
   /// Largest s ≤ 1 such that s (v, r) meets the magnitude limits.
-  Scalar magnitudeScale(const Command<Scalar>& c) const noexcept {
+  UNICYCLE_HOT_INLINE Scalar magnitudeScale(const Command<Scalar>& c) const noexcept {
     Scalar s = 1;
     const Scalar v = std::abs(c.speed), r = std::abs(c.yaw_rate);
     if (v > limits_.max_speed) s = std::min(s, limits_.max_speed / v);
     if (r > limits_.max_yaw_rate) s = std::min(s, limits_.max_yaw_rate / r);
-    if (limits_.hasWheelLimits()) {
+    if (wheel_limits_) {
       const Scalar w = wheelSpeeds(c).cwiseAbs().maxCoeff();
       if (w > limits_.max_wheel_speed) s = std::min(s, limits_.max_wheel_speed / w);
     }
@@ -110,7 +113,7 @@ class CommandLimiter {
   }
 
   /// Magnitude limits only.
-  LimitedCommand<Scalar> apply(const Command<Scalar>& requested) const noexcept {
+  UNICYCLE_HOT_INLINE LimitedCommand<Scalar> apply(const Command<Scalar>& requested) const noexcept {
     LimitedCommand<Scalar> out;
     if (!detail::allInRange<Scalar>({requested.speed, requested.yaw_rate})) return rejected();
     out.scale = magnitudeScale(requested);
@@ -120,13 +123,23 @@ class CommandLimiter {
   }
 
   /// Magnitude and rate limits, the previous applied command being `previous`, `period` ago.
-  LimitedCommand<Scalar> apply(const Command<Scalar>& requested, const Command<Scalar>& previous,
-                               Scalar period) const noexcept {
-    if (!detail::allInRange<Scalar>({previous.speed, previous.yaw_rate}) || !(period >= Scalar(0)) ||
-        !(period <= Scalar(kLargestMagnitude)))
+  UNICYCLE_HOT_INLINE LimitedCommand<Scalar> apply(const Command<Scalar>& requested, const Command<Scalar>& previous,
+                                                   Scalar period) const noexcept {
+    if (!detail::allInRange<Scalar>({previous.speed, previous.yaw_rate, requested.speed, requested.yaw_rate}) ||
+        !(period >= Scalar(0)) || !(period <= Scalar(kLargestMagnitude)))
       return rejected();
-    LimitedCommand<Scalar> out = apply(requested);
-    if (out.status != Status::kOk || !limits_.hasRateLimits()) return out;
+    return apply(detail::CheckedInputs{}, requested, previous, period);
+  }
+
+  /// apply() for a caller whose commands are in range and period valid already (the Controller:
+  /// the request has passed the tracker's range check, the previous command was limited).
+  UNICYCLE_HOT_INLINE LimitedCommand<Scalar> apply(detail::CheckedInputs, const Command<Scalar>& requested,
+                                                   const Command<Scalar>& previous, Scalar period) const noexcept {
+    LimitedCommand<Scalar> out;
+    out.scale = magnitudeScale(requested);
+    out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
+    out.saturated = out.scale < Scalar(1);
+    if (!rate_limits_) return out;
     const Scalar dv = limits_.max_acceleration * period, dr = limits_.max_yaw_acceleration * period;
     // The factors s ∈ [0, scale] with |s v − v_prev| ≤ dv and |s r − r_prev| ≤ dr.
     Scalar lo = 0, hi = out.scale;
@@ -211,6 +224,7 @@ class CommandLimiter {
   }
 
   CommandLimits<Scalar> limits_;
+  bool wheel_limits_, rate_limits_;  // which limits are set, found once
 };
 
 using Commandd = Command<double>;

@@ -19,7 +19,8 @@ struct ArcIntegral {
 };
 
 template <class Scalar>
-ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate, Scalar duration) noexcept {
+UNICYCLE_HOT_INLINE ArcIntegral<Scalar> arcIntegral(const SO2<Scalar>& heading, Scalar yaw_rate,
+                                                    Scalar duration) noexcept {
   const Scalar phi = yaw_rate * duration;
   Scalar along, across;  // ∫ cos(r s) ds, ∫ sin(r s) ds over [0, h]
   if (std::abs(phi) < Scalar(0.01)) {
@@ -176,7 +177,8 @@ class Unicycle {
   }
 
   /// The exact step for a command (v, r) held over h: the arc plus the integrated disturbance.
-  State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Time time = 0) const noexcept {
+  UNICYCLE_HOT_INLINE State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h,
+                                      Time time = 0) const noexcept {
     const ArcIntegral<Scalar> arc = arcIntegral(state.heading, yaw_rate, h);
     State next;
     next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h, time);

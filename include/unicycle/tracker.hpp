@@ -131,12 +131,30 @@ class GeometricTracker {
                    HeadingHold::kWhenDegenerate);
   }
 
-  Output compute(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
-                 const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate,
-                 const SO2<Scalar>& held_heading, HeadingHold hold) const noexcept {
-    Output out = law(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold);
-    // Finite inputs can still overflow (a position of 1e160 squares to ∞): every intermediate
-    // that reaches the command is checked, and an out-of-range one gives a zero command.
+  UNICYCLE_HOT_INLINE Output compute(const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
+                                     const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
+                                     HeadingHold hold) const noexcept {
+    return inRange(
+        law<true>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
+        held_heading);
+  }
+
+  /// compute() for a caller that has checked every input finite itself (the Controller): the
+  /// same output without the input test.
+  UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
+                                     const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
+                                     HeadingHold hold) const noexcept {
+    return inRange(
+        law<false>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
+        held_heading);
+  }
+
+ private:
+  /// Finite inputs can still overflow (a position of 1e160 squares to ∞): every intermediate
+  /// that reaches the command is checked, and an out-of-range one gives a zero command.
+  UNICYCLE_HOT_INLINE static Output inRange(const Output& out, const SO2<Scalar>& held_heading) noexcept {
     if (out.status != Status::kNonFiniteInput &&
         !detail::allInRange<Scalar>({out.speed, out.yaw_rate, out.u.x(), out.u.y(), out.u_dot.x(), out.u_dot.y(),
                                      out.desired_yaw_rate, out.attitude_error, out.trace})) {
@@ -148,6 +166,7 @@ class GeometricTracker {
     return out;
   }
 
+ public:
   /// Deprecated: the bool `hold` is HeadingHold::kAlways when true.
   [[deprecated("pass HeadingHold::kAlways or HeadingHold::kWhenDegenerate")]] Output compute(
       const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
@@ -170,16 +189,18 @@ class GeometricTracker {
   }
 
  private:
-  Output law(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
-             const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate,
-             const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
+  template <bool kCheckInputs>
+  UNICYCLE_HOT_INLINE Output law(const Vector& position, const SO2<Scalar>& heading,
+                                 const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
+                                 const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
+                                 HeadingHold hold_mode) const noexcept {
     const bool hold = hold_mode == HeadingHold::kAlways;
     Output out;
-    if (!detail::allFiniteScalars<Scalar>(
-            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
-             reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y(),
-             disturbance_estimate.x(), disturbance_estimate.y(), disturbance_rate_estimate.x(),
-             disturbance_rate_estimate.y()})) {
+    if (kCheckInputs && !detail::allFiniteScalars<Scalar>(
+                            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(),
+                             reference.position.y(), reference.velocity.x(), reference.velocity.y(),
+                             reference.acceleration.x(), reference.acceleration.y(), disturbance_estimate.x(),
+                             disturbance_estimate.y(), disturbance_rate_estimate.x(), disturbance_rate_estimate.y()})) {
       out.desired_heading = heading;
       out.status = Status::kNonFiniteInput;
       return out;

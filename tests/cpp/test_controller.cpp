@@ -499,5 +499,64 @@ TEST(BadInput, RandomStatesGiveFiniteLimitedCommands) {
   }
 }
 
+// The lean call is the same period as step(): the same command, status and saturation bit for
+// bit, and the same state afterwards, through every law, stops, rate limits, a delay line and
+// faults (a non-finite position, a heading that is not a rotation, an out-of-range reference,
+// a repeated time).
+TEST(LeanCommand, IsStepBitForBitWithTheSameStateAfter) {
+  Random rng(44);
+  const Law laws[] = {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint,
+                      Law::kDynamicFeedbackLinearization};
+  const Circled circle({0.0, 0.0}, 1.0, 0.3);
+  int faults = 0, saturated = 0, stopped = 0;
+  for (int i = 0; i < randomCases(60); ++i) {
+    ControllerConfigd c;
+    c.law = laws[i % 5];
+    c.limits = robotLimits();
+    c.input_delay = i % 3;
+    c.mode = i % 2 ? HeadingMode::kForwardOnly : HeadingMode::kBidirectional;
+    Controllerd full(c), lean(c);
+    const Eigen::Vector2d x0 = rng.vector(-1.5, 1.5);
+    const SO2d h0(rng.uniform(-M_PI, M_PI));
+    full.reset(x0, h0);
+    lean.reset(x0, h0);
+    double t = 0;
+    for (int k = 0; k < 80; ++k) {
+      t += k % 17 == 5 ? 0.0 : 0.01;  // a repeated time now and then
+      Eigen::Vector2d x = rng.vector(-1.5, 1.5);
+      SO2d h(rng.uniform(-M_PI, M_PI));
+      if (k % 13 == 3) x.x() = std::numeric_limits<double>::quiet_NaN();
+      if (k % 19 == 7) h = SO2d::fromCosSinUnchecked(1.5, 0.0);
+      ReferenceState<double> ref = circle.evaluate(t);
+      if (k % 23 == 11) ref.position.y() = 1e12;
+      if (k % 9 == 0) {  // the reference at rest on the robot: a stop
+        ref.velocity.setZero();
+        ref.position = x.allFinite() ? x : Eigen::Vector2d::Zero();
+      }
+      const ControlOutputd a = k % 2 ? full.step(x, h, ref) : full.step(t, x, h, circle);
+      const StepResultd b = k % 2 ? lean.command(x, h, ref) : lean.command(t, x, h, circle);
+      ASSERT_EQ(std::memcmp(&a.command, &b.command, sizeof a.command), 0) << i << " at " << k;
+      ASSERT_EQ(a.status, b.status) << i << " at " << k;
+      ASSERT_EQ(a.saturated, b.saturated) << i << " at " << k;
+      const auto sa = full.snapshot(), sb = lean.snapshot();
+      ASSERT_EQ(std::memcmp(&sa.estimator, &sb.estimator, sizeof sa.estimator), 0) << i << " at " << k;
+      ASSERT_EQ(std::memcmp(&sa.pipeline, &sb.pipeline, sizeof sa.pipeline), 0);
+      ASSERT_EQ(std::memcmp(&sa.held, &sb.held, sizeof sa.held), 0);
+      ASSERT_EQ(sa.head, sb.head);
+      ASSERT_EQ(sa.stopped, sb.stopped);
+      ASSERT_EQ(sa.anchored, sb.anchored);
+      ASSERT_EQ(std::memcmp(&sa.xi, &sb.xi, sizeof sa.xi), 0);
+      ASSERT_EQ(std::memcmp(&sa.last_time, &sb.last_time, sizeof sa.last_time), 0);
+      faults += isFault(b.status);
+      saturated += b.saturated;
+      stopped += b.status == Status::kStopped;
+    }
+  }
+  // Every branch was taken.
+  EXPECT_GT(faults, 0);
+  EXPECT_GT(saturated, 0);
+  EXPECT_GT(stopped, 0);
+}
+
 }  // namespace
 }  // namespace unicycle::test

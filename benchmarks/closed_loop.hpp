@@ -1,0 +1,64 @@
+// A robot's control loop as the library runs it, for the closed-loop benchmark pair: each
+// period the pose measured from the plant, the controller on the reference at this period's
+// time, then the plant held over the period with the command (the paper's slip acting on it).
+// The heading and the reference move every step, as on a robot.
+//
+// Included by two translation units of the benchmark program: one linked against the compiled
+// library (extern templates: the README's way), one with the headers alone. The functions here
+// have internal linkage so that each unit keeps its own copy, inlined as that unit allows.
+#pragma once
+
+#include <unicycle/unicycle.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace closed_loop {
+namespace {
+
+constexpr double kPeriod = 0.01;
+
+inline unicycle::ControllerConfigd config() {
+  unicycle::ControllerConfigd c;
+  c.limits.max_speed = 0.5;
+  c.limits.max_yaw_rate = 2.0;
+  return c;
+}
+inline unicycle::Circled circle() { return unicycle::Circled({0.0, 0.0}, 1.0, 0.15); }
+inline unicycle::Pose<double> start() { return {{1.05, -0.05}, unicycle::SO2d(1.5)}; }
+
+/// The loop with Controller::step (the full ControlOutput, every intermediate of the law).
+inline void runStep(benchmark::State& state) {
+  using namespace unicycle;
+  Controllerd controller(config());
+  const Circled reference = circle();
+  const Unicycled plant(Disturbanced::paper());
+  Pose<double> pose = start();
+  controller.reset(pose.position, pose.heading);
+  Time t = 0;
+  for (auto _ : state) {
+    t += kPeriod;
+    const ControlOutputd out = controller.step(t, pose.position, pose.heading, reference);
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, kPeriod, t);
+    benchmark::DoNotOptimize(pose);
+  }
+}
+
+/// The loop with Controller::command (the lean result: command, status, saturation).
+inline void runCommand(benchmark::State& state) {
+  using namespace unicycle;
+  Controllerd controller(config());
+  const Circled reference = circle();
+  const Unicycled plant(Disturbanced::paper());
+  Pose<double> pose = start();
+  controller.reset(pose.position, pose.heading);
+  Time t = 0;
+  for (auto _ : state) {
+    t += kPeriod;
+    const StepResultd out = controller.command(t, pose.position, pose.heading, reference);
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, kPeriod, t);
+    benchmark::DoNotOptimize(pose);
+  }
+}
+
+}  // namespace
+}  // namespace closed_loop
