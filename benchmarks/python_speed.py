@@ -1,5 +1,5 @@
 """The paper's square (120 s) three ways, timed in one run, with the accuracy of each against a
-tight reference; and the cost of one controller step called from Python.
+tight reference (the cost of one controller step called from Python: python_calls.py).
 
     (a) the module, one call: RK4 at h = 0.01 s with steps cut at the corners, in C++;
     (b) a pure-NumPy loop of the same math and the same RK4 steps;
@@ -94,27 +94,11 @@ def main():
     t_scipy, final_scipy = best_of(lambda: scipy_run(chosen), 3)
     e_scipy = error(final_scipy, reference)
 
-    controller = uc.Controller(uc.ControllerConfig(), uc.square())
-    controller.reset([0.0, 0.0], 1.047)
-    n = 200_000
-    start = time.perf_counter()
-    for k in range(n):
-        controller.command(0.01 * k, 0.0015 * k, 0.0, 1.047)
-    t_step = (time.perf_counter() - start) / n
-    x = np.zeros(2)
-    start = time.perf_counter()
-    for k in range(n // 4):
-        controller.step(0.01 * k, x, 1.047)
-    t_step_full = (time.perf_counter() - start) / (n // 4)
-
     print("| the paper's square, 120 s | time [ms] | max position error vs reference [m] | module faster by |")
     print("|---|---:|---:|---:|")
     print(f"| (a) module, one call (RK4, h = 0.01 s) | {1e3 * t_module:.2f} | {e_module:.1e} | 1 |")
     print(f"| (b) pure NumPy loop, same RK4 | {1e3 * t_numpy:.0f} | {e_numpy:.1e} | {t_numpy / t_module:.0f}× |")
     print(f"| (c) SciPy solve_ivp DOP853, rtol = atol = {chosen:g} | {1e3 * t_scipy:.0f} | {e_scipy:.1e} | {t_scipy / t_module:.0f}× |")
-    print()
-    print(f"one controller step from Python: Controller.command(t, x, y, θ) {1e9 * t_step:.0f} ns, "
-          f"Controller.step(t, X, θ) returning a ControlOutput {1e9 * t_step_full:.0f} ns")
 
 
 if __name__ == "__main__":

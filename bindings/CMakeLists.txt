@@ -1,5 +1,5 @@
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 2.12 CONFIG REQUIRED)
+find_package(pybind11 3.0 CONFIG REQUIRED)
 
 pybind11_add_module(_core module.cpp
   bind_common.cpp bind_so2.cpp bind_estimator.cpp bind_tracker.cpp bind_plant.cpp bind_reference.cpp

@@ -1,7 +1,71 @@
 // unicycle._core: The sampled-data Controller (controller.hpp).
 #include "bindings.hpp"
+#include "fast_calls.hpp"
 
 namespace unicycle_py {
+
+namespace {
+
+const Referenced* referenceOf(const PyController& p) {
+  if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
+  return &*p.reference;
+}
+
+PyObject* controllerStep(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return fast::guarded([&]() -> PyObject* {
+    std::array<PyObject*, 3> a;
+    double t;
+    PyController* p = fast::self<PyController>(self);
+    if (!p || !fast::gather("step", {"t", "position", "heading"}, 3, args, nargs, kwnames, a) || !fast::real(a[0], t))
+      return nullptr;
+    const Referenced& reference = *referenceOf(*p);
+    // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a fault
+    // status; only shapes and dtypes raise here.
+    const Vec2 x = fast::position(a[1], "position");
+    const SO2d h = fast::headingOf(a[2], p->controller.config().heading_tolerance);
+    return py::cast(p->controller.step(t, x, h, reference)).release().ptr();
+  });
+}
+
+PyObject* controllerCommand(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return fast::guarded([&]() -> PyObject* {
+    std::array<PyObject*, 4> a;
+    double t, x, y, theta;
+    PyController* p = fast::self<PyController>(self);
+    if (!p || !fast::gather("command", {"t", "x", "y", "theta"}, 4, args, nargs, kwnames, a) || !fast::real(a[0], t) ||
+        !fast::real(a[1], x) || !fast::real(a[2], y) || !fast::real(a[3], theta))
+      return nullptr;
+    const Referenced& reference = *referenceOf(*p);
+    const StepResultd out = p->controller.command(t, Vec2(x, y), SO2d(theta), reference);
+    PyObject* tuple = PyTuple_New(3);
+    if (!tuple) return nullptr;
+    PyTuple_SET_ITEM(tuple, 0, PyFloat_FromDouble(out.command.speed));
+    PyTuple_SET_ITEM(tuple, 1, PyFloat_FromDouble(out.command.yaw_rate));
+    PyTuple_SET_ITEM(tuple, 2, PyLong_FromLong(static_cast<long>(out.status)));
+    return tuple;
+  });
+}
+
+PyObject* controllerStepWith(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return fast::guarded([&]() -> PyObject* {
+    std::array<PyObject*, 5> a;
+    PyController* p = fast::self<PyController>(self);
+    if (!p ||
+        !fast::gather("step_with",
+                      {"position", "heading", "reference_position", "reference_velocity", "reference_acceleration"}, 4,
+                      args, nargs, kwnames, a))
+      return nullptr;
+    const Vec2 x = fast::position(a[0], "position");
+    const SO2d h = fast::headingOf(a[1], p->controller.config().heading_tolerance);
+    ReferenceState<double> r;
+    r.position = fast::position(a[2], "reference_position");
+    r.velocity = fast::position(a[3], "reference_velocity");
+    r.acceleration = !a[4] || a[4] == Py_None ? Vec2::Zero() : fast::position(a[4], "reference_acceleration");
+    return py::cast(p->controller.step(x, h, r)).release().ptr();
+  });
+}
+
+}  // namespace
 
 void bindController(py::module_& m) {
   py::enum_<Law>(m, "Law", "The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.")
@@ -113,95 +177,88 @@ void bindController(py::module_& m) {
                        &ControlOutputd::tracker, &ControlOutputd::disturbance_estimate,
                        &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status));
 
-  py::class_<PyController>(
-      m, "Controller",
-      "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
-      .def(py::init([](const ControllerConfigd& c, const py::handle& reference) {
-             return PyController{Controllerd(c), toReference(reference)};
-           }),
-           py::arg("config"), py::arg("reference") = py::none())
-      .def_property_readonly("config", [](const PyController& p) { return p.controller.config(); })
-      .def(
-          "reset",
-          [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior,
-             const py::handle& rate) {
-            p.controller.reset(vec2(x, "position"), heading(h, "heading"),
-                               prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                               rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
-          },
-          py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
-          py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")
-      .def(
-          "step",
-          [](PyController& p, double t, const py::handle& x, const py::handle& h) {
-            if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
-            // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a
-            // fault status; only shapes and dtypes raise here.
-            return p.controller.step(t, vec2(x, "position"),
-                                     measuredHeading(h, p.controller.config().heading_tolerance), *p.reference);
-          },
-          py::arg("t"), py::arg("position"), py::arg("heading"),
-          "One period at time t with the measured pose; the reference is the one given at construction.")
-      .def(
-          "command",
-          [](PyController& p, double t, double x, double y, double theta) {
-            if (!p.reference) throw py::value_error("reference: this Controller was made without one; use step_with");
-            const auto out = p.controller.step(t, Vec2(x, y), SO2d(theta), *p.reference);
-            return py::make_tuple(out.command.speed, out.command.yaw_rate, static_cast<int>(out.status));
-          },
-          py::arg("t"), py::arg("x"), py::arg("y"), py::arg("theta"),
-          "step() for a tight Python loop: plain floats in, (v, r, status) out.")
-      .def(
-          "step_with",
-          [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& rp, const py::handle& rv,
-             const py::handle& ra) {
-            return p.controller.step(vec2(x, "position"), measuredHeading(h, p.controller.config().heading_tolerance),
-                                     referenceState(rp, rv, ra));
-          },
-          py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
-          py::arg("reference_acceleration") = py::none(), "One period with the reference state given directly.")
-      .def_property_readonly("applied_command", [](const PyController& p) { return p.controller.appliedCommand(); })
-      .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
-      .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
-      .def_property_readonly(
-          "estimator_state",
-          [](const PyController& p) {
-            return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()),
-                                  Eigen::Vector4d(p.controller.estimator().eta()));
-          },
-          "(δ̂, δ̂') and η of the sampled estimator.")
-      .def("__repr__",
-           [](const PyController& p) {
-             return "Controller(period=" + fmt(p.controller.config().period) +
-                    ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
-           })
-      .def(py::pickle(
-          [](const PyController& p) {
-            const auto s = p.controller.snapshot();
-            py::list pipeline;
-            for (const auto& c : s.pipeline) pipeline.append(c);
-            py::object ref = py::none();
-            if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
-            return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
-                                  s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
-                                  s.stopped, s.xi, s.xi_started);
-          },
-          [](const py::tuple& t) {
-            PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
-            Controllerd::Snapshot s;
-            s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
-            const auto pipeline = t[5].cast<py::list>();
-            for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
-            s.head = t[6].cast<int>();
-            s.held = t[7].cast<SO2d>();
-            s.anchored = t[8].cast<bool>();
-            s.stopped = t[9].cast<bool>();
-            s.xi = t[10].cast<double>();
-            s.xi_started = t[11].cast<bool>();
-            if (t.size() > 12) s.last_time = t[12].cast<double>();
-            p.controller.restore(s);
-            return p;
-          }));
+  auto controller =
+      py::class_<PyController>(
+          m, "Controller",
+          "The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.")
+          .def(py::init([](const ControllerConfigd& c, const py::handle& reference) {
+                 return PyController{Controllerd(c), toReference(reference)};
+               }),
+               py::arg("config"), py::arg("reference") = py::none())
+          .def_property_readonly("config", [](const PyController& p) { return p.controller.config(); })
+          .def(
+              "reset",
+              [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior,
+                 const py::handle& rate) {
+                p.controller.reset(vec2(x, "position"), heading(h, "heading"),
+                                   prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
+                                   rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+              },
+              py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
+              py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")
+          .def_property_readonly("applied_command", [](const PyController& p) { return p.controller.appliedCommand(); })
+          .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
+          .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
+          .def_property_readonly(
+              "estimator_state",
+              [](const PyController& p) {
+                return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()),
+                                      Eigen::Vector4d(p.controller.estimator().eta()));
+              },
+              "(δ̂, δ̂') and η of the sampled estimator.")
+          .def("__repr__",
+               [](const PyController& p) {
+                 return "Controller(period=" + fmt(p.controller.config().period) +
+                        ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
+               })
+          .def(py::pickle(
+              [](const PyController& p) {
+                const auto s = p.controller.snapshot();
+                py::list pipeline;
+                for (const auto& c : s.pipeline) pipeline.append(c);
+                py::object ref = py::none();
+                if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
+                return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
+                                      s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
+                                      s.stopped, s.xi, s.xi_started);
+              },
+              [](const py::tuple& t) {
+                PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
+                Controllerd::Snapshot s;
+                s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
+                const auto pipeline = t[5].cast<py::list>();
+                for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
+                s.head = t[6].cast<int>();
+                s.held = t[7].cast<SO2d>();
+                s.anchored = t[8].cast<bool>();
+                s.stopped = t[9].cast<bool>();
+                s.xi = t[10].cast<double>();
+                s.xi_started = t[11].cast<bool>();
+                if (t.size() > 12) s.last_time = t[12].cast<double>();
+                p.controller.restore(s);
+                return p;
+              }));
+
+  // The per-step methods, as vectorcall methods (fast_calls.hpp).
+  static PyMethodDef step_def{
+      "step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&controllerStep)),
+      METH_FASTCALL | METH_KEYWORDS,
+      "step(self, t: float, position: typing.Any, heading: typing.Any) -> ControlOutput\n\n"
+      "One period at time t with the measured pose; the reference is the one given at construction."};
+  static PyMethodDef command_def{
+      "command", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&controllerCommand)),
+      METH_FASTCALL | METH_KEYWORDS,
+      "command(self, t: float, x: float, y: float, theta: float) -> tuple[float, float, int]\n\n"
+      "step() for a tight Python loop: plain floats in, (v, r, status) out."};
+  static PyMethodDef step_with_def{
+      "step_with", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&controllerStepWith)),
+      METH_FASTCALL | METH_KEYWORDS,
+      "step_with(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, "
+      "reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> ControlOutput\n\n"
+      "One period with the reference state given directly."};
+  fast::addMethod(controller, &step_def);
+  fast::addMethod(controller, &command_def);
+  fast::addMethod(controller, &step_with_def);
 }
 
 }  // namespace unicycle_py

@@ -1268,7 +1268,7 @@ class Controller:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def command(self, t: typing.SupportsFloat | typing.SupportsIndex, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int]:
+    def command(self, t: float, x: float, y: float, theta: float) -> tuple[float, float, int]:
         """
         step() for a tight Python loop: plain floats in, (v, r, status) out.
         """
@@ -1276,7 +1276,7 @@ class Controller:
         """
         Start from a measured pose, at rest.
         """
-    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, position: typing.Any, heading: typing.Any) -> ControlOutput:
+    def step(self, t: float, position: typing.Any, heading: typing.Any) -> ControlOutput:
         """
         One period at time t with the measured pose; the reference is the one given at construction.
         """
