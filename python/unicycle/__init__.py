@@ -45,7 +45,6 @@ from ._core import (
     TrackerOutput,
     Unicycle,
     __version__,
-    batch_simulate,
 )
 
 # every reference builder from its one home
@@ -62,6 +61,7 @@ from .references import (
 )
 from .result import SimulationResult, simulate
 from .scenarios import SCENARIOS, Scenario, paper_parabola, paper_square
+from .sweeps import batch_simulate, gain_sweep
 
 
 def __getattr__(name):
@@ -79,6 +79,7 @@ __all__ = [
     "OffsetPointTracker",
     "DynamicFeedbackLinearization",
     "batch_simulate",
+    "gain_sweep",
     "Command",
     "CommandLimits",
     "CommandLimiter",

@@ -13,6 +13,7 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence
 import numpy as np
 
 from .. import _core
+from .. import sweeps as _sweeps
 from ..result import SimulationResult, simulate
 from .suite import CONDITIONS, CONTROLLERS, DISTURBANCES, METRICS, SETTLE_BAND, Case, run_config
 
@@ -111,12 +112,13 @@ ROA_BAND = SETTLE_BAND
 def region_of_attraction(case: Case, condition: str, controllers: Optional[Sequence[str]] = None,
                          heading_offsets_deg: Optional[np.ndarray] = None,
                          position_offsets: Optional[np.ndarray] = None, threads: int = 0,
-                         axis: str = "lateral") -> List[RoaSweep]:
+                         axis: str = "lateral", client=None) -> List[RoaSweep]:
     """Starts offset from the reference's initial posture by a heading and a distance along
     `axis` (sideways or along the track), without disturbance, one batch of runs per
     controller. Each law is first run from the reference's own posture; a start converges if it
     ends within ROA_BAND of that run's final error, and its settling time is the last time it
-    was further."""
+    was further. With ``client`` (a ``dask.distributed.Client``) the starts run on the cluster
+    (``unicycle.sweeps.batch_simulate``), with the same results."""
     lnames = _select("controllers", controllers, CONTROLLERS)
     headings = np.radians(np.linspace(-179.0, 179.0, 37) if heading_offsets_deg is None
                           else np.asarray(heading_offsets_deg, float))
@@ -138,8 +140,9 @@ def region_of_attraction(case: Case, condition: str, controllers: Optional[Seque
         nominal = float(_core.batch_simulate(config, reference, initial_positions=[np.asarray(s0.position)],
                                              initial_headings=[psi0], settle_after=case.settle_after,
                                              threads=1)["final_position_error"][0])
-        out = _core.batch_simulate(config, reference, initial_positions=positions, initial_headings=heads,
-                                   settle_after=case.settle_after, settle_band=nominal + ROA_BAND, threads=threads)
+        spread = {"client": client} if client is not None else {"threads": threads}
+        out = _sweeps.batch_simulate(config, reference, initial_positions=positions, initial_headings=heads,
+                                     settle_after=case.settle_after, settle_band=nominal + ROA_BAND, **spread)
         final = np.asarray(out["final_position_error"]).reshape(L.shape)
         settle = np.asarray(out["settling_time"]).reshape(L.shape)
         sweeps.append(RoaSweep(case.name, condition, lname, headings, offsets, final, settle, nominal,
