@@ -26,7 +26,7 @@ def main():
 
     print("| operation (double) | library [ns] | flat loop [ns] | library / flat |")
     print("|---|---:|---:|---:|")
-    for name in times:
+    for name in sorted(times):
         for suffix, label in (("_Library", ""), ("_HeaderOnly", " (header-only)")):
             if name.endswith(suffix):
                 op = name[: -len(suffix)]

@@ -175,9 +175,9 @@ template <class Scalar>
 UNICYCLE_HOT_INLINE bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
   // v − v is 0 for a finite v and NaN otherwise; the tests are independent of each other (no
   // chain of additions through every value), so they overlap with the rest of the step.
-  bool ok = true;
-  for (Scalar v : values) ok &= (v - v) == Scalar(0);
-  return ok;
+  Scalar sum = 0;
+  for (Scalar v : values) sum += v * Scalar(0);
+  return sum == Scalar(0);
 }
 
 /// True when every value's magnitude is at most kLargestMagnitude (false for NaN and ±∞), with

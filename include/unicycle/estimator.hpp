@@ -250,9 +250,9 @@ class SampledIIEstimator {
     const Vector residual = position - position_ - commanded;  // = h w̄
     // ξ ← Φ ξ + G h w̄, written out by rows: products this small gain nothing from Eigen's
     // kernels, and the loop inlines into the caller's step where Eigen's assignment would not.
-    for (int i = 0; i < 4; ++i)
-      next(i) = transition_(i, 0) * estimate_(0) + transition_(i, 1) * estimate_(1) + transition_(i, 2) * estimate_(2) +
-                transition_(i, 3) * estimate_(3) + input_gain_(i, 0) * residual.x() + input_gain_(i, 1) * residual.y();
+    // Column by column: each term a packet operation on two rows at once.
+    next = transition_.col(0) * estimate_(0) + transition_.col(1) * estimate_(1) + transition_.col(2) * estimate_(2) +
+           transition_.col(3) * estimate_(3) + input_gain_.col(0) * residual.x() + input_gain_.col(1) * residual.y();
     return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;
   }
 

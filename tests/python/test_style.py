@@ -23,6 +23,6 @@ def test_cpp_sources_are_clang_formatted():
 
 
 def test_python_sources_pass_ruff():
-    result = subprocess.run([sys.executable, "-m", "ruff", "check", "python", "tests", "scripts", "benchmarks"],
+    result = subprocess.run([sys.executable, "-m", "ruff", "check", "python", "tests", "scripts", "benchmarks", "examples"],
                             cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout[:3000]
