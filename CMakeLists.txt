@@ -59,6 +59,13 @@ else()
   add_library(unicycle src/instantiations_double.cpp src/instantiations_float.cpp)
 endif()
 add_library(unicycle::unicycle ALIAS unicycle)
+# Extra options for the library's own translation units, after CMAKE_CXX_FLAGS (so that an -O
+# here wins): the sanitizer build of the tests compiles its tests at -O0 and the library, where
+# the simulations the tests run spend their time, at -O1.
+set(UNICYCLE_LIBRARY_OPTIONS "" CACHE STRING "Extra compile options for the compiled library's sources")
+if(UNICYCLE_LIBRARY_OPTIONS)
+  target_compile_options(unicycle PRIVATE ${UNICYCLE_LIBRARY_OPTIONS})
+endif()
 set_target_properties(unicycle PROPERTIES EXPORT_NAME unicycle POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(unicycle PUBLIC unicycle_headers)

@@ -35,12 +35,13 @@ stage "build (release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 stage "GoogleTest (release)"
 
-# The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer. -O0 without
-# debug information keeps this build short (it compiles in 60 % of the time at -O1 and its tests
-# run a minute instead of 5 s: less in all), and its typed tests run for double alone (the release
+# The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer. The tests compile
+# at -O0 without debug information (60 % of the time at -O1) and the library at -O1: the
+# simulations the tests run spend their time in the library's instantiations, and at -O0 they
+# took 2 minutes of the stage, at -O1 seconds. Its typed tests run for double alone (the release
 # build runs them for float too: the same code at another width).
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DUNICYCLE_SANITIZE=ON \
-  -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
+  -DUNICYCLE_LIBRARY_OPTIONS=-O1 -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
 cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests
 stage "build (sanitizers)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -14,8 +14,10 @@
 
 /// On the functions of one control period (the Controller's step and what it calls): inlined
 /// into the caller even when the caller links the compiled library, where the explicit
-/// instantiations would otherwise leave every one of them a call.
-#if defined(__GNUC__) || defined(__clang__)
+/// instantiations would otherwise leave every one of them a call. Only in optimised builds: at
+/// -O0 (a debug build, the sanitizer build of the tests) the calls stay, for the debugger and
+/// because forced inlining of unoptimised code only makes it slower.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__)
 #define UNICYCLE_HOT_INLINE __attribute__((always_inline)) inline
 #else
 #define UNICYCLE_HOT_INLINE inline
