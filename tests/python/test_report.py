@@ -1,7 +1,9 @@
 """docs/comparison.md against a fresh run: its generated tables hold the numbers the command
 prints, and each claim of its prose holds."""
 
+import fcntl
 import math
+import pickle
 import re
 from pathlib import Path
 
@@ -26,8 +28,21 @@ def R(runs):
 
 
 @pytest.fixture(scope="module")
-def sweeps():
-    return {(s.scenario, s.condition, s.controller): s for s in cmp.report_sweeps()}
+def sweeps(tmp_path_factory, request):
+    """The report's sweeps (about 23 s of CPU), computed once per test session: under
+    pytest-xdist the first worker to need them computes them and the others read its result."""
+    def compute():
+        return {(s.scenario, s.condition, s.controller): s for s in cmp.report_sweeps()}
+
+    if not hasattr(request.config, "workerinput"):
+        return compute()
+    shared = tmp_path_factory.getbasetemp().parent
+    with open(shared / "report_sweeps.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        path = shared / "report_sweeps.pickle"
+        if not path.exists():
+            path.write_bytes(pickle.dumps(compute()))
+        return pickle.loads(path.read_bytes())
 
 
 def rms(R, s, d, c, law):
