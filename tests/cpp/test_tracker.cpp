@@ -190,5 +190,43 @@ TEST(Tracker, FloatAgreesWithDouble) {
 }
 #endif
 
+// u̇ and r_d with non-zero estimates δ̂ and δ̂': u = −K_P (X − X_d) − δ̂ + Ẋ_d is affine in X, X_d,
+// Ẋ_d and δ̂, so along the motion the tracker assumes (Ẋ = v R e1 + δ̂, Ẍ_d constant over the
+// step, δ̂ moving at δ̂') the central difference of u over ±h is u̇ to rounding, and the turn of
+// u's direction over ±h is r_d to O(h²). A tracker that dropped −δ̂' (or −K_P δ̂) from u̇ fails.
+TEST(Tracker, UDotAndDesiredYawRateAreTheDerivativesOfUWithNonZeroEstimates) {
+  Random rng(71);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    TrackerGainsd gains;
+    gains.kp = rng.spd(0.2, 3.0);
+    gains.kr = rng.uniform(0.5, 5.0);
+    const GeometricTrackerd tracker(gains);
+    const Eigen::Vector2d X = rng.vector(-2, 2), d = rng.vector(-0.5, 0.5), dd = rng.vector(-0.5, 0.5);
+    const ReferenceState<double> ref{rng.vector(-2, 2), rng.vector(-1, 1), rng.vector(-1, 1)};
+    const SO2d R(rng.uniform(-M_PI, M_PI));
+    const auto out = tracker.compute(X, R, ref, d, dd);
+    if (out.status != Status::kOk || out.u.norm() < 0.2) continue;
+    const Eigen::Vector2d Xdot = out.speed * R.forward() + d;
+    auto u = [&](double h) {
+      const ReferenceState<double> r{ref.position + h * ref.velocity + h * h / 2 * ref.acceleration,
+                                     ref.velocity + h * ref.acceleration, ref.acceleration};
+      return tracker.compute(X + h * Xdot, R, r, d + h * dd, dd).u;
+    };
+    const double h = 1e-5;
+    const Eigen::Vector2d up = u(h), um = u(-h);
+    const Eigen::Vector2d fd = (up - um) / (2 * h);
+    ASSERT_LT((out.u_dot - fd).norm(), 1e-9 * (1 + fd.norm())) << i;
+    // the turn of u's direction: angle(u(−h)⁻¹ u(h)) / 2h
+    const double turn = std::atan2(um.x() * up.y() - um.y() * up.x(), um.dot(up)) / (2 * h);
+    ASSERT_NEAR(out.desired_yaw_rate, turn, 1e-6 * (1 + std::abs(turn))) << i;
+    // and δ̂' enters: with it zeroed, u̇ moves by exactly δ̂'
+    const auto without = tracker.compute(X, R, ref, d, Eigen::Vector2d::Zero());
+    ASSERT_LT((without.u_dot - out.u_dot - dd).norm(), 1e-12 * (1 + out.u_dot.norm())) << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 }  // namespace
 }  // namespace unicycle::test
