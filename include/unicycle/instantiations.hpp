@@ -14,6 +14,7 @@
 #include "unicycle/simulation.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
+#include "unicycle/trajectory.hpp"
 
 #define UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                \
   PREFIX template class unicycle::SO2<S>;                      \
@@ -36,7 +37,10 @@
   PREFIX template class unicycle::Controller<S>;               \
   PREFIX template struct unicycle::SampledSimulationConfig<S>; \
   PREFIX template struct unicycle::SampledLog<S>;              \
-  PREFIX template class unicycle::SampledSimulation<S>;
+  PREFIX template class unicycle::SampledSimulation<S>;        \
+  PREFIX template struct unicycle::TrajectoryConstraints<S>;   \
+  PREFIX template class unicycle::QuinticPath<S>;              \
+  PREFIX template class unicycle::Trajectory<S>;
 
 #define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                            \
   PREFIX template bool unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&, unicycle::SimulationLog<S>&, \

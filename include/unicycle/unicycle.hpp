@@ -15,4 +15,5 @@
 #include "unicycle/simulation.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
+#include "unicycle/trajectory.hpp"
 #include "unicycle/version.hpp"

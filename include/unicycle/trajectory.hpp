@@ -1,0 +1,361 @@
+// From a path to a trajectory: a curvature-continuous curve through poses, timed under the
+// limits of a differential-drive robot.
+//
+//   1. Geometry: between consecutive poses (p_i, θ_i) a quintic Hermite segment with the pose's
+//      direction as its tangent, of magnitude 1.2 × the chord (WPILib's choice), and zero second
+//      derivative at the ends, so the curvature is 0 at every pose: continuous along the whole
+//      path. A pose's heading is the direction of travel through it.
+//   2. Time: the path sampled every `step` metres of arc length (Simpson's rule on ‖p'(u)‖), a
+//      speed limit at each sample from the constraints (speed, centripetal acceleration,
+//      yaw rate |v κ|, wheel speeds |v| (1 ± κ b/2) / ρ), then the forward-backward pass:
+//      v_{i+1} ≤ √(v_i² + 2 a Δs) forwards, v_i ≤ √(v_{i+1}² + 2 d Δs) backwards. Between samples
+//      the tangential acceleration is constant. Over the sampled path this profile is the
+//      fastest that meets every constraint at every sample: each speed is the largest any
+//      feasible profile can have there (the pass takes, at every sample, the minimum of the
+//      bounds reachable from both ends).
+//
+// The Trajectory is a reference (evaluate(t) → position, velocity, acceleration) with no
+// allocation when evaluated, and reference() gives it as a PiecewisePolynomial (quintic Hermite
+// through the samples) for everything that takes the library's references.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/reference.hpp"
+#include "unicycle/so2.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace unicycle {
+
+/// The limits a trajectory is timed under. Infinite means no such limit; speed, acceleration
+/// and deceleration must be finite and positive.
+template <class Scalar>
+struct TrajectoryConstraints {
+  static constexpr Scalar kNone = std::numeric_limits<Scalar>::infinity();
+
+  Scalar max_speed = 1;                         ///< |v| ≤ v_max [m/s]
+  Scalar max_acceleration = 1;                  ///< dv/dt ≤ a_max [m/s²]
+  Scalar max_deceleration = 1;                  ///< −dv/dt ≤ d_max [m/s²]
+  Scalar max_centripetal_acceleration = kNone;  ///< v² |κ| ≤ a_c [m/s²]
+  Scalar max_yaw_rate = kNone;                  ///< |v κ| ≤ r_max [rad/s]
+  Scalar max_wheel_speed = kNone;               ///< |v| (1 + |κ| b/2) / ρ ≤ ω_max [rad/s]
+  Scalar track_width = Scalar(0.3);             ///< b [m], for the wheel speeds
+  Scalar wheel_radius = Scalar(0.05);           ///< ρ [m], for the wheel speeds
+  Scalar start_speed = 0;                       ///< [m/s], ≥ 0
+  Scalar end_speed = 0;                         ///< [m/s], ≥ 0
+  Scalar step = Scalar(0.01);                   ///< arc length between samples [m]
+
+  void validate() const {
+    detail::requirePositive("max_speed", max_speed);
+    detail::requireAtMost("max_speed", max_speed, kLargestMagnitude);
+    detail::requirePositive("max_acceleration", max_acceleration);
+    detail::requireAtMost("max_acceleration", max_acceleration, kLargestMagnitude);
+    detail::requirePositive("max_deceleration", max_deceleration);
+    detail::requireAtMost("max_deceleration", max_deceleration, kLargestMagnitude);
+    auto limit = [](const char* name, Scalar value) {
+      if (!(value > 0)) detail::fail(name, "must be > 0 (infinity for none), got " + detail::toText(value));
+    };
+    limit("max_centripetal_acceleration", max_centripetal_acceleration);
+    limit("max_yaw_rate", max_yaw_rate);
+    limit("max_wheel_speed", max_wheel_speed);
+    detail::requirePositive("track_width", track_width);
+    detail::requireAtMost("track_width", track_width, kLargestMagnitude);
+    detail::requirePositive("wheel_radius", wheel_radius);
+    detail::requireAtMost("wheel_radius", wheel_radius, kLargestMagnitude);
+    detail::requireFinite("start_speed", start_speed);
+    detail::requireFinite("end_speed", end_speed);
+    if (start_speed < 0 || start_speed > max_speed)
+      detail::fail("start_speed",
+                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(start_speed));
+    if (end_speed < 0 || end_speed > max_speed)
+      detail::fail("end_speed",
+                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(end_speed));
+    detail::requirePositive("step", step);
+    if (step < Scalar(1e-4) || step > Scalar(1))
+      detail::fail("step", "must be in [1e-4, 1] m, got " + detail::toText(step));
+  }
+};
+
+/// Quintic Hermite segments through poses, the tangent at each pose along its heading.
+template <class Scalar_>
+class QuinticPath {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  static constexpr std::size_t kMaxPoses = std::size_t(1) << 20;
+
+  explicit QuinticPath(const std::vector<Pose<Scalar>>& poses) {
+    if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
+    if (poses.size() > kMaxPoses)
+      detail::fail("poses", "must hold at most 2^20 poses, got " + std::to_string(poses.size()));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const std::string name = "poses[" + std::to_string(i) + "]";
+      poses[i].validate(name);
+      if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
+        detail::fail(name + ".position", "must be within ±1e9 m");
+      if (i > 0 && (poses[i].position - poses[i - 1].position).norm() < Scalar(1e-6))
+        detail::fail(name, "must be at least 1e-6 m from the pose before it (a turn in place is not a path)");
+    }
+    segments_.reserve(poses.size() - 1);
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+      const Vector p0 = poses[i].position, p1 = poses[i + 1].position;
+      const Scalar scale = Scalar(1.2) * (p1 - p0).norm();
+      const Vector d0 = scale * poses[i].heading.forward(), d1 = scale * poses[i + 1].heading.forward();
+      Segment c;
+      c[0] = p0;
+      c[1] = d0;
+      c[2] = Vector::Zero();
+      c[3] = 10 * (p1 - p0) - 6 * d0 - 4 * d1;
+      c[4] = 15 * (p0 - p1) + 8 * d0 + 7 * d1;
+      c[5] = 6 * (p1 - p0) - 3 * d0 - 3 * d1;
+      segments_.push_back(c);
+    }
+  }
+
+  std::size_t segments() const noexcept { return segments_.size(); }
+
+  /// p, p', p'' of segment i at u ∈ [0, 1].
+  void evaluate(std::size_t i, Scalar u, Vector& p, Vector& dp, Vector& ddp) const noexcept {
+    const Segment& c = segments_[i];
+    p = c[0] + u * (c[1] + u * (c[2] + u * (c[3] + u * (c[4] + u * c[5]))));
+    dp = c[1] + u * (2 * c[2] + u * (3 * c[3] + u * (4 * c[4] + u * 5 * c[5])));
+    ddp = 2 * c[2] + u * (6 * c[3] + u * (12 * c[4] + u * 20 * c[5]));
+  }
+
+  /// κ = (x' y'' − y' x'') / ‖p'‖³.
+  static Scalar curvature(const Vector& dp, const Vector& ddp) noexcept {
+    const Scalar n = dp.norm();
+    return (dp.x() * ddp.y() - dp.y() * ddp.x()) / (n * n * n);
+  }
+
+ private:
+  using Segment = std::array<Vector, 6>;
+  std::vector<Segment> segments_;
+};
+
+/// A path through poses timed under constraints (see the top of this file).
+template <class Scalar_>
+class Trajectory {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using Constraints = TrajectoryConstraints<Scalar>;
+
+  /// One sample of the profile: arc length s, time t, speed v, the tangential acceleration over
+  /// the interval that starts here, curvature κ, the path parameter g (segment + u) and
+  /// dg/ds = 1/‖p'(u)‖ on the interval that starts here (`rate`) and ends here (`rate_before`):
+  /// they differ at a pose, where one segment ends and the next begins.
+  struct Sample {
+    Scalar s;
+    Time t;
+    Scalar speed, acceleration, curvature, parameter, rate, rate_before;
+  };
+
+  Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
+      : path_(poses), constraints_((constraints.validate(), constraints)) {
+    sampleGeometry();
+    timeProfile();
+  }
+
+  const Constraints& constraints() const noexcept { return constraints_; }
+  const QuinticPath<Scalar>& path() const noexcept { return path_; }
+  const std::vector<Sample>& samples() const noexcept { return samples_; }
+  Time duration() const noexcept { return samples_.back().t; }
+  Scalar length() const noexcept { return samples_.back().s; }
+
+  /// The reference state at t: position, velocity v T, acceleration a T + v² κ N (T the unit
+  /// tangent, N its left normal). Before the start, the start at rest (or at its start speed);
+  /// after the end, the end moving on along its tangent at the end speed.
+  ReferenceState<Scalar> evaluate(Time t, Side = Side::kLeft) const noexcept {
+    const Sample& first = samples_.front();
+    const Sample& last = samples_.back();
+    if (!(t > first.t)) return stateAt(first.parameter, first.speed, 0, first.curvature, 0);
+    if (!(t < last.t)) return stateAt(last.parameter, last.speed, 0, 0, static_cast<Scalar>(t - last.t) * last.speed);
+    // the interval [t_i, t_{i+1}) holding t
+    const auto it =
+        std::upper_bound(samples_.begin(), samples_.end(), t, [](Time x, const Sample& s) { return x < s.t; });
+    const Sample& a = *(it - 1);
+    const Sample& b = *it;
+    const Scalar tau = static_cast<Scalar>(t - a.t);
+    const Scalar v = a.speed + a.acceleration * tau;
+    const Scalar ds = b.s - a.s;
+    const Scalar s = std::clamp(a.speed * tau + a.acceleration * tau * tau / 2, Scalar(0), ds);
+    // g(s) by cubic Hermite interpolation with dg/ds at both ends: the position then moves at
+    // the profile's speed to O(Δs³) along the interval.
+    const Scalar x = s / ds, x2 = x * x, x3 = x2 * x;
+    const Scalar g = (2 * x3 - 3 * x2 + 1) * a.parameter + (x3 - 2 * x2 + x) * ds * a.rate +
+                     (-2 * x3 + 3 * x2) * b.parameter + (x3 - x2) * ds * b.rate_before;
+    return stateAt(g, v, a.acceleration, std::numeric_limits<Scalar>::quiet_NaN(), 0);
+  }
+
+  /// The trajectory as a PiecewisePolynomial: quintic Hermite through every sample's position,
+  /// velocity and acceleration (the mean of the two intervals' tangential accelerations at a
+  /// sample), holding the end.
+  PiecewisePolynomial<Scalar> reference() const {
+    std::vector<Scalar> times;  // fromSamples takes the scalar type
+    std::vector<Vector> positions, velocities, accelerations;
+    times.reserve(samples_.size());
+    positions.reserve(samples_.size());
+    velocities.reserve(samples_.size());
+    accelerations.reserve(samples_.size());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const Sample& s = samples_[i];
+      const Scalar before = i > 0 ? samples_[i - 1].acceleration : s.acceleration;
+      const Scalar after = i + 1 < samples_.size() ? s.acceleration : before;
+      const ReferenceState<Scalar> r = stateAt(s.parameter, s.speed, (before + after) / 2, s.curvature, 0);
+      times.push_back(static_cast<Scalar>(s.t));
+      positions.push_back(r.position);
+      velocities.push_back(r.velocity);
+      accelerations.push_back(r.acceleration);
+    }
+    return references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
+  }
+
+  /// The heading of travel at a sample: the unit tangent's direction.
+  SO2<Scalar> heading(const Sample& s) const noexcept {
+    Vector p, dp, ddp;
+    locate(s.parameter, p, dp, ddp);
+    return SO2<Scalar>::fromCosSinUnchecked(dp.x() / dp.norm(), dp.y() / dp.norm());
+  }
+  Vector position(const Sample& s) const noexcept {
+    Vector p, dp, ddp;
+    locate(s.parameter, p, dp, ddp);
+    return p;
+  }
+
+ private:
+  void locate(Scalar g, Vector& p, Vector& dp, Vector& ddp) const noexcept {
+    const std::size_t n = path_.segments();
+    std::size_t i = g <= 0 ? 0 : std::min(static_cast<std::size_t>(g), n - 1);
+    path_.evaluate(i, g - Scalar(i), p, dp, ddp);
+  }
+
+  /// The state at path parameter g with speed v and tangential acceleration a; the curvature is
+  /// recomputed when `kappa` is NaN; `ahead` moves the position on along the tangent.
+  ReferenceState<Scalar> stateAt(Scalar g, Scalar v, Scalar a, Scalar kappa, Scalar ahead) const noexcept {
+    Vector p, dp, ddp;
+    locate(g, p, dp, ddp);
+    const Vector tangent = dp / dp.norm();
+    const Vector normal(-tangent.y(), tangent.x());
+    if (std::isnan(kappa)) kappa = QuinticPath<Scalar>::curvature(dp, ddp);
+    ReferenceState<Scalar> r;
+    r.position = p + ahead * tangent;
+    r.velocity = v * tangent;
+    r.acceleration = a * tangent + v * v * kappa * normal;
+    return r;
+  }
+
+  /// Samples every `step` of arc length, segment by segment, each segment's ends included; the
+  /// arc length by Simpson's rule on ‖p'(u)‖ (two evaluations of the segment per sample).
+  void sampleGeometry() {
+    const Scalar step = constraints_.step;
+    Vector p, dp, ddp;
+    // Each segment's subdivision, then one allocation.
+    std::vector<std::size_t> counts(path_.segments());
+    std::size_t total = 1;
+    for (std::size_t i = 0; i < path_.segments(); ++i) {
+      auto speed = [&](Scalar u) {
+        path_.evaluate(i, u, p, dp, ddp);
+        return dp.norm();
+      };
+      // the largest ‖p'(u)‖ on 65 points, with a margin: Δs ≤ max ‖p'‖ Δu ≤ step
+      Scalar fastest = 0;
+      for (int k = 0; k <= 64; ++k) fastest = std::max(fastest, speed(Scalar(k) / 64));
+      const Scalar m = std::max(Scalar(1), std::ceil(Scalar(1.1) * fastest / step));
+      if (!(m <= Scalar(std::size_t(1) << 24)) || total + std::size_t(m) > (std::size_t(1) << 26))
+        detail::fail("step", "gives more than 2^26 samples for this path; take a longer step");
+      counts[i] = static_cast<std::size_t>(m);
+      total += counts[i];
+    }
+    samples_.reserve(total);
+    Scalar s = 0;
+    for (std::size_t i = 0; i < path_.segments(); ++i) {
+      auto speed = [&](Scalar u) {
+        path_.evaluate(i, u, p, dp, ddp);
+        return dp.norm();
+      };
+      const std::size_t m = counts[i];
+      Scalar left = speed(0);
+      if (i == 0)
+        samples_.push_back({0, 0, 0, 0, QuinticPath<Scalar>::curvature(dp, ddp), 0, 1 / left, 1 / left});
+      else
+        samples_.back().rate = 1 / left;  // the pose: leaving along the new segment
+      for (std::size_t k = 0; k < m; ++k) {
+        const Scalar u0 = Scalar(k) / Scalar(m), u1 = Scalar(k + 1) / Scalar(m);
+        const Scalar mid = speed((u0 + u1) / 2), right = speed(u1);  // p, p', p'' now at u1
+        s += (u1 - u0) / 6 * (left + 4 * mid + right);
+        left = right;
+        samples_.push_back({s, 0, 0, 0, QuinticPath<Scalar>::curvature(dp, ddp), Scalar(i) + u1, 1 / right, 1 / right});
+      }
+    }
+  }
+
+  /// The speed bound of the constraints at curvature κ.
+  Scalar speedLimit(Scalar kappa) const noexcept {
+    const Constraints& c = constraints_;
+    const Scalar k = std::abs(kappa);
+    Scalar v = c.max_speed;
+    if (k > 0) {
+      v = std::min(v, std::sqrt(c.max_centripetal_acceleration / k));
+      v = std::min(v, c.max_yaw_rate / k);
+    }
+    v = std::min(v, c.max_wheel_speed * c.wheel_radius / (1 + k * c.track_width / 2));
+    return v;
+  }
+
+  void timeProfile() {
+    const Constraints& c = constraints_;
+    const std::size_t n = samples_.size();
+    for (auto& s : samples_) s.speed = speedLimit(s.curvature);
+    if (c.start_speed > samples_.front().speed)
+      detail::fail("start_speed", "exceeds what the constraints allow at the start of the path (" +
+                                      detail::toText(samples_.front().speed) + " m/s)");
+    if (c.end_speed > samples_.back().speed)
+      detail::fail("end_speed", "exceeds what the constraints allow at the end of the path (" +
+                                    detail::toText(samples_.back().speed) + " m/s)");
+    samples_.front().speed = c.start_speed;
+    samples_.back().speed = c.end_speed;
+    for (std::size_t i = 0; i + 1 < n; ++i) {  // forwards: the acceleration limit
+      const Scalar ds = samples_[i + 1].s - samples_[i].s;
+      const Scalar v = samples_[i].speed;
+      samples_[i + 1].speed = std::min(samples_[i + 1].speed, std::sqrt(v * v + 2 * c.max_acceleration * ds));
+    }
+    for (std::size_t i = n - 1; i > 0; --i) {  // backwards: the deceleration limit
+      const Scalar ds = samples_[i].s - samples_[i - 1].s;
+      const Scalar v = samples_[i].speed;
+      samples_[i - 1].speed = std::min(samples_[i - 1].speed, std::sqrt(v * v + 2 * c.max_deceleration * ds));
+    }
+    if (samples_.front().speed < c.start_speed * (1 - Scalar(1e-9)))
+      detail::fail("end_speed", "cannot be reached from start_speed within the path at max_deceleration");
+    Time t = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      Sample& a = samples_[i];
+      const Sample& b = samples_[i + 1];
+      const Scalar ds = b.s - a.s;
+      a.t = t;
+      a.acceleration = (b.speed * b.speed - a.speed * a.speed) / (2 * ds);
+      t += Time(2 * ds / (a.speed + b.speed));
+    }
+    samples_.back().t = t;
+    samples_.back().acceleration = 0;
+  }
+
+  QuinticPath<Scalar> path_;
+  Constraints constraints_;
+  std::vector<Sample> samples_;
+};
+
+using TrajectoryConstraintsd = TrajectoryConstraints<double>;
+using TrajectoryConstraintsf = TrajectoryConstraints<float>;
+using QuinticPathd = QuinticPath<double>;
+using QuinticPathf = QuinticPath<float>;
+using Trajectoryd = Trajectory<double>;
+using Trajectoryf = Trajectory<float>;
+
+}  // namespace unicycle

@@ -1,0 +1,200 @@
+// Paths to trajectories: the geometry through the poses, every constraint at every sample, the
+// reference it evaluates to, and the paper's law tracking it.
+#include "support.hpp"
+
+namespace unicycle::test {
+namespace {
+
+std::vector<Pose<double>> randomPoses(Random& rng, int n) {
+  std::vector<Pose<double>> poses;
+  Eigen::Vector2d p = rng.vector(-1, 1);
+  double heading = rng.uniform(-M_PI, M_PI);
+  for (int i = 0; i < n; ++i) {
+    poses.push_back({p, SO2d(heading)});
+    heading += rng.uniform(-1.5, 1.5);
+    p += rng.uniform(0.3, 3.0) * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    heading += rng.uniform(-0.8, 0.8);
+  }
+  return poses;
+}
+
+TrajectoryConstraintsd randomConstraints(Random& rng) {
+  TrajectoryConstraintsd c;
+  c.max_speed = rng.uniform(0.2, 3.0);
+  c.max_acceleration = rng.uniform(0.2, 3.0);
+  c.max_deceleration = rng.uniform(0.2, 3.0);
+  if (rng.uniform(0, 1) < 0.8) c.max_centripetal_acceleration = rng.uniform(0.1, 2.0);
+  if (rng.uniform(0, 1) < 0.5) c.max_yaw_rate = rng.uniform(0.3, 3.0);
+  if (rng.uniform(0, 1) < 0.5) c.max_wheel_speed = rng.uniform(5.0, 40.0);
+  c.end_speed = rng.uniform(0, 1) < 0.3 ? rng.uniform(0, 0.1) : 0.0;
+  c.step = rng.uniform(0.005, 0.05);
+  return c;
+}
+
+TEST(Trajectory, EveryConstraintHoldsAtEverySample) {
+  Random rng(101);
+  int generated = 0;
+  for (int i = 0; i < randomCases(300); ++i) {
+    const auto poses = randomPoses(rng, 2 + i % 9);
+    const auto c = randomConstraints(rng);
+    std::unique_ptr<Trajectoryd> tr;
+    try {
+      tr = std::make_unique<Trajectoryd>(poses, c);
+    } catch (const InvalidArgument& e) {  // only an end speed the path is too short or too curved for
+      ASSERT_NE(std::string(e.what()).find("end_speed"), std::string::npos) << e.what();
+      continue;
+    }
+    ++generated;
+    const auto& s = tr->samples();
+    const double tol = 1e-9;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const double v = s[k].speed, kappa = std::abs(s[k].curvature);
+      ASSERT_GE(v, 0.0);
+      ASSERT_LE(v, c.max_speed * (1 + tol));
+      ASSERT_LE(v * v * kappa, c.max_centripetal_acceleration * (1 + tol));
+      ASSERT_LE(v * kappa, c.max_yaw_rate * (1 + tol));
+      ASSERT_LE(v * (1 + kappa * c.track_width / 2) / c.wheel_radius, c.max_wheel_speed * (1 + tol));
+      if (k + 1 < s.size()) {
+        ASSERT_LE(s[k].acceleration, c.max_acceleration * (1 + tol));
+        ASSERT_GE(s[k].acceleration, -c.max_deceleration * (1 + tol));
+        ASSERT_GT(s[k + 1].t, s[k].t);
+        ASSERT_GT(s[k + 1].s, s[k].s);
+        ASSERT_LE(s[k + 1].s - s[k].s, c.step * (1 + 1e-6));
+      }
+    }
+    ASSERT_EQ(s.front().speed, c.start_speed);
+    ASSERT_EQ(s.back().speed, c.end_speed);
+  }
+  EXPECT_GT(generated, randomCases(300) * 3 / 4);
+}
+
+TEST(Trajectory, PassesThroughThePosesAlongTheirHeadingsWithZeroCurvature) {
+  Random rng(102);
+  for (int i = 0; i < randomCases(100); ++i) {
+    const auto poses = randomPoses(rng, 2 + i % 7);
+    const Trajectoryd tr(poses, TrajectoryConstraintsd{});
+    std::size_t found = 0;
+    for (const auto& s : tr.samples()) {
+      if (s.parameter != std::floor(s.parameter)) continue;
+      const auto& pose = poses[static_cast<std::size_t>(s.parameter)];
+      ASSERT_LT((tr.position(s) - pose.position).norm(), 1e-12);
+      ASSERT_LT(std::abs(tr.heading(s).minus(pose.heading)), 1e-12);
+      // zero on both sides of every pose: the curvature is continuous along the whole path
+      ASSERT_LT(std::abs(s.curvature), 1e-9);
+      ++found;
+    }
+    ASSERT_EQ(found, poses.size());
+  }
+}
+
+TEST(Trajectory, EvaluatesToAConsistentReferenceState) {
+  Random rng(103);
+  for (int i = 0; i < randomCases(50); ++i) {
+    const auto poses = randomPoses(rng, 3 + i % 5);
+    const Trajectoryd tr(poses, randomConstraints(rng));
+    const auto start = tr.evaluate(0.0), end = tr.evaluate(tr.duration());
+    ASSERT_LT((start.position - poses.front().position).norm(), 1e-12);
+    ASSERT_LT((end.position - poses.back().position).norm(), 1e-12);
+    for (int k = 0; k < 200; ++k) {
+      const double t = rng.uniform(0.01, tr.duration() - 0.01), h = 1e-5;
+      const auto r = tr.evaluate(t);
+      // Ẋ_d is the derivative of X_d, and ‖Ẋ_d‖ the profile's speed
+      const Eigen::Vector2d fd = (tr.evaluate(t + h).position - tr.evaluate(t - h).position) / (2 * h);
+      ASSERT_LT((fd - r.velocity).norm(), 2e-3 * (1 + r.velocity.norm())) << t;
+    }
+    // the PiecewisePolynomial form: the same states at the samples
+    const auto pp = tr.reference();
+    for (std::size_t k = 0; k < tr.samples().size(); k += 7) {
+      const double t = tr.samples()[k].t;
+      const auto a = tr.evaluate(t), b = pp.evaluate(t, Side::kRight);
+      ASSERT_LT((a.position - b.position).norm(), 1e-9);
+      ASSERT_LT((a.velocity - b.velocity).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(Trajectory, TheProfileConvergesAsTheStepShrinks) {
+  // Time-optimal for the sampled path: a finer sampling changes the duration by less than 1 %.
+  Random rng(104);
+  for (int i = 0; i < randomCases(20); ++i) {
+    const auto poses = randomPoses(rng, 4);
+    auto c = randomConstraints(rng);
+    c.end_speed = 0;
+    c.step = 0.02;
+    const double coarse = Trajectoryd(poses, c).duration();
+    c.step = 0.0025;
+    const double fine = Trajectoryd(poses, c).duration();
+    EXPECT_NEAR(coarse, fine, 0.01 * fine) << i;
+  }
+}
+
+TEST(Trajectory, RefusesBadInputNamingIt) {
+  const std::vector<Pose<double>> two{{{0, 0}, SO2d(0)}, {{1, 0}, SO2d(0)}};
+  auto expectNamed = [](const std::function<void()>& f, const std::string& needle) {
+    try {
+      f();
+      FAIL() << "no error for " << needle;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectNamed([&] { Trajectoryd({two[0]}, {}); }, "poses");
+  expectNamed([&] { Trajectoryd({two[0], two[0]}, {}); }, "poses[1]");
+  for (auto field : {&TrajectoryConstraintsd::max_speed, &TrajectoryConstraintsd::max_acceleration,
+                     &TrajectoryConstraintsd::max_deceleration, &TrajectoryConstraintsd::max_centripetal_acceleration,
+                     &TrajectoryConstraintsd::step}) {
+    TrajectoryConstraintsd c;
+    c.*field = -1;
+    EXPECT_THROW(Trajectoryd(two, c), InvalidArgument);
+  }
+  TrajectoryConstraintsd c;
+  c.start_speed = 2;
+  expectNamed([&] { Trajectoryd(two, c); }, "start_speed");
+  c = TrajectoryConstraintsd{};
+  c.end_speed = 0.9;
+  c.start_speed = 0.9;
+  c.max_deceleration = 0.01;
+  c.max_centripetal_acceleration = 1e-3;  // the middle of a straight path has κ = 0: it is feasible
+  EXPECT_NO_THROW(Trajectoryd(two, c));
+  c.step = 1e-6;
+  expectNamed([&] { Trajectoryd(two, c); }, "step");
+}
+
+TEST(Trajectory, ThePapersLawTracksTheSquarePathAndNeverReverses) {
+  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
+                                         {{1.5, 0}, SO2d(M_PI / 2)},
+                                         {{1.5, 1.5}, SO2d(M_PI)},
+                                         {{0, 1.5}, SO2d(-M_PI / 2)},
+                                         {{0, 0}, SO2d(0)}};
+  TrajectoryConstraintsd c;
+  c.max_speed = 0.3;
+  c.max_acceleration = 0.3;
+  c.max_deceleration = 0.3;
+  c.max_centripetal_acceleration = 0.2;
+  const Trajectoryd tr(square, c);
+  // From a start on it, the robot never drives backwards while the trajectory moves (at the
+  // final stop it comes to rest: |v| below 1 mm/s), and after 2 s the error is the sampled loop's
+  // own, first order in the period: 1.06 mm at 100 Hz, half that at 200 Hz.
+  auto largestError = [&](double period) {
+    SampledSimulationConfigd config;
+    config.controller.period = period;
+    config.duration = tr.duration() + 10;
+    const auto log = SampledSimulationd(config).run(tr.reference());
+    double min_moving = 1e9, at_rest = 0, largest = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      if (log.time(k) < tr.duration() - 0.1) min_moving = std::min(min_moving, log.speed(k));
+      if (log.time(k) > tr.duration() + 2) at_rest = std::max(at_rest, std::abs(log.speed(k)));
+      if (log.time(k) > 2) largest = std::max(largest, (log.position.row(k) - log.reference.row(k)).norm());
+    }
+    EXPECT_GE(min_moving, 0.0) << period;
+    EXPECT_LT(at_rest, 1e-3) << period;
+    return largest;
+  };
+  const double e100 = largestError(0.01), e200 = largestError(0.005);
+  EXPECT_NEAR(e100 / e200, 2.0, 0.1);
+  EXPECT_LT(e200, 1e-3);
+  EXPECT_LT(e100, 1.2e-3);
+}
+
+}  // namespace
+}  // namespace unicycle::test
