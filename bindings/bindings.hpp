@@ -355,5 +355,6 @@ void bindController(py::module_& m);
 void bindControllerBank(py::module_& m);
 void bindSampledSimulation(py::module_& m);
 void bindBatch(py::module_& m);
+void bindTrajectory(py::module_& m);
 
 }  // namespace unicycle_py

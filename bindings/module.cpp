@@ -23,6 +23,7 @@ PYBIND11_MODULE(_core, m) {
   bindControllerBank(m);
   bindSampledSimulation(m);
   bindBatch(m);
+  bindTrajectory(m);
 
   // Pickling under every protocol: protocols 0 and 1 go through copyreg._reduce_ex, which cannot
   // make a pybind11 instance (it aborts the interpreter); every class with state reduces the way

@@ -158,13 +158,15 @@ class Trajectory {
   };
 
   Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-      : path_(poses), constraints_((constraints.validate(), constraints)) {
+      : path_(poses), poses_(poses), constraints_((constraints.validate(), constraints)) {
     sampleGeometry();
     timeProfile();
   }
 
   const Constraints& constraints() const noexcept { return constraints_; }
   const QuinticPath<Scalar>& path() const noexcept { return path_; }
+  /// The poses the path goes through.
+  const std::vector<Pose<Scalar>>& poses() const noexcept { return poses_; }
   const std::vector<Sample>& samples() const noexcept { return samples_; }
   Time duration() const noexcept { return samples_.back().t; }
   Scalar length() const noexcept { return samples_.back().s; }
@@ -347,6 +349,7 @@ class Trajectory {
   }
 
   QuinticPath<Scalar> path_;
+  std::vector<Pose<Scalar>> poses_;
   Constraints constraints_;
   std::vector<Sample> samples_;
 };

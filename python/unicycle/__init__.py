@@ -43,6 +43,8 @@ from ._core import (
     Status,
     TrackerGains,
     TrackerOutput,
+    Trajectory,
+    TrajectoryConstraints,
     Unicycle,
     __version__,
 )
@@ -73,6 +75,8 @@ def __getattr__(name):
     raise AttributeError(f"module 'unicycle' has no attribute {name!r}")
 
 __all__ = [
+    "Trajectory",
+    "TrajectoryConstraints",
     "Law",
     "KanayamaTracker",
     "SamsonTracker",

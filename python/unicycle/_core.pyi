@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -1434,6 +1434,107 @@ class SampledSimulation:
     @property
     def config(self) -> SampledSimulationConfig:
         ...
+class TrajectoryConstraints:
+    """
+    The limits a trajectory is timed under; None means no such limit (speed, acceleration and deceleration are required).
+    """
+    max_centripetal_acceleration: typing.Any
+    max_wheel_speed: typing.Any
+    max_yaw_rate: typing.Any
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float]:
+        ...
+    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def end_speed(self) -> float:
+        ...
+    @end_speed.setter
+    def end_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_acceleration(self) -> float:
+        ...
+    @max_acceleration.setter
+    def max_acceleration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_deceleration(self) -> float:
+        ...
+    @max_deceleration.setter
+    def max_deceleration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        ...
+    @max_speed.setter
+    def max_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def start_speed(self) -> float:
+        ...
+    @start_speed.setter
+    def start_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def step(self) -> float:
+        ...
+    @step.setter
+    def step(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_width(self) -> float:
+        ...
+    @track_width.setter
+    def track_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_radius(self) -> float:
+        ...
+    @wheel_radius.setter
+    def wheel_radius(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Trajectory:
+    """
+    A curvature-continuous path through poses (quintic Hermite), timed under constraints by the forward-backward pass: the fastest profile that meets them at every sample.
+    """
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints]:
+        ...
+    def __init__(self, poses: typing.Any, constraints: TrajectoryConstraints = ...) -> None:
+        """
+        poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel.
+        """
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceState:
+        ...
+    def reference(self) -> PiecewisePolynomial:
+        """
+        The trajectory as a PiecewisePolynomial (quintic Hermite through every sample), for the Controller, the simulations and batch_simulate.
+        """
+    @property
+    def constraints(self) -> TrajectoryConstraints:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def samples(self) -> dict:
+        """
+        The profile: arrays t, s (arc length), x, y, heading, speed, yaw_rate, curvature and acceleration (the tangential acceleration over the interval that starts at each sample).
+        """
 def batch_simulate(base: SampledSimulationConfig, reference: typing.Any, initial_positions: typing.Any = None, initial_headings: typing.Any = None, kp: typing.Any = None, kr: typing.Any = None, gamma1: typing.Any = None, gamma2: typing.Any = None, disturbances: typing.Any = None, seeds: typing.Any = None, settle_after: typing.SupportsFloat | typing.SupportsIndex = 0.0, settle_band: typing.SupportsFloat | typing.SupportsIndex = 0.01, threads: typing.SupportsInt | typing.SupportsIndex = 0, record_every: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
     """
     Many sampled-data runs of `base` on one reference in one call, spread over `threads` threads (0: all cores) with no Python in the loop. Each array (one row per run) replaces that part of `base`: initial_positions (n, 2), initial_headings (n,), kp, kr, gamma1, gamma2 (n,) isotropic gains, disturbances (n, 2) parameters of base's disturbance model, seeds (n,) for the noise. Returns a dict of arrays of metrics, one entry per run, and with record_every > 0 also t, X (n, records, 2), theta. Ctrl-C stops it (KeyboardInterrupt); progress(done, total), when given, is called with the samples done over all runs every 50 ms.

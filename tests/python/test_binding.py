@@ -188,6 +188,8 @@ def _instances():
         "SampledSimulation": uc.SampledSimulation(uc.SampledSimulationConfig(duration=0.1)),
         "IIEstimator": uc.IIEstimator(), "Unicycle": uc.Unicycle(uc.Disturbance.paper()),
         "ClosedLoopSimulation": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=1.0)),
+        "TrajectoryConstraints": uc.TrajectoryConstraints(max_speed=0.4, max_yaw_rate=1.0),
+        "Trajectory": uc.Trajectory([[0.0, 0.0, 0.0], [1.0, 0.5, 0.3]], uc.TrajectoryConstraints(max_speed=0.4)),
     }
 
 

@@ -1,0 +1,146 @@
+// unicycle._core: Paths to trajectories (trajectory.hpp).
+#include "bindings.hpp"
+
+namespace unicycle_py {
+
+namespace {
+
+/// Poses as an (n, 3) array of x, y, heading [rad].
+std::vector<Pose<double>> posesArg(const py::handle& obj) {
+  const auto a = realArray(obj, "poses");
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error("poses must have shape (n, 3): x, y, heading per row, got " + shapeText(a));
+  std::vector<Pose<double>> poses(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    if (!std::isfinite(a.at(i, 2)))
+      throw InvalidArgument("poses[" + std::to_string(i) + "].heading must be finite, got " + fmt(a.at(i, 2)));
+    poses[i] = {Vec2(a.at(i, 0), a.at(i, 1)), SO2d(a.at(i, 2))};
+  }
+  return poses;
+}
+
+}  // namespace
+
+void bindTrajectory(py::module_& m) {
+  using C = TrajectoryConstraintsd;
+  py::class_<C>(m, "TrajectoryConstraints",
+                "The limits a trajectory is timed under; None means no such limit (speed, acceleration and "
+                "deceleration are required).")
+      .def(py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
+                       double b, double rho, double v0, double v1, double step) {
+             C c;
+             c.max_speed = v;
+             c.max_acceleration = a;
+             c.max_deceleration = d;
+             c.max_centripetal_acceleration = limitArg(ac, "max_centripetal_acceleration");
+             c.max_yaw_rate = limitArg(r, "max_yaw_rate");
+             c.max_wheel_speed = limitArg(w, "max_wheel_speed");
+             c.track_width = b;
+             c.wheel_radius = rho;
+             c.start_speed = v0;
+             c.end_speed = v1;
+             c.step = step;
+             c.validate();
+             return c;
+           }),
+           py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
+           py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
+           py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
+           py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01)
+      .def_property("max_speed", fieldGetter(&C::max_speed), validatedSetter(&C::max_speed))
+      .def_property("max_acceleration", fieldGetter(&C::max_acceleration), validatedSetter(&C::max_acceleration))
+      .def_property("max_deceleration", fieldGetter(&C::max_deceleration), validatedSetter(&C::max_deceleration))
+      .def_property(
+          "max_centripetal_acceleration", [](const C& c) { return optionalLimit(c.max_centripetal_acceleration); },
+          validatedSetterWith<C>([](C& c, const py::handle& v) {
+            c.max_centripetal_acceleration = limitArg(v, "max_centripetal_acceleration");
+          }))
+      .def_property(
+          "max_yaw_rate", [](const C& c) { return optionalLimit(c.max_yaw_rate); },
+          validatedSetterWith<C>([](C& c, const py::handle& v) { c.max_yaw_rate = limitArg(v, "max_yaw_rate"); }))
+      .def_property(
+          "max_wheel_speed", [](const C& c) { return optionalLimit(c.max_wheel_speed); },
+          validatedSetterWith<C>([](C& c, const py::handle& v) { c.max_wheel_speed = limitArg(v, "max_wheel_speed"); }))
+      .def_property("track_width", fieldGetter(&C::track_width), validatedSetter(&C::track_width))
+      .def_property("wheel_radius", fieldGetter(&C::wheel_radius), validatedSetter(&C::wheel_radius))
+      .def_property("start_speed", fieldGetter(&C::start_speed), validatedSetter(&C::start_speed))
+      .def_property("end_speed", fieldGetter(&C::end_speed), validatedSetter(&C::end_speed))
+      .def_property("step", fieldGetter(&C::step), validatedSetter(&C::step))
+      .def("__repr__",
+           [](const C& c) {
+             return "TrajectoryConstraints(max_speed=" + fmt(c.max_speed) +
+                    ", max_acceleration=" + fmt(c.max_acceleration) + ", max_deceleration=" + fmt(c.max_deceleration) +
+                    ", max_centripetal_acceleration=" + fmt(c.max_centripetal_acceleration) + ", step=" + fmt(c.step) +
+                    ")";
+           })
+      .def(fieldPickle(&C::max_speed, &C::max_acceleration, &C::max_deceleration, &C::max_centripetal_acceleration,
+                       &C::max_yaw_rate, &C::max_wheel_speed, &C::track_width, &C::wheel_radius, &C::start_speed,
+                       &C::end_speed, &C::step));
+
+  py::class_<Trajectoryd>(m, "Trajectory",
+                          "A curvature-continuous path through poses (quintic Hermite), timed under constraints by "
+                          "the forward-backward pass: the fastest profile that meets them at every sample.")
+      .def(py::init(
+               [](const py::handle& poses, const C& constraints) { return Trajectoryd(posesArg(poses), constraints); }),
+           py::arg("poses"), py::arg_v("constraints", C(), "TrajectoryConstraints()"),
+           "poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel.")
+      .def_property_readonly("duration", &Trajectoryd::duration)
+      .def_property_readonly("length", &Trajectoryd::length)
+      .def_property_readonly("constraints", &Trajectoryd::constraints)
+      .def_property_readonly(
+          "samples",
+          [](const Trajectoryd& tr) {
+            const auto& s = tr.samples();
+            const auto n = static_cast<py::ssize_t>(s.size());
+            py::array_t<double> t(n), arc(n), x(n), y(n), heading(n), v(n), r(n), k(n), a(n);
+            for (py::ssize_t i = 0; i < n; ++i) {
+              const auto& q = s[static_cast<std::size_t>(i)];
+              const Vec2 p = tr.position(q);
+              t.mutable_at(i) = q.t;
+              arc.mutable_at(i) = q.s;
+              x.mutable_at(i) = p.x();
+              y.mutable_at(i) = p.y();
+              heading.mutable_at(i) = tr.heading(q).angle();
+              v.mutable_at(i) = q.speed;
+              r.mutable_at(i) = q.speed * q.curvature;
+              k.mutable_at(i) = q.curvature;
+              a.mutable_at(i) = q.acceleration;
+            }
+            py::dict out;
+            out["t"] = t;
+            out["s"] = arc;
+            out["x"] = x;
+            out["y"] = y;
+            out["heading"] = heading;
+            out["speed"] = v;
+            out["yaw_rate"] = r;
+            out["curvature"] = k;
+            out["acceleration"] = a;
+            return out;
+          },
+          "The profile: arrays t, s (arc length), x, y, heading, speed, yaw_rate, curvature and acceleration (the "
+          "tangential acceleration over the interval that starts at each sample).")
+      .def(
+          "evaluate", [](const Trajectoryd& tr, double t) { return tr.evaluate(t); }, py::arg("t"))
+      .def("reference", &Trajectoryd::reference,
+           "The trajectory as a PiecewisePolynomial (quintic Hermite through every sample), for the Controller, the "
+           "simulations and batch_simulate.")
+      .def(py::pickle(
+          [](const Trajectoryd& tr) {
+            const auto& poses = tr.poses();
+            py::array_t<double> a({static_cast<py::ssize_t>(poses.size()), py::ssize_t(3)});
+            for (std::size_t i = 0; i < poses.size(); ++i) {
+              a.mutable_at(i, 0) = poses[i].position.x();
+              a.mutable_at(i, 1) = poses[i].position.y();
+              a.mutable_at(i, 2) = poses[i].heading.angle();
+            }
+            return py::make_tuple(a, tr.constraints());
+          },
+          [](const py::tuple& t) { return Trajectoryd(posesArg(t[0]), t[1].cast<C>()); }))
+      .def("__repr__", [](const Trajectoryd& tr) {
+        return "Trajectory(length=" + fmt(tr.length()) + ", duration=" + fmt(tr.duration()) +
+               ", samples=" + std::to_string(tr.samples().size()) + ")";
+      });
+}
+
+}  // namespace unicycle_py

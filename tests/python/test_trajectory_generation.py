@@ -1,0 +1,139 @@
+"""Trajectories from poses (unicycle.Trajectory) against an independent NumPy implementation:
+the same quintic Hermite geometry written with the Hermite basis, sampled densely, and timed by
+its own forward-backward pass. Every constraint holds at every sample of the library's profile,
+and its duration is within 1 % of the dense reference's time-optimal one."""
+
+import numpy as np
+import pytest
+import unicycle as uc
+from hypothesis import given
+from hypothesis import strategies as st
+
+
+def hermite_segment(p0, h0, p1, h1, u):
+    """p(u), p'(u), p''(u) of the quintic Hermite segment with tangents 1.2 |p1 - p0| along the
+    headings and zero second derivatives, from the basis functions."""
+    scale = 1.2 * np.linalg.norm(p1 - p0)
+    d0, d1 = scale * np.array([np.cos(h0), np.sin(h0)]), scale * np.array([np.cos(h1), np.sin(h1)])
+    u = u[:, None]
+    H = [1 - 10 * u**3 + 15 * u**4 - 6 * u**5, u - 6 * u**3 + 8 * u**4 - 3 * u**5,
+         -4 * u**3 + 7 * u**4 - 3 * u**5, 10 * u**3 - 15 * u**4 + 6 * u**5]
+    dH = [-30 * u**2 + 60 * u**3 - 30 * u**4, 1 - 18 * u**2 + 32 * u**3 - 15 * u**4,
+          -12 * u**2 + 28 * u**3 - 15 * u**4, 30 * u**2 - 60 * u**3 + 30 * u**4]
+    ddH = [-60 * u + 180 * u**2 - 120 * u**3, -36 * u + 96 * u**2 - 60 * u**3,
+           -24 * u + 84 * u**2 - 60 * u**3, 60 * u - 180 * u**2 + 120 * u**3]
+    coef = [p0, d0, d1, p1]
+    return [sum(b * c for b, c in zip(basis, coef)) for basis in (H, dH, ddH)]
+
+
+def reference_duration(poses, c, per_segment=5000):
+    """The time-optimal duration for the constraints on a dense sampling of the path."""
+    s_all, k_all = [0.0], [0.0]
+    for (x0, y0, h0), (x1, y1, h1) in zip(poses[:-1], poses[1:]):
+        u = np.linspace(0.0, 1.0, per_segment + 1)
+        _, dp, ddp = hermite_segment(np.array([x0, y0]), h0, np.array([x1, y1]), h1, u)
+        speed = np.linalg.norm(dp, axis=1)
+        ds = 0.5 * (speed[1:] + speed[:-1]) * np.diff(u)
+        s_all.extend(s_all[-1] + np.cumsum(ds))
+        k_all.extend((dp[1:, 0] * ddp[1:, 1] - dp[1:, 1] * ddp[1:, 0]) / speed[1:] ** 3)
+    s, k = np.array(s_all), np.abs(np.array(k_all))
+    with np.errstate(divide="ignore"):
+        v = np.minimum.reduce([np.full_like(k, c.max_speed), np.sqrt(limit(c.max_centripetal_acceleration) / k),
+                               limit(c.max_yaw_rate) / k,
+                               limit(c.max_wheel_speed) * c.wheel_radius / (1 + k * c.track_width / 2)])
+    v[0], v[-1] = c.start_speed, c.end_speed
+    ds = np.diff(s)
+    for i in range(len(v) - 1):
+        v[i + 1] = min(v[i + 1], np.sqrt(v[i] ** 2 + 2 * c.max_acceleration * ds[i]))
+    for i in range(len(v) - 1, 0, -1):
+        v[i - 1] = min(v[i - 1], np.sqrt(v[i] ** 2 + 2 * c.max_deceleration * ds[i - 1]))
+    return float(np.sum(2 * ds / (v[1:] + v[:-1])))
+
+
+def limit(x):
+    return np.inf if x is None else x
+
+
+@st.composite
+def paths(draw):
+    n = draw(st.integers(2, 6))
+    heading = draw(st.floats(-3.1, 3.1))
+    p = np.array([draw(st.floats(-2, 2)), draw(st.floats(-2, 2))])
+    poses = []
+    for _ in range(n):
+        poses.append([p[0], p[1], heading])
+        turn = draw(st.floats(-1.4, 1.4))
+        p = p + draw(st.floats(0.3, 3.0)) * np.array([np.cos(heading + turn), np.sin(heading + turn)])
+        heading = heading + turn + draw(st.floats(-0.7, 0.7))
+    c = uc.TrajectoryConstraints(
+        max_speed=draw(st.floats(0.2, 3.0)), max_acceleration=draw(st.floats(0.2, 3.0)),
+        max_deceleration=draw(st.floats(0.2, 3.0)),
+        max_centripetal_acceleration=draw(st.one_of(st.none(), st.floats(0.1, 2.0))),
+        max_yaw_rate=draw(st.one_of(st.none(), st.floats(0.3, 3.0))),
+        max_wheel_speed=draw(st.one_of(st.none(), st.floats(5.0, 40.0))), step=draw(st.floats(0.002, 0.01)))
+    return np.array(poses), c
+
+
+@given(paths())
+def test_every_constraint_at_every_sample_and_the_duration_is_time_optimal(case):
+    poses, c = case
+    tr = uc.Trajectory(poses, c)
+    s = tr.samples
+    v, k, a = s["speed"], np.abs(s["curvature"]), s["acceleration"][:-1]
+    tol = 1 + 1e-9
+    assert np.all(v >= 0) and np.all(v <= c.max_speed * tol)
+    assert np.all(v**2 * k <= limit(c.max_centripetal_acceleration) * tol)
+    assert np.all(v * k <= limit(c.max_yaw_rate) * tol)
+    assert np.all(v * (1 + k * c.track_width / 2) / c.wheel_radius <= limit(c.max_wheel_speed) * tol)
+    assert np.all(a <= c.max_acceleration * tol) and np.all(a >= -c.max_deceleration * tol)
+    assert np.all(np.diff(s["t"]) > 0) and v[0] == 0 and v[-1] == 0
+    np.testing.assert_allclose(s["yaw_rate"], s["speed"] * s["curvature"], rtol=0, atol=1e-12)
+    # the path from the first pose to the last, along their headings
+    assert abs(np.angle(np.exp(1j * (s["heading"][0] - poses[0, 2])))) < 1e-12
+    assert abs(np.angle(np.exp(1j * (s["heading"][-1] - poses[-1, 2])))) < 1e-12
+    assert np.hypot(s["x"][0] - poses[0, 0], s["y"][0] - poses[0, 1]) < 1e-12
+    assert np.hypot(s["x"][-1] - poses[-1, 0], s["y"][-1] - poses[-1, 1]) < 1e-12
+    # within 1 % of the time-optimal profile on a path sampled 5,000 times per segment
+    assert tr.duration == pytest.approx(reference_duration(poses, c), rel=0.01)
+
+
+def test_the_trajectory_is_a_reference_the_controller_tracks():
+    poses = np.array([[0, 0, 0], [1.5, 0, np.pi / 2], [1.5, 1.5, np.pi], [0, 1.5, -np.pi / 2], [0, 0, 0]])
+    tr = uc.Trajectory(poses, uc.TrajectoryConstraints(max_speed=0.3, max_acceleration=0.3, max_deceleration=0.3,
+                                                        max_centripetal_acceleration=0.2))
+    run = uc.simulate(uc.SampledSimulationConfig(duration=tr.duration + 5), tr.reference())
+    moving = run.t < tr.duration - 0.1
+    assert run.v[moving].min() >= 0  # never backwards on a forward trajectory
+    settled = run.t > 2
+    assert np.abs(run.error[settled]).max() < 1.2e-3  # the 100 Hz loop's own first-order error
+    ref = tr.evaluate(tr.duration / 2)
+    np.testing.assert_allclose(ref.position, tr.reference().evaluate(tr.duration / 2).position, atol=1e-6)
+
+
+@pytest.mark.parametrize("make,exc,needle", [
+    (lambda: uc.Trajectory(np.zeros((1, 3))), uc.InvalidArgument, "poses"),
+    (lambda: uc.Trajectory(np.zeros((2, 2))), ValueError, "poses must have shape (n, 3)"),
+    (lambda: uc.Trajectory(np.array([[0, 0, 0], [0, 0, 1.0]])), uc.InvalidArgument, "poses[1]"),
+    (lambda: uc.Trajectory(np.array([[0, 0, 0], [1, 0, np.nan]])), uc.InvalidArgument, "poses[1].heading"),
+    (lambda: uc.TrajectoryConstraints(max_speed=0), uc.InvalidArgument, "max_speed"),
+    (lambda: uc.TrajectoryConstraints(max_centripetal_acceleration=-1), uc.InvalidArgument, "max_centripetal"),
+    (lambda: uc.TrajectoryConstraints(start_speed=5), uc.InvalidArgument, "start_speed"),
+    (lambda: uc.TrajectoryConstraints(step=10), uc.InvalidArgument, "step"),
+])
+def test_bad_input_names_the_argument(make, exc, needle):
+    with pytest.raises(exc, match=needle.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[").replace("]", r"\]")):
+        make()
+
+
+def test_constraints_are_read_write_validated_and_pickle():
+    import pickle
+
+    c = uc.TrajectoryConstraints()
+    c.max_speed = 0.5
+    c.max_yaw_rate = 1.0
+    assert (c.max_speed, c.max_yaw_rate, c.max_wheel_speed) == (0.5, 1.0, None)
+    with pytest.raises(uc.InvalidArgument, match="max_acceleration"):
+        c.max_acceleration = -1.0
+    assert c.max_acceleration == 1.0
+    d = pickle.loads(pickle.dumps(c))
+    assert (d.max_speed, d.max_yaw_rate) == (0.5, 1.0)
