@@ -1,5 +1,6 @@
 """Command line: ``unicycle reproduce square|parabola|all --out DIR``,
-``unicycle simulate CONFIG.toml`` and ``unicycle compare``: argparse and the three commands;
+``unicycle simulate CONFIG.toml``, ``unicycle compare`` and ``unicycle plan POSES.csv``: argparse
+and the four commands;
 nothing here is needed by another module (the scenario files are ``scenario_file``, the study
 is ``study``)."""
 
@@ -160,6 +161,29 @@ def _compare_command(args) -> None:
           + f" and {figures} figures in {args.out / 'figures'}")
 
 
+def _plan_command(args) -> None:
+    from . import paths
+    from .plot import trajectory_figure
+
+    poses = paths.read_poses(args.poses)
+    constraints = _core.TrajectoryConstraints(
+        max_speed=args.max_speed, max_acceleration=args.max_acceleration,
+        max_deceleration=args.max_deceleration if args.max_deceleration is not None else args.max_acceleration,
+        max_centripetal_acceleration=args.max_centripetal_acceleration, max_yaw_rate=args.max_yaw_rate,
+        max_wheel_speed=args.max_wheel_speed, track_width=args.track_width, wheel_radius=args.wheel_radius,
+        step=args.step)
+    check_output_folder(args.out)
+    trajectory = _core.Trajectory(poses, constraints)
+    written = [paths.write_trajectory_csv(trajectory, args.out / "trajectory.csv"),
+               paths.write_wpilib_json(trajectory, args.out / "trajectory.json")]
+    (args.out / "figures").mkdir(exist_ok=True)
+    written.append(trajectory_figure(trajectory, args.out / "figures" / "trajectory.png"))
+    s = trajectory.samples
+    print(f"{len(poses)} poses: {trajectory.length:.3f} m in {trajectory.duration:.3f} s, {len(s['t'])} samples; "
+          f"top speed {s['speed'].max():.3f} m/s, largest |κ| {np.abs(s['curvature']).max():.3f} 1/m")
+    print("written: " + ", ".join(str(p) for p in written))
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="unicycle", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -193,11 +217,27 @@ def main(argv: Optional[List[str]] = None) -> int:
                            "(default: lateral)")
     cmpp.add_argument("--no-roa", action="store_true", help="skip the region-of-attraction sweeps")
     cmpp.add_argument("--threads", type=int, default=0, help="threads (default 0: every core)")
+    plan = sub.add_parser("plan", help="a trajectory from a CSV of poses, timed under limits",
+                          description="Writes trajectory.csv, trajectory.json (WPILib's format) and "
+                                      "figures/trajectory.png; columns x, y and optionally heading or heading_deg.")
+    plan.add_argument("poses", type=Path)
+    plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
+    plan.add_argument("--max-speed", type=float, default=1.0, help="[m/s] (default 1)")
+    plan.add_argument("--max-acceleration", type=float, default=1.0, help="[m/s²] (default 1)")
+    plan.add_argument("--max-deceleration", type=float, default=None, help="[m/s²] (default: the acceleration)")
+    plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")
+    plan.add_argument("--max-yaw-rate", type=float, default=None, help="[rad/s] (default: none)")
+    plan.add_argument("--max-wheel-speed", type=float, default=None, help="[rad/s] (default: none)")
+    plan.add_argument("--track-width", type=float, default=0.3, help="[m], for the wheel speeds (default 0.3)")
+    plan.add_argument("--wheel-radius", type=float, default=0.05, help="[m], for the wheel speeds (default 0.05)")
+    plan.add_argument("--step", type=float, default=0.01, help="arc length between samples [m] (default 0.01)")
     args = parser.parse_args(argv)
     try:
         if args.command == "reproduce":
             check_output_folder(args.out)
             reproduce(args.scenario, args.out, args.step)
+        elif args.command == "plan":
+            _plan_command(args)
         elif args.command == "compare":
             if args.threads < 0:
                 raise ConfigError(f"--threads must be ≥ 0 (0: every core), got {args.threads}")

@@ -77,3 +77,27 @@ def figures(result: SimulationResult, out_dir, name: str, title: str, numbers: D
     a2.set_xlabel("t [s]")
     paths["disturbance"] = _save(fig, out / f"{name}_disturbance.png")
     return paths
+
+
+def trajectory_figure(trajectory, path: Path) -> Path:
+    """A generated trajectory: the path coloured by curvature, and the speed and tangential
+    acceleration profiles against their limits."""
+    s, c = trajectory.samples, trajectory.constraints
+    fig, (ax_path, ax_v, ax_a) = plt.subplots(1, 3, figsize=(15, 4.5))
+    points = ax_path.scatter(s["x"], s["y"], c=s["curvature"], s=3, cmap="coolwarm")
+    fig.colorbar(points, ax=ax_path, label="curvature κ [1/m]")
+    ax_path.set(xlabel="x [m]", ylabel="y [m]", title="path", aspect="equal")
+    ax_v.plot(s["t"], s["speed"], label="v")
+    ax_v.axhline(c.max_speed, color="k", ls="--", lw=0.8, label="max_speed")
+    if c.max_centripetal_acceleration is not None:
+        with np.errstate(divide="ignore"):
+            bound = np.sqrt(c.max_centripetal_acceleration / np.abs(s["curvature"]))
+        ax_v.plot(s["t"], np.minimum(bound, 2 * c.max_speed), ":", lw=0.8, label="centripetal bound")
+    ax_v.set(xlabel="t [s]", ylabel="speed [m/s]", title="speed", ylim=(0, 1.1 * 2 * c.max_speed))
+    ax_v.legend(fontsize=8)
+    ax_a.step(s["t"], s["acceleration"], where="post", label="dv/dt")
+    ax_a.axhline(c.max_acceleration, color="k", ls="--", lw=0.8, label="limits")
+    ax_a.axhline(-c.max_deceleration, color="k", ls="--", lw=0.8)
+    ax_a.set(xlabel="t [s]", ylabel="tangential acceleration [m/s²]", title="acceleration")
+    ax_a.legend(fontsize=8)
+    return _save(fig, Path(path))

@@ -1,0 +1,173 @@
+"""Paths and trajectories in files: a path of poses from CSV (headings given, or chosen for you),
+a trajectory to and from CSV and WPILib's trajectory JSON. Every field error names the file, the
+row and the column.
+
+CSV of poses: a header row with ``x`` and ``y`` [m] and optionally ``heading`` [rad] or
+``heading_deg``. Without headings, each pose points along the path: to the next point at the
+start, from the previous one at the end, and along the bisector of the two in between.
+
+CSV of a trajectory: ``t, x, y, heading, v, yaw_rate, curvature, acceleration`` (SI units, one
+row per sample), as ``write_trajectory_csv`` writes it.
+
+WPILib's trajectory JSON (``TrajectoryUtil.toPathweaverJson``): a list of states with ``time``,
+``velocity``, ``acceleration``, ``curvature`` and ``pose`` = {``translation``: {``x``, ``y``},
+``rotation``: {``radians``}}.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+from typing import Dict, List, Union
+
+import numpy as np
+
+from . import _core
+
+PathLike = Union[str, Path]
+
+TRAJECTORY_COLUMNS = ("t", "x", "y", "heading", "v", "yaw_rate", "curvature", "acceleration")
+
+
+def _rows(path: PathLike, required, optional=()) -> Dict[str, np.ndarray]:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise _core.InvalidArgument(f"{path}: cannot be read ({e.strerror})") from None
+    reader = csv.reader(line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#"))
+    try:
+        header = [h.strip() for h in next(reader)]
+    except StopIteration:
+        raise _core.InvalidArgument(f"{path}: is empty; it needs a header row with {', '.join(required)}") from None
+    missing = [c for c in required if c not in header]
+    if missing:
+        raise _core.InvalidArgument(f"{path}: the header has no column {', '.join(missing)} (it has {', '.join(header)})")
+    wanted = [c for c in (*required, *optional) if c in header]
+    columns = {c: [] for c in wanted}
+    for number, row in enumerate(reader, start=2):
+        if len(row) != len(header):
+            raise _core.InvalidArgument(f"{path}, row {number}: has {len(row)} fields, the header {len(header)}")
+        for c in wanted:
+            cell = row[header.index(c)].strip()
+            try:
+                value = float(cell)
+            except ValueError:
+                raise _core.InvalidArgument(f"{path}, row {number}, column {c}: '{cell}' is not a number") from None
+            if not math.isfinite(value):
+                raise _core.InvalidArgument(f"{path}, row {number}, column {c}: must be finite, got {cell}")
+            columns[c].append(value)
+    return {c: np.array(v, float) for c, v in columns.items()}
+
+
+def headings_along(points: np.ndarray) -> np.ndarray:
+    """A heading for each point of a polyline: along its first and last legs at the ends, along
+    the bisector of the legs in and out in between."""
+    legs = np.diff(points, axis=0)
+    if np.any(np.hypot(legs[:, 0], legs[:, 1]) < 1e-6):
+        raise _core.InvalidArgument("points: two consecutive points closer than 1e-6 m")
+    angles = np.arctan2(legs[:, 1], legs[:, 0])
+    inner = angles[:-1] + 0.5 * np.angle(np.exp(1j * (angles[1:] - angles[:-1])))
+    return np.concatenate([angles[:1], inner, angles[-1:]])
+
+
+def read_poses(path: PathLike) -> np.ndarray:
+    """The poses of a CSV file as an (n, 3) array of x, y, heading [rad] for ``Trajectory``."""
+    cols = _rows(path, ("x", "y"), ("heading", "heading_deg"))
+    if len(cols["x"]) < 2:
+        raise _core.InvalidArgument(f"{path}: needs at least 2 poses, got {len(cols['x'])}")
+    points = np.column_stack([cols["x"], cols["y"]])
+    if "heading" in cols:
+        heading = cols["heading"]
+    elif "heading_deg" in cols:
+        heading = np.radians(cols["heading_deg"])
+    else:
+        try:
+            heading = headings_along(points)
+        except _core.InvalidArgument as e:
+            raise _core.InvalidArgument(f"{path}: {e}") from None
+    return np.column_stack([points, heading])
+
+
+def _table(trajectory: _core.Trajectory) -> Dict[str, np.ndarray]:
+    s = trajectory.samples
+    return {"t": s["t"], "x": s["x"], "y": s["y"], "heading": s["heading"], "v": s["speed"],
+            "yaw_rate": s["yaw_rate"], "curvature": s["curvature"], "acceleration": s["acceleration"]}
+
+
+def write_trajectory_csv(trajectory: _core.Trajectory, path: PathLike) -> Path:
+    """One row per sample: t, x, y, heading, v, yaw_rate, curvature, acceleration."""
+    path = Path(path)
+    table = _table(trajectory)
+    rows = np.column_stack([table[c] for c in TRAJECTORY_COLUMNS])
+    np.savetxt(path, rows, delimiter=",", header=",".join(TRAJECTORY_COLUMNS), comments="", fmt="%.17g")
+    return path
+
+
+def _reference(t, x, y, heading, v, curvature, acceleration, source) -> _core.PiecewisePolynomial:
+    """Quintic Hermite through the states: velocity v T, acceleration a T + v² κ N."""
+    if len(t) < 2:
+        raise _core.InvalidArgument(f"{source}: needs at least 2 states, got {len(t)}")
+    if np.any(np.diff(t) <= 0):
+        k = int(np.argmax(np.diff(t) <= 0))
+        raise _core.InvalidArgument(f"{source}: times must increase, got {t[k]} then {t[k + 1]} (state {k + 1})")
+    T = np.column_stack([np.cos(heading), np.sin(heading)])
+    N = np.column_stack([-T[:, 1], T[:, 0]])
+    # the acceleration at a state: the mean of the intervals' (the file's value is the one after)
+    a = np.asarray(acceleration, float).copy()
+    a[1:-1] = 0.5 * (acceleration[:-2] + acceleration[1:-1])
+    a[-1] = acceleration[-2]
+    velocity = v[:, None] * T
+    accel = a[:, None] * T + (v**2 * curvature)[:, None] * N
+    return _core.from_samples(t, np.column_stack([x, y]), velocity, accel, _core.AfterEnd.HOLD)
+
+
+def read_trajectory_csv(path: PathLike) -> _core.PiecewisePolynomial:
+    """A trajectory CSV (as write_trajectory_csv writes it) as a reference."""
+    c = _rows(path, TRAJECTORY_COLUMNS)
+    return _reference(c["t"], c["x"], c["y"], c["heading"], c["v"], c["curvature"], c["acceleration"], path)
+
+
+def to_wpilib_json(trajectory: _core.Trajectory) -> List[dict]:
+    """The states of WPILib's trajectory JSON."""
+    table = _table(trajectory)
+    return [{"time": float(table["t"][i]), "velocity": float(table["v"][i]),
+             "acceleration": float(table["acceleration"][i]), "curvature": float(table["curvature"][i]),
+             "pose": {"translation": {"x": float(table["x"][i]), "y": float(table["y"][i])},
+                      "rotation": {"radians": float(table["heading"][i])}}}
+            for i in range(len(table["t"]))]
+
+
+def write_wpilib_json(trajectory: _core.Trajectory, path: PathLike) -> Path:
+    path = Path(path)
+    path.write_text(json.dumps(to_wpilib_json(trajectory)))
+    return path
+
+
+def read_wpilib_json(path: PathLike) -> _core.PiecewisePolynomial:
+    """A WPILib trajectory JSON file as a reference."""
+    path = Path(path)
+    try:
+        states = json.loads(path.read_text())
+    except OSError as e:
+        raise _core.InvalidArgument(f"{path}: cannot be read ({e.strerror})") from None
+    except json.JSONDecodeError as e:
+        raise _core.InvalidArgument(f"{path}: is not JSON ({e.msg}, line {e.lineno})") from None
+    if not isinstance(states, list):
+        raise _core.InvalidArgument(f"{path}: must hold a list of trajectory states")
+    fields = {k: [] for k in ("time", "velocity", "acceleration", "curvature", "x", "y", "radians")}
+    for i, s in enumerate(states):
+        try:
+            values = {"time": s["time"], "velocity": s["velocity"], "acceleration": s["acceleration"],
+                      "curvature": s["curvature"], "x": s["pose"]["translation"]["x"],
+                      "y": s["pose"]["translation"]["y"], "radians": s["pose"]["rotation"]["radians"]}
+        except (KeyError, TypeError) as e:
+            raise _core.InvalidArgument(f"{path}, state {i}: has no field {e}") from None
+        for k, v in values.items():
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise _core.InvalidArgument(f"{path}, state {i}, field {k}: must be a finite number, got {v!r}")
+            fields[k].append(float(v))
+    f = {k: np.array(v) for k, v in fields.items()}
+    return _reference(f["time"], f["x"], f["y"], f["radians"], f["velocity"], f["curvature"], f["acceleration"], path)

@@ -1,0 +1,114 @@
+"""Paths and trajectories in files (unicycle.paths): poses from CSV with or without headings, a
+trajectory written and read back as CSV and as WPILib's JSON giving the same reference, and every
+field error named with its file, row and column."""
+
+import json
+
+import numpy as np
+import pytest
+import unicycle as uc
+from unicycle import paths
+
+SQUARE = np.array([[0, 0, 0], [1.5, 0, np.pi / 2], [1.5, 1.5, np.pi], [0, 1.5, -np.pi / 2], [0, 0, 0]], float)
+
+
+def trajectory():
+    return uc.Trajectory(SQUARE, uc.TrajectoryConstraints(max_speed=0.3, max_acceleration=0.3, max_deceleration=0.3,
+                                                          max_centripetal_acceleration=0.2))
+
+
+def test_poses_from_csv_with_headings_in_radians_or_degrees(tmp_path):
+    a = tmp_path / "rad.csv"
+    a.write_text("x,y,heading\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in SQUARE))
+    np.testing.assert_array_equal(paths.read_poses(a), SQUARE)
+    b = tmp_path / "deg.csv"
+    b.write_text("# a comment\nheading_deg, x, y\n0, 0, 0\n90, 1, 0\n")
+    np.testing.assert_allclose(paths.read_poses(b), [[0, 0, 0], [1, 0, np.pi / 2]])
+
+
+def test_headings_chosen_for_you_point_along_the_path(tmp_path):
+    f = tmp_path / "points.csv"
+    f.write_text("x,y\n0,0\n1,0\n1,1\n0,1\n")
+    poses = paths.read_poses(f)
+    # first and last legs at the ends, the bisector of the quarter turns in between
+    np.testing.assert_allclose(poses[:, 2], [0, np.pi / 4, 3 * np.pi / 4, np.pi])
+    tr = uc.Trajectory(poses)
+    assert tr.samples["heading"][0] == pytest.approx(0, abs=1e-12)
+
+
+def test_a_trajectory_round_trips_through_csv_and_wpilib_json(tmp_path):
+    tr = trajectory()
+    direct = tr.reference()
+    via_csv = paths.read_trajectory_csv(paths.write_trajectory_csv(tr, tmp_path / "t.csv"))
+    via_json = paths.read_wpilib_json(paths.write_wpilib_json(tr, tmp_path / "t.json"))
+    states = json.loads((tmp_path / "t.json").read_text())
+    assert set(states[0]) == {"time", "velocity", "acceleration", "curvature", "pose"}
+    assert set(states[0]["pose"]) == {"translation", "rotation"}
+    times = np.linspace(0, tr.duration, 501)
+    for ref in (via_csv, via_json):
+        for t in times:
+            a, b = direct.evaluate(t), ref.evaluate(t)
+            np.testing.assert_allclose(a.position, b.position, rtol=0, atol=1e-9)
+            np.testing.assert_allclose(a.velocity, b.velocity, rtol=0, atol=1e-9)
+            np.testing.assert_allclose(a.acceleration, b.acceleration, rtol=0, atol=1e-6)
+    header = (tmp_path / "t.csv").read_text().splitlines()[0]
+    assert header == "t,x,y,heading,v,yaw_rate,curvature,acceleration"
+
+
+@pytest.mark.parametrize("text,needle", [
+    ("", "is empty"),
+    ("x,z\n0,0\n", "no column y"),
+    ("x,y\n0,0\n", "at least 2 poses"),
+    ("x,y\n0,0\n1,abc\n", "row 3, column y: 'abc' is not a number"),
+    ("x,y\n0,0\n1,nan\n", "row 3, column y: must be finite"),
+    ("x,y\n0,0\n1\n", "row 3: has 1 fields"),
+    ("x,y\n0,0\n0,0\n", "closer than 1e-6 m"),
+])
+def test_bad_pose_files_name_the_row_and_column(tmp_path, text, needle):
+    f = tmp_path / "bad.csv"
+    f.write_text(text)
+    with pytest.raises(uc.InvalidArgument, match=needle.replace("(", r"\(")):
+        paths.read_poses(f)
+
+
+def test_bad_trajectory_files_name_the_state_and_field(tmp_path):
+    states = paths.to_wpilib_json(trajectory())
+    broken = [dict(states[0]), dict(states[1])]
+    del broken[1]["curvature"]
+    f = tmp_path / "a.json"
+    f.write_text(json.dumps(broken))
+    with pytest.raises(uc.InvalidArgument, match="state 1: has no field 'curvature'"):
+        paths.read_wpilib_json(f)
+    broken = [dict(states[0]), dict(states[1], velocity="fast")]
+    f.write_text(json.dumps(broken))
+    with pytest.raises(uc.InvalidArgument, match="state 1, field velocity: must be a finite number"):
+        paths.read_wpilib_json(f)
+    f.write_text(json.dumps([states[1], states[0]]))
+    with pytest.raises(uc.InvalidArgument, match="times must increase"):
+        paths.read_wpilib_json(f)
+    f.write_text("{not json")
+    with pytest.raises(uc.InvalidArgument, match="is not JSON"):
+        paths.read_wpilib_json(f)
+    with pytest.raises(uc.InvalidArgument, match="cannot be read"):
+        paths.read_trajectory_csv(tmp_path / "missing.csv")
+
+
+def test_the_plan_command_writes_the_trajectory_and_its_figure(tmp_path):
+    from command_line import run_cli
+
+    f = tmp_path / "poses.csv"
+    f.write_text("x,y\n0,0\n2,0\n2,2\n0,2\n")
+    out = tmp_path / "out"
+    proc = run_cli("plan", str(f), "--max-speed", "0.5", "--max-centripetal-acceleration", "0.3", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "4 poses" in proc.stdout and "written:" in proc.stdout
+    written = paths.read_trajectory_csv(out / "trajectory.csv")
+    same = uc.Trajectory(paths.read_poses(f), uc.TrajectoryConstraints(max_speed=0.5, max_acceleration=1.0,
+                                                                       max_deceleration=1.0,
+                                                                       max_centripetal_acceleration=0.3))
+    t = same.duration / 3
+    np.testing.assert_allclose(written.evaluate(t).position, same.reference().evaluate(t).position, atol=1e-9)
+    assert f"in {same.duration:.3f} s" in proc.stdout
+    assert (out / "trajectory.json").exists() and (out / "figures" / "trajectory.png").stat().st_size > 10_000
+    bad = run_cli("plan", str(f), "--max-speed", "-1", "--out", str(tmp_path / "o2"))
+    assert bad.returncode == 2 and "max_speed" in bad.stderr and "Traceback" not in bad.stderr
