@@ -26,8 +26,10 @@ inline unicycle::ControllerConfigd config() {
 inline unicycle::Circled circle() { return unicycle::Circled({0.0, 0.0}, 1.0, 0.15); }
 inline unicycle::Pose<double> start() { return {{1.05, -0.05}, unicycle::SO2d(1.5)}; }
 
-/// The loop with Controller::step (the full ControlOutput, every intermediate of the law).
-inline void runStep(benchmark::State& state) {
+/// The loop, the controller called through `period(controller, t, pose, reference)`, which
+/// returns what it returns (a ControlOutput or a StepResult: both have .command).
+template <class Period>
+void run(benchmark::State& state, Period period) {
   using namespace unicycle;
   Controllerd controller(config());
   const Circled reference = circle();
@@ -37,27 +39,24 @@ inline void runStep(benchmark::State& state) {
   Time t = 0;
   for (auto _ : state) {
     t += kPeriod;
-    const ControlOutputd out = controller.step(t, pose.position, pose.heading, reference);
+    const auto out = period(controller, t, pose, reference);
     pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, kPeriod, t);
     benchmark::DoNotOptimize(pose);
   }
 }
 
-/// The loop with Controller::command (the lean result: command, status, saturation).
+/// With Controller::step (the full ControlOutput, every intermediate of the law).
+inline void runStep(benchmark::State& state) {
+  run(state, [](auto& c, unicycle::Time t, const auto& pose, const auto& ref) {
+    return c.step(t, pose.position, pose.heading, ref);
+  });
+}
+
+/// With Controller::command (the lean result: command, status, saturation).
 inline void runCommand(benchmark::State& state) {
-  using namespace unicycle;
-  Controllerd controller(config());
-  const Circled reference = circle();
-  const Unicycled plant(Disturbanced::paper());
-  Pose<double> pose = start();
-  controller.reset(pose.position, pose.heading);
-  Time t = 0;
-  for (auto _ : state) {
-    t += kPeriod;
-    const StepResultd out = controller.command(t, pose.position, pose.heading, reference);
-    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, kPeriod, t);
-    benchmark::DoNotOptimize(pose);
-  }
+  run(state, [](auto& c, unicycle::Time t, const auto& pose, const auto& ref) {
+    return c.command(t, pose.position, pose.heading, ref);
+  });
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ PyObject* controllerStep(PyObject* self, PyObject* const* args, Py_ssize_t nargs
     const Referenced& reference = *referenceOf(*p);
     // Values (NaN, a matrix that is not a rotation) are the controller's to reject with a fault
     // status; only shapes and dtypes raise here.
-    const Vec2 x = fast::position(a[1], "position");
+    const Vec2 x = fast::vector2(a[1], "position");
     const SO2d h = fast::headingOf(a[2], p->controller.config().heading_tolerance);
     return py::cast(p->controller.step(t, x, h, reference)).release().ptr();
   });
@@ -55,12 +55,12 @@ PyObject* controllerStepWith(PyObject* self, PyObject* const* args, Py_ssize_t n
                       {"position", "heading", "reference_position", "reference_velocity", "reference_acceleration"}, 4,
                       args, nargs, kwnames, a))
       return nullptr;
-    const Vec2 x = fast::position(a[0], "position");
+    const Vec2 x = fast::vector2(a[0], "position");
     const SO2d h = fast::headingOf(a[1], p->controller.config().heading_tolerance);
     ReferenceState<double> r;
-    r.position = fast::position(a[2], "reference_position");
-    r.velocity = fast::position(a[3], "reference_velocity");
-    r.acceleration = !a[4] || a[4] == Py_None ? Vec2::Zero() : fast::position(a[4], "reference_acceleration");
+    r.position = fast::vector2(a[2], "reference_position");
+    r.velocity = fast::vector2(a[3], "reference_velocity");
+    r.acceleration = !a[4] || a[4] == Py_None ? Vec2::Zero() : fast::vector2(a[4], "reference_acceleration");
     return py::cast(p->controller.step(x, h, r)).release().ptr();
   });
 }

@@ -61,9 +61,10 @@ inline bool real(PyObject* obj, double& x) {
   return !(x == -1.0 && PyErr_Occurred());
 }
 
-/// A position: a contiguous float64 array of shape (2,) read in place, anything else through
-/// vec2() (lists, tuples, other dtypes; its errors name the argument).
-inline Vec2 position(PyObject* obj, const char* name) {
+/// A 2-vector (a position, a reference velocity ...): a float64 array of shape (2,) read in
+/// place, anything else through vec2() (lists, tuples, other dtypes; its errors name the
+/// argument). The fast twin of vec2(), as step_with's use of it is of referenceState().
+inline Vec2 vector2(PyObject* obj, const char* name) {
   const auto& api = py::detail::npy_api::get();
   if (api.PyArray_Check_(obj)) {
     const auto* a = py::detail::array_proxy(obj);

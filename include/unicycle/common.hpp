@@ -175,8 +175,6 @@ struct CheckedInputs {};
 /// The same for a list of scalars and fixed-size vectors.
 template <class Scalar>
 UNICYCLE_HOT_INLINE bool allFiniteScalars(std::initializer_list<Scalar> values) noexcept {
-  // v − v is 0 for a finite v and NaN otherwise; the tests are independent of each other (no
-  // chain of additions through every value), so they overlap with the rest of the step.
   Scalar sum = 0;
   for (Scalar v : values) sum += v * Scalar(0);
   return sum == Scalar(0);

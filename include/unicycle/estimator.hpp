@@ -248,9 +248,8 @@ class SampledIIEstimator {
                                      State& next) const noexcept {
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄
-    // ξ ← Φ ξ + G h w̄, written out by rows: products this small gain nothing from Eigen's
-    // kernels, and the loop inlines into the caller's step where Eigen's assignment would not.
-    // Column by column: each term a packet operation on two rows at once.
+    // ξ ← Φ ξ + G h w̄ column by column (each term a packet operation on two rows at once): it
+    // inlines into the caller's step, where Eigen's product kernel stayed a call.
     next = transition_.col(0) * estimate_(0) + transition_.col(1) * estimate_(1) + transition_.col(2) * estimate_(2) +
            transition_.col(3) * estimate_(3) + input_gain_.col(0) * residual.x() + input_gain_.col(1) * residual.y();
     return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;

@@ -114,12 +114,8 @@ class CommandLimiter {
 
   /// Magnitude limits only.
   UNICYCLE_HOT_INLINE LimitedCommand<Scalar> apply(const Command<Scalar>& requested) const noexcept {
-    LimitedCommand<Scalar> out;
     if (!detail::allInRange<Scalar>({requested.speed, requested.yaw_rate})) return rejected();
-    out.scale = magnitudeScale(requested);
-    out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
-    out.saturated = out.scale < Scalar(1);
-    return out;
+    return scaledToMagnitudeLimits(requested);
   }
 
   /// Magnitude and rate limits, the previous applied command being `previous`, `period` ago.
@@ -135,10 +131,7 @@ class CommandLimiter {
   /// the request has passed the tracker's range check, the previous command was limited).
   UNICYCLE_HOT_INLINE LimitedCommand<Scalar> apply(detail::CheckedInputs, const Command<Scalar>& requested,
                                                    const Command<Scalar>& previous, Scalar period) const noexcept {
-    LimitedCommand<Scalar> out;
-    out.scale = magnitudeScale(requested);
-    out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
-    out.saturated = out.scale < Scalar(1);
+    LimitedCommand<Scalar> out = scaledToMagnitudeLimits(requested);
     if (!rate_limits_) return out;
     const Scalar dv = limits_.max_acceleration * period, dr = limits_.max_yaw_acceleration * period;
     // The factors s ∈ [0, scale] with |s v − v_prev| ≤ dv and |s r − r_prev| ≤ dr.
@@ -221,6 +214,15 @@ class CommandLimiter {
       bound(1, half, m);
     }
     return std::clamp(lambda, Scalar(0), Scalar(1));
+  }
+
+  /// The request scaled by one factor onto the magnitude limits (curvature kept).
+  UNICYCLE_HOT_INLINE LimitedCommand<Scalar> scaledToMagnitudeLimits(const Command<Scalar>& requested) const noexcept {
+    LimitedCommand<Scalar> out;
+    out.scale = magnitudeScale(requested);
+    out.command = {out.scale * requested.speed, out.scale * requested.yaw_rate};
+    out.saturated = out.scale < Scalar(1);
+    return out;
   }
 
   CommandLimits<Scalar> limits_;

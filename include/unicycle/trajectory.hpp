@@ -255,6 +255,12 @@ class Trajectory {
 
   /// Samples every `step` of arc length, segment by segment, each segment's ends included; the
   /// arc length by Simpson's rule on ‖p'(u)‖ (two evaluations of the segment per sample).
+  /// ‖p'(u)‖ of segment i, leaving p, p', p'' at u.
+  Scalar parameterSpeed(std::size_t i, Scalar u, Vector& p, Vector& dp, Vector& ddp) const noexcept {
+    path_.evaluate(i, u, p, dp, ddp);
+    return dp.norm();
+  }
+
   void sampleGeometry() {
     const Scalar step = constraints_.step;
     Vector p, dp, ddp;
@@ -262,10 +268,7 @@ class Trajectory {
     std::vector<std::size_t> counts(path_.segments());
     std::size_t total = 1;
     for (std::size_t i = 0; i < path_.segments(); ++i) {
-      auto speed = [&](Scalar u) {
-        path_.evaluate(i, u, p, dp, ddp);
-        return dp.norm();
-      };
+      auto speed = [&](Scalar u) { return parameterSpeed(i, u, p, dp, ddp); };
       // the largest ‖p'(u)‖ on 65 points, with a margin: Δs ≤ max ‖p'‖ Δu ≤ step
       Scalar fastest = 0;
       for (int k = 0; k <= 64; ++k) fastest = std::max(fastest, speed(Scalar(k) / 64));
@@ -278,10 +281,7 @@ class Trajectory {
     samples_.reserve(total);
     Scalar s = 0;
     for (std::size_t i = 0; i < path_.segments(); ++i) {
-      auto speed = [&](Scalar u) {
-        path_.evaluate(i, u, p, dp, ddp);
-        return dp.norm();
-      };
+      auto speed = [&](Scalar u) { return parameterSpeed(i, u, p, dp, ddp); };
       const std::size_t m = counts[i];
       Scalar left = speed(0);
       if (i == 0)
