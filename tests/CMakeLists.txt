@@ -12,7 +12,8 @@ add_executable(unicycle_tests
   cpp/test_baselines.cpp
   cpp/test_reliability.cpp
   cpp/test_controller_bank.cpp
-  cpp/test_trajectory.cpp)
+  cpp/test_trajectory.cpp
+  cpp/test_extended.cpp)
 target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(unicycle_tests PRIVATE -Wall -Wextra

@@ -16,6 +16,7 @@
 #include "unicycle/baselines.hpp"
 #include "unicycle/common.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/extended_estimator.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/so2.hpp"
@@ -48,6 +49,9 @@ struct ControllerConfig {
 
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
+  /// Which disturbances are estimated: the paper's drift estimator alone by default; a body-frame
+  /// slip and a yaw-rate bias beyond it, or nothing at all (extended_estimator.hpp).
+  EstimatorModel<Scalar> estimator_model;
   CommandLimits<Scalar> limits;
   Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
   /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
@@ -90,6 +94,7 @@ struct ControllerConfig {
     detail::requireFinite("period", period);
     if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
       detail::fail("period", "must be in [0.001, 0.1] s (1000 Hz to 10 Hz), got " + detail::toText(period));
+    estimator_model.validate(period);
     detail::requirePositive("stop_speed", stop_speed);
     detail::requirePositive("stop_tolerance", stop_tolerance);
     detail::requirePositive("heading_tolerance", heading_tolerance);
@@ -113,6 +118,8 @@ struct ControlOutput {
   TrackerOutput<Scalar> tracker;
   Vector2<Scalar> disturbance_estimate = Vector2<Scalar>::Zero();       ///< δ̂
   Vector2<Scalar> disturbance_rate_estimate = Vector2<Scalar>::Zero();  ///< δ̂'
+  /// Every component of the estimate (drift and drift rate alone for the paper's estimator).
+  DisturbanceEstimate<Scalar> estimate;
   Status status = Status::kOk;
 };
 
@@ -142,12 +149,29 @@ class Controller {
         offset_point_(config.offset_point),
         dynamic_linearization_(config.dynamic_linearization),
         estimator_(config.estimator, config.period),
+        extended_(config.estimator, config.estimator_model, config.period),
+        extended_on_(config.estimator_model.beyondPaper()),
         limiter_(config.limits) {
     reset(Vector::Zero(), SO2<Scalar>());
   }
 
   const Config& config() const noexcept { return config_; }
+  /// The paper's estimator; it is not run when the estimator model goes beyond it.
   const SampledIIEstimator<Scalar>& estimator() const noexcept { return estimator_; }
+  /// The estimator of the model beyond the paper's; run only when the model asks for it.
+  const SampledExtendedEstimator<Scalar>& extendedEstimator() const noexcept { return extended_; }
+  /// The estimates in force now, whichever estimator runs.
+  DisturbanceEstimate<Scalar> estimate() const noexcept {
+    if (extended_on_) return extended_.estimate();
+    DisturbanceEstimate<Scalar> e;
+    e.drift = estimator_.disturbance();
+    e.drift_rate = estimator_.disturbanceRate();
+    return e;
+  }
+  /// Holds every estimate (a fault, a known loss of traction) until released: each new pose then
+  /// only re-anchors the estimator. It lasts through reset().
+  void holdEstimates(bool hold) noexcept { estimates_held_ = hold; }
+  bool estimatesHeld() const noexcept { return estimates_held_; }
   const GeometricTracker<Scalar>& tracker() const noexcept { return tracker_; }
   const CommandLimiter<Scalar>& limiter() const noexcept { return limiter_; }
   /// The command now in effect at the actuators (the oldest of the delay line).
@@ -167,9 +191,12 @@ class Controller {
     bool xi_started = false;
     /// The time of the last accepted step(t, ...); NaN before the first one.
     Time last_time = std::numeric_limits<Time>::quiet_NaN();
+    typename SampledExtendedEstimator<Scalar>::Snapshot extended;
+    bool estimates_held = false;
   };
   Snapshot snapshot() const noexcept {
-    return {estimator_.snapshot(), pipeline_, head_, held_, anchored_, stopped_, xi_, xi_started_, last_time_};
+    return {estimator_.snapshot(), pipeline_, head_,       held_,    anchored_, stopped_, xi_, xi_started_,
+            last_time_,            extended_.snapshot(), estimates_held_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -181,7 +208,13 @@ class Controller {
     detail::requireFinite("held", s.held.matrix());
     detail::requireFinite("xi", s.xi);
     if (std::isinf(s.last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
+    {
+      SampledExtendedEstimator<Scalar> checked = extended_;
+      checked.restore(s.extended);  // validates before anything changes
+    }
     estimator_.restore(s.estimator);  // validates before anything changes
+    extended_.restore(s.extended);
+    estimates_held_ = s.estimates_held;
     pipeline_ = s.pipeline;
     head_ = s.head;
     held_ = s.held;
@@ -203,6 +236,7 @@ class Controller {
                    "must be a rotation: |‖(cos, sin)‖ − 1| = " + detail::toText(std::abs(heading.normError())) +
                        " exceeds " + detail::toText(config_.heading_tolerance));
     estimator_.reset(position, heading, disturbance_prior, rate_prior);
+    extended_.reset(position, heading, disturbance_prior, rate_prior);
     pipeline_.fill(Command<Scalar>{});
     head_ = 0;
     held_ = heading;
@@ -303,9 +337,19 @@ class Controller {
     // estimate is taken only once everything later in the step is in range (after a fault the
     // estimate stays and the pose re-anchors it).
     typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
-    if (anchored_ &&
-        estimator_.propose(position, pipeline_[head_].speed, pipeline_[head_].yaw_rate, estimate) != Status::kOk)
+    typename SampledExtendedEstimator<Scalar>::Snapshot extended;
+    DisturbanceEstimate<Scalar> components;
+    if (extended_on_) {
+      // Held, or after a fault: the pose re-anchors and the estimates stay.
+      if (extended_.propose(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate,
+                            estimates_held_ || !anchored_, extended) != Status::kOk)
+        return fault(Status::kOutOfRange, diagnostics);
+      components = extended_.estimate(extended);
+    } else if (anchored_ && !estimates_held_ &&
+               estimator_.propose(position, pipeline_[head_].speed, pipeline_[head_].yaw_rate, estimate) !=
+                   Status::kOk) {
       return fault(Status::kOutOfRange, diagnostics);  // the estimator changed nothing
+    }
     const Vector disturbance = estimate.template head<2>(), disturbance_rate = estimate.template tail<2>();
 
     // 3. The law; at a stop, the last desired heading held.
@@ -317,8 +361,11 @@ class Controller {
     Scalar next_xi = xi_;
     TrackerOutput<Scalar> law;
     if (config_.law == Law::kGeometric) {
-      law = tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate, held,
-                             stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
+      const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
+      law = extended_on_ ? tracker_.compute(detail::CheckedInputs{}, position, heading, reference, components, held,
+                                            hold)
+                         : tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance,
+                                            disturbance_rate, held, hold);
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
       const BaselineOutput<Scalar> b = baseline(position, heading, reference, next_xi);
@@ -334,7 +381,10 @@ class Controller {
         limiter_.apply(detail::CheckedInputs{}, requested, lastSent(), config_.period);
     if (isFault(law.status) || limited.status != Status::kOk) return fault(Status::kOutOfRange, diagnostics);
     // Everything is in range: the step is committed.
-    estimator_.accept(estimate, position, heading);
+    if (extended_on_)
+      extended_.accept(extended);
+    else
+      estimator_.accept(estimate, position, heading);
     anchored_ = true;
     stopped_ = stopped;
     held_ = next_held;
@@ -348,8 +398,14 @@ class Controller {
       diagnostics->requested = requested;
       diagnostics->saturated = limited.saturated;
       diagnostics->tracker = law;
-      diagnostics->disturbance_estimate = disturbance;
-      diagnostics->disturbance_rate_estimate = disturbance_rate;
+      if (extended_on_) {
+        diagnostics->estimate = components;
+        diagnostics->disturbance_estimate = components.at(limited.command.speed, heading);
+        diagnostics->disturbance_rate_estimate = components.drift_rate;
+      } else {
+        diagnostics->estimate.drift = diagnostics->disturbance_estimate = disturbance;
+        diagnostics->estimate.drift_rate = diagnostics->disturbance_rate_estimate = disturbance_rate;
+      }
       diagnostics->status = law.status;
     }
     result.command = limited.command;
@@ -390,8 +446,9 @@ class Controller {
       diagnostics->status = status;
       diagnostics->tracker.status = status;
       diagnostics->tracker.desired_heading = held_;
-      diagnostics->disturbance_estimate = estimator_.disturbance();
-      diagnostics->disturbance_rate_estimate = estimator_.disturbanceRate();
+      diagnostics->estimate = estimate();
+      diagnostics->disturbance_estimate = diagnostics->estimate.drift;
+      diagnostics->disturbance_rate_estimate = diagnostics->estimate.drift_rate;
     }
     anchored_ = false;
     push(Command<Scalar>{});
@@ -423,6 +480,9 @@ class Controller {
   Scalar xi_ = 0;
   bool xi_started_ = false;
   SampledIIEstimator<Scalar> estimator_;
+  SampledExtendedEstimator<Scalar> extended_;
+  bool extended_on_ = false;
+  bool estimates_held_ = false;
   CommandLimiter<Scalar> limiter_;
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};
   int head_ = 0;

@@ -7,6 +7,7 @@
 #include "unicycle/controller.hpp"
 #include "unicycle/controller_bank.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/extended_estimator.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
@@ -21,9 +22,13 @@
   PREFIX template struct unicycle::EstimatorGains<S>;          \
   PREFIX template class unicycle::IIEstimator<S>;              \
   PREFIX template class unicycle::SampledIIEstimator<S>;       \
+  PREFIX template class unicycle::SampledExtendedEstimator<S>; \
   PREFIX template struct unicycle::TrackerGains<S>;            \
   PREFIX template class unicycle::GeometricTracker<S>;         \
   PREFIX template struct unicycle::Disturbance<S>;             \
+  PREFIX template struct unicycle::ActuatorErrors<S>;          \
+  PREFIX template struct unicycle::EstimatorModel<S>;          \
+  PREFIX template struct unicycle::DisturbanceEstimate<S>;     \
   PREFIX template class unicycle::Unicycle<S>;                 \
   PREFIX template class unicycle::PiecewisePolynomial<S>;      \
   PREFIX template class unicycle::Circle<S>;                   \

@@ -1,12 +1,18 @@
 // Unicycle kinematics with a translational disturbance (paper eq. 1):
 //
-//   Ẋ = v R e1 + δ,   Ṙ = R hat(r).
+//   Ẋ = v R e1 + δ,   Ṙ = R hat(r),
+//
+// driven through a differential drive that may differ from the controller's model (wheel radii,
+// track width, a first-order wheel-speed lag, a yaw-rate bias): the (v, r) in these equations
+// are then what the wheels deliver, not what was commanded (ActuatorErrors).
 #pragma once
 
 #include "unicycle/common.hpp"
 #include "unicycle/so2.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace unicycle {
 
@@ -62,6 +68,72 @@ enum class DisturbanceKind : int {
   /// or a wind that veers). Not constant, so the estimator (exact for δ̈ = 0) lags it: with
   /// isotropic gains the estimate error settles at ω² |δ0| / √((γ2 − ω²)² + ω² γ1²).
   kRotatingDrift = 3,
+  /// δ = |v| R c: a slip constant in the body frame that scales with speed (c = (0, 0.1) is the
+  /// paper's slip; c_x ≠ 0 a forward slip, as a wheel that spins or a radius error gives).
+  kBodySlip = 4,
+};
+
+/// What the drive does that its model does not know. The controller turns (v, r) into wheel
+/// surface speeds with the nominal track b: w_left = v − r b/2, w_right = v + r b/2. Each wheel's
+/// servo delivers its speed through a first-order lag τ (ẇ = (w_cmd − w)/τ; none at τ = 0), and
+/// the true wheels turn it into
+///
+///   v = (s_r w_right + s_l w_left) / 2,   r = (s_r w_right − s_l w_left) / (s_b b) + ω_b,
+///
+/// with s_l, s_r the true/nominal wheel radii, s_b the true/nominal track and ω_b a yaw-rate bias
+/// (a gyro-less robot's drift, a servo that delivers less yaw rate). A radius error on one wheel
+/// gives both a forward slip proportional to v and a yaw bias proportional to v.
+template <class Scalar>
+struct ActuatorErrors {
+  Scalar track_width = Scalar(0.3);  ///< b, the nominal track the controller's (v, r) assume [m]
+  Scalar left_radius_scale = 1;      ///< s_l: true / nominal left wheel radius
+  Scalar right_radius_scale = 1;     ///< s_r
+  Scalar track_scale = 1;            ///< s_b: true / nominal track
+  Scalar wheel_lag = 0;              ///< τ [s], 0 to 10; 0: the wheels follow at once
+  Scalar yaw_bias = 0;               ///< ω_b [rad/s]
+
+  /// No error: the drive delivers the command exactly.
+  bool nominal() const noexcept {
+    return left_radius_scale == 1 && right_radius_scale == 1 && track_scale == 1 && wheel_lag == 0 && yaw_bias == 0;
+  }
+
+  /// Throws std::invalid_argument naming the field: scales in [0.5, 2], b in (0, 100] m,
+  /// τ in [0, 10] s, |ω_b| ≤ 100 rad/s.
+  void validate() const {
+    detail::requirePositive("actuators.track_width", track_width);
+    detail::requireAtMost("actuators.track_width", track_width, 100);
+    const std::pair<const char*, Scalar> scales[] = {{"actuators.left_radius_scale", left_radius_scale},
+                                                    {"actuators.right_radius_scale", right_radius_scale},
+                                                    {"actuators.track_scale", track_scale}};
+    for (const auto& [name, value] : scales) {
+      detail::requireFinite(name, value);
+      if (!(value >= Scalar(0.5) && value <= Scalar(2)))
+        detail::fail(name, "must be in [0.5, 2], got " + detail::toText(value));
+    }
+    detail::requireFinite("actuators.wheel_lag", wheel_lag);
+    if (!(wheel_lag >= 0 && wheel_lag <= 10))
+      detail::fail("actuators.wheel_lag", "must be in [0, 10] s, got " + detail::toText(wheel_lag));
+    detail::requireFinite("actuators.yaw_bias", yaw_bias);
+    detail::requireAtMost("actuators.yaw_bias", std::abs(yaw_bias), 100);
+  }
+
+  /// The wheel surface speeds (left, right) the nominal model commands for (v, r).
+  Vector2<Scalar> wheelCommand(Scalar speed, Scalar yaw_rate) const noexcept {
+    const Scalar half = yaw_rate * track_width / 2;
+    return {speed - half, speed + half};
+  }
+
+  /// (v, r) that wheel surface speeds (left, right) give on the true drive.
+  Vector2<Scalar> bodyRates(const Vector2<Scalar>& wheels) const noexcept {
+    const Scalar left = left_radius_scale * wheels.x(), right = right_radius_scale * wheels.y();
+    return {(right + left) / 2, (right - left) / (track_scale * track_width) + yaw_bias};
+  }
+
+  /// (v, r) the drive delivers for a command held long enough for the lag to settle.
+  Vector2<Scalar> delivered(Scalar speed, Scalar yaw_rate) const noexcept {
+    if (nominal()) return {speed, yaw_rate};
+    return bodyRates(wheelCommand(speed, yaw_rate));
+  }
 };
 
 template <class Scalar>
@@ -71,27 +143,56 @@ struct Disturbance {
   Vector2<Scalar> parameters = Vector2<Scalar>::Zero();
   /// ω of kRotatingDrift [rad/s]; 0 for the other kinds.
   Scalar rate = 0;
+  /// The drive's errors, with any kind (nominal by default).
+  ActuatorErrors<Scalar> actuators;
 
   static Disturbance none() noexcept { return {}; }
+  static Disturbance make(DisturbanceKind kind, const Vector2<Scalar>& parameters, Scalar rate = 0) noexcept {
+    Disturbance d;
+    d.kind = kind;
+    d.parameters = parameters;
+    d.rate = rate;
+    return d;
+  }
   static Disturbance constant(const Vector2<Scalar>& delta) {
     detail::requireFinite("delta", delta);
-    return {DisturbanceKind::kConstant, delta};
+    return make(DisturbanceKind::kConstant, delta);
   }
   static Disturbance speedProportionalSlip(Scalar delta_x, Scalar delta_y) {
     detail::requireFinite("delta_x", delta_x);
     detail::requireFinite("delta_y", delta_y);
-    return {DisturbanceKind::kSpeedProportionalSlip, Vector2<Scalar>(delta_x, delta_y)};
+    return make(DisturbanceKind::kSpeedProportionalSlip, Vector2<Scalar>(delta_x, delta_y));
   }
   static Disturbance rotatingDrift(const Vector2<Scalar>& delta0, Scalar rate) {
     detail::requireFinite("delta0", delta0);
     detail::requireFinite("rate", rate);
-    return {DisturbanceKind::kRotatingDrift, delta0, rate};
+    return make(DisturbanceKind::kRotatingDrift, delta0, rate);
+  }
+  static Disturbance bodySlip(const Vector2<Scalar>& c) {
+    detail::requireFinite("c", c);
+    return make(DisturbanceKind::kBodySlip, c);
+  }
+  /// No translational disturbance; the drive's errors alone.
+  static Disturbance actuatorsOnly(const ActuatorErrors<Scalar>& errors) {
+    errors.validate();
+    Disturbance d;
+    d.actuators = errors;
+    return d;
   }
   /// Throws std::invalid_argument naming disturbance.parameters or disturbance.rate if either is
   /// not finite (the factories check this; a struct filled by hand may not be).
   void validate() const {
     detail::requireFinite("disturbance.parameters", parameters);
     detail::requireFinite("disturbance.rate", rate);
+    actuators.validate();
+  }
+
+  /// This disturbance with the drive's errors `errors`.
+  Disturbance withActuators(const ActuatorErrors<Scalar>& errors) const {
+    errors.validate();
+    Disturbance d = *this;
+    d.actuators = errors;
+    return d;
   }
 
   /// δx = δy = 0.1, the paper's simulations.
@@ -106,6 +207,8 @@ struct Disturbance {
         return std::abs(speed) * parameters.cwiseProduct(heading.left());
       case DisturbanceKind::kRotatingDrift:
         return SO2<Scalar>(detail::angleAt(rate, time)) * parameters;
+      case DisturbanceKind::kBodySlip:
+        return std::abs(speed) * (heading * parameters);
       case DisturbanceKind::kNone:
         break;
     }
@@ -125,6 +228,8 @@ struct Disturbance {
         const ArcIntegral<Scalar> turn = arcIntegral(SO2<Scalar>(detail::angleAt(rate, time)), rate, duration);
         return parameters.x() * turn.forward + parameters.y() * turn.left;
       }
+      case DisturbanceKind::kBodySlip:
+        return std::abs(speed) * (parameters.x() * arc.forward + parameters.y() * arc.left);
       case DisturbanceKind::kNone:
         break;
     }
@@ -144,25 +249,46 @@ struct Pose {
   }
 };
 
-/// The plant. A value type: the disturbance model is its only parameter.
+/// The plant. A value type: the disturbance model (with the drive's errors) is its only
+/// parameter. Its state is the pose, and with a wheel lag the wheels' surface speeds (left,
+/// right), which the stepping functions take and advance alongside.
 template <class Scalar_>
 class Unicycle {
  public:
   using Scalar = Scalar_;
   using Vector = Vector2<Scalar>;
   using State = Pose<Scalar>;
+  /// The wheels' surface speeds (left, right) [m/s] as the lagged servos deliver them.
+  using Wheels = Vector2<Scalar>;
 
-  explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none()) : disturbance_(disturbance) {}
+  explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none())
+      : disturbance_((disturbance.validate(), disturbance)) {}
 
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
+  const ActuatorErrors<Scalar>& actuators() const noexcept { return disturbance_.actuators; }
 
-  /// Ẋ = v R e1 + δ(v, R, t).
+  /// The body rates (v, r) the drive delivers now for the command (v, r): with a lag, from the
+  /// wheels' present speeds; without, from the command itself (bit for bit the command when the
+  /// drive is nominal).
+  Vector delivered(const Wheels& wheels, Scalar speed, Scalar yaw_rate) const noexcept {
+    const ActuatorErrors<Scalar>& a = actuators();
+    return a.wheel_lag > 0 ? a.bodyRates(wheels) : a.delivered(speed, yaw_rate);
+  }
+  /// ẇ = (w_cmd − w)/τ of the lagged wheels (zero without a lag).
+  Wheels wheelRate(const Wheels& wheels, Scalar speed, Scalar yaw_rate) const noexcept {
+    const ActuatorErrors<Scalar>& a = actuators();
+    if (!(a.wheel_lag > 0)) return Wheels::Zero();
+    return (a.wheelCommand(speed, yaw_rate) - wheels) / a.wheel_lag;
+  }
+
+  /// Ẋ = v R e1 + δ(v, R, t) for the delivered forward speed v.
   Vector velocity(const State& state, Scalar speed, Time time = 0) const noexcept {
     return speed * state.heading.forward() + disturbance_(speed, state.heading, time);
   }
 
-  /// One classical RK4 step for a command (v, r) held over h. The heading is advanced on the
-  /// group; the position by RK4 (exact to O(h⁵) per step for the smooth disturbance models).
+  /// One classical RK4 step for a command (v, r) held over h, with a nominal drive (the drive's
+  /// errors are not applied: a reference integrator of eq. 1 alone). The heading is advanced on
+  /// the group; the position by RK4 (exact to O(h⁵) per step for the smooth disturbance models).
   /// `time` is t at the start of the step (it matters for kRotatingDrift only).
   State rk4Step(const State& state, Scalar speed, Scalar yaw_rate, Scalar h, Time time = 0) const noexcept {
     const SO2<Scalar> mid = state.heading.plus(yaw_rate * h / 2);
@@ -176,9 +302,34 @@ class Unicycle {
     return next;
   }
 
-  /// The exact step for a command (v, r) held over h: the arc plus the integrated disturbance.
+  /// The exact step for a command (v, r) held over h, the wheels starting at the command's
+  /// speeds (steady; the drive's static errors apply, a lag has nothing to do).
   UNICYCLE_HOT_INLINE State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h,
                                       Time time = 0) const noexcept {
+    Wheels wheels = actuators().wheelCommand(speed, yaw_rate);
+    return exactStep(state, wheels, speed, yaw_rate, h, time);
+  }
+
+  /// The exact step for a command (v, r) held over h from the wheels' speeds `wheels`, which it
+  /// advances to the end of the step. Without a lag the delivered (v, r) is constant over the
+  /// step: the arc plus the integrated disturbance, in closed form. With a lag τ each wheel
+  /// speed is w(s) = w_cmd + (w(0) − w_cmd) e^(−s/τ), so v(s), r(s) and the heading θ(s) are
+  /// closed-form too, and the position ∫ v(s) R(s) e1 + δ ds is integrated by 5-point
+  /// Gauss–Legendre on pieces no longer than τ/2 (an analytic integrand: exact to rounding).
+  UNICYCLE_HOT_INLINE State exactStep(const State& state, Wheels& wheels, Scalar speed, Scalar yaw_rate, Scalar h,
+                                      Time time = 0) const noexcept {
+    const ActuatorErrors<Scalar>& a = actuators();
+    if (!(a.wheel_lag > 0)) {
+      const Vector rates = a.delivered(speed, yaw_rate);
+      wheels = a.wheelCommand(speed, yaw_rate);
+      return arcStep(state, rates.x(), rates.y(), h, time);
+    }
+    return laggedStep(state, wheels, speed, yaw_rate, h, time);
+  }
+
+ private:
+  UNICYCLE_HOT_INLINE State arcStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h,
+                                    Time time) const noexcept {
     const ArcIntegral<Scalar> arc = arcIntegral(state.heading, yaw_rate, h);
     State next;
     next.position = state.position + speed * arc.forward + disturbance_.integral(speed, arc, h, time);
@@ -186,10 +337,46 @@ class Unicycle {
     return next;
   }
 
- private:
+  State laggedStep(const State& state, Wheels& wheels, Scalar speed, Scalar yaw_rate, Scalar h,
+                   Time time) const noexcept {
+    const ActuatorErrors<Scalar>& a = actuators();
+    const Scalar tau = a.wheel_lag;
+    const Wheels target = a.wheelCommand(speed, yaw_rate);
+    const Wheels gap = wheels - target;
+    // v(s) = v∞ + Δv e^(−s/τ), r(s) = r∞ + Δr e^(−s/τ): the body rates are affine in the wheels.
+    const Vector settled = a.bodyRates(target);
+    const Vector change = a.bodyRates(gap) - Vector(0, a.yaw_bias);
+    auto decay = [&](Scalar s) { return std::exp(-s / tau); };
+    // θ(s) − θ(0) = r∞ s + Δr τ (1 − e^(−s/τ))
+    auto turned = [&](Scalar s) { return settled.y() * s + change.y() * tau * -std::expm1(-s / tau); };
+    static constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                         0.9061798459386640};
+    static constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                           0.4786286704993665, 0.2369268850561891};
+    const int pieces = static_cast<int>(std::min<Scalar>(64, std::max<Scalar>(1, std::ceil(2 * h / tau))));
+    const Scalar width = h / Scalar(pieces);
+    Vector moved = Vector::Zero();
+    for (int p = 0; p < pieces; ++p) {
+      const Scalar mid = (Scalar(p) + Scalar(0.5)) * width;
+      for (int i = 0; i < 5; ++i) {
+        const Scalar s = mid + Scalar(kNodes[i]) * width / 2;
+        const Scalar v = settled.x() + change.x() * decay(s);
+        const State at{state.position, state.heading.plus(turned(s))};
+        moved += Scalar(kWeights[i]) * velocity(at, v, time + Time(s));
+      }
+    }
+    State next;
+    next.position = state.position + moved * (width / 2);
+    next.heading = state.heading.plus(turned(h));
+    wheels = target + gap * decay(h);
+    return next;
+  }
+
   Disturbance<Scalar> disturbance_;
 };
 
+using ActuatorErrorsd = ActuatorErrors<double>;
+using ActuatorErrorsf = ActuatorErrors<float>;
 using Disturbanced = Disturbance<double>;
 using Disturbancef = Disturbance<float>;
 using Posed = Pose<double>;

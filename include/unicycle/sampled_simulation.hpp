@@ -96,6 +96,7 @@ class SampledSimulation {
     std::mt19937_64 rng(config_.seed);
     std::normal_distribution<Scalar> normal(0, 1);
     Pose<Scalar> pose = config_.initial_pose;
+    typename Unicycle<Scalar>::Wheels wheels = Unicycle<Scalar>::Wheels::Zero();  // at rest
     auto measure = [&](const Pose<Scalar>& p) {
       Pose<Scalar> m = p;
       if (config_.position_noise > 0) m.position += config_.position_noise * Vector2<Scalar>(normal(rng), normal(rng));
@@ -113,8 +114,9 @@ class SampledSimulation {
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
       const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
       const Command<Scalar> applied = controller.appliedCommand();
-      observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(applied.speed, pose.heading, t)});
-      pose = plant_.exactStep(pose, applied.speed, applied.yaw_rate, h, t);
+      const Scalar delivered_speed = plant_.delivered(wheels, applied.speed, applied.yaw_rate).x();
+      observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(delivered_speed, pose.heading, t)});
+      pose = plant_.exactStep(pose, wheels, applied.speed, applied.yaw_rate, h, t);
       if (control && !control->completed(k)) return false;
     }
     if (control) control->finish(n);

@@ -1,9 +1,11 @@
 // The continuous closed loop of the paper (plant, estimator and tracker inside one ODE),
 // integrated by fixed-step RK4 with steps aligned to the reference's breakpoints.
 //
-// State: (X, R, η). Derivative at (t, X, R, η):
-//   δ̂, δ̂' from η and X;  (v, r) = tracker(X, R, ref(t), δ̂, δ̂');  δ = disturbance(v, R)
-//   Ẋ = v R e1 + δ,  Ṙ = R hat(r),  η̇ = estimator(η, X, v R e1).
+// State: (X, R, η, w). Derivative at (t, X, R, η, w):
+//   δ̂, δ̂' from η and X;  (v, r) = tracker(X, R, ref(t), δ̂, δ̂');
+//   (v', r') = what the drive delivers (the command itself for a nominal drive; from the lagged
+//   wheel speeds w with a wheel lag);  δ = disturbance(v', R)
+//   Ẋ = v' R e1 + δ,  Ṙ = R hat(r'),  η̇ = estimator(η, X, v R e1),  ẇ = (w_cmd(v, r) − w)/τ.
 // The heading advances on the group (RK4 in the Lie algebra; SO(2) is abelian, so this is exact
 // Munthe-Kaas). Inside a step the reference is evaluated on the segment that holds the step, so a
 // corner of X_d falls on a step boundary and costs no O(h) error.
@@ -102,6 +104,8 @@ struct ClosedLoopState {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   SO2<Scalar> heading;
   Vector4<Scalar> eta = Vector4<Scalar>::Zero();
+  /// The wheels' surface speeds (left, right) when the drive has a lag; they start at rest.
+  Vector2<Scalar> wheels = Vector2<Scalar>::Zero();
 };
 
 template <class Scalar_>
@@ -119,6 +123,8 @@ class ClosedLoopSimulation {
     Vector disturbance;         ///< δ
     Vector estimate;            ///< δ̂
     Vector velocity;            ///< Ẋ
+    Scalar yaw_rate = 0;        ///< the delivered r' (the command's r for a nominal drive)
+    Vector wheel_rate;          ///< ẇ
     Vector4<Scalar> eta_rate;   ///< η̇
     Vector2<Scalar> reference;  ///< X_d
   };
@@ -151,8 +157,11 @@ class ClosedLoopSimulation {
     e.estimate = estimator_.disturbance(s.eta, s.position);
     e.command = tracker_.compute(s.position, s.heading, ref, e.estimate, estimator_.disturbanceRate(s.eta, s.position));
     const Vector commanded = e.command.speed * s.heading.forward();  // v R e1
-    e.disturbance = plant_.disturbance()(e.command.speed, s.heading, t);
-    e.velocity = commanded + e.disturbance;
+    const Vector delivered = plant_.delivered(s.wheels, e.command.speed, e.command.yaw_rate);
+    e.disturbance = plant_.disturbance()(delivered.x(), s.heading, t);
+    e.velocity = (plant_.actuators().nominal() ? commanded : delivered.x() * s.heading.forward()) + e.disturbance;
+    e.yaw_rate = delivered.y();
+    e.wheel_rate = plant_.wheelRate(s.wheels, e.command.speed, e.command.yaw_rate);
     e.eta_rate = estimator_.derivative(s.eta, s.position, commanded);
     return e;
   }
@@ -171,9 +180,9 @@ class ClosedLoopSimulation {
     const Evaluation k4 = evaluate(t + h, advance(s, k3, h), reference, Side::kLeft);
     State next;
     next.position = s.position + h / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
-    next.heading = s.heading.plus(
-        h / 6 * (k1.command.yaw_rate + 2 * k2.command.yaw_rate + 2 * k3.command.yaw_rate + k4.command.yaw_rate));
+    next.heading = s.heading.plus(h / 6 * (k1.yaw_rate + 2 * k2.yaw_rate + 2 * k3.yaw_rate + k4.yaw_rate));
     next.eta = s.eta + h / 6 * (k1.eta_rate + 2 * k2.eta_rate + 2 * k3.eta_rate + k4.eta_rate);
+    next.wheels = s.wheels + h / 6 * (k1.wheel_rate + 2 * k2.wheel_rate + 2 * k3.wheel_rate + k4.wheel_rate);
     return next;
   }
 
@@ -241,8 +250,9 @@ class ClosedLoopSimulation {
   static State advance(const State& s, const Evaluation& k, Scalar h) noexcept {
     State out;
     out.position = s.position + h * k.velocity;
-    out.heading = s.heading.plus(h * k.command.yaw_rate);
+    out.heading = s.heading.plus(h * k.yaw_rate);
     out.eta = s.eta + h * k.eta_rate;
+    out.wheels = s.wheels + h * k.wheel_rate;
     return out;
   }
 

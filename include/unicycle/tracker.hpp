@@ -86,6 +86,24 @@ struct TrackerOutput {
   Status status = Status::kOk;
 };
 
+/// What an estimator beyond the paper's knows of the disturbance (extended_estimator.hpp):
+/// δ = δ_w + |v| R c and θ̇ = r + b0 + b1 v.
+template <class Scalar>
+struct DisturbanceEstimate {
+  Vector2<Scalar> drift = Vector2<Scalar>::Zero();       ///< δ̂_w, world frame
+  Vector2<Scalar> drift_rate = Vector2<Scalar>::Zero();  ///< δ̂'_w
+  Vector2<Scalar> body_slip = Vector2<Scalar>::Zero();   ///< ĉ, body frame, per unit |v|
+  Scalar yaw_bias = 0;                                   ///< b̂0 [rad/s]
+  Scalar yaw_bias_per_speed = 0;                         ///< b̂1 [rad/m]
+
+  /// δ̂ at forward speed v and heading R.
+  Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
+    return drift + std::abs(speed) * (heading * body_slip);
+  }
+  /// b̂0 + b̂1 v.
+  Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
+};
+
 template <class Scalar_>
 class GeometricTracker {
  public:
@@ -149,6 +167,26 @@ class GeometricTracker {
     return inRange(
         law<false>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
         held_heading);
+  }
+
+  /// The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), for
+  /// a caller that has checked every input finite. δ̂ depends on the v it commands, and δ̂' on
+  /// v̇ and on the heading's true rate ρ = r + b̂0 + b̂1 v, so both v and r_d are fixed points;
+  /// each is affine in its unknown and is solved in closed form (docs/disturbances.md):
+  ///
+  ///   u0 = −K_P (X − X_d) − δ̂_w + Ẋ_d,  a = u0ᵀ R e1,  s = sign(a)
+  ///   v  = a / (1 + s ĉ_x),   u = u0 − |v| R ĉ          (uᵀ R e1 = v, as in eq. 3)
+  ///   u̇  = p + ρ q,   r_d = (u × u̇)/‖u‖² = A + B ρ,   ρ = r_d − feedback
+  ///   ⇒ r_d = (A − B · feedback) / (1 − B),   r = ρ − b̂0 − b̂1 v.
+  ///
+  /// With ĉ = 0 and b̂ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 (the estimator's bound) keeps
+  /// 1 + s ĉ_x ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for any slip a robot
+  /// drives with).
+  UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference,
+                                     const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
+                                     HeadingHold hold_mode) const noexcept {
+    return inRange(extendedLaw(position, heading, reference, estimate, held_heading, hold_mode), held_heading);
   }
 
  private:
@@ -245,11 +283,68 @@ class GeometricTracker {
     return out;
   }
 
+  UNICYCLE_HOT_INLINE Output extendedLaw(const Vector& position, const SO2<Scalar>& heading,
+                                         const ReferenceState<Scalar>& reference,
+                                         const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
+                                         HeadingHold hold_mode) const noexcept {
+    Output out;
+    const Vector forward = heading.forward(), left = heading.left();
+    const Vector slip = heading * estimate.body_slip;  // R ĉ
+    const Vector u0 = -gains_.kp * (position - reference.position) - estimate.drift + reference.velocity;
+    const Scalar a = u0.dot(forward);
+    const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
+    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
+    const bool clamped = mode_ == HeadingMode::kForwardOnly && a < 0;      // v held at 0
+    out.speed = clamped ? Scalar(0) : a * scale;
+    const Scalar magnitude = std::abs(out.speed);
+    out.u = u0 - magnitude * slip;
+    // u̇0 = −K_P (Ẋ̂ − Ẋ_d) − δ̂'_w + Ẍ_d with Ẋ̂ = v R e1 + δ̂_w + |v| R ĉ
+    const Vector u0_dot = -gains_.kp * (out.speed * forward + estimate.drift + magnitude * slip - reference.velocity) -
+                          estimate.drift_rate + reference.acceleration;
+    // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
+    Vector p = u0_dot, q = Vector::Zero();
+    if (!clamped) {
+      const Scalar k = sign * scale;
+      p -= (k * u0_dot.dot(forward)) * slip;
+      q = -(k * u0.dot(left)) * slip - magnitude * Vector(-slip.y(), slip.x());
+    }
+    const Scalar bias = estimate.yawBiasAt(out.speed);
+    const Scalar along = out.u.dot(forward);
+    const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();
+    const Scalar norm2 = out.u.squaredNorm();
+    const bool hold = hold_mode == HeadingHold::kAlways;
+    Scalar rho;  // the heading's true rate the law asks for
+    if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
+      out.desired_heading = held_heading;
+      out.status = hold ? Status::kStopped : Status::kDegenerateReference;
+      const Scalar cd = held_heading.cos(), sd = held_heading.sin();
+      out.trace = 2 * (cd * heading.cos() + sd * heading.sin());
+      out.attitude_error = cd * heading.sin() - sd * heading.cos();
+      rho = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
+    } else {
+      const Scalar inverse_norm = Scalar(1) / std::sqrt(norm2);
+      out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() * inverse_norm, out.u.y() * inverse_norm);
+      out.trace = 2 * along * inverse_norm;
+      out.attitude_error = across * inverse_norm;
+      const Scalar feedback = headingFeedback(out.trace, out.attitude_error);
+      const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;     // A
+      const Scalar coupling = (out.u.x() * q.y() - out.u.y() * q.x()) / norm2;     // B
+      const Scalar denominator = std::max(1 - coupling, Scalar(0.5));
+      out.desired_yaw_rate = (constant - coupling * feedback) / denominator;
+      rho = out.desired_yaw_rate - feedback;
+    }
+    out.u_dot = p + rho * q;
+    out.yaw_rate = rho - bias;
+    return out;
+  }
+
   Gains gains_;
   Scalar minimum_speed_;
   HeadingMode mode_;
 };
 
+using DisturbanceEstimated = DisturbanceEstimate<double>;
+using DisturbanceEstimatef = DisturbanceEstimate<float>;
 using TrackerGainsd = TrackerGains<double>;
 using TrackerGainsf = TrackerGains<float>;
 using TrackerOutputd = TrackerOutput<double>;

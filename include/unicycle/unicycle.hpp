@@ -7,6 +7,7 @@
 #include "unicycle/controller.hpp"
 #include "unicycle/controller_bank.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/extended_estimator.hpp"
 #include "unicycle/instantiations.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/plant.hpp"

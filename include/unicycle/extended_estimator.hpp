@@ -1,0 +1,227 @@
+// Beyond the paper's disturbance model: a world-frame drift, a body-frame slip that scales with
+// speed and a yaw-rate bias, estimated from the poses a sampled-data controller measures.
+//
+//   Ẋ = v R e1 + δ_w + |v| R c,    θ̇ = r + b0 + b1 v         (c, b0, b1 constant)
+//
+// Over period k the command (v, r) is held and the pose is measured at both ends:
+//
+//   φ_k = Log(R_kᵀ R_{k+1})              the turn made (on SO(2): no angle is unwound)
+//   f_k = ∫₀ʰ R_k exp(φ_k s/h) e1 ds      the arc turned along (exact for a constant true rate)
+//   w̄_k = (X_{k+1} − X_k − v f_k) / h    = δ_w + M_k c,   M_k = |v| [f_k, J f_k] / h  (≈ |v| R)
+//   ϑ_k = φ_k / h − r                    = b0 + b1 v
+//
+// World drift: the paper's I&I estimator in its exact sampled form, ξ = (δ̂_w, δ̂'_w),
+// ξ_{k+1} = Φ ξ_k + G h w̄_k (estimator.hpp). Body slip, by the swapping lemma: Ω_{k+1} = Φ Ω_k
+// + G h M_k is that observer's response to the regressor, so ξ⁰ − Ω c is the observer driven by
+// w̄ − M c = δ_w alone, whose error decays as Φᵏ. The prediction error of the drift observer
+// is then linear in c: Y_k = w̄_k − C ξ⁰_k = Ψ_k c + ε_k, Ψ_k = M_k − C Ω_k, ε_k → 0
+// exponentially (C = [I 0]), and ĉ follows the normalised gradient
+//
+//   ĉ ← Proj(ĉ + μ_c h Ψᵀ (Y − Ψ ĉ) / (σ² + ½‖Ψ‖²_F)),      δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ).
+//
+// V = ‖c − ĉ‖² does not increase (up to the decaying ε) for μ_c h ≤ 1; Ψ(c − ĉ) → 0 always, and
+// ĉ → c exponentially when Ψ is persistently exciting (the robot turns or changes speed). On a
+// straight line at constant speed Ψ → 0: ĉ holds and the drift observer takes the whole sum,
+// δ̂_w + |v| R ĉ → δ_w + |v| R c at the paper's rate. The yaw bias follows the normalised
+// gradient on ϑ with the regressor (1, v/v_s). docs/disturbances.md has the derivation.
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/estimator.hpp"
+#include "unicycle/plant.hpp"
+#include "unicycle/so2.hpp"
+#include "unicycle/tracker.hpp"
+
+#include <cmath>
+
+namespace unicycle {
+
+/// Which disturbances the Controller estimates, and the gains of the components beyond the
+/// paper's. The default is the paper's estimator alone.
+template <class Scalar>
+struct EstimatorModel {
+  bool drift = true;       ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
+  bool body_slip = false;  ///< c of δ = |v| R c
+  bool yaw_bias = false;   ///< b0, b1 of θ̇ = r + b0 + b1 v
+  Scalar body_slip_gain = Scalar(1);       ///< μ_c [1/s]
+  Scalar body_slip_speed = Scalar(0.05);   ///< σ [m/s]: below it the slip is learned more slowly
+  Scalar max_body_slip = Scalar(0.5);      ///< ‖ĉ‖ is kept at most this (a projection)
+  Scalar yaw_bias_gain = Scalar(0.5);      ///< μ_b [1/s]
+  Scalar yaw_bias_speed = Scalar(0.5);     ///< v_s [m/s]: the speed that scales b1 against b0
+
+  /// The paper's estimator alone.
+  static EstimatorModel paper() noexcept { return {}; }
+  /// Every component: drift, body slip and yaw bias.
+  static EstimatorModel extended() noexcept {
+    EstimatorModel m;
+    m.body_slip = true;
+    m.yaw_bias = true;
+    return m;
+  }
+  /// No estimate at all: the tracker sees δ̂ = 0 (a with/without comparison).
+  static EstimatorModel off() noexcept {
+    EstimatorModel m;
+    m.drift = false;
+    return m;
+  }
+  /// Anything but the paper's estimator alone.
+  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias; }
+
+  /// Throws std::invalid_argument naming the field: gains > 0 with μ h ≤ 1 (the normalised
+  /// gradient's V then never increases), speeds > 0, max_body_slip in (0, 0.9].
+  void validate(Scalar period) const {
+    const std::pair<const char*, Scalar> gains[] = {{"estimator_model.body_slip_gain", body_slip_gain},
+                                                   {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
+    for (const auto& [name, gain] : gains) {
+      detail::requirePositive(name, gain);
+      if (!(gain * period <= 1))
+        detail::fail(name, "times the period must be at most 1, got " + detail::toText(gain) + " 1/s at period " +
+                               detail::toText(period) + " s");
+    }
+    detail::requirePositive("estimator_model.body_slip_speed", body_slip_speed);
+    detail::requireAtMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude);
+    detail::requirePositive("estimator_model.yaw_bias_speed", yaw_bias_speed);
+    detail::requireAtMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude);
+    detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
+    detail::requireAtMost("estimator_model.max_body_slip", max_body_slip, 0.9);
+  }
+};
+
+/// The sampled-data estimator of EstimatorModel (this file's comment): each component can be
+/// switched on or off; holding it (a fault, a known loss of traction) keeps every estimate and
+/// re-anchors on each new pose.
+template <class Scalar_>
+class SampledExtendedEstimator {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using Rotation = SO2<Scalar>;
+  using Model = EstimatorModel<Scalar>;
+  using Estimate = DisturbanceEstimate<Scalar>;
+
+  /// Everything it remembers between periods.
+  struct Snapshot {
+    Vector4<Scalar> xi = Vector4<Scalar>::Zero();                     ///< ξ⁰ of the drift observer
+    Eigen::Matrix<Scalar, 4, 2> omega = Eigen::Matrix<Scalar, 4, 2>::Zero();  ///< Ω
+    Vector body_slip = Vector::Zero();                                ///< ĉ
+    Vector yaw_bias = Vector::Zero();                                 ///< (b̂0, b̂1)
+    Vector position = Vector::Zero();                                 ///< the pose at the period's start
+    Rotation heading;
+  };
+
+  SampledExtendedEstimator(const EstimatorGains<Scalar>& gains, const Model& model, Scalar period)
+      : observer_(gains, period), model_((model.validate(period), model)), period_(period) {}
+
+  const Model& model() const noexcept { return model_; }
+  const SampledIIEstimator<Scalar>& driftObserver() const noexcept { return observer_; }
+
+  void reset(const Vector& position, const Rotation& heading, const Vector& disturbance_prior = Vector::Zero(),
+             const Vector& rate_prior = Vector::Zero()) {
+    detail::requireFinite("position", position);
+    detail::requireFinite("disturbance_prior", disturbance_prior);
+    detail::requireFinite("rate_prior", rate_prior);
+    state_ = Snapshot{};
+    if (model_.drift) state_.xi << disturbance_prior, rate_prior;
+    state_.position = position;
+    state_.heading = heading;
+  }
+
+  /// The state after one period from finite inputs (the pose at its end, the command held over
+  /// it), in `next`, without taking it; kOutOfRange when an estimate would leave the library's
+  /// range. `hold`: the estimates stay, the pose re-anchors.
+  UNICYCLE_HOT_INLINE Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate,
+                                     bool hold, Snapshot& next) const noexcept {
+    next = state_;
+    next.position = position;
+    next.heading = heading;
+    if (hold) return Status::kOk;
+    const Scalar h = period_;
+    // The turn made over the period, from the two measured headings.
+    const Scalar turned = relativeAngle(state_.heading, heading);
+    const ArcIntegral<Scalar> arc = arcIntegral(state_.heading, turned / h, h);
+    const Vector residual = (position - state_.position - speed * arc.forward) / h;  // w̄
+    if (model_.yaw_bias) {
+      // Normalised gradient on ϑ = φ/h − r = b0 + b1 v, regressor (1, v/v_s).
+      const Scalar scaled = speed / model_.yaw_bias_speed;
+      const Scalar error = turned / h - yaw_rate - state_.yaw_bias.x() - state_.yaw_bias.y() * speed;
+      const Scalar step = model_.yaw_bias_gain * h * error / (1 + scaled * scaled);
+      next.yaw_bias.x() += step;
+      next.yaw_bias.y() += step * scaled / model_.yaw_bias_speed;
+    }
+    const Matrix4<Scalar>& phi = observer_.transition();
+    const Eigen::Matrix<Scalar, 4, 2>& gain = observer_.inputGain();  // G, applied to h w̄
+    if (model_.body_slip) {
+      // M = |v| [f, J f] / h and Ψ = M − C Ω, with the observer's Ω before this period.
+      Eigen::Matrix<Scalar, 2, 2> regressor;
+      regressor.col(0) = std::abs(speed) / h * arc.forward;
+      regressor.col(1) = std::abs(speed) / h * arc.left;
+      const Eigen::Matrix<Scalar, 2, 2> psi = model_.drift ? Eigen::Matrix<Scalar, 2, 2>(regressor - state_.omega.template topRows<2>()) : regressor;
+      const Vector innovation = (model_.drift ? Vector(residual - state_.xi.template head<2>()) : residual) - psi * state_.body_slip;
+      const Scalar floor = model_.body_slip_speed;
+      const Scalar norm = floor * floor + psi.squaredNorm() / 2;
+      Vector c = state_.body_slip + (model_.body_slip_gain * h / norm) * (psi.transpose() * innovation);
+      const Scalar size = c.norm();
+      if (size > model_.max_body_slip) c *= model_.max_body_slip / size;  // onto the ball ‖c‖ ≤ c_max
+      next.body_slip = c;
+      if (model_.drift) next.omega = phi * state_.omega + gain * (h * regressor);
+    }
+    if (model_.drift) next.xi = phi * state_.xi + gain * (h * residual);
+    return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
+                                       next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
+                                       next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
+                                       next.yaw_bias.y()})
+               ? Status::kOk
+               : Status::kOutOfRange;
+  }
+
+  UNICYCLE_HOT_INLINE void accept(const Snapshot& next) noexcept { state_ = next; }
+
+  /// Takes the pose as the new start of a period, the estimates untouched (after a fault).
+  void rebase(const Vector& position, const Rotation& heading) noexcept {
+    state_.position = position;
+    state_.heading = heading;
+  }
+
+  /// The estimates a state holds, for the tracker.
+  Estimate estimate(const Snapshot& s) const noexcept {
+    Estimate e;
+    Vector4<Scalar> drift = s.xi;
+    if (model_.body_slip && model_.drift) drift -= s.omega * s.body_slip;
+    e.drift = drift.template head<2>();
+    e.drift_rate = drift.template tail<2>();
+    e.body_slip = s.body_slip;
+    e.yaw_bias = s.yaw_bias.x();
+    e.yaw_bias_per_speed = s.yaw_bias.y();
+    return e;
+  }
+  Estimate estimate() const noexcept { return estimate(state_); }
+
+  const Snapshot& snapshot() const noexcept { return state_; }
+  void restore(const Snapshot& s) {
+    detail::requireFinite("extended.xi", s.xi);
+    detail::requireFinite("extended.omega", s.omega);
+    detail::requireFinite("extended.body_slip", s.body_slip);
+    detail::requireFinite("extended.yaw_bias", s.yaw_bias);
+    detail::requireFinite("extended.position", s.position);
+    detail::requireFinite("extended.heading", s.heading.matrix());
+    state_ = s;
+  }
+
+  /// Log(R_aᵀ R_b) in (−π, π].
+  static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept {
+    return std::atan2(a.cos() * b.sin() - a.sin() * b.cos(), a.cos() * b.cos() + a.sin() * b.sin());
+  }
+
+ private:
+  SampledIIEstimator<Scalar> observer_;  // Φ and G of the drift observer
+  Model model_;
+  Scalar period_;
+  Snapshot state_;
+};
+
+using EstimatorModeld = EstimatorModel<double>;
+using EstimatorModelf = EstimatorModel<float>;
+using SampledExtendedEstimatord = SampledExtendedEstimator<double>;
+using SampledExtendedEstimatorf = SampledExtendedEstimator<float>;
+
+}  // namespace unicycle

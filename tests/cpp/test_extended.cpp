@@ -1,0 +1,437 @@
+// Disturbances beyond the paper's model: the drive's errors in the plant, the estimator of a
+// world drift, a body-frame slip and a yaw-rate bias, and the law that cancels them.
+#include "support.hpp"
+
+#include <cmath>
+
+namespace unicycle::test {
+namespace {
+
+template <class S>
+class ExtendedTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ExtendedTest, Scalars);
+
+/// The drive of a robot with a 3 % larger right wheel, a 2 % wider track, a 60 ms wheel lag and a
+/// yaw bias, on a 0.4 m track.
+ActuatorErrorsd robotDrive(double lag) {
+  ActuatorErrorsd a;
+  a.track_width = 0.4;
+  a.right_radius_scale = 1.03;
+  a.left_radius_scale = 0.99;
+  a.track_scale = 1.02;
+  a.wheel_lag = lag;
+  a.yaw_bias = 0.02;
+  return a;
+}
+
+/// The plant's ODE (X, θ, w_left, w_right) by classical RK4 in `n` steps over h.
+void fineRk4(const Unicycled& plant, Posed& pose, Eigen::Vector2d& wheels, double v, double r, double h, int n) {
+  using State = Eigen::Matrix<double, 5, 1>;
+  auto f = [&](const State& x) {
+    const Eigen::Vector2d w = x.tail<2>();
+    const Eigen::Vector2d rates = plant.delivered(w, v, r);
+    const SO2d heading(x(2));
+    State d;
+    d.head<2>() = plant.velocity({x.head<2>(), heading}, rates.x());
+    d(2) = rates.y();
+    d.tail<2>() = plant.wheelRate(w, v, r);
+    return d;
+  };
+  State x;
+  x << pose.position, pose.heading.angle(), wheels;
+  const double dt = h / n;
+  for (int i = 0; i < n; ++i) {
+    const State k1 = f(x), k2 = f(x + dt / 2 * k1), k3 = f(x + dt / 2 * k2), k4 = f(x + dt * k3);
+    x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  pose.position = x.head<2>();
+  pose.heading = SO2d(x(2));
+  wheels = x.tail<2>();
+}
+
+// The exact sampled step of a drive with errors (with and without a lag, every disturbance kind
+// that depends on the delivered speed) is the limit of fine RK4 of the plant's ODE.
+TEST(ActuatorErrors, ExactStepIsTheLimitOfFineRk4) {
+  const Disturbanced kinds[] = {Disturbanced::none(), Disturbanced::paper(),
+                                Disturbanced::bodySlip(Eigen::Vector2d(0.02, 0.1)),
+                                Disturbanced::constant(Eigen::Vector2d(0.03, -0.01))};
+  for (double lag : {0.0, 0.06, 0.01}) {
+    for (const auto& kind : kinds) {
+      const Unicycled plant(kind.withActuators(robotDrive(lag)));
+      Posed exact;
+      exact.heading = SO2d(0.4);
+      Eigen::Vector2d wheels_exact(0.1, 0.3);
+      Posed fine = exact;
+      Eigen::Vector2d wheels_fine = wheels_exact;
+      for (int k = 0; k < 20; ++k) {  // a changing command, 0.1 s periods
+        const double v = 0.3 + 0.2 * std::sin(0.7 * k), r = 0.8 * std::cos(0.3 * k);
+        exact = plant.exactStep(exact, wheels_exact, v, r, 0.1);
+        fineRk4(plant, fine, wheels_fine, v, r, 0.1, 2000);
+      }
+      EXPECT_LT((exact.position - fine.position).norm(), 1e-12) << "lag " << lag;
+      EXPECT_LT(std::abs(exact.heading.minus(fine.heading)), 1e-12) << "lag " << lag;
+      if (lag > 0) EXPECT_LT((wheels_exact - wheels_fine).norm(), 1e-12) << "lag " << lag;
+    }
+  }
+}
+
+// A 3 % larger right wheel is a forward slip of 1.5 % of v and a yaw bias of 3 % v / b.
+TEST(ActuatorErrors, OneWheelRadiusErrorIsAForwardSlipAndASpeedProportionalYawBias) {
+  ActuatorErrorsd a;
+  a.track_width = 0.3;
+  a.right_radius_scale = 1.03;
+  const Eigen::Vector2d delivered = a.delivered(0.4, 0.0);
+  EXPECT_NEAR(delivered.x(), 1.015 * 0.4, 1e-15);
+  EXPECT_NEAR(delivered.y(), 0.03 * 0.4 / 0.3, 1e-15);
+  // A nominal drive delivers the command bit for bit.
+  const ActuatorErrorsd nominal;
+  EXPECT_EQ(nominal.delivered(0.37, -0.91), Eigen::Vector2d(0.37, -0.91));
+}
+
+TEST(ActuatorErrors, ValidateNamesTheFieldAndTheBound) {
+  ActuatorErrorsd a;
+  a.left_radius_scale = 0.2;
+  try {
+    a.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("actuators.left_radius_scale"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("[0.5, 2]"), std::string::npos);
+  }
+  a = ActuatorErrorsd();
+  a.wheel_lag = -1;
+  EXPECT_THROW(a.validate(), std::invalid_argument);
+  EXPECT_THROW(Unicycled(Disturbanced::none().withActuators(a)), std::invalid_argument);
+}
+
+/// The open-loop run of a held-command schedule through the exact plant, feeding the estimator.
+template <class S, class Schedule>
+SampledExtendedEstimator<S> runOpenLoop(const Disturbance<S>& disturbance, const EstimatorModel<S>& model, S h,
+                                        int steps, Schedule&& schedule) {
+  const Unicycle<S> plant(disturbance);
+  SampledExtendedEstimator<S> estimator(EstimatorGains<S>::paper(), model, h);
+  Pose<S> pose;
+  pose.heading = SO2<S>(S(0.3));
+  estimator.reset(pose.position, pose.heading);
+  for (int k = 0; k < steps; ++k) {
+    const Vector2<S> command = schedule(S(k) * h);
+    pose = plant.exactStep(pose, command.x(), command.y(), h);
+    typename SampledExtendedEstimator<S>::Snapshot next;
+    EXPECT_EQ(estimator.propose(pose.position, pose.heading, command.x(), command.y(), false, next), Status::kOk);
+    estimator.accept(next);
+  }
+  return estimator;
+}
+
+// On a circle the body slip is exciting: ĉ → c, and the drift estimate → 0 (there is none).
+TYPED_TEST(ExtendedTest, BodySlipConvergesOnACircle) {
+  using S = TypeParam;
+  const Vector2<S> c(S(0.02), S(0.1));
+  auto est = runOpenLoop<S>(Disturbance<S>::bodySlip(c), EstimatorModel<S>::extended(), S(0.01), 30000,
+                            [](S) { return Vector2<S>(S(0.3), S(0.3)); });
+  EXPECT_LT((est.estimate().body_slip - c).norm(), pick<S>(1e-9, 2e-4));
+  EXPECT_LT(est.estimate().drift.norm(), pick<S>(1e-9, 2e-4));
+}
+
+// With a world drift as well, and the paper's slip (c = (0, 0.1)), both are told apart.
+TYPED_TEST(ExtendedTest, DriftAndBodySlipAreToldApartWhenTheRobotTurns) {
+  using S = TypeParam;
+  const Vector2<S> c(S(0), S(0.1)), drift(S(0.03), S(-0.02));
+  const Unicycle<S> slip_plant(Disturbance<S>::bodySlip(c));
+  // The sum of two disturbances: step the slip plant, add the drift's displacement.
+  SampledExtendedEstimator<S> est(EstimatorGains<S>::paper(), EstimatorModel<S>::extended(), S(0.01));
+  Pose<S> pose;
+  est.reset(pose.position, pose.heading);
+  for (int k = 0; k < 40000; ++k) {
+    const S v = S(0.3), r = S(0.25);
+    pose = slip_plant.exactStep(pose, v, r, S(0.01));
+    pose.position += drift * S(0.01);
+    typename SampledExtendedEstimator<S>::Snapshot next;
+    ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, next), Status::kOk);
+    est.accept(next);
+  }
+  EXPECT_LT((est.estimate().body_slip - c).norm(), pick<S>(1e-8, 5e-4));
+  EXPECT_LT((est.estimate().drift - drift).norm(), pick<S>(1e-8, 5e-4));
+  EXPECT_LT(est.estimate().drift_rate.norm(), pick<S>(1e-8, 5e-4));
+}
+
+// A straight line at constant speed does not excite the slip: its sum with the drift still
+// converges (what is identifiable is δ̂_w + |v| R ĉ).
+TYPED_TEST(ExtendedTest, OnAStraightLineTheSumConverges) {
+  using S = TypeParam;
+  const Vector2<S> c(S(0.05), S(0.1));
+  const S v = S(0.4);
+  auto est = runOpenLoop<S>(Disturbance<S>::bodySlip(c), EstimatorModel<S>::extended(), S(0.01), 8000,
+                            [&](S) { return Vector2<S>(v, S(0)); });
+  const SO2<S> heading(S(0.3));
+  const Vector2<S> truth = v * (heading * c);
+  // In float a position of 32 m rounds to 4 µm, 0.4 mm/s of residual velocity per period.
+  EXPECT_LT((est.estimate().at(v, heading) - truth).norm(), pick<S>(1e-9, 1e-3));
+}
+
+// The yaw bias b0 + b1 v: both parts converge when the speed changes; the sum at one speed.
+TYPED_TEST(ExtendedTest, YawBiasConvergesOnSO2) {
+  using S = TypeParam;
+  Disturbance<S> d;
+  ActuatorErrors<S> a;
+  a.yaw_bias = S(0.04);
+  d.actuators = a;
+  // b1 from a larger right wheel: 2 % on a 0.3 m track, b1 = 0.02/0.3 rad/m; its forward part
+  // is a body slip c_x = 0.01.
+  d.actuators.right_radius_scale = S(1.02);
+  d.actuators.track_width = S(0.3);
+  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 40000, [](S t) {
+    return Vector2<S>(std::fmod(t, S(10)) < S(5) ? S(0.2) : S(0.5), S(0.3) * std::sin(S(0.2) * t));
+  });
+  // The right wheel's 2 % also scales r by 1 %: (s_r (v + r b/2) − (v − r b/2)) / b
+  // = r (1 + 0.01) + 0.02 v / b; the scale error is outside b0 + b1 v and leaves a residue of
+  // about 1 % of r in the bias.
+  EXPECT_NEAR(est.estimate().yaw_bias, S(0.04), S(4e-3));
+  EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0.02 / 0.3), S(1e-2));
+}
+
+TYPED_TEST(ExtendedTest, YawBiasAloneIsExact) {
+  using S = TypeParam;
+  Disturbance<S> d;
+  d.actuators.yaw_bias = S(0.05);
+  // Speeds of 0.1 and 0.8 m/s: regressors (1, v/v_s) 47° apart, the slower mode of the
+  // normalised gradient at μ_b (1 − cos 47°)/2 ≈ 0.08 /s.
+  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 40000,
+                            [](S t) { return Vector2<S>(std::fmod(t, S(10)) < S(5) ? S(0.1) : S(0.8), S(0.4)); });
+  EXPECT_NEAR(est.estimate().yaw_bias, S(0.05), pick<S>(1e-9, 1e-4));
+  EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0), pick<S>(1e-9, 1e-4));
+}
+
+// The sampled form is exact over a held period: started at the true c with the true drift as
+// prior, the estimates do not move, however far the robot turns within a period (h = 0.1 s,
+// r = 2 rad/s: 11° per period).
+TEST(ExtendedEstimator, SampledFormIsExactOverAHeldPeriod) {
+  const Eigen::Vector2d c(0.03, 0.1);
+  const Unicycled plant(Disturbanced::bodySlip(c));
+  SampledExtendedEstimatord est(EstimatorGainsd::paper(), EstimatorModeld::extended(), 0.1);
+  Posed pose;
+  est.reset(pose.position, pose.heading);
+  auto s = est.snapshot();
+  s.body_slip = c;
+  est.restore(s);
+  for (int k = 0; k < 500; ++k) {
+    const double v = 0.5 + 0.3 * std::sin(0.1 * k), r = 2.0 * std::cos(0.05 * k);
+    pose = plant.exactStep(pose, v, r, 0.1);
+    SampledExtendedEstimatord::Snapshot next;
+    ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, next), Status::kOk);
+    est.accept(next);
+  }
+  EXPECT_LT((est.estimate().body_slip - c).norm(), 1e-13);
+  EXPECT_LT(est.estimate().drift.norm(), 1e-13);
+  EXPECT_LT(std::abs(est.estimate().yaw_bias), 1e-13);
+}
+
+// With the drift component alone the estimator is the paper's (to rounding: it takes the turn
+// from the two measured headings where the paper's takes the commanded r).
+TEST(ExtendedEstimator, DriftAloneIsThePapersEstimator) {
+  const Unicycled plant(Disturbanced::paper());
+  EstimatorModeld model;  // drift only, but through the extended class
+  SampledExtendedEstimatord est(EstimatorGainsd::paper(), model, 0.01);
+  SampledIIEstimatord paper(EstimatorGainsd::paper(), 0.01);
+  Posed pose;
+  est.reset(pose.position, pose.heading);
+  paper.reset(pose.position, pose.heading);
+  double worst = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const double v = 0.3, r = 0.5 * std::sin(0.01 * k);
+    pose = plant.exactStep(pose, v, r, 0.01);
+    SampledExtendedEstimatord::Snapshot next;
+    ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, next), Status::kOk);
+    est.accept(next);
+    ASSERT_EQ(paper.update(pose.position, pose.heading, v, r), Status::kOk);
+    worst = std::max(worst, (est.estimate().drift - paper.disturbance()).norm() +
+                                (est.estimate().drift_rate - paper.disturbanceRate()).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(paper.disturbance().norm(), 0.01);  // it had something to estimate
+}
+
+// Held, the estimates stay bit for bit and only the anchor moves; the model validates μ h ≤ 1.
+TEST(ExtendedEstimator, HoldKeepsTheEstimatesAndModelIsValidated) {
+  SampledExtendedEstimatord est(EstimatorGainsd::paper(), EstimatorModeld::extended(), 0.01);
+  est.reset(Eigen::Vector2d(0, 0), SO2d(0), Eigen::Vector2d(0.1, 0.2));
+  SampledExtendedEstimatord::Snapshot next;
+  ASSERT_EQ(est.propose(Eigen::Vector2d(5, 5), SO2d(1), 0.3, 0.1, true, next), Status::kOk);
+  EXPECT_EQ(next.xi, est.snapshot().xi);
+  EXPECT_EQ(next.body_slip, est.snapshot().body_slip);
+  EXPECT_EQ(next.position, Eigen::Vector2d(5, 5));
+  EstimatorModeld bad = EstimatorModeld::extended();
+  bad.body_slip_gain = 200;
+  try {
+    bad.validate(0.01);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("estimator_model.body_slip_gain"), std::string::npos);
+  }
+  bad = EstimatorModeld::extended();
+  bad.max_body_slip = 0.95;
+  EXPECT_THROW(bad.validate(0.01), std::invalid_argument);
+}
+
+/// A random state of the law with a random estimate beyond the paper's.
+struct LawCase {
+  Eigen::Vector2d position;
+  SO2d heading;
+  ReferenceState<double> reference;
+  DisturbanceEstimated estimate;
+};
+LawCase randomCase(std::mt19937_64& rng, bool extended) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  LawCase c;
+  c.position = Eigen::Vector2d(u(rng), u(rng));
+  c.heading = SO2d(3 * u(rng));
+  c.reference.position = Eigen::Vector2d(u(rng), u(rng));
+  c.reference.velocity = Eigen::Vector2d(0.5 * u(rng), 0.5 * u(rng));
+  c.reference.acceleration = Eigen::Vector2d(0.3 * u(rng), 0.3 * u(rng));
+  c.estimate.drift = Eigen::Vector2d(0.1 * u(rng), 0.1 * u(rng));
+  c.estimate.drift_rate = Eigen::Vector2d(0.05 * u(rng), 0.05 * u(rng));
+  if (extended) {
+    c.estimate.body_slip = Eigen::Vector2d(0.3 * u(rng), 0.3 * u(rng));
+    c.estimate.yaw_bias = 0.1 * u(rng);
+    c.estimate.yaw_bias_per_speed = 0.2 * u(rng);
+  }
+  return c;
+}
+
+// With ĉ = 0 and b̂ = 0 the extended law is the paper's.
+TEST(ExtendedLaw, WithoutSlipOrBiasIsThePapersLaw) {
+  std::mt19937_64 rng(11);
+  for (auto mode : {HeadingMode::kBidirectional, HeadingMode::kForwardOnly}) {
+    const GeometricTrackerd tracker(TrackerGainsd::paper(), GeometricTrackerd::defaultMinimumSpeed(), mode);
+    for (int i = 0; i < randomCases(); ++i) {
+      const LawCase c = randomCase(rng, false);
+      const auto paper = tracker.compute(c.position, c.heading, c.reference, c.estimate.drift, c.estimate.drift_rate);
+      const auto ext = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
+                                       c.heading, HeadingHold::kWhenDegenerate);
+      ASSERT_EQ(paper.status, ext.status);
+      EXPECT_NEAR(paper.speed, ext.speed, 1e-14);
+      EXPECT_NEAR(paper.yaw_rate, ext.yaw_rate, 1e-12);
+      EXPECT_NEAR(paper.desired_yaw_rate, ext.desired_yaw_rate, 1e-12);
+      EXPECT_LT((paper.u_dot - ext.u_dot).norm(), 1e-13);
+    }
+  }
+}
+
+// The fixed points hold: v = uᵀ R e1 with u = u0 − |v| R ĉ; u̇ is the time derivative of u along
+// the motion the law predicts (Ẋ = v R e1 + δ̂, θ̇ = r + b̂0 + b̂1 v, the reference moving), and
+// r_d the rate of R_d's angle along it; both checked by central differences.
+TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
+  std::mt19937_64 rng(12);
+  const GeometricTrackerd tracker(TrackerGainsd::paper());
+  int checked = 0;
+  for (int i = 0; i < randomCases(); ++i) {
+    const LawCase c = randomCase(rng, true);
+    const auto at = [&](double dt) {
+      // The state moved by dt along the predicted motion, the command held.
+      const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
+                                        c.heading, HeadingHold::kWhenDegenerate);
+      const double rho = out0.yaw_rate + c.estimate.yawBiasAt(out0.speed);
+      LawCase m = c;
+      m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
+      m.heading = c.heading.plus(dt * rho);
+      m.reference.position = c.reference.position + dt * c.reference.velocity;
+      m.reference.velocity = c.reference.velocity + dt * c.reference.acceleration;
+      m.estimate.drift = c.estimate.drift + dt * c.estimate.drift_rate;
+      return tracker.compute(detail::CheckedInputs{}, m.position, m.heading, m.reference, m.estimate, m.heading,
+                             HeadingHold::kWhenDegenerate);
+    };
+    const auto out = at(0);
+    if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
+    // v = uᵀ R e1 (eq. 3) with the slip of the speed it commands.
+    EXPECT_NEAR(out.speed, out.u.dot(c.heading.forward()), 1e-14);
+    const auto ahead = at(1e-6), behind = at(-1e-6);
+    if (ahead.speed * behind.speed <= 0) continue;  // |v| is not differentiable at v = 0
+    const Eigen::Vector2d u_dot = (ahead.u - behind.u) / 2e-6;
+    EXPECT_LT((u_dot - out.u_dot).norm(), 1e-6 * (1 + out.u_dot.norm())) << i;
+    const double rd = ahead.desired_heading.minus(behind.desired_heading) / 2e-6;
+    EXPECT_NEAR(rd, out.desired_yaw_rate, 1e-6 * (1 + std::abs(rd))) << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, randomCases() / 2);
+}
+
+/// The Controller on a reference through the exact plant with a disturbance: RMS position error
+/// after `settle` seconds.
+template <class Ref>
+double settledError(const Disturbanced& disturbance, const EstimatorModeld& model, const Ref& reference,
+                    double duration, double settle, Posed pose) {
+  ControllerConfigd config;
+  config.estimator_model = model;
+  Controllerd controller(config);
+  const Unicycled plant(disturbance);
+  Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
+  controller.reset(pose.position, pose.heading);
+  double sum = 0;
+  int count = 0;
+  const int n = static_cast<int>(duration / config.period);
+  for (int k = 0; k <= n; ++k) {
+    const double t = k * config.period;
+    const auto ref = reference.evaluate(t, Side::kRight);
+    if (t >= settle) {
+      sum += (pose.position - ref.position).squaredNorm();
+      ++count;
+    }
+    const auto out = controller.command(pose.position, pose.heading, ref);
+    EXPECT_EQ(isFault(out.status), false);
+    pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
+  }
+  return std::sqrt(sum / count);
+}
+
+// The targets as claims: with the paper's slip on a circle the paper's estimator leaves
+// about 19 mm and the extended one under 0.1 mm; a 3 % radius error on one wheel under 0.5 mm.
+TEST(ExtendedController, RemovesTheBodySlipAndTheRadiusErrorOnACircle) {
+  const Circle<double> circle(Eigen::Vector2d(0, 0), 1.5, 0.2);
+  Posed start;
+  start.position = Eigen::Vector2d(1.0, -0.3);
+  start.heading = SO2d(0.5);
+  const double paper = settledError(Disturbanced::paper(), EstimatorModeld::paper(), circle, 60, 30, start);
+  const double extended = settledError(Disturbanced::paper(), EstimatorModeld::extended(), circle, 60, 30, start);
+  EXPECT_GT(paper, 0.01);
+  EXPECT_LT(extended, 1e-4);
+  ActuatorErrorsd radius;
+  radius.right_radius_scale = 1.03;
+  const Disturbanced wheel = Disturbanced::actuatorsOnly(radius);
+  EXPECT_LT(settledError(wheel, EstimatorModeld::extended(), circle, 60, 30, start), 5e-4);
+  ActuatorErrorsd bias;
+  bias.yaw_bias = 0.05;
+  EXPECT_LT(settledError(Disturbanced::actuatorsOnly(bias), EstimatorModeld::extended(), circle, 60, 30, start), 1e-4);
+}
+
+// Off, the law sees no estimate; held, the estimates stay while the controller steps.
+TEST(ExtendedController, OffAndHeld) {
+  ControllerConfigd config;
+  config.estimator_model = EstimatorModeld::off();
+  Controllerd off(config);
+  off.reset(Eigen::Vector2d(0, 0), SO2d(0));
+  const auto line = references::line<double>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, 0), 100);
+  for (int k = 1; k < 100; ++k) {
+    const auto out = off.step(Eigen::Vector2d(0.01 * k, 0.002 * k), SO2d(0), line.evaluate(0.01 * k));
+    EXPECT_EQ(out.estimate.drift, Eigen::Vector2d::Zero());
+  }
+  ControllerConfigd held_config;
+  held_config.estimator_model = EstimatorModeld::extended();
+  Controllerd held(held_config);
+  held.reset(Eigen::Vector2d(0, 0), SO2d(0), Eigen::Vector2d(0.05, 0));
+  held.holdEstimates(true);
+  for (int k = 1; k < 100; ++k) held.step(Eigen::Vector2d(0.01 * k, 0.002 * k), SO2d(0.001 * k), line.evaluate(0.01 * k));
+  EXPECT_EQ(held.estimate().drift, Eigen::Vector2d(0.05, 0));
+  EXPECT_EQ(held.estimate().body_slip, Eigen::Vector2d::Zero());
+  held.holdEstimates(false);
+  held.step(Eigen::Vector2d(1.2, 0.3), SO2d(0.1), line.evaluate(1.0));
+  EXPECT_NE(held.estimate().drift, Eigen::Vector2d(0.05, 0));
+  // The snapshot carries the extended state and the hold.
+  Controllerd copy(held_config);
+  held.holdEstimates(true);
+  copy.restore(held.snapshot());
+  EXPECT_TRUE(copy.estimatesHeld());
+  EXPECT_EQ(copy.estimate().drift, held.estimate().drift);
+}
+
+}  // namespace
+}  // namespace unicycle::test
