@@ -76,43 +76,47 @@ void bindController(py::module_& m) {
       .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization);
 
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
-      .def(
-          py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                      double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
-                      double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
-                      const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl) {
-            ControllerConfigd c;
-            c.law = law;
-            c.kanayama = kanayama.gains();
-            c.samson = samson.gains();
-            c.offset_point = offset_point.gains();
-            c.dynamic_linearization = dfl.gains();
-            c.tracker = tg;
-            c.estimator = eg;
-            c.limits = limits;
-            c.period = period;
-            c.stop_speed = stop_speed;
-            c.stop_tolerance = stop_tolerance;
-            c.mode = mode;
-            c.input_delay = input_delay;
-            c.heading_tolerance = heading_tolerance;
-            c.validate();
-            return c;
-          }),
-          py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
-          py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
-          py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
-          py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
-          py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
-          py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
-          py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
-          py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
-          py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
-          py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"))
+      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
+                       double heading_tolerance, Law law, const KanayamaTrackerd& kanayama,
+                       const SamsonTrackerd& samson, const OffsetPointTrackerd& offset_point,
+                       const DynamicFeedbackLinearizationd& dfl, const EstimatorModeld& estimator_model) {
+             ControllerConfigd c;
+             c.estimator_model = estimator_model;
+             c.law = law;
+             c.kanayama = kanayama.gains();
+             c.samson = samson.gains();
+             c.offset_point = offset_point.gains();
+             c.dynamic_linearization = dfl.gains();
+             c.tracker = tg;
+             c.estimator = eg;
+             c.limits = limits;
+             c.period = period;
+             c.stop_speed = stop_speed;
+             c.stop_tolerance = stop_tolerance;
+             c.mode = mode;
+             c.input_delay = input_delay;
+             c.heading_tolerance = heading_tolerance;
+             c.validate();
+             return c;
+           }),
+           py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
+           py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
+           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
+           py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
+           py::arg_v("estimator_model", EstimatorModeld(), "EstimatorModel()"))
       .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
       .def_property("tracker", fieldGetter(&ControllerConfigd::tracker), validatedSetter(&ControllerConfigd::tracker))
       .def_property("estimator", fieldGetter(&ControllerConfigd::estimator),
                     validatedSetter(&ControllerConfigd::estimator))
+      .def_property("estimator_model", fieldGetter(&ControllerConfigd::estimator_model),
+                    validatedSetter(&ControllerConfigd::estimator_model))
       .def_property("limits", fieldGetter(&ControllerConfigd::limits), validatedSetter(&ControllerConfigd::limits))
       .def_property("period", fieldGetter(&ControllerConfigd::period), validatedSetter(&ControllerConfigd::period))
       .def_property("stop_speed", fieldGetter(&ControllerConfigd::stop_speed),
@@ -134,7 +138,7 @@ void bindController(py::module_& m) {
             return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode,
                                   c.input_delay, c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama),
                                   SamsonTrackerd(c.samson), OffsetPointTrackerd(c.offset_point),
-                                  DynamicFeedbackLinearizationd(c.dynamic_linearization));
+                                  DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model);
           },
           [](const py::tuple& t) {
             ControllerConfigd c;
@@ -152,6 +156,7 @@ void bindController(py::module_& m) {
             c.samson = t[11].cast<SamsonTrackerd>().gains();
             c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
             c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
+            if (t.size() > 14) c.estimator_model = t[14].cast<EstimatorModeld>();
             c.validate();
             return c;
           }));
@@ -165,6 +170,7 @@ void bindController(py::module_& m) {
                              [](const ControlOutputd& o) { return toArray(o.disturbance_estimate); })
       .def_property_readonly("disturbance_rate_estimate",
                              [](const ControlOutputd& o) { return toArray(o.disturbance_rate_estimate); })
+      .def_readonly("estimate", &ControlOutputd::estimate, "every component of the estimate")
       .def_readonly("status", &ControlOutputd::status)
       .def_property_readonly("speed", [](const ControlOutputd& o) { return o.command.speed; })
       .def_property_readonly("yaw_rate", [](const ControlOutputd& o) { return o.command.yaw_rate; })
@@ -175,7 +181,7 @@ void bindController(py::module_& m) {
            })
       .def(fieldPickle(&ControlOutputd::command, &ControlOutputd::requested, &ControlOutputd::saturated,
                        &ControlOutputd::tracker, &ControlOutputd::disturbance_estimate,
-                       &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status));
+                       &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status, &ControlOutputd::estimate));
 
   auto controller =
       py::class_<PyController>(
@@ -200,6 +206,13 @@ void bindController(py::module_& m) {
           .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
           .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
           .def_property_readonly(
+              "estimate", [](const PyController& p) { return p.controller.estimate(); },
+              "The estimates in force now, whichever estimator runs.")
+          .def(
+              "hold_estimates", [](PyController& p, bool hold) { p.controller.holdEstimates(hold); }, py::arg("hold"),
+              "Hold every estimate (a fault, a known loss of traction) until released; it lasts through reset().")
+          .def_property_readonly("estimates_held", [](const PyController& p) { return p.controller.estimatesHeld(); })
+          .def_property_readonly(
               "estimator_state",
               [](const PyController& p) {
                 return py::make_tuple(Eigen::Vector4d(p.controller.estimator().estimate()),
@@ -220,7 +233,8 @@ void bindController(py::module_& m) {
                 if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
                 return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
                                       s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
-                                      s.stopped, s.xi, s.xi_started);
+                                      s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
+                                      s.estimates_held);
               },
               [](const py::tuple& t) {
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -235,6 +249,12 @@ void bindController(py::module_& m) {
                 s.xi = t[10].cast<double>();
                 s.xi_started = t[11].cast<bool>();
                 if (t.size() > 12) s.last_time = t[12].cast<double>();
+                if (t.size() > 13) {
+                  s.extended = extendedStateFrom(t[13]);
+                  s.estimates_held = t[14].cast<bool>();
+                } else {
+                  s.extended = p.controller.snapshot().extended;
+                }
                 p.controller.restore(s);
                 return p;
               }));

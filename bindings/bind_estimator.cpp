@@ -111,6 +111,137 @@ void bindEstimator(py::module_& m) {
             e.restore({t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()});
             return e;
           }));
+
+  py::class_<EstimatorModeld>(m, "EstimatorModel",
+                              "Which disturbances the Controller estimates: the paper's drift alone by default, a "
+                              "body-frame slip |v| R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.")
+      .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
+                       double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time) {
+             EstimatorModeld m;
+             m.drift = drift;
+             m.body_slip = body_slip;
+             m.yaw_bias = yaw_bias;
+             m.body_slip_gain = body_slip_gain;
+             m.body_slip_speed = body_slip_speed;
+             m.max_body_slip = max_body_slip;
+             m.yaw_bias_gain = yaw_bias_gain;
+             m.yaw_bias_speed = yaw_bias_speed;
+             m.filter_time = filter_time;
+             m.validate();
+             return m;
+           }),
+           py::arg("drift") = true, py::arg("body_slip") = false, py::arg("yaw_bias") = false,
+           py::arg("body_slip_gain") = 1.0, py::arg("body_slip_speed") = 0.05, py::arg("max_body_slip") = 0.5,
+           py::arg("yaw_bias_gain") = 0.5, py::arg("yaw_bias_speed") = 0.5, py::arg("filter_time") = 1.0)
+      .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
+      .def_static("extended", &EstimatorModeld::extended, "Drift, body slip and yaw bias.")
+      .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
+      .def_property_readonly("beyond_paper", &EstimatorModeld::beyondPaper)
+      .def_property("drift", fieldGetter(&EstimatorModeld::drift), validatedSetter(&EstimatorModeld::drift))
+      .def_property("body_slip", fieldGetter(&EstimatorModeld::body_slip), validatedSetter(&EstimatorModeld::body_slip))
+      .def_property("yaw_bias", fieldGetter(&EstimatorModeld::yaw_bias), validatedSetter(&EstimatorModeld::yaw_bias))
+      .def_property("body_slip_gain", fieldGetter(&EstimatorModeld::body_slip_gain),
+                    validatedSetter(&EstimatorModeld::body_slip_gain))
+      .def_property("body_slip_speed", fieldGetter(&EstimatorModeld::body_slip_speed),
+                    validatedSetter(&EstimatorModeld::body_slip_speed))
+      .def_property("max_body_slip", fieldGetter(&EstimatorModeld::max_body_slip),
+                    validatedSetter(&EstimatorModeld::max_body_slip))
+      .def_property("yaw_bias_gain", fieldGetter(&EstimatorModeld::yaw_bias_gain),
+                    validatedSetter(&EstimatorModeld::yaw_bias_gain))
+      .def_property("yaw_bias_speed", fieldGetter(&EstimatorModeld::yaw_bias_speed),
+                    validatedSetter(&EstimatorModeld::yaw_bias_speed))
+      .def_property("filter_time", fieldGetter(&EstimatorModeld::filter_time),
+                    validatedSetter(&EstimatorModeld::filter_time))
+      .def("__repr__",
+           [](const EstimatorModeld& m) {
+             auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
+             return "EstimatorModel(drift=" + flag(m.drift) + ", body_slip=" + flag(m.body_slip) +
+                    ", yaw_bias=" + flag(m.yaw_bias) + ")";
+           })
+      .def(fieldPickle(&EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
+                       &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed,
+                       &EstimatorModeld::max_body_slip, &EstimatorModeld::yaw_bias_gain,
+                       &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time));
+
+  py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
+                                   "δ̂ = δ̂_w + |v| R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.")
+      .def(py::init([](const py::handle& drift, const py::handle& drift_rate, const py::handle& body_slip,
+                       double yaw_bias, double yaw_bias_per_speed) {
+             DisturbanceEstimated e;
+             e.drift = vec2(drift, "drift");
+             e.drift_rate = vec2(drift_rate, "drift_rate");
+             e.body_slip = vec2(body_slip, "body_slip");
+             detail::requireFinite("yaw_bias", yaw_bias);
+             detail::requireFinite("yaw_bias_per_speed", yaw_bias_per_speed);
+             e.yaw_bias = yaw_bias;
+             e.yaw_bias_per_speed = yaw_bias_per_speed;
+             return e;
+           }),
+           py::arg("drift") = py::make_tuple(0.0, 0.0), py::arg("drift_rate") = py::make_tuple(0.0, 0.0),
+           py::arg("body_slip") = py::make_tuple(0.0, 0.0), py::arg("yaw_bias") = 0.0,
+           py::arg("yaw_bias_per_speed") = 0.0)
+      .def_property_readonly("drift", [](const DisturbanceEstimated& e) { return toArray(e.drift); })
+      .def_property_readonly("drift_rate", [](const DisturbanceEstimated& e) { return toArray(e.drift_rate); })
+      .def_property_readonly("body_slip", [](const DisturbanceEstimated& e) { return toArray(e.body_slip); })
+      .def_readonly("yaw_bias", &DisturbanceEstimated::yaw_bias)
+      .def_readonly("yaw_bias_per_speed", &DisturbanceEstimated::yaw_bias_per_speed)
+      .def(
+          "at",
+          [](const DisturbanceEstimated& e, double v, const py::handle& h) {
+            return toArray(e.at(v, heading(h, "heading")));
+          },
+          py::arg("speed"), py::arg("heading"), "δ̂ at forward speed v and heading R.")
+      .def("__repr__",
+           [](const DisturbanceEstimated& e) {
+             return "DisturbanceEstimate(drift=" + fmt(e.drift) + ", body_slip=" + fmt(e.body_slip) +
+                    ", yaw_bias=" + fmt(e.yaw_bias) + ", yaw_bias_per_speed=" + fmt(e.yaw_bias_per_speed) + ")";
+           })
+      .def(fieldPickle(&DisturbanceEstimated::drift, &DisturbanceEstimated::drift_rate,
+                       &DisturbanceEstimated::body_slip, &DisturbanceEstimated::yaw_bias,
+                       &DisturbanceEstimated::yaw_bias_per_speed));
+
+  using Extended = SampledExtendedEstimatord;
+  py::class_<Extended>(m, "SampledExtendedEstimator",
+                       "World drift (the paper's I&I), body-frame slip and yaw bias from the sampled poses.")
+      .def(py::init<const EstimatorGainsd&, const EstimatorModeld&, double>(), py::arg("gains"), py::arg("model"),
+           py::arg("period"))
+      .def_property_readonly("model", &Extended::model)
+      .def(
+          "reset",
+          [](Extended& e, const py::handle& x, const py::handle& h, const py::handle& prior, const py::handle& rate) {
+            e.reset(vec2(x, "position"), heading(h, "heading"),
+                    prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
+                    rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+          },
+          py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
+          py::arg("rate_prior") = py::none())
+      .def(
+          "update",
+          [](Extended& e, const py::handle& x, const py::handle& h, double v, double r, bool hold) {
+            const Vec2 position = vec2(x, "position");
+            const SO2d measured = heading(h, "heading");
+            detail::requireFinite("speed", v);
+            detail::requireFinite("yaw_rate", r);
+            Extended::Snapshot next;
+            const Status status = e.propose(position, measured, v, r, hold, next);
+            if (status == Status::kOk) e.accept(next);
+            return status;
+          },
+          py::arg("position"), py::arg("heading"), py::arg("speed"), py::arg("yaw_rate"), py::arg("hold") = false,
+          "New measured pose and the (v, r) held over the period that just ended; hold keeps the estimates.")
+      .def_property_readonly("estimate", [](const Extended& e) { return e.estimate(); })
+      .def("__repr__",
+           [](const Extended& e) { return "SampledExtendedEstimator(" + fmt(e.estimate().body_slip) + ")"; })
+      .def(py::pickle(
+          [](const Extended& e) {
+            return py::make_tuple(e.driftObserver().gains(), e.model(), e.driftObserver().period(),
+                                  extendedState(e.snapshot()));
+          },
+          [](const py::tuple& t) {
+            Extended e(t[0].cast<EstimatorGainsd>(), t[1].cast<EstimatorModeld>(), t[2].cast<double>());
+            e.restore(extendedStateFrom(t[3]));
+            return e;
+          }));
 }
 
 }  // namespace unicycle_py

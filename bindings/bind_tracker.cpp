@@ -69,6 +69,24 @@ void bindTracker(py::module_& m) {
           py::arg("reference_acceleration") = py::none(), py::arg("disturbance_estimate") = py::none(),
           py::arg("disturbance_rate_estimate") = py::none(), "The law at one instant.")
       .def(
+          "compute_extended",
+          [](const GeometricTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
+             const py::handle& rv, const py::handle& ra, const DisturbanceEstimated& estimate, const py::handle& held,
+             bool hold) {
+            const SO2d measured = heading(h, "heading");
+            const SO2d kept = held.is_none() ? measured : heading(held, "held_heading");
+            const Vec2 position = vec2(x, "position");
+            const ReferenceState<double> ref = referenceState(rp, rv, ra);
+            return t.compute(detail::CheckedInputs{}, position, measured, ref, estimate, kept,
+                             hold ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
+          },
+          py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
+          py::arg("reference_acceleration") = py::none(),
+          py::arg_v("estimate", DisturbanceEstimated(), "DisturbanceEstimate()"), py::arg("held_heading") = py::none(),
+          py::arg("hold") = false,
+          "The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), the fixed points "
+          "of v and r_d solved in closed form.")
+      .def(
           "compute_batch",
           [](const GeometricTrackerd& t, const py::handle& x, const py::handle& th, const py::handle& rp,
              const py::handle& rv, const py::handle& ra, const py::handle& d, const py::handle& dr) {

@@ -341,6 +341,30 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
   return py::make_tuple(o.speed, o.yaw_rate, o.status);
 }
 
+/// The extended estimator's state as a tuple of its fields, and back (checked by restore()).
+inline py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
+  return py::make_tuple(Eigen::Vector4d(s.xi), Eigen::Matrix<double, 4, 2>(s.omega), s.body_slip, s.yaw_bias,
+                        s.slip_output, Eigen::Matrix2d(s.slip_regressor), s.yaw_output, s.yaw_regressor, s.position,
+                        s.heading);
+}
+inline SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
+  const auto t = state.cast<py::tuple>();
+  if (t.size() != 10)
+    throw py::value_error("the extended estimator's state must have 10 fields, got " + std::to_string(t.size()));
+  SampledExtendedEstimatord::Snapshot s;
+  s.xi = t[0].cast<Eigen::Vector4d>();
+  s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
+  s.body_slip = t[2].cast<Vec2>();
+  s.yaw_bias = t[3].cast<Vec2>();
+  s.slip_output = t[4].cast<Vec2>();
+  s.slip_regressor = t[5].cast<Eigen::Matrix2d>();
+  s.yaw_output = t[6].cast<double>();
+  s.yaw_regressor = t[7].cast<Vec2>();
+  s.position = t[8].cast<Vec2>();
+  s.heading = t[9].cast<SO2d>();
+  return s;
+}
+
 // --- One bind function per header, called in this order by module.cpp ----------------------
 void bindCommon(py::module_& m);
 void bindSo2(py::module_& m);

@@ -149,7 +149,7 @@ class Controller {
         offset_point_(config.offset_point),
         dynamic_linearization_(config.dynamic_linearization),
         estimator_(config.estimator, config.period),
-        extended_(config.estimator, config.estimator_model, config.period),
+        extended_(estimator_, config.estimator_model),
         extended_on_(config.estimator_model.beyondPaper()),
         limiter_(config.limits) {
     reset(Vector::Zero(), SO2<Scalar>());
@@ -195,8 +195,8 @@ class Controller {
     bool estimates_held = false;
   };
   Snapshot snapshot() const noexcept {
-    return {estimator_.snapshot(), pipeline_, head_,       held_,    anchored_, stopped_, xi_, xi_started_,
-            last_time_,            extended_.snapshot(), estimates_held_};
+    return {estimator_.snapshot(), pipeline_,      head_, held_, anchored_, stopped_, xi_, xi_started_, last_time_,
+            extended_.snapshot(),  estimates_held_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -362,10 +362,10 @@ class Controller {
     TrackerOutput<Scalar> law;
     if (config_.law == Law::kGeometric) {
       const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
-      law = extended_on_ ? tracker_.compute(detail::CheckedInputs{}, position, heading, reference, components, held,
-                                            hold)
-                         : tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance,
-                                            disturbance_rate, held, hold);
+      law = extended_on_
+                ? tracker_.compute(detail::CheckedInputs{}, position, heading, reference, components, held, hold)
+                : tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate,
+                                   held, hold);
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
       const BaselineOutput<Scalar> b = baseline(position, heading, reference, next_xi);

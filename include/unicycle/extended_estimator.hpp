@@ -17,13 +17,18 @@
 // is then linear in c: Y_k = w̄_k − C ξ⁰_k = Ψ_k c + ε_k, Ψ_k = M_k − C Ω_k, ε_k → 0
 // exponentially (C = [I 0]), and ĉ follows the normalised gradient
 //
-//   ĉ ← Proj(ĉ + μ_c h Ψᵀ (Y − Ψ ĉ) / (σ² + ½‖Ψ‖²_F)),      δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ).
+//   ĉ ← Proj(ĉ + μ_c h Ψ_fᵀ (Y_f − Ψ_f ĉ) / (σ² + ½‖Ψ_f‖²_F)),   δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ),
+//
+// on the regression passed through a first-order low-pass H (Y_f = H Y, Ψ_f = H Ψ: for constant
+// c still Y_f = Ψ_f c + H ε). H takes the measurement noise, which w̄ carries differenced and
+// divided by h, down by τ_f/h, and decorrelates the regressor (the command, computed from the
+// pose measured at the period's start) from the residual's noise.
 //
 // V = ‖c − ĉ‖² does not increase (up to the decaying ε) for μ_c h ≤ 1; Ψ(c − ĉ) → 0 always, and
 // ĉ → c exponentially when Ψ is persistently exciting (the robot turns or changes speed). On a
 // straight line at constant speed Ψ → 0: ĉ holds and the drift observer takes the whole sum,
 // δ̂_w + |v| R ĉ → δ_w + |v| R c at the paper's rate. The yaw bias follows the normalised
-// gradient on ϑ with the regressor (1, v/v_s). docs/disturbances.md has the derivation.
+// gradient on H ϑ with the regressor H (1, v/v_s). docs/disturbances.md has the derivation.
 #pragma once
 
 #include "unicycle/common.hpp"
@@ -40,14 +45,17 @@ namespace unicycle {
 /// paper's. The default is the paper's estimator alone.
 template <class Scalar>
 struct EstimatorModel {
-  bool drift = true;       ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
-  bool body_slip = false;  ///< c of δ = |v| R c
-  bool yaw_bias = false;   ///< b0, b1 of θ̇ = r + b0 + b1 v
-  Scalar body_slip_gain = Scalar(1);       ///< μ_c [1/s]
-  Scalar body_slip_speed = Scalar(0.05);   ///< σ [m/s]: below it the slip is learned more slowly
-  Scalar max_body_slip = Scalar(0.5);      ///< ‖ĉ‖ is kept at most this (a projection)
-  Scalar yaw_bias_gain = Scalar(0.5);      ///< μ_b [1/s]
-  Scalar yaw_bias_speed = Scalar(0.5);     ///< v_s [m/s]: the speed that scales b1 against b0
+  bool drift = true;                      ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
+  bool body_slip = false;                 ///< c of δ = |v| R c
+  bool yaw_bias = false;                  ///< b0, b1 of θ̇ = r + b0 + b1 v
+  Scalar body_slip_gain = Scalar(1);      ///< μ_c [1/s]
+  Scalar body_slip_speed = Scalar(0.05);  ///< σ [m/s]: below it the slip is learned more slowly
+  Scalar max_body_slip = Scalar(0.5);     ///< ‖ĉ‖ is kept at most this (a projection)
+  Scalar yaw_bias_gain = Scalar(0.5);     ///< μ_b [1/s]
+  Scalar yaw_bias_speed = Scalar(0.5);    ///< v_s [m/s]: the speed that scales b1 against b0
+  /// τ_f [s] of the low-pass H through which both regressions pass: measurement noise enters
+  /// the residuals differenced (n_{k+1} − n_k)/h, and H brings it down to about n/τ_f.
+  Scalar filter_time = Scalar(1);
 
   /// The paper's estimator alone.
   static EstimatorModel paper() noexcept { return {}; }
@@ -67,11 +75,14 @@ struct EstimatorModel {
   /// Anything but the paper's estimator alone.
   bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias; }
 
+  /// The checks of validate(period) at the shortest period a Controller takes (1 ms).
+  void validate() const { validate(Scalar(1e-3)); }
+
   /// Throws std::invalid_argument naming the field: gains > 0 with μ h ≤ 1 (the normalised
   /// gradient's V then never increases), speeds > 0, max_body_slip in (0, 0.9].
   void validate(Scalar period) const {
     const std::pair<const char*, Scalar> gains[] = {{"estimator_model.body_slip_gain", body_slip_gain},
-                                                   {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
+                                                    {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
     for (const auto& [name, gain] : gains) {
       detail::requirePositive(name, gain);
       if (!(gain * period <= 1))
@@ -82,6 +93,8 @@ struct EstimatorModel {
     detail::requireAtMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude);
     detail::requirePositive("estimator_model.yaw_bias_speed", yaw_bias_speed);
     detail::requireAtMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude);
+    detail::requirePositive("estimator_model.filter_time", filter_time);
+    detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
     detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
     detail::requireAtMost("estimator_model.max_body_slip", max_body_slip, 0.9);
   }
@@ -101,16 +114,27 @@ class SampledExtendedEstimator {
 
   /// Everything it remembers between periods.
   struct Snapshot {
-    Vector4<Scalar> xi = Vector4<Scalar>::Zero();                     ///< ξ⁰ of the drift observer
+    Vector4<Scalar> xi = Vector4<Scalar>::Zero();                             ///< ξ⁰ of the drift observer
     Eigen::Matrix<Scalar, 4, 2> omega = Eigen::Matrix<Scalar, 4, 2>::Zero();  ///< Ω
-    Vector body_slip = Vector::Zero();                                ///< ĉ
-    Vector yaw_bias = Vector::Zero();                                 ///< (b̂0, b̂1)
-    Vector position = Vector::Zero();                                 ///< the pose at the period's start
+    Vector body_slip = Vector::Zero();                                        ///< ĉ
+    Vector yaw_bias = Vector::Zero();                                         ///< (b̂0, b̂1)
+    // The regressions through the low-pass H (pole exp(−h/τ_f)): Y_f, Ψ_f, ϑ_f, q_f.
+    Vector slip_output = Vector::Zero();
+    Eigen::Matrix<Scalar, 2, 2> slip_regressor = Eigen::Matrix<Scalar, 2, 2>::Zero();
+    Scalar yaw_output = 0;
+    Vector yaw_regressor = Vector::Zero();
+    Vector position = Vector::Zero();  ///< the pose at the period's start
     Rotation heading;
   };
 
   SampledExtendedEstimator(const EstimatorGains<Scalar>& gains, const Model& model, Scalar period)
-      : observer_(gains, period), model_((model.validate(period), model)), period_(period) {}
+      : SampledExtendedEstimator(SampledIIEstimator<Scalar>(gains, period), model) {}
+  /// With the drift observer of an estimator already made (its gains and period).
+  SampledExtendedEstimator(const SampledIIEstimator<Scalar>& observer, const Model& model)
+      : observer_(observer),
+        model_((model.validate(observer.period()), model)),
+        period_(observer.period()),
+        smoothing_(std::exp(-observer.period() / model.filter_time)) {}
 
   const Model& model() const noexcept { return model_; }
   const SampledIIEstimator<Scalar>& driftObserver() const noexcept { return observer_; }
@@ -135,31 +159,42 @@ class SampledExtendedEstimator {
     next.position = position;
     next.heading = heading;
     if (hold) return Status::kOk;
-    const Scalar h = period_;
+    const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
     // The turn made over the period, from the two measured headings.
     const Scalar turned = relativeAngle(state_.heading, heading);
     const ArcIntegral<Scalar> arc = arcIntegral(state_.heading, turned / h, h);
     const Vector residual = (position - state_.position - speed * arc.forward) / h;  // w̄
     if (model_.yaw_bias) {
-      // Normalised gradient on ϑ = φ/h − r = b0 + b1 v, regressor (1, v/v_s).
-      const Scalar scaled = speed / model_.yaw_bias_speed;
-      const Scalar error = turned / h - yaw_rate - state_.yaw_bias.x() - state_.yaw_bias.y() * speed;
-      const Scalar step = model_.yaw_bias_gain * h * error / (1 + scaled * scaled);
-      next.yaw_bias.x() += step;
-      next.yaw_bias.y() += step * scaled / model_.yaw_bias_speed;
+      // ϑ = φ/h − r = b0 + b1 v, regressor q = (1, v/v_s), both through H; normalised gradient.
+      next.yaw_output = a * state_.yaw_output + b * (turned / h - yaw_rate);
+      next.yaw_regressor = a * state_.yaw_regressor + b * Vector(1, speed / model_.yaw_bias_speed);
+      const Vector& q = next.yaw_regressor;
+      const Vector beta(state_.yaw_bias.x(), state_.yaw_bias.y() * model_.yaw_bias_speed);
+      const Scalar error = next.yaw_output - q.dot(beta);
+      const Vector step = (model_.yaw_bias_gain * h * error / (Scalar(0.01) + q.squaredNorm())) * q;
+      next.yaw_bias += Vector(step.x(), step.y() / model_.yaw_bias_speed);
     }
     const Matrix4<Scalar>& phi = observer_.transition();
     const Eigen::Matrix<Scalar, 4, 2>& gain = observer_.inputGain();  // G, applied to h w̄
     if (model_.body_slip) {
-      // M = |v| [f, J f] / h and Ψ = M − C Ω, with the observer's Ω before this period.
+      // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
+      // before this period), both through H.
       Eigen::Matrix<Scalar, 2, 2> regressor;
-      regressor.col(0) = std::abs(speed) / h * arc.forward;
-      regressor.col(1) = std::abs(speed) / h * arc.left;
-      const Eigen::Matrix<Scalar, 2, 2> psi = model_.drift ? Eigen::Matrix<Scalar, 2, 2>(regressor - state_.omega.template topRows<2>()) : regressor;
-      const Vector innovation = (model_.drift ? Vector(residual - state_.xi.template head<2>()) : residual) - psi * state_.body_slip;
+      regressor.col(0) = (std::abs(speed) / h) * arc.forward;
+      regressor.col(1) = (std::abs(speed) / h) * arc.left;
+      Eigen::Matrix<Scalar, 2, 2> psi = regressor;
+      Vector output = residual;
+      if (model_.drift) {
+        psi -= state_.omega.template topRows<2>();
+        output -= state_.xi.template head<2>();
+      }
+      next.slip_output = a * state_.slip_output + b * output;
+      next.slip_regressor = a * state_.slip_regressor + b * psi;
+      const Eigen::Matrix<Scalar, 2, 2>& z = next.slip_regressor;
+      const Vector error = next.slip_output - z * state_.body_slip;
       const Scalar floor = model_.body_slip_speed;
-      const Scalar norm = floor * floor + psi.squaredNorm() / 2;
-      Vector c = state_.body_slip + (model_.body_slip_gain * h / norm) * (psi.transpose() * innovation);
+      const Scalar norm = floor * floor + z.squaredNorm() / 2;
+      Vector c = state_.body_slip + (model_.body_slip_gain * h / norm) * (z.transpose() * error);
       const Scalar size = c.norm();
       if (size > model_.max_body_slip) c *= model_.max_body_slip / size;  // onto the ball ‖c‖ ≤ c_max
       next.body_slip = c;
@@ -204,6 +239,10 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.yaw_bias", s.yaw_bias);
     detail::requireFinite("extended.position", s.position);
     detail::requireFinite("extended.heading", s.heading.matrix());
+    detail::requireFinite("extended.slip_output", s.slip_output);
+    detail::requireFinite("extended.slip_regressor", s.slip_regressor);
+    detail::requireFinite("extended.yaw_output", s.yaw_output);
+    detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
     state_ = s;
   }
 
@@ -216,6 +255,7 @@ class SampledExtendedEstimator {
   SampledIIEstimator<Scalar> observer_;  // Φ and G of the drift observer
   Model model_;
   Scalar period_;
+  Scalar smoothing_;  // exp(−h/τ_f)
   Snapshot state_;
 };
 

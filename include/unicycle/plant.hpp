@@ -103,8 +103,8 @@ struct ActuatorErrors {
     detail::requirePositive("actuators.track_width", track_width);
     detail::requireAtMost("actuators.track_width", track_width, 100);
     const std::pair<const char*, Scalar> scales[] = {{"actuators.left_radius_scale", left_radius_scale},
-                                                    {"actuators.right_radius_scale", right_radius_scale},
-                                                    {"actuators.track_scale", track_scale}};
+                                                     {"actuators.right_radius_scale", right_radius_scale},
+                                                     {"actuators.track_scale", track_scale}};
     for (const auto& [name, value] : scales) {
       detail::requireFinite(name, value);
       if (!(value >= Scalar(0.5) && value <= Scalar(2)))

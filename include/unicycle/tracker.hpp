@@ -327,8 +327,8 @@ class GeometricTracker {
       out.trace = 2 * along * inverse_norm;
       out.attitude_error = across * inverse_norm;
       const Scalar feedback = headingFeedback(out.trace, out.attitude_error);
-      const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;     // A
-      const Scalar coupling = (out.u.x() * q.y() - out.u.y() * q.x()) / norm2;     // B
+      const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;  // A
+      const Scalar coupling = (out.u.x() * q.y() - out.u.y() * q.x()) / norm2;  // B
       const Scalar denominator = std::max(1 - coupling, Scalar(0.5));
       out.desired_yaw_rate = (constant - coupling * feedback) / denominator;
       rho = out.desired_yaw_rate - feedback;

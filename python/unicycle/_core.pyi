@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -285,6 +285,136 @@ class SampledIIEstimator:
     @property
     def period(self) -> float:
         ...
+class EstimatorModel:
+    """
+    Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip |v| R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.
+    """
+    body_slip: bool
+    drift: bool
+    yaw_bias: bool
+    @staticmethod
+    def extended() -> EstimatorModel:
+        """
+        Drift, body slip and yaw bias.
+        """
+    @staticmethod
+    def off() -> EstimatorModel:
+        """
+        No estimate: the law sees δ̂ = 0.
+        """
+    @staticmethod
+    def paper() -> EstimatorModel:
+        """
+        The paper's drift estimator alone.
+        """
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float]:
+        ...
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def beyond_paper(self) -> bool:
+        ...
+    @property
+    def body_slip_gain(self) -> float:
+        ...
+    @body_slip_gain.setter
+    def body_slip_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def body_slip_speed(self) -> float:
+        ...
+    @body_slip_speed.setter
+    def body_slip_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def filter_time(self) -> float:
+        ...
+    @filter_time.setter
+    def filter_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_body_slip(self) -> float:
+        ...
+    @max_body_slip.setter
+    def max_body_slip(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_bias_gain(self) -> float:
+        ...
+    @yaw_bias_gain.setter
+    def yaw_bias_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_bias_speed(self) -> float:
+        ...
+    @yaw_bias_speed.setter
+    def yaw_bias_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DisturbanceEstimate:
+    """
+    δ̂ = δ̂_w + |v| R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.
+    """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
+        ...
+    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def at(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        δ̂ at forward speed v and heading R.
+        """
+    @property
+    def body_slip(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def drift(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def drift_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def yaw_bias(self) -> float:
+        ...
+    @property
+    def yaw_bias_per_speed(self) -> float:
+        ...
+class SampledExtendedEstimator:
+    """
+    World drift (the paper's I&I), body-frame slip and yaw bias from the sampled poses.
+    """
+    def __getstate__(self) -> tuple[EstimatorGains, EstimatorModel, float, tuple]:
+        ...
+    def __init__(self, gains: EstimatorGains, model: EstimatorModel, period: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
+        ...
+    def update(self, position: typing.Any, heading: typing.Any, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, hold: bool = False) -> Status:
+        """
+        New measured pose and the (v, r) held over the period that just ended; hold keeps the estimates.
+        """
+    @property
+    def estimate(self) -> DisturbanceEstimate:
+        ...
+    @property
+    def model(self) -> EstimatorModel:
+        ...
 class HeadingMode:
     """
     BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.
@@ -440,6 +570,10 @@ class GeometricTracker:
         """
         The law at n instants at once (arrays of shape (n, 2) and headings (n,)); returns a dict of arrays.
         """
+    def compute_extended(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, estimate: DisturbanceEstimate = ..., held_heading: typing.Any = None, hold: bool = False) -> TrackerOutput:
+        """
+        The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), the fixed points of v and r_d solved in closed form.
+        """
     @property
     def gains(self) -> TrackerGains:
         ...
@@ -448,6 +582,71 @@ class GeometricTracker:
         ...
     @property
     def mode(self) -> HeadingMode:
+        ...
+class ActuatorErrors:
+    """
+    The drive's errors the controller does not know: wheel radii and track against the nominal, a first-order wheel-speed lag, a yaw-rate bias.
+    """
+    def __getstate__(self) -> tuple[float, float, float, float, float, float]:
+        ...
+    def __init__(self, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, left_radius_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, right_radius_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, track_scale: typing.SupportsFloat | typing.SupportsIndex = 1.0, wheel_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def body_rates(self, wheels: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (v, r) that wheel surface speeds (left, right) give on the true drive.
+        """
+    def delivered(self, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (v, r) delivered for a command held until the lag settles.
+        """
+    def wheel_command(self, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Wheel surface speeds (left, right) the nominal model commands.
+        """
+    @property
+    def left_radius_scale(self) -> float:
+        ...
+    @left_radius_scale.setter
+    def left_radius_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nominal(self) -> bool:
+        ...
+    @property
+    def right_radius_scale(self) -> float:
+        ...
+    @right_radius_scale.setter
+    def right_radius_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_scale(self) -> float:
+        ...
+    @track_scale.setter
+    def track_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_width(self) -> float:
+        ...
+    @track_width.setter
+    def track_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wheel_lag(self) -> float:
+        ...
+    @wheel_lag.setter
+    def wheel_lag(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_bias(self) -> float:
+        ...
+    @yaw_bias.setter
+    def yaw_bias(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class DisturbanceKind:
     """
@@ -460,7 +659,10 @@ class DisturbanceKind:
       SPEED_PROPORTIONAL_SLIP
     
       ROTATING_DRIFT
+    
+      BODY_SLIP
     """
+    BODY_SLIP: typing.ClassVar[DisturbanceKind]
     CONSTANT: typing.ClassVar[DisturbanceKind]
     NONE: typing.ClassVar[DisturbanceKind]
     ROTATING_DRIFT: typing.ClassVar[DisturbanceKind]
@@ -504,8 +706,18 @@ class DisturbanceKind:
         ...
 class Disturbance:
     """
-    Translational disturbance models: none, constant, speed-proportional slip, rotating drift.
+    Translational disturbance models (none, constant, speed-proportional slip, rotating drift, body slip), with the drive's errors.
     """
+    @staticmethod
+    def actuators_only(errors: ActuatorErrors) -> Disturbance:
+        """
+        No translational disturbance, the drive's errors alone.
+        """
+    @staticmethod
+    def body_slip(c: typing.Any) -> Disturbance:
+        """
+        δ = ‖v‖ R c: a slip constant in the body frame, scaling with speed.
+        """
     @staticmethod
     def constant(delta: typing.Any) -> Disturbance:
         ...
@@ -529,7 +741,7 @@ class Disturbance:
         """
     def __call__(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.float64]:
         ...
-    def __getstate__(self) -> tuple[DisturbanceKind, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
+    def __getstate__(self) -> tuple[DisturbanceKind, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, ActuatorErrors]:
         ...
     def __init__(self) -> None:
         ...
@@ -538,6 +750,13 @@ class Disturbance:
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def with_actuators(self, errors: ActuatorErrors) -> Disturbance:
+        """
+        This disturbance with the drive's errors.
+        """
+    @property
+    def actuators(self) -> ActuatorErrors:
         ...
     @property
     def kind(self) -> DisturbanceKind:
@@ -582,8 +801,18 @@ class Unicycle:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def delivered(self, wheels: typing.Any, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (v, r) the drive delivers now.
+        """
     def exact_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Pose:
-        ...
+        """
+        The exact step of a held (v, r), the wheels starting at the command's speeds.
+        """
+    def exact_step_with_wheels(self, pose: Pose, wheels: typing.Any, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> tuple[Pose, numpy.typing.NDArray[numpy.float64]]:
+        """
+        The exact step from the wheels' surface speeds (left, right): (pose, wheels) at its end.
+        """
     def rk4_step(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Pose:
         ...
     def velocity(self, pose: Pose, speed: typing.SupportsFloat | typing.SupportsIndex, time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> numpy.typing.NDArray[numpy.float64]:
@@ -1167,13 +1396,14 @@ class ControllerConfig:
     Gains, limits and period of the sampled-data Controller.
     """
     estimator: EstimatorGains
+    estimator_model: EstimatorModel
     law: Law
     limits: CommandLimits
     mode: HeadingMode
     tracker: TrackerGains
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ...) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ...) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1215,7 +1445,7 @@ class ControlOutput:
     """
     One period of the Controller: the command and how it came about.
     """
-    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status]:
+    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status, DisturbanceEstimate]:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1234,6 +1464,11 @@ class ControlOutput:
     @property
     def disturbance_rate_estimate(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    @property
+    def estimate(self) -> DisturbanceEstimate:
+        """
+        every component of the estimate
+        """
     @property
     def requested(self) -> Command:
         """
@@ -1258,7 +1493,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...
@@ -1271,6 +1506,10 @@ class Controller:
     def command(self, t: float, x: float, y: float, theta: float) -> tuple[float, float, int]:
         """
         step() for a tight Python loop: plain floats in, (v, r, status) out.
+        """
+    def hold_estimates(self, hold: bool) -> None:
+        """
+        Hold every estimate (a fault, a known loss of traction) until released; it lasts through reset().
         """
     def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
         """
@@ -1289,6 +1528,14 @@ class Controller:
         ...
     @property
     def config(self) -> ControllerConfig:
+        ...
+    @property
+    def estimate(self) -> DisturbanceEstimate:
+        """
+        The estimates in force now, whichever estimator runs.
+        """
+    @property
+    def estimates_held(self) -> bool:
         ...
     @property
     def estimator_state(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]]:

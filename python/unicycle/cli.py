@@ -204,7 +204,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     cmpp.add_argument("--condition", action="append",
                       help="ideal, limited, noisy, delayed or real (repeatable; default: all)")
     cmpp.add_argument("--controller", action="append",
-                      help="geometric, geometric_forward, kanayama, samson, offset_point or dfl (repeatable; default: all)")
+                      help="geometric, geometric_forward, geometric_extended, kanayama, samson, offset_point or dfl "
+                           "(repeatable; default: all)")
     cmpp.add_argument("--out", type=Path, default=Path("comparison"), help="output folder (default: comparison)")
     cmpp.add_argument("--plot-conditions", default="ideal,real", help="conditions to plot (default: ideal,real)")
     cmpp.add_argument("--no-plots", action="store_true", help="tables and CSVs only")

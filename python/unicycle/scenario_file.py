@@ -35,7 +35,7 @@ _SCHEMA = {
                   "angular_rate", "phase", "times", "positions", "velocities", "accelerations",
                   "waypoints", "durations", "dwell", "half_width", "lap", "laps"},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
-    "disturbance": {"type", "delta", "delta_x", "delta_y", "rate"},
+    "disturbance": {"type", "delta", "delta_x", "delta_y", "rate", "c", "actuators"},
     "initial": {"position", "heading", "heading_deg", "disturbance_prior"},
 }
 
@@ -172,8 +172,26 @@ def build_gains(gains: Dict[str, Any]):
                       _numbers(gains, "gamma2", g, 0.0625, scalar=True))
     return tracker, estimator
 
+#: The keys of [disturbance.actuators]: the drive's errors (``ActuatorErrors``), each optional.
+ACTUATOR_KEYS = ("track_width", "left_radius_scale", "right_radius_scale", "track_scale", "wheel_lag", "yaw_bias")
+
+def build_actuators(table: Dict[str, Any]):
+    """The [disturbance.actuators] table as ActuatorErrors."""
+    a = "disturbance.actuators"
+    if not isinstance(table, dict):
+        raise ConfigError(f"{a} must be a table, got {table!r}")
+    _check_keys(table, a, set(ACTUATOR_KEYS))
+    defaults = _core.ActuatorErrors()
+    values = {key: _number(table, key, a, getattr(defaults, key)) for key in ACTUATOR_KEYS}
+    return _wrap("disturbance", "actuators", lambda: _core.ActuatorErrors(**values))
+
 def build_disturbance(dist: Dict[str, Any]):
-    """The [disturbance] table as a Disturbance."""
+    """The [disturbance] table as a Disturbance, with the drive's errors of its optional
+    [disturbance.actuators] table."""
+    if "actuators" in dist:
+        dist = dict(dist)
+        errors = build_actuators(dist.pop("actuators"))
+        return build_disturbance(dist).with_actuators(errors)
     d = "disturbance"
     dkind = _get(dist, "type", d, required=True)
     if dkind == "none":
@@ -186,7 +204,9 @@ def build_disturbance(dist: Dict[str, Any]):
     if dkind == "drift":
         return _wrap(d, "delta/rate", _core.Disturbance.rotating_drift, _numbers(dist, "delta", d, required=True),
                      _number(dist, "rate", d, required=True))
-    raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, got {dkind!r}")
+    if dkind == "body_slip":
+        return _wrap(d, "c", _core.Disturbance.body_slip, _numbers(dist, "c", d, required=True))
+    raise ConfigError(f"disturbance.type must be one of none, constant, slip, drift, body_slip, got {dkind!r}")
 
 def build_initial(init: Dict[str, Any]):
     """The [initial] table as (position, heading [rad], disturbance prior or None)."""

@@ -196,7 +196,7 @@ TYPED_TEST(ExtendedTest, YawBiasAloneIsExact) {
   d.actuators.yaw_bias = S(0.05);
   // Speeds of 0.1 and 0.8 m/s: regressors (1, v/v_s) 47° apart, the slower mode of the
   // normalised gradient at μ_b (1 − cos 47°)/2 ≈ 0.08 /s.
-  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 40000,
+  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 60000,
                             [](S t) { return Vector2<S>(std::fmod(t, S(10)) < S(5) ? S(0.1) : S(0.8), S(0.4)); });
   EXPECT_NEAR(est.estimate().yaw_bias, S(0.05), pick<S>(1e-9, 1e-4));
   EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0), pick<S>(1e-9, 1e-4));
@@ -419,7 +419,8 @@ TEST(ExtendedController, OffAndHeld) {
   Controllerd held(held_config);
   held.reset(Eigen::Vector2d(0, 0), SO2d(0), Eigen::Vector2d(0.05, 0));
   held.holdEstimates(true);
-  for (int k = 1; k < 100; ++k) held.step(Eigen::Vector2d(0.01 * k, 0.002 * k), SO2d(0.001 * k), line.evaluate(0.01 * k));
+  for (int k = 1; k < 100; ++k)
+    held.step(Eigen::Vector2d(0.01 * k, 0.002 * k), SO2d(0.001 * k), line.evaluate(0.01 * k));
   EXPECT_EQ(held.estimate().drift, Eigen::Vector2d(0.05, 0));
   EXPECT_EQ(held.estimate().body_slip, Eigen::Vector2d::Zero());
   held.holdEstimates(false);

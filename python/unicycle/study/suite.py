@@ -54,7 +54,9 @@ SUITE: Dict[str, Case] = {c.name: c for c in (
 )}
 
 #: Disturbances: none, the paper's speed-proportional slip, a constant drift (a current, a
-#: slope) and a slowly varying one (a drift whose direction turns once in about two minutes).
+#: slope), a slowly varying one (a drift whose direction turns once in about two minutes), and
+#: the drive's errors: a right wheel 3 % larger than the controller's model, and a servo pair
+#: that delivers 5 % less yaw rate than commanded (a track 5 % wider) with a 50 ms lag.
 #: Each is a [disturbance] table of a scenario file, so that the study and the files share one
 #: vocabulary of disturbance types and parameters.
 DISTURBANCE_TABLES: Dict[str, Dict[str, object]] = {
@@ -62,6 +64,8 @@ DISTURBANCE_TABLES: Dict[str, Dict[str, object]] = {
     "slip": {"type": "slip", "delta_x": 0.1, "delta_y": 0.1},  # the paper's
     "constant": {"type": "constant", "delta": [0.03, -0.02]},
     "drift": {"type": "drift", "delta": [0.03, 0.0], "rate": 0.05},
+    "wheel_radius": {"type": "none", "actuators": {"right_radius_scale": 1.03}},
+    "servo": {"type": "none", "actuators": {"track_scale": 1.0 / 0.95, "wheel_lag": 0.05}},
 }
 DISTURBANCES: Dict[str, Callable[[], object]] = {
     name: (lambda table=table: scenario_file.build_disturbance(table)) for name, table in DISTURBANCE_TABLES.items()
@@ -86,11 +90,15 @@ class ControllerSpec:
     title: str
     law: object
     mode: object = _core.HeadingMode.BIDIRECTIONAL
+    #: which disturbances its estimator models; None: the paper's estimator
+    estimator_model: object = None
 
 CONTROLLERS: Dict[str, ControllerSpec] = {c.name: c for c in (
     ControllerSpec("geometric", "Geometric + I&I (paper)", _core.Law.GEOMETRIC),
     ControllerSpec("geometric_forward", "Geometric + I&I, forward only", _core.Law.GEOMETRIC,
                    _core.HeadingMode.FORWARD_ONLY),
+    ControllerSpec("geometric_extended", "Geometric + I&I + body slip and yaw bias estimates", _core.Law.GEOMETRIC,
+                   estimator_model=_core.EstimatorModel.extended()),
     ControllerSpec("kanayama", "Kanayama 1990", _core.Law.KANAYAMA),
     ControllerSpec("samson", "Samson (Ramsete)", _core.Law.SAMSON),
     ControllerSpec("offset_point", "Offset point (b = 0.2 m)", _core.Law.OFFSET_POINT),
@@ -128,7 +136,8 @@ def controller_config(controller: ControllerSpec, condition: str, gains=None):
     tracker, estimator = gains if gains is not None else (_core.TrackerGains.paper(), _core.EstimatorGains.paper())
     return _core.ControllerConfig(tracker=tracker, estimator=estimator, limits=limits, period=PERIOD,
                                   mode=controller.mode, input_delay=int(c.get("input_delay", 0)),
-                                  law=controller.law)
+                                  law=controller.law,
+                                  estimator_model=controller.estimator_model or _core.EstimatorModel())
 
 def run_config(case: Case, disturbance, condition: str, controller: ControllerSpec, seed: int = 1):
     """The SampledSimulationConfig of one run of the study."""
