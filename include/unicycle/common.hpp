@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 /// On the functions of one control period (the Controller's step and what it calls): inlined
@@ -156,8 +157,10 @@ std::string toText(const T& value) {
   return out.str();
 }
 
-[[noreturn]] inline void fail(const std::string& parameter, const std::string& what) {
-  throw InvalidArgument("unicycle: " + parameter + " " + what);
+// Parameter names are taken as string views: a check that passes builds no string (a name
+// longer than the small-string buffer would otherwise allocate at every validation).
+[[noreturn]] inline void fail(std::string_view parameter, const std::string& what) {
+  throw InvalidArgument("unicycle: " + std::string(parameter) + " " + what);
 }
 
 /// True when every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum
@@ -190,36 +193,36 @@ UNICYCLE_HOT_INLINE bool allInRange(std::initializer_list<Scalar> values) noexce
 }
 
 template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>
-void requireFinite(const std::string& parameter, Scalar value) {
+void requireFinite(std::string_view parameter, Scalar value) {
   if (!std::isfinite(value)) fail(parameter, "must be finite, got " + toText(value));
 }
 
 template <class Derived>
-void requireFinite(const std::string& parameter, const Eigen::MatrixBase<Derived>& m) {
+void requireFinite(std::string_view parameter, const Eigen::MatrixBase<Derived>& m) {
   if (!allFinite(m)) fail(parameter, "must have only finite entries");
 }
 
 template <class Scalar>
-void requirePositive(const std::string& parameter, Scalar value) {
+void requirePositive(std::string_view parameter, Scalar value) {
   requireFinite(parameter, value);
   if (!(value > Scalar(0))) fail(parameter, "must be > 0, got " + toText(value));
 }
 
 template <class Scalar>
-void requireAtMost(const std::string& parameter, Scalar value, double bound) {
+void requireAtMost(std::string_view parameter, Scalar value, double bound) {
   if (!(value <= static_cast<Scalar>(bound))) fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
 }
 
 /// A gain: finite, > 0 and at most kLargestGain.
 template <class Scalar>
-void requireGain(const std::string& parameter, Scalar value) {
+void requireGain(std::string_view parameter, Scalar value) {
   requirePositive(parameter, value);
   requireAtMost(parameter, value, kLargestGain);
 }
 
 /// Throws unless m is finite, symmetric (relative tolerance) and positive definite.
 template <class Scalar>
-void requireSymmetricPositiveDefinite(const std::string& parameter, const Matrix2<Scalar>& m) {
+void requireSymmetricPositiveDefinite(std::string_view parameter, const Matrix2<Scalar>& m) {
   requireFinite(parameter, m);
   const Scalar scale = m.cwiseAbs().maxCoeff();
   if (std::abs(m(0, 1) - m(1, 0)) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * scale)
@@ -236,7 +239,7 @@ void requireSymmetricPositiveDefinite(const std::string& parameter, const Matrix
 
 /// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
 template <class Scalar>
-void requireGainMatrix(const std::string& parameter, const Matrix2<Scalar>& m) {
+void requireGainMatrix(std::string_view parameter, const Matrix2<Scalar>& m) {
   requireSymmetricPositiveDefinite(parameter, m);
   const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
   if (!(largest <= static_cast<Scalar>(kLargestGain)))
@@ -245,7 +248,7 @@ void requireGainMatrix(const std::string& parameter, const Matrix2<Scalar>& m) {
 
 /// A count of samples or steps, duration / period, within kLargestSampleCount.
 template <class Scalar>
-void requireSampleCount(const std::string& parameter, Scalar duration, Scalar period) {
+void requireSampleCount(std::string_view parameter, Scalar duration, Scalar period) {
   const double count = double(duration) / double(period);
   if (!(count <= kLargestSampleCount))
     fail(parameter, "must be at most " + toText(kLargestSampleCount) + " periods of " + toText(period) + " s, got " +

@@ -315,7 +315,8 @@ class Unicycle {
   /// step: the arc plus the integrated disturbance, in closed form. With a lag τ each wheel
   /// speed is w(s) = w_cmd + (w(0) − w_cmd) e^(−s/τ), so v(s), r(s) and the heading θ(s) are
   /// closed-form too, and the position ∫ v(s) R(s) e1 + δ ds is integrated by 5-point
-  /// Gauss–Legendre on pieces no longer than τ/2 (an analytic integrand: exact to rounding).
+  /// Gauss–Legendre on pieces no longer than τ/2, split where v(s) changes sign (an analytic
+  /// integrand on each: exact to rounding).
   UNICYCLE_HOT_INLINE State exactStep(const State& state, Wheels& wheels, Scalar speed, Scalar yaw_rate, Scalar h,
                                       Time time = 0) const noexcept {
     const ActuatorErrors<Scalar>& a = actuators();
@@ -353,20 +354,34 @@ class Unicycle {
                                          0.9061798459386640};
     static constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                            0.4786286704993665, 0.2369268850561891};
-    const int pieces = static_cast<int>(std::min<Scalar>(64, std::max<Scalar>(1, std::ceil(2 * h / tau))));
-    const Scalar width = h / Scalar(pieces);
-    Vector moved = Vector::Zero();
-    for (int p = 0; p < pieces; ++p) {
-      const Scalar mid = (Scalar(p) + Scalar(0.5)) * width;
-      for (int i = 0; i < 5; ++i) {
-        const Scalar s = mid + Scalar(kNodes[i]) * width / 2;
-        const Scalar v = settled.x() + change.x() * decay(s);
-        const State at{state.position, state.heading.plus(turned(s))};
-        moved += Scalar(kWeights[i]) * velocity(at, v, time + Time(s));
+    // On [from, to]: Gauss–Legendre on pieces no longer than τ/2.
+    auto integrate = [&](Scalar from, Scalar to) {
+      const int pieces = static_cast<int>(std::min<Scalar>(64, std::max<Scalar>(1, std::ceil(2 * (to - from) / tau))));
+      const Scalar width = (to - from) / Scalar(pieces);
+      Vector sum = Vector::Zero();
+      for (int p = 0; p < pieces; ++p) {
+        const Scalar mid = from + (Scalar(p) + Scalar(0.5)) * width;
+        for (int i = 0; i < 5; ++i) {
+          const Scalar s = mid + Scalar(kNodes[i]) * width / 2;
+          const Scalar v = settled.x() + change.x() * decay(s);
+          const State at{state.position, state.heading.plus(turned(s))};
+          sum += Scalar(kWeights[i]) * velocity(at, v, time + Time(s));
+        }
       }
+      return Vector(sum * (width / 2));
+    };
+    // v(s) is monotonic; where it changes sign, |v| (of a slip) has a kink: the quadrature is
+    // split there, at v∞ + Δv e^(−s/τ) = 0.
+    Vector moved;
+    const Scalar v_end = settled.x() + change.x() * decay(h), v_start = settled.x() + change.x();
+    if (v_start * v_end < 0) {
+      const Scalar crossing = -tau * std::log(-settled.x() / change.x());
+      moved = integrate(0, crossing) + integrate(crossing, h);
+    } else {
+      moved = integrate(0, h);
     }
     State next;
-    next.position = state.position + moved * (width / 2);
+    next.position = state.position + moved;
     next.heading = state.heading.plus(turned(h));
     wheels = target + gap * decay(h);
     return next;

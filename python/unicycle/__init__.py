@@ -7,6 +7,7 @@ drives the identical code that C++ robot stacks include.
 
 from ._core import (
     SO2,
+    ActuatorErrors,
     AfterEnd,
     Circle,
     ClosedLoopSimulation,
@@ -18,9 +19,11 @@ from ._core import (
     ControllerConfig,
     ControlOutput,
     Disturbance,
+    DisturbanceEstimate,
     DisturbanceKind,
     DynamicFeedbackLinearization,
     EstimatorGains,
+    EstimatorModel,
     GeometricTracker,
     HeadingMode,
     IIEstimator,
@@ -32,6 +35,7 @@ from ._core import (
     PiecewisePolynomial,
     Pose,
     ReferenceState,
+    SampledExtendedEstimator,
     SampledIIEstimator,
     SampledLog,
     SampledSimulation,
@@ -75,6 +79,10 @@ def __getattr__(name):
     raise AttributeError(f"module 'unicycle' has no attribute {name!r}")
 
 __all__ = [
+    "ActuatorErrors",
+    "DisturbanceEstimate",
+    "EstimatorModel",
+    "SampledExtendedEstimator",
     "Trajectory",
     "TrajectoryConstraints",
     "Law",

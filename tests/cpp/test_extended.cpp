@@ -50,27 +50,33 @@ void fineRk4(const Unicycled& plant, Posed& pose, Eigen::Vector2d& wheels, doubl
 }
 
 // The exact sampled step of a drive with errors (with and without a lag, every disturbance kind
-// that depends on the delivered speed) is the limit of fine RK4 of the plant's ODE.
+// that depends on the delivered speed) is the limit of fine RK4 of the plant's ODE (8000 steps
+// per period). To 1e-11: the rounding of 160 000 RK4 steps. Where the speed changes sign within
+// a period |v| has a kink and RK4 is second order there: 1e-10 for that schedule (SciPy's
+// adaptive DOP853 agrees to 1e-11 in pytest).
 TEST(ActuatorErrors, ExactStepIsTheLimitOfFineRk4) {
   const Disturbanced kinds[] = {Disturbanced::none(), Disturbanced::paper(),
                                 Disturbanced::bodySlip(Eigen::Vector2d(0.02, 0.1)),
                                 Disturbanced::constant(Eigen::Vector2d(0.03, -0.01))};
-  for (double lag : {0.0, 0.06, 0.01}) {
-    for (const auto& kind : kinds) {
-      const Unicycled plant(kind.withActuators(robotDrive(lag)));
-      Posed exact;
-      exact.heading = SO2d(0.4);
-      Eigen::Vector2d wheels_exact(0.1, 0.3);
-      Posed fine = exact;
-      Eigen::Vector2d wheels_fine = wheels_exact;
-      for (int k = 0; k < 20; ++k) {  // a changing command, 0.1 s periods
-        const double v = 0.3 + 0.2 * std::sin(0.7 * k), r = 0.8 * std::cos(0.3 * k);
-        exact = plant.exactStep(exact, wheels_exact, v, r, 0.1);
-        fineRk4(plant, fine, wheels_fine, v, r, 0.1, 2000);
+  for (double offset : {0.3, 0.1}) {  // 0.1: v changes sign
+    const double tolerance = offset > 0.2 ? 1e-11 : 1e-10;
+    for (double lag : {0.0, 0.06, 0.01}) {
+      for (const auto& kind : kinds) {
+        const Unicycled plant(kind.withActuators(robotDrive(lag)));
+        Posed exact;
+        exact.heading = SO2d(0.4);
+        Eigen::Vector2d wheels_exact(0.1, 0.3);
+        Posed fine = exact;
+        Eigen::Vector2d wheels_fine = wheels_exact;
+        for (int k = 0; k < 20; ++k) {  // a changing command, 0.1 s periods
+          const double v = offset + 0.25 * std::sin(0.7 * k), r = 0.8 * std::cos(0.3 * k);
+          exact = plant.exactStep(exact, wheels_exact, v, r, 0.1);
+          fineRk4(plant, fine, wheels_fine, v, r, 0.1, 8000);
+        }
+        EXPECT_LT((exact.position - fine.position).norm(), tolerance) << "lag " << lag << " offset " << offset;
+        EXPECT_LT(std::abs(exact.heading.minus(fine.heading)), 1e-11) << "lag " << lag;
+        if (lag > 0) EXPECT_LT((wheels_exact - wheels_fine).norm(), 1e-11) << "lag " << lag;
       }
-      EXPECT_LT((exact.position - fine.position).norm(), 1e-12) << "lag " << lag;
-      EXPECT_LT(std::abs(exact.heading.minus(fine.heading)), 1e-12) << "lag " << lag;
-      if (lag > 0) EXPECT_LT((wheels_exact - wheels_fine).norm(), 1e-12) << "lag " << lag;
     }
   }
 }

@@ -85,3 +85,42 @@ def parabola_pieces(A=0.05, B=0.001):
         (50.0, 100.0, lambda t: (np.array([100 * A - A * t, B * (100 - t) ** 2]),
                                  np.array([-A, -2 * B * (100 - t)]), np.array([0.0, 2 * B]))),
     ]
+
+
+def extended_u(X, theta, Xd, Xd_dot, drift, c):
+    """u = u0 − |v| R c with v = uᵀ R e1, solved by fixed-point iteration (it contracts for
+    |c_x| < 1), not by the C++'s closed form. Returns (u, v)."""
+    R = rot(theta)
+    u0 = -0.7 * (X - Xd) - drift + Xd_dot
+    v = u0 @ (R @ E1)
+    for _ in range(200):
+        v = (u0 - abs(v) * (R @ c)) @ (R @ E1)
+    return u0 - abs(v) * (R @ c), v
+
+
+def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, kr=2.5, eps=1e-6):
+    """The law beyond the paper's model (K_P = 0.7 I), with u̇ taken by central differences of
+    extended_u along the predicted motion (Ẋ = v R e1 + δ_w + |v| R c, θ̇ = ρ, the reference and
+    the drift moving), and the fixed point ρ = r_d(ρ) − feedback solved from two evaluations:
+    r_d is affine in ρ."""
+    u, v = extended_u(X, theta, Xd, Xd_dot, drift, c)
+    R = rot(theta)
+    velocity = v * (R @ E1) + drift + abs(v) * (R @ c)
+
+    def u_dot(rho):
+        def at(dt):
+            return extended_u(X + dt * velocity, theta + dt * rho, Xd + dt * Xd_dot, Xd_dot + dt * Xd_ddot,
+                              drift + dt * drift_rate, c)[0]
+        return (at(eps) - at(-eps)) / (2 * eps)
+
+    def r_d(rho):
+        ud = u_dot(rho)
+        return (u[0] * ud[1] - u[1] * ud[0]) / (u @ u)
+
+    Rd = np.column_stack([u, J @ u]) / np.linalg.norm(u)
+    Rt = Rd.T @ R
+    e_R, tr = vee(0.5 * (Rt - Rt.T)), np.trace(Rt)
+    feedback = kr / 2 * tr / (1 + tr**2) * e_R
+    a0, a1 = r_d(0.0), r_d(1.0) - r_d(0.0)
+    rho = (a0 - feedback) / (1 - a1)          # ρ = a0 + a1 ρ − feedback
+    return {"v": v, "r": rho - b0 - b1 * v, "u": u, "r_d": rho + feedback, "u_dot": u_dot(rho)}

@@ -174,7 +174,13 @@ def _instances():
     ctl = uc.Controller(uc.ControllerConfig(input_delay=2), uc.square())
     ctl.reset([0.0, 0.0], 0.5)
     ctl.step(0.0, [0.0, 0.0], 0.5)
+    extended = uc.SampledExtendedEstimator(uc.EstimatorGains(), uc.EstimatorModel.extended(), 0.01)
+    extended.reset([0.0, 0.0], 0.1, [0.01, 0.0])
+    extended.update([0.003, 0.0001], 0.1002, 0.3, 0.0)
     return {
+        "SampledExtendedEstimator": extended, "EstimatorModel": uc.EstimatorModel(body_slip=True, filter_time=2.0),
+        "ActuatorErrors": uc.ActuatorErrors(right_radius_scale=1.03, wheel_lag=0.05),
+        "DisturbanceEstimate": uc.DisturbanceEstimate([0.1, 0.0], [0.0, 0.01], [0.0, 0.1], 0.02, 0.05),
         "SampledIIEstimator": est, "TrackerOutput": tracker_out,
         "ReferenceState": uc.ReferenceState([1.0, 2.0], [0.1, 0.0], [0.0, 0.01]),
         "SimulationLog": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=0.1)).run(uc.square()),

@@ -1,0 +1,179 @@
+"""Disturbances beyond the paper's model, from Python: the law against the independent model, the
+plant with the drive's errors against SciPy, the estimator against a batch least-squares fit,
+the Controller's switches, and the scenario files' tables."""
+
+import pickle
+
+import numpy as np
+import pytest
+import scipy.integrate
+import unicycle as uc
+from model import E1, extended_tracker, rot
+from unicycle import scenario_file
+
+
+def test_extended_law_matches_the_model_at_random_states(rng):
+    tracker = uc.GeometricTracker()
+    checked = 0
+    for _ in range(300):
+        X, Xd = rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2)
+        theta = rng.uniform(-np.pi, np.pi)
+        Xd_dot, Xd_ddot = rng.uniform(-0.5, 0.5, 2), rng.uniform(-0.3, 0.3, 2)
+        drift, drift_rate = rng.uniform(-0.1, 0.1, 2), rng.uniform(-0.05, 0.05, 2)
+        c = rng.uniform(-0.3, 0.3, 2)
+        b0, b1 = rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)
+        estimate = uc.DisturbanceEstimate(drift, drift_rate, c, b0, b1)
+        out = tracker.compute_extended(X, theta, Xd, Xd_dot, Xd_ddot, estimate)
+        if np.linalg.norm(out.u) < 0.05 or abs(out.speed) < 0.02:
+            continue  # away from ‖u‖ = 0 and from the kink of |v|
+        m = extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1)
+        assert out.speed == pytest.approx(m["v"], abs=1e-12)
+        np.testing.assert_allclose(out.u, m["u"], atol=1e-12)
+        np.testing.assert_allclose(out.u_dot, m["u_dot"], atol=1e-7)
+        assert out.desired_yaw_rate == pytest.approx(m["r_d"], abs=1e-7)
+        assert out.yaw_rate == pytest.approx(m["r"], abs=1e-7)
+        checked += 1
+    assert checked > 200
+
+
+def _plant_rhs(drive: uc.ActuatorErrors, c, v_cmd, r_cmd):
+    """The plant's ODE (x, y, θ, w_left, w_right) written from ActuatorErrors' documented model."""
+    b = drive.track_width
+    target = np.array([v_cmd - r_cmd * b / 2, v_cmd + r_cmd * b / 2])
+
+    def rhs(t, s):
+        w = s[3:] if drive.wheel_lag > 0 else target
+        left, right = drive.left_radius_scale * w[0], drive.right_radius_scale * w[1]
+        v = (right + left) / 2
+        r = (right - left) / (drive.track_scale * b) + drive.yaw_bias
+        R = rot(s[2])
+        Xdot = v * (R @ E1) + abs(v) * (R @ c)
+        wdot = (target - s[3:]) / drive.wheel_lag if drive.wheel_lag > 0 else np.zeros(2)
+        return np.concatenate([Xdot, [r], wdot])
+
+    return rhs
+
+
+@pytest.mark.parametrize("lag", [0.0, 0.04])
+def test_exact_step_with_the_drives_errors_agrees_with_scipy(lag):
+    drive = uc.ActuatorErrors(track_width=0.35, left_radius_scale=0.98, right_radius_scale=1.03, track_scale=1.04,
+                              wheel_lag=lag, yaw_bias=0.03)
+    c = np.array([0.02, 0.1])
+    plant = uc.Unicycle(uc.Disturbance.body_slip(c).with_actuators(drive))
+    pose, wheels = uc.Pose([0.2, -0.1], 0.7), np.array([0.05, 0.4])
+    state = np.array([0.2, -0.1, 0.7, 0.05, 0.4])
+    for k in range(10):
+        v, r = 0.4 * np.cos(0.5 * k), 0.9 * np.sin(0.3 * k)
+        pose, wheels = plant.exact_step_with_wheels(pose, wheels, v, r, 0.05)
+        sol = scipy.integrate.solve_ivp(_plant_rhs(drive, c, v, r), (0, 0.05), state, rtol=1e-12, atol=1e-14,
+                                        method="DOP853")
+        state = sol.y[:, -1]
+        if lag == 0:
+            state[3:] = drive.wheel_command(v, r)
+    np.testing.assert_allclose(pose.position, state[:2], atol=1e-11)
+    assert abs(np.angle(np.exp(1j * (pose.heading.angle() - state[2])))) < 1e-11
+    if lag > 0:
+        np.testing.assert_allclose(wheels, state[3:], atol=1e-11)
+
+
+def test_estimator_converges_to_the_batch_least_squares_fit(rng):
+    """The estimator's ĉ and δ̂_w against an independent fit: NumPy least squares of every
+    period's residual w̄ = δ_w + M c on the same run (exact data: both must find the truth)."""
+    c, drift, h = np.array([0.03, 0.08]), np.array([0.02, -0.01]), 0.01
+    plant = uc.Unicycle(uc.Disturbance.body_slip(c))
+    est = uc.SampledExtendedEstimator(uc.EstimatorGains(), uc.EstimatorModel(body_slip=True), h)
+    pose = uc.Pose([0.0, 0.0], 0.2)
+    est.reset(pose.position, pose.heading)
+    rows, rhs = [], []
+    for k in range(30000):
+        v, r = 0.3 + 0.1 * np.sin(0.05 * k * h), 0.3 * np.cos(0.11 * k * h)
+        nxt = plant.exact_step(pose, v, r, h)
+        nxt = uc.Pose(nxt.position + drift * h, nxt.heading)
+        R, phi = rot(pose.heading.angle()), r * h
+        along, across = np.sin(phi) / r, (1 - np.cos(phi)) / r
+        f = R @ np.array([along, across])
+        M = abs(v) * np.column_stack([f, np.array([-f[1], f[0]])]) / h
+        rows.append(np.hstack([np.eye(2), M]))
+        rhs.append((nxt.position - pose.position - v * f) / h)
+        assert est.update(nxt.position, nxt.heading, v, r) == uc.Status.OK
+        pose = nxt
+    fit = np.linalg.lstsq(np.vstack(rows), np.concatenate(rhs), rcond=None)[0]
+    np.testing.assert_allclose(fit, np.concatenate([drift, c]), atol=1e-9)
+    np.testing.assert_allclose(est.estimate.body_slip, fit[2:], atol=1e-8)
+    np.testing.assert_allclose(est.estimate.drift, fit[:2], atol=1e-8)
+
+
+def _run(model, disturbance, noise=0.0, seed=1):
+    config = uc.SampledSimulationConfig(uc.ControllerConfig(estimator_model=model), disturbance, [1.0, -0.3], 0.5,
+                                        duration=60.0, position_noise=noise, heading_noise=2 * noise, seed=seed)
+    log = uc.SampledSimulation(config).run(uc.circle([0.0, 0.0], 1.5, 0.2))
+    settled = log.time >= 30
+    return float(np.sqrt(np.mean(np.sum((log.position - log.reference)[settled] ** 2, axis=1))))
+
+
+def test_the_controller_removes_body_slip_and_radius_error_and_stays_quiet_under_noise():
+    paper, extended = uc.EstimatorModel.paper(), uc.EstimatorModel.extended()
+    assert _run(paper, uc.Disturbance.paper()) > 0.015
+    assert _run(extended, uc.Disturbance.paper()) < 1e-4
+    radius = uc.Disturbance.actuators_only(uc.ActuatorErrors(right_radius_scale=1.03))
+    assert _run(paper, radius) > 0.02
+    assert _run(extended, radius) < 5e-4
+    # Under 5 mm / 0.01 rad noise and no disturbance the extra estimates cost at most 50 %.
+    quiet = [_run(paper, uc.Disturbance.none(), 0.005, s) for s in (1, 2, 3)]
+    extra = [_run(extended, uc.Disturbance.none(), 0.005, s) for s in (1, 2, 3)]
+    assert np.mean(extra) < 1.5 * np.mean(quiet)
+
+
+def test_off_held_and_pickled_controllers():
+    ref = uc.line([0.0, 0.0], [0.3, 0.0], 100.0)
+    off = uc.Controller(uc.ControllerConfig(estimator_model=uc.EstimatorModel.off()), ref)
+    off.reset([0.0, 0.0], 0.0)
+    for k in range(1, 50):
+        out = off.step(0.01 * k, [0.004 * k, 0.001 * k], 0.0)
+        assert out.disturbance_estimate.tolist() == [0.0, 0.0]
+    ctl = uc.Controller(uc.ControllerConfig(estimator_model=uc.EstimatorModel.extended()), ref)
+    ctl.reset([0.0, 0.0], 0.0, [0.05, 0.0])
+    ctl.hold_estimates(True)
+    for k in range(1, 50):
+        ctl.step(0.01 * k, [0.004 * k, 0.001 * k], 0.001 * k)
+    assert ctl.estimate.drift.tolist() == [0.05, 0.0] and ctl.estimates_held
+    ctl.hold_estimates(False)
+    twin = pickle.loads(pickle.dumps(ctl))
+    assert not twin.estimates_held
+    for k in range(50, 120):
+        a = ctl.step(0.01 * k, [0.004 * k, 0.001 * k], 0.001 * k)
+        b = twin.step(0.01 * k, [0.004 * k, 0.001 * k], 0.001 * k)
+        assert (a.speed, a.yaw_rate) == (b.speed, b.yaw_rate)
+    assert ctl.estimate.body_slip.tobytes() == twin.estimate.body_slip.tobytes()
+
+
+@pytest.mark.parametrize("field, value, bound", [
+    ("body_slip_gain", 200.0, "times the period must be at most 1"), ("max_body_slip", 0.95, "0.9"),
+    ("filter_time", 0.0, "filter_time"), ("yaw_bias_speed", -1.0, "yaw_bias_speed")])
+def test_estimator_model_errors_name_the_field(field, value, bound):
+    model = uc.EstimatorModel.extended()
+    before = pickle.dumps(model)
+    with pytest.raises(uc.InvalidArgument, match=field):
+        if field == "body_slip_gain":
+            uc.ControllerConfig(estimator_model=uc.EstimatorModel(body_slip_gain=value), period=0.01)
+        else:
+            setattr(model, field, value)
+    assert pickle.dumps(model) == before
+    with pytest.raises(uc.InvalidArgument, match=bound.replace("(", r"\(")):
+        if field == "body_slip_gain":
+            uc.ControllerConfig(estimator_model=uc.EstimatorModel(body_slip_gain=value), period=0.01)
+        else:
+            setattr(model, field, value)
+
+
+def test_scenario_tables_name_the_drive_and_the_body_slip():
+    d = scenario_file.build_disturbance({"type": "body_slip", "c": [0.0, 0.1],
+                                         "actuators": {"right_radius_scale": 1.03, "wheel_lag": 0.05}})
+    assert d.kind == uc.DisturbanceKind.BODY_SLIP and d.parameters.tolist() == [0.0, 0.1]
+    assert d.actuators.right_radius_scale == 1.03 and d.actuators.wheel_lag == 0.05
+    with pytest.raises(scenario_file.ConfigError, match="unknown key 'radius'"):
+        scenario_file.build_disturbance({"type": "none", "actuators": {"radius": 1.0}})
+    with pytest.raises(scenario_file.ConfigError, match=r"actuators.left_radius_scale must be in \[0.5, 2\]"):
+        scenario_file.build_disturbance({"type": "none", "actuators": {"left_radius_scale": 3.0}})
+    with pytest.raises(scenario_file.ConfigError, match=r"missing key 'c' in \[disturbance\]"):
+        scenario_file.build_disturbance({"type": "body_slip"})
