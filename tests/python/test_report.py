@@ -134,6 +134,27 @@ def test_paper_slip_claims(R):
     assert printed(1e3 * rms(R, "circle", "slip", "ideal", "kanayama"), "46.2")
 
 
+def test_extended_estimate_claims(R):
+    """The report's first paragraph: the rows of the disturbances beyond the paper's model."""
+    pairs = {("circle", "slip"): ("1.23e-05", "19.3"), ("circle", "wheel_radius"): ("0.00363", "33"),
+             ("circle", "servo"): ("0.0221", "8.65"), ("figure_eight", "slip"): ("0.254", "20.8")}
+    for (s, d), (ext, paper) in pairs.items():
+        assert printed(1e3 * rms(R, s, d, "ideal", "geometric_extended"), ext), (s, d)
+        assert printed(1e3 * rms(R, s, d, "ideal", "geometric"), paper), (s, d)
+    for d in ("slip", "wheel_radius", "servo"):
+        assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
+    assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
+    disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
+    for c, count in (("ideal", 23), ("real", 25)):
+        won = sum(min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) == "geometric_extended"
+                  for s in cmp.SUITE for d in disturbed)
+        assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 40), c
+    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "93.7")
+    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
+    assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.02")
+    assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
+
+
 def test_starting_backwards_claims(R):
     settle = {law: cmp.shown_value(cmp.Run("heading_+179", "none", "ideal", law,
                                            R[("heading_+179", "none", "ideal", law)]), "settling_time")
@@ -213,14 +234,15 @@ def test_forward_only_and_smooth_claims(R):
     assert printed(1e3 * rms(R, "circle", "none", "ideal", "geometric"), "2.61e-05")
     assert printed(1e3 * rms(R, "circle", "none", "ideal", "dfl"), "2.4e-10")
     offset = [m["rms_position_error"] for k, m in R.items() if k[3] == "offset_point"]
-    assert f"{1e3 * min(offset):.0f}" == "173" and f"{1e3 * max(offset):.0f}" == "225"
+    assert f"{1e3 * min(offset):.0f}" == "173" and f"{1e3 * max(offset):.0f}" == "228"
 
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = cmp.wins(runs, "ideal"), cmp.wins(runs, "real")
-    assert (ideal["geometric"], real["geometric"]) == (18, 14)
-    assert (ideal["dfl"], real["dfl"]) == (8, 10)
-    assert (ideal["geometric_forward"], real["geometric_forward"]) == (6, 6)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (25, 25)
+    assert (ideal["geometric"], real["geometric"]) == (6, 4)
+    assert (ideal["dfl"], real["dfl"]) == (16, 15)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (1, 2)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
