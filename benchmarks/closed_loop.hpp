@@ -29,9 +29,9 @@ inline unicycle::Pose<double> start() { return {{1.05, -0.05}, unicycle::SO2d(1.
 /// The loop, the controller called through `period(controller, t, pose, reference)`, which
 /// returns what it returns (a ControlOutput or a StepResult: both have .command).
 template <class Period>
-void run(benchmark::State& state, Period period) {
+void run(benchmark::State& state, Period period, const unicycle::ControllerConfigd& settings = config()) {
   using namespace unicycle;
-  Controllerd controller(config());
+  Controllerd controller(settings);
   const Circled reference = circle();
   const Unicycled plant(Disturbanced::paper());
   Pose<double> pose = start();
@@ -57,6 +57,18 @@ inline void runCommand(benchmark::State& state) {
   run(state, [](auto& c, unicycle::Time t, const auto& pose, const auto& ref) {
     return c.command(t, pose.position, pose.heading, ref);
   });
+}
+
+/// Controller::command with the estimates beyond the paper's (body slip and yaw bias).
+inline void runCommandExtended(benchmark::State& state) {
+  unicycle::ControllerConfigd c = config();
+  c.estimator_model = unicycle::EstimatorModeld::extended();
+  run(
+      state,
+      [](auto& controller, unicycle::Time t, const auto& pose, const auto& ref) {
+        return controller.command(t, pose.position, pose.heading, ref);
+      },
+      c);
 }
 
 }  // namespace

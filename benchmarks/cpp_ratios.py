@@ -32,6 +32,9 @@ def main():
                 op = name[: -len(suffix)]
                 lib, flat = times[name], flat_of(op)
                 print(f"| {op}{label} | {lib:.1f} | {flat:.1f} | {lib / flat:.2f} |")
+    extended, paper = times.get("ClosedLoopCommandExtended_Library"), times.get("ClosedLoopCommand_Library")
+    if extended and paper:
+        print(f"\nThe closed loop with the estimates beyond the paper's / with the paper's: {extended / paper:.2f}")
 
 
 if __name__ == "__main__":

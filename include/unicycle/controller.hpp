@@ -337,7 +337,7 @@ class Controller {
     // estimate is taken only once everything later in the step is in range (after a fault the
     // estimate stays and the pose re-anchors it).
     typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
-    typename SampledExtendedEstimator<Scalar>::Snapshot extended;
+    typename SampledExtendedEstimator<Scalar>::Snapshot& extended = proposal_;  // scratch, filled whole
     DisturbanceEstimate<Scalar> components;
     if (extended_on_) {
       // Held, or after a fault: the pose re-anchors and the estimates stay.
@@ -481,6 +481,7 @@ class Controller {
   bool xi_started_ = false;
   SampledIIEstimator<Scalar> estimator_;
   SampledExtendedEstimator<Scalar> extended_;
+  typename SampledExtendedEstimator<Scalar>::Snapshot proposal_;  // the extended step's scratch
   bool extended_on_ = false;
   bool estimates_held_ = false;
   CommandLimiter<Scalar> limiter_;

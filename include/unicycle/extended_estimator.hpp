@@ -102,7 +102,8 @@ struct EstimatorModel {
 
 /// The sampled-data estimator of EstimatorModel (this file's comment): each component can be
 /// switched on or off; holding it (a fault, a known loss of traction) keeps every estimate and
-/// re-anchors on each new pose.
+/// re-anchors on each new pose. Its step is left to the compiler to inline: forced into the
+/// Controller's step beside the paper's path, it made that path exceed the inliner's budget.
 template <class Scalar_>
 class SampledExtendedEstimator {
  public:
@@ -153,8 +154,8 @@ class SampledExtendedEstimator {
   /// The state after one period from finite inputs (the pose at its end, the command held over
   /// it), in `next`, without taking it; kOutOfRange when an estimate would leave the library's
   /// range. `hold`: the estimates stay, the pose re-anchors.
-  UNICYCLE_HOT_INLINE Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate,
-                                     bool hold, Snapshot& next) const noexcept {
+  Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate, bool hold,
+                 Snapshot& next) const noexcept {
     next = state_;
     next.position = position;
     next.heading = heading;
@@ -246,9 +247,20 @@ class SampledExtendedEstimator {
     state_ = s;
   }
 
-  /// Log(R_aᵀ R_b) in (−π, π].
-  static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept {
-    return std::atan2(a.cos() * b.sin() - a.sin() * b.cos(), a.cos() * b.cos() + a.sin() * b.sin());
+  /// Log(R_aᵀ R_b) in (−π, π]. A turn of one period is small: φ = 2 atan(s / (1 + c)) by its
+  /// series for |s / (1 + c)| < 0.05 (|φ| < 0.1; the first term left out, t¹¹/11, is below
+  /// 2e-16 relative), std::atan2 otherwise.
+  UNICYCLE_HOT_INLINE static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept {
+    const Scalar s = a.cos() * b.sin() - a.sin() * b.cos(), c = a.cos() * b.cos() + a.sin() * b.sin();
+    if (c > 0) {
+      const Scalar t = s / (1 + c);
+      if (std::abs(t) < Scalar(0.05)) {
+        const Scalar t2 = t * t;
+        return 2 * t *
+               (1 + t2 * (Scalar(-1.0 / 3) + t2 * (Scalar(1.0 / 5) + t2 * (Scalar(-1.0 / 7) + t2 * Scalar(1.0 / 9)))));
+      }
+    }
+    return std::atan2(s, c);
   }
 
  private:

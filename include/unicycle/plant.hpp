@@ -93,7 +93,7 @@ struct ActuatorErrors {
   Scalar yaw_bias = 0;               ///< ω_b [rad/s]
 
   /// No error: the drive delivers the command exactly.
-  bool nominal() const noexcept {
+  UNICYCLE_HOT_INLINE bool nominal() const noexcept {
     return left_radius_scale == 1 && right_radius_scale == 1 && track_scale == 1 && wheel_lag == 0 && yaw_bias == 0;
   }
 
@@ -118,19 +118,19 @@ struct ActuatorErrors {
   }
 
   /// The wheel surface speeds (left, right) the nominal model commands for (v, r).
-  Vector2<Scalar> wheelCommand(Scalar speed, Scalar yaw_rate) const noexcept {
+  UNICYCLE_HOT_INLINE Vector2<Scalar> wheelCommand(Scalar speed, Scalar yaw_rate) const noexcept {
     const Scalar half = yaw_rate * track_width / 2;
     return {speed - half, speed + half};
   }
 
   /// (v, r) that wheel surface speeds (left, right) give on the true drive.
-  Vector2<Scalar> bodyRates(const Vector2<Scalar>& wheels) const noexcept {
+  UNICYCLE_HOT_INLINE Vector2<Scalar> bodyRates(const Vector2<Scalar>& wheels) const noexcept {
     const Scalar left = left_radius_scale * wheels.x(), right = right_radius_scale * wheels.y();
     return {(right + left) / 2, (right - left) / (track_scale * track_width) + yaw_bias};
   }
 
   /// (v, r) the drive delivers for a command held long enough for the lag to settle.
-  Vector2<Scalar> delivered(Scalar speed, Scalar yaw_rate) const noexcept {
+  UNICYCLE_HOT_INLINE Vector2<Scalar> delivered(Scalar speed, Scalar yaw_rate) const noexcept {
     if (nominal()) return {speed, yaw_rate};
     return bodyRates(wheelCommand(speed, yaw_rate));
   }
@@ -265,12 +265,12 @@ class Unicycle {
       : disturbance_((disturbance.validate(), disturbance)) {}
 
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
-  const ActuatorErrors<Scalar>& actuators() const noexcept { return disturbance_.actuators; }
+  UNICYCLE_HOT_INLINE const ActuatorErrors<Scalar>& actuators() const noexcept { return disturbance_.actuators; }
 
   /// The body rates (v, r) the drive delivers now for the command (v, r): with a lag, from the
   /// wheels' present speeds; without, from the command itself (bit for bit the command when the
   /// drive is nominal).
-  Vector delivered(const Wheels& wheels, Scalar speed, Scalar yaw_rate) const noexcept {
+  UNICYCLE_HOT_INLINE Vector delivered(const Wheels& wheels, Scalar speed, Scalar yaw_rate) const noexcept {
     const ActuatorErrors<Scalar>& a = actuators();
     return a.wheel_lag > 0 ? a.bodyRates(wheels) : a.delivered(speed, yaw_rate);
   }
@@ -306,6 +306,7 @@ class Unicycle {
   /// speeds (steady; the drive's static errors apply, a lag has nothing to do).
   UNICYCLE_HOT_INLINE State exactStep(const State& state, Scalar speed, Scalar yaw_rate, Scalar h,
                                       Time time = 0) const noexcept {
+    if (actuators().nominal()) return arcStep(state, speed, yaw_rate, h, time);
     Wheels wheels = actuators().wheelCommand(speed, yaw_rate);
     return exactStep(state, wheels, speed, yaw_rate, h, time);
   }

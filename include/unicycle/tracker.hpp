@@ -97,11 +97,11 @@ struct DisturbanceEstimate {
   Scalar yaw_bias_per_speed = 0;                         ///< b̂1 [rad/m]
 
   /// δ̂ at forward speed v and heading R.
-  Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
+  UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
     return drift + std::abs(speed) * (heading * body_slip);
   }
   /// b̂0 + b̂1 v.
-  Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
+  UNICYCLE_HOT_INLINE Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
 };
 
 template <class Scalar_>
@@ -182,10 +182,9 @@ class GeometricTracker {
   /// With ĉ = 0 and b̂ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 (the estimator's bound) keeps
   /// 1 + s ĉ_x ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for any slip a robot
   /// drives with).
-  UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
-                                     const ReferenceState<Scalar>& reference,
-                                     const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
-                                     HeadingHold hold_mode) const noexcept {
+  Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
+                 const ReferenceState<Scalar>& reference, const DisturbanceEstimate<Scalar>& estimate,
+                 const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
     return inRange(extendedLaw(position, heading, reference, estimate, held_heading, hold_mode), held_heading);
   }
 

@@ -75,7 +75,9 @@ TEST(ActuatorErrors, ExactStepIsTheLimitOfFineRk4) {
         }
         EXPECT_LT((exact.position - fine.position).norm(), tolerance) << "lag " << lag << " offset " << offset;
         EXPECT_LT(std::abs(exact.heading.minus(fine.heading)), 1e-11) << "lag " << lag;
-        if (lag > 0) EXPECT_LT((wheels_exact - wheels_fine).norm(), 1e-11) << "lag " << lag;
+        if (lag > 0) {
+          EXPECT_LT((wheels_exact - wheels_fine).norm(), 1e-11) << "lag " << lag;
+        }
       }
     }
   }
