@@ -58,10 +58,20 @@ TEST(ActuatorErrors, ExactStepIsTheLimitOfFineRk4) {
   const Disturbanced kinds[] = {Disturbanced::none(), Disturbanced::paper(),
                                 Disturbanced::bodySlip(Eigen::Vector2d(0.02, 0.1)),
                                 Disturbanced::constant(Eigen::Vector2d(0.03, -0.01))};
-  for (double offset : {0.3, 0.1}) {  // 0.1: v changes sign
+#if defined(UNICYCLE_TEST_DOUBLE_ONLY)
+  // The sanitizer build checks memory and undefined behaviour on one case of each branch; the
+  // release build runs them all (at -O0 with the sanitizers they took 80 s).
+  const double offsets[] = {0.1}, lags[] = {0.0, 0.06};
+  const int kinds_run = 2;
+#else
+  const double offsets[] = {0.3, 0.1}, lags[] = {0.0, 0.06, 0.01};
+  const int kinds_run = 4;
+#endif
+  for (double offset : offsets) {  // 0.1: v changes sign
     const double tolerance = offset > 0.2 ? 1e-11 : 1e-10;
-    for (double lag : {0.0, 0.06, 0.01}) {
-      for (const auto& kind : kinds) {
+    for (double lag : lags) {
+      for (int kind_index = 0; kind_index < kinds_run; ++kind_index) {
+        const Disturbanced& kind = kinds[kind_index];
         const Unicycled plant(kind.withActuators(robotDrive(lag)));
         Posed exact;
         exact.heading = SO2d(0.4);
@@ -232,6 +242,78 @@ TEST(ExtendedEstimator, SampledFormIsExactOverAHeldPeriod) {
   EXPECT_LT((est.estimate().body_slip - c).norm(), 1e-13);
   EXPECT_LT(est.estimate().drift.norm(), 1e-13);
   EXPECT_LT(std::abs(est.estimate().yaw_bias), 1e-13);
+}
+
+// The swapping lemma, step by step: ξ⁰ − Ω c (the state's observer on the raw residual minus its
+// response to the regressor, times the true c) is the paper's observer driven by w̄ − M c, which
+// this test runs itself from the transition Φ and gain G.
+TEST(ExtendedEstimator, SwappingLemmaHoldsAtEveryStep) {
+  const Eigen::Vector2d c(0.03, 0.1), drift(0.02, -0.01);
+  const Unicycled plant(Disturbanced::bodySlip(c));
+  EstimatorModeld model;
+  model.body_slip = true;
+  SampledExtendedEstimatord est(EstimatorGainsd::paper(), model, 0.01);
+  const auto& observer = est.driftObserver();
+  Posed pose;
+  est.reset(pose.position, pose.heading);
+  Eigen::Vector4d reference = Eigen::Vector4d::Zero();  // the paper's observer on w̄ − M c
+  double worst = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double v = 0.3 + 0.1 * std::sin(0.01 * k), r = 0.4 * std::cos(0.007 * k);
+    Posed next = plant.exactStep(pose, v, r, 0.01);
+    next.position += drift * 0.01;
+    const ArcIntegral<double> arc = arcIntegral(pose.heading, r, 0.01);
+    const Eigen::Vector2d slip = std::abs(v) * (c.x() * arc.forward + c.y() * arc.left);  // h M c
+    reference = observer.transition() * reference +
+                observer.inputGain() * (next.position - pose.position - v * arc.forward - slip);
+    SampledExtendedEstimatord::Snapshot s;
+    ASSERT_EQ(est.propose(next.position, next.heading, v, r, false, s), Status::kOk);
+    est.accept(s);
+    worst = std::max(worst, (s.xi - s.omega * c - reference).norm());
+    pose = next;
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(reference.head<2>().norm(), 0.01);  // it estimates the drift
+}
+
+// The Lyapunov claims of the two gradients, on exact data: V = ‖c − ĉ‖² (and ‖β − β̂‖² of the
+// yaw bias in its scaled coordinates) never increases, at any step, for μ h ≤ 1 (at 0.99, near
+// the largest the model takes, and at the defaults); with the defaults both fall. (Near μ h = 1
+// each step projects onto the present regression, and consecutive regressions of a slowly
+// changing speed are nearly parallel: V still never increases but falls slowly.)
+TEST(ExtendedEstimator, LyapunovFunctionsNeverIncrease) {
+  const Eigen::Vector2d c(0.04, -0.08);
+  Disturbanced d = Disturbanced::bodySlip(c);
+  d.actuators.yaw_bias = 0.03;
+  const Unicycled plant(d);
+  for (double gain : {99.0, 0.0}) {
+    EstimatorModeld model = EstimatorModeld::extended();
+    model.drift = false;  // no observer transient: the regressions are exact
+    if (gain > 0) model.body_slip_gain = model.yaw_bias_gain = gain;
+    SampledExtendedEstimatord est(EstimatorGainsd::paper(), model, 0.01);
+    Posed pose;
+    est.reset(pose.position, pose.heading);
+    double slip_v = c.squaredNorm(), yaw_v = 0.03 * 0.03;
+    const double first_slip = slip_v, first_yaw = yaw_v;
+    for (int k = 0; k < 20000; ++k) {
+      const double v = 0.3 + 0.2 * std::sin(0.013 * k), r = 0.5 * std::cos(0.009 * k);
+      pose = plant.exactStep(pose, v, r, 0.01);
+      SampledExtendedEstimatord::Snapshot s;
+      ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, s), Status::kOk);
+      est.accept(s);
+      const double slip_next = (c - s.body_slip).squaredNorm();
+      const Eigen::Vector2d beta_error(0.03 - s.yaw_bias.x(), -s.yaw_bias.y() * model.yaw_bias_speed);
+      const double yaw_next = beta_error.squaredNorm();
+      ASSERT_LE(slip_next, slip_v * (1 + 1e-12) + 1e-26) << k;  // up to rounding: ĉ reaches c to 1e-13
+      ASSERT_LE(yaw_next, yaw_v * (1 + 1e-12) + 1e-26) << k;
+      slip_v = slip_next;
+      yaw_v = yaw_next;
+    }
+    if (gain == 0) {
+      EXPECT_LT(slip_v, 1e-6 * first_slip);
+      EXPECT_LT(yaw_v, 0.05 * first_yaw);  // b0 from b1: a slowly varying speed excites the split weakly
+    }
+  }
 }
 
 // With the drift component alone the estimator is the paper's (to rounding: it takes the turn

@@ -146,7 +146,8 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
     for c, count in (("ideal", 23), ("real", 25)):
-        won = sum(min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) == "geometric_extended"
+        won = sum(cmp._fmt(1e3 * rms(R, s, d, c, "geometric_extended")) ==
+                  cmp._fmt(1e3 * min(rms(R, s, d, c, law) for law in cmp.CONTROLLERS))
                   for s in cmp.SUITE for d in disturbed)
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 40), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "93.7")
@@ -239,10 +240,10 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = cmp.wins(runs, "ideal"), cmp.wins(runs, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (25, 25)
-    assert (ideal["geometric"], real["geometric"]) == (6, 4)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (25, 26)
+    assert (ideal["geometric"], real["geometric"]) == (8, 5)
     assert (ideal["dfl"], real["dfl"]) == (16, 15)
-    assert (ideal["geometric_forward"], real["geometric_forward"]) == (1, 2)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (3, 3)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.

@@ -60,21 +60,27 @@ def summary_table(runs: Sequence[Run], condition: str, metric: str = "rms_positi
              "|---|---|" + "---:|" * len(lnames)]
     for (scen, dist), values in _rows(runs, condition, metric).items():
         best = min(values.values())
-        cells = [(f"**{_fmt(values[n])}**" if values[n] == best and best < math.inf else _fmt(values[n]))
+        cells = [(f"**{_fmt(values[n])}**" if _is_best(values[n], best) else _fmt(values[n]))
                  if n in values else "" for n in lnames]
         lines.append(f"| {scen} | {dist} | {' | '.join(cells)} |")
     return [f"{label}, condition `{condition}` (best in bold):", "", *lines]
 
 def wins(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> Dict[str, int]:
     """How many (scenario, disturbance) rows each controller has the smallest value of `metric`
-    in (ties count for each; a row where no run settles counts for none)."""
+    in, as printed (ties at the printed precision count for each; a row where no run settles
+    counts for none)."""
     count = {r.controller: 0 for r in runs}
     for values in _rows(runs, condition, metric).values():
         best = min(values.values())
         for name, value in values.items():
-            if value == best and best < math.inf:
+            if _is_best(value, best):
                 count[name] += 1
     return count
+
+def _is_best(value: float, best: float) -> bool:
+    """The row's best as the tables print it: laws that differ below the printed precision (the
+    paper's law and its extended estimate where there is nothing to estimate, to rounding) tie."""
+    return best < math.inf and _fmt(value) == _fmt(best)
 
 def summary_block(runs: Sequence[Run], condition: str, metric: str = "rms_position_error") -> List[str]:
     """The summary table and its line of rows won, as comparison.md and the report show them."""
