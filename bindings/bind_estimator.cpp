@@ -114,7 +114,7 @@ void bindEstimator(py::module_& m) {
 
   py::class_<EstimatorModeld>(m, "EstimatorModel",
                               "Which disturbances the Controller estimates: the paper's drift alone by default, a "
-                              "body-frame slip |v| R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.")
+                              "body-frame slip ‖v‖ R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.")
       .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
                        double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time) {
              EstimatorModeld m;
@@ -164,7 +164,7 @@ void bindEstimator(py::module_& m) {
                        &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
-                                   "δ̂ = δ̂_w + |v| R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.")
+                                   "δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.")
       .def(py::init([](const py::handle& drift, const py::handle& drift_rate, const py::handle& body_slip,
                        double yaw_bias, double yaw_bias_per_speed) {
              DisturbanceEstimated e;

@@ -1,4 +1,4 @@
-// Every class template of the library compiled for float (see instantiations_double.cpp).
+// Every template of the library compiled for float (see instantiations_double.cpp).
 #include "unicycle/unicycle.hpp"
 
-UNICYCLE_INSTANTIATE_CLASSES(, float)
+UNICYCLE_INSTANTIATE_ALL(, float)

@@ -15,6 +15,9 @@ add_executable(unicycle_tests
   cpp/test_trajectory.cpp
   cpp/test_extended.cpp)
 target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
+# Four test files per translation unit: each unit parses GoogleTest, Eigen and the library once,
+# which was most of a small test file's compile time.
+set_target_properties(unicycle_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(unicycle_tests PRIVATE -Wall -Wextra
     # GCC 12 reports Eigen's 2-float packet loads as out of bounds (a known false positive).

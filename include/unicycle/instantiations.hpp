@@ -65,13 +65,8 @@
                                                               const REF&, unicycle::Command<S>*,                     \
                                                               unicycle::Status*) noexcept;
 
-#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S) \
-  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)   \
-  UNICYCLE_INSTANTIATE_RUNS(PREFIX, S)
-
-/// The runs of whole simulations, batches and banks over every reference type: a translation unit
-/// of their own beside the classes', so that a parallel build compiles the two at once.
-#define UNICYCLE_INSTANTIATE_RUNS(PREFIX, S)                                \
+#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                 \
+  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                   \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)           \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>) \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)              \
