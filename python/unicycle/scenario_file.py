@@ -29,11 +29,16 @@ class ConfigError(_core.InvalidArgument):
     the key or the option. The command line turns it (and the library's own InvalidArgument) into
     one line on stderr and exit status 2; anything else is a bug and shows its traceback."""
 
+#: The constraints of a [reference] of type path: TrajectoryConstraints' fields, each optional.
+PATH_LIMITS = ("max_speed", "max_acceleration", "max_deceleration", "max_centripetal_acceleration", "max_yaw_rate",
+               "max_wheel_speed", "track_width", "wheel_radius", "start_speed", "end_speed", "step")
+
 _SCHEMA = {
     "": {"duration", "step", "reference", "gains", "disturbance", "initial"},
     "reference": {"type", "A", "B", "start", "velocity", "duration", "center", "radius",
                   "angular_rate", "phase", "times", "positions", "velocities", "accelerations",
-                  "waypoints", "durations", "dwell", "half_width", "lap", "laps"},
+                  "waypoints", "durations", "dwell", "half_width", "lap", "laps", "poses", "heading_deg",
+                  *PATH_LIMITS},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
     "disturbance": {"type", "delta", "delta_x", "delta_y", "rate", "c", "actuators"},
     "initial": {"position", "heading", "heading_deg", "disturbance_prior"},
@@ -47,6 +52,7 @@ _REFERENCE_KEYS = {
     "samples": ({"type", "times", "positions"}, {"velocities", "accelerations"}),
     "waypoints": ({"type", "waypoints", "durations"}, {"dwell"}),
     "figure_eight": ({"type"}, {"half_width", "lap", "laps"}),
+    "path": ({"type", "poses"}, {"heading_deg", *PATH_LIMITS}),
 }
 
 def _check_keys(table: Dict[str, Any], section: str, allowed) -> None:
@@ -158,10 +164,34 @@ def build_reference(ref: Dict[str, Any]):
         if not 1 <= laps <= 1_000_000:
             raise ConfigError(f"reference.laps must be a whole number in [1, 1000000], got {laps}")
         return figure_eight(half_width, lap, laps)
+    if kind == "path":
+        return build_path(ref).reference()
     arrays = {k: (_numbers(ref, k, r) if k in ref else None)
               for k in ("times", "positions", "velocities", "accelerations")}
     return _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],
                  arrays["velocities"], arrays["accelerations"])
+
+def build_path(ref: Dict[str, Any]):
+    """A [reference] of type path as the Trajectory it describes: ``poses`` rows of x, y (headings
+    chosen along the path) or x, y, heading [rad, or degrees with ``heading_deg = true``], and the
+    constraints of ``TrajectoryConstraints`` by their names."""
+    from .paths import headings_along
+
+    r = "reference"
+    poses = _numbers(ref, "poses", r, required=True)
+    if poses.ndim != 2 or poses.shape[1] not in (2, 3) or len(poses) < 2:
+        raise ConfigError(f"reference.poses must be at least 2 rows of [x, y] or [x, y, heading], got shape "
+                          f"{poses.shape}")
+    degrees = ref.get("heading_deg", False)
+    if not isinstance(degrees, bool):
+        raise ConfigError(f"reference.heading_deg must be true or false, got {degrees!r}")
+    if poses.shape[1] == 2:
+        heading = _wrap(r, "poses", headings_along, poses)
+    else:
+        heading = np.radians(poses[:, 2]) if degrees else poses[:, 2]
+    limits = {key: _number(ref, key, r) for key in PATH_LIMITS if key in ref}
+    constraints = _wrap(r, "/".join(sorted(limits)) or "constraints", lambda: _core.TrajectoryConstraints(**limits))
+    return _wrap(r, "poses", _core.Trajectory, np.column_stack([poses[:, :2], heading]), constraints)
 
 def build_gains(gains: Dict[str, Any]):
     """The [gains] table as (TrackerGains, EstimatorGains), the paper's where a key is missing."""

@@ -112,3 +112,32 @@ def test_the_plan_command_writes_the_trajectory_and_its_figure(tmp_path):
     assert (out / "trajectory.json").exists() and (out / "figures" / "trajectory.png").stat().st_size > 10_000
     bad = run_cli("plan", str(f), "--max-speed", "-1", "--out", str(tmp_path / "o2"))
     assert bad.returncode == 2 and "max_speed" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_path_reference_in_a_scenario_file_is_the_planned_trajectory(tmp_path):
+    """[reference] type = "path": the trajectory `unicycle plan` makes from the same poses and
+    limits, and `unicycle simulate` runs it; its errors name the key."""
+    from unicycle import scenario_file
+
+    table = {"type": "path", "poses": [[0.0, 0.0, 0.0], [2.0, 1.0, 90.0], [0.0, 2.0, 180.0]], "heading_deg": True,
+             "max_speed": 0.4, "max_acceleration": 0.5, "max_centripetal_acceleration": 0.3}
+    reference = scenario_file.build_reference(table)
+    poses = np.array([[0.0, 0.0, 0.0], [2.0, 1.0, np.pi / 2], [0.0, 2.0, np.pi]])
+    planned = uc.Trajectory(poses, uc.TrajectoryConstraints(max_speed=0.4, max_acceleration=0.5,
+                                                            max_centripetal_acceleration=0.3))
+    times = np.linspace(0.0, planned.duration, 97)
+    for t in times:
+        a, b = reference.evaluate(t), planned.reference().evaluate(t)
+        np.testing.assert_array_equal(a.position, b.position)
+        np.testing.assert_array_equal(a.velocity, b.velocity)
+    assert np.max(np.hypot(*planned.reference().evaluate(planned.duration / 2).velocity)) <= 0.4 + 1e-9
+    points = scenario_file.build_path({"type": "path", "poses": [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]})
+    assert points.duration > 0
+    for bad, message in (
+            ({"type": "path", "poses": [[0.0, 0.0]]}, "reference.poses must be at least 2 rows"),
+            ({"type": "path", "poses": [[0.0, 0.0], [0.0, 0.0]]}, "closer than 1e-6"),
+            ({"type": "path", "poses": [[0.0, 0.0], [1.0, 0.0]], "max_speed": -1.0}, "max_speed"),
+            ({"type": "path", "poses": [[0.0, 0.0], [1.0, 0.0]], "heading_deg": 1}, "heading_deg must be true"),
+            ({"type": "path", "poses": [[0.0, 0.0], [1.0, 0.0]], "radius": 1.0}, "does not apply")):
+        with pytest.raises(scenario_file.ConfigError, match=message):
+            scenario_file.build_reference(bad)
