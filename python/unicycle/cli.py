@@ -165,13 +165,22 @@ def _plan_command(args) -> None:
     from . import paths
     from .plot import trajectory_figure
 
-    poses = paths.read_poses(args.poses)
-    constraints = _core.TrajectoryConstraints(
-        max_speed=args.max_speed, max_acceleration=args.max_acceleration,
-        max_deceleration=args.max_deceleration if args.max_deceleration is not None else args.max_acceleration,
-        max_centripetal_acceleration=args.max_centripetal_acceleration, max_yaw_rate=args.max_yaw_rate,
-        max_wheel_speed=args.max_wheel_speed, track_width=args.track_width, wheel_radius=args.wheel_radius,
-        step=args.step)
+    if args.poses.suffix == ".path":
+        poses, limits = paths.read_pathplanner(args.poses)  # the file's limits, unless an option says otherwise
+    else:
+        poses, limits = paths.read_poses(args.poses), {}
+    defaults = dict(max_speed=1.0, max_acceleration=1.0, track_width=0.3, wheel_radius=0.05, step=0.01)
+    chosen = {}
+    for key in ("max_speed", "max_acceleration", "max_deceleration", "max_centripetal_acceleration", "max_yaw_rate",
+                "max_wheel_speed", "track_width", "wheel_radius", "step", "start_speed", "end_speed"):
+        value = getattr(args, key, None)
+        chosen[key] = value if value is not None else limits.get(key, defaults.get(key))
+    if chosen["max_deceleration"] is None:
+        chosen["max_deceleration"] = chosen["max_acceleration"]
+    for key in ("start_speed", "end_speed"):
+        if chosen[key] is None:
+            del chosen[key]
+    constraints = _core.TrajectoryConstraints(**chosen)
     check_output_folder(args.out)
     trajectory = _core.Trajectory(poses, constraints)
     written = [paths.write_trajectory_csv(trajectory, args.out / "trajectory.csv"),
@@ -218,20 +227,21 @@ def main(argv: Optional[List[str]] = None) -> int:
                            "(default: lateral)")
     cmpp.add_argument("--no-roa", action="store_true", help="skip the region-of-attraction sweeps")
     cmpp.add_argument("--threads", type=int, default=0, help="threads (default 0: every core)")
-    plan = sub.add_parser("plan", help="a trajectory from a CSV of poses, timed under limits",
+    plan = sub.add_parser("plan", help="a trajectory from a CSV of poses or a PathPlanner .path, timed under limits",
                           description="Writes trajectory.csv, trajectory.json (WPILib's format) and "
-                                      "figures/trajectory.png; columns x, y and optionally heading or heading_deg.")
+                                      "figures/trajectory.png; a CSV has columns x, y and optionally heading or "
+                                      "heading_deg; a .path file gives its own limits, which the options override.")
     plan.add_argument("poses", type=Path)
     plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
-    plan.add_argument("--max-speed", type=float, default=1.0, help="[m/s] (default 1)")
-    plan.add_argument("--max-acceleration", type=float, default=1.0, help="[m/s²] (default 1)")
+    plan.add_argument("--max-speed", type=float, default=None, help="[m/s] (default: the .path file's, else 1)")
+    plan.add_argument("--max-acceleration", type=float, default=None, help="[m/s²] (default: the .path file's, else 1)")
     plan.add_argument("--max-deceleration", type=float, default=None, help="[m/s²] (default: the acceleration)")
     plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")
     plan.add_argument("--max-yaw-rate", type=float, default=None, help="[rad/s] (default: none)")
     plan.add_argument("--max-wheel-speed", type=float, default=None, help="[rad/s] (default: none)")
-    plan.add_argument("--track-width", type=float, default=0.3, help="[m], for the wheel speeds (default 0.3)")
-    plan.add_argument("--wheel-radius", type=float, default=0.05, help="[m], for the wheel speeds (default 0.05)")
-    plan.add_argument("--step", type=float, default=0.01, help="arc length between samples [m] (default 0.01)")
+    plan.add_argument("--track-width", type=float, default=None, help="[m], for the wheel speeds (default 0.3)")
+    plan.add_argument("--wheel-radius", type=float, default=None, help="[m], for the wheel speeds (default 0.05)")
+    plan.add_argument("--step", type=float, default=None, help="arc length between samples [m] (default 0.01)")
     args = parser.parse_args(argv)
     try:
         if args.command == "reproduce":

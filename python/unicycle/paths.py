@@ -91,6 +91,65 @@ def read_poses(path: PathLike) -> np.ndarray:
     return np.column_stack([points, heading])
 
 
+def read_pathplanner(path: PathLike):
+    """A PathPlanner ``.path`` file (its 2025 format) as (poses, limits): the waypoints' anchors
+    with the heading of their control points ((n, 3): x, y, heading [rad]) for ``Trajectory``,
+    and the limits it sets by ``TrajectoryConstraints``' names (globalConstraints' maxVelocity,
+    maxAcceleration, maxAngularVelocity [deg/s] as max_speed, max_acceleration and
+    max_deceleration, max_yaw_rate; idealStartingState's and goalEndState's velocity as
+    start_speed and end_speed). The curve between the anchors is this library's quintic, not
+    PathPlanner's Bézier: the poses are the same, the shape between them can differ."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        raise _core.InvalidArgument(f"{path}: not a readable JSON file ({e})") from None
+
+    def field(table, key, where, kind=(int, float)):
+        if not isinstance(table, dict) or key not in table:
+            raise _core.InvalidArgument(f"{path}: missing {where}{key}")
+        value = table[key]
+        if kind == (int, float) and (isinstance(value, bool) or not isinstance(value, (int, float))
+                                     or not math.isfinite(value)):
+            raise _core.InvalidArgument(f"{path}: {where}{key} must be a finite number, got {value!r}")
+        return value
+
+    def point(table, where):
+        return np.array([field(table, "x", where + "."), field(table, "y", where + ".")], float)
+
+    waypoints = field(data, "waypoints", "", kind=list)
+    if not isinstance(waypoints, list) or len(waypoints) < 2:
+        raise _core.InvalidArgument(f"{path}: waypoints must be a list of at least 2, got {waypoints!r:.80}")
+    if data.get("reversed", False):
+        raise _core.InvalidArgument(f"{path}: reversed: a reversed path is not supported (the trajectory drives "
+                                    "forwards)")
+    poses = []
+    for i, w in enumerate(waypoints):
+        where = f"waypoints[{i}]"
+        anchor = point(field(w, "anchor", where + ".", kind=dict), where + ".anchor")
+        after, before = w.get("nextControl"), w.get("prevControl")
+        if after is not None:
+            direction = point(after, where + ".nextControl") - anchor
+        elif before is not None:
+            direction = anchor - point(before, where + ".prevControl")
+        else:
+            raise _core.InvalidArgument(f"{path}: {where} has neither prevControl nor nextControl")
+        if np.hypot(*direction) < 1e-9:
+            raise _core.InvalidArgument(f"{path}: {where}: its control point is on its anchor (no heading)")
+        poses.append([anchor[0], anchor[1], math.atan2(direction[1], direction[0])])
+    limits: Dict[str, float] = {}
+    g = data.get("globalConstraints")
+    if g is not None and not g.get("unlimited", False):
+        limits["max_speed"] = field(g, "maxVelocity", "globalConstraints.")
+        limits["max_acceleration"] = limits["max_deceleration"] = field(g, "maxAcceleration", "globalConstraints.")
+        if "maxAngularVelocity" in g:
+            limits["max_yaw_rate"] = math.radians(field(g, "maxAngularVelocity", "globalConstraints."))
+    for key, name in (("idealStartingState", "start_speed"), ("goalEndState", "end_speed")):
+        if isinstance(data.get(key), dict) and "velocity" in data[key]:
+            limits[name] = field(data[key], "velocity", key + ".")
+    return np.array(poses, float), limits
+
+
 def _table(trajectory: _core.Trajectory) -> Dict[str, np.ndarray]:
     s = trajectory.samples
     return {"t": s["t"], "x": s["x"], "y": s["y"], "heading": s["heading"], "v": s["speed"],

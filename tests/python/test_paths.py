@@ -141,3 +141,48 @@ def test_a_path_reference_in_a_scenario_file_is_the_planned_trajectory(tmp_path)
             ({"type": "path", "poses": [[0.0, 0.0], [1.0, 0.0]], "radius": 1.0}, "does not apply")):
         with pytest.raises(scenario_file.ConfigError, match=message):
             scenario_file.build_reference(bad)
+
+
+PATHPLANNER = {
+    "version": "2025.0",
+    "waypoints": [
+        {"anchor": {"x": 1.0, "y": 1.0}, "prevControl": None, "nextControl": {"x": 2.0, "y": 1.0},
+         "isLocked": False, "linkedName": None},
+        {"anchor": {"x": 3.0, "y": 2.0}, "prevControl": {"x": 3.0, "y": 1.5}, "nextControl": {"x": 3.0, "y": 2.5},
+         "isLocked": False, "linkedName": None},
+        {"anchor": {"x": 1.5, "y": 3.5}, "prevControl": {"x": 2.0, "y": 3.5}, "nextControl": None,
+         "isLocked": False, "linkedName": None},
+    ],
+    "rotationTargets": [], "constraintZones": [], "pointTowardsZones": [], "eventMarkers": [],
+    "globalConstraints": {"maxVelocity": 0.8, "maxAcceleration": 0.6, "maxAngularVelocity": 90.0,
+                          "maxAngularAcceleration": 720.0, "nominalVoltage": 12.0, "unlimited": False},
+    "goalEndState": {"velocity": 0.0, "rotation": 180.0},
+    "reversed": False,
+    "idealStartingState": {"velocity": 0.0, "rotation": 0.0},
+}
+
+
+def test_a_pathplanner_path_gives_poses_and_limits(tmp_path):
+    from command_line import run_cli
+
+    f = tmp_path / "route.path"
+    f.write_text(json.dumps(PATHPLANNER))
+    poses, limits = paths.read_pathplanner(f)
+    np.testing.assert_allclose(poses, [[1.0, 1.0, 0.0], [3.0, 2.0, np.pi / 2], [1.5, 3.5, np.pi]], atol=1e-15)
+    assert limits == {"max_speed": 0.8, "max_acceleration": 0.6, "max_deceleration": 0.6,
+                      "max_yaw_rate": pytest.approx(np.pi / 2), "start_speed": 0.0, "end_speed": 0.0}
+    out = tmp_path / "out"
+    proc = run_cli("plan", str(f), "--max-centripetal-acceleration", "0.3", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    written = paths.read_trajectory_csv(out / "trajectory.csv")
+    speeds = [np.hypot(*written.evaluate(t).velocity) for t in np.linspace(0, written.end_time, 200)]
+    assert max(speeds) <= 0.8 + 1e-6  # the file's maxVelocity
+    for change, needle in ((lambda d: d["waypoints"][1]["anchor"].pop("x"), r"missing waypoints\[1\].anchor.x"),
+                           (lambda d: d["waypoints"][0].update(nextControl={"x": 1.0, "y": 1.0}), "no heading"),
+                           (lambda d: d.update(reversed=True), "reversed"),
+                           (lambda d: d["globalConstraints"].update(maxVelocity="fast"), "maxVelocity must be")):
+        bad = json.loads(json.dumps(PATHPLANNER))
+        change(bad)
+        f.write_text(json.dumps(bad))
+        with pytest.raises(uc.InvalidArgument, match=needle):
+            paths.read_pathplanner(f)
