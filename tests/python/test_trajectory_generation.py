@@ -137,3 +137,24 @@ def test_constraints_are_read_write_validated_and_pickle():
     assert c.max_acceleration == 1.0
     d = pickle.loads(pickle.dumps(c))
     assert (d.max_speed, d.max_yaw_rate) == (0.5, 1.0)
+
+
+def test_the_square_path_as_a_trajectory_is_tracked_under_the_papers_slip():
+    """The paper's square turned into a feasible trajectory (0.3 m/s, 0.3 m/s², 0.2 m/s²
+    centripetal): with the estimates beyond the paper's model the settled RMS error under the
+    paper's slip is below 1 mm and the robot never drives backwards; the paper's estimator alone
+    lags the slip in every turn (about 18 mm)."""
+    poses = np.array([[0, 0, 0], [4.5, 0, np.pi / 2], [4.5, 4.5, np.pi], [0, 4.5, -np.pi / 2], [0, 0, 0]], float)
+    trajectory = uc.Trajectory(poses, uc.TrajectoryConstraints(max_speed=0.3, max_acceleration=0.3,
+                                                               max_deceleration=0.3,
+                                                               max_centripetal_acceleration=0.2))
+    errors = {}
+    for name, model in (("paper", uc.EstimatorModel.paper()), ("extended", uc.EstimatorModel.extended())):
+        config = uc.SampledSimulationConfig(uc.ControllerConfig(estimator_model=model), uc.Disturbance.paper(),
+                                            [0.0, 0.0], 0.0, duration=trajectory.duration)
+        run = uc.simulate(config, trajectory.reference())
+        settled = run.t >= 20
+        errors[name] = float(np.sqrt(np.mean(np.sum(run.error[settled] ** 2, axis=1))))
+        assert run.v.min() >= 0, name
+    assert errors["extended"] < 1e-3
+    assert errors["paper"] > 0.01
