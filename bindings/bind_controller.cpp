@@ -196,9 +196,8 @@ void bindController(py::module_& m) {
               "reset",
               [](PyController& p, const py::handle& x, const py::handle& h, const py::handle& prior,
                  const py::handle& rate) {
-                p.controller.reset(vec2(x, "position"), heading(h, "heading"),
-                                   prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                                   rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+                p.controller.reset(vec2(x, "position"), heading(h, "heading"), vec2OrZero(prior, "disturbance_prior"),
+                                   vec2OrZero(rate, "rate_prior"));
               },
               py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
               py::arg("rate_prior") = py::none(), "Start from a measured pose, at rest.")

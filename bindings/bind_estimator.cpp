@@ -37,8 +37,7 @@ void bindEstimator(py::module_& m) {
       .def(
           "reset",
           [](IIEstimatord& e, const py::handle& x, const py::handle& prior, const py::handle& rate) {
-            e.reset(vec2(x, "position"), prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                    rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+            e.reset(vec2(x, "position"), vec2OrZero(prior, "disturbance_prior"), vec2OrZero(rate, "rate_prior"));
           },
           py::arg("position"), py::arg("disturbance_prior") = py::none(), py::arg("rate_prior") = py::none())
       .def_property(
@@ -80,9 +79,8 @@ void bindEstimator(py::module_& m) {
           "reset",
           [](SampledIIEstimatord& e, const py::handle& x, const py::handle& h, const py::handle& prior,
              const py::handle& rate) {
-            e.reset(vec2(x, "position"), heading(h, "heading"),
-                    prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                    rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+            e.reset(vec2(x, "position"), heading(h, "heading"), vec2OrZero(prior, "disturbance_prior"),
+                    vec2OrZero(rate, "rate_prior"));
           },
           py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
           py::arg("rate_prior") = py::none())
@@ -209,9 +207,8 @@ void bindEstimator(py::module_& m) {
       .def(
           "reset",
           [](Extended& e, const py::handle& x, const py::handle& h, const py::handle& prior, const py::handle& rate) {
-            e.reset(vec2(x, "position"), heading(h, "heading"),
-                    prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior"),
-                    rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior"));
+            e.reset(vec2(x, "position"), heading(h, "heading"), vec2OrZero(prior, "disturbance_prior"),
+                    vec2OrZero(rate, "rate_prior"));
           },
           py::arg("position"), py::arg("heading"), py::arg("disturbance_prior") = py::none(),
           py::arg("rate_prior") = py::none())

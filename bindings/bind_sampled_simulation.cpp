@@ -14,7 +14,7 @@ void bindSampledSimulation(py::module_& m) {
              s.disturbance = d;
              s.initial_pose.position = vec2(x0, "initial_position");
              s.initial_pose.heading = heading(h0, "initial_heading");
-             s.disturbance_prior = prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior");
+             s.disturbance_prior = vec2OrZero(prior, "disturbance_prior");
              s.start_time = start;
              s.duration = duration;
              s.position_noise = pn;

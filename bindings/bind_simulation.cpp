@@ -14,8 +14,8 @@ void bindSimulation(py::module_& m) {
              c.disturbance = d;
              c.initial_pose.position = vec2(x0, "initial_position");
              c.initial_pose.heading = heading(h0, "initial_heading");
-             c.disturbance_prior = prior.is_none() ? Vec2::Zero() : vec2(prior, "disturbance_prior");
-             c.rate_prior = rate.is_none() ? Vec2::Zero() : vec2(rate, "rate_prior");
+             c.disturbance_prior = vec2OrZero(prior, "disturbance_prior");
+             c.rate_prior = vec2OrZero(rate, "rate_prior");
              c.start_time = start;
              c.duration = duration;
              c.step = step;

@@ -60,6 +60,11 @@ inline Vec2 vec2(const py::handle& obj, const char* name) {
   return Vec2(a.at(0), a.at(1));
 }
 
+/// vec2(obj, name), or zero for None (an optional prior).
+inline Vec2 vec2OrZero(const py::handle& obj, const char* name) {
+  return obj.is_none() ? Vec2::Zero() : vec2(obj, name);
+}
+
 /// A 2x2 matrix, or a scalar s meaning s·I.
 inline Mat2 mat2(const py::handle& obj, const char* name) {
   const auto a = realArray(obj, name);
@@ -136,7 +141,7 @@ inline ReferenceState<double> referenceState(const py::handle& position, const p
   ReferenceState<double> r;
   r.position = vec2(position, "reference_position");
   r.velocity = vec2(velocity, "reference_velocity");
-  r.acceleration = acceleration.is_none() ? Vec2::Zero() : vec2(acceleration, "reference_acceleration");
+  r.acceleration = vec2OrZero(acceleration, "reference_acceleration");
   return r;
 }
 

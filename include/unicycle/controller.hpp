@@ -208,11 +208,8 @@ class Controller {
     detail::requireFinite("held", s.held.matrix());
     detail::requireFinite("xi", s.xi);
     if (std::isinf(s.last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
-    {
-      SampledExtendedEstimator<Scalar> checked = extended_;
-      checked.restore(s.extended);  // validates before anything changes
-    }
-    estimator_.restore(s.estimator);  // validates before anything changes
+    SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
+    estimator_.restore(s.estimator);                         // validates before anything changes
     extended_.restore(s.extended);
     estimates_held_ = s.estimates_held;
     pipeline_ = s.pipeline;

@@ -234,6 +234,11 @@ class SampledExtendedEstimator {
 
   const Snapshot& snapshot() const noexcept { return state_; }
   void restore(const Snapshot& s) {
+    validate(s);
+    state_ = s;
+  }
+  /// Throws std::invalid_argument naming the first field of `s` that is not finite.
+  static void validate(const Snapshot& s) {
     detail::requireFinite("extended.xi", s.xi);
     detail::requireFinite("extended.omega", s.omega);
     detail::requireFinite("extended.body_slip", s.body_slip);
@@ -244,7 +249,6 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.slip_regressor", s.slip_regressor);
     detail::requireFinite("extended.yaw_output", s.yaw_output);
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
-    state_ = s;
   }
 
   /// Log(R_aᵀ R_b) in (−π, π]. A turn of one period is small: φ = 2 atan(s / (1 + c)) by its

@@ -159,7 +159,7 @@ class ClosedLoopSimulation {
     const Vector commanded = e.command.speed * s.heading.forward();  // v R e1
     const Vector delivered = plant_.delivered(s.wheels, e.command.speed, e.command.yaw_rate);
     e.disturbance = plant_.disturbance()(delivered.x(), s.heading, t);
-    e.velocity = (plant_.actuators().nominal() ? commanded : delivered.x() * s.heading.forward()) + e.disturbance;
+    e.velocity = delivered.x() * s.heading.forward() + e.disturbance;  // v' is v, bit for bit, for a nominal drive
     e.yaw_rate = delivered.y();
     e.wheel_rate = plant_.wheelRate(s.wheels, e.command.speed, e.command.yaw_rate);
     e.eta_rate = estimator_.derivative(s.eta, s.position, commanded);

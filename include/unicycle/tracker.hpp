@@ -253,22 +253,10 @@ class GeometricTracker {
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
     const Scalar norm2 = out.u.squaredNorm();
-    if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
-      out.desired_heading = held_heading;
-      out.status = hold ? Status::kStopped : Status::kDegenerateReference;
-      // R̃ = R_dᵀ R = [[tr/2, −e_R], [e_R, tr/2]]: cos θ̃ = c_d c + s_d s, sin θ̃ = c_d s − s_d c
-      const Scalar cd = held_heading.cos(), sd = held_heading.sin();
-      out.trace = 2 * (cd * heading.cos() + sd * heading.sin());
-      out.attitude_error = cd * heading.sin() - sd * heading.cos();
+    if (desiredHeading(out, heading, along, across, norm2, held_heading, hold)) {
       out.yaw_rate = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
       return out;
     }
-    const Scalar inverse_norm = Scalar(1) / std::sqrt(norm2);
-    // R_d e1 = u / ‖u‖, eq. (3)
-    out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() * inverse_norm, out.u.y() * inverse_norm);
-    // tr(R̃) = 2 cos θ̃ and e_R = ½ (R̃ − R̃ᵀ)^∨ = sin θ̃, eq. (9)
-    out.trace = 2 * along * inverse_norm;
-    out.attitude_error = across * inverse_norm;
     // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
     out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
     if (mode_ == HeadingMode::kForwardOnly) {
@@ -280,6 +268,27 @@ class GeometricTracker {
       out.yaw_rate = out.desired_yaw_rate - gains_.kr * along * across / (norm2 + 4 * along * along);
     }
     return out;
+  }
+
+  /// R_d = u/‖u‖ (eq. 3) with tr(R̃) = 2 cos θ̃ and e_R = sin θ̃ (eq. 9) into `out`, from
+  /// along = uᵀ R e1 and across = ‖u‖ sin θ̃. Where R_d is undefined (‖u‖ below the minimum speed)
+  /// or `hold` asks for it, the held heading instead, with its status; true then.
+  UNICYCLE_HOT_INLINE bool desiredHeading(Output& out, const SO2<Scalar>& heading, Scalar along, Scalar across,
+                                          Scalar norm2, const SO2<Scalar>& held_heading, bool hold) const noexcept {
+    if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
+      out.desired_heading = held_heading;
+      out.status = hold ? Status::kStopped : Status::kDegenerateReference;
+      // R̃ = R_dᵀ R = [[tr/2, −e_R], [e_R, tr/2]]: cos θ̃ = c_d c + s_d s, sin θ̃ = c_d s − s_d c
+      const Scalar cd = held_heading.cos(), sd = held_heading.sin();
+      out.trace = 2 * (cd * heading.cos() + sd * heading.sin());
+      out.attitude_error = cd * heading.sin() - sd * heading.cos();
+      return true;
+    }
+    const Scalar inverse_norm = Scalar(1) / std::sqrt(norm2);
+    out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() * inverse_norm, out.u.y() * inverse_norm);
+    out.trace = 2 * along * inverse_norm;
+    out.attitude_error = across * inverse_norm;
+    return false;
   }
 
   UNICYCLE_HOT_INLINE Output extendedLaw(const Vector& position, const SO2<Scalar>& heading,
@@ -311,20 +320,10 @@ class GeometricTracker {
     const Scalar along = out.u.dot(forward);
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();
     const Scalar norm2 = out.u.squaredNorm();
-    const bool hold = hold_mode == HeadingHold::kAlways;
     Scalar rho;  // the heading's true rate the law asks for
-    if (hold || !(norm2 > minimum_speed_ * minimum_speed_)) {
-      out.desired_heading = held_heading;
-      out.status = hold ? Status::kStopped : Status::kDegenerateReference;
-      const Scalar cd = held_heading.cos(), sd = held_heading.sin();
-      out.trace = 2 * (cd * heading.cos() + sd * heading.sin());
-      out.attitude_error = cd * heading.sin() - sd * heading.cos();
+    if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode == HeadingHold::kAlways)) {
       rho = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
     } else {
-      const Scalar inverse_norm = Scalar(1) / std::sqrt(norm2);
-      out.desired_heading = SO2<Scalar>::fromCosSinUnchecked(out.u.x() * inverse_norm, out.u.y() * inverse_norm);
-      out.trace = 2 * along * inverse_norm;
-      out.attitude_error = across * inverse_norm;
       const Scalar feedback = headingFeedback(out.trace, out.attitude_error);
       const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;  // A
       const Scalar coupling = (out.u.x() * q.y() - out.u.y() * q.x()) / norm2;  // B

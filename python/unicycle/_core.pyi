@@ -287,7 +287,7 @@ class SampledIIEstimator:
         ...
 class EstimatorModel:
     """
-    Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip |v| R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.
+    Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip ‖v‖ R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.
     """
     body_slip: bool
     drift: bool
@@ -358,7 +358,7 @@ class EstimatorModel:
         ...
 class DisturbanceEstimate:
     """
-    δ̂ = δ̂_w + |v| R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.
+    δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.
     """
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
         ...
@@ -572,7 +572,7 @@ class GeometricTracker:
         """
     def compute_extended(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, estimate: DisturbanceEstimate = ..., held_heading: typing.Any = None, hold: bool = False) -> TrackerOutput:
         """
-        The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), the fixed points of v and r_d solved in closed form.
+        The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = r + b0 + b1 v), the fixed points of v and r_d solved in closed form.
         """
     @property
     def gains(self) -> TrackerGains:

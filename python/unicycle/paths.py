@@ -105,19 +105,18 @@ def read_pathplanner(path: PathLike):
     except (OSError, ValueError) as e:
         raise _core.InvalidArgument(f"{path}: not a readable JSON file ({e})") from None
 
-    def field(table, key, where, kind=(int, float)):
+    def field(table, key, where, number=True):
         if not isinstance(table, dict) or key not in table:
             raise _core.InvalidArgument(f"{path}: missing {where}{key}")
         value = table[key]
-        if kind == (int, float) and (isinstance(value, bool) or not isinstance(value, (int, float))
-                                     or not math.isfinite(value)):
+        if number and (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)):
             raise _core.InvalidArgument(f"{path}: {where}{key} must be a finite number, got {value!r}")
         return value
 
     def point(table, where):
         return np.array([field(table, "x", where + "."), field(table, "y", where + ".")], float)
 
-    waypoints = field(data, "waypoints", "", kind=list)
+    waypoints = field(data, "waypoints", "", number=False)
     if not isinstance(waypoints, list) or len(waypoints) < 2:
         raise _core.InvalidArgument(f"{path}: waypoints must be a list of at least 2, got {waypoints!r:.80}")
     if data.get("reversed", False):
@@ -126,7 +125,7 @@ def read_pathplanner(path: PathLike):
     poses = []
     for i, w in enumerate(waypoints):
         where = f"waypoints[{i}]"
-        anchor = point(field(w, "anchor", where + ".", kind=dict), where + ".anchor")
+        anchor = point(field(w, "anchor", where + ".", number=False), where + ".anchor")
         after, before = w.get("nextControl"), w.get("prevControl")
         if after is not None:
             direction = point(after, where + ".nextControl") - anchor
