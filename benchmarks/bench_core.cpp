@@ -475,6 +475,7 @@ BENCHMARK(ClosedLoopRk4Step_Flat);
 static void ClosedLoopStep_Library(benchmark::State& state) { closed_loop::runStep(state); }
 static void ClosedLoopCommand_Library(benchmark::State& state) { closed_loop::runCommand(state); }
 static void ClosedLoopCommandExtended_Library(benchmark::State& state) { closed_loop::runCommandExtended(state); }
+static void ClosedLoopCommandDefault_Library(benchmark::State& state) { closed_loop::runCommandDefault(state); }
 static void ClosedLoop_Flat(benchmark::State& state) {
   const SampledIIEstimatord lib(EstimatorGainsd::paper(), closed_loop::kPeriod);
   flat::Loop2 loop{{0.7, 0.0, 0.7, 2.5}, {}, 0.5, 2.0, closed_loop::kPeriod, 0.1};
@@ -500,6 +501,7 @@ static void ClosedLoop_Flat(benchmark::State& state) {
 BENCHMARK(ClosedLoopStep_Library);
 BENCHMARK(ClosedLoopCommand_Library);
 BENCHMARK(ClosedLoopCommandExtended_Library);
+BENCHMARK(ClosedLoopCommandDefault_Library);
 BENCHMARK(ClosedLoop_Flat);
 
 BENCHMARK_MAIN();

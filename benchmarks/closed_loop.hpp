@@ -17,8 +17,9 @@ namespace {
 
 constexpr double kPeriod = 0.01;
 
+/// The paper's controller (the flat loop's law), with limits.
 inline unicycle::ControllerConfigd config() {
-  unicycle::ControllerConfigd c;
+  unicycle::ControllerConfigd c = unicycle::ControllerConfigd::paper();
   c.limits.max_speed = 0.5;
   c.limits.max_yaw_rate = 2.0;
   return c;
@@ -63,6 +64,18 @@ inline void runCommand(benchmark::State& state) {
 inline void runCommandExtended(benchmark::State& state) {
   unicycle::ControllerConfigd c = config();
   c.estimator_model = unicycle::EstimatorModeld::extended();
+  run(
+      state,
+      [](auto& controller, unicycle::Time t, const auto& pose, const auto& ref) {
+        return controller.command(t, pose.position, pose.heading, ref);
+      },
+      c);
+}
+
+/// Controller::command as configured by default: direction of travel, the yaw-rate filter.
+inline void runCommandDefault(benchmark::State& state) {
+  unicycle::ControllerConfigd c;
+  c.limits = config().limits;
   run(
       state,
       [](auto& controller, unicycle::Time t, const auto& pose, const auto& ref) {

@@ -12,7 +12,8 @@ void bindBaselines(py::module_& m) {
            py::arg("kx") = 1.0, py::arg("ky") = 4.0, py::arg("ktheta") = 2.0)
       .def("compute", &baselineCompute<KanayamaTrackerd>, py::arg("position"), py::arg("heading"),
            py::arg("reference_position"), py::arg("reference_velocity"), py::arg("reference_acceleration") = py::none(),
-           "(v, r, status) at one instant.")
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"),
+           "(v, r, status) at one instant; BACKWARD tracks the reference in reverse.")
       .def("__repr__",
            [](const KanayamaTrackerd& t) {
              return "KanayamaTracker(kx=" + fmt(t.gains().kx) + ", ky=" + fmt(t.gains().ky) +
@@ -32,7 +33,8 @@ void bindBaselines(py::module_& m) {
            py::arg("b") = 2.0, py::arg("zeta") = 0.7)
       .def("compute", &baselineCompute<SamsonTrackerd>, py::arg("position"), py::arg("heading"),
            py::arg("reference_position"), py::arg("reference_velocity"), py::arg("reference_acceleration") = py::none(),
-           "(v, r, status) at one instant.")
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"),
+           "(v, r, status) at one instant; BACKWARD tracks the reference in reverse.")
       .def("__repr__",
            [](const SamsonTrackerd& t) {
              return "SamsonTracker(b=" + fmt(t.gains().b) + ", zeta=" + fmt(t.gains().zeta) + ")";
@@ -49,7 +51,8 @@ void bindBaselines(py::module_& m) {
            py::arg("offset") = 0.2, py::arg("k") = 1.0)
       .def("compute", &baselineCompute<OffsetPointTrackerd>, py::arg("position"), py::arg("heading"),
            py::arg("reference_position"), py::arg("reference_velocity"), py::arg("reference_acceleration") = py::none(),
-           "(v, r, status) at one instant.")
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"),
+           "(v, r, status) at one instant; BACKWARD tracks the reference in reverse.")
       .def("__repr__",
            [](const OffsetPointTrackerd& t) {
              return "OffsetPointTracker(offset=" + fmt(t.gains().offset) + ", k=" + fmt(t.gains().k) + ")";
@@ -83,6 +86,63 @@ void bindBaselines(py::module_& m) {
                       [](const py::tuple& t) {
                         return DynamicFeedbackLinearizationd({t[0].cast<double>(), t[1].cast<double>()});
                       }));
+
+  py::class_<LtvUnicycleTrackerd>(m, "LtvUnicycleTracker",
+                                  "WPILib's LTV unicycle controller: an LQR of the error linearised at the reference "
+                                  "speed, Bryson costs, a gain table over speed.")
+      .def(py::init([](const py::handle& tolerance, const py::handle& effort, double max_speed, double period) {
+             LtvUnicycleTrackerd::Gains g;
+             const auto q = vec1(tolerance, "tolerance");
+             if (q.size() != 3) throw py::value_error("tolerance must hold 3 values (e_x, e_y, e_θ)");
+             g.tolerance = Eigen::Vector3d(q[0], q[1], q[2]);
+             g.effort = vec2(effort, "effort");
+             g.max_speed = max_speed;
+             return LtvUnicycleTrackerd(g, period);
+           }),
+           py::arg("tolerance") = py::make_tuple(0.0625, 0.125, 2.0), py::arg("effort") = py::make_tuple(1.0, 2.0),
+           py::arg("max_speed") = 3.0, py::arg("period") = 0.02)
+      .def_property_readonly("tolerance",
+                             [](const LtvUnicycleTrackerd& t) { return Eigen::Vector3d(t.gains().tolerance); })
+      .def_property_readonly("effort", [](const LtvUnicycleTrackerd& t) { return toArray(t.gains().effort); })
+      .def_property_readonly("max_speed", [](const LtvUnicycleTrackerd& t) { return t.gains().max_speed; })
+      .def_property_readonly("period", &LtvUnicycleTrackerd::period)
+      .def("gain", &LtvUnicycleTrackerd::gain, py::arg("speed"), "K(v_r) from the table, linear between its nodes.")
+      .def(
+          "solve_gain",
+          [](const LtvUnicycleTrackerd& t, double speed) {
+            return LtvUnicycleTrackerd::solveGain(speed, t.gains(), t.period());
+          },
+          py::arg("speed"), "K(v_r) solved directly.")
+      .def("compute", &baselineCompute<LtvUnicycleTrackerd>, py::arg("position"), py::arg("heading"),
+           py::arg("reference_position"), py::arg("reference_velocity"), py::arg("reference_acceleration") = py::none(),
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"),
+           "(v, r, status) at one instant; BACKWARD tracks the reference in reverse.")
+      .def("__repr__",
+           [](const LtvUnicycleTrackerd& t) {
+             const auto& q = t.gains().tolerance;
+             return "LtvUnicycleTracker(tolerance=[" + fmt(q(0)) + ", " + fmt(q(1)) + ", " + fmt(q(2)) +
+                    "], effort=" + fmt(t.gains().effort) + ", period=" + fmt(t.period()) + ")";
+           })
+      .def(py::pickle(
+          [](const LtvUnicycleTrackerd& t) {
+            return py::make_tuple(Eigen::Vector3d(t.gains().tolerance), Vec2(t.gains().effort), t.gains().max_speed,
+                                  t.period());
+          },
+          [](const py::tuple& t) {
+            LtvUnicycleTrackerd::Gains g;
+            g.tolerance = t[0].cast<Eigen::Vector3d>();
+            g.effort = t[1].cast<Vec2>();
+            g.max_speed = t[2].cast<double>();
+            return LtvUnicycleTrackerd(g, t[3].cast<double>());
+          }));
+
+  m.def(
+      "solve_dare",
+      [](const Eigen::Matrix3d& a, const Eigen::Matrix<double, 3, 2>& b, const Eigen::Matrix3d& q,
+         const Eigen::Matrix2d& r) { return solveDare<double, 3, 2>(a, b, q, r); },
+      py::arg("a"), py::arg("b"), py::arg("q"), py::arg("r"),
+      "The stabilising solution P of P = AᵀPA − AᵀPB(R + BᵀPB)⁻¹BᵀPA + Q for 3 states and 2 inputs "
+      "(the LTV baseline's size), by the structure-preserving doubling algorithm.");
 }
 
 }  // namespace unicycle_py

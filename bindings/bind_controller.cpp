@@ -73,45 +73,67 @@ void bindController(py::module_& m) {
       .value("KANAYAMA", Law::kKanayama)
       .value("SAMSON", Law::kSamson)
       .value("OFFSET_POINT", Law::kOffsetPoint)
-      .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization);
+      .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization)
+      .value("LTV", Law::kLtv);
 
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
-      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
-                       double heading_tolerance, Law law, const KanayamaTrackerd& kanayama,
-                       const SamsonTrackerd& samson, const OffsetPointTrackerd& offset_point,
-                       const DynamicFeedbackLinearizationd& dfl, const EstimatorModeld& estimator_model) {
-             ControllerConfigd c;
-             c.estimator_model = estimator_model;
-             c.law = law;
-             c.kanayama = kanayama.gains();
-             c.samson = samson.gains();
-             c.offset_point = offset_point.gains();
-             c.dynamic_linearization = dfl.gains();
-             c.tracker = tg;
-             c.estimator = eg;
-             c.limits = limits;
-             c.period = period;
-             c.stop_speed = stop_speed;
-             c.stop_tolerance = stop_tolerance;
-             c.mode = mode;
-             c.input_delay = input_delay;
-             c.heading_tolerance = heading_tolerance;
-             c.validate();
-             return c;
-           }),
-           py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
-           py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
-           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
-           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
-           py::arg_v("mode", HeadingMode::kBidirectional, "HeadingMode.BIDIRECTIONAL"), py::arg("input_delay") = 0,
-           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
-           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
-           py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
-           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
-           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
-           py::arg_v("estimator_model", EstimatorModeld(), "EstimatorModel()"))
+      .def(
+          py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                      double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
+                      double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
+                      const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl,
+                      const EstimatorModeld& estimator_model, double reversal_angle, double reversal_window,
+                      double yaw_rate_filter_time, const LtvUnicycleTrackerd& ltv) {
+            ControllerConfigd c;
+            c.ltv = ltv.gains();
+            c.reversal_angle = reversal_angle;
+            c.reversal_window = reversal_window;
+            c.yaw_rate_filter_time = yaw_rate_filter_time;
+            c.estimator_model = estimator_model;
+            c.law = law;
+            c.kanayama = kanayama.gains();
+            c.samson = samson.gains();
+            c.offset_point = offset_point.gains();
+            c.dynamic_linearization = dfl.gains();
+            c.tracker = tg;
+            c.estimator = eg;
+            c.limits = limits;
+            c.period = period;
+            c.stop_speed = stop_speed;
+            c.stop_tolerance = stop_tolerance;
+            c.mode = mode;
+            c.input_delay = input_delay;
+            c.heading_tolerance = heading_tolerance;
+            c.validate();
+            return c;
+          }),
+          py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
+          py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+          py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+          py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+          py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,
+          py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+          py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
+          py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+          py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+          py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
+          py::arg_v("estimator_model", ControllerConfigd().estimator_model, "EstimatorModel.extended()"),
+          py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
+          py::arg("reversal_window") = ControllerConfigd().reversal_window,
+          py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
+          py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"))
+      .def_static("paper", &ControllerConfigd::paper,
+                  "The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.")
+      .def_property("reversal_angle", fieldGetter(&ControllerConfigd::reversal_angle),
+                    validatedSetter(&ControllerConfigd::reversal_angle))
+      .def_property("reversal_window", fieldGetter(&ControllerConfigd::reversal_window),
+                    validatedSetter(&ControllerConfigd::reversal_window))
+      .def_property("yaw_rate_filter_time", fieldGetter(&ControllerConfigd::yaw_rate_filter_time),
+                    validatedSetter(&ControllerConfigd::yaw_rate_filter_time))
       .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
+      .def_property_readonly(
+          "ltv", [](const ControllerConfigd& c) { return LtvUnicycleTrackerd(c.ltv, c.period); },
+          "The LTV baseline's tolerances, as a tracker at this period.")
       .def_property("tracker", fieldGetter(&ControllerConfigd::tracker), validatedSetter(&ControllerConfigd::tracker))
       .def_property("estimator", fieldGetter(&ControllerConfigd::estimator),
                     validatedSetter(&ControllerConfigd::estimator))
@@ -138,7 +160,9 @@ void bindController(py::module_& m) {
             return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode,
                                   c.input_delay, c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama),
                                   SamsonTrackerd(c.samson), OffsetPointTrackerd(c.offset_point),
-                                  DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model);
+                                  DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model,
+                                  c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
+                                  Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed);
           },
           [](const py::tuple& t) {
             ControllerConfigd c;
@@ -157,6 +181,16 @@ void bindController(py::module_& m) {
             c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
             c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
             if (t.size() > 14) c.estimator_model = t[14].cast<EstimatorModeld>();
+            if (t.size() > 17) {
+              c.reversal_angle = t[15].cast<double>();
+              c.reversal_window = t[16].cast<double>();
+              c.yaw_rate_filter_time = t[17].cast<double>();
+            }
+            if (t.size() > 20) {
+              c.ltv.tolerance = t[18].cast<Eigen::Vector3d>();
+              c.ltv.effort = t[19].cast<Vec2>();
+              c.ltv.max_speed = t[20].cast<double>();
+            }
             c.validate();
             return c;
           }));
@@ -205,6 +239,9 @@ void bindController(py::module_& m) {
           .def_property_readonly("held_heading", [](const PyController& p) { return p.controller.heldHeading(); })
           .def_property_readonly("stopped", [](const PyController& p) { return p.controller.stopped(); })
           .def_property_readonly(
+              "direction", [](const PyController& p) { return p.controller.direction(); },
+              "The direction of travel in force (ANY until the reference first moves, and after a stop).")
+          .def_property_readonly(
               "estimate", [](const PyController& p) { return p.controller.estimate(); },
               "The estimates in force now, whichever estimator runs.")
           .def(
@@ -233,7 +270,7 @@ void bindController(py::module_& m) {
                 return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
                                       s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
                                       s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
-                                      s.estimates_held);
+                                      s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward);
               },
               [](const py::tuple& t) {
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -254,6 +291,12 @@ void bindController(py::module_& m) {
                 } else {
                   s.extended = p.controller.snapshot().extended;
                 }
+                if (t.size() > 17) {
+                  s.direction = t[15].cast<Direction>();
+                  s.travel = t[16].cast<Vec2>();
+                  s.rest_time = t[17].cast<double>();
+                }
+                if (t.size() > 18) s.yaw_feedforward = t[18].cast<double>();
                 p.controller.restore(s);
                 return p;
               }));

@@ -176,6 +176,45 @@ void bindPlant(py::module_& m) {
       .def("__repr__", [](const Unicycled&) { return std::string("Unicycle()"); })
       .def(py::pickle([](const Unicycled& u) { return py::make_tuple(u.disturbance()); },
                       [](const py::tuple& t) { return Unicycled(t[0].cast<Disturbanced>()); }));
+
+  py::class_<DifferentialDrived>(
+      m, "DifferentialDrive", "The drive's kinematics: body rates (v, r) to wheel angular speeds, back, and odometry.")
+      .def(py::init([](double track_width, double wheel_radius, const py::handle& right_radius) {
+             return DifferentialDrived(track_width, wheel_radius,
+                                       right_radius.is_none() ? wheel_radius : right_radius.cast<double>());
+           }),
+           py::arg("track_width"), py::arg("wheel_radius"), py::arg("right_radius") = py::none(),
+           "wheel_radius is the left wheel's too unless right_radius is given.")
+      .def_property_readonly("track_width", &DifferentialDrived::trackWidth)
+      .def_property_readonly("left_radius", &DifferentialDrived::leftRadius)
+      .def_property_readonly("right_radius", &DifferentialDrived::rightRadius)
+      .def(
+          "wheel_speeds", [](const DifferentialDrived& d, double v, double r) { return toArray(d.wheelSpeeds(v, r)); },
+          py::arg("speed"), py::arg("yaw_rate"), "(ω_left, ω_right) [rad/s] for (v, r).")
+      .def(
+          "body_rates",
+          [](const DifferentialDrived& d, double left, double right) {
+            const Command<double> c = d.bodyRates(Vec2(left, right));
+            return py::make_tuple(c.speed, c.yaw_rate);
+          },
+          py::arg("left"), py::arg("right"), "(v, r) for the wheel angular speeds: the inverse of wheel_speeds.")
+      .def(
+          "odometry",
+          [](const DifferentialDrived& d, const Pose<double>& pose, double left, double right) {
+            return d.odometry(pose, Vec2(left, right));
+          },
+          py::arg("pose"), py::arg("left_angle"), py::arg("right_angle"),
+          "The pose after the wheels turned by these angles [rad] at constant speeds (the exact arc).")
+      .def("__repr__",
+           [](const DifferentialDrived& d) {
+             return "DifferentialDrive(track_width=" + fmt(d.trackWidth()) + ", left_radius=" + fmt(d.leftRadius()) +
+                    ", right_radius=" + fmt(d.rightRadius()) + ")";
+           })
+      .def(py::pickle(
+          [](const DifferentialDrived& d) { return py::make_tuple(d.trackWidth(), d.leftRadius(), d.rightRadius()); },
+          [](const py::tuple& t) {
+            return DifferentialDrived(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
+          }));
 }
 
 }  // namespace unicycle_py

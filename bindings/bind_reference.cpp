@@ -10,20 +10,30 @@ void bindReference(py::module_& m) {
   py::enum_<AfterEnd>(m, "AfterEnd", "What a piecewise reference does after its last segment.")
       .value("EXTRAPOLATE", AfterEnd::kExtrapolate)
       .value("HOLD", AfterEnd::kHold);
-  py::class_<ReferenceState<double>>(m, "ReferenceState", "X_d, Ẋ_d, Ẍ_d at one instant.")
+  py::enum_<Direction>(m, "Direction", "Which way the robot faces while it follows a reference, when it says so.")
+      .value("BACKWARD", Direction::kBackward)
+      .value("ANY", Direction::kAny)
+      .value("FORWARD", Direction::kForward);
+  py::class_<ReferenceState<double>>(m, "ReferenceState",
+                                     "X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel if it has one.")
       .def_property_readonly("position", [](const ReferenceState<double>& r) { return toArray(r.position); })
       .def_property_readonly("velocity", [](const ReferenceState<double>& r) { return toArray(r.velocity); })
       .def_property_readonly("acceleration", [](const ReferenceState<double>& r) { return toArray(r.acceleration); })
-      .def(py::init(
-               [](const py::handle& p, const py::handle& v, const py::handle& a) { return referenceState(p, v, a); }),
-           py::arg("position"), py::arg("velocity"), py::arg("acceleration") = py::none())
+      .def_readonly("direction", &ReferenceState<double>::direction)
+      .def(py::init([](const py::handle& p, const py::handle& v, const py::handle& a, Direction direction) {
+             ReferenceState<double> r = referenceState(p, v, a);
+             r.direction = direction;
+             return r;
+           }),
+           py::arg("position"), py::arg("velocity"), py::arg("acceleration") = py::none(),
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"))
       .def("__repr__",
            [](const ReferenceState<double>& r) {
              return "ReferenceState(position=" + fmt(r.position) + ", velocity=" + fmt(r.velocity) +
-                    ", acceleration=" + fmt(r.acceleration) + ")";
+                    ", acceleration=" + fmt(r.acceleration) + ", direction=" + enumName(r.direction) + ")";
            })
       .def(fieldPickle(&ReferenceState<double>::position, &ReferenceState<double>::velocity,
-                       &ReferenceState<double>::acceleration));
+                       &ReferenceState<double>::acceleration, &ReferenceState<double>::direction));
 
   py::class_<PiecewisePolynomiald>(m, "PiecewisePolynomial",
                                    "Piecewise polynomial reference, degree ≤ 5, local time per segment.")
@@ -55,6 +65,8 @@ void bindReference(py::module_& m) {
       .def_property_readonly("start_time", &PiecewisePolynomiald::startTime)
       .def_property_readonly("end_time", &PiecewisePolynomiald::endTime)
       .def_property_readonly("after_end", &PiecewisePolynomiald::afterEnd)
+      .def_property("direction", &PiecewisePolynomiald::direction, &PiecewisePolynomiald::setDirection,
+                    "The direction of travel its states say (ANY: none; BACKWARD: driven in reverse).")
       .def("coefficients",
            [](const PiecewisePolynomiald& r) {
              const auto& s = r.segments();
@@ -72,7 +84,7 @@ void bindReference(py::module_& m) {
       .def(py::pickle(
           [](py::object self) {
             const auto& r = self.cast<const PiecewisePolynomiald&>();
-            return py::make_tuple(r.breakpoints(), self.attr("coefficients")(), r.afterEnd());
+            return py::make_tuple(r.breakpoints(), self.attr("coefficients")(), r.afterEnd(), r.direction());
           },
           [](const py::tuple& t) {
             const auto b = t[0].cast<std::vector<double>>();
@@ -84,7 +96,9 @@ void bindReference(py::module_& m) {
                 for (int k = 0; k < 6; ++k) co(a, k) = c.at(i, a, k);
               segs.push_back({b[i], b[i + 1], co});
             }
-            return PiecewisePolynomiald(std::move(segs), t[2].cast<AfterEnd>());
+            PiecewisePolynomiald out(std::move(segs), t[2].cast<AfterEnd>());
+            if (t.size() > 3) out.setDirection(t[3].cast<Direction>());
+            return out;
           }));
 
   py::class_<Circled>(m, "Circle", "X_d = c + ρ (cos(ωt + φ), sin(ωt + φ)).")

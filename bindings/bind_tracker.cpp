@@ -8,7 +8,9 @@ void bindTracker(py::module_& m) {
       m, "HeadingMode",
       "BIDIRECTIONAL: the paper's law (θ̃ = 0 and π stable). FORWARD_ONLY: never v < 0, θ̃ = 0 the only stable heading.")
       .value("BIDIRECTIONAL", HeadingMode::kBidirectional)
-      .value("FORWARD_ONLY", HeadingMode::kForwardOnly);
+      .value("FORWARD_ONLY", HeadingMode::kForwardOnly)
+      .value("BACKWARD_ONLY", HeadingMode::kBackwardOnly)
+      .value("DIRECTION_OF_TRAVEL", HeadingMode::kDirectionOfTravel);
 
   py::class_<TrackerGainsd>(m, "TrackerGains", "K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.")
       .def(py::init([](const py::handle& kp, double kr) {
@@ -20,6 +22,8 @@ void bindTracker(py::module_& m) {
            }),
            py::arg("kp") = 0.7, py::arg("kr") = 2.5)
       .def_static("paper", &TrackerGainsd::paper, "K_P = 0.7 I, k_r = 2.5.")
+      .def_static("robot", &TrackerGainsd::robot,
+                  "The Controller's default: K_P = I, k_r = 10 (one-way heading loop and turn in place at 2 rad/s).")
       .def_property(
           "kp", [](const TrackerGainsd& g) { return g.kp; },
           validatedSetterWith<TrackerGainsd>([](TrackerGainsd& g, const py::handle& v) { g.kp = mat2(v, "kp"); }))

@@ -27,8 +27,9 @@ void bindTrajectory(py::module_& m) {
                 "The limits a trajectory is timed under; None means no such limit (speed, acceleration and "
                 "deceleration are required).")
       .def(py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
-                       double b, double rho, double v0, double v1, double step) {
+                       double b, double rho, double v0, double v1, double step, bool reversed) {
              C c;
+             c.reversed = reversed;
              c.max_speed = v;
              c.max_acceleration = a;
              c.max_deceleration = d;
@@ -46,7 +47,9 @@ void bindTrajectory(py::module_& m) {
            py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
            py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
            py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
-           py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01)
+           py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01,
+           py::arg("reversed") = false)
+      .def_readwrite("reversed", &C::reversed, "The robot drives the path backwards (the reference says BACKWARD).")
       .def_property("max_speed", fieldGetter(&C::max_speed), validatedSetter(&C::max_speed))
       .def_property("max_acceleration", fieldGetter(&C::max_acceleration), validatedSetter(&C::max_acceleration))
       .def_property("max_deceleration", fieldGetter(&C::max_deceleration), validatedSetter(&C::max_deceleration))
@@ -75,7 +78,7 @@ void bindTrajectory(py::module_& m) {
            })
       .def(fieldPickle(&C::max_speed, &C::max_acceleration, &C::max_deceleration, &C::max_centripetal_acceleration,
                        &C::max_yaw_rate, &C::max_wheel_speed, &C::track_width, &C::wheel_radius, &C::start_speed,
-                       &C::end_speed, &C::step));
+                       &C::end_speed, &C::step, &C::reversed));
 
   py::class_<Trajectoryd>(m, "Trajectory",
                           "A curvature-continuous path through poses (quintic Hermite), timed under constraints by "

@@ -341,8 +341,10 @@ inline SO2d measuredHeading(const py::handle& h, double tolerance) {
 /// compute() of a stateless baseline: (v, r, status) at one instant.
 template <class Law>
 py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle& h, const py::handle& rp,
-                          const py::handle& rv, const py::handle& ra) {
-  const auto o = law.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra));
+                          const py::handle& rv, const py::handle& ra, unicycle::Direction direction) {
+  unicycle::ReferenceState<double> reference = referenceState(rp, rv, ra);
+  reference.direction = direction;
+  const auto o = law.compute(vec2(x, "position"), heading(h, "heading"), reference);
   return py::make_tuple(o.speed, o.yaw_rate, o.status);
 }
 

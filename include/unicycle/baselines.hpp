@@ -4,13 +4,19 @@
 //
 // The reference's own unicycle motion, used by the posture-error laws:
 //   v_r = ‖Ẋ_d‖,  θ_d = atan2(ẏ_d, ẋ_d),  ω_r = (ẋ_d ÿ_d − ẏ_d ẍ_d) / v_r².
+// A reference driven backwards (ReferenceState::direction = kBackward) keeps its heading against
+// its motion: v_r = −‖Ẋ_d‖, θ_d = atan2(−ẏ_d, −ẋ_d), the same ω_r; every law here then tracks
+// it in reverse instead of turning around.
 #pragma once
 
 #include "unicycle/common.hpp"
 #include "unicycle/reference.hpp"
+#include "unicycle/riccati.hpp"
 #include "unicycle/so2.hpp"
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 namespace unicycle {
 
@@ -21,8 +27,9 @@ struct BaselineOutput {
   Status status = Status::kOk;
 };
 
-/// The reference as a moving unicycle posture: (θ_d, v_r, ω_r). Below v_r = minimum_speed the
-/// heading is undefined; θ_d is then `fallback` and ω_r = 0.
+/// The reference as a moving unicycle posture: (θ_d, v_r, ω_r), with v_r < 0 and θ_d against Ẋ_d
+/// for a reference driven backwards. Below ‖Ẋ_d‖ = minimum_speed the heading is undefined; θ_d
+/// is then `fallback` and ω_r = 0.
 template <class Scalar>
 struct ReferencePosture {
   SO2<Scalar> heading;
@@ -39,7 +46,7 @@ struct ReferencePosture {
       p.defined = false;
       return p;
     }
-    p.speed = std::sqrt(v2);
+    p.speed = ref.direction == Direction::kBackward ? -std::sqrt(v2) : std::sqrt(v2);
     p.heading = SO2<Scalar>::fromCosSinUnchecked(ref.velocity.x() / p.speed, ref.velocity.y() / p.speed);
     p.yaw_rate = (ref.velocity.x() * ref.acceleration.y() - ref.velocity.y() * ref.acceleration.x()) / v2;
     return p;
@@ -84,11 +91,12 @@ BaselineOutput<Scalar> checkedCommand(const BaselineOutput<Scalar>& out) noexcep
 /// Kanayama, Kimura, Miyazaki, Noguchi, "A stable tracking control method for an autonomous
 /// mobile robot", ICRA 1990. Posture error in the robot frame, e = Rᵀ (X_d − X), e_θ = θ_d − θ:
 ///
-///   v = v_r cos e_θ + K_x e_x,   r = ω_r + v_r (K_y e_y + K_θ sin e_θ).
+///   v = v_r cos e_θ + K_x e_x,   r = ω_r + v_r K_y e_y + |v_r| K_θ sin e_θ.
 ///
-/// For v_r > 0 and K_x, K_y, K_θ > 0, V = (e_x² + e_y²)/2 + (1 − cos e_θ)/K_y has
-/// V̇ = −K_x e_x² − v_r K_θ sin² e_θ / K_y ≤ 0 along the closed loop (the paper's Lyapunov
-/// function), and the reference posture is asymptotically stable.
+/// For K_x, K_y, K_θ > 0, V = (e_x² + e_y²)/2 + (1 − cos e_θ)/K_y has
+/// V̇ = −K_x e_x² − |v_r| K_θ sin² e_θ / K_y ≤ 0 along the closed loop (the paper's Lyapunov
+/// function), and the reference posture is asymptotically stable while v_r ≠ 0. For v_r > 0 this
+/// is the paper's law; |v_r| keeps the heading term stabilising on a reference driven backwards.
 template <class Scalar_>
 class KanayamaTracker {
  public:
@@ -125,7 +133,7 @@ class KanayamaTracker {
     const ReferencePosture<Scalar>& r = p.reference;
     if (!r.defined) out.status = Status::kDegenerateReference;
     out.speed = r.speed * p.e_theta.cos() + gains_.kx * p.e.x();
-    out.yaw_rate = r.yaw_rate + r.speed * (gains_.ky * p.e.y() + gains_.ktheta * p.e_theta.sin());
+    out.yaw_rate = r.yaw_rate + r.speed * gains_.ky * p.e.y() + std::abs(r.speed) * gains_.ktheta * p.e_theta.sin();
     return detail::checkedCommand(out);
   }
 
@@ -196,7 +204,8 @@ class SamsonTracker {
 ///   [v, b r]ᵀ = Rᵀ (Ẋ_d + K (X_d − P))
 ///
 /// makes P track X_d exactly: Ṗ − Ẋ_d = −K (P − X_d), an exponential decay at rate K for any
-/// initial heading. The wheel-axle centre itself stays within b of the reference.
+/// initial heading. The wheel-axle centre itself stays within b of the reference. On a reference
+/// driven backwards the point is behind the axle (b → −b), so that it leads the motion.
 template <class Scalar_>
 class OffsetPointTracker {
  public:
@@ -212,8 +221,9 @@ class OffsetPointTracker {
   }
   const Gains& gains() const noexcept { return gains_; }
 
-  Vector2<Scalar> point(const Vector2<Scalar>& position, const SO2<Scalar>& heading) const noexcept {
-    return position + gains_.offset * heading.forward();
+  Vector2<Scalar> point(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
+                        Direction direction = Direction::kAny) const noexcept {
+    return position + offset(direction) * heading.forward();
   }
 
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
@@ -224,13 +234,18 @@ class OffsetPointTracker {
       return out;
     }
     const Vector2<Scalar> w =
-        heading.inverse() * (reference.velocity + gains_.k * (reference.position - point(position, heading)));
+        heading.inverse() *
+        (reference.velocity + gains_.k * (reference.position - point(position, heading, reference.direction)));
     out.speed = w.x();
-    out.yaw_rate = w.y() / gains_.offset;
+    out.yaw_rate = w.y() / offset(reference.direction);
     return detail::checkedCommand(out);
   }
 
  private:
+  Scalar offset(Direction direction) const noexcept {
+    return direction == Direction::kBackward ? -gains_.offset : gains_.offset;
+  }
+
   Gains gains_;
 };
 
@@ -297,9 +312,114 @@ class DynamicFeedbackLinearization {
   Scalar minimum_xi_;
 };
 
+/// The linear time-varying unicycle controller of WPILib (LTVUnicycleController; Tyler Veness,
+/// "Controls Engineering in FRC", theorem 8.8.1): an LQR on the posture error in the robot frame
+/// e = [e_x, e_y, e_θ] (e = Rᵀ (X_d − X), e_θ = log(Rᵀ R_d)), whose dynamics linearised at the
+/// reference speed v_r are
+///
+///   ė = A(v_r) e + B δu,   A = [[0, 0, 0], [0, 0, v_r], [0, 0, 0]],   B = [[1, 0], [0, 0], [0, 1]],
+///
+/// discretised at the control period h (exactly: A² = 0, so A_d = I + A h, B_d = B h + A B h²/2),
+/// with Bryson's costs Q = diag(1/tolerance²), R = diag(1/effort²), and
+///
+///   v = v_r + K₀(v_r) e,   r = ω_r + K₁(v_r) e,   K = (R + B_dᵀ P B_d)⁻¹ B_dᵀ P A_d,
+///
+/// P the DARE's stabilising solution. The gain is solved once at construction on a table of
+/// speeds 0.01 m/s apart over |v_r| ≤ max_speed and interpolated linearly between them (|v_r|
+/// below 1e-4 m/s is solved at 1e-4, where (A, B) is still controllable, as WPILib does); the
+/// table is shared by copies. On a reference driven backwards v_r < 0 and R_d faces against Ẋ_d.
+template <class Scalar_>
+class LtvUnicycleTracker {
+ public:
+  using Scalar = Scalar_;
+  using Gain = Eigen::Matrix<Scalar, 2, 3>;
+  struct Gains {
+    /// The largest acceptable e_x [m], e_y [m] and e_θ [rad] (WPILib's default qelems).
+    Eigen::Matrix<Scalar, 3, 1> tolerance = Eigen::Matrix<Scalar, 3, 1>(Scalar(0.0625), Scalar(0.125), Scalar(2));
+    /// The largest acceptable corrections of v [m/s] and r [rad/s] (WPILib's default relems).
+    Vector2<Scalar> effort = Vector2<Scalar>(Scalar(1), Scalar(2));
+    /// The table covers |v_r| ≤ max_speed [m/s]; beyond it the end's gain is used.
+    Scalar max_speed = Scalar(3);
+  };
+  static constexpr double kSpacing = 0.01;  ///< the table's speed step [m/s]
+
+  /// Throws std::invalid_argument naming the field unless every tolerance and effort is positive
+  /// and finite, max_speed in (0, 20] m/s and period in [1e-3, 1] s.
+  static void validate(const Gains& gains, Scalar period) {
+    for (int i = 0; i < 3; ++i) detail::requireGain("tolerance", gains.tolerance(i));
+    for (int i = 0; i < 2; ++i) detail::requireGain("effort", gains.effort(i));
+    detail::requirePositive("max_speed", gains.max_speed);
+    detail::requireAtMost("max_speed", gains.max_speed, Scalar(20));
+    detail::requireFinite("period", period);
+    if (!(period >= Scalar(1e-3) && period <= Scalar(1)))
+      detail::fail("period", "must be in [0.001, 1] s, got " + detail::toText(period));
+  }
+
+  explicit LtvUnicycleTracker(const Gains& gains = {}, Scalar period = Scalar(0.02))
+      : gains_((validate(gains, period), gains)), period_(period) {
+    const int half = static_cast<int>(std::ceil(double(gains.max_speed) / kSpacing - 1e-9));
+    auto table = std::make_shared<std::vector<Gain>>();
+    table->reserve(2 * half + 1);
+    for (int i = -half; i <= half; ++i) table->push_back(solveGain(Scalar(i * kSpacing), gains, period));
+    table_ = std::move(table);
+    half_ = half;
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+  Scalar period() const noexcept { return period_; }
+
+  /// The LQR gain at reference speed v_r, solved directly (what the table holds at its nodes).
+  static Gain solveGain(Scalar speed, const Gains& gains, Scalar period) {
+    if (std::abs(speed) < Scalar(1e-4)) speed = Scalar(1e-4);
+    const Scalar h = period;
+    Eigen::Matrix<Scalar, 3, 3> a = Eigen::Matrix<Scalar, 3, 3>::Identity();
+    a(1, 2) = speed * h;
+    Eigen::Matrix<Scalar, 3, 2> b = Eigen::Matrix<Scalar, 3, 2>::Zero();
+    b(0, 0) = h;
+    b(2, 1) = h;
+    b(1, 1) = speed * h * h / 2;
+    const Eigen::Matrix<Scalar, 3, 3> q = gains.tolerance.cwiseProduct(gains.tolerance).cwiseInverse().asDiagonal();
+    const Eigen::Matrix<Scalar, 2, 2> r = gains.effort.cwiseProduct(gains.effort).cwiseInverse().asDiagonal();
+    return lqrGain<Scalar, 3, 2>(a, b, q, r);
+  }
+
+  /// The gain at v_r from the table, linear between its nodes.
+  Gain gain(Scalar speed) const noexcept {
+    const std::vector<Gain>& table = *table_;
+    const Scalar position = std::clamp(speed / Scalar(kSpacing) + Scalar(half_), Scalar(0), Scalar(2 * half_));
+    const int i = std::min(static_cast<int>(position), 2 * half_ - 1);
+    const Scalar f = position - Scalar(i);
+    return table[i] + f * (table[i + 1] - table[i]);
+  }
+
+  BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
+                                 const ReferenceState<Scalar>& reference) const noexcept {
+    BaselineOutput<Scalar> out;
+    if (!detail::finiteInputs(position, heading, reference)) {
+      out.status = Status::kNonFiniteInput;
+      return out;
+    }
+    const auto p = PostureError<Scalar>::of(position, heading, reference, Scalar(1e-6));
+    const ReferencePosture<Scalar>& r = p.reference;
+    if (!r.defined) out.status = Status::kDegenerateReference;
+    const Eigen::Matrix<Scalar, 3, 1> e(p.e.x(), p.e.y(), p.e_theta.log());
+    const Vector2<Scalar> u = gain(r.speed) * e;
+    out.speed = r.speed + u.x();
+    out.yaw_rate = r.yaw_rate + u.y();
+    return detail::checkedCommand(out);
+  }
+
+ private:
+  Gains gains_;
+  Scalar period_;
+  std::shared_ptr<const std::vector<Gain>> table_;
+  int half_ = 0;
+};
+
 using KanayamaTrackerd = KanayamaTracker<double>;
 using SamsonTrackerd = SamsonTracker<double>;
 using OffsetPointTrackerd = OffsetPointTracker<double>;
 using DynamicFeedbackLinearizationd = DynamicFeedbackLinearization<double>;
+using LtvUnicycleTrackerd = LtvUnicycleTracker<double>;
 
 }  // namespace unicycle

@@ -35,6 +35,7 @@ enum class Law : int {
   kSamson = 2,
   kOffsetPoint = 3,
   kDynamicFeedbackLinearization = 4,
+  kLtv = 5,  ///< WPILib's LTV unicycle controller (an LQR of the linearised error, gains over speed)
 };
 
 template <class Scalar>
@@ -46,12 +47,16 @@ struct ControllerConfig {
   typename SamsonTracker<Scalar>::Gains samson;
   typename OffsetPointTracker<Scalar>::Gains offset_point;
   typename DynamicFeedbackLinearization<Scalar>::Gains dynamic_linearization;
+  /// The LTV baseline's Bryson tolerances; its LQR is discretised at `period`.
+  typename LtvUnicycleTracker<Scalar>::Gains ltv;
 
-  TrackerGains<Scalar> tracker = TrackerGains<Scalar>::paper();
+  /// The default is TrackerGains::robot(); paper() gives the paper's.
+  TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
-  /// Which disturbances are estimated: the paper's drift estimator alone by default; a body-frame
-  /// slip and a yaw-rate bias beyond it, or nothing at all (extended_estimator.hpp).
-  EstimatorModel<Scalar> estimator_model;
+  /// Which disturbances are estimated: by default the world drift, a body-frame slip and a
+  /// yaw-rate bias (EstimatorModel::extended(), extended_estimator.hpp); paper() estimates the
+  /// paper's drift alone; EstimatorModel::off() nothing at all.
+  EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::extended();
   CommandLimits<Scalar> limits;
   Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
   /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
@@ -61,12 +66,43 @@ struct ControllerConfig {
   /// sideways error at a standstill without manoeuvring, and trying makes it spin.
   Scalar stop_speed = Scalar(0.01);
   Scalar stop_tolerance = Scalar(0.05);
-  HeadingMode mode = HeadingMode::kBidirectional;
+  /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
+  /// forward-only law) unless the reference says backward (ReferenceState::direction), and
+  /// changes direction only where the reference does: when Ẋ_d turns by more than
+  /// reversal_angle against the direction it has had over the last reversal_window, or when
+  /// the reference says so. A reference at rest for longer than reversal_window is a stop: its
+  /// next motion is driven forwards again. It never reverses at a corner (a 90° turn of Ẋ_d).
+  /// The same direction is given to the baselines. kBidirectional is the paper's law (11).
+  HeadingMode mode = HeadingMode::kDirectionOfTravel;
+  /// The turn of Ẋ_d that reads as a reversal of the reference, in (π/2, π] [rad] (100°).
+  Scalar reversal_angle = Scalar(1.7453292519943295);
+  /// The memory of the direction of Ẋ_d: a first-order filter of this time constant [s], in
+  /// [period, 10]. A steady turn at any rate lags it by less than a quarter turn and is never a
+  /// reversal; a turn of more than reversal_angle within about this time is.
+  Scalar reversal_window = Scalar(0.5);
+  /// A first-order low-pass filter of this time constant [s] (0: none, at most 1) on the
+  /// feedback part of the commanded yaw rate, r − ω_r, where ω_r = (ẋ_d ÿ_d − ẏ_d ẍ_d)/‖Ẋ_d‖² is
+  /// the reference's own yaw rate (free of measurement noise, and passed unfiltered, so that the
+  /// filter does not lag the reference's turns): it keeps measurement noise out of r. Its state
+  /// is the last command sent, so a limit that clipped r is not wound up. A constant correction
+  /// passes unchanged; docs/comparison.md measures what it costs in lag.
+  Scalar yaw_rate_filter_time = Scalar(0.1);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
   int input_delay = 0;
   /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected, in (0, 0.5].
   Scalar heading_tolerance = Scalar(1e-3);
+
+  /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
+  /// estimator and no yaw-rate filter (what `unicycle reproduce` runs).
+  static ControllerConfig paper() {
+    ControllerConfig c;
+    c.tracker = TrackerGains<Scalar>::paper();
+    c.estimator_model = EstimatorModel<Scalar>::paper();
+    c.mode = HeadingMode::kBidirectional;
+    c.yaw_rate_filter_time = 0;
+    return c;
+  }
 
   void validate() const {
     tracker.validate();
@@ -87,9 +123,13 @@ struct ControllerConfig {
       case Law::kDynamicFeedbackLinearization:
         DynamicFeedbackLinearization<Scalar>{dynamic_linearization};
         break;
+      case Law::kLtv:
+        LtvUnicycleTracker<Scalar>::validate(ltv, period);
+        break;
       default:
         detail::fail("law",
-                     "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization");
+                     "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, "
+                     "kDynamicFeedbackLinearization, kLtv");
     }
     detail::requireFinite("period", period);
     if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
@@ -104,6 +144,18 @@ struct ControllerConfig {
     detail::requirePositive("stop_speed", stop_speed);
     detail::requireAtMost("stop_speed", stop_speed, kLargestMagnitude);
     detail::requireAtMost("stop_tolerance", stop_tolerance, kLargestMagnitude);
+    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly &&
+        mode != HeadingMode::kBackwardOnly && mode != HeadingMode::kDirectionOfTravel)
+      detail::fail("mode", "must be kBidirectional, kForwardOnly, kBackwardOnly or kDirectionOfTravel");
+    detail::requireFinite("reversal_angle", reversal_angle);
+    if (!(reversal_angle > Scalar(1.5707963267948966) && reversal_angle <= Scalar(3.1415926535897932)))
+      detail::fail("reversal_angle", "must be in (π/2, π] rad, got " + detail::toText(reversal_angle));
+    detail::requireFinite("reversal_window", reversal_window);
+    if (!(reversal_window >= period && reversal_window <= Scalar(10)))
+      detail::fail("reversal_window", "must be in [period, 10] s, got " + detail::toText(reversal_window));
+    detail::requireFinite("yaw_rate_filter_time", yaw_rate_filter_time);
+    if (!(yaw_rate_filter_time >= Scalar(0) && yaw_rate_filter_time <= Scalar(1)))
+      detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(yaw_rate_filter_time));
     if (input_delay < 0 || input_delay > kMaxInputDelay)
       detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
                                       std::to_string(input_delay));
@@ -143,15 +195,25 @@ class Controller {
 
   explicit Controller(const Config& config)
       : config_((config.validate(), config)),
-        tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(), config.mode),
+        tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(),
+                 config.mode == HeadingMode::kDirectionOfTravel ? HeadingMode::kForwardOnly : config.mode,
+                 travelSpeedBound(config)),
+        reverse_tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBackwardOnly,
+                         travelSpeedBound(config)),
         kanayama_(config.kanayama),
         samson_(config.samson),
         offset_point_(config.offset_point),
         dynamic_linearization_(config.dynamic_linearization),
+        ltv_(config.law == Law::kLtv ? std::make_shared<const LtvUnicycleTracker<Scalar>>(config.ltv, config.period)
+                                     : nullptr),
         estimator_(config.estimator, config.period),
         extended_(estimator_, config.estimator_model),
         extended_on_(config.estimator_model.beyondPaper()),
-        limiter_(config.limits) {
+        limiter_(config.limits),
+        yaw_filter_gain_(config.yaw_rate_filter_time > 0 ? -std::expm1(-config.period / config.yaw_rate_filter_time)
+                                                         : Scalar(1)),
+        travel_gain_(-std::expm1(-config.period / config.reversal_window)),
+        reversal_cos_(std::cos(config.reversal_angle)) {
     reset(Vector::Zero(), SO2<Scalar>());
   }
 
@@ -178,6 +240,20 @@ class Controller {
   const Command<Scalar>& appliedCommand() const noexcept { return pipeline_[head_]; }
   const SO2<Scalar>& heldHeading() const noexcept { return held_; }
   bool stopped() const noexcept { return stopped_; }
+  /// The direction of travel in force (kDirectionOfTravel): kAny until the reference first moves
+  /// and after a stop, then kForward or kBackward. The configured one-way direction otherwise.
+  Direction direction() const noexcept {
+    switch (config_.mode) {
+      case HeadingMode::kDirectionOfTravel:
+        return direction_;
+      case HeadingMode::kForwardOnly:
+        return Direction::kForward;
+      case HeadingMode::kBackwardOnly:
+        return Direction::kBackward;
+      default:
+        return Direction::kAny;
+    }
+  }
 
   /// Everything the controller remembers between periods, to checkpoint and restore it.
   struct Snapshot {
@@ -193,10 +269,27 @@ class Controller {
     Time last_time = std::numeric_limits<Time>::quiet_NaN();
     typename SampledExtendedEstimator<Scalar>::Snapshot extended;
     bool estimates_held = false;
+    Direction direction = Direction::kAny;             ///< the direction of travel (kDirectionOfTravel)
+    Vector2<Scalar> travel = Vector2<Scalar>::Zero();  ///< the remembered unit direction of Ẋ_d
+    Scalar rest_time = 0;                              ///< how long the reference has been at rest [s]
+    Scalar yaw_feedforward = 0;  ///< the reference's yaw rate ω_r at the last step (yaw-rate filter)
   };
   Snapshot snapshot() const noexcept {
-    return {estimator_.snapshot(), pipeline_,      head_, held_, anchored_, stopped_, xi_, xi_started_, last_time_,
-            extended_.snapshot(),  estimates_held_};
+    return {estimator_.snapshot(),
+            pipeline_,
+            head_,
+            held_,
+            anchored_,
+            stopped_,
+            xi_,
+            xi_started_,
+            last_time_,
+            extended_.snapshot(),
+            estimates_held_,
+            direction_,
+            travel_,
+            rest_time_,
+            feedforward_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -208,6 +301,13 @@ class Controller {
     detail::requireFinite("held", s.held.matrix());
     detail::requireFinite("xi", s.xi);
     if (std::isinf(s.last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
+    if (s.direction != Direction::kAny && s.direction != Direction::kForward && s.direction != Direction::kBackward)
+      detail::fail("direction", "must be kAny, kForward or kBackward");
+    detail::requireFinite("travel", s.travel);
+    if (!(s.travel.squaredNorm() <= Scalar(1.0001))) detail::fail("travel", "must have norm at most 1");
+    detail::requireFinite("rest_time", s.rest_time);
+    if (!(s.rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(s.rest_time));
+    detail::requireFinite("yaw_feedforward", s.yaw_feedforward);
     SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
     estimator_.restore(s.estimator);                         // validates before anything changes
     extended_.restore(s.extended);
@@ -220,6 +320,10 @@ class Controller {
     xi_ = s.xi;
     xi_started_ = s.xi_started;
     last_time_ = s.last_time;
+    direction_ = s.direction;
+    travel_ = s.travel;
+    rest_time_ = s.rest_time;
+    feedforward_ = s.yaw_feedforward;
   }
 
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
@@ -242,6 +346,10 @@ class Controller {
     xi_ = 0;
     xi_started_ = false;
     last_time_ = std::numeric_limits<Time>::quiet_NaN();
+    direction_ = Direction::kAny;
+    travel_ = Vector::Zero();
+    rest_time_ = 0;
+    feedforward_ = 0;
   }
 
   /// One period with the reference state at this instant.
@@ -356,22 +464,46 @@ class Controller {
     const SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
     SO2<Scalar> next_held = held;
     Scalar next_xi = xi_;
+    // The direction of travel: the reference's own, or the one its motion has had.
+    Travel travel{direction_, travel_, rest_time_};
+    if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference);
     TrackerOutput<Scalar> law;
     if (config_.law == Law::kGeometric) {
       const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
+      const GeometricTracker<Scalar>& tracker =
+          config_.mode == HeadingMode::kDirectionOfTravel && travel.direction == Direction::kBackward ? reverse_tracker_
+                                                                                                      : tracker_;
       law = extended_on_
-                ? tracker_.compute(detail::CheckedInputs{}, position, heading, reference, components, held, hold)
-                : tracker_.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate,
-                                   held, hold);
+                ? tracker.compute(detail::CheckedInputs{}, position, heading, reference, components, held, hold)
+                : tracker.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate,
+                                  held, hold);
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
-      const BaselineOutput<Scalar> b = baseline(position, heading, reference, next_xi);
+      // A baseline drives in the direction of travel too (its reference heading against Ẋ_d
+      // when backwards); the bidirectional mode gives it the reference as it is.
+      ReferenceState<Scalar> directed = reference;
+      if (config_.mode == HeadingMode::kDirectionOfTravel)
+        directed.direction = travel.direction;
+      else if (reference.direction == Direction::kAny)
+        directed.direction = direction();
+      const BaselineOutput<Scalar> b = baseline(position, heading, directed, next_xi);
       law.speed = b.speed;
       law.yaw_rate = b.yaw_rate;
       law.desired_heading = heading;
       law.status = b.status;  // the baselines run as published, without the stop behaviour
     }
-    const Command<Scalar> requested{law.speed, law.yaw_rate};
+    Command<Scalar> requested{law.speed, law.yaw_rate};
+    // The yaw-rate filter on r − ω_r, from the last command sent (a clipped r is not wound up).
+    Scalar feedforward = 0;
+    if (config_.yaw_rate_filter_time > 0) {
+      const Scalar speed2 = reference.velocity.squaredNorm();
+      if (speed2 >= config_.stop_speed * config_.stop_speed)
+        feedforward = (reference.velocity.x() * reference.acceleration.y() -
+                       reference.velocity.y() * reference.acceleration.x()) /
+                      speed2;
+      const Scalar last = lastSent().yaw_rate - feedforward_;
+      requested.yaw_rate = feedforward + last + yaw_filter_gain_ * (requested.yaw_rate - feedforward - last);
+    }
 
     // 4. Limits, the rates against the last command sent.
     const LimitedCommand<Scalar> limited =
@@ -385,6 +517,10 @@ class Controller {
     anchored_ = true;
     stopped_ = stopped;
     held_ = next_held;
+    direction_ = travel.direction;
+    travel_ = travel.memory;
+    rest_time_ = travel.rest_time;
+    feedforward_ = feedforward;
     if (config_.law == Law::kDynamicFeedbackLinearization) {
       xi_ = next_xi;
       xi_started_ = true;
@@ -421,8 +557,11 @@ class Controller {
         return samson_.compute(position, heading, reference);
       case Law::kOffsetPoint:
         return offset_point_.compute(position, heading, reference);
+      case Law::kLtv:
+        return ltv_->compute(position, heading, reference);
       case Law::kDynamicFeedbackLinearization: {
-        if (!xi_started_) xi = reference.velocity.norm();
+        if (!xi_started_)
+          xi = reference.direction == Direction::kBackward ? -reference.velocity.norm() : reference.velocity.norm();
         const auto d = dynamic_linearization_.compute(position, heading, reference, xi);
         BaselineOutput<Scalar> b{d.speed, d.yaw_rate, d.status};
         if (!isFault(d.status)) xi += config_.period * d.xi_rate;
@@ -433,6 +572,47 @@ class Controller {
         break;
     }
     return {};
+  }
+
+  /// The one-way modes drive no faster than the speed limit by scaling u, so that the limiter
+  /// never slows their turns (GeometricTracker's speed_bound); the paper's law is left as printed.
+  static Scalar travelSpeedBound(const Config& config) noexcept {
+    return config.mode != HeadingMode::kBidirectional ? config.limits.max_speed
+                                                      : std::numeric_limits<Scalar>::infinity();
+  }
+
+  /// The direction of travel's state after this period's reference (committed with the step).
+  struct Travel {
+    Direction direction;
+    Vector memory;     // the remembered unit direction of Ẋ_d (zero before the first motion)
+    Scalar rest_time;  // how long the reference has been at rest
+  };
+  UNICYCLE_HOT_INLINE Travel nextTravel(const ReferenceState<Scalar>& reference) const noexcept {
+    Travel next{direction_, travel_, rest_time_};
+    const Scalar speed2 = reference.velocity.squaredNorm();
+    if (!(speed2 >= config_.stop_speed * config_.stop_speed)) {
+      next.rest_time += config_.period;
+      // A stop: the next motion is driven forwards again (unless the reference says otherwise).
+      if (next.rest_time > config_.reversal_window) {
+        next.direction = Direction::kAny;
+        next.memory = Vector::Zero();
+      }
+    } else {
+      next.rest_time = 0;
+      const Vector now = reference.velocity / std::sqrt(speed2);
+      if (next.direction == Direction::kAny) {
+        next.direction = Direction::kForward;  // the first motion, or the first after a stop
+        next.memory = now;
+      } else if (now.dot(next.memory) < reversal_cos_ * next.memory.norm()) {
+        // Ẋ_d turned by more than the reversal angle against its remembered direction
+        next.direction = next.direction == Direction::kForward ? Direction::kBackward : Direction::kForward;
+        next.memory = now;
+      } else {
+        next.memory += travel_gain_ * (now - next.memory);
+      }
+    }
+    if (reference.direction != Direction::kAny) next.direction = reference.direction;
+    return next;
   }
 
   /// A rejected measurement: zero command, the estimator untouched; the next accepted
@@ -470,10 +650,12 @@ class Controller {
 
   Config config_;
   GeometricTracker<Scalar> tracker_;
+  GeometricTracker<Scalar> reverse_tracker_;  // the backward-only law (kDirectionOfTravel)
   KanayamaTracker<Scalar> kanayama_;
   SamsonTracker<Scalar> samson_;
   OffsetPointTracker<Scalar> offset_point_;
   DynamicFeedbackLinearization<Scalar> dynamic_linearization_;
+  std::shared_ptr<const LtvUnicycleTracker<Scalar>> ltv_;  // its gain table, built only for kLtv
   Scalar xi_ = 0;
   bool xi_started_ = false;
   SampledIIEstimator<Scalar> estimator_;
@@ -482,6 +664,13 @@ class Controller {
   bool extended_on_ = false;
   bool estimates_held_ = false;
   CommandLimiter<Scalar> limiter_;
+  Scalar yaw_filter_gain_;  // 1 − exp(−h/τ) of the yaw-rate filter
+  Scalar travel_gain_;      // 1 − exp(−h/window) of the direction memory
+  Scalar reversal_cos_;     // cos(reversal_angle)
+  Direction direction_ = Direction::kAny;
+  Vector travel_ = Vector::Zero();
+  Scalar rest_time_ = 0;
+  Scalar feedforward_ = 0;  // ω_r at the last accepted step
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};
   int head_ = 0;
   SO2<Scalar> held_;

@@ -14,12 +14,20 @@
 
 namespace unicycle {
 
-/// X_d, Ẋ_d, Ẍ_d at one instant.
+/// Which way the robot faces while it follows a reference, when the reference says so.
+enum class Direction : int {
+  kBackward = -1,  ///< the robot faces against Ẋ_d: it drives the reference in reverse
+  kAny = 0,        ///< the reference does not say; the law (or the Controller) chooses
+  kForward = 1,    ///< the robot faces along Ẋ_d
+};
+
+/// X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel when the reference carries one.
 template <class Scalar>
 struct ReferenceState {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   Vector2<Scalar> velocity = Vector2<Scalar>::Zero();
   Vector2<Scalar> acceleration = Vector2<Scalar>::Zero();
+  Direction direction = Direction::kAny;
 };
 
 /// Which one-sided limit to take at a breakpoint. kLeft takes the segment (a, t], as in the
@@ -76,6 +84,13 @@ class PiecewisePolynomial {
   Scalar startTime() const noexcept { return segments_.front().start; }
   Scalar endTime() const noexcept { return segments_.back().end; }
   AfterEnd afterEnd() const noexcept { return after_; }
+  /// The direction of travel every state of this reference says (kAny: it says none).
+  Direction direction() const noexcept { return direction_; }
+  void setDirection(Direction direction) {
+    if (direction != Direction::kAny && direction != Direction::kForward && direction != Direction::kBackward)
+      detail::fail("direction", "must be kAny, kForward or kBackward");
+    direction_ = direction;
+  }
   const std::vector<Segment>& segments() const noexcept { return segments_; }
 
   /// Every instant where the reference or a derivative may jump: segment boundaries.
@@ -93,9 +108,12 @@ class PiecewisePolynomial {
     if (after_ == AfterEnd::kHold && (t > endTime() || (t == endTime() && side == Side::kRight))) {
       ReferenceState<Scalar> rest;
       rest.position = evaluateSegment(segments_.back(), endTime()).position;
+      rest.direction = direction_;
       return rest;
     }
-    return evaluateSegment(segments_[findSegment(t, side)], t);
+    ReferenceState<Scalar> state = evaluateSegment(segments_[findSegment(t, side)], t);
+    state.direction = direction_;
+    return state;
   }
 
  private:
@@ -124,6 +142,7 @@ class PiecewisePolynomial {
 
   std::vector<Segment> segments_;
   AfterEnd after_;
+  Direction direction_ = Direction::kAny;
 };
 
 /// X_d = c + ρ (cos(ω t + φ), sin(ω t + φ)): a circle at constant speed |ω| ρ.

@@ -38,6 +38,14 @@ enum class HeadingMode : int {
   /// |θ̃| = π/2 in finite time. V = 1 − cos θ̃ then decreases, θ̃ → 0, Ψ → 0 and the
   /// translational loop converges as in the paper's cascade argument.
   kForwardOnly = 1,
+  /// Never v > 0: the forward-only law run on the robot turned half a turn (R → −R, v → −v,
+  /// the same r; the body slip estimate ĉ → −ĉ and b̂1 → −b̂1 in that frame). θ̃ = π is the
+  /// only stable heading equilibrium: the robot tracks driving backwards.
+  kBackwardOnly = 2,
+  /// The Controller's mode (not a tracker's): forward-only or backward-only as the direction of
+  /// travel says. The direction is chosen once, forward unless the reference says backward, and
+  /// changes only when the reference says so or reverses (ControllerConfig::reversal_angle).
+  kDirectionOfTravel = 3,
 };
 
 /// When the tracker holds the given heading instead of R_d = u/‖u‖.
@@ -63,6 +71,10 @@ struct TrackerGains {
   }
   /// The paper's Section 4: K_P = 0.7 I, k_r = 2.5.
   static TrackerGains paper() { return isotropic(Scalar(0.7), Scalar(2.5)); }
+  /// The Controller's default: K_P = I (the translational loop at 1 rad/s) and k_r = 10, which
+  /// gives the one-way laws a heading loop at k_r/5 = 2 rad/s and a turn in place at 2 rad/s
+  /// (the paper's k_r/5 = 0.5 rad/s took 3 s to turn a corner of the square).
+  static TrackerGains robot() { return isotropic(Scalar(1), Scalar(10)); }
 
   /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
   /// most kLargestGain.
@@ -117,19 +129,31 @@ class GeometricTracker {
     return std::numeric_limits<Scalar>::epsilon() > Scalar(1e-10) ? Scalar(1e-4) : Scalar(1e-8);
   }
 
+  /// `speed_bound` (one-way modes only; +∞: none) caps |v| by scaling u down to that length
+  /// before v = uᵀ R e1 is taken: R_d, r_d and the heading feedback are those of the unscaled u.
+  /// A limiter that scales v and r together to meet a speed limit (keeping the curvature) would
+  /// otherwise slow the turn with the speed: far from the reference, ‖u‖ = ‖K_P e‖ is large and
+  /// the robot circled at the speed limit without turning towards it.
   explicit GeometricTracker(const Gains& gains = Gains::paper(), Scalar minimum_speed = defaultMinimumSpeed(),
-                            HeadingMode mode = HeadingMode::kBidirectional)
-      : gains_(gains), minimum_speed_(minimum_speed), mode_(mode) {
+                            HeadingMode mode = HeadingMode::kBidirectional,
+                            Scalar speed_bound = std::numeric_limits<Scalar>::infinity())
+      : gains_(gains), minimum_speed_(minimum_speed), mode_(mode), speed_bound_(speed_bound) {
     gains_.validate();
+    if (!(speed_bound > 0)) detail::fail("speed_bound", "must be > 0 (+inf: none), got " + detail::toText(speed_bound));
     detail::requirePositive("minimum_speed", minimum_speed);
     detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
-    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly)
-      detail::fail("mode", "must be kBidirectional or kForwardOnly");
+    if (mode == HeadingMode::kDirectionOfTravel)
+      detail::fail("mode",
+                   "kDirectionOfTravel is a Controller's mode; a tracker takes kBidirectional, kForwardOnly "
+                   "or kBackwardOnly");
+    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly && mode != HeadingMode::kBackwardOnly)
+      detail::fail("mode", "must be kBidirectional, kForwardOnly or kBackwardOnly");
   }
 
   const Gains& gains() const noexcept { return gains_; }
   Scalar minimumSpeed() const noexcept { return minimum_speed_; }
   HeadingMode mode() const noexcept { return mode_; }
+  Scalar speedBound() const noexcept { return speed_bound_; }
 
   /// The law at one instant. Never throws or allocates.
   ///
@@ -153,6 +177,10 @@ class GeometricTracker {
                                      const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                                      const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                      HeadingHold hold) const noexcept {
+    if (mode_ == HeadingMode::kBackwardOnly)
+      return inRange(turned(law<true>(position, turned(heading), reference, disturbance_estimate,
+                                      disturbance_rate_estimate, turned(held_heading), hold)),
+                     held_heading);
     return inRange(
         law<true>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
         held_heading);
@@ -164,6 +192,10 @@ class GeometricTracker {
                                      const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                                      const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                      HeadingHold hold) const noexcept {
+    if (mode_ == HeadingMode::kBackwardOnly)
+      return inRange(turned(law<false>(position, turned(heading), reference, disturbance_estimate,
+                                       disturbance_rate_estimate, turned(held_heading), hold)),
+                     held_heading);
     return inRange(
         law<false>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
         held_heading);
@@ -185,7 +217,20 @@ class GeometricTracker {
   Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
                  const ReferenceState<Scalar>& reference, const DisturbanceEstimate<Scalar>& estimate,
                  const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
+    if (mode_ == HeadingMode::kBackwardOnly) {
+      DisturbanceEstimate<Scalar> turned_estimate = estimate;  // the same δ and bias in the turned frame
+      turned_estimate.body_slip = -estimate.body_slip;
+      turned_estimate.yaw_bias_per_speed = -estimate.yaw_bias_per_speed;
+      return inRange(
+          turned(extendedLaw(position, turned(heading), reference, turned_estimate, turned(held_heading), hold_mode)),
+          held_heading);
+    }
     return inRange(extendedLaw(position, heading, reference, estimate, held_heading, hold_mode), held_heading);
+  }
+
+  /// R turned by half a turn, −R: the frame in which a robot driving backwards drives forwards.
+  UNICYCLE_HOT_INLINE static SO2<Scalar> turned(const SO2<Scalar>& r) noexcept {
+    return SO2<Scalar>::fromCosSinUnchecked(-r.cos(), -r.sin());
   }
 
  private:
@@ -214,9 +259,10 @@ class GeometricTracker {
   }
 
   /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
-  /// forward-only law's (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond).
+  /// one-way laws' (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond), with R̃ in the
+  /// turned frame for kBackwardOnly.
   Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
-    if (mode_ == HeadingMode::kForwardOnly) {
+    if (oneWay()) {
       const Scalar gain = gains_.kr / Scalar(5);
       if (trace >= Scalar(0)) return gain * attitude_error;
       return attitude_error >= Scalar(0) ? gain : -gain;
@@ -226,6 +272,21 @@ class GeometricTracker {
   }
 
  private:
+  /// The one-way laws (forward-only, and backward-only in the turned frame).
+  UNICYCLE_HOT_INLINE bool oneWay() const noexcept { return mode_ != HeadingMode::kBidirectional; }
+  /// min(1, bound/‖u‖) for ‖u‖² = norm2.
+  UNICYCLE_HOT_INLINE Scalar boundScale(Scalar norm2) const noexcept {
+    return norm2 > speed_bound_ * speed_bound_ ? speed_bound_ / std::sqrt(norm2) : Scalar(1);
+  }
+
+  /// The output of the law in the turned frame, back in the robot's: v → −v, R_d → −R_d (r, u, u̇,
+  /// e_R and tr(R̃) are the same in both).
+  UNICYCLE_HOT_INLINE static Output turned(Output out) noexcept {
+    out.speed = -out.speed;
+    out.desired_heading = turned(out.desired_heading);
+    return out;
+  }
+
   template <bool kCheckInputs>
   UNICYCLE_HOT_INLINE Output law(const Vector& position, const SO2<Scalar>& heading,
                                  const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
@@ -248,7 +309,7 @@ class GeometricTracker {
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
     const Scalar along = out.u.dot(forward);                                      // ‖u‖ cos θ̃
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
-    out.speed = mode_ == HeadingMode::kForwardOnly ? std::max(along, Scalar(0)) : along;
+    out.speed = oneWay() ? std::max(along, Scalar(0)) * boundScale(out.u.squaredNorm()) : along;
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
@@ -259,7 +320,7 @@ class GeometricTracker {
     }
     // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
     out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
-    if (mode_ == HeadingMode::kForwardOnly) {
+    if (oneWay()) {
       out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     } else {
       // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11). With tr = 2 along/‖u‖ and
@@ -302,8 +363,8 @@ class GeometricTracker {
     const Scalar a = u0.dot(forward);
     const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
     const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
-    const bool clamped = mode_ == HeadingMode::kForwardOnly && a < 0;      // v held at 0
-    out.speed = clamped ? Scalar(0) : a * scale;
+    const bool clamped = oneWay() && a < 0;                                // v held at 0
+    out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0.squaredNorm()) : Scalar(1));
     const Scalar magnitude = std::abs(out.speed);
     out.u = u0 - magnitude * slip;
     // u̇0 = −K_P (Ẋ̂ − Ẋ_d) − δ̂'_w + Ẍ_d with Ẋ̂ = v R e1 + δ̂_w + |v| R ĉ
@@ -339,6 +400,7 @@ class GeometricTracker {
   Gains gains_;
   Scalar minimum_speed_;
   HeadingMode mode_;
+  Scalar speed_bound_;
 };
 
 using DisturbanceEstimated = DisturbanceEstimate<double>;

@@ -50,6 +50,9 @@ struct TrajectoryConstraints {
   Scalar start_speed = 0;                       ///< [m/s], ≥ 0
   Scalar end_speed = 0;                         ///< [m/s], ≥ 0
   Scalar step = Scalar(0.01);                   ///< arc length between samples [m]
+  /// The robot drives the path backwards: it faces against the direction of travel, and the
+  /// reference says so (ReferenceState::direction = kBackward; kForward otherwise).
+  bool reversed = false;
 
   void validate() const {
     detail::requirePositive("max_speed", max_speed);
@@ -164,6 +167,8 @@ class Trajectory {
   }
 
   const Constraints& constraints() const noexcept { return constraints_; }
+  /// kBackward for a reversed trajectory, kForward otherwise: it says which way the robot faces.
+  Direction direction() const noexcept { return constraints_.reversed ? Direction::kBackward : Direction::kForward; }
   const QuinticPath<Scalar>& path() const noexcept { return path_; }
   /// The poses the path goes through.
   const std::vector<Pose<Scalar>>& poses() const noexcept { return poses_; }
@@ -216,7 +221,10 @@ class Trajectory {
       velocities.push_back(r.velocity);
       accelerations.push_back(r.acceleration);
     }
-    return references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
+    PiecewisePolynomial<Scalar> out =
+        references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
+    out.setDirection(direction());
+    return out;
   }
 
   /// The heading of travel at a sample: the unit tangent's direction.
@@ -250,6 +258,7 @@ class Trajectory {
     r.position = p + ahead * tangent;
     r.velocity = v * tangent;
     r.acceleration = a * tangent + v * v * kappa * normal;
+    r.direction = direction();
     return r;
   }
 

@@ -18,6 +18,8 @@ from ._core import (
     ControllerBank,
     ControllerConfig,
     ControlOutput,
+    DifferentialDrive,
+    Direction,
     Disturbance,
     DisturbanceEstimate,
     DisturbanceKind,
@@ -31,6 +33,7 @@ from ._core import (
     KanayamaTracker,
     Law,
     LimitedCommand,
+    LtvUnicycleTracker,
     OffsetPointTracker,
     PiecewisePolynomial,
     Pose,
@@ -51,6 +54,7 @@ from ._core import (
     TrajectoryConstraints,
     Unicycle,
     __version__,
+    solve_dare,
 )
 
 # every reference builder from its one home
@@ -80,6 +84,10 @@ def __getattr__(name):
 
 __all__ = [
     "ActuatorErrors",
+    "DifferentialDrive",
+    "Direction",
+    "LtvUnicycleTracker",
+    "solve_dare",
     "DisturbanceEstimate",
     "EstimatorModel",
     "SampledExtendedEstimator",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -424,8 +424,14 @@ class HeadingMode:
       BIDIRECTIONAL
     
       FORWARD_ONLY
+    
+      BACKWARD_ONLY
+    
+      DIRECTION_OF_TRAVEL
     """
+    BACKWARD_ONLY: typing.ClassVar[HeadingMode]
     BIDIRECTIONAL: typing.ClassVar[HeadingMode]
+    DIRECTION_OF_TRAVEL: typing.ClassVar[HeadingMode]
     FORWARD_ONLY: typing.ClassVar[HeadingMode]
     __members__: typing.ClassVar[dict[str, HeadingMode]]
     @typing.overload
@@ -472,6 +478,11 @@ class TrackerGains:
     def paper() -> TrackerGains:
         """
         K_P = 0.7 I, k_r = 2.5.
+        """
+    @staticmethod
+    def robot() -> TrackerGains:
+        """
+        The Controller's default: K_P = I, k_r = 10 (one-way heading loop and turn in place at 2 rad/s).
         """
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], float]:
         ...
@@ -820,6 +831,43 @@ class Unicycle:
     @property
     def disturbance(self) -> Disturbance:
         ...
+class DifferentialDrive:
+    """
+    The drive's kinematics: body rates (v, r) to wheel angular speeds, back, and odometry.
+    """
+    def __getstate__(self) -> tuple[float, float, float]:
+        ...
+    def __init__(self, track_width: typing.SupportsFloat | typing.SupportsIndex, wheel_radius: typing.SupportsFloat | typing.SupportsIndex, right_radius: typing.Any = None) -> None:
+        """
+        wheel_radius is the left wheel's too unless right_radius is given.
+        """
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def body_rates(self, left: typing.SupportsFloat | typing.SupportsIndex, right: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        (v, r) for the wheel angular speeds: the inverse of wheel_speeds.
+        """
+    def odometry(self, pose: Pose, left_angle: typing.SupportsFloat | typing.SupportsIndex, right_angle: typing.SupportsFloat | typing.SupportsIndex) -> Pose:
+        """
+        The pose after the wheels turned by these angles [rad] at constant speeds (the exact arc).
+        """
+    def wheel_speeds(self, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (ω_left, ω_right) [rad/s] for (v, r).
+        """
+    @property
+    def left_radius(self) -> float:
+        ...
+    @property
+    def right_radius(self) -> float:
+        ...
+    @property
+    def track_width(self) -> float:
+        ...
 class Side:
     """
     One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).
@@ -918,13 +966,65 @@ class AfterEnd:
     @property
     def value(self) -> int:
         ...
+class Direction:
+    """
+    Which way the robot faces while it follows a reference, when it says so.
+    
+    Members:
+    
+      BACKWARD
+    
+      ANY
+    
+      FORWARD
+    """
+    ANY: typing.ClassVar[Direction]
+    BACKWARD: typing.ClassVar[Direction]
+    FORWARD: typing.ClassVar[Direction]
+    __members__: typing.ClassVar[dict[str, Direction]]
+    @typing.overload
+    def __eq__(self, other: Direction) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Direction) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class ReferenceState:
     """
-    X_d, Ẋ_d, Ẍ_d at one instant.
+    X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel if it has one.
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Direction]:
         ...
-    def __init__(self, position: typing.Any, velocity: typing.Any, acceleration: typing.Any = None) -> None:
+    def __init__(self, position: typing.Any, velocity: typing.Any, acceleration: typing.Any = None, direction: Direction = ...) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -934,6 +1034,9 @@ class ReferenceState:
         ...
     @property
     def acceleration(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def direction(self) -> Direction:
         ...
     @property
     def position(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -1275,9 +1378,9 @@ class KanayamaTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction = ...) -> tuple:
         """
-        (v, r, status) at one instant.
+        (v, r, status) at one instant; BACKWARD tracks the reference in reverse.
         """
 class SamsonTracker:
     """
@@ -1293,9 +1396,9 @@ class SamsonTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction = ...) -> tuple:
         """
-        (v, r, status) at one instant.
+        (v, r, status) at one instant; BACKWARD tracks the reference in reverse.
         """
 class OffsetPointTracker:
     """
@@ -1311,9 +1414,9 @@ class OffsetPointTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> tuple:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction = ...) -> tuple:
         """
-        (v, r, status) at one instant.
+        (v, r, status) at one instant; BACKWARD tracks the reference in reverse.
         """
 class DynamicFeedbackLinearization:
     """
@@ -1333,6 +1436,44 @@ class DynamicFeedbackLinearization:
         """
         (v, r, ξ̇, status) for compensator state ξ.
         """
+class LtvUnicycleTracker:
+    """
+    WPILib's LTV unicycle controller: an LQR of the error linearised at the reference speed, Bryson costs, a gain table over speed.
+    """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
+        ...
+    def __init__(self, tolerance: typing.Any = (0.0625, 0.125, 2.0), effort: typing.Any = (1.0, 2.0), max_speed: typing.SupportsFloat | typing.SupportsIndex = 3.0, period: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction = ...) -> tuple:
+        """
+        (v, r, status) at one instant; BACKWARD tracks the reference in reverse.
+        """
+    def gain(self, speed: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
+        """
+        K(v_r) from the table, linear between its nodes.
+        """
+    def solve_gain(self, speed: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
+        """
+        K(v_r) solved directly.
+        """
+    @property
+    def effort(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def max_speed(self) -> float:
+        ...
+    @property
+    def period(self) -> float:
+        ...
+    @property
+    def tolerance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
 class Law:
     """
     The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.
@@ -1348,10 +1489,13 @@ class Law:
       OFFSET_POINT
     
       DYNAMIC_FEEDBACK_LINEARIZATION
+    
+      LTV
     """
     DYNAMIC_FEEDBACK_LINEARIZATION: typing.ClassVar[Law]
     GEOMETRIC: typing.ClassVar[Law]
     KANAYAMA: typing.ClassVar[Law]
+    LTV: typing.ClassVar[Law]
     OFFSET_POINT: typing.ClassVar[Law]
     SAMSON: typing.ClassVar[Law]
     __members__: typing.ClassVar[dict[str, Law]]
@@ -1401,9 +1545,14 @@ class ControllerConfig:
     limits: CommandLimits
     mode: HeadingMode
     tracker: TrackerGains
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel]:
+    @staticmethod
+    def paper() -> ControllerConfig:
+        """
+        The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.
+        """
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ...) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ...) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1424,10 +1573,27 @@ class ControllerConfig:
     def input_delay(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def ltv(self) -> LtvUnicycleTracker:
+        """
+        The LTV baseline's tolerances, as a tracker at this period.
+        """
+    @property
     def period(self) -> float:
         ...
     @period.setter
     def period(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reversal_angle(self) -> float:
+        ...
+    @reversal_angle.setter
+    def reversal_angle(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reversal_window(self) -> float:
+        ...
+    @reversal_window.setter
+    def reversal_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_speed(self) -> float:
@@ -1440,6 +1606,12 @@ class ControllerConfig:
         ...
     @stop_tolerance.setter
     def stop_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate_filter_time(self) -> float:
+        ...
+    @yaw_rate_filter_time.setter
+    def yaw_rate_filter_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControlOutput:
     """
@@ -1493,7 +1665,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...
@@ -1529,6 +1701,11 @@ class Controller:
     @property
     def config(self) -> ControllerConfig:
         ...
+    @property
+    def direction(self) -> Direction:
+        """
+        The direction of travel in force (ANY until the reference first moves, and after a stop).
+        """
     @property
     def estimate(self) -> DisturbanceEstimate:
         """
@@ -1801,6 +1978,10 @@ def parabola(A: typing.SupportsFloat | typing.SupportsIndex = 0.05, B: typing.Su
 def rest_to_rest(waypoints: typing.Any, durations: typing.Any, dwell: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PiecewisePolynomial:
     """
     Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.
+    """
+def solve_dare(a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 2]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+    """
+    The stabilising solution P of P = AᵀPA − AᵀPB(R + BᵀPB)⁻¹BᵀPA + Q for 3 states and 2 inputs (the LTV baseline's size), by the structure-preserving doubling algorithm.
     """
 def square(A: typing.SupportsFloat | typing.SupportsIndex = 0.15) -> PiecewisePolynomial:
     """

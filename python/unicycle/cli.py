@@ -180,6 +180,7 @@ def _plan_command(args) -> None:
     for key in ("start_speed", "end_speed"):
         if chosen[key] is None:
             del chosen[key]
+    chosen["reversed"] = bool(args.reversed or limits.get("reversed", False))
     constraints = _core.TrajectoryConstraints(**chosen)
     check_output_folder(args.out)
     trajectory = _core.Trajectory(poses, constraints)
@@ -234,6 +235,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     plan.add_argument("poses", type=Path)
     plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
     plan.add_argument("--max-speed", type=float, default=None, help="[m/s] (default: the .path file's, else 1)")
+    plan.add_argument("--reversed", action="store_true",
+                      help="drive the path backwards (the robot faces against it; a .path file may say so too)")
     plan.add_argument("--max-acceleration", type=float, default=None, help="[m/s²] (default: the .path file's, else 1)")
     plan.add_argument("--max-deceleration", type=float, default=None, help="[m/s²] (default: the acceleration)")
     plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")

@@ -119,9 +119,9 @@ def read_pathplanner(path: PathLike):
     waypoints = field(data, "waypoints", "", number=False)
     if not isinstance(waypoints, list) or len(waypoints) < 2:
         raise _core.InvalidArgument(f"{path}: waypoints must be a list of at least 2, got {waypoints!r:.80}")
-    if data.get("reversed", False):
-        raise _core.InvalidArgument(f"{path}: reversed: a reversed path is not supported (the trajectory drives "
-                                    "forwards)")
+    reversed_ = data.get("reversed", False)
+    if not isinstance(reversed_, bool):
+        raise _core.InvalidArgument(f"{path}: reversed must be true or false, got {reversed_!r}")
     poses = []
     for i, w in enumerate(waypoints):
         where = f"waypoints[{i}]"
@@ -145,7 +145,9 @@ def read_pathplanner(path: PathLike):
             limits["max_yaw_rate"] = math.radians(field(g, "maxAngularVelocity", "globalConstraints."))
     for key, name in (("idealStartingState", "start_speed"), ("goalEndState", "end_speed")):
         if isinstance(data.get(key), dict) and "velocity" in data[key]:
-            limits[name] = field(data[key], "velocity", key + ".")
+            limits[name] = abs(field(data[key], "velocity", key + "."))
+    if reversed_:
+        limits["reversed"] = True  # driven backwards: the robot faces against the path
     return np.array(poses, float), limits
 
 
@@ -179,7 +181,14 @@ def _reference(t, x, y, heading, v, curvature, acceleration, source) -> _core.Pi
     a[-1] = acceleration[-2]
     velocity = v[:, None] * T
     accel = a[:, None] * T + (v**2 * curvature)[:, None] * N
-    return _core.from_samples(t, np.column_stack([x, y]), velocity, accel, _core.AfterEnd.HOLD)
+    reference = _core.from_samples(t, np.column_stack([x, y]), velocity, accel, _core.AfterEnd.HOLD)
+    # The heading is the robot's: v < 0 throughout is a trajectory driven backwards (WPILib's
+    # reversed trajectories), v > 0 one driven forwards; the reference says which.
+    if np.all(v <= 0) and np.any(v < 0):
+        reference.direction = _core.Direction.BACKWARD
+    elif np.all(v >= 0) and np.any(v > 0):
+        reference.direction = _core.Direction.FORWARD
+    return reference
 
 
 def read_trajectory_csv(path: PathLike) -> _core.PiecewisePolynomial:
@@ -189,8 +198,15 @@ def read_trajectory_csv(path: PathLike) -> _core.PiecewisePolynomial:
 
 
 def to_wpilib_json(trajectory: _core.Trajectory) -> List[dict]:
-    """The states of WPILib's trajectory JSON."""
-    table = _table(trajectory)
+    """The states of WPILib's trajectory JSON. A reversed trajectory is written as WPILib writes
+    one: the pose's rotation is the robot's (against the path), velocity and acceleration are
+    negative, and the curvature is that of the robot's heading over its signed distance (so that
+    v κ is still the yaw rate)."""
+    table = dict(_table(trajectory))
+    if trajectory.constraints.reversed:
+        table["heading"] = np.angle(np.exp(1j * (table["heading"] + np.pi)))
+        for key in ("v", "acceleration", "curvature"):
+            table[key] = -table[key]
     return [{"time": float(table["t"][i]), "velocity": float(table["v"][i]),
              "acceleration": float(table["acceleration"][i]), "curvature": float(table["curvature"][i]),
              "pose": {"translation": {"x": float(table["x"][i]), "y": float(table["y"][i])},

@@ -37,7 +37,7 @@ _SCHEMA = {
     "": {"duration", "step", "reference", "gains", "disturbance", "initial"},
     "reference": {"type", "A", "B", "start", "velocity", "duration", "center", "radius",
                   "angular_rate", "phase", "times", "positions", "velocities", "accelerations",
-                  "waypoints", "durations", "dwell", "half_width", "lap", "laps", "poses", "heading_deg",
+                  "waypoints", "durations", "dwell", "half_width", "lap", "laps", "poses", "heading_deg", "reversed",
                   *PATH_LIMITS},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
     "disturbance": {"type", "delta", "delta_x", "delta_y", "rate", "c", "actuators"},
@@ -52,7 +52,7 @@ _REFERENCE_KEYS = {
     "samples": ({"type", "times", "positions"}, {"velocities", "accelerations"}),
     "waypoints": ({"type", "waypoints", "durations"}, {"dwell"}),
     "figure_eight": ({"type"}, {"half_width", "lap", "laps"}),
-    "path": ({"type", "poses"}, {"heading_deg", *PATH_LIMITS}),
+    "path": ({"type", "poses"}, {"heading_deg", "reversed", *PATH_LIMITS}),
 }
 
 def _check_keys(table: Dict[str, Any], section: str, allowed) -> None:
@@ -190,6 +190,10 @@ def build_path(ref: Dict[str, Any]):
     else:
         heading = np.radians(poses[:, 2]) if degrees else poses[:, 2]
     limits = {key: _number(ref, key, r) for key in PATH_LIMITS if key in ref}
+    reversed_ = ref.get("reversed", False)
+    if not isinstance(reversed_, bool):
+        raise ConfigError(f"reference.reversed must be true or false, got {reversed_!r}")
+    limits["reversed"] = reversed_
     constraints = _wrap(r, "/".join(sorted(limits)) or "constraints", lambda: _core.TrajectoryConstraints(**limits))
     return _wrap(r, "poses", _core.Trajectory, np.column_stack([poses[:, :2], heading]), constraints)
 

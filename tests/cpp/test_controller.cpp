@@ -160,6 +160,7 @@ TEST(Limits, SlipEstimateConvergesWithLimitsThroughTheCorners) {
 
 SampledLogd sampledSquare(double h) {
   SampledSimulationConfigd config;
+  config.controller = ControllerConfigd::paper();  // the paper's law, as the continuous loop runs it
   config.controller.period = h;
   config.disturbance = Disturbanced::paper();
   config.initial_pose.heading = SO2d::fromMatrix((Eigen::Matrix2d() << 0.5, -0.8660, 0.8660, 0.5).finished(), 1e-4);

@@ -177,6 +177,7 @@ TEST(Trajectory, ThePapersLawTracksTheSquarePathAndNeverReverses) {
   // own, first order in the period: 1.06 mm at 100 Hz, half that at 200 Hz.
   auto largestError = [&](double period) {
     SampledSimulationConfigd config;
+    config.controller = ControllerConfigd::paper();
     config.controller.period = period;
     config.duration = tr.duration() + 10;
     const auto log = SampledSimulationd(config).run(tr.reference());

@@ -182,7 +182,7 @@ def _instances():
         "ActuatorErrors": uc.ActuatorErrors(right_radius_scale=1.03, wheel_lag=0.05),
         "DisturbanceEstimate": uc.DisturbanceEstimate([0.1, 0.0], [0.0, 0.01], [0.0, 0.1], 0.02, 0.05),
         "SampledIIEstimator": est, "TrackerOutput": tracker_out,
-        "ReferenceState": uc.ReferenceState([1.0, 2.0], [0.1, 0.0], [0.0, 0.01]),
+        "ReferenceState": uc.ReferenceState([1.0, 2.0], [0.1, 0.0], [0.0, 0.01], uc.Direction.BACKWARD),
         "SimulationLog": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=0.1)).run(uc.square()),
         "Command": uc.Command(0.2, 0.1), "CommandLimits": uc.CommandLimits(max_speed=0.3),
         "LimitedCommand": uc.CommandLimiter(uc.CommandLimits(max_speed=0.3)).apply(uc.Command(1.0, 1.0)),
@@ -196,6 +196,8 @@ def _instances():
         "ClosedLoopSimulation": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=1.0)),
         "TrajectoryConstraints": uc.TrajectoryConstraints(max_speed=0.4, max_yaw_rate=1.0),
         "Trajectory": uc.Trajectory([[0.0, 0.0, 0.0], [1.0, 0.5, 0.3]], uc.TrajectoryConstraints(max_speed=0.4)),
+        "LtvUnicycleTracker": uc.LtvUnicycleTracker((0.1, 0.2, 1.0), (0.5, 1.5), max_speed=1.0, period=0.01),
+        "DifferentialDrive": uc.DifferentialDrive(0.3, 0.05, 0.051),
     }
 
 

@@ -104,7 +104,9 @@ def test_estimator_converges_to_the_batch_least_squares_fit(rng):
 
 
 def _run(model, disturbance, noise=0.0, seed=1):
-    config = uc.SampledSimulationConfig(uc.ControllerConfig(estimator_model=model), disturbance, [1.0, -0.3], 0.5,
+    controller = uc.ControllerConfig.paper()  # the paper's law and gains, with the estimator model given
+    controller.estimator_model = model
+    config = uc.SampledSimulationConfig(controller, disturbance, [1.0, -0.3], 0.5,
                                         duration=60.0, position_noise=noise, heading_noise=2 * noise, seed=seed)
     log = uc.SampledSimulation(config).run(uc.circle([0.0, 0.0], 1.5, 0.2))
     settled = log.time >= 30

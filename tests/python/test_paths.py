@@ -179,10 +179,35 @@ def test_a_pathplanner_path_gives_poses_and_limits(tmp_path):
     assert max(speeds) <= 0.8 + 1e-6  # the file's maxVelocity
     for change, needle in ((lambda d: d["waypoints"][1]["anchor"].pop("x"), r"missing waypoints\[1\].anchor.x"),
                            (lambda d: d["waypoints"][0].update(nextControl={"x": 1.0, "y": 1.0}), "no heading"),
-                           (lambda d: d.update(reversed=True), "reversed"),
+                           (lambda d: d.update(reversed="yes"), "reversed must be true or false"),
                            (lambda d: d["globalConstraints"].update(maxVelocity="fast"), "maxVelocity must be")):
         bad = json.loads(json.dumps(PATHPLANNER))
         change(bad)
         f.write_text(json.dumps(bad))
         with pytest.raises(uc.InvalidArgument, match=needle):
             paths.read_pathplanner(f)
+
+
+def test_a_reversed_pathplanner_path_is_planned_backwards_and_written_as_wpilib_writes_it(tmp_path):
+    from command_line import run_cli
+
+    f = tmp_path / "back.path"
+    data = json.loads(json.dumps(PATHPLANNER))
+    data["reversed"] = True
+    f.write_text(json.dumps(data))
+    poses, limits = paths.read_pathplanner(f)
+    assert limits["reversed"] is True
+    out = tmp_path / "out"
+    proc = run_cli("plan", str(f), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    states = json.loads((out / "trajectory.json").read_text())
+    moving = [s for s in states if abs(s["velocity"]) > 1e-9]
+    assert moving and all(s["velocity"] < 0 for s in moving)  # WPILib's reversed convention
+    reference = paths.read_wpilib_json(out / "trajectory.json")
+    assert reference.direction == uc.Direction.BACKWARD
+    # The robot follows it backwards: the default Controller, every command v <= 0.
+    config = uc.SampledSimulationConfig(uc.ControllerConfig(), uc.Disturbance.paper(), poses[0, :2].tolist(),
+                                        float(poses[0, 2]) + np.pi, duration=reference.end_time)
+    result = uc.simulate(config, reference)
+    assert result.v.max() <= 0.0
+    assert np.linalg.norm(result.error[-1]) < 0.01

@@ -13,6 +13,7 @@ import unicycle as uc
 from unicycle import study as cmp
 
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
+#: the classic baselines the paper's law is held against in the report's second section
 BASELINES = ("kanayama", "samson", "offset_point", "dfl")
 SMOOTH = ("circle", "figure_eight", "heading_+179", "heading_-179")
 
@@ -280,3 +281,43 @@ def test_every_table_of_the_report_is_in_what_the_command_writes(tmp_path):
         assert block in (roa if name == "roa" else written), name
         if name.startswith("rms:"):
             assert block.split("\n\nRows won")[0] in proc.stdout, name  # and prints the RMS tables
+
+
+def test_default_controller_claims(R):
+    """The report's first section: the Controller as a user gets it (``default``)."""
+    laws = list(cmp.CONTROLLERS)
+    # It never drives backwards on the square, the circle, the figure-eight or stop and go, with
+    # or without a disturbance, under every condition.
+    for s in ("square", "circle", "figure_eight", "stop_and_go"):
+        for d in cmp.DISTURBANCES:
+            for c in cmp.CONDITIONS:
+                assert R[(s, d, c, "default")]["min_speed"] >= 0, (s, d, c)
+    # The square without disturbance: within 1.5× of the best law in every condition.
+    for c in cmp.CONDITIONS:
+        best = min(rms(R, "square", "none", c, law) for law in laws)
+        assert rms(R, "square", "none", c, "default") <= 1.5 * best, c
+    assert printed(1e3 * rms(R, "square", "none", "ideal", "default"), DEFAULT_SQUARE_IDEAL)
+    # Every other row without disturbance within 2× of the best or below 0.1 mm, but these.
+    misses = set()
+    for s in cmp.SUITE:
+        for c in cmp.CONDITIONS:
+            mine, best = rms(R, s, "none", c, "default"), min(rms(R, s, "none", c, law) for law in laws)
+            if s != "square" and not (mine <= 2 * best or mine < 1e-4):
+                misses.add((s, c))
+    assert misses == DEFAULT_MISSES
+    # Rows with a disturbance where it has the lowest error (ties at the printed precision).
+    disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
+    for c, count in DEFAULT_WINS.items():
+        won = sum(cmp._fmt(1e3 * rms(R, s, d, c, "default")) ==
+                  cmp._fmt(1e3 * min(rms(R, s, d, c, law) for law in laws)) for s in cmp.SUITE for d in disturbed)
+        assert won == count, c
+
+
+def test_default_yaw_rate_under_noise_claims():
+    def jitter(law):
+        r = cmp.trace(cmp.SUITE["circle"], "none", "noisy", law).r
+        return math.sqrt(np.mean(np.diff(r) ** 2))
+
+    mine = jitter("default")
+    assert mine <= min(jitter(b) for b in BASELINES + ("ltv",))
+    assert f"{mine:.4f}" == DEFAULT_JITTER

@@ -92,8 +92,14 @@ class ControllerSpec:
     mode: object = _core.HeadingMode.BIDIRECTIONAL
     #: which disturbances its estimator models; None: the paper's estimator
     estimator_model: object = None
+    #: the Controller as a user gets it without choosing (``ControllerConfig()``: direction of
+    #: travel, ``TrackerGains.robot()``, the estimates beyond the paper's, the yaw-rate filter);
+    #: the suite sets only the condition
+    library_default: bool = False
 
 CONTROLLERS: Dict[str, ControllerSpec] = {c.name: c for c in (
+    ControllerSpec("default", "The Controller's default (direction of travel, extended estimates, filtered yaw rate)",
+                   _core.Law.GEOMETRIC, _core.HeadingMode.DIRECTION_OF_TRAVEL, library_default=True),
     ControllerSpec("geometric", "Geometric + I&I (paper)", _core.Law.GEOMETRIC),
     ControllerSpec("geometric_forward", "Geometric + I&I, forward only", _core.Law.GEOMETRIC,
                    _core.HeadingMode.FORWARD_ONLY),
@@ -103,6 +109,7 @@ CONTROLLERS: Dict[str, ControllerSpec] = {c.name: c for c in (
     ControllerSpec("samson", "Samson (Ramsete)", _core.Law.SAMSON),
     ControllerSpec("offset_point", "Offset point (b = 0.2 m)", _core.Law.OFFSET_POINT),
     ControllerSpec("dfl", "Dynamic feedback linearisation", _core.Law.DYNAMIC_FEEDBACK_LINEARIZATION),
+    ControllerSpec("ltv", "LTV unicycle LQR (WPILib)", _core.Law.LTV),
 )}
 
 #: The per-run metrics, in the order of the CSV, with the unit and scale of the Markdown table.
@@ -133,10 +140,12 @@ def controller_config(controller: ControllerSpec, condition: str, gains=None):
     """The Controller configuration of one controller under one condition."""
     c = CONDITIONS[condition]
     limits = _core.CommandLimits(**c["limits"]) if "limits" in c else _core.CommandLimits()
+    if controller.library_default:
+        return _core.ControllerConfig(limits=limits, period=PERIOD, input_delay=int(c.get("input_delay", 0)))
     tracker, estimator = gains if gains is not None else (_core.TrackerGains.paper(), _core.EstimatorGains.paper())
     return _core.ControllerConfig(tracker=tracker, estimator=estimator, limits=limits, period=PERIOD,
                                   mode=controller.mode, input_delay=int(c.get("input_delay", 0)),
-                                  law=controller.law,
+                                  law=controller.law, yaw_rate_filter_time=0.0,
                                   estimator_model=controller.estimator_model or _core.EstimatorModel())
 
 def run_config(case: Case, disturbance, condition: str, controller: ControllerSpec, seed: int = 1):

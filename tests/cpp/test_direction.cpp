@@ -1,0 +1,470 @@
+// The direction of travel: the backward-only law, the Controller's default mode (forward unless
+// the reference reverses or says backward, never a reversal at a corner), the baselines on a
+// reference driven backwards, and the yaw-rate filter.
+#include "support.hpp"
+
+#include <cmath>
+
+namespace unicycle::test {
+namespace {
+
+using Segment = PiecewisePolynomiald::Segment;
+
+Segment segment(double start, double end, const Eigen::Vector2d& c0, const Eigen::Vector2d& c1) {
+  Segment s{start, end, PiecewisePolynomiald::Coefficients::Zero()};
+  s.coefficients.col(0) = c0;
+  s.coefficients.col(1) = c1;
+  return s;
+}
+
+/// Along x at 0.2 m/s for 10 s, then back at 0.2 m/s for 10 s (Ẋ_d turns by π at t = 10).
+PiecewisePolynomiald backAndForth() {
+  return PiecewisePolynomiald({segment(0, 10, {0, 0}, {0.2, 0}), segment(10, 20, {2, 0}, {-0.2, 0})}, AfterEnd::kHold);
+}
+
+/// The same two moves with a 4 s stop between them.
+PiecewisePolynomiald thereStopAndBack() {
+  return PiecewisePolynomiald(
+      {segment(0, 10, {0, 0}, {0.2, 0}), segment(10, 14, {2, 0}, {0, 0}), segment(14, 24, {2, 0}, {-0.2, 0})},
+      AfterEnd::kHold);
+}
+
+/// The closed loop on the exact plant, step by step, for a reference state that may carry a
+/// direction: returns the commanded speeds and the last pose.
+struct LoopRun {
+  std::vector<double> speed;
+  std::vector<Direction> direction;
+  Pose<double> pose;
+  double final_error = 0;
+};
+
+template <class Ref>
+LoopRun closedLoop(const ControllerConfigd& config, const Ref& reference, double duration, const Pose<double>& start,
+                   Direction said = Direction::kAny, const Disturbanced& disturbance = Disturbanced::none()) {
+  Controllerd controller(config);
+  controller.reset(start.position, start.heading);
+  const Unicycled plant(disturbance);
+  LoopRun run;
+  run.pose = start;
+  const int n = static_cast<int>(std::lround(duration / config.period));
+  for (int k = 0; k < n; ++k) {
+    const double t = k * config.period;
+    ReferenceState<double> ref = reference.evaluate(t, Side::kRight);
+    ref.direction = said;
+    const auto out = controller.command(run.pose.position, run.pose.heading, ref);
+    EXPECT_FALSE(isFault(out.status)) << t;
+    run.speed.push_back(out.command.speed);
+    run.direction.push_back(controller.direction());
+    run.pose = plant.exactStep(run.pose, out.command.speed, out.command.yaw_rate, config.period, t);
+  }
+  run.final_error = (run.pose.position - reference.evaluate(n * config.period).position).norm();
+  return run;
+}
+
+Pose<double> poseAt(double x, double y, double theta) {
+  Pose<double> p;
+  p.position = {x, y};
+  p.heading = SO2d(theta);
+  return p;
+}
+
+}  // namespace
+
+// The backward-only law is the forward-only law of the robot turned half a turn: v ≤ 0, the
+// heading error measured from the turned heading decays like −(k_r/5) sin inside the quarter
+// turns, and the estimates beyond the paper's are turned with it (δ̂ = δ̂_w + |v| R ĉ and the
+// yaw bias b̂0 + b̂1 v act on the robot as it is, not as it is turned).
+TEST(Direction, BackwardOnlyIsTheForwardLawOfTheTurnedRobot) {
+  const GeometricTrackerd backward(TrackerGainsd::paper(), 1e-8, HeadingMode::kBackwardOnly);
+  Random rng(31);
+  for (int i = 0; i < randomCases(500); ++i) {
+    ReferenceState<double> ref;
+    ref.position = rng.vector(-1, 1);
+    ref.velocity = rng.vector(-0.5, 0.5);
+    ref.acceleration = rng.vector(-0.2, 0.2);
+    const Eigen::Vector2d x = rng.vector(-1, 1);
+    const SO2d heading(rng.uniform(-M_PI, M_PI));
+    const auto out = backward.compute(x, heading, ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    ASSERT_EQ(out.status, Status::kOk);
+    EXPECT_LE(out.speed, 0.0);
+    // θ̃ of the turned robot, from −R_d to −R: the same as from R_d to R.
+    const double turned_error = heading.minus(out.desired_heading);
+    if (std::cos(turned_error) >= 0) {
+      EXPECT_NEAR(out.yaw_rate - out.desired_yaw_rate, -2.5 / 5 * std::sin(turned_error), 1e-9);
+    }
+    // R_d is the robot's own desired heading: against u.
+    EXPECT_NEAR(out.desired_heading.forward().dot(out.u.normalized()), -1.0, 1e-12);
+    EXPECT_NEAR(out.speed, std::min(0.0, out.u.dot(heading.forward())), 1e-12);
+
+    DisturbanceEstimate<double> e;
+    e.drift = rng.vector(-0.05, 0.05);
+    e.drift_rate = rng.vector(-0.01, 0.01);
+    e.body_slip = rng.vector(-0.2, 0.2);
+    e.yaw_bias = rng.uniform(-0.1, 0.1);
+    e.yaw_bias_per_speed = rng.uniform(-0.3, 0.3);
+    const auto ext =
+        backward.compute(detail::CheckedInputs{}, x, heading, ref, e, heading, HeadingHold::kWhenDegenerate);
+    ASSERT_EQ(ext.status, Status::kOk);
+    EXPECT_LE(ext.speed, 0.0);
+    const Eigen::Vector2d u0 = -0.7 * (x - ref.position) - e.drift + ref.velocity;
+    // u = u0 − |v| R ĉ, and v = uᵀ R e1 where v < 0 (eq. 3 with the slip the robot has)
+    EXPECT_LT((ext.u - (u0 - std::abs(ext.speed) * (heading * e.body_slip))).norm(), 1e-12);
+    if (ext.speed < 0) {
+      EXPECT_NEAR(ext.u.dot(heading.forward()), ext.speed, 1e-12);
+    }
+    // r + b̂0 + b̂1 v is the heading's rate the law asks for, r_d − feedback
+    EXPECT_NEAR(ext.yaw_rate + e.yawBiasAt(ext.speed),
+                ext.desired_yaw_rate - backward.headingFeedback(ext.trace, ext.attitude_error), 1e-12);
+  }
+  EXPECT_THROW(GeometricTrackerd(TrackerGainsd::paper(), 1e-8, HeadingMode::kDirectionOfTravel), std::invalid_argument);
+}
+
+// The default never drives backwards at a corner: on the paper's square, from the paper's start
+// and with the paper's slip, v ≥ 0 at every sample and the direction stays forward.
+TEST(Direction, TheDefaultNeverReversesAtTheSquaresCorners) {
+  ControllerConfigd config;
+  ASSERT_EQ(config.mode, HeadingMode::kDirectionOfTravel);
+  const LoopRun run = closedLoop(config, references::square<double>(), 120, poseAt(0, 0, M_PI / 3), Direction::kAny,
+                                 Disturbanced::paper());
+  for (std::size_t k = 0; k < run.speed.size(); ++k) {
+    ASSERT_GE(run.speed[k], 0.0) << k;
+    ASSERT_NE(run.direction[k], Direction::kBackward) << k;
+  }
+  // The paper's law reverses at the first corner from the same start.
+  const LoopRun paper = closedLoop(ControllerConfigd::paper(), references::square<double>(), 120,
+                                   poseAt(0, 0, M_PI / 3), Direction::kAny, Disturbanced::paper());
+  EXPECT_LT(*std::min_element(paper.speed.begin(), paper.speed.end()), -0.1);
+  EXPECT_LT(run.final_error, 0.05);
+}
+
+// A reference that turns back on itself is driven backwards after the turn, and the error
+// converges on both legs.
+TEST(Direction, AReversalOfTheReferenceIsDrivenBackwards) {
+  const ControllerConfigd config;
+  const LoopRun run = closedLoop(config, backAndForth(), 20, poseAt(0, 0.1, 0));
+  const int per_second = static_cast<int>(std::lround(1 / config.period));
+  for (int k = 0; k < 10 * per_second; ++k) {
+    ASSERT_GE(run.speed[k], 0.0) << k;
+    ASSERT_EQ(run.direction[k], Direction::kForward) << k;
+  }
+  for (int k = 10 * per_second; k < 20 * per_second; ++k) {
+    ASSERT_LE(run.speed[k], 0.0) << k;
+    ASSERT_EQ(run.direction[k], Direction::kBackward) << k;
+  }
+  EXPECT_LT(run.final_error, 0.01);
+  EXPECT_NEAR(std::cos(run.pose.heading.log()), 1.0, 1e-3);  // still facing +x: it never turned
+}
+
+// A stop longer than the reversal window ends the direction: the next move is driven forwards,
+// the robot turning round at the stop.
+TEST(Direction, AfterAStopTheNextMoveIsDrivenForwards) {
+  const ControllerConfigd config;
+  const LoopRun run = closedLoop(config, thereStopAndBack(), 22, poseAt(0, 0.1, 0));
+  for (std::size_t k = 0; k < run.speed.size(); ++k) ASSERT_GE(run.speed[k], 0.0) << k;
+  EXPECT_EQ(run.direction.back(), Direction::kForward);
+  EXPECT_LT(run.final_error, 0.05);
+  EXPECT_LT(std::cos(run.pose.heading.log()), -0.9);  // it turned round to drive back
+}
+
+// A reference that says backward is driven backwards by every law, from the start and to
+// convergence; the baselines take the reference heading against Ẋ_d.
+TEST(Direction, EveryLawDrivesAReferenceThatSaysBackwardBackwards) {
+  const auto line = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), 60);
+  for (Law law :
+       {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint, Law::kDynamicFeedbackLinearization}) {
+    ControllerConfigd config;
+    config.law = law;
+    const LoopRun run = closedLoop(config, line, 40, poseAt(-0.1, 0.2, M_PI + 0.2), Direction::kBackward);
+    int forwards = 0;
+    for (double v : run.speed) forwards += v > 1e-9;
+    EXPECT_EQ(forwards, 0) << static_cast<int>(law);
+    // The offset point tracks the reference with a point b = 0.2 m behind the axle.
+    EXPECT_LT(run.final_error, law == Law::kOffsetPoint ? 0.2 + 0.02 : 0.02) << static_cast<int>(law);
+    EXPECT_LT(std::cos(run.pose.heading.log()), -0.99) << static_cast<int>(law);  // facing against Ẋ_d
+    EXPECT_EQ(run.direction.back(), Direction::kBackward);
+  }
+}
+
+// The yaw-rate filter passes a constant r unchanged: on a line under a constant drift the error
+// goes to zero as it does without the filter; on the circle, where the drift turns in the robot's
+// frame and r with it, the filter's lag costs a fraction of a millimetre; under measurement noise
+// it cuts the sample-to-sample change of r severalfold.
+TEST(Direction, TheYawRateFilterKeepsAConstantDriftRemovedAndCutsTheNoise) {
+  const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
+  const auto line = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.1), 100);
+  auto jitter_and_error = [&](const auto& reference, double filter_time, double noise) {
+    SampledSimulationConfigd config;
+    config.controller.yaw_rate_filter_time = filter_time;
+    config.disturbance = Disturbanced::constant(Eigen::Vector2d(0.03, -0.02));
+    config.initial_pose.position = reference.evaluate(0).position + Eigen::Vector2d(0.05, -0.05);
+    config.initial_pose.heading = SO2d(0.5);
+    config.duration = 80;
+    config.position_noise = noise;
+    config.heading_noise = noise * 2;
+    const auto log = SampledSimulationd(config).run(reference);
+    double change = 0, error = 0;
+    int n = 0;
+    for (Eigen::Index k = 1; k < log.size(); ++k) {
+      if (log.time(k) < 60) continue;
+      change += std::pow(log.yaw_rate(k) - log.yaw_rate(k - 1), 2);
+      error = std::max(error, (log.position.row(k) - log.reference.row(k)).norm());
+      ++n;
+    }
+    return std::make_pair(std::sqrt(change / n), error);
+  };
+  const double filtered_line = jitter_and_error(line, 0.1, 0.0).second;
+  const double unfiltered_line = jitter_and_error(line, 0.0, 0.0).second;
+  EXPECT_LT(unfiltered_line, 1e-5);  // converging exponentially, filter or not
+  EXPECT_NEAR(filtered_line, unfiltered_line, 0.05 * unfiltered_line);
+  const double filtered_circle = jitter_and_error(circle, 0.1, 0.0).second;
+  const double unfiltered_circle = jitter_and_error(circle, 0.0, 0.0).second;
+  EXPECT_LT(unfiltered_circle, 1e-4);
+  EXPECT_GT(filtered_circle, unfiltered_circle);  // the lag is real
+  EXPECT_LT(filtered_circle, 1e-3);
+  const double noisy = jitter_and_error(circle, 0.0, 0.005).first;
+  const double filtered = jitter_and_error(circle, 0.1, 0.005).first;
+  EXPECT_LT(filtered, noisy / 5) << noisy << " " << filtered;
+}
+
+TEST(Direction, ConfigurationAndSnapshotErrorsNameTheField) {
+  auto message = [](const ControllerConfigd& c) {
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ControllerConfigd c;
+  c.reversal_angle = 1.5;
+  EXPECT_NE(message(c).find("reversal_angle"), std::string::npos);
+  c = ControllerConfigd();
+  c.reversal_window = 0.001;
+  EXPECT_NE(message(c).find("reversal_window"), std::string::npos);
+  c = ControllerConfigd();
+  c.yaw_rate_filter_time = -0.1;
+  EXPECT_NE(message(c).find("yaw_rate_filter_time"), std::string::npos);
+  c = ControllerConfigd();
+  c.mode = static_cast<HeadingMode>(7);
+  EXPECT_NE(message(c).find("mode"), std::string::npos);
+
+  Controllerd controller{ControllerConfigd()};
+  const auto before = controller.snapshot();
+  auto bad = before;
+  bad.travel = Eigen::Vector2d(3, 0);
+  EXPECT_THROW(controller.restore(bad), std::invalid_argument);
+  bad = before;
+  bad.rest_time = -1;
+  EXPECT_THROW(controller.restore(bad), std::invalid_argument);
+  bad = before;
+  bad.direction = static_cast<Direction>(5);
+  EXPECT_THROW(controller.restore(bad), std::invalid_argument);
+  EXPECT_EQ(controller.direction(), Direction::kAny);
+  // A snapshot taken driving backwards restores to the same direction.
+  ReferenceState<double> ref;
+  ref.velocity = Eigen::Vector2d(0.2, 0);
+  ref.direction = Direction::kBackward;
+  controller.step(Eigen::Vector2d::Zero(), SO2d(), ref);
+  const auto backwards = controller.snapshot();
+  Controllerd other{ControllerConfigd()};
+  other.restore(backwards);
+  EXPECT_EQ(other.direction(), Direction::kBackward);
+  EXPECT_EQ(other.snapshot().travel, backwards.travel);
+}
+
+}  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// --- The discrete algebraic Riccati equation and the LTV baseline ------------------------------
+
+// A scalar DARE is the quadratic b²p² + (r(1 − a²) − q b²) p − q r = 0; the doubling algorithm's
+// answer is its positive root.
+TEST(Riccati, MatchesTheScalarClosedFormAndSatisfiesTheEquation) {
+  Random rng(5);
+  for (int i = 0; i < 200; ++i) {
+    const double a = rng.uniform(-2, 2), b = rng.uniform(0.1, 2), q = rng.uniform(0.1, 3), r = rng.uniform(0.1, 3);
+    const double c1 = r * (1 - a * a) - q * b * b;
+    const double p = (-c1 + std::sqrt(c1 * c1 + 4 * b * b * q * r)) / (2 * b * b);  // the positive root
+    const auto solved = solveDare<double, 1, 1>(Eigen::Matrix<double, 1, 1>(a), Eigen::Matrix<double, 1, 1>(b),
+                                                Eigen::Matrix<double, 1, 1>(q), Eigen::Matrix<double, 1, 1>(r));
+    EXPECT_NEAR(solved(0), p, 1e-10 * p) << a << " " << b;
+  }
+  // A discretised double integrator with an LQR cost: the residual of the equation is rounding,
+  // and the closed loop A − B K is stable.
+  for (int i = 0; i < 100; ++i) {
+    const double h = rng.uniform(0.005, 0.1);
+    Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
+    a(0, 1) = h;
+    a(1, 2) = rng.uniform(-1, 1) * h;
+    Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+    b(1, 0) = h;
+    b(2, 1) = h;
+    b(0, 0) = h * h / 2;
+    const Eigen::Matrix3d q =
+        Eigen::Vector3d(rng.uniform(0.1, 50), rng.uniform(0.1, 50), rng.uniform(0.1, 5)).asDiagonal();
+    const Eigen::Matrix2d r = Eigen::Vector2d(rng.uniform(0.1, 5), rng.uniform(0.1, 5)).asDiagonal();
+    const Eigen::Matrix3d p = solveDare<double, 3, 2>(a, b, q, r);
+    const Eigen::Matrix3d residual =
+        a.transpose() * p * a - a.transpose() * p * b * (r + b.transpose() * p * b).inverse() * b.transpose() * p * a +
+        q - p;
+    EXPECT_LT(residual.norm(), 1e-9 * p.norm());
+    const Eigen::Matrix<double, 2, 3> k = lqrGain<double, 3, 2>(a, b, q, r);
+    EXPECT_LT((a - b * k).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  }
+  // No stabilising solution: an unstable mode that B cannot reach.
+  Eigen::Matrix<double, 3, 2> unreachable = Eigen::Matrix<double, 3, 2>::Zero();
+  unreachable(0, 0) = 1;
+  EXPECT_THROW((solveDare<double, 3, 2>(2 * Eigen::Matrix3d::Identity(), unreachable, Eigen::Matrix3d::Identity(),
+                                        Eigen::Matrix2d::Identity())),
+               std::runtime_error);
+  EXPECT_THROW((solveDare<double, 3, 2>(Eigen::Matrix3d::Identity(), unreachable, Eigen::Matrix3d::Identity(),
+                                        -Eigen::Matrix2d::Identity())),
+               std::invalid_argument);
+}
+
+// The LTV baseline: its table holds the directly solved gain at every node and interpolates
+// between them to within the table's curvature; the law is the LQR correction of the robot-frame
+// error; it tracks a line from an offset, forward and in reverse.
+TEST(Ltv, TableGainsAreTheSolvedOnesAndTheLawTracks) {
+  const LtvUnicycleTrackerd ltv({}, 0.02);
+  for (double v : {-2.0, -0.5, -0.01, 0.0, 0.01, 0.3, 1.0, 2.99}) {
+    const auto exact = LtvUnicycleTrackerd::solveGain(v, ltv.gains(), 0.02);
+    EXPECT_LT((ltv.gain(v) - exact).norm(), 1e-9 * exact.norm()) << v;
+  }
+  // Between nodes, within the table's curvature (away from v_r = 0, where the e_y gain changes
+  // sign steeply: WPILib's table interpolates across it the same way).
+  for (double v : {-1.234, -0.055, 0.065, 0.4567}) {
+    const auto exact = LtvUnicycleTrackerd::solveGain(v, ltv.gains(), 0.02);
+    EXPECT_LT((ltv.gain(v) - exact).norm(), 1e-2 * exact.norm()) << v;
+  }
+  // The error feedback: K e on the reference's feedforward.
+  ReferenceState<double> ref;
+  ref.position = Eigen::Vector2d(1.0, 0.5);
+  ref.velocity = Eigen::Vector2d(0.3, 0.0);
+  const SO2d heading(0.2);
+  const auto out = ltv.compute(Eigen::Vector2d(0.9, 0.45), heading, ref);
+  const Eigen::Vector2d e = heading.inverse() * (ref.position - Eigen::Vector2d(0.9, 0.45));
+  const Eigen::Vector2d u = ltv.gain(0.3) * Eigen::Vector3d(e.x(), e.y(), -0.2);
+  EXPECT_NEAR(out.speed, 0.3 + u.x(), 1e-12);
+  EXPECT_NEAR(out.yaw_rate, u.y(), 1e-12);
+
+  const auto line = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), 60);
+  ControllerConfigd config;
+  config.law = Law::kLtv;
+  for (Direction d : {Direction::kForward, Direction::kBackward}) {
+    const double theta0 = d == Direction::kForward ? 0.3 : M_PI + 0.3;
+    const LoopRun run = closedLoop(config, line, 30, poseAt(-0.2, 0.3, theta0), d);
+    EXPECT_LT(run.final_error, 1e-3);
+    for (double v : run.speed) ASSERT_GE(d == Direction::kForward ? v : -v, -1e-9);
+  }
+  EXPECT_THROW(LtvUnicycleTrackerd({Eigen::Vector3d(0.1, -1, 1)}, 0.02), std::invalid_argument);
+}
+
+}  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// The wheel speeds and the body rates are inverse maps; odometry of one sample of constant wheel
+// speeds is the plant's exact arc for the same (v, r), however far the wheels turn.
+TEST(DifferentialDrive, WheelSpeedsInvertAndOdometryIsTheExactArc) {
+  const DifferentialDrived drive(0.35, 0.05, 0.051);
+  const Unicycled plant;
+  Random rng(9);
+  for (int i = 0; i < 500; ++i) {
+    const double v = rng.uniform(-1, 1), r = rng.uniform(-3, 3), h = rng.uniform(0.001, 2);
+    const Eigen::Vector2d w = drive.wheelSpeeds(v, r);
+    EXPECT_NEAR(0.05 * w.x(), v - r * 0.175, 1e-12);
+    EXPECT_NEAR(0.051 * w.y(), v + r * 0.175, 1e-12);
+    const auto back = drive.bodyRates(w);
+    EXPECT_NEAR(back.speed, v, 1e-12);
+    EXPECT_NEAR(back.yaw_rate, r, 1e-12);
+    Pose<double> start;
+    start.position = rng.vector(-1, 1);
+    start.heading = SO2d(rng.uniform(-M_PI, M_PI));
+    const auto odometry = drive.odometry(start, w * h);
+    const auto exact = plant.exactStep(start, v, r, h);
+    EXPECT_LT((odometry.position - exact.position).norm(), 1e-12);
+    EXPECT_LT(std::abs(odometry.heading.minus(exact.heading)), 1e-12);
+  }
+  EXPECT_THROW(DifferentialDrived(0.0, 0.05), std::invalid_argument);
+  EXPECT_THROW(DifferentialDrived(0.3, 0.05, -1), std::invalid_argument);
+}
+
+}  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// The filter passes the reference's own yaw rate unfiltered: on the square path made a
+// trajectory (curvature changing all the time), the default tracks within the sampled loop's own
+// error, where filtering the whole of r lagged every turn (8.4 mm).
+TEST(Direction, TheDefaultTracksATrajectoryWithoutTheFiltersLag) {
+  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
+                                         {{1.5, 0}, SO2d(M_PI / 2)},
+                                         {{1.5, 1.5}, SO2d(M_PI)},
+                                         {{0, 1.5}, SO2d(-M_PI / 2)},
+                                         {{0, 0}, SO2d(0)}};
+  TrajectoryConstraintsd c;
+  c.max_speed = 0.3;
+  c.max_acceleration = 0.3;
+  c.max_deceleration = 0.3;
+  c.max_centripetal_acceleration = 0.2;
+  const Trajectoryd tr(square, c);
+  SampledSimulationConfigd config;
+  config.duration = tr.duration();
+  const auto log = SampledSimulationd(config).run(tr.reference());
+  double largest = 0;
+  for (Eigen::Index k = 0; k < log.size(); ++k) {
+    ASSERT_GE(log.speed(k), 0.0);
+    if (log.time(k) > 2) largest = std::max(largest, (log.position.row(k) - log.reference.row(k)).norm());
+  }
+  EXPECT_LT(largest, 2e-3) << largest;
+}
+
+}  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// A reversed trajectory says so in every state; the default Controller drives it backwards from
+// start to end under the paper's slip, facing against the path, and tracks it as closely as the
+// same path driven forwards. The forward one says forward, and is driven forwards.
+TEST(Direction, AReversedTrajectoryIsDrivenBackwardsThroughout) {
+  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
+                                         {{1.5, 0}, SO2d(M_PI / 2)},
+                                         {{1.5, 1.5}, SO2d(M_PI)},
+                                         {{0, 1.5}, SO2d(-M_PI / 2)},
+                                         {{0, 0}, SO2d(0)}};
+  auto run = [&](bool reversed) {
+    TrajectoryConstraintsd c;
+    c.max_speed = 0.3;
+    c.max_acceleration = 0.3;
+    c.max_deceleration = 0.3;
+    c.max_centripetal_acceleration = 0.2;
+    c.reversed = reversed;
+    const Trajectoryd tr(square, c);
+    EXPECT_EQ(tr.evaluate(1.0).direction, reversed ? Direction::kBackward : Direction::kForward);
+    EXPECT_EQ(tr.reference().evaluate(1.0).direction, tr.evaluate(1.0).direction);
+    SampledSimulationConfigd config;
+    config.disturbance = Disturbanced::paper();
+    config.initial_pose.heading = SO2d(reversed ? M_PI : 0.0);
+    config.duration = tr.duration();
+    const auto log = SampledSimulationd(config).run(tr);
+    double wrong_way = 0, sum = 0;
+    int n = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      wrong_way = std::max(wrong_way, reversed ? log.speed(k) : -log.speed(k));
+      if (log.time(k) > 5) {
+        sum += (log.position.row(k) - log.reference.row(k)).squaredNorm();
+        ++n;
+      }
+    }
+    EXPECT_LE(wrong_way, 0.0) << reversed;
+    return std::sqrt(sum / n);  // the settled RMS error
+  };
+  const double forwards = run(false), backwards = run(true);
+  EXPECT_LT(backwards, 1e-3) << backwards;
+  EXPECT_LT(forwards, 1e-3) << forwards;
+  EXPECT_NEAR(backwards, forwards, 0.5 * forwards);  // backwards as well as forwards
+}
+
+}  // namespace unicycle::test
