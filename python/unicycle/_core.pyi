@@ -1048,7 +1048,7 @@ class PiecewisePolynomial:
     """
     Piecewise polynomial reference, degree ≤ 5, local time per segment.
     """
-    def __getstate__(self) -> tuple[list[float], typing.Any, AfterEnd]:
+    def __getstate__(self) -> tuple[list[float], typing.Any, AfterEnd, Direction]:
         ...
     def __init__(self, breakpoints: typing.Any, coefficients: typing.Any, after_end: AfterEnd = ...) -> None:
         """
@@ -1070,6 +1070,14 @@ class PiecewisePolynomial:
         ...
     @property
     def after_end(self) -> AfterEnd:
+        ...
+    @property
+    def direction(self) -> Direction:
+        """
+        The direction of travel its states say (ANY: none; BACKWARD: driven in reverse).
+        """
+    @direction.setter
+    def direction(self, arg1: Direction) -> None:
         ...
     @property
     def end_time(self) -> float:
@@ -1865,9 +1873,9 @@ class TrajectoryConstraints:
     max_centripetal_acceleration: typing.Any
     max_wheel_speed: typing.Any
     max_yaw_rate: typing.Any
-    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float]:
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float, bool]:
         ...
-    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, reversed: bool = False) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1898,6 +1906,14 @@ class TrajectoryConstraints:
         ...
     @max_speed.setter
     def max_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reversed(self) -> bool:
+        """
+        The robot drives the path backwards (the reference says BACKWARD).
+        """
+    @reversed.setter
+    def reversed(self, arg0: bool) -> None:
         ...
     @property
     def start_speed(self) -> float:

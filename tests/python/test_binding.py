@@ -144,7 +144,7 @@ def test_rotating_drift_exact_step_matches_scipy():
 def test_sampled_estimator_lags_a_rotating_drift_as_predicted():
     """z1 obeys z̈1 + γ1 ż1 + γ2 z1 = δ̈ = −ω² δ: |z1| → ω²|δ0| / √((γ2 − ω²)² + ω²γ1²)."""
     omega, d0 = 0.1, np.array([0.03, 0.04])
-    cfg = uc.SampledSimulationConfig(uc.ControllerConfig(period=0.01), uc.Disturbance.rotating_drift(d0, omega),
+    cfg = uc.SampledSimulationConfig(uc.ControllerConfig.paper(), uc.Disturbance.rotating_drift(d0, omega),
                                      [1.0, 0.0], np.pi / 2, duration=150.0)
     log = uc.SampledSimulation(cfg).run(uc.circle([0.0, 0.0], 1.0, 0.2))
     z = np.linalg.norm(np.asarray(log.disturbance) - np.asarray(log.estimate), axis=1)[np.asarray(log.time) > 110]

@@ -27,20 +27,20 @@ def _rms(config=None, tilt=0.0):
 
 
 def test_the_default_controller_tracks_a_circle_on_the_physics_robot():
-    # The velocity servos lag their set-points under load (the robot measures about 2 mm on a flat
-    # floor) and a 3° tilt pulls the robot downhill once a lap (about 4 mm).
-    assert _rms() < 5e-3
-    assert _rms(tilt=3.0) < 6e-3
+    # The velocity servos fall short of their set-points under load, which the default's
+    # estimates beyond the paper's (body slip, yaw bias) take out on a flat floor; a 3° tilt pulls
+    # the robot downhill once a lap, which no constant estimate removes.
+    assert _rms() < 0.5e-3
+    assert _rms(tilt=3.0) < 4e-3
 
 
 def test_the_estimates_take_out_what_the_physics_adds():
-    # Without the estimates, the tilt's pull stays in the error; with the estimates beyond the
-    # paper's (body slip and yaw bias) the servos' shortfall on a flat floor goes (0.11 mm).
+    # With the paper's estimator alone the servos' shortfall stays (about 2 mm on a flat floor);
+    # without any estimate the tilt's pull stays in the error too.
+    paper_estimator = uc.ControllerConfig(estimator_model=uc.EstimatorModel.paper())
     off = uc.ControllerConfig(estimator_model=uc.EstimatorModel.off())
-    extended = uc.ControllerConfig(estimator_model=uc.EstimatorModel.extended())
-    assert _rms(tilt=3.0) < 0.8 * _rms(off, tilt=3.0)
-    assert _rms(extended) < 0.5e-3
-    assert _rms(extended, tilt=3.0) < _rms(tilt=3.0)
+    assert _rms(paper_estimator) > 5 * _rms()
+    assert _rms(off, tilt=3.0) > 1.5 * _rms(tilt=3.0)
 
 
 def test_wheel_speeds_are_the_drives_inverse_and_odometry_the_arc():

@@ -15,6 +15,22 @@ from unicycle import study as cmp
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
 #: the classic baselines the paper's law is held against in the report's second section
 BASELINES = ("kanayama", "samson", "offset_point", "dfl")
+#: that section's field: the paper's law, its variants and the classic baselines (the default
+#: controller and the LTV baseline are held against everything in the first section)
+PAPER_FIELD = ("geometric", "geometric_forward", "geometric_extended") + BASELINES
+
+
+def field_wins(R, condition, field=PAPER_FIELD, disturbances=None):
+    """Rows (scenario, disturbance) where each law of `field` has the lowest RMS error of the
+    field as printed."""
+    ds = disturbances or list(cmp.DISTURBANCES)
+    out = dict.fromkeys(field, 0)
+    for s in cmp.SUITE:
+        for d in ds:
+            best = cmp._fmt(1e3 * min(rms(R, s, d, condition, law) for law in field))
+            for law in field:
+                out[law] += cmp._fmt(1e3 * rms(R, s, d, condition, law)) == best
+    return out
 SMOOTH = ("circle", "figure_eight", "heading_+179", "heading_-179")
 
 
@@ -44,6 +60,16 @@ def sweeps(tmp_path_factory, request):
         if not path.exists():
             path.write_bytes(pickle.dumps(compute()))
         return pickle.loads(path.read_bytes())
+
+
+#: the default controller's measured claims (the report's first section)
+DEFAULT_SQUARE_IDEAL = "13.8"
+DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
+                  ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "delayed"),
+                  ("stop_and_go", "ideal"), ("stop_and_go", "limited"), ("stop_and_go", "noisy"),
+                  ("stop_and_go", "real")}
+DEFAULT_WINS = {"ideal": 29, "limited": 28, "noisy": 21, "delayed": 29, "real": 24}
+DEFAULT_JITTER = "0.0072"
 
 
 def rms(R, s, d, c, law):
@@ -147,9 +173,7 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
     for c, count in (("ideal", 23), ("real", 25)):
-        won = sum(cmp._fmt(1e3 * rms(R, s, d, c, "geometric_extended")) ==
-                  cmp._fmt(1e3 * min(rms(R, s, d, c, law) for law in cmp.CONTROLLERS))
-                  for s in cmp.SUITE for d in disturbed)
+        won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 40), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "93.7")
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
@@ -240,7 +264,7 @@ def test_forward_only_and_smooth_claims(R):
 
 
 def test_rows_won_and_figure_captions(runs, R):
-    ideal, real = cmp.wins(runs, "ideal"), cmp.wins(runs, "real")
+    ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
     assert (ideal["geometric_extended"], real["geometric_extended"]) == (25, 26)
     assert (ideal["geometric"], real["geometric"]) == (8, 5)
     assert (ideal["dfl"], real["dfl"]) == (16, 15)
@@ -260,8 +284,10 @@ def test_smooth_references_without_disturbance_claims(R):
     assert len(rows) == 20
     for s, c in rows:
         for law in cmp.CONTROLLERS:
-            if law != "offset_point":
+            if law not in ("offset_point", "ltv"):
                 assert rms(R, s, "none", c, law) < 2e-3, (s, c, law)
+    assert max(rms(R, s, "none", c, "ltv") for s, c in rows) == rms(R, "figure_eight", "none", "real", "ltv")
+    assert printed(1e3 * rms(R, "figure_eight", "none", "real", "ltv"), "2.15")
     assert sum(best_baseline(R, s, "none", c) < rms(R, s, "none", c, "geometric") for s, c in rows) == 18
 
 
@@ -321,3 +347,15 @@ def test_default_yaw_rate_under_noise_claims():
     mine = jitter("default")
     assert mine <= min(jitter(b) for b in BASELINES + ("ltv",))
     assert f"{mine:.4f}" == DEFAULT_JITTER
+    assert [f"{jitter(k):.4f}" for k in ("samson", "kanayama")] == ["0.0103", "0.0121"]
+    assert f"{jitter('ltv'):.3f}" == "0.124"
+
+
+def test_ltv_claims(R):
+    k = uc.LtvUnicycleTracker(period=cmp.PERIOD).gain(0.3)
+    assert (f"{k[0, 0]:.1f}", f"{k[1, 1]:.1f}") == ("14.8", "15.7")
+    # No integral action: on the smooth references a constant drift stays in its error.
+    for s in SMOOTH:
+        assert rms(R, s, "constant", "ideal", "ltv") > 10 * rms(R, s, "constant", "ideal", "default"), s
+    for s in ("figure_eight", "square", "heading_+179", "heading_-179"):
+        assert rms(R, s, "none", "ideal", "ltv") == min(rms(R, s, "none", "ideal", law) for law in cmp.CONTROLLERS), s
