@@ -122,6 +122,14 @@ void bindController(py::module_& m) {
           py::arg("reversal_window") = ControllerConfigd().reversal_window,
           py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
           py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"))
+      .def(
+          "with_bandwidth",
+          [](const ControllerConfigd& c, double position_tolerance, double speed_effort, double speed) {
+            return withBandwidth(c, position_tolerance, speed_effort, speed);
+          },
+          py::arg("position_tolerance"), py::arg("speed_effort"), py::arg("speed"),
+          "This configuration with every law's gains at the bandwidth ω = speed_effort / position_tolerance "
+          "(Bryson style), the posture laws linearised at `speed` (tuning.hpp).")
       .def_static("paper", &ControllerConfigd::paper,
                   "The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.")
       .def_property("reversal_angle", fieldGetter(&ControllerConfigd::reversal_angle),

@@ -24,8 +24,9 @@ ROA_SHOWN = (("circle", "real"), ("figure_eight", "ideal"))
 
 def main() -> None:
     runs = cmp.run_suite(list(cmp.SUITE.values()))
+    equal = cmp.run_suite(list(cmp.SUITE.values()), conditions=["ideal", "real"], bandwidth=cmp.EQUAL_BANDWIDTH)
     sweeps = cmp.report_sweeps()
-    REPORT.write_text(cmp.fill_report(REPORT.read_text(), cmp.report_blocks(runs, sweeps)))
+    REPORT.write_text(cmp.fill_report(REPORT.read_text(), cmp.report_blocks(runs, sweeps, equal)))
     FIGURES.mkdir(parents=True, exist_ok=True)
     for scenario, disturbance, condition in SHOWN:
         print(cmp.plot_case(cmp.SUITE[scenario], disturbance, condition, list(cmp.CONTROLLERS), FIGURES))

@@ -29,7 +29,9 @@ bash scripts/install.sh
 stage "install"
 
 jobs=$(nproc)
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DUNICYCLE_BUILD_BENCHMARKS=ON
+# The benchmarks are not built here (they are run by hand, docs/performance.md): the suite is the
+# tests.
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DUNICYCLE_BUILD_BENCHMARKS=OFF
 cmake --build build/release -j "$jobs"
 stage "build (release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs"

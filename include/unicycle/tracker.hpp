@@ -177,13 +177,12 @@ class GeometricTracker {
                                      const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                                      const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                      HeadingHold hold) const noexcept {
-    if (mode_ == HeadingMode::kBackwardOnly)
-      return inRange(turned(law<true>(position, turned(heading), reference, disturbance_estimate,
-                                      disturbance_rate_estimate, turned(held_heading), hold)),
-                     held_heading);
-    return inRange(
-        law<true>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
-        held_heading);
+    // One copy of the law for both directions: backwards is the law of the turned robot.
+    const bool backward = mode_ == HeadingMode::kBackwardOnly;
+    Output out = law<true>(position, backward ? turned(heading) : heading, reference, disturbance_estimate,
+                           disturbance_rate_estimate, backward ? turned(held_heading) : held_heading, hold);
+    if (backward) out = turned(out);
+    return inRange(out, held_heading);
   }
 
   /// compute() for a caller that has checked every input finite itself (the Controller): the
@@ -192,13 +191,12 @@ class GeometricTracker {
                                      const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                                      const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                      HeadingHold hold) const noexcept {
-    if (mode_ == HeadingMode::kBackwardOnly)
-      return inRange(turned(law<false>(position, turned(heading), reference, disturbance_estimate,
-                                       disturbance_rate_estimate, turned(held_heading), hold)),
-                     held_heading);
-    return inRange(
-        law<false>(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading, hold),
-        held_heading);
+    // One copy of the law for both directions: backwards is the law of the turned robot.
+    const bool backward = mode_ == HeadingMode::kBackwardOnly;
+    Output out = law<false>(position, backward ? turned(heading) : heading, reference, disturbance_estimate,
+                            disturbance_rate_estimate, backward ? turned(held_heading) : held_heading, hold);
+    if (backward) out = turned(out);
+    return inRange(out, held_heading);
   }
 
   /// The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), for
@@ -217,15 +215,16 @@ class GeometricTracker {
   Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
                  const ReferenceState<Scalar>& reference, const DisturbanceEstimate<Scalar>& estimate,
                  const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
-    if (mode_ == HeadingMode::kBackwardOnly) {
-      DisturbanceEstimate<Scalar> turned_estimate = estimate;  // the same δ and bias in the turned frame
-      turned_estimate.body_slip = -estimate.body_slip;
-      turned_estimate.yaw_bias_per_speed = -estimate.yaw_bias_per_speed;
-      return inRange(
-          turned(extendedLaw(position, turned(heading), reference, turned_estimate, turned(held_heading), hold_mode)),
-          held_heading);
+    const bool backward = mode_ == HeadingMode::kBackwardOnly;
+    DisturbanceEstimate<Scalar> used = estimate;
+    if (backward) {  // the same δ and bias in the turned frame
+      used.body_slip = -estimate.body_slip;
+      used.yaw_bias_per_speed = -estimate.yaw_bias_per_speed;
     }
-    return inRange(extendedLaw(position, heading, reference, estimate, held_heading, hold_mode), held_heading);
+    Output out = extendedLaw(position, backward ? turned(heading) : heading, reference, used,
+                             backward ? turned(held_heading) : held_heading, hold_mode);
+    if (backward) out = turned(out);
+    return inRange(out, held_heading);
   }
 
   /// R turned by half a turn, −R: the frame in which a robot driving backwards drives forwards.

@@ -19,4 +19,5 @@
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
 #include "unicycle/trajectory.hpp"
+#include "unicycle/tuning.hpp"
 #include "unicycle/version.hpp"

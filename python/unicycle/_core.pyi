@@ -1568,6 +1568,10 @@ class ControllerConfig:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def with_bandwidth(self, position_tolerance: typing.SupportsFloat | typing.SupportsIndex, speed_effort: typing.SupportsFloat | typing.SupportsIndex, speed: typing.SupportsFloat | typing.SupportsIndex) -> ControllerConfig:
+        """
+        This configuration with every law's gains at the bandwidth ω = speed_effort / position_tolerance (Bryson style), the posture laws linearised at `speed` (tuning.hpp).
+        """
     @property
     def heading_tolerance(self) -> float:
         ...

@@ -144,7 +144,9 @@ def _compare_command(args) -> None:
     # stops reading (a closed pipe) loses nothing.
     check_output_folder(args.out)
     with _Progress(None, "runs", "comparison") as bar:
-        runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads, bar.step)
+        bandwidth = cmp.EQUAL_BANDWIDTH if args.equal_bandwidth else None
+        runs = cmp.run_suite(cases, args.disturbance, args.condition, args.controller, args.threads, bar.step,
+                             bandwidth=bandwidth)
     paths = cmp.write_report(runs, cases, args.out, plot_conditions)
     sweeps = [s for n in roa_names for c in roa_conditions for axis in roa_axes
               for s in cmp.region_of_attraction(by_name[n], c, args.controller, threads=args.threads, axis=axis)]
@@ -228,6 +230,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                            "(default: lateral)")
     cmpp.add_argument("--no-roa", action="store_true", help="skip the region-of-attraction sweeps")
     cmpp.add_argument("--threads", type=int, default=0, help="threads (default 0: every core)")
+    cmpp.add_argument("--equal-bandwidth", action="store_true",
+                      help="every law's gains at one bandwidth (5 cm tolerance for 5 cm/s effort, ω = 1 rad/s, "
+                           "at 0.3 m/s: ControllerConfig.with_bandwidth) instead of its own")
     plan = sub.add_parser("plan", help="a trajectory from a CSV of poses or a PathPlanner .path, timed under limits",
                           description="Writes trajectory.csv, trajectory.json (WPILib's format) and "
                                       "figures/trajectory.png; a CSV has columns x, y and optionally heading or "

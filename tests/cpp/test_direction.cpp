@@ -310,7 +310,9 @@ TEST(Riccati, MatchesTheScalarClosedFormAndSatisfiesTheEquation) {
         q - p;
     EXPECT_LT(residual.norm(), 1e-9 * p.norm());
     const Eigen::Matrix<double, 2, 3> k = lqrGain<double, 3, 2>(a, b, q, r);
-    EXPECT_LT((a - b * k).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+    Eigen::Matrix3d power = a - b * k;  // stable: (A − B K)^(2^16) vanishes
+    for (int j = 0; j < 16; ++j) power = power * power;
+    EXPECT_LT(power.norm(), 1e-6);
   }
   // No stabilising solution: an unstable mode that B cannot reach.
   Eigen::Matrix<double, 3, 2> unreachable = Eigen::Matrix<double, 3, 2>::Zero();
@@ -448,7 +450,7 @@ TEST(Direction, AReversedTrajectoryIsDrivenBackwardsThroughout) {
     config.disturbance = Disturbanced::paper();
     config.initial_pose.heading = SO2d(reversed ? M_PI : 0.0);
     config.duration = tr.duration();
-    const auto log = SampledSimulationd(config).run(tr);
+    const auto log = SampledSimulationd(config).run(tr.reference());
     double wrong_way = 0, sum = 0;
     int n = 0;
     for (Eigen::Index k = 0; k < log.size(); ++k) {
@@ -465,6 +467,39 @@ TEST(Direction, AReversedTrajectoryIsDrivenBackwardsThroughout) {
   EXPECT_LT(backwards, 1e-3) << backwards;
   EXPECT_LT(forwards, 1e-3) << forwards;
   EXPECT_NEAR(backwards, forwards, 0.5 * forwards);  // backwards as well as forwards
+}
+
+}  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// Equal bandwidth: every law's gains from one tolerance and effort, and with them every law's
+// lateral error on a line decays on the same time scale 1/ω (none still above 20 % of its start
+// after 6/ω, none below 40 % after 0.3/ω: no law is much faster or slower than the others).
+TEST(Tuning, EveryLawAtOneBandwidthSettlesOnTheSameTimeScale) {
+  const double tolerance = 0.05, effort = 0.05, speed = 0.3, w = effort / tolerance;
+  const ControllerConfigd config = withBandwidth(ControllerConfigd(), tolerance, effort, speed);
+  EXPECT_EQ(config.tracker.kp, Eigen::Matrix2d::Identity() * w);
+  EXPECT_EQ(config.tracker.kr, 10 * w);
+  EXPECT_EQ(config.estimator.gamma2, Eigen::Matrix2d::Identity() * (w * w / 4));
+  EXPECT_NEAR(config.kanayama.ky, w * w / (speed * speed), 1e-12);
+  EXPECT_NEAR(config.dynamic_linearization.kd, 2 * w, 1e-12);
+  const auto line = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(speed, 0.0), 60);
+  for (Law law : {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint, Law::kDynamicFeedbackLinearization,
+                  Law::kLtv}) {
+    ControllerConfigd c = config;
+    c.law = law;
+    c.estimator_model = EstimatorModeld::paper();
+    const double offset = law == Law::kOffsetPoint ? 0.2 : 0.0;  // its axle rides b off the point
+    auto error_at = [&](double t) {
+      return closedLoop(c, line, t, poseAt(0, 0.1, 0), Direction::kForward).final_error - offset;
+    };
+    const double early = error_at(0.3 / w), late = error_at(6 / w);
+    EXPECT_GT(std::abs(early), 0.04) << static_cast<int>(law);
+    EXPECT_LT(std::abs(late), 0.02) << static_cast<int>(law);
+  }
+  EXPECT_THROW(withBandwidth(ControllerConfigd(), -1.0, effort, speed), std::invalid_argument);
+  EXPECT_THROW(withBandwidth(ControllerConfigd(), 1e-6, 1.0, speed), std::invalid_argument);
 }
 
 }  // namespace unicycle::test

@@ -45,6 +45,16 @@ def R(runs):
 
 
 @pytest.fixture(scope="module")
+def equal_runs():
+    return cmp.run_suite(list(cmp.SUITE.values()), conditions=["ideal", "real"], bandwidth=cmp.EQUAL_BANDWIDTH)
+
+
+@pytest.fixture(scope="module")
+def E(equal_runs):
+    return {(r.scenario, r.disturbance, r.condition, r.controller): r.metrics for r in equal_runs}
+
+
+@pytest.fixture(scope="module")
 def sweeps(tmp_path_factory, request):
     """The report's sweeps (about 23 s of CPU), computed once per test session: under
     pytest-xdist the first worker to need them computes them and the others read its result."""
@@ -96,8 +106,8 @@ def _number(token: str):
         return None
 
 
-def test_generated_tables_hold_the_numbers_of_a_fresh_run(runs, sweeps):
-    fresh = cmp.report_blocks(runs, list(sweeps.values()))
+def test_generated_tables_hold_the_numbers_of_a_fresh_run(runs, sweeps, equal_runs):
+    fresh = cmp.report_blocks(runs, list(sweeps.values()), equal_runs)
     text = REPORT.read_text()
     found = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", text, flags=re.S)
     assert {name for name, _ in found} == set(fresh)
@@ -300,11 +310,16 @@ def test_every_table_of_the_report_is_in_what_the_command_writes(tmp_path):
                            "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
+    equal = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(tmp_path / "equal"), "--no-plots",
+                            "--no-roa", "--equal-bandwidth", "--condition", "ideal", "--condition", "real"],
+                           capture_output=True, text=True)
+    assert equal.returncode == 0, equal.stderr
     written = (tmp_path / "comparison.md").read_text()
+    written_equal = (tmp_path / "equal" / "comparison.md").read_text()
     roa = (tmp_path / "roa.md").read_text()
     blocks = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", REPORT.read_text(), flags=re.S)
     for name, block in blocks:
-        assert block in (roa if name == "roa" else written), name
+        assert block in (roa if name == "roa" else written_equal if name.startswith("equal:") else written), name
         if name.startswith("rms:"):
             assert block.split("\n\nRows won")[0] in proc.stdout, name  # and prints the RMS tables
 
@@ -359,3 +374,29 @@ def test_ltv_claims(R):
         assert rms(R, s, "constant", "ideal", "ltv") > 10 * rms(R, s, "constant", "ideal", "default"), s
     for s in ("figure_eight", "square", "heading_+179", "heading_-179"):
         assert rms(R, s, "none", "ideal", "ltv") == min(rms(R, s, "none", "ideal", law) for law in cmp.CONTROLLERS), s
+
+
+def test_equal_bandwidth_claims(E):
+    """The report's equal-bandwidth section."""
+    laws = list(cmp.CONTROLLERS)
+    disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
+
+    def e(s, d, c, law):
+        return E[(s, d, c, law)]["rms_position_error"]
+
+    for c, expected in (("ideal", {"geometric_extended": 23, "default": 9, "ltv": 7}),
+                        ("real", {"default": 17, "geometric_extended": 10})):
+        won = {law: sum(cmp._fmt(1e3 * e(s, d, c, law)) == cmp._fmt(1e3 * min(e(s, d, c, k) for k in laws))
+                        for s in cmp.SUITE for d in disturbed) for law in laws}
+        assert {k: won[k] for k in expected} == expected, c
+        assert max(won, key=won.get) == next(iter(expected)), c
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.0542")
+    assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.024")
+    square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
+    assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
+        ["5.56", "13", "13.8", "18.3", "46.1", "94.6"]
+    real = {law: e("square", "none", "real", law) for law in laws}
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.5")
+    # At ω = 1 the default's tracker gains are its own.
+    config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
+    assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()

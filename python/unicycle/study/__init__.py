@@ -35,6 +35,7 @@ from .suite import (
                      CONTROLLERS,
                      DISTURBANCE_TABLES,
                      DISTURBANCES,
+                     EQUAL_BANDWIDTH,
                      LIMITS,
                      METRICS,
                      NOISE,
@@ -50,7 +51,7 @@ from .suite import (
 )
 
 __all__ = [
-    "CONDITIONS", "CONTROLLERS", "DISTURBANCE_TABLES", "DISTURBANCES", "LIMITS", "METRICS", "NOISE", "PERIOD",
+    "CONDITIONS", "CONTROLLERS", "DISTURBANCE_TABLES", "DISTURBANCES", "EQUAL_BANDWIDTH", "LIMITS", "METRICS", "NOISE", "PERIOD",
     "REPORT_ROA", "REPORT_TABLES", "ROA_AXES", "ROA_BAND", "SETTLE_BAND", "SUITE", "SUMMARY_METRICS", "Case",
     "ControllerSpec", "RoaSweep", "Run", "back_and_forth", "case_from_file", "controller_config", "figure_eight",
     "fill_report", "full_table", "markdown", "plot_case", "plot_roa", "read_csv", "region_of_attraction",

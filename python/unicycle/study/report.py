@@ -189,11 +189,19 @@ def roa_table(sweeps: Sequence[RoaSweep]) -> List[str]:
                      f"{_fmt(1e3 * float(s.final_error.max()))} |")
     return lines
 
-def report_blocks(runs: Sequence[Run], sweeps: Sequence[RoaSweep]) -> Dict[str, str]:
-    """The generated blocks of the report, by name."""
+#: The report's tables at equal bandwidth (EQUAL_BANDWIDTH): (block name, condition).
+REPORT_EQUAL: Tuple[Tuple[str, str], ...] = (("equal:ideal", "ideal"), ("equal:real", "real"))
+
+def report_blocks(runs: Sequence[Run], sweeps: Sequence[RoaSweep],
+                  equal_runs: Sequence[Run] = ()) -> Dict[str, str]:
+    """The generated blocks of the report, by name (the equal-bandwidth tables from
+    `equal_runs`, when given)."""
     blocks = {}
     for name, condition, metric in REPORT_TABLES:
         blocks[name] = "\n".join(summary_block(runs, condition, metric))
+    if equal_runs:
+        for name, condition in REPORT_EQUAL:
+            blocks[name] = "\n".join(summary_block(equal_runs, condition))
     blocks["roa"] = "\n".join(roa_table(sweeps))
     return blocks
 

@@ -42,9 +42,11 @@ def _select(name: str, given: Optional[Sequence[str]], known: Iterable[str]) -> 
 
 def run_suite(cases: Sequence[Case], disturbances: Optional[Sequence[str]] = None,
               conditions: Optional[Sequence[str]] = None, controllers: Optional[Sequence[str]] = None,
-              threads: int = 0, progress: Optional[Callable[[int], None]] = None) -> List[Run]:
+              threads: int = 0, progress: Optional[Callable[[int], None]] = None, bandwidth=None) -> List[Run]:
     """Every (scenario, disturbance, condition, controller) of the selection, one C++ run each,
-    the runs spread over `threads` threads (0: every core); progress(1), when given, after each."""
+    the runs spread over `threads` threads (0: every core); progress(1), when given, after each.
+    `bandwidth` (``ControllerConfig.with_bandwidth``'s arguments, e.g. ``EQUAL_BANDWIDTH``)
+    puts every law at that bandwidth instead of its own gains."""
     dnames = _select("disturbances", disturbances, DISTURBANCES)
     cnames = _select("conditions", conditions, CONDITIONS)
     lnames = _select("controllers", controllers, CONTROLLERS)
@@ -58,7 +60,7 @@ def run_suite(cases: Sequence[Case], disturbances: Optional[Sequence[str]] = Non
 
     def one(job) -> Run:
         case, reference, dname, dist, cond, lname = job
-        config = run_config(case, dist, cond, CONTROLLERS[lname])
+        config = run_config(case, dist, cond, CONTROLLERS[lname], bandwidth=bandwidth)
         out = _core.batch_simulate(config, reference, seeds=[1], settle_after=case.settle_after,
                                    settle_band=SETTLE_BAND, threads=1)
         if progress is not None:

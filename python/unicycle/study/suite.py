@@ -136,8 +136,17 @@ SUMMARY_METRICS = ("rms_position_error", "settling_time", "max_abs_yaw_rate", "s
 #: A run "settles" when its position error stays within this band [m].
 SETTLE_BAND = 0.02
 
-def controller_config(controller: ControllerSpec, condition: str, gains=None):
-    """The Controller configuration of one controller under one condition."""
+#: Every law at one closed-loop bandwidth (``ControllerConfig.with_bandwidth``): a 5 cm position
+#: tolerance for a 5 cm/s speed effort, ω = 1 rad/s, the posture laws linearised at 0.3 m/s.
+EQUAL_BANDWIDTH = dict(position_tolerance=0.05, speed_effort=0.05, speed=0.3)
+
+def controller_config(controller: ControllerSpec, condition: str, gains=None, bandwidth=None):
+    """The Controller configuration of one controller under one condition; with `bandwidth`
+    (``with_bandwidth``'s arguments) every law's gains at that bandwidth instead of its own."""
+    config = _own_config(controller, condition, gains)
+    return config.with_bandwidth(**bandwidth) if bandwidth is not None else config
+
+def _own_config(controller: ControllerSpec, condition: str, gains=None):
     c = CONDITIONS[condition]
     limits = _core.CommandLimits(**c["limits"]) if "limits" in c else _core.CommandLimits()
     if controller.library_default:
@@ -148,11 +157,11 @@ def controller_config(controller: ControllerSpec, condition: str, gains=None):
                                   law=controller.law, yaw_rate_filter_time=0.0,
                                   estimator_model=controller.estimator_model or _core.EstimatorModel())
 
-def run_config(case: Case, disturbance, condition: str, controller: ControllerSpec, seed: int = 1):
-    """The SampledSimulationConfig of one run of the study."""
+def run_config(case: Case, disturbance, condition: str, controller: ControllerSpec, seed: int = 1, bandwidth=None):
+    """The SampledSimulationConfig of one run of the study (at `bandwidth`, see controller_config)."""
     noise = CONDITIONS[condition].get("noise", {})
     return _core.SampledSimulationConfig(
-        controller_config(controller, condition, case.gains), disturbance, list(case.initial_position),
+        controller_config(controller, condition, case.gains, bandwidth), disturbance, list(case.initial_position),
         case.initial_heading, duration=case.duration, position_noise=noise.get("position_noise", 0.0),
         heading_noise=noise.get("heading_noise", 0.0), seed=seed)
 
