@@ -587,7 +587,9 @@ class Controller {
     Vector memory;     // the remembered unit direction of Ẋ_d (zero before the first motion)
     Scalar rest_time;  // how long the reference has been at rest
   };
-  UNICYCLE_HOT_INLINE Travel nextTravel(const ReferenceState<Scalar>& reference) const noexcept {
+  // Not forced inline: it runs in the direction-of-travel mode only, and forced into the step it
+  // cost the paper's path its inlining.
+  Travel nextTravel(const ReferenceState<Scalar>& reference) const noexcept {
     Travel next{direction_, travel_, rest_time_};
     const Scalar speed2 = reference.velocity.squaredNorm();
     if (!(speed2 >= config_.stop_speed * config_.stop_speed)) {
