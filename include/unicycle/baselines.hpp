@@ -77,6 +77,21 @@ bool finiteInputs(const Vector2<Scalar>& x, const SO2<Scalar>& h, const Referenc
                                    r.velocity.y(), r.acceleration.x(), r.acceleration.y()});
 }
 
+/// The posture error of finite inputs into `p`, with kDegenerateReference in `out` where the
+/// reference heading is undefined; false (and kNonFiniteInput in `out`) for a non-finite input.
+/// The start of every posture-error law's compute().
+template <class Scalar>
+bool postureOf(const Vector2<Scalar>& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+               Scalar minimum_speed, PostureError<Scalar>& p, BaselineOutput<Scalar>& out) noexcept {
+  if (!finiteInputs(position, heading, reference)) {
+    out.status = Status::kNonFiniteInput;
+    return false;
+  }
+  p = PostureError<Scalar>::of(position, heading, reference, minimum_speed);
+  if (!p.reference.defined) out.status = Status::kDegenerateReference;
+  return true;
+}
+
 /// The command if it is within the library's range, otherwise a zero command with kOutOfRange
 /// (finite inputs whose consequences overflow): a baseline never returns a non-finite command.
 template <class Scalar>
@@ -125,13 +140,9 @@ class KanayamaTracker {
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
                                  const ReferenceState<Scalar>& reference) const noexcept {
     BaselineOutput<Scalar> out;
-    if (!detail::finiteInputs(position, heading, reference)) {
-      out.status = Status::kNonFiniteInput;
-      return out;
-    }
-    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    PostureError<Scalar> p;
+    if (!detail::postureOf(position, heading, reference, minimum_speed_, p, out)) return out;
     const ReferencePosture<Scalar>& r = p.reference;
-    if (!r.defined) out.status = Status::kDegenerateReference;
     out.speed = r.speed * p.e_theta.cos() + gains_.kx * p.e.x();
     out.yaw_rate = r.yaw_rate + r.speed * gains_.ky * p.e.y() + std::abs(r.speed) * gains_.ktheta * p.e_theta.sin();
     return detail::checkedCommand(out);
@@ -177,13 +188,9 @@ class SamsonTracker {
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
                                  const ReferenceState<Scalar>& reference) const noexcept {
     BaselineOutput<Scalar> out;
-    if (!detail::finiteInputs(position, heading, reference)) {
-      out.status = Status::kNonFiniteInput;
-      return out;
-    }
-    const auto p = PostureError<Scalar>::of(position, heading, reference, minimum_speed_);
+    PostureError<Scalar> p;
+    if (!detail::postureOf(position, heading, reference, minimum_speed_, p, out)) return out;
     const ReferencePosture<Scalar>& r = p.reference;
-    if (!r.defined) out.status = Status::kDegenerateReference;
     const Scalar et = p.e_theta.log();  // e_θ in (−π, π]
     const Scalar k = 2 * gains_.zeta * std::sqrt(r.yaw_rate * r.yaw_rate + gains_.b * r.speed * r.speed);
     const Scalar sinc = std::abs(et) < Scalar(1e-4) ? Scalar(1) - et * et / 6 : std::sin(et) / et;
@@ -395,13 +402,9 @@ class LtvUnicycleTracker {
   BaselineOutput<Scalar> compute(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
                                  const ReferenceState<Scalar>& reference) const noexcept {
     BaselineOutput<Scalar> out;
-    if (!detail::finiteInputs(position, heading, reference)) {
-      out.status = Status::kNonFiniteInput;
-      return out;
-    }
-    const auto p = PostureError<Scalar>::of(position, heading, reference, Scalar(1e-6));
+    PostureError<Scalar> p;
+    if (!detail::postureOf(position, heading, reference, Scalar(1e-6), p, out)) return out;
     const ReferencePosture<Scalar>& r = p.reference;
-    if (!r.defined) out.status = Status::kDegenerateReference;
     const Eigen::Matrix<Scalar, 3, 1> e(p.e.x(), p.e.y(), p.e_theta.log());
     const Vector2<Scalar> u = gain(r.speed) * e;
     out.speed = r.speed + u.x();

@@ -6,8 +6,8 @@
 //
 // with b the track width (wheel-contact distance) and ρ_L, ρ_R the wheel radii. Odometry over
 // one sample takes the wheels' angle increments Δφ and advances the pose along the arc they
-// describe (exact for wheel speeds constant over the sample: the same closed form as the plant's
-// exact step without disturbance).
+// describe (exact for wheel speeds constant over the sample: the plant's exact step without
+// disturbance).
 #pragma once
 
 #include "unicycle/common.hpp"
@@ -58,14 +58,8 @@ class DifferentialDrive {
   /// The pose after the wheels turned by (Δφ_L, Δφ_R) [rad] at constant speeds: the arc of
   /// length Δs = (ρ_R Δφ_R + ρ_L Δφ_L)/2 turning by Δθ = (ρ_R Δφ_R − ρ_L Δφ_L)/b.
   Pose<Scalar> odometry(const Pose<Scalar>& pose, const Vector& wheel_angles) const noexcept {
-    const Command<Scalar> d = bodyRates(wheel_angles);  // (Δs, Δθ): rates over a unit time
-    const Scalar half = d.yaw_rate / 2;
-    // chord = Δs sinc(Δθ/2) along the mid heading
-    const Scalar sinc = std::abs(half) < Scalar(1e-4) ? Scalar(1) - half * half / 6 : std::sin(half) / half;
-    Pose<Scalar> next;
-    next.position = pose.position + d.speed * sinc * pose.heading.plus(half).forward();
-    next.heading = pose.heading.plus(d.yaw_rate);
-    return next;
+    const Command<Scalar> d = bodyRates(wheel_angles);                          // (Δs, Δθ): rates over a unit time
+    return Unicycle<Scalar>().exactStep(pose, d.speed, d.yaw_rate, Scalar(1));  // the plant's arc
   }
 
  private:

@@ -70,6 +70,23 @@ inline double claim(const std::string& key) {
   return it->second;
 }
 
+/// The square of side 1.5 m as a path of five poses, timed at 0.3 m/s, 0.3 m/s² and 0.2 m/s²
+/// centripetal (driven backwards when `reversed`).
+inline Trajectoryd squarePathTrajectory(bool reversed = false) {
+  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
+                                         {{1.5, 0}, SO2d(M_PI / 2)},
+                                         {{1.5, 1.5}, SO2d(M_PI)},
+                                         {{0, 1.5}, SO2d(-M_PI / 2)},
+                                         {{0, 0}, SO2d(0)}};
+  TrajectoryConstraintsd c;
+  c.max_speed = 0.3;
+  c.max_acceleration = 0.3;
+  c.max_deceleration = 0.3;
+  c.max_centripetal_acceleration = 0.2;
+  c.reversed = reversed;
+  return Trajectoryd(square, c);
+}
+
 class Random {
  public:
   explicit Random(unsigned seed) : engine_(seed) {}

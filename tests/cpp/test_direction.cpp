@@ -401,17 +401,7 @@ namespace unicycle::test {
 // trajectory (curvature changing all the time), the default tracks within the sampled loop's own
 // error, where filtering the whole of r lagged every turn (8.4 mm).
 TEST(Direction, TheDefaultTracksATrajectoryWithoutTheFiltersLag) {
-  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
-                                         {{1.5, 0}, SO2d(M_PI / 2)},
-                                         {{1.5, 1.5}, SO2d(M_PI)},
-                                         {{0, 1.5}, SO2d(-M_PI / 2)},
-                                         {{0, 0}, SO2d(0)}};
-  TrajectoryConstraintsd c;
-  c.max_speed = 0.3;
-  c.max_acceleration = 0.3;
-  c.max_deceleration = 0.3;
-  c.max_centripetal_acceleration = 0.2;
-  const Trajectoryd tr(square, c);
+  const Trajectoryd tr = squarePathTrajectory();
   SampledSimulationConfigd config;
   config.duration = tr.duration();
   const auto log = SampledSimulationd(config).run(tr.reference());
@@ -431,19 +421,8 @@ namespace unicycle::test {
 // start to end under the paper's slip, facing against the path, and tracks it as closely as the
 // same path driven forwards. The forward one says forward, and is driven forwards.
 TEST(Direction, AReversedTrajectoryIsDrivenBackwardsThroughout) {
-  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
-                                         {{1.5, 0}, SO2d(M_PI / 2)},
-                                         {{1.5, 1.5}, SO2d(M_PI)},
-                                         {{0, 1.5}, SO2d(-M_PI / 2)},
-                                         {{0, 0}, SO2d(0)}};
   auto run = [&](bool reversed) {
-    TrajectoryConstraintsd c;
-    c.max_speed = 0.3;
-    c.max_acceleration = 0.3;
-    c.max_deceleration = 0.3;
-    c.max_centripetal_acceleration = 0.2;
-    c.reversed = reversed;
-    const Trajectoryd tr(square, c);
+    const Trajectoryd tr = squarePathTrajectory(reversed);
     EXPECT_EQ(tr.evaluate(1.0).direction, reversed ? Direction::kBackward : Direction::kForward);
     EXPECT_EQ(tr.reference().evaluate(1.0).direction, tr.evaluate(1.0).direction);
     SampledSimulationConfigd config;

@@ -161,17 +161,7 @@ TEST(Trajectory, RefusesBadInputNamingIt) {
 }
 
 TEST(Trajectory, ThePapersLawTracksTheSquarePathAndNeverReverses) {
-  const std::vector<Pose<double>> square{{{0, 0}, SO2d(0)},
-                                         {{1.5, 0}, SO2d(M_PI / 2)},
-                                         {{1.5, 1.5}, SO2d(M_PI)},
-                                         {{0, 1.5}, SO2d(-M_PI / 2)},
-                                         {{0, 0}, SO2d(0)}};
-  TrajectoryConstraintsd c;
-  c.max_speed = 0.3;
-  c.max_acceleration = 0.3;
-  c.max_deceleration = 0.3;
-  c.max_centripetal_acceleration = 0.2;
-  const Trajectoryd tr(square, c);
+  const Trajectoryd tr = squarePathTrajectory();
   // From a start on it, the robot never drives backwards while the trajectory moves (at the
   // final stop it comes to rest: |v| below 1 mm/s), and after 2 s the error is the sampled loop's
   // own, first order in the period: 1.06 mm at 100 Hz, half that at 200 Hz.
