@@ -22,7 +22,7 @@ PAPER_FIELD = ("geometric", "geometric_forward", "geometric_extended") + BASELIN
 
 def field_wins(R, condition, field=PAPER_FIELD, disturbances=None):
     """Rows (scenario, disturbance) where each law of `field` has the lowest RMS error of the
-    field as printed."""
+    field as printed (R: the runs' metrics by (scenario, disturbance, condition, controller))."""
     ds = disturbances or list(cmp.DISTURBANCES)
     out = dict.fromkeys(field, 0)
     for s in cmp.SUITE:
@@ -349,9 +349,7 @@ def test_default_controller_claims(R):
     # Rows with a disturbance where it has the lowest error (ties at the printed precision).
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
     for c, count in DEFAULT_WINS.items():
-        won = sum(cmp._fmt(1e3 * rms(R, s, d, c, "default")) ==
-                  cmp._fmt(1e3 * min(rms(R, s, d, c, law) for law in laws)) for s in cmp.SUITE for d in disturbed)
-        assert won == count, c
+        assert field_wins(R, c, laws, disturbed)["default"] == count, c
 
 
 def test_default_yaw_rate_under_noise_claims():
@@ -386,8 +384,7 @@ def test_equal_bandwidth_claims(E):
 
     for c, expected in (("ideal", {"geometric_extended": 23, "default": 9, "ltv": 7}),
                         ("real", {"default": 17, "geometric_extended": 10})):
-        won = {law: sum(cmp._fmt(1e3 * e(s, d, c, law)) == cmp._fmt(1e3 * min(e(s, d, c, k) for k in laws))
-                        for s in cmp.SUITE for d in disturbed) for law in laws}
+        won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
     assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.0542")
