@@ -120,12 +120,14 @@ def test_command_on_a_suite_scenario_and_on_one_it_does_not_contain(tmp_path):
     out = tmp_path / "out"
     proc = run("compare", "--scenario", "circle", "--scenario-file", str(spec), "--disturbance", "slip",
                "--condition", "ideal", "--condition", "real", "--roa", "s_bend", "--roa-conditions", "ideal",
-               "--roa-offsets", "lateral,longitudinal", "--out", str(out))
+               "--roa-offsets", "lateral,longitudinal", "--controller", "geometric", "--controller", "dfl",
+               "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     with open(out / "comparison.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    # circle: 1 disturbance (the one asked for); s_bend: its own drift; 2 conditions, 6 controllers.
-    assert len(rows) == 2 * 2 * len(cmp.CONTROLLERS)
+    # circle: 1 disturbance (the one asked for); s_bend: its own drift; 2 conditions, 2 controllers.
+    assert len(rows) == 2 * 2 * 2
+    assert {r["controller"] for r in rows} == {"geometric", "dfl"}
     assert {(r["scenario"], r["disturbance"]) for r in rows} == {("circle", "slip"), ("s_bend", "drift")}
     # Each printed table cell is the CSV's number, rounded as printed.
     for r in rows:
@@ -144,7 +146,13 @@ def test_command_on_a_suite_scenario_and_on_one_it_does_not_contain(tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 20_000
     with open(out / "roa.csv", newline="") as f:
         roa = list(csv.DictReader(f))
-    assert len(roa) == 2 * 37 * 21 * len(cmp.CONTROLLERS)
+    assert len(roa) == 2 * 37 * 21 * 2
+    # and the sweeps read back from it are the ones the command tabulated.
+    sweeps = cmp.read_roa_csv(out / "roa.csv")
+    assert [(s.controller, s.axis) for s in sweeps] == [("geometric", "lateral"), ("dfl", "lateral"),
+                                                       ("geometric", "longitudinal"), ("dfl", "longitudinal")]
+    assert "\n".join(cmp.roa_table(sweeps)) in (out / "roa.md").read_text()
+    assert all(s.final_error.shape == (21, 37) and s.duration == 40.0 for s in sweeps)
     assert {r["scenario"] for r in roa} == {"s_bend"}
     assert {r["axis"] for r in roa} == {"lateral", "longitudinal"}
     # The file's scenario is the file's: its reference, start and disturbance.
@@ -216,7 +224,8 @@ def test_constant_drift_thresholds_shared_with_the_cpp_suite(claims):
 def test_a_closed_pipe_loses_nothing(tmp_path):
     """`unicycle compare ... | head -3`: every file written, no traceback, exit 0."""
     proc = subprocess.Popen([sys.executable, "-m", "unicycle", "compare", "--scenario", "circle", "--condition",
-                             "ideal", "--no-plots", "--roa-conditions", "ideal", "--out", str(tmp_path)],
+                             "ideal", "--controller", "geometric", "--no-plots", "--roa-conditions", "ideal", "--out",
+                             str(tmp_path)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc.stdout.read(10)
     proc.stdout.close()  # the reader goes away

@@ -34,9 +34,52 @@ def field_wins(R, condition, field=PAPER_FIELD, disturbances=None):
 SMOOTH = ("circle", "figure_eight", "heading_+179", "heading_-179")
 
 
+def _once_per_session(name, compute, tmp_path_factory, request):
+    """compute(folder), run once per test session: under pytest-xdist the first worker to need
+    it computes it and the others read its result."""
+    if not hasattr(request.config, "workerinput"):
+        return compute(tmp_path_factory.mktemp(name))
+    shared = tmp_path_factory.getbasetemp().parent
+    with open(shared / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        path = shared / f"{name}.pickle"
+        if not path.exists():
+            folder = shared / name
+            folder.mkdir(exist_ok=True)
+            path.write_bytes(pickle.dumps(compute(folder)))
+        return pickle.loads(path.read_bytes())
+
+
 @pytest.fixture(scope="module")
-def runs():
-    return cmp.run_suite(list(cmp.SUITE.values()))
+def command(tmp_path_factory, request):
+    """What `unicycle compare` writes and prints for the report: the study at each law's own
+    gains with the region-of-attraction sweeps, and at equal bandwidth (ideal and real). The
+    claims below read its CSVs, so that the report is checked against the command a user runs,
+    and the study (about a minute of CPU) runs once per session."""
+    import subprocess
+    import sys
+
+    def compute(out):
+        own = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out), "--no-plots",
+                              "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
+                             capture_output=True, text=True)
+        assert own.returncode == 0, own.stderr
+        equal = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out / "equal"),
+                                "--no-plots", "--no-roa", "--equal-bandwidth", "--condition", "ideal",
+                                "--condition", "real"], capture_output=True, text=True)
+        assert equal.returncode == 0, equal.stderr
+        return {"stdout": own.stdout, "markdown": (out / "comparison.md").read_text(),
+                "equal_markdown": (out / "equal" / "comparison.md").read_text(),
+                "roa_markdown": (out / "roa.md").read_text(), "runs": cmp.read_csv(out / "comparison.csv"),
+                "equal_runs": cmp.read_csv(out / "equal" / "comparison.csv"),
+                "sweeps": cmp.read_roa_csv(out / "roa.csv")}
+
+    return _once_per_session("report_command", compute, tmp_path_factory, request)
+
+
+@pytest.fixture(scope="module")
+def runs(command):
+    return command["runs"]
 
 
 @pytest.fixture(scope="module")
@@ -45,8 +88,8 @@ def R(runs):
 
 
 @pytest.fixture(scope="module")
-def equal_runs():
-    return cmp.run_suite(list(cmp.SUITE.values()), conditions=["ideal", "real"], bandwidth=cmp.EQUAL_BANDWIDTH)
+def equal_runs(command):
+    return command["equal_runs"]
 
 
 @pytest.fixture(scope="module")
@@ -55,21 +98,8 @@ def E(equal_runs):
 
 
 @pytest.fixture(scope="module")
-def sweeps(tmp_path_factory, request):
-    """The report's sweeps (about 23 s of CPU), computed once per test session: under
-    pytest-xdist the first worker to need them computes them and the others read its result."""
-    def compute():
-        return {(s.scenario, s.condition, s.controller): s for s in cmp.report_sweeps()}
-
-    if not hasattr(request.config, "workerinput"):
-        return compute()
-    shared = tmp_path_factory.getbasetemp().parent
-    with open(shared / "report_sweeps.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        path = shared / "report_sweeps.pickle"
-        if not path.exists():
-            path.write_bytes(pickle.dumps(compute()))
-        return pickle.loads(path.read_bytes())
+def sweeps(command):
+    return {(s.scenario, s.condition, s.controller): s for s in command["sweeps"]}
 
 
 #: the default controller's measured claims (the report's first section)
@@ -301,27 +331,15 @@ def test_smooth_references_without_disturbance_claims(R):
     assert sum(best_baseline(R, s, "none", c) < rms(R, s, "none", c, "geometric") for s, c in rows) == 18
 
 
-def test_every_table_of_the_report_is_in_what_the_command_writes(tmp_path):
+def test_every_table_of_the_report_is_in_what_the_command_writes(command):
     """`unicycle compare` itself (not the library behind it) writes each of the report's tables."""
-    import subprocess
-    import sys
-
-    proc = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(tmp_path), "--no-plots",
-                           "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
-                          capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stderr
-    equal = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(tmp_path / "equal"), "--no-plots",
-                            "--no-roa", "--equal-bandwidth", "--condition", "ideal", "--condition", "real"],
-                           capture_output=True, text=True)
-    assert equal.returncode == 0, equal.stderr
-    written = (tmp_path / "comparison.md").read_text()
-    written_equal = (tmp_path / "equal" / "comparison.md").read_text()
-    roa = (tmp_path / "roa.md").read_text()
     blocks = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", REPORT.read_text(), flags=re.S)
     for name, block in blocks:
-        assert block in (roa if name == "roa" else written_equal if name.startswith("equal:") else written), name
+        written = command["roa_markdown" if name == "roa" else "equal_markdown" if name.startswith("equal:")
+                          else "markdown"]
+        assert block in written, name
         if name.startswith("rms:"):
-            assert block.split("\n\nRows won")[0] in proc.stdout, name  # and prints the RMS tables
+            assert block.split("\n\nRows won")[0] in command["stdout"], name  # and prints the RMS tables
 
 
 def test_default_controller_claims(R):

@@ -18,6 +18,7 @@ from .report import (
                      full_table,
                      markdown,
                      read_csv,
+                     read_roa_csv,
                      report_blocks,
                      report_sweeps,
                      roa_table,
@@ -54,7 +55,7 @@ __all__ = [
     "CONDITIONS", "CONTROLLERS", "DISTURBANCE_TABLES", "DISTURBANCES", "EQUAL_BANDWIDTH", "LIMITS", "METRICS", "NOISE", "PERIOD",
     "REPORT_ROA", "REPORT_TABLES", "ROA_AXES", "ROA_BAND", "SETTLE_BAND", "SUITE", "SUMMARY_METRICS", "Case",
     "ControllerSpec", "RoaSweep", "Run", "back_and_forth", "case_from_file", "controller_config", "figure_eight",
-    "fill_report", "full_table", "markdown", "plot_case", "plot_roa", "read_csv", "region_of_attraction",
+    "fill_report", "full_table", "markdown", "plot_case", "plot_roa", "read_csv", "read_roa_csv", "region_of_attraction",
     "report_blocks", "report_sweeps", "roa_table", "run_config", "run_suite", "shown_value", "stop_and_go",
     "summary_block", "summary_table", "trace", "wins", "write_csv", "write_report", "write_roa", "_fmt",
 ]

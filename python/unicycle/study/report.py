@@ -8,6 +8,8 @@ import math
 from pathlib import Path
 from typing import Dict, List, Sequence, Tuple
 
+import numpy as np
+
 from .plots import plot_case, plot_roa
 from .run import ROA_BAND, RoaSweep, Run, region_of_attraction
 from .suite import CONDITIONS, CONTROLLERS, METRICS, PERIOD, SETTLE_BAND, SUITE, SUMMARY_METRICS, Case
@@ -37,6 +39,26 @@ def read_csv(path: Path) -> List[Run]:
     with open(path, newline="") as f:
         return [Run(row.pop("scenario"), row.pop("disturbance"), row.pop("condition"), row.pop("controller"),
                     {k: float(v) for k, v in row.items()}) for row in csv.DictReader(f)]
+
+def read_roa_csv(path: Path) -> List[RoaSweep]:
+    """The sweeps of a roa.csv that ``write_roa`` wrote, in its order (every number as written:
+    the tables and claims computed from them are those of the sweeps themselves)."""
+    groups: Dict[Tuple[str, str, str, str], List[dict]] = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            groups.setdefault((row["scenario"], row["condition"], row["controller"], row["axis"]), []).append(row)
+    sweeps = []
+    for (scenario, condition, controller, axis), rows in groups.items():
+        offsets = list(dict.fromkeys(float(r["position_offset"]) for r in rows))
+        headings = list(dict.fromkeys(float(r["heading_offset_deg"]) for r in rows))
+        shape = (len(offsets), len(headings))
+        if len(rows) != shape[0] * shape[1]:
+            raise ValueError(f"{path}: sweep {scenario}/{condition}/{controller}/{axis} is not a full grid")
+        final, settle = (np.array([float(r[key]) for r in rows]).reshape(shape)
+                         for key in ("final_position_error", "settling_time"))
+        sweeps.append(RoaSweep(scenario, condition, controller, np.radians(headings), np.array(offsets), final, settle,
+                               float(rows[0]["nominal_final_error"]), float(rows[0]["duration"]), axis))
+    return sweeps
 
 def shown_value(run: Run, metric: str) -> float:
     """The value the tables show: scaled to the table's unit; a settling time is infinite
@@ -145,13 +167,13 @@ def write_roa(sweeps: Sequence[RoaSweep], out: Path, plot: bool = True) -> Dict[
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scenario", "condition", "controller", "axis", "heading_offset_deg", "position_offset",
-                    "final_position_error", "settling_time", "converged"])
+                    "final_position_error", "settling_time", "converged", "nominal_final_error", "duration"])
         for s in sweeps:
             for i, d in enumerate(s.position_offsets):
                 for j, h in enumerate(s.heading_offsets):
-                    w.writerow([s.scenario, s.condition, s.controller, s.axis, f"{math.degrees(h):.6g}", f"{d:.6g}",
-                                repr(float(s.final_error[i, j])), repr(float(s.settling_time[i, j])),
-                                int(s.converged[i, j])])
+                    w.writerow([s.scenario, s.condition, s.controller, s.axis, repr(math.degrees(float(h))),
+                                repr(float(d)), repr(float(s.final_error[i, j])), repr(float(s.settling_time[i, j])),
+                                int(s.converged[i, j]), repr(s.nominal_error), repr(s.duration)])
     groups: Dict[Tuple[str, str, str], List[RoaSweep]] = {}
     for s in sweeps:
         groups.setdefault((s.scenario, s.condition, s.axis), []).append(s)
