@@ -7,7 +7,7 @@ pybind11_add_module(_core module.cpp
   bind_batch.cpp bind_trajectory.cpp)
 target_link_libraries(_core PRIVATE unicycle::unicycle)
 target_compile_definitions(_core PRIVATE UNICYCLE_VERSION_INFO="${PROJECT_VERSION}")
-install(TARGETS _core LIBRARY DESTINATION unicycle)
+install(TARGETS _core LIBRARY DESTINATION unicycle COMPONENT python)
 # The binding files are one per header for the reader; the compiler gets them as two unity
 # translation units (one per core of a small machine), since every file instantiates the same
 # pybind11 and Eigen machinery and the library's inline members again.

@@ -24,5 +24,16 @@ if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q ".[test]"
+# UNICYCLE_BUILD_TREE=DIR (the test command): the module is built in DIR together with the C++
+# tests, the examples and the library for float and double, one build for both suites instead of
+# two that compile the library twice.
+config=()
+if [ -n "${UNICYCLE_BUILD_TREE:-}" ]; then
+  for define in UNICYCLE_BUILD_TESTS=ON UNICYCLE_BUILD_EXAMPLES=ON UNICYCLE_INSTALL=ON UNICYCLE_TEST_DOUBLE_ONLY=OFF \
+                UNICYCLE_BUILD_BENCHMARKS=OFF; do
+    config+=(-C "cmake.define.$define")
+  done
+  config+=(-C "build-dir=$UNICYCLE_BUILD_TREE" -C build.targets=all)
+fi
+.venv/bin/python -m pip install -q ".[test]" "${config[@]}"
 echo "installed: $(.venv/bin/python -c 'import unicycle; print("unicycle", unicycle.__version__)')"

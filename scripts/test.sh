@@ -25,15 +25,12 @@ report() {
 }
 trap report EXIT
 
-bash scripts/install.sh
-stage "install"
-
 jobs=$(nproc)
-# The benchmarks are not built here (they are run by hand, docs/performance.md): the suite is the
-# tests.
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DUNICYCLE_BUILD_BENCHMARKS=OFF
-cmake --build build/release -j "$jobs"
-stage "build (release)"
+# The Python module, the GoogleTest suite, the examples and the library are built in one tree
+# (build/release) by the package install itself. The benchmarks are not built here (they are run
+# by hand, docs/performance.md): the suite is the tests.
+UNICYCLE_BUILD_TREE=build/release bash scripts/install.sh
+stage "install and build (release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 stage "GoogleTest (release)"
 
