@@ -35,5 +35,8 @@ if [ -n "${UNICYCLE_BUILD_TREE:-}" ]; then
   done
   config+=(-C "build-dir=$UNICYCLE_BUILD_TREE" -C build.targets=all)
 fi
+# One compile job per core: Ninja's default (two more than the cores) ran each of the heavy
+# template units at half speed and, with the memory they take, made the build slower overall.
+export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 .venv/bin/python -m pip install -q ".[test]" "${config[@]}"
 echo "installed: $(.venv/bin/python -c 'import unicycle; print("unicycle", unicycle.__version__)')"
