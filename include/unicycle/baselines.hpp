@@ -362,33 +362,13 @@ class LtvUnicycleTracker {
       detail::fail("period", "must be in [0.001, 1] s, got " + detail::toText(period));
   }
 
-  explicit LtvUnicycleTracker(const Gains& gains = {}, Scalar period = Scalar(0.02))
-      : gains_((validate(gains, period), gains)), period_(period) {
-    const int half = static_cast<int>(std::ceil(double(gains.max_speed) / kSpacing - 1e-9));
-    auto table = std::make_shared<std::vector<Gain>>();
-    table->reserve(2 * half + 1);
-    for (int i = -half; i <= half; ++i) table->push_back(solveGain(Scalar(i * kSpacing), gains, period));
-    table_ = std::move(table);
-    half_ = half;
-  }
+  explicit LtvUnicycleTracker(const Gains& gains = {}, Scalar period = Scalar(0.02));
 
   const Gains& gains() const noexcept { return gains_; }
   Scalar period() const noexcept { return period_; }
 
   /// The LQR gain at reference speed v_r, solved directly (what the table holds at its nodes).
-  static Gain solveGain(Scalar speed, const Gains& gains, Scalar period) {
-    if (std::abs(speed) < Scalar(1e-4)) speed = Scalar(1e-4);
-    const Scalar h = period;
-    Eigen::Matrix<Scalar, 3, 3> a = Eigen::Matrix<Scalar, 3, 3>::Identity();
-    a(1, 2) = speed * h;
-    Eigen::Matrix<Scalar, 3, 2> b = Eigen::Matrix<Scalar, 3, 2>::Zero();
-    b(0, 0) = h;
-    b(2, 1) = h;
-    b(1, 1) = speed * h * h / 2;
-    const Eigen::Matrix<Scalar, 3, 3> q = gains.tolerance.cwiseProduct(gains.tolerance).cwiseInverse().asDiagonal();
-    const Eigen::Matrix<Scalar, 2, 2> r = gains.effort.cwiseProduct(gains.effort).cwiseInverse().asDiagonal();
-    return lqrGain<Scalar, 3, 2>(a, b, q, r);
-  }
+  static Gain solveGain(Scalar speed, const Gains& gains, Scalar period);
 
   /// The gain at v_r from the table, linear between its nodes.
   Gain gain(Scalar speed) const noexcept {
@@ -418,6 +398,35 @@ class LtvUnicycleTracker {
   std::shared_ptr<const std::vector<Gain>> table_;
   int half_ = 0;
 };
+
+// The table and the Riccati solutions are computed out of the class: once, at configuration, and
+// in the compiled library's instantiation for code that links it.
+template <class Scalar>
+LtvUnicycleTracker<Scalar>::LtvUnicycleTracker(const Gains& gains, Scalar period)
+    : gains_((validate(gains, period), gains)), period_(period) {
+  const int half = static_cast<int>(std::ceil(double(gains.max_speed) / kSpacing - 1e-9));
+  auto table = std::make_shared<std::vector<Gain>>();
+  table->reserve(2 * half + 1);
+  for (int i = -half; i <= half; ++i) table->push_back(solveGain(Scalar(i * kSpacing), gains, period));
+  table_ = std::move(table);
+  half_ = half;
+}
+
+template <class Scalar>
+typename LtvUnicycleTracker<Scalar>::Gain LtvUnicycleTracker<Scalar>::solveGain(Scalar speed, const Gains& gains,
+                                                                                Scalar period) {
+  if (std::abs(speed) < Scalar(1e-4)) speed = Scalar(1e-4);
+  const Scalar h = period;
+  Eigen::Matrix<Scalar, 3, 3> a = Eigen::Matrix<Scalar, 3, 3>::Identity();
+  a(1, 2) = speed * h;
+  Eigen::Matrix<Scalar, 3, 2> b = Eigen::Matrix<Scalar, 3, 2>::Zero();
+  b(0, 0) = h;
+  b(2, 1) = h;
+  b(1, 1) = speed * h * h / 2;
+  const Eigen::Matrix<Scalar, 3, 3> q = gains.tolerance.cwiseProduct(gains.tolerance).cwiseInverse().asDiagonal();
+  const Eigen::Matrix<Scalar, 2, 2> r = gains.effort.cwiseProduct(gains.effort).cwiseInverse().asDiagonal();
+  return lqrGain<Scalar, 3, 2>(a, b, q, r);
+}
 
 using KanayamaTrackerd = KanayamaTracker<double>;
 using SamsonTrackerd = SamsonTracker<double>;

@@ -49,26 +49,36 @@ struct EstimatorGains {
   }
 
   /// Eigenvalues of A_Z (continuous-time error poles).
-  std::array<std::complex<Scalar>, 4> poles() const {
-    Eigen::EigenSolver<Matrix4<Scalar>> solver(errorMatrix(), false);
-    std::array<std::complex<Scalar>, 4> out;
-    for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
-    return out;
-  }
+  std::array<std::complex<Scalar>, 4> poles() const;
 
   /// Throws std::invalid_argument unless Γ1, Γ2 are symmetric positive definite and A_Z is
   /// Hurwitz. (For symmetric positive definite gains A_Z is always Hurwitz: z1 obeys
   /// z̈1 + Γ1 ż1 + Γ2 z1 = 0, a damped oscillator. The check stays as a guard.)
   /// Both gains' largest eigenvalues must be at most kLargestGain.
-  void validate() const {
-    detail::requireGainMatrix("gamma1", gamma1);
-    detail::requireGainMatrix("gamma2", gamma2);
-    Scalar largest = -std::numeric_limits<Scalar>::infinity();
-    for (const auto& p : poles()) largest = std::max(largest, p.real());
-    if (!(largest < Scalar(0)))
-      detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " + detail::toText(largest));
-  }
+  void validate() const;
 };
+
+// The members that run an eigenvalue solver or a matrix exponential are defined out of the
+// class: they run at configuration, not per step, and code that links the compiled library then
+// calls its instantiation instead of instantiating Eigen's solvers again (most of a translation
+// unit's compile time).
+template <class Scalar>
+std::array<std::complex<Scalar>, 4> EstimatorGains<Scalar>::poles() const {
+  Eigen::EigenSolver<Matrix4<Scalar>> solver(errorMatrix(), false);
+  std::array<std::complex<Scalar>, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
+  return out;
+}
+
+template <class Scalar>
+void EstimatorGains<Scalar>::validate() const {
+  detail::requireGainMatrix("gamma1", gamma1);
+  detail::requireGainMatrix("gamma2", gamma2);
+  Scalar largest = -std::numeric_limits<Scalar>::infinity();
+  for (const auto& p : poles()) largest = std::max(largest, p.real());
+  if (!(largest < Scalar(0)))
+    detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " + detail::toText(largest));
+}
 
 /// Continuous-time I&I estimator. Holds η = (η1, η2); its derivative is exposed so that a
 /// simulation can integrate it together with the plant.
@@ -159,30 +169,9 @@ class SampledIIEstimator {
   using Gains = EstimatorGains<Scalar>;
   using Rotation = SO2<Scalar>;
 
-  SampledIIEstimator(const Gains& gains, Scalar period) : gains_(gains), period_(period) {
-    gains_.validate();
-    detail::requirePositive("period", period);
-    // exp([[A_Z, L], [0, 0]] h) = [[Φ, Ψ L], [0, I]].
-    Eigen::Matrix<double, 6, 6> augmented = Eigen::Matrix<double, 6, 6>::Zero();
-    augmented.template topLeftCorner<4, 4>() = gains_.errorMatrix().template cast<double>();
-    augmented.template block<2, 2>(0, 4) = gains_.gamma1.template cast<double>();
-    augmented.template block<2, 2>(2, 4) = gains_.gamma2.template cast<double>();
-    const Eigen::Matrix<double, 6, 6> e = (augmented * double(period)).exp();
-    transition_ = e.template topLeftCorner<4, 4>().template cast<Scalar>();
-    input_gain_ = (e.template topRightCorner<4, 2>() / double(period)).template cast<Scalar>();
-    // Gains and period that are each valid can still give a transition that is not finite, or
-    // poles that round onto the unit circle (γ h below rounding): such an estimator would not
-    // converge or would overflow, so it is refused.
-    if (!detail::allFinite(transition_) || !detail::allFinite(input_gain_))
-      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
-                                        " give a transition exp(A_Z h) that is not finite in this scalar type");
-    Scalar radius = 0;
-    for (const auto& p : discretePoles()) radius = std::max(radius, std::abs(p));
-    if (!(radius < Scalar(1)))
-      detail::fail("gamma1/gamma2", "with period " + detail::toText(period) + " give discrete poles of modulus " +
-                                        detail::toText(radius) + ", which must be < 1 in this scalar type");
-    reset(Vector::Zero(), Rotation());
-  }
+  /// Throws std::invalid_argument naming the gain or the period when they are not valid or give
+  /// a transition that is not finite or not stable in this scalar type.
+  SampledIIEstimator(const Gains& gains, Scalar period);
 
   const Gains& gains() const noexcept { return gains_; }
   Scalar period() const noexcept { return period_; }
@@ -192,12 +181,7 @@ class SampledIIEstimator {
   const Eigen::Matrix<Scalar, 4, 2>& inputGain() const noexcept { return input_gain_; }
 
   /// Eigenvalues of Φ, i.e. exp(λ_i h) for the continuous poles λ_i.
-  std::array<std::complex<Scalar>, 4> discretePoles() const {
-    Eigen::EigenSolver<Matrix4<Scalar>> solver(transition_, false);
-    std::array<std::complex<Scalar>, 4> out;
-    for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
-    return out;
-  }
+  std::array<std::complex<Scalar>, 4> discretePoles() const;
 
   /// Starts from the measured pose with the given prior estimates.
   void reset(const Vector& position, const Rotation& heading, const Vector& disturbance_prior = Vector::Zero(),
@@ -306,6 +290,40 @@ class SampledIIEstimator {
   Vector position_;
   Rotation heading_;
 };
+
+template <class Scalar>
+SampledIIEstimator<Scalar>::SampledIIEstimator(const Gains& gains, Scalar period) : gains_(gains), period_(period) {
+  gains_.validate();
+  detail::requirePositive("period", period);
+  // exp([[A_Z, L], [0, 0]] h) = [[Φ, Ψ L], [0, I]].
+  Eigen::Matrix<double, 6, 6> augmented = Eigen::Matrix<double, 6, 6>::Zero();
+  augmented.template topLeftCorner<4, 4>() = gains_.errorMatrix().template cast<double>();
+  augmented.template block<2, 2>(0, 4) = gains_.gamma1.template cast<double>();
+  augmented.template block<2, 2>(2, 4) = gains_.gamma2.template cast<double>();
+  const Eigen::Matrix<double, 6, 6> e = (augmented * double(period)).exp();
+  transition_ = e.template topLeftCorner<4, 4>().template cast<Scalar>();
+  input_gain_ = (e.template topRightCorner<4, 2>() / double(period)).template cast<Scalar>();
+  // Gains and period that are each valid can still give a transition that is not finite, or
+  // poles that round onto the unit circle (γ h below rounding): such an estimator would not
+  // converge or would overflow, so it is refused.
+  if (!detail::allFinite(transition_) || !detail::allFinite(input_gain_))
+    detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
+                                      " give a transition exp(A_Z h) that is not finite in this scalar type");
+  Scalar radius = 0;
+  for (const auto& p : discretePoles()) radius = std::max(radius, std::abs(p));
+  if (!(radius < Scalar(1)))
+    detail::fail("gamma1/gamma2", "with period " + detail::toText(period) + " give discrete poles of modulus " +
+                                      detail::toText(radius) + ", which must be < 1 in this scalar type");
+  reset(Vector::Zero(), Rotation());
+}
+
+template <class Scalar>
+std::array<std::complex<Scalar>, 4> SampledIIEstimator<Scalar>::discretePoles() const {
+  Eigen::EigenSolver<Matrix4<Scalar>> solver(transition_, false);
+  std::array<std::complex<Scalar>, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
+  return out;
+}
 
 using EstimatorGainsd = EstimatorGains<double>;
 using EstimatorGainsf = EstimatorGains<float>;

@@ -3,6 +3,7 @@
 // code that uses the headers alone (unicycle::headers) instantiates them itself.
 #pragma once
 
+#include "unicycle/baselines.hpp"
 #include "unicycle/batch.hpp"
 #include "unicycle/controller.hpp"
 #include "unicycle/controller_bank.hpp"
@@ -45,7 +46,8 @@
   PREFIX template class unicycle::SampledSimulation<S>;        \
   PREFIX template struct unicycle::TrajectoryConstraints<S>;   \
   PREFIX template class unicycle::QuinticPath<S>;              \
-  PREFIX template class unicycle::Trajectory<S>;
+  PREFIX template class unicycle::Trajectory<S>;               \
+  PREFIX template class unicycle::LtvUnicycleTracker<S>;
 
 #define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                            \
   PREFIX template bool unicycle::ClosedLoopSimulation<S>::run<REF>(const REF&, unicycle::SimulationLog<S>&, \
