@@ -79,11 +79,18 @@ TEST(Trajectory, PassesThroughThePosesAlongTheirHeadingsWithZeroCurvature) {
       const auto& pose = poses[static_cast<std::size_t>(s.parameter)];
       ASSERT_LT((tr.position(s) - pose.position).norm(), 1e-12);
       ASSERT_LT(std::abs(tr.heading(s).minus(pose.heading)), 1e-12);
-      // zero on both sides of every pose: the curvature is continuous along the whole path
-      ASSERT_LT(std::abs(s.curvature), 1e-9);
       ++found;
     }
     ASSERT_EQ(found, poses.size());
+    // Zero on both sides of every pose: the curvature is continuous along the whole path.
+    const QuinticPathd path(poses);
+    Eigen::Vector2d p, dp, ddp;
+    for (std::size_t k = 0; k < path.segments(); ++k) {
+      for (const double u : {0.0, 1.0}) {
+        path.evaluate(k, u, p, dp, ddp);
+        ASSERT_LT(std::abs(QuinticPathd::curvature(dp, ddp)), 1e-9) << k << " " << u;
+      }
+    }
   }
 }
 
@@ -102,13 +109,18 @@ TEST(Trajectory, EvaluatesToAConsistentReferenceState) {
       const Eigen::Vector2d fd = (tr.evaluate(t + h).position - tr.evaluate(t - h).position) / (2 * h);
       ASSERT_LT((fd - r.velocity).norm(), 2e-3 * (1 + r.velocity.norm())) << t;
     }
-    // the PiecewisePolynomial form: the same states at the samples
+    // the PiecewisePolynomial form: the same states at the samples (the last one arriving: after
+    // it, a trajectory that ends moving goes on along its tangent and its PiecewisePolynomial
+    // stays at rest)
     const auto pp = tr.reference();
-    for (std::size_t k = 0; k < tr.samples().size(); k += 7) {
+    const std::size_t last = tr.samples().size() - 1;
+    for (std::size_t k = 0; k <= last; k = k == last ? last + 1 : std::min(k + 7, last)) {
       const double t = tr.samples()[k].t;
-      const auto a = tr.evaluate(t), b = pp.evaluate(t, Side::kRight);
-      ASSERT_LT((a.position - b.position).norm(), 1e-9);
-      ASSERT_LT((a.velocity - b.velocity).norm(), 1e-9);
+      const auto a = tr.evaluate(t), b = pp.evaluate(t, k == last ? Side::kLeft : Side::kRight);
+      ASSERT_LT((a.position - b.position).norm(), 1e-9) << "sample " << k << " of " << tr.samples().size();
+      ASSERT_LT((a.velocity - b.velocity).norm(), 1e-9)
+          << "sample " << k << " of " << tr.samples().size() << " at t = " << t << ", speed " << tr.samples()[k].speed
+          << ", parameter " << tr.samples()[k].parameter;
     }
   }
 }

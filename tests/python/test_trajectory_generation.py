@@ -158,3 +158,35 @@ def test_the_square_path_as_a_trajectory_is_tracked_under_the_papers_slip():
         assert run.v.min() >= 0, name
     assert errors["extended"] < 1e-3
     assert errors["paper"] > 0.01
+
+
+def test_durations_against_wpilibs_trajectory_generator():
+    """The same poses and limits through WPILib's TrajectoryGenerator (robotpy-wpimath).
+
+    On one segment both build the same quintic Hermite curve, and the durations agree within
+    0.2 % (0.9983 to 1.0003 of WPILib's: it checks its limits at samples up to 5° of heading or
+    12.7 cm apart, this library every `step` of arc length). Through more poses WPILib sets the
+    second derivative at the inner poses from cubic splines (its curvature optimisation, which
+    leaves the curvature discontinuous there) where this library keeps it zero, and the
+    durations differ either way: 0.979 to 1.044 of WPILib's over these paths, 1.006 on average.
+    """
+    geometry = pytest.importorskip("wpimath.geometry")
+    trajectory = pytest.importorskip("wpimath.trajectory")
+    constraint = pytest.importorskip("wpimath.trajectory.constraint")
+    rng = np.random.default_rng(3)
+    one, many = [], []
+    for _ in range(40):
+        n = int(rng.integers(2, 6))
+        turns = rng.uniform(-1, 1, n)
+        points = np.cumsum(rng.uniform(0.5, 2.0, (n, 1)) * np.column_stack([np.cos(turns), np.sin(turns)]), axis=0)
+        poses = np.column_stack([points, np.concatenate([[0.0], rng.uniform(-0.8, 0.8, n - 1)])])
+        config = trajectory.TrajectoryConfig(1.5, 1.0)
+        config.addConstraint(constraint.CentripetalAccelerationConstraint(1.2))
+        theirs = trajectory.TrajectoryGenerator.generateTrajectory(
+            [geometry.Pose2d(x, y, geometry.Rotation2d(h)) for x, y, h in poses], config).totalTime()
+        ours = uc.Trajectory(poses, uc.TrajectoryConstraints(max_speed=1.5, max_acceleration=1.0, max_deceleration=1.0,
+                                                             max_centripetal_acceleration=1.2)).duration
+        (one if n == 2 else many).append(ours / theirs)
+    assert len(one) >= 5 and len(many) >= 20
+    assert max(one) < 1.0005 and min(one) > 0.998
+    assert max(many) < 1.045 and min(many) > 0.975 and abs(np.mean(many) - 1) < 0.01
