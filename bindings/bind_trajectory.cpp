@@ -19,9 +19,35 @@ std::vector<Pose<double>> posesArg(const py::handle& obj) {
   return poses;
 }
 
+/// Poses as an (n, 3) array of x, y, heading [rad].
+py::array_t<double> posesArray(const std::vector<Pose<double>>& poses) {
+  py::array_t<double> a({static_cast<py::ssize_t>(poses.size()), py::ssize_t(3)});
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    a.mutable_at(i, 0) = poses[i].position.x();
+    a.mutable_at(i, 1) = poses[i].position.y();
+    a.mutable_at(i, 2) = poses[i].heading.angle();
+  }
+  return a;
+}
+
 }  // namespace
 
 void bindTrajectory(py::module_& m) {
+  m.def(
+      "round_corners",
+      [](const py::handle& points, double max_deviation) {
+        const RoundedCorners<double> r = roundCorners<double>(rows2(points, "points"), max_deviation);
+        py::dict out;
+        out["poses"] = posesArray(r.poses);
+        out["deviation"] = py::array_t<double>(static_cast<py::ssize_t>(r.deviation.size()), r.deviation.data());
+        out["cut"] = py::array_t<double>(static_cast<py::ssize_t>(r.cut.size()), r.cut.data());
+        return out;
+      },
+      py::arg("points"), py::arg("max_deviation"),
+      "A polyline's corners turned for a Trajectory: points (n, 2) to a dict of poses (m, 3) (each corner two poses, "
+      "`cut` before and after it along its segments), and per inner point the deviation [m] by which the path passes "
+      "it (at most max_deviation; less where a segment is short: a corner takes at most 45 % of each) and the cut "
+      "[m].");
   using C = TrajectoryConstraintsd;
   py::class_<C>(m, "TrajectoryConstraints",
                 "The limits a trajectory is timed under; None means no such limit (speed, acceleration and "
@@ -128,18 +154,8 @@ void bindTrajectory(py::module_& m) {
       .def("reference", &Trajectoryd::reference,
            "The trajectory as a PiecewisePolynomial (quintic Hermite through every sample), for the Controller, the "
            "simulations and batch_simulate.")
-      .def(py::pickle(
-          [](const Trajectoryd& tr) {
-            const auto& poses = tr.poses();
-            py::array_t<double> a({static_cast<py::ssize_t>(poses.size()), py::ssize_t(3)});
-            for (std::size_t i = 0; i < poses.size(); ++i) {
-              a.mutable_at(i, 0) = poses[i].position.x();
-              a.mutable_at(i, 1) = poses[i].position.y();
-              a.mutable_at(i, 2) = poses[i].heading.angle();
-            }
-            return py::make_tuple(a, tr.constraints());
-          },
-          [](const py::tuple& t) { return Trajectoryd(posesArg(t[0]), t[1].cast<C>()); }))
+      .def(py::pickle([](const Trajectoryd& tr) { return py::make_tuple(posesArray(tr.poses()), tr.constraints()); },
+                      [](const py::tuple& t) { return Trajectoryd(posesArg(t[0]), t[1].cast<C>()); }))
       .def("__repr__", [](const Trajectoryd& tr) {
         return "Trajectory(length=" + fmt(tr.length()) + ", duration=" + fmt(tr.duration()) +
                ", samples=" + std::to_string(tr.samples().size()) + ")";

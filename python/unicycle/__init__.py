@@ -54,6 +54,7 @@ from ._core import (
     TrajectoryConstraints,
     Unicycle,
     __version__,
+    round_corners,
     solve_dare,
 )
 
@@ -93,6 +94,7 @@ __all__ = [
     "SampledExtendedEstimator",
     "Trajectory",
     "TrajectoryConstraints",
+    "round_corners",
     "Law",
     "KanayamaTracker",
     "SamsonTracker",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'solve_dare', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -1998,6 +1998,10 @@ def parabola(A: typing.SupportsFloat | typing.SupportsIndex = 0.05, B: typing.Su
 def rest_to_rest(waypoints: typing.Any, durations: typing.Any, dwell: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PiecewisePolynomial:
     """
     Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.
+    """
+def round_corners(points: typing.Any, max_deviation: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+    """
+    A polyline's corners turned for a Trajectory: points (n, 2) to a dict of poses (m, 3) (each corner two poses, `cut` before and after it along its segments), and per inner point the deviation [m] by which the path passes it (at most max_deviation; less where a segment is short: a corner takes at most 45 % of each) and the cut [m].
     """
 def solve_dare(a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 2]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """

@@ -167,8 +167,16 @@ def _plan_command(args) -> None:
     from . import paths
     from .plot import trajectory_figure
 
+    if args.corner_deviation is not None and args.poses.suffix == ".path":
+        raise ConfigError("--corner-deviation: a .path file gives its own curve; it turns the corners of a CSV polyline")
     if args.poses.suffix == ".path":
         poses, limits = paths.read_pathplanner(args.poses)  # the file's limits, unless an option says otherwise
+    elif args.corner_deviation is not None:
+        poses, deviation = paths.read_polyline(args.poses, args.corner_deviation)
+        limits = {}
+        if deviation.size:
+            print(f"{deviation.size} inner points: the path passes each within {deviation.max():.4g} m "
+                  f"(at most {args.corner_deviation:g} m)")
     else:
         poses, limits = paths.read_poses(args.poses), {}
     defaults = dict(max_speed=1.0, max_acceleration=1.0, track_width=0.3, wheel_radius=0.05, step=0.01)
@@ -240,6 +248,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     plan.add_argument("poses", type=Path)
     plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
     plan.add_argument("--max-speed", type=float, default=None, help="[m/s] (default: the .path file's, else 1)")
+    plan.add_argument("--corner-deviation", type=float, default=None,
+                      help="[m] the CSV is a polyline (x, y): turn each corner, passing it at most this far from it "
+                           "(default: a pose at every point, heading along the bisector)")
     plan.add_argument("--reversed", action="store_true",
                       help="drive the path backwards (the robot faces against it; a .path file may say so too)")
     plan.add_argument("--max-acceleration", type=float, default=None, help="[m/s²] (default: the .path file's, else 1)")

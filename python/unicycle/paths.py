@@ -20,7 +20,7 @@ import csv
 import json
 import math
 from pathlib import Path
-from typing import Dict, List, Union
+from typing import Dict, List, Tuple, Union
 
 import numpy as np
 
@@ -89,6 +89,21 @@ def read_poses(path: PathLike) -> np.ndarray:
         except _core.InvalidArgument as e:
             raise _core.InvalidArgument(f"{path}: {e}") from None
     return np.column_stack([points, heading])
+
+
+def read_polyline(path: PathLike, max_deviation: float) -> Tuple[np.ndarray, np.ndarray]:
+    """A CSV polyline (columns x, y; no headings) with its corners turned for ``Trajectory``:
+    (poses (m, 3), the deviation [m] by which the path passes each inner point, at most
+    `max_deviation`), by ``round_corners``."""
+    cols = _rows(path, ("x", "y"), ("heading", "heading_deg"))
+    if "heading" in cols or "heading_deg" in cols:
+        raise _core.InvalidArgument(f"{path}: a polyline whose corners are turned has no headings; "
+                                    "drop the heading column or the corner deviation")
+    try:
+        turned = _core.round_corners(np.column_stack([cols["x"], cols["y"]]), max_deviation)
+    except _core.InvalidArgument as e:
+        raise _core.InvalidArgument(f"{path}: {e}") from None
+    return turned["poses"], turned["deviation"]
 
 
 def read_pathplanner(path: PathLike):

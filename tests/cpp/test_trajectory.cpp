@@ -201,3 +201,61 @@ TEST(Trajectory, ThePapersLawTracksTheSquarePathAndNeverReverses) {
 
 }  // namespace
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+namespace {
+
+TEST(Trajectory, RoundedCornersPassEachCornerAtTheStatedDeviation) {
+  Random rng(105);
+  for (int i = 0; i < randomCases(100); ++i) {
+    std::vector<Eigen::Vector2d> points{rng.vector(-1, 1)};
+    double heading = rng.uniform(-M_PI, M_PI);
+    const int n = 3 + i % 5;
+    for (int k = 1; k < n; ++k) {
+      heading += rng.uniform(-2.8, 2.8);
+      points.push_back(points.back() + rng.uniform(0.2, 3.0) * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+    }
+    const double max_deviation = rng.uniform(0.005, 0.3);
+    const auto r = roundCorners(points, max_deviation);
+    ASSERT_EQ(r.deviation.size(), points.size() - 2);
+    ASSERT_EQ(r.poses.size(), 2 * points.size() - 2);
+    const QuinticPathd path(r.poses);
+    for (std::size_t c = 0; c + 2 < points.size(); ++c) {
+      const Eigen::Vector2d corner = points[c + 1];
+      const double short_side = std::min((points[c + 1] - points[c]).norm(), (points[c + 2] - points[c + 1]).norm());
+      // at most the stated deviation, and exactly it unless a segment is too short for it
+      ASSERT_LE(r.deviation[c], max_deviation * (1 + 1e-12));
+      if (r.cut[c] < 0.45 * short_side * (1 - 1e-9)) ASSERT_NEAR(r.deviation[c], max_deviation, 1e-12);
+      // the turn's segment (2c + 1) passes the corner at that distance: its closest point
+      double closest = std::numeric_limits<double>::infinity();
+      Eigen::Vector2d p, dp, ddp;
+      for (int k = 0; k <= 4000; ++k) {
+        path.evaluate(2 * c + 1, k / 4000.0, p, dp, ddp);
+        closest = std::min(closest, (p - corner).norm());
+      }
+      ASSERT_NEAR(closest, r.deviation[c], 1e-6 * (1 + r.deviation[c])) << c;
+    }
+    // and it is a path the generator times
+    const Trajectoryd tr(r.poses, TrajectoryConstraintsd{});
+    ASSERT_GT(tr.duration(), 0.0);
+  }
+}
+
+TEST(Trajectory, RoundCornersNamesWhatItCannotTurn) {
+  auto expectInvalidArgument = [](const std::function<void()>& f, const std::string& needle) {
+    try {
+      f();
+      FAIL() << "no error for " << needle;
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::vector<Eigen::Vector2d> back{{0, 0}, {1, 0}, {0, 0.01}};
+  expectInvalidArgument([&] { roundCorners(back, 0.1); }, "points[1]");
+  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}}, 0.1); }, "points");
+  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {1, 0}}, 0.0); }, "max_deviation");
+  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {0, 0}}, 0.1); }, "points[1]");
+}
+
+}  // namespace
+}  // namespace unicycle::test

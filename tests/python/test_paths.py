@@ -211,3 +211,49 @@ def test_a_reversed_pathplanner_path_is_planned_backwards_and_written_as_wpilib_
     result = uc.simulate(config, reference)
     assert result.v.max() <= 0.0
     assert np.linalg.norm(result.error[-1]) < 0.01
+
+
+def test_corners_of_a_polyline_are_turned_within_the_stated_deviation(tmp_path):
+    """round_corners against the geometry written out here: each corner's two poses lie on its
+    segments, the path between them (the quintic Hermite of test_trajectory_generation) passes the
+    corner at the stated deviation, and a square driven that way stays within it of the polyline's
+    corners; `unicycle plan --corner-deviation` plans it."""
+    from command_line import run_cli
+    from test_trajectory_generation import hermite_segment
+
+    square = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [0.0, 0.5]])
+    turned = uc.round_corners(square, 0.05)
+    poses, deviation, cut = turned["poses"], turned["deviation"], turned["cut"]
+    assert poses.shape == (8, 3) and np.allclose(deviation, 0.05, rtol=0, atol=1e-12)
+    for c in range(3):
+        corner = square[c + 1]
+        a, b = poses[2 * c + 1], poses[2 * c + 2]
+        # on the segments in and out, `cut` from the corner, facing along them
+        t_in, t_out = corner - square[c], square[c + 2] - corner
+        t_in, t_out = t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)
+        np.testing.assert_allclose(a[:2], corner - cut[c] * t_in, atol=1e-12)
+        np.testing.assert_allclose(b[:2], corner + cut[c] * t_out, atol=1e-12)
+        u = np.linspace(0, 1, 20001)
+        p, _, _ = hermite_segment(a[:2], a[2], b[:2], b[2], u)
+        assert np.linalg.norm(p - corner, axis=1).min() == pytest.approx(0.05, rel=1e-6)
+    # A corner on a short segment takes 45 % of it and passes closer than asked.
+    short = uc.round_corners(np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 1.0]]), 0.5)
+    assert short["cut"][0] == pytest.approx(0.045) and short["deviation"][0] < 0.5
+    with pytest.raises(uc.InvalidArgument, match=r"points\[1\].*170"):
+        uc.round_corners(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.001]]), 0.1)
+    with pytest.raises(uc.InvalidArgument, match="max_deviation"):
+        uc.round_corners(square, -1.0)
+
+    f = tmp_path / "square.csv"
+    f.write_text("x,y\n" + "\n".join(f"{x},{y}" for x, y in square) + "\n")
+    proc = run_cli("plan", str(f), "--corner-deviation", "0.05", "--max-speed", "0.5", "--out", str(tmp_path / "o"))
+    assert proc.returncode == 0, proc.stderr
+    assert "3 inner points: the path passes each within 0.05 m" in proc.stdout and "8 poses" in proc.stdout
+    written = paths.read_trajectory_csv(tmp_path / "o" / "trajectory.csv")
+    path = np.array([written.evaluate(t).position for t in np.linspace(0, written.end_time, 4000)])
+    for corner in square[1:4]:
+        assert np.linalg.norm(path - corner, axis=1).min() == pytest.approx(0.05, abs=2e-3)
+    headed = tmp_path / "headed.csv"
+    headed.write_text("x,y,heading\n0,0,0\n1,0,0\n")
+    bad = run_cli("plan", str(headed), "--corner-deviation", "0.05", "--out", str(tmp_path / "o2"))
+    assert bad.returncode == 2 and "no headings" in bad.stderr and "Traceback" not in bad.stderr
