@@ -68,6 +68,7 @@ from .references import (
     parabola,
     rest_to_rest,
     square,
+    square_path,
     stop_and_go,
 )
 from .result import SimulationResult, simulate
@@ -116,6 +117,7 @@ __all__ = [
     "SampledSimulation",
     "SampledLog",
     "rest_to_rest",
+    "square_path",
     "AfterEnd",
     "Circle",
     "ClosedLoopSimulation",

@@ -1,8 +1,8 @@
 """Every reference trajectory builder of the library, one name each.
 
 The compiled ones (``square``, ``parabola``, ``line``, ``circle``, ``from_samples``,
-``rest_to_rest``) are the C++ library's; ``figure_eight``, ``back_and_forth`` and ``stop_and_go``
-are built here from them. Each returns a ``PiecewisePolynomial`` or a ``Circle``, which every
+``rest_to_rest``) are the C++ library's; ``figure_eight``, ``back_and_forth``, ``stop_and_go`` and
+``square_path`` are built here from them. Each returns a ``PiecewisePolynomial`` or a ``Circle``, which every
 controller, simulation, ``batch_simulate`` and the scenario files take.
 """
 
@@ -28,7 +28,7 @@ from ._core import (
 )
 
 __all__ = ["AfterEnd", "Circle", "PiecewisePolynomial", "ReferenceState", "Side", "back_and_forth", "circle",
-           "figure_eight", "from_samples", "line", "parabola", "rest_to_rest", "square", "stop_and_go"]
+           "figure_eight", "from_samples", "line", "parabola", "rest_to_rest", "square", "square_path", "stop_and_go"]
 
 
 def _from_function(position, velocity, acceleration, duration: float, spacing: float = 0.25):
@@ -59,3 +59,16 @@ def stop_and_go():
     """A 2 m × 1.5 m loop of rest-to-rest moves of 10 s, pausing 4 s at every corner."""
     corners = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.5], [0.0, 1.5], [0.0, 0.0]]
     return _core.rest_to_rest(corners, [10.0] * 4, 4.0)
+
+def square_path(side: float = 4.5, corner_deviation: float = 0.05, max_speed: float = 0.15,
+                max_acceleration: float = 0.1, max_centripetal_acceleration: float = 0.05):
+    """The paper's square (4.5 m sides from the origin, anticlockwise) as a path: its corners
+    turned within `corner_deviation` of them (``round_corners``) and timed under the limits
+    (``Trajectory``), from rest to rest. A feasible reference where the paper's square turns its
+    velocity by 90° at once."""
+    corners = side * np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]])
+    poses = _core.round_corners(corners, corner_deviation)["poses"]
+    limits = _core.TrajectoryConstraints(max_speed=max_speed, max_acceleration=max_acceleration,
+                                         max_deceleration=max_acceleration,
+                                         max_centripetal_acceleration=max_centripetal_acceleration)
+    return _core.Trajectory(poses, limits).reference()

@@ -74,12 +74,12 @@ def test_no_module_or_binding_file_is_over_400_lines():
 
 def test_each_reference_builder_exists_once_and_is_reachable():
     builders = ["square", "parabola", "line", "circle", "from_samples", "rest_to_rest", "figure_eight",
-                "back_and_forth", "stop_and_go"]
+                "back_and_forth", "stop_and_go", "square_path"]
     for name in builders:
         assert callable(getattr(uc, name)), name
         assert getattr(uc, name) is getattr(uc.references, name), name
     # Defined in Python once, in references.py, and nowhere else in the package.
-    for name in ("figure_eight", "back_and_forth", "stop_and_go"):
+    for name in ("figure_eight", "back_and_forth", "stop_and_go", "square_path"):
         homes = [p.name for p in PACKAGE.rglob("*.py") if re.search(rf"^def {name}\(", p.read_text(), re.M)]
         assert homes == ["references.py"], (name, homes)
 

@@ -104,11 +104,12 @@ def sweeps(command):
 
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.8"
-DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
+DEFAULT_MISSES = {("square_path", c) for c in ("ideal", "limited", "noisy", "delayed", "real")} | {
+                  ("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
                   ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "delayed"),
                   ("stop_and_go", "ideal"), ("stop_and_go", "limited"), ("stop_and_go", "noisy"),
                   ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 29, "limited": 28, "noisy": 21, "delayed": 29, "real": 24}
+DEFAULT_WINS = {"ideal": 30, "limited": 30, "noisy": 21, "delayed": 30, "real": 25}
 DEFAULT_JITTER = "0.0072"
 
 
@@ -168,7 +169,7 @@ def test_every_figure_of_the_report_exists():
 
 def test_constant_drift_claims(R):
     rows = [(s, c) for s in cmp.SUITE for c in cmp.CONDITIONS]
-    assert len(rows) == 40
+    assert len(rows) == 45
     for s, c in rows:
         assert rms(R, s, "constant", c, "geometric") < best_baseline(R, s, "constant", c), (s, c)
     ratios = [best_baseline(R, s, "constant", c) / rms(R, s, "constant", c, "geometric")
@@ -181,7 +182,7 @@ def test_constant_drift_claims(R):
 def test_slowly_varying_drift_claims(R):
     won = sum(rms(R, s, "drift", c, "geometric") < best_baseline(R, s, "drift", c)
               for s in cmp.SUITE for c in cmp.CONDITIONS)
-    assert won == 36
+    assert won == 41
     assert min(best_baseline(R, s, "drift", c) / rms(R, s, "drift", c, "geometric")
                for s in SMOOTH for c in cmp.CONDITIONS) >= 10
     w, g1, g2, d0 = 0.05, 0.5, 0.0625, 0.03
@@ -193,7 +194,7 @@ def test_slowly_varying_drift_claims(R):
 def test_paper_slip_claims(R):
     won = sum(rms(R, s, "slip", c, "geometric") < best_baseline(R, s, "slip", c)
               for s in cmp.SUITE for c in cmp.CONDITIONS)
-    assert won == 26
+    assert won == 31
     ratios = [best_baseline(R, s, "slip", c) / rms(R, s, "slip", c, "geometric") for s in SMOOTH for c in cmp.CONDITIONS]
     assert f"{min(ratios):.1f}" == "2.1" and f"{max(ratios):.0f}" == "19"
     assert f"{1e3 * R[('circle', 'slip', 'ideal', 'geometric')]['final_estimate_error']:.1f}" == "11.7"
@@ -212,9 +213,9 @@ def test_extended_estimate_claims(R):
         assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
-    for c, count in (("ideal", 23), ("real", 25)):
+    for c, count in (("ideal", 25), ("real", 27)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
-        assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 40), c
+        assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "93.7")
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.02")
@@ -288,7 +289,7 @@ def test_noise_claims(R):
 
     assert [f"{x:.0f}" for x in saturated("geometric")] == ["43", "82"]
     assert f"{saturated('samson')[1]:.1f}" == "10.5"
-    assert [f"{x:.0f}" for x in saturated("kanayama")] == ["15", "43"]
+    assert [f"{x:.0f}" for x in saturated("kanayama")] == ["14", "43"]
     for s in cmp.SUITE:
         lower = best_baseline(R, s, "none", "noisy") < rms(R, s, "none", "noisy", "geometric")
         assert lower == (s != "parabola"), s
@@ -305,10 +306,10 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (25, 26)
-    assert (ideal["geometric"], real["geometric"]) == (8, 5)
-    assert (ideal["dfl"], real["dfl"]) == (16, 15)
-    assert (ideal["geometric_forward"], real["geometric_forward"]) == (3, 3)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (28, 28)
+    assert (ideal["geometric"], real["geometric"]) == (12, 7)
+    assert (ideal["dfl"], real["dfl"]) == (16, 16)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (4, 4)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
@@ -400,8 +401,8 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 23, "default": 9, "ltv": 7}),
-                        ("real", {"default": 17, "geometric_extended": 10})):
+    for c, expected in (("ideal", {"geometric_extended": 26, "default": 9, "ltv": 7}),
+                        ("real", {"default": 18, "geometric_extended": 12})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -415,3 +416,24 @@ def test_equal_bandwidth_claims(E):
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
+
+
+def test_square_path_claims(R):
+    """The report's "Corners once the reference is feasible": the paper's square against the
+    same square as a path turned and timed by the generator."""
+    none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
+                  cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.8", "0.156")
+    assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.0299")
+    assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
+    assert none["offset_point"][1] == "200"
+    for law in cmp.CONTROLLERS:  # every law's error falls, but the offset point's
+        if law != "offset_point":
+            assert rms(R, "square_path", "none", "ideal", law) < rms(R, "square", "none", "ideal", law) / 10, law
+    # no reversal on the feasible square: the paper's law's lowest v is a last correction at the stop
+    assert R[("square", "none", "ideal", "geometric")]["min_speed"] < -0.4
+    assert -1e-3 < R[("square_path", "none", "ideal", "geometric")]["min_speed"] <= 0
+    assert R[("square_path", "none", "ideal", "default")]["min_speed"] >= 0
+    slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
+    assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
+        ["0.128", "0.165", "6.51", "15.1", "26.6", "47.5", "95.6"]

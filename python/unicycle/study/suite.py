@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Callable, Dict, Optional, Tuple
 
 from .. import _core, scenario_file
-from ..references import back_and_forth, figure_eight, stop_and_go
+from ..references import back_and_forth, figure_eight, square_path, stop_and_go
 
 #: The control period of every run of the study [s].
 PERIOD = 0.01
@@ -41,6 +41,8 @@ SUITE: Dict[str, Case] = {c.name: c for c in (
          80.0, (-0.3, 0.2), 0.0, 40.0),
     Case("square", "The paper's square (Table 1)", lambda: _core.square(0.15),
          120.0, (0.0, 0.0), math.radians(60.0), 20.0),
+    Case("square_path", "The paper's square as a path: corners turned within 5 cm, timed under 0.15 m/s, "
+         "0.1 m/s², 0.05 m/s² centripetal", square_path, 140.0, (0.0, 0.0), math.radians(60.0), 20.0),
     Case("parabola", "The paper's parabola (Table 2)", lambda: _core.parabola(0.05, 0.001),
          100.0, (0.0, 0.0), math.radians(60.0), 40.0),
     Case("back_and_forth", "Back and forth, ±1 m, reversing every 10 s", back_and_forth,
