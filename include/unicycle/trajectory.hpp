@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -257,11 +258,11 @@ class Trajectory {
     const Sample& last = samples_.back();
     if (!(t > first.t)) return stateAt(first.parameter, first.speed, 0, first.curvature, 0);
     if (!(t < last.t)) return stateAt(last.parameter, last.speed, 0, 0, static_cast<Scalar>(t - last.t) * last.speed);
-    // the interval [t_i, t_{i+1}) holding t
-    const auto it =
-        std::upper_bound(samples_.begin(), samples_.end(), t, [](Time x, const Sample& s) { return x < s.t; });
-    const Sample& a = *(it - 1);
-    const Sample& b = *it;
+    // the interval [t_i, t_{i+1}) holding t: from its time bucket's first interval on
+    std::size_t i = bucket_[std::min(static_cast<std::size_t>(t / bucket_width_), bucket_.size() - 1)];
+    while (times_[i + 1] <= t) ++i;
+    const Sample& a = samples_[i];
+    const Sample& b = samples_[i + 1];
     const Scalar tau = static_cast<Scalar>(t - a.t);
     const Scalar v = a.speed + a.acceleration * tau;
     const Scalar ds = b.s - a.s;
@@ -428,12 +429,34 @@ class Trajectory {
     }
     samples_.back().t = t;
     samples_.back().acceleration = 0;
+    indexTimes();
+  }
+
+  /// The sample times apart from the samples (contiguous, for the search), and a table of
+  /// equal time buckets, one per sample on average, each holding the interval its start is in:
+  /// evaluate(t) starts there and steps on at most a few intervals, instead of a binary search
+  /// through every sample.
+  void indexTimes() {
+    const std::size_t n = samples_.size();
+    times_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) times_[i] = samples_[i].t;
+    bucket_width_ = times_.back() / Time(n);
+    bucket_.resize(n + 1);
+    std::size_t i = 0;
+    for (std::size_t k = 0; k <= n; ++k) {
+      const Time start = Time(k) * bucket_width_;
+      while (i + 2 < n && times_[i + 1] <= start) ++i;
+      bucket_[k] = static_cast<std::uint32_t>(i);
+    }
   }
 
   QuinticPath<Scalar> path_;
   std::vector<Pose<Scalar>> poses_;
   Constraints constraints_;
   std::vector<Sample> samples_;
+  std::vector<Time> times_;            // samples_[i].t
+  std::vector<std::uint32_t> bucket_;  // the interval holding k · bucket_width_
+  Time bucket_width_ = 1;
 };
 
 using TrajectoryConstraintsd = TrajectoryConstraints<double>;
