@@ -461,12 +461,28 @@ class Controller {
     const Scalar tolerance = (stopped_ ? 2 : 1) * config_.stop_tolerance;
     const bool stopped = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
                          (position - reference.position).squaredNorm() <= tolerance * tolerance;
-    const SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
-    SO2<Scalar> next_held = held;
-    Scalar next_xi = xi_;
     // The direction of travel: the reference's own, or the one its motion has had.
     Travel travel{direction_, travel_, rest_time_};
     if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference);
+    SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
+    // Not driving backwards (a stop ends the direction: the next move is driven forwards), still at
+    // a stop while the reference sets off: the held heading is the
+    // reference's direction less the drift estimate, so that the robot turns in place towards the
+    // move before it is fast enough to leave the stop (not u: at a stop u is mostly the position's
+    // noise).
+    const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
+    if (stopped && travel.direction != Direction::kBackward && config_.mode == HeadingMode::kDirectionOfTravel &&
+        reference.velocity.squaredNorm() > minimum2) {
+      // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
+      const Vector feed = reference.velocity - (extended_on_ ? components.drift : disturbance);
+      const Scalar feed2 = feed.squaredNorm();
+      if (feed2 > minimum2) {
+        const Scalar inverse = Scalar(1) / std::sqrt(feed2);
+        held = SO2<Scalar>::fromCosSinUnchecked(feed.x() * inverse, feed.y() * inverse);
+      }
+    }
+    SO2<Scalar> next_held = held;
+    Scalar next_xi = xi_;
     TrackerOutput<Scalar> law;
     if (config_.law == Law::kGeometric) {
       const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;

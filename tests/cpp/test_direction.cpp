@@ -482,3 +482,39 @@ TEST(Tuning, EveryLawAtOneBandwidthSettlesOnTheSameTimeScale) {
 }
 
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+namespace {
+
+TEST(Direction, AtAStopTheRobotTurnsTowardsTheNextMoveAsTheReferenceSetsOff) {
+  // Along x, a 4 s stop, then along +y: the reference turns 90° at rest. As soon as it sets
+  // off (long before it is faster than stop_speed, about 0.47 s into a 10 s quintic move), the
+  // default turns in place towards the move: the paper's law holds its heading until then.
+  const auto reference = references::restToRest<double>({{0, 0}, {1.5, 0}, {1.5, 1.5}}, {10, 10}, 4);
+  auto headingAt = [&](const ControllerConfigd& config, double t_end, double* speed) {
+    Controllerd controller(config);
+    controller.reset(Eigen::Vector2d::Zero(), SO2d(0));
+    const Unicycled plant(Disturbanced::none());
+    Pose<double> pose{Eigen::Vector2d::Zero(), SO2d(0)};
+    double last_speed = 0;
+    for (int k = 0; k * config.period < t_end; ++k) {
+      const auto out = controller.command(pose.position, pose.heading, reference.evaluate(k * config.period));
+      last_speed = out.command.speed;
+      pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, k * config.period);
+    }
+    *speed = last_speed;
+    return pose.heading.log();
+  };
+  double speed = 0;
+  const double start = 14.0;                                                       // the second move sets off
+  EXPECT_LT(std::abs(headingAt(ControllerConfigd(), start - 0.1, &speed)), 0.01);  // still along x
+  const double early = headingAt(ControllerConfigd(), start + 0.3, &speed);
+  EXPECT_GT(early, 15 * M_PI / 180);  // turning in place
+  EXPECT_LT(speed, 0.01);
+  EXPECT_GT(headingAt(ControllerConfigd(), start + 1.0, &speed), 75 * M_PI / 180);
+  ControllerConfigd paper = ControllerConfigd::paper();
+  EXPECT_LT(std::abs(headingAt(paper, start + 0.3, &speed)), 0.01);  // the paper's law still holds
+}
+
+}  // namespace
+}  // namespace unicycle::test

@@ -106,10 +106,9 @@ def sweeps(command):
 DEFAULT_SQUARE_IDEAL = "13.8"
 DEFAULT_MISSES = {("square_path", c) for c in ("ideal", "limited", "noisy", "delayed", "real")} | {
                   ("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
-                  ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "delayed"),
-                  ("stop_and_go", "ideal"), ("stop_and_go", "limited"), ("stop_and_go", "noisy"),
+                  ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"),
                   ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 30, "limited": 30, "noisy": 21, "delayed": 30, "real": 25}
+DEFAULT_WINS = {"ideal": 33, "limited": 33, "noisy": 22, "delayed": 33, "real": 26}
 DEFAULT_JITTER = "0.0072"
 
 
@@ -401,8 +400,8 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 26, "default": 9, "ltv": 7}),
-                        ("real", {"default": 18, "geometric_extended": 12})):
+    for c, expected in (("ideal", {"geometric_extended": 24, "default": 11, "ltv": 6}),
+                        ("real", {"default": 19, "geometric_extended": 12})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
