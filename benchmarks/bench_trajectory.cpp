@@ -48,26 +48,25 @@ void TrajectoryGenerate100Poses(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(samples);
 }
 
-void TrajectoryEvaluate(benchmark::State& state) {
-  const Trajectoryd tr(hundredPoses(), limits());
+/// evaluate(t) at the times of a 100 Hz loop, over and over from the start.
+template <class Ref>
+void evaluateAtLoopTimes(benchmark::State& state, const Ref& reference, double end) {
   double t = 0;
-  const double dt = 0.01, end = tr.duration();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tr.evaluate(t));
-    t += dt;
+    benchmark::DoNotOptimize(reference.evaluate(t));
+    t += 0.01;
     if (t > end) t = 0;
   }
 }
 
+void TrajectoryEvaluate(benchmark::State& state) {
+  const Trajectoryd tr(hundredPoses(), limits());
+  evaluateAtLoopTimes(state, tr, tr.duration());
+}
+
 void TrajectoryReferenceEvaluate(benchmark::State& state) {
   const auto pp = Trajectoryd(hundredPoses(), limits()).reference();
-  double t = 0;
-  const double dt = 0.01, end = pp.endTime();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(pp.evaluate(t));
-    t += dt;
-    if (t > end) t = 0;
-  }
+  evaluateAtLoopTimes(state, pp, pp.endTime());
 }
 
 }  // namespace

@@ -470,13 +470,12 @@ class Controller {
     // reference's direction less the drift estimate, so that the robot turns in place towards the
     // move before it is fast enough to leave the stop (not u: at a stop u is mostly the position's
     // noise).
-    const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
-    if (stopped && travel.direction != Direction::kBackward && config_.mode == HeadingMode::kDirectionOfTravel &&
-        reference.velocity.squaredNorm() > minimum2) {
+    if (stopped && config_.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward) {
       // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
+      const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
       const Vector feed = reference.velocity - (extended_on_ ? components.drift : disturbance);
       const Scalar feed2 = feed.squaredNorm();
-      if (feed2 > minimum2) {
+      if (reference.velocity.squaredNorm() > minimum2 && feed2 > minimum2) {
         const Scalar inverse = Scalar(1) / std::sqrt(feed2);
         held = SO2<Scalar>::fromCosSinUnchecked(feed.x() * inverse, feed.y() * inverse);
       }

@@ -190,29 +190,31 @@ RoundedCorners<Scalar> roundCorners(const std::vector<Vector2<Scalar>>& points, 
     direction[i - 1] = (points[i] - points[i - 1]) / length[i - 1];
   }
   const Scalar degree = Scalar(3.14159265358979323846 / 180);
+  auto facing = [](const Vector& p, const Vector& d) {
+    return Pose<Scalar>{p, SO2<Scalar>::fromCosSinUnchecked(d.x(), d.y())};
+  };
   RoundedCorners<Scalar> out;
-  out.poses.push_back({points[0], SO2<Scalar>::fromCosSinUnchecked(direction[0].x(), direction[0].y())});
+  out.poses.push_back(facing(points[0], direction[0]));
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Vector in = direction[i - 1], out_dir = direction[i];
-    const Scalar turn = std::atan2(in.x() * out_dir.y() - in.y() * out_dir.x(), in.dot(out_dir));
-    if (std::abs(turn) > 170 * degree)
-      detail::fail("points[" + std::to_string(i) + "]", "turns the polyline by " +
-                                                            detail::toText(std::abs(turn) / degree) +
+    const Scalar turn = std::abs(std::atan2(in.x() * out_dir.y() - in.y() * out_dir.x(), in.dot(out_dir)));
+    if (turn > 170 * degree)
+      detail::fail("points[" + std::to_string(i) + "]", "turns the polyline by " + detail::toText(turn / degree) +
                                                             "°, more than 170° (a reversal, not a corner)");
-    if (std::abs(turn) < Scalar(1e-9)) {  // straight on: the point itself
-      out.poses.push_back({points[i], SO2<Scalar>::fromCosSinUnchecked(in.x(), in.y())});
+    if (turn < Scalar(1e-9)) {  // straight on: the point itself
+      out.poses.push_back(facing(points[i], in));
       out.deviation.push_back(0);
       out.cut.push_back(0);
       continue;
     }
-    const Scalar per_cut = cornerDeviation(Scalar(1), std::abs(turn));
+    const Scalar per_cut = cornerDeviation(Scalar(1), turn);  // the deviation is linear in the cut
     const Scalar cut = std::min(max_deviation / per_cut, Scalar(0.45) * std::min(length[i - 1], length[i]));
-    out.poses.push_back({points[i] - cut * in, SO2<Scalar>::fromCosSinUnchecked(in.x(), in.y())});
-    out.poses.push_back({points[i] + cut * out_dir, SO2<Scalar>::fromCosSinUnchecked(out_dir.x(), out_dir.y())});
-    out.deviation.push_back(cornerDeviation(cut, std::abs(turn)));
+    out.poses.push_back(facing(points[i] - cut * in, in));
+    out.poses.push_back(facing(points[i] + cut * out_dir, out_dir));
+    out.deviation.push_back(cut * per_cut);
     out.cut.push_back(cut);
   }
-  out.poses.push_back({points[n - 1], SO2<Scalar>::fromCosSinUnchecked(direction[n - 2].x(), direction[n - 2].y())});
+  out.poses.push_back(facing(points[n - 1], direction[n - 2]));
   return out;
 }
 

@@ -18,6 +18,16 @@ std::vector<Pose<double>> randomPoses(Random& rng, int n) {
   return poses;
 }
 
+/// f() throws InvalidArgument whose message holds `needle`.
+void expectNamed(const std::function<void()>& f, const std::string& needle) {
+  try {
+    f();
+    FAIL() << "no error for " << needle;
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
 TrajectoryConstraintsd randomConstraints(Random& rng) {
   TrajectoryConstraintsd c;
   c.max_speed = rng.uniform(0.2, 3.0);
@@ -142,14 +152,6 @@ TEST(Trajectory, TheProfileConvergesAsTheStepShrinks) {
 
 TEST(Trajectory, RefusesBadInputNamingIt) {
   const std::vector<Pose<double>> two{{{0, 0}, SO2d(0)}, {{1, 0}, SO2d(0)}};
-  auto expectNamed = [](const std::function<void()>& f, const std::string& needle) {
-    try {
-      f();
-      FAIL() << "no error for " << needle;
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
   expectNamed([&] { Trajectoryd({two[0]}, {}); }, "poses");
   expectNamed([&] { Trajectoryd({two[0], two[0]}, {}); }, "poses[1]");
   for (auto field : {&TrajectoryConstraintsd::max_speed, &TrajectoryConstraintsd::max_acceleration,
@@ -242,19 +244,11 @@ TEST(Trajectory, RoundedCornersPassEachCornerAtTheStatedDeviation) {
 }
 
 TEST(Trajectory, RoundCornersNamesWhatItCannotTurn) {
-  auto expectInvalidArgument = [](const std::function<void()>& f, const std::string& needle) {
-    try {
-      f();
-      FAIL() << "no error for " << needle;
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
   const std::vector<Eigen::Vector2d> back{{0, 0}, {1, 0}, {0, 0.01}};
-  expectInvalidArgument([&] { roundCorners(back, 0.1); }, "points[1]");
-  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}}, 0.1); }, "points");
-  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {1, 0}}, 0.0); }, "max_deviation");
-  expectInvalidArgument([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {0, 0}}, 0.1); }, "points[1]");
+  expectNamed([&] { roundCorners(back, 0.1); }, "points[1]");
+  expectNamed([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}}, 0.1); }, "points");
+  expectNamed([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {1, 0}}, 0.0); }, "max_deviation");
+  expectNamed([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {0, 0}}, 0.1); }, "points[1]");
 }
 
 }  // namespace

@@ -82,9 +82,13 @@ def runs(command):
     return command["runs"]
 
 
+def _metrics_by_row(runs):
+    return {(r.scenario, r.disturbance, r.condition, r.controller): r.metrics for r in runs}
+
+
 @pytest.fixture(scope="module")
 def R(runs):
-    return {(r.scenario, r.disturbance, r.condition, r.controller): r.metrics for r in runs}
+    return _metrics_by_row(runs)
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +98,7 @@ def equal_runs(command):
 
 @pytest.fixture(scope="module")
 def E(equal_runs):
-    return {(r.scenario, r.disturbance, r.condition, r.controller): r.metrics for r in equal_runs}
+    return _metrics_by_row(equal_runs)
 
 
 @pytest.fixture(scope="module")
