@@ -3,6 +3,62 @@
 
 namespace unicycle_py {
 
+namespace {
+
+/// A PiecewisePolynomial from arrays: breakpoints (n+1), coefficients (n, 2, k ≤ 6), and per
+/// segment, each optional: directions, headings [rad] (NaN: none) and turns (n, k ≤ 6).
+PiecewisePolynomiald piecewise(const py::handle& bp, const py::handle& coeffs, AfterEnd after,
+                               const py::handle& directions, const py::handle& headings, const py::handle& turns) {
+  const std::vector<double> b = vec1(bp, "breakpoints");
+  const auto c = realArray(coeffs, "coefficients");
+  const py::ssize_t n = static_cast<py::ssize_t>(b.size()) - 1;
+  if (n < 1) throw py::value_error("breakpoints must hold at least 2 times");
+  if (c.ndim() != 3 || c.shape(0) != n || c.shape(1) != 2 || c.shape(2) < 1 || c.shape(2) > 6)
+    throw py::value_error("coefficients must have shape (" + std::to_string(n) + ", 2, k) with 1 ≤ k ≤ 6, got " +
+                          shapeText(c));
+  std::vector<Direction> dirs;
+  if (!directions.is_none()) {
+    dirs = directions.cast<std::vector<Direction>>();
+    if (static_cast<py::ssize_t>(dirs.size()) != n)
+      throw InvalidArgument("directions must hold one per segment (" + std::to_string(n) + "), got " +
+                            std::to_string(dirs.size()));
+  }
+  std::vector<double> h;
+  if (!headings.is_none()) {
+    h = vec1(headings, "headings");
+    if (static_cast<py::ssize_t>(h.size()) != n)
+      throw InvalidArgument("headings must hold one per segment (" + std::to_string(n) + "), got " +
+                            std::to_string(h.size()));
+  }
+  py::array_t<double> tc;
+  if (!turns.is_none()) {
+    if (h.empty()) throw InvalidArgument("turns need headings");
+    tc = realArray(turns, "turns");
+    if (tc.ndim() != 2 || tc.shape(0) != n || tc.shape(1) < 1 || tc.shape(1) > 6)
+      throw InvalidArgument("turns must have shape (" + std::to_string(n) + ", k) with 1 ≤ k ≤ 6, got " +
+                            shapeText(tc));
+  }
+  std::vector<PiecewisePolynomiald::Segment> segs;
+  segs.reserve(static_cast<std::size_t>(n));
+  for (py::ssize_t i = 0; i < n; ++i) {
+    PiecewisePolynomiald::Segment seg{b[i], b[i + 1], PiecewisePolynomiald::Coefficients::Zero()};
+    for (py::ssize_t k = 0; k < c.shape(2); ++k) seg.coefficients.col(k) << c.at(i, 0, k), c.at(i, 1, k);
+    if (!dirs.empty()) seg.direction = dirs[i];
+    if (!h.empty() && !std::isnan(h[i])) {
+      if (!std::isfinite(h[i]))
+        throw InvalidArgument("headings[" + std::to_string(i) + "] must be finite or NaN, got " + fmt(h[i]));
+      seg.has_heading = true;
+      seg.heading = SO2d(h[i]);
+      if (tc.size() > 0)
+        for (py::ssize_t k = 0; k < tc.shape(1); ++k) seg.turn(k) = tc.at(i, k);
+    }
+    segs.push_back(seg);
+  }
+  return PiecewisePolynomiald(std::move(segs), after);
+}
+
+}  // namespace
+
 void bindReference(py::module_& m) {
   py::enum_<Side>(m, "Side", "One-sided limit at a breakpoint: LEFT takes (a, t], RIGHT takes [t, b).")
       .value("LEFT", Side::kLeft)
@@ -15,47 +71,61 @@ void bindReference(py::module_& m) {
       .value("ANY", Direction::kAny)
       .value("FORWARD", Direction::kForward);
   py::class_<ReferenceState<double>>(m, "ReferenceState",
-                                     "X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel if it has one.")
+                                     "X_d, Ẋ_d, Ẍ_d at one instant, the direction of travel if it has one, and the "
+                                     "robot's heading and yaw rate if it carries them (a turn in place).")
       .def_property_readonly("position", [](const ReferenceState<double>& r) { return toArray(r.position); })
       .def_property_readonly("velocity", [](const ReferenceState<double>& r) { return toArray(r.velocity); })
       .def_property_readonly("acceleration", [](const ReferenceState<double>& r) { return toArray(r.acceleration); })
       .def_readonly("direction", &ReferenceState<double>::direction)
-      .def(py::init([](const py::handle& p, const py::handle& v, const py::handle& a, Direction direction) {
+      .def_readonly("has_heading", &ReferenceState<double>::has_heading)
+      .def_property_readonly(
+          "heading",
+          [](const ReferenceState<double>& r) -> py::object {
+            return r.has_heading ? py::cast(r.heading.angle()) : py::none();
+          },
+          "The heading [rad] the robot is to have, or None where the reference carries none.")
+      .def_readonly("yaw_rate", &ReferenceState<double>::yaw_rate)
+      .def(py::init([](const py::handle& p, const py::handle& v, const py::handle& a, Direction direction,
+                       const py::handle& heading, double yaw_rate) {
              ReferenceState<double> r = referenceState(p, v, a);
              r.direction = direction;
+             if (!heading.is_none()) {
+               const double angle = heading.cast<double>();
+               if (!std::isfinite(angle)) throw InvalidArgument("heading must be finite, got " + fmt(angle));
+               r.has_heading = true;
+               r.heading = SO2d(angle);
+             }
+             if (!std::isfinite(yaw_rate)) throw InvalidArgument("yaw_rate must be finite, got " + fmt(yaw_rate));
+             if (heading.is_none() && yaw_rate != 0) throw InvalidArgument("yaw_rate needs a heading");
+             r.yaw_rate = yaw_rate;
              return r;
            }),
            py::arg("position"), py::arg("velocity"), py::arg("acceleration") = py::none(),
-           py::arg_v("direction", Direction::kAny, "Direction.ANY"))
+           py::arg_v("direction", Direction::kAny, "Direction.ANY"), py::arg("heading") = py::none(),
+           py::arg("yaw_rate") = 0.0)
       .def("__repr__",
            [](const ReferenceState<double>& r) {
              return "ReferenceState(position=" + fmt(r.position) + ", velocity=" + fmt(r.velocity) +
-                    ", acceleration=" + fmt(r.acceleration) + ", direction=" + enumName(r.direction) + ")";
+                    ", acceleration=" + fmt(r.acceleration) + ", direction=" + enumName(r.direction) +
+                    (r.has_heading ? ", heading=" + fmt(r.heading.angle()) + ", yaw_rate=" + fmt(r.yaw_rate) : "") +
+                    ")";
            })
       .def(fieldPickle(&ReferenceState<double>::position, &ReferenceState<double>::velocity,
-                       &ReferenceState<double>::acceleration, &ReferenceState<double>::direction));
+                       &ReferenceState<double>::acceleration, &ReferenceState<double>::direction,
+                       &ReferenceState<double>::has_heading, &ReferenceState<double>::heading,
+                       &ReferenceState<double>::yaw_rate));
 
   py::class_<PiecewisePolynomiald>(m, "PiecewisePolynomial",
                                    "Piecewise polynomial reference, degree ≤ 5, local time per segment.")
-      .def(py::init([](const py::handle& bp, const py::handle& coeffs, AfterEnd after) {
-             const std::vector<double> b = vec1(bp, "breakpoints");
-             const auto c = realArray(coeffs, "coefficients");
-             const py::ssize_t n = static_cast<py::ssize_t>(b.size()) - 1;
-             if (n < 1) throw py::value_error("breakpoints must hold at least 2 times");
-             if (c.ndim() != 3 || c.shape(0) != n || c.shape(1) != 2 || c.shape(2) < 1 || c.shape(2) > 6)
-               throw py::value_error("coefficients must have shape (" + std::to_string(n) +
-                                     ", 2, k) with 1 ≤ k ≤ 6, got " + shapeText(c));
-             std::vector<PiecewisePolynomiald::Segment> segs;
-             for (py::ssize_t i = 0; i < n; ++i) {
-               PiecewisePolynomiald::Coefficients co = PiecewisePolynomiald::Coefficients::Zero();
-               for (py::ssize_t k = 0; k < c.shape(2); ++k) co.col(k) << c.at(i, 0, k), c.at(i, 1, k);
-               segs.push_back({b[i], b[i + 1], co});
-             }
-             return PiecewisePolynomiald(std::move(segs), after);
-           }),
+      .def(py::init([](const py::handle& bp, const py::handle& coeffs, AfterEnd after, const py::handle& directions,
+                       const py::handle& headings,
+                       const py::handle& turns) { return piecewise(bp, coeffs, after, directions, headings, turns); }),
            py::arg("breakpoints"), py::arg("coefficients"),
-           py::arg_v("after_end", AfterEnd::kExtrapolate, "AfterEnd.EXTRAPOLATE"),
-           "coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i.")
+           py::arg_v("after_end", AfterEnd::kExtrapolate, "AfterEnd.EXTRAPOLATE"), py::arg("directions") = py::none(),
+           py::arg("headings") = py::none(), py::arg("turns") = py::none(),
+           "coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i. Optional, per segment: "
+           "directions (a Direction each; ANY: the reference's), headings [rad] (NaN: none; a turn in place has one) "
+           "and turns[i, k], the coefficients of the angle turned from headings[i] in (t − breakpoints[i])^k.")
       .def("evaluate", &PiecewisePolynomiald::evaluate, py::arg("t"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
       .def(
           "evaluate_many",
@@ -67,6 +137,8 @@ void bindReference(py::module_& m) {
       .def_property_readonly("after_end", &PiecewisePolynomiald::afterEnd)
       .def_property("direction", &PiecewisePolynomiald::direction, &PiecewisePolynomiald::setDirection,
                     "The direction of travel its states say (ANY: none; BACKWARD: driven in reverse).")
+      .def_property_readonly("has_heading", &PiecewisePolynomiald::hasHeading,
+                             "Whether a segment carries a heading of its own (a turn in place).")
       .def("coefficients",
            [](const PiecewisePolynomiald& r) {
              const auto& s = r.segments();
@@ -76,6 +148,34 @@ void bindReference(py::module_& m) {
                  for (int k = 0; k < 6; ++k) out.mutable_at(i, a, k) = s[i].coefficients(a, k);
              return out;
            })
+      .def(
+          "directions",
+          [](const PiecewisePolynomiald& r) {
+            py::list out;
+            for (const auto& s : r.segments()) out.append(s.direction);
+            return out;
+          },
+          "Each segment's own direction (ANY: the reference's).")
+      .def(
+          "headings",
+          [](const PiecewisePolynomiald& r) {
+            const auto& s = r.segments();
+            py::array_t<double> out(static_cast<py::ssize_t>(s.size()));
+            for (std::size_t i = 0; i < s.size(); ++i)
+              out.mutable_at(i) = s[i].has_heading ? s[i].heading.angle() : std::nan("");
+            return out;
+          },
+          "Each segment's heading at its start [rad], NaN where it carries none.")
+      .def(
+          "turns",
+          [](const PiecewisePolynomiald& r) {
+            const auto& s = r.segments();
+            py::array_t<double> out({static_cast<py::ssize_t>(s.size()), py::ssize_t(6)});
+            for (std::size_t i = 0; i < s.size(); ++i)
+              for (int k = 0; k < 6; ++k) out.mutable_at(i, k) = s[i].turn(k);
+            return out;
+          },
+          "turns[i, k]: the angle turned from headings[i], coefficient of (t − breakpoints[i])^k.")
       .def("__repr__",
            [](const PiecewisePolynomiald& r) {
              return "PiecewisePolynomial(segments=" + std::to_string(r.segments().size()) + ", t=[" +
@@ -84,20 +184,14 @@ void bindReference(py::module_& m) {
       .def(py::pickle(
           [](py::object self) {
             const auto& r = self.cast<const PiecewisePolynomiald&>();
-            return py::make_tuple(r.breakpoints(), self.attr("coefficients")(), r.afterEnd(), r.direction());
+            return py::make_tuple(r.breakpoints(), self.attr("coefficients")(), r.afterEnd(), r.direction(),
+                                  self.attr("directions")(), self.attr("headings")(), self.attr("turns")());
           },
           [](const py::tuple& t) {
-            const auto b = t[0].cast<std::vector<double>>();
-            const auto c = t[1].cast<py::array_t<double>>();
-            std::vector<PiecewisePolynomiald::Segment> segs;
-            for (std::size_t i = 0; i + 1 < b.size(); ++i) {
-              PiecewisePolynomiald::Coefficients co;
-              for (int a = 0; a < 2; ++a)
-                for (int k = 0; k < 6; ++k) co(a, k) = c.at(i, a, k);
-              segs.push_back({b[i], b[i + 1], co});
-            }
-            PiecewisePolynomiald out(std::move(segs), t[2].cast<AfterEnd>());
-            if (t.size() > 3) out.setDirection(t[3].cast<Direction>());
+            if (t.size() != 7)
+              throw py::value_error("pickled state must have 7 fields, got " + std::to_string(t.size()));
+            PiecewisePolynomiald out = piecewise(t[0], t[1], t[2].cast<AfterEnd>(), t[4], t[5], t[6]);
+            out.setDirection(t[3].cast<Direction>());
             return out;
           }));
 

@@ -64,14 +64,26 @@ void bindTracker(py::module_& m) {
       .def(
           "compute",
           [](const GeometricTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,
-             const py::handle& rv, const py::handle& ra, const py::handle& d, const py::handle& dr) {
-            return t.compute(vec2(x, "position"), heading(h, "heading"), referenceState(rp, rv, ra),
+             const py::handle& rv, const py::handle& ra, const py::handle& d, const py::handle& dr,
+             const py::handle& rh, double rr) {
+            ReferenceState<double> ref = referenceState(rp, rv, ra);
+            if (!rh.is_none()) {
+              ref.has_heading = true;
+              ref.heading = heading(rh, "reference_heading");
+              ref.yaw_rate = rr;
+            } else if (rr != 0) {
+              throw InvalidArgument("reference_yaw_rate needs a reference_heading");
+            }
+            return t.compute(vec2(x, "position"), heading(h, "heading"), ref,
                              d.is_none() ? Vec2::Zero() : vec2(d, "disturbance_estimate"),
                              dr.is_none() ? Vec2::Zero() : vec2(dr, "disturbance_rate_estimate"));
           },
           py::arg("position"), py::arg("heading"), py::arg("reference_position"), py::arg("reference_velocity"),
           py::arg("reference_acceleration") = py::none(), py::arg("disturbance_estimate") = py::none(),
-          py::arg("disturbance_rate_estimate") = py::none(), "The law at one instant.")
+          py::arg("disturbance_rate_estimate") = py::none(), py::arg("reference_heading") = py::none(),
+          py::arg("reference_yaw_rate") = 0.0,
+          "The law at one instant; reference_heading [rad] and reference_yaw_rate [rad/s] for a reference that carries "
+          "them (a turn in place).")
       .def(
           "compute_extended",
           [](const GeometricTrackerd& t, const py::handle& x, const py::handle& h, const py::handle& rp,

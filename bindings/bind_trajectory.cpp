@@ -30,6 +30,58 @@ py::array_t<double> posesArray(const std::vector<Pose<double>>& poses) {
   return a;
 }
 
+/// A route's profile as the robot drives it, leg after leg (the sample where two legs meet once):
+/// each drive's samples with the robot's heading and signed speed, each turn on 64 intervals.
+py::dict routeSamples(const Routed& route) {
+  std::vector<double> t, leg, x, y, heading, v, r, k, a;
+  auto push = [&](double time, std::size_t index, const Vec2& p, double h, double speed, double yaw, double kappa,
+                  double accel) {
+    if (!t.empty() && time <= t.back()) return;  // where two legs meet
+    t.push_back(time);
+    leg.push_back(double(index));
+    x.push_back(p.x());
+    y.push_back(p.y());
+    heading.push_back(h);
+    v.push_back(speed);
+    r.push_back(yaw);
+    k.push_back(kappa);
+    a.push_back(accel);
+  };
+  for (std::size_t i = 0; i < route.legs().size(); ++i) {
+    const auto& l = route.legs()[i];
+    if (l.kind == Routed::Kind::kTurn) {
+      const TurnInPlaced& turn = route.turns()[l.index];
+      for (int j = 0; j <= 64; ++j) {
+        const double tau = l.duration * j / 64;
+        double phi, rate, accel;
+        turn.profile(tau, phi, rate, accel);
+        push(l.start + tau, i, turn.position(), (turn.startHeading() * SO2d(phi)).angle(), 0, rate, 0, 0);
+      }
+      continue;
+    }
+    const Trajectoryd& drive = route.drives()[l.index];
+    const double sign = drive.direction() == Direction::kBackward ? -1 : 1;
+    for (const auto& q : drive.samples()) {
+      push(l.start + q.t, i, drive.position(q), drive.facing(q).angle(), sign * q.speed, q.speed * q.curvature,
+           sign * q.curvature, sign * q.acceleration);
+    }
+  }
+  auto array = [](const std::vector<double>& values) {
+    return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+  };
+  py::dict out;
+  out["t"] = array(t);
+  out["leg"] = array(leg).attr("astype")("int64");
+  out["x"] = array(x);
+  out["y"] = array(y);
+  out["heading"] = array(heading);
+  out["speed"] = array(v);
+  out["yaw_rate"] = array(r);
+  out["curvature"] = array(k);
+  out["acceleration"] = array(a);
+  return out;
+}
+
 }  // namespace
 
 void bindTrajectory(py::module_& m) {
@@ -52,29 +104,31 @@ void bindTrajectory(py::module_& m) {
   py::class_<C>(m, "TrajectoryConstraints",
                 "The limits a trajectory is timed under; None means no such limit (speed, acceleration and "
                 "deceleration are required).")
-      .def(py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
-                       double b, double rho, double v0, double v1, double step, bool reversed) {
-             C c;
-             c.reversed = reversed;
-             c.max_speed = v;
-             c.max_acceleration = a;
-             c.max_deceleration = d;
-             c.max_centripetal_acceleration = limitArg(ac, "max_centripetal_acceleration");
-             c.max_yaw_rate = limitArg(r, "max_yaw_rate");
-             c.max_wheel_speed = limitArg(w, "max_wheel_speed");
-             c.track_width = b;
-             c.wheel_radius = rho;
-             c.start_speed = v0;
-             c.end_speed = v1;
-             c.step = step;
-             c.validate();
-             return c;
-           }),
-           py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
-           py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
-           py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
-           py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01,
-           py::arg("reversed") = false)
+      .def(
+          py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
+                      double b, double rho, double v0, double v1, double step, bool reversed, const py::handle& yaw_a) {
+            C c;
+            c.reversed = reversed;
+            c.max_speed = v;
+            c.max_acceleration = a;
+            c.max_deceleration = d;
+            c.max_centripetal_acceleration = limitArg(ac, "max_centripetal_acceleration");
+            c.max_yaw_rate = limitArg(r, "max_yaw_rate");
+            c.max_wheel_speed = limitArg(w, "max_wheel_speed");
+            c.max_yaw_acceleration = limitArg(yaw_a, "max_yaw_acceleration");
+            c.track_width = b;
+            c.wheel_radius = rho;
+            c.start_speed = v0;
+            c.end_speed = v1;
+            c.step = step;
+            c.validate();
+            return c;
+          }),
+          py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
+          py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
+          py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
+          py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01, py::arg("reversed") = false,
+          py::arg("max_yaw_acceleration") = py::none())
       .def_readwrite("reversed", &C::reversed, "The robot drives the path backwards (the reference says BACKWARD).")
       .def_property("max_speed", fieldGetter(&C::max_speed), validatedSetter(&C::max_speed))
       .def_property("max_acceleration", fieldGetter(&C::max_acceleration), validatedSetter(&C::max_acceleration))
@@ -90,6 +144,11 @@ void bindTrajectory(py::module_& m) {
       .def_property(
           "max_wheel_speed", [](const C& c) { return optionalLimit(c.max_wheel_speed); },
           validatedSetterWith<C>([](C& c, const py::handle& v) { c.max_wheel_speed = limitArg(v, "max_wheel_speed"); }))
+      .def_property(
+          "max_yaw_acceleration", [](const C& c) { return optionalLimit(c.max_yaw_acceleration); },
+          validatedSetterWith<C>(
+              [](C& c, const py::handle& v) { c.max_yaw_acceleration = limitArg(v, "max_yaw_acceleration"); }),
+          "|ṙ| in a turn in place [rad/s²] (a Route); None: each wheel within max_acceleration and max_deceleration.")
       .def_property("track_width", fieldGetter(&C::track_width), validatedSetter(&C::track_width))
       .def_property("wheel_radius", fieldGetter(&C::wheel_radius), validatedSetter(&C::wheel_radius))
       .def_property("start_speed", fieldGetter(&C::start_speed), validatedSetter(&C::start_speed))
@@ -104,7 +163,7 @@ void bindTrajectory(py::module_& m) {
            })
       .def(fieldPickle(&C::max_speed, &C::max_acceleration, &C::max_deceleration, &C::max_centripetal_acceleration,
                        &C::max_yaw_rate, &C::max_wheel_speed, &C::track_width, &C::wheel_radius, &C::start_speed,
-                       &C::end_speed, &C::step, &C::reversed));
+                       &C::end_speed, &C::step, &C::reversed, &C::max_yaw_acceleration));
 
   py::class_<Trajectoryd>(m, "Trajectory",
                           "A curvature-continuous path through poses (quintic Hermite), timed under constraints by "
@@ -159,6 +218,68 @@ void bindTrajectory(py::module_& m) {
       .def("__repr__", [](const Trajectoryd& tr) {
         return "Trajectory(length=" + fmt(tr.length()) + ", duration=" + fmt(tr.duration()) +
                ", samples=" + std::to_string(tr.samples().size()) + ")";
+      });
+
+  py::enum_<Routed::Kind>(m, "LegKind", "A leg of a Route: a drive (forwards or backwards) or a turn in place.")
+      .value("DRIVE", Routed::Kind::kDrive)
+      .value("TURN", Routed::Kind::kTurn);
+  py::class_<Routed>(m, "Route",
+                     "A route through the robot's poses as a planner gives them (the heading is the way the robot "
+                     "faces): consecutive poses at one point are a turn in place, a segment whose chord points against "
+                     "the poses is driven backwards, and each leg is timed under the constraints (turns under "
+                     "max_yaw_rate and max_yaw_acceleration, each wheel within the centre's limits).")
+      .def(py::init([](const py::handle& poses, const C& constraints) { return Routed(posesArg(poses), constraints); }),
+           py::arg("poses"), py::arg_v("constraints", C(), "TrajectoryConstraints()"),
+           "poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces.")
+      .def_property_readonly("duration", &Routed::duration)
+      .def_property_readonly("constraints", &Routed::constraints)
+      .def_property_readonly("poses", [](const Routed& r) { return posesArray(r.poses()); })
+      .def_property_readonly(
+          "length",
+          [](const Routed& r) {
+            double total = 0;
+            for (const auto& d : r.drives()) total += d.length();
+            return total;
+          },
+          "The distance driven [m] (turns in place add none).")
+      .def_property_readonly(
+          "legs",
+          [](const Routed& r) {
+            py::list out;
+            for (const auto& leg : r.legs()) {
+              py::dict d;
+              d["kind"] = leg.kind;
+              d["start"] = leg.start;
+              d["duration"] = leg.duration;
+              d["first_pose"] = leg.first_pose;
+              d["last_pose"] = leg.last_pose;
+              if (leg.kind == Routed::Kind::kDrive) {
+                d["direction"] = r.drives()[leg.index].direction();
+                d["length"] = r.drives()[leg.index].length();
+              } else {
+                d["angle"] = r.turns()[leg.index].angle();
+                d["peak_yaw_rate"] = r.turns()[leg.index].peakRate();
+              }
+              out.append(d);
+            }
+            return out;
+          },
+          "Per leg a dict: kind, start, duration, first_pose, last_pose, and direction and length (a drive) or "
+          "angle and peak_yaw_rate (a turn).")
+      .def_property_readonly("samples", &routeSamples,
+                             "The profile as the robot drives it: arrays t, leg, x, y, heading (the robot's), speed "
+                             "(negative backwards), yaw_rate, curvature (of the robot's heading over its signed "
+                             "distance, so that speed × curvature is the yaw rate; 0 in a turn in place, where the yaw "
+                             "rate says the turn) and "
+                             "acceleration (signed as the speed).")
+      .def("evaluate", &Routed::evaluate, py::arg("t"), py::arg_v("side", Side::kLeft, "Side.LEFT"))
+      .def("reference", &Routed::reference,
+           "The route as a PiecewisePolynomial (each drive's direction, each turn's heading), for the Controller, the "
+           "simulations and batch_simulate.")
+      .def(py::pickle([](const Routed& r) { return py::make_tuple(posesArray(r.poses()), r.constraints()); },
+                      [](const py::tuple& t) { return Routed(posesArg(t[0]), t[1].cast<C>()); }))
+      .def("__repr__", [](const Routed& r) {
+        return "Route(legs=" + std::to_string(r.legs().size()) + ", duration=" + fmt(r.duration()) + ")";
       });
 }
 

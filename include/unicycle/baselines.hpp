@@ -29,7 +29,8 @@ struct BaselineOutput {
 
 /// The reference as a moving unicycle posture: (θ_d, v_r, ω_r), with v_r < 0 and θ_d against Ẋ_d
 /// for a reference driven backwards. Below ‖Ẋ_d‖ = minimum_speed the heading is undefined; θ_d
-/// is then `fallback` and ω_r = 0.
+/// is then `fallback` and ω_r = 0. A reference that carries a heading gives it: θ_d its heading,
+/// ω_r its yaw rate, v_r = Ẋ_dᵀ R_d e1 (a turn in place: v_r = 0, ω_r ≠ 0).
 template <class Scalar>
 struct ReferencePosture {
   SO2<Scalar> heading;
@@ -40,6 +41,12 @@ struct ReferencePosture {
   static ReferencePosture from(const ReferenceState<Scalar>& ref, const SO2<Scalar>& fallback,
                                Scalar minimum_speed) noexcept {
     ReferencePosture p;
+    if (ref.has_heading) {  // the reference's own posture: v_r is Ẋ_d along its heading
+      p.heading = ref.heading;
+      p.speed = ref.velocity.dot(ref.heading.forward());
+      p.yaw_rate = ref.yaw_rate;
+      return p;
+    }
     const Scalar v2 = ref.velocity.squaredNorm();
     if (!(v2 > minimum_speed * minimum_speed)) {
       p.heading = fallback;
@@ -74,7 +81,8 @@ namespace detail {
 template <class Scalar>
 bool finiteInputs(const Vector2<Scalar>& x, const SO2<Scalar>& h, const ReferenceState<Scalar>& r) noexcept {
   return allFiniteScalars<Scalar>({x.x(), x.y(), h.cos(), h.sin(), r.position.x(), r.position.y(), r.velocity.x(),
-                                   r.velocity.y(), r.acceleration.x(), r.acceleration.y()});
+                                   r.velocity.y(), r.acceleration.x(), r.acceleration.y(), r.yaw_rate, r.heading.cos(),
+                                   r.heading.sin()});
 }
 
 /// The posture error of finite inputs into `p`, with kDegenerateReference in `out` where the

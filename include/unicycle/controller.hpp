@@ -428,13 +428,15 @@ class Controller {
     // tests once, and only a rejected input is looked at again for the status that names it.
     if (!detail::allInRange<Scalar>({position.x(), position.y(), reference.position.x(), reference.position.y(),
                                      reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(),
-                                     reference.acceleration.y()}) ||
-        !headingIsRotation(heading)) {
+                                     reference.acceleration.y(), reference.yaw_rate}) ||
+        !headingIsRotation(heading) || (reference.has_heading && !headingIsRotation(reference.heading))) {
       if (!detail::allFiniteScalars<Scalar>(
               {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
-               reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y()}))
+               reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y(),
+               reference.yaw_rate, reference.heading.cos(), reference.heading.sin()}))
         return fault(Status::kNonFiniteInput, diagnostics);
-      if (!headingIsRotation(heading)) return fault(Status::kInvalidHeading, diagnostics);
+      if (!headingIsRotation(heading) || !headingIsRotation(reference.heading))
+        return fault(Status::kInvalidHeading, diagnostics);
       return fault(Status::kOutOfRange, diagnostics);
     }
 
@@ -465,17 +467,23 @@ class Controller {
     Travel travel{direction_, travel_, rest_time_};
     if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference);
     SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
-    // Not driving backwards (a stop ends the direction: the next move is driven forwards), still at
-    // a stop while the reference sets off: the held heading is the
-    // reference's direction less the drift estimate, so that the robot turns in place towards the
-    // move before it is fast enough to leave the stop (not u: at a stop u is mostly the position's
-    // noise).
-    if (stopped && config_.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward) {
+    // At a stop the reference's own heading is held (a turn in place, a pose to face), unless a
+    // drift estimate above stop_speed must be fought: the robot can only push back along its
+    // heading, so the position comes first, as in the cascade, and the reference heading waits.
+    const Vector drift = extended_on_ ? components.drift : disturbance;
+    const bool drifting = stopped && drift.squaredNorm() > config_.stop_speed * config_.stop_speed;
+    // Not driving backwards (a stop ends the direction: the next move is driven forwards), at a
+    // stop while the reference sets off or against a drift: the held heading is the reference's
+    // direction less the drift estimate, so that the robot turns in place towards the move before
+    // it is fast enough to leave the stop, and faces the drift it must push against (not u: at a
+    // stop u is mostly the position's noise).
+    if (stopped && config_.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward &&
+        (!reference.has_heading || drifting)) {
       // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
       const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
-      const Vector feed = reference.velocity - (extended_on_ ? components.drift : disturbance);
+      const Vector feed = reference.velocity - drift;
       const Scalar feed2 = feed.squaredNorm();
-      if (reference.velocity.squaredNorm() > minimum2 && feed2 > minimum2) {
+      if ((drifting || reference.velocity.squaredNorm() > minimum2) && feed2 > minimum2) {
         const Scalar inverse = Scalar(1) / std::sqrt(feed2);
         held = SO2<Scalar>::fromCosSinUnchecked(feed.x() * inverse, feed.y() * inverse);
       }
@@ -488,9 +496,17 @@ class Controller {
       const GeometricTracker<Scalar>& tracker =
           config_.mode == HeadingMode::kDirectionOfTravel && travel.direction == Direction::kBackward ? reverse_tracker_
                                                                                                       : tracker_;
+      // against a drift at a stop, the held heading above rather than the reference's
+      const ReferenceState<Scalar>* to_track = &reference;
+      ReferenceState<Scalar> headless;
+      if (drifting && reference.has_heading) {
+        headless = reference;
+        headless.has_heading = false;
+        to_track = &headless;
+      }
       law = extended_on_
-                ? tracker.compute(detail::CheckedInputs{}, position, heading, reference, components, held, hold)
-                : tracker.compute(detail::CheckedInputs{}, position, heading, reference, disturbance, disturbance_rate,
+                ? tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, components, held, hold)
+                : tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, disturbance, disturbance_rate,
                                   held, hold);
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
@@ -516,6 +532,8 @@ class Controller {
         feedforward = (reference.velocity.x() * reference.acceleration.y() -
                        reference.velocity.y() * reference.acceleration.x()) /
                       speed2;
+      else if (reference.has_heading)
+        feedforward = reference.yaw_rate;  // a turn in place
       const Scalar last = lastSent().yaw_rate - feedforward_;
       requested.yaw_rate = feedforward + last + yaw_filter_gain_ * (requested.yaw_rate - feedforward - last);
     }

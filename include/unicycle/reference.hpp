@@ -6,6 +6,7 @@
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/so2.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,13 +22,19 @@ enum class Direction : int {
   kForward = 1,    ///< the robot faces along Ẋ_d
 };
 
-/// X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel when the reference carries one.
+/// X_d, Ẋ_d, Ẍ_d at one instant, the direction of travel when the reference carries one, and
+/// the robot's heading and its rate when the reference carries them (a turn in place: Ẋ_d = 0,
+/// heading turning at yaw_rate). A law takes the reference heading where Ẋ_d does not define
+/// one: the geometric law where it holds a heading (at rest), the posture-error baselines always.
 template <class Scalar>
 struct ReferenceState {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   Vector2<Scalar> velocity = Vector2<Scalar>::Zero();
   Vector2<Scalar> acceleration = Vector2<Scalar>::Zero();
   Direction direction = Direction::kAny;
+  bool has_heading = false;             ///< heading and yaw_rate are the reference's (otherwise unused)
+  SO2<Scalar> heading = SO2<Scalar>();  ///< the way the robot is to face
+  Scalar yaw_rate = 0;                  ///< its rate [rad/s]
 };
 
 /// Which one-sided limit to take at a breakpoint. kLeft takes the segment (a, t], as in the
@@ -48,11 +55,20 @@ class PiecewisePolynomial {
   static constexpr int kMaxDegree = 5;
   using Coefficients = Eigen::Matrix<Scalar, 2, kMaxDegree + 1>;  // column k: coefficient of τ^k
 
+  using TurnCoefficients = Eigen::Matrix<Scalar, 1, kMaxDegree + 1>;  // column k: coefficient of τ^k
+
   struct Segment {
     Scalar start;
     Scalar end;
     Coefficients coefficients;
     int degree = kMaxDegree;  ///< highest non-zero column; set by the constructor
+    /// The direction of travel this segment says; kAny: the reference's (direction()).
+    Direction direction = Direction::kAny;
+    /// A heading of its own (a turn in place): heading(τ) = heading · exp(φ(τ)), φ the
+    /// polynomial `turn` in τ, so that the heading never wraps however far it turns.
+    bool has_heading = false;
+    SO2<Scalar> heading = SO2<Scalar>();
+    TurnCoefficients turn = TurnCoefficients::Zero();
   };
 
   /// Segments must be contiguous (each starts where the previous ends) with end > start.
@@ -70,6 +86,13 @@ class PiecewisePolynomial {
       if (i > 0 && s.start != segments_[i - 1].end)
         detail::fail("segments[" + std::to_string(i) + "].start",
                      "must equal the previous segment's end " + detail::toText(segments_[i - 1].end));
+      requireDirection("segments[" + std::to_string(i) + "].direction", s.direction);
+      if (s.has_heading) {
+        detail::requireFinite("segments[" + std::to_string(i) + "].turn", s.turn);
+        const Scalar c = s.heading.cos(), n = s.heading.sin();
+        if (!(std::abs(c * c + n * n - 1) <= Scalar(1e3) * std::numeric_limits<Scalar>::epsilon()))
+          detail::fail("segments[" + std::to_string(i) + "].heading", "must be a rotation (cos² + sin² = 1)");
+      }
     }
     for (Segment& s : segments_) {  // evaluate only up to the degree each segment has
       s.degree = 0;
@@ -87,9 +110,12 @@ class PiecewisePolynomial {
   /// The direction of travel every state of this reference says (kAny: it says none).
   Direction direction() const noexcept { return direction_; }
   void setDirection(Direction direction) {
-    if (direction != Direction::kAny && direction != Direction::kForward && direction != Direction::kBackward)
-      detail::fail("direction", "must be kAny, kForward or kBackward");
+    requireDirection("direction", direction);
     direction_ = direction;
+  }
+  /// Whether a segment carries a heading of its own (a turn in place).
+  bool hasHeading() const noexcept {
+    return std::any_of(segments_.begin(), segments_.end(), [](const Segment& s) { return s.has_heading; });
   }
   const std::vector<Segment>& segments() const noexcept { return segments_; }
 
@@ -106,17 +132,27 @@ class PiecewisePolynomial {
   /// segment's local time τ = t − start, so a float reference keeps its precision late in a run).
   ReferenceState<Scalar> evaluate(Time t, Side side = Side::kLeft) const noexcept {
     if (after_ == AfterEnd::kHold && (t > endTime() || (t == endTime() && side == Side::kRight))) {
+      const Segment& last = segments_.back();
+      const ReferenceState<Scalar> end = evaluateSegment(last, endTime());
       ReferenceState<Scalar> rest;
-      rest.position = evaluateSegment(segments_.back(), endTime()).position;
-      rest.direction = direction_;
+      rest.position = end.position;
+      rest.direction = last.direction != Direction::kAny ? last.direction : direction_;
+      rest.has_heading = end.has_heading;
+      rest.heading = end.heading;
       return rest;
     }
-    ReferenceState<Scalar> state = evaluateSegment(segments_[findSegment(t, side)], t);
-    state.direction = direction_;
+    const Segment& s = segments_[findSegment(t, side)];
+    ReferenceState<Scalar> state = evaluateSegment(s, t);
+    state.direction = s.direction != Direction::kAny ? s.direction : direction_;
     return state;
   }
 
  private:
+  static void requireDirection(const std::string& name, Direction direction) {
+    if (direction != Direction::kAny && direction != Direction::kForward && direction != Direction::kBackward)
+      detail::fail(name, "must be kAny, kForward or kBackward");
+  }
+
   std::size_t findSegment(Time t, Side side) const noexcept {
     // First segment whose end is ≥ t (kLeft) or > t (kRight); clamp to the ends.
     const auto it = side == Side::kLeft ? std::lower_bound(segments_.begin(), segments_.end(), t,
@@ -137,7 +173,18 @@ class PiecewisePolynomial {
       dp = dp * tau + p;
       p = p * tau + c.col(k);
     }
-    return {p, dp, ddp};
+    ReferenceState<Scalar> out{p, dp, ddp};
+    if (s.has_heading) {
+      Scalar phi = s.turn(kMaxDegree), rate = 0;
+      for (int k = kMaxDegree - 1; k >= 0; --k) {
+        rate = rate * tau + phi;
+        phi = phi * tau + s.turn(k);
+      }
+      out.has_heading = true;
+      out.heading = s.heading * SO2<Scalar>(phi);
+      out.yaw_rate = rate;
+    }
+    return out;
   }
 
   std::vector<Segment> segments_;

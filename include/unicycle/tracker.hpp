@@ -163,7 +163,9 @@ class GeometricTracker {
   /// which goes to zero continuously with u; the status is kDegenerateReference. No division
   /// by ‖u‖ happens there, so the command stays finite however small u gets. `hold` asks for
   /// the same branch whatever ‖u‖ (HeadingHold::kAlways: a controller at a stop), with status
-  /// kStopped.
+  /// kStopped. A reference that carries a heading (a turn in place) gives that branch its
+  /// heading and rate instead: R_d = the reference's heading, r_d = its yaw rate, so that
+  /// θ̃' = −feedback and the heading error decays as in the one-way law's quarter turns.
   /// Non-finite input gives a zero command with kNonFiniteInput; finite input whose command or
   /// intermediates would leave the library's range (kLargestMagnitude) gives a zero command with
   /// kOutOfRange. The command is therefore always finite.
@@ -179,10 +181,11 @@ class GeometricTracker {
                                      HeadingHold hold) const noexcept {
     // One copy of the law for both directions: backwards is the law of the turned robot.
     const bool backward = mode_ == HeadingMode::kBackwardOnly;
+    const SO2<Scalar>& held = heldFor(reference, held_heading);
     Output out = law<true>(position, backward ? turned(heading) : heading, reference, disturbance_estimate,
-                           disturbance_rate_estimate, backward ? turned(held_heading) : held_heading, hold);
+                           disturbance_rate_estimate, backward ? turned(held) : held, hold);
     if (backward) out = turned(out);
-    return inRange(out, held_heading);
+    return inRange(out, held);
   }
 
   /// compute() for a caller that has checked every input finite itself (the Controller): the
@@ -193,10 +196,11 @@ class GeometricTracker {
                                      HeadingHold hold) const noexcept {
     // One copy of the law for both directions: backwards is the law of the turned robot.
     const bool backward = mode_ == HeadingMode::kBackwardOnly;
+    const SO2<Scalar>& held = heldFor(reference, held_heading);
     Output out = law<false>(position, backward ? turned(heading) : heading, reference, disturbance_estimate,
-                            disturbance_rate_estimate, backward ? turned(held_heading) : held_heading, hold);
+                            disturbance_rate_estimate, backward ? turned(held) : held, hold);
     if (backward) out = turned(out);
-    return inRange(out, held_heading);
+    return inRange(out, held);
   }
 
   /// The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), for
@@ -221,10 +225,11 @@ class GeometricTracker {
       used.body_slip = -estimate.body_slip;
       used.yaw_bias_per_speed = -estimate.yaw_bias_per_speed;
     }
+    const SO2<Scalar>& held = heldFor(reference, held_heading);
     Output out = extendedLaw(position, backward ? turned(heading) : heading, reference, used,
-                             backward ? turned(held_heading) : held_heading, hold_mode);
+                             backward ? turned(held) : held, hold_mode);
     if (backward) out = turned(out);
-    return inRange(out, held_heading);
+    return inRange(out, held);
   }
 
   /// R turned by half a turn, −R: the frame in which a robot driving backwards drives forwards.
@@ -233,6 +238,16 @@ class GeometricTracker {
   }
 
  private:
+  /// The heading held where R_d is undefined or held: the reference's own when it carries one.
+  UNICYCLE_HOT_INLINE static const SO2<Scalar>& heldFor(const ReferenceState<Scalar>& reference,
+                                                        const SO2<Scalar>& held_heading) noexcept {
+    return reference.has_heading ? reference.heading : held_heading;
+  }
+  /// r_d where the heading is held: the reference's yaw rate when it carries a heading, else 0.
+  UNICYCLE_HOT_INLINE static Scalar heldRate(const ReferenceState<Scalar>& reference) noexcept {
+    return reference.has_heading ? reference.yaw_rate : Scalar(0);
+  }
+
   /// Finite inputs can still overflow (a position of 1e160 squares to ∞): every intermediate
   /// that reaches the command is checked, and an out-of-range one gives a zero command.
   UNICYCLE_HOT_INLINE static Output inRange(const Output& out, const SO2<Scalar>& held_heading) noexcept {
@@ -293,11 +308,12 @@ class GeometricTracker {
                                  HeadingHold hold_mode) const noexcept {
     const bool hold = hold_mode == HeadingHold::kAlways;
     Output out;
-    if (kCheckInputs && !detail::allFiniteScalars<Scalar>(
-                            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(),
-                             reference.position.y(), reference.velocity.x(), reference.velocity.y(),
-                             reference.acceleration.x(), reference.acceleration.y(), disturbance_estimate.x(),
-                             disturbance_estimate.y(), disturbance_rate_estimate.x(), disturbance_rate_estimate.y()})) {
+    if (kCheckInputs &&
+        !detail::allFiniteScalars<Scalar>(
+            {position.x(), position.y(), heading.cos(), heading.sin(), reference.position.x(), reference.position.y(),
+             reference.velocity.x(), reference.velocity.y(), reference.acceleration.x(), reference.acceleration.y(),
+             reference.yaw_rate, reference.heading.cos(), reference.heading.sin(), disturbance_estimate.x(),
+             disturbance_estimate.y(), disturbance_rate_estimate.x(), disturbance_rate_estimate.y()})) {
       out.desired_heading = heading;
       out.status = Status::kNonFiniteInput;
       return out;
@@ -314,7 +330,8 @@ class GeometricTracker {
                 disturbance_rate_estimate + reference.acceleration;
     const Scalar norm2 = out.u.squaredNorm();
     if (desiredHeading(out, heading, along, across, norm2, held_heading, hold)) {
-      out.yaw_rate = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
+      out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
+      out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
       return out;
     }
     // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
@@ -382,7 +399,8 @@ class GeometricTracker {
     const Scalar norm2 = out.u.squaredNorm();
     Scalar rho;  // the heading's true rate the law asks for
     if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode == HeadingHold::kAlways)) {
-      rho = -headingFeedback(out.trace, out.attitude_error);  // r_d = 0
+      out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
+      rho = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     } else {
       const Scalar feedback = headingFeedback(out.trace, out.attitude_error);
       const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;  // A

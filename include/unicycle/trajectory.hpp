@@ -14,9 +14,10 @@
 //      feasible profile can have there (the pass takes, at every sample, the minimum of the
 //      bounds reachable from both ends).
 //
-// The Trajectory is a reference (evaluate(t) → position, velocity, acceleration) with no
-// allocation when evaluated, and reference() gives it as a PiecewisePolynomial (quintic Hermite
-// through the samples) for everything that takes the library's references.
+// The Trajectory is a reference (evaluate(t) → position, velocity, acceleration, and the heading
+// the robot faces with its yaw rate v κ, defined at rest too) with no allocation when evaluated,
+// and reference() gives it as a PiecewisePolynomial (quintic Hermite through the samples, the
+// heading a cubic Hermite of the angle) for everything that takes the library's references.
 #pragma once
 
 #include "unicycle/common.hpp"
@@ -51,6 +52,9 @@ struct TrajectoryConstraints {
   Scalar start_speed = 0;                       ///< [m/s], ≥ 0
   Scalar end_speed = 0;                         ///< [m/s], ≥ 0
   Scalar step = Scalar(0.01);                   ///< arc length between samples [m]
+  /// A turn in place (Route): |r| ≤ min(r_max, ω_max ρ / (b/2), v_max / (b/2)) and
+  /// |ṙ| ≤ min(this, 2 min(a_max, d_max) / b): each wheel within the limits the centre has.
+  Scalar max_yaw_acceleration = kNone;  ///< |ṙ| in a turn in place [rad/s²]
   /// The robot drives the path backwards: it faces against the direction of travel, and the
   /// reference says so (ReferenceState::direction = kBackward; kForward otherwise).
   bool reversed = false;
@@ -68,6 +72,7 @@ struct TrajectoryConstraints {
     limit("max_centripetal_acceleration", max_centripetal_acceleration);
     limit("max_yaw_rate", max_yaw_rate);
     limit("max_wheel_speed", max_wheel_speed);
+    limit("max_yaw_acceleration", max_yaw_acceleration);
     detail::requirePositive("track_width", track_width);
     detail::requireAtMost("track_width", track_width, kLargestMagnitude);
     detail::requirePositive("wheel_radius", wheel_radius);
@@ -297,8 +302,27 @@ class Trajectory {
       velocities.push_back(r.velocity);
       accelerations.push_back(r.acceleration);
     }
-    PiecewisePolynomial<Scalar> out =
+    const PiecewisePolynomial<Scalar> path =
         references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
+    // The heading on each interval: a cubic Hermite of the angle turned, from the headings and yaw
+    // rates v κ at its two samples.
+    std::vector<typename PiecewisePolynomial<Scalar>::Segment> segments = path.segments();
+    SO2<Scalar> next = facing(samples_[0]);
+    for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
+      auto& seg = segments[i];
+      const SO2<Scalar> here = next;
+      next = facing(samples_[i + 1]);
+      const Scalar h = seg.end - seg.start, turned = (here.inverse() * next).log();
+      const Scalar r0 = samples_[i].speed * samples_[i].curvature,
+                   r1 = samples_[i + 1].speed * samples_[i + 1].curvature;
+      seg.has_heading = true;
+      seg.heading = here;
+      seg.turn.setZero();
+      seg.turn(1) = r0;
+      seg.turn(2) = (3 * turned / h - 2 * r0 - r1) / h;
+      seg.turn(3) = (-2 * turned / h + r0 + r1) / (h * h);
+    }
+    PiecewisePolynomial<Scalar> out(std::move(segments), AfterEnd::kHold);
     out.setDirection(direction());
     return out;
   }
@@ -308,6 +332,11 @@ class Trajectory {
     Vector p, dp, ddp;
     locate(s.parameter, p, dp, ddp);
     return SO2<Scalar>::fromCosSinUnchecked(dp.x() / dp.norm(), dp.y() / dp.norm());
+  }
+  /// The way the robot faces at a sample: the heading of travel, turned half a turn when reversed.
+  SO2<Scalar> facing(const Sample& s) const noexcept {
+    const SO2<Scalar> h = heading(s);
+    return constraints_.reversed ? SO2<Scalar>::fromCosSinUnchecked(-h.cos(), -h.sin()) : h;
   }
   Vector position(const Sample& s) const noexcept {
     Vector p, dp, ddp;
@@ -335,6 +364,11 @@ class Trajectory {
     r.velocity = v * tangent;
     r.acceleration = a * tangent + v * v * kappa * normal;
     r.direction = direction();
+    // the way the robot faces: along the tangent, against it when reversed (defined at rest too)
+    r.has_heading = true;
+    r.heading = constraints_.reversed ? SO2<Scalar>::fromCosSinUnchecked(-tangent.x(), -tangent.y())
+                                      : SO2<Scalar>::fromCosSinUnchecked(tangent.x(), tangent.y());
+    r.yaw_rate = v * kappa;
     return r;
   }
 
@@ -413,6 +447,9 @@ class Trajectory {
       const Scalar v = samples_[i].speed;
       samples_[i + 1].speed = std::min(samples_[i + 1].speed, std::sqrt(v * v + 2 * c.max_acceleration * ds));
     }
+    if (samples_.back().speed < c.end_speed * (1 - Scalar(1e-9)))
+      detail::fail("end_speed", "cannot be reached from start_speed within the path at max_acceleration (at most " +
+                                    detail::toText(samples_.back().speed) + " m/s)");
     for (std::size_t i = n - 1; i > 0; --i) {  // backwards: the deceleration limit
       const Scalar ds = samples_[i].s - samples_[i - 1].s;
       const Scalar v = samples_[i].speed;
@@ -461,11 +498,258 @@ class Trajectory {
   Time bucket_width_ = 1;
 };
 
+/// A turn in place at `position` from `heading` through the signed angle `angle`, timed as fast
+/// as |r| ≤ rate and |ṙ| ≤ acceleration allow: r ramps up at the acceleration, cruises at the
+/// rate (when the angle is long enough to reach it) and ramps down; r is continuous, ṙ jumps.
+template <class Scalar_>
+class TurnInPlace {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+
+  TurnInPlace(const Vector& position, const SO2<Scalar>& heading, Scalar angle, Scalar rate, Scalar acceleration)
+      : position_(position), heading_(heading), angle_(angle) {
+    detail::requireFinite("position", position);
+    detail::requireFinite("angle", angle);
+    detail::requirePositive("rate", rate);
+    detail::requirePositive("acceleration", acceleration);
+    if (!(std::isfinite(rate) && std::isfinite(acceleration)))
+      detail::fail("rate", "and acceleration must be finite for a turn in place");
+    const Scalar size = std::abs(angle);
+    sign_ = angle < 0 ? Scalar(-1) : Scalar(1);
+    acceleration_ = acceleration;
+    peak_ = std::min(rate, std::sqrt(size * acceleration));  // the triangle's peak when short
+    ramp_ = peak_ / acceleration;
+    cruise_ = peak_ > 0 ? std::max(Scalar(0), size / peak_ - ramp_) : Scalar(0);
+  }
+
+  Time duration() const noexcept { return Time(2 * ramp_ + cruise_); }
+  const Vector& position() const noexcept { return position_; }
+  const SO2<Scalar>& startHeading() const noexcept { return heading_; }
+  Scalar angle() const noexcept { return angle_; }
+  /// The largest |r| it reaches, and how long each ramp and the cruise last.
+  Scalar peakRate() const noexcept { return peak_; }
+  Scalar rampTime() const noexcept { return ramp_; }
+  Scalar cruiseTime() const noexcept { return cruise_; }
+
+  /// The angle turned φ, its rate and its acceleration at τ ∈ [0, duration] (clamped outside).
+  void profile(Scalar tau, Scalar& phi, Scalar& rate, Scalar& acceleration) const noexcept {
+    const Scalar a = sign_ * acceleration_, w = sign_ * peak_;
+    tau = std::clamp(tau, Scalar(0), Scalar(duration()));
+    if (tau < ramp_) {
+      phi = a * tau * tau / 2;
+      rate = a * tau;
+      acceleration = a;
+    } else if (tau < ramp_ + cruise_) {
+      phi = w * ramp_ / 2 + w * (tau - ramp_);
+      rate = w;
+      acceleration = 0;
+    } else {
+      const Scalar left = Scalar(duration()) - tau;  // time to the end
+      phi = angle_ - a * left * left / 2;
+      rate = a * left;
+      acceleration = left > 0 ? -a : Scalar(0);
+    }
+  }
+
+  ReferenceState<Scalar> evaluate(Time tau) const noexcept {
+    Scalar phi, rate, acceleration;
+    profile(static_cast<Scalar>(tau), phi, rate, acceleration);
+    ReferenceState<Scalar> r;
+    r.position = position_;
+    r.has_heading = true;
+    r.heading = heading_ * SO2<Scalar>(phi);
+    r.yaw_rate = rate;
+    return r;
+  }
+
+  /// Its PiecewisePolynomial segments from `start`: the position held, the heading a quadratic in
+  /// each phase (ramp up, cruise, ramp down), each phase's base heading where it begins.
+  void appendSegments(Time start, std::vector<typename PiecewisePolynomial<Scalar>::Segment>& out) const {
+    using PP = PiecewisePolynomial<Scalar>;
+    const Scalar bounds[4] = {0, ramp_, ramp_ + cruise_, Scalar(duration())};
+    for (int k = 0; k < 3; ++k) {
+      if (!(bounds[k + 1] > bounds[k])) continue;
+      Scalar phi, rate, acceleration;
+      profile(bounds[k], phi, rate, acceleration);
+      if (k == 2) acceleration = -sign_ * acceleration_;  // at τ = ramp + cruise the ramp down starts
+      if (k == 1) acceleration = 0;
+      typename PP::Segment seg{static_cast<Scalar>(start + Time(bounds[k])),
+                               static_cast<Scalar>(start + Time(bounds[k + 1])), PP::Coefficients::Zero()};
+      seg.coefficients.col(0) = position_;
+      seg.has_heading = true;
+      seg.heading = heading_ * SO2<Scalar>(phi);
+      seg.turn(1) = rate;
+      seg.turn(2) = acceleration / 2;
+      out.push_back(seg);
+    }
+  }
+
+ private:
+  Vector position_;
+  SO2<Scalar> heading_;
+  Scalar angle_, sign_ = 1, acceleration_ = 1, peak_ = 0, ramp_ = 0, cruise_ = 0;
+};
+
+/// A route through the robot's poses, as a planner gives them (the heading is the way the robot
+/// faces): drives, reversals and turns in place, each leg timed under the constraints.
+///
+///   - Consecutive poses at one point (closer than 1e-6 m): a turn in place between their headings,
+///     the shorter way (left for exactly half a turn), under the turn limits of
+///     TrajectoryConstraints::max_yaw_acceleration.
+///   - A segment from pose i to pose i+1 whose chord d points against the poses, dᵀ(f_i + f_{i+1}) < 0
+///     (f the facing direction), is driven backwards; otherwise forwards.
+///   - Consecutive segments driven the same way form one leg: a Trajectory, started and ended at
+///     rest where the route stops (a turn, a change of direction), at start_speed and end_speed
+///     at the route's ends.
+/// The reference says each leg's direction (kForward, kBackward) and, in a turn, its heading and
+/// yaw rate. Where legs meet the reference is at rest: the robot stops, turns, sets off.
+template <class Scalar_>
+class Route {
+ public:
+  using Scalar = Scalar_;
+  using Vector = Vector2<Scalar>;
+  using Constraints = TrajectoryConstraints<Scalar>;
+
+  enum class Kind : int { kDrive = 0, kTurn = 1 };
+  struct Leg {
+    Kind kind;
+    Time start;
+    Time duration;
+    std::size_t index;  ///< into drives() or turns()
+    std::size_t first_pose, last_pose;
+  };
+
+  Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
+      : poses_(poses), constraints_((constraints.validate(), constraints)) {
+    if (constraints.reversed)
+      detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
+    if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
+    for (std::size_t i = 0; i < poses.size(); ++i) poses[i].validate("poses[" + std::to_string(i) + "]");
+    const Scalar half = constraints.track_width / 2;
+    const Scalar turn_rate =
+        std::min({constraints.max_yaw_rate, constraints.max_wheel_speed * constraints.wheel_radius / half,
+                  constraints.max_speed / half});
+    const Scalar turn_acceleration = std::min(
+        constraints.max_yaw_acceleration, std::min(constraints.max_acceleration, constraints.max_deceleration) / half);
+    Time t = 0;
+    std::size_t i = 0;
+    while (i + 1 < poses.size()) {
+      const Vector d = poses[i + 1].position - poses[i].position;
+      if (d.norm() < Scalar(1e-6)) {  // a turn in place
+        const Scalar angle = (poses[i].heading.inverse() * poses[i + 1].heading).log();
+        if (std::abs(angle) > Scalar(1e-9)) {
+          turns_.emplace_back(poses[i].position, poses[i].heading, angle, turn_rate, turn_acceleration);
+          legs_.push_back({Kind::kTurn, t, turns_.back().duration(), turns_.size() - 1, i, i + 1});
+          t += turns_.back().duration();
+        }
+        ++i;
+        continue;
+      }
+      // a drive: as many segments as go the same way
+      const bool backward = isBackward(i);
+      std::size_t j = i + 1;
+      while (j + 1 < poses.size() && (poses[j + 1].position - poses[j].position).norm() >= Scalar(1e-6) &&
+             isBackward(j) == backward)
+        ++j;
+      std::vector<Pose<Scalar>> travel(poses.begin() + std::ptrdiff_t(i), poses.begin() + std::ptrdiff_t(j + 1));
+      if (backward)
+        for (Pose<Scalar>& p : travel) p.heading = turned(p.heading);
+      Constraints c = constraints;
+      c.reversed = backward;
+      c.start_speed = i == 0 ? constraints.start_speed : Scalar(0);
+      c.end_speed = j + 1 == poses.size() ? constraints.end_speed : Scalar(0);
+      try {
+        drives_.emplace_back(travel, c);
+      } catch (const std::invalid_argument& e) {
+        detail::fail("poses[" + std::to_string(i) + ".." + std::to_string(j) + "]", e.what());
+      }
+      legs_.push_back({Kind::kDrive, t, drives_.back().duration(), drives_.size() - 1, i, j});
+      t += drives_.back().duration();
+      i = j;
+    }
+    if (legs_.empty()) detail::fail("poses", "must move or turn: every pose is the first one");
+    starts_.reserve(legs_.size());
+    for (const Leg& leg : legs_) starts_.push_back(leg.start);
+    duration_ = t;
+  }
+
+  const Constraints& constraints() const noexcept { return constraints_; }
+  const std::vector<Pose<Scalar>>& poses() const noexcept { return poses_; }
+  const std::vector<Leg>& legs() const noexcept { return legs_; }
+  const std::vector<Trajectory<Scalar>>& drives() const noexcept { return drives_; }
+  const std::vector<TurnInPlace<Scalar>>& turns() const noexcept { return turns_; }
+  Time duration() const noexcept { return duration_; }
+
+  /// The reference state at t: the leg t is in (the later one at a junction for Side::kRight),
+  /// in its own time. Before the start, the first leg's start; after the end, the last leg's end.
+  ReferenceState<Scalar> evaluate(Time t, Side side = Side::kLeft) const noexcept {
+    const Leg& leg = legs_[legAt(t, side)];
+    Time tau = std::max(t - leg.start, Time(0));
+    if (&leg != &legs_.back()) tau = std::min(tau, leg.duration);  // after the end: as the last leg says
+    if (leg.kind == Kind::kTurn) return turns_[leg.index].evaluate(tau);
+    return drives_[leg.index].evaluate(tau);
+  }
+
+  /// The route as one PiecewisePolynomial: each drive's segments (with its direction), each
+  /// turn's (with its heading), holding the end.
+  PiecewisePolynomial<Scalar> reference() const {
+    using PP = PiecewisePolynomial<Scalar>;
+    std::vector<typename PP::Segment> segments;
+    for (const Leg& leg : legs_) {
+      if (leg.kind == Kind::kTurn) {
+        turns_[leg.index].appendSegments(leg.start, segments);
+        continue;
+      }
+      const Trajectory<Scalar>& drive = drives_[leg.index];
+      const PP part = drive.reference();
+      for (typename PP::Segment seg : part.segments()) {
+        seg.start = static_cast<Scalar>(leg.start + Time(seg.start));
+        seg.end = static_cast<Scalar>(leg.start + Time(seg.end));
+        seg.direction = drive.direction();
+        segments.push_back(seg);
+      }
+    }
+    for (std::size_t k = 1; k < segments.size(); ++k) segments[k].start = segments[k - 1].end;  // exactly contiguous
+    return PP(std::move(segments), AfterEnd::kHold);
+  }
+
+ private:
+  /// Whether segment i → i+1 points against the poses: dᵀ(f_i + f_{i+1}) < 0.
+  bool isBackward(std::size_t i) const noexcept {
+    const Vector d = poses_[i + 1].position - poses_[i].position;
+    return d.dot(poses_[i].heading.forward() + poses_[i + 1].heading.forward()) < 0;
+  }
+  static SO2<Scalar> turned(const SO2<Scalar>& r) noexcept {
+    return SO2<Scalar>::fromCosSinUnchecked(-r.cos(), -r.sin());
+  }
+  std::size_t legAt(Time t, Side side) const noexcept {
+    // the first leg whose end is ≥ t (kLeft) or > t (kRight)
+    std::size_t k = 0;
+    const auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
+    if (it != starts_.begin()) k = static_cast<std::size_t>(it - starts_.begin()) - 1;
+    if (side == Side::kLeft && k > 0 && t == starts_[k]) --k;
+    return k;
+  }
+
+  std::vector<Pose<Scalar>> poses_;
+  Constraints constraints_;
+  std::vector<Leg> legs_;
+  std::vector<Time> starts_;
+  std::vector<Trajectory<Scalar>> drives_;
+  std::vector<TurnInPlace<Scalar>> turns_;
+  Time duration_ = 0;
+};
+
 using TrajectoryConstraintsd = TrajectoryConstraints<double>;
 using TrajectoryConstraintsf = TrajectoryConstraints<float>;
 using QuinticPathd = QuinticPath<double>;
 using QuinticPathf = QuinticPath<float>;
 using Trajectoryd = Trajectory<double>;
 using Trajectoryf = Trajectory<float>;
+using TurnInPlaced = TurnInPlace<double>;
+using TurnInPlacef = TurnInPlace<float>;
+using Routed = Route<double>;
+using Routef = Route<float>;
 
 }  // namespace unicycle

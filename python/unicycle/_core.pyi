@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -573,9 +573,9 @@ class GeometricTracker:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, disturbance_estimate: typing.Any = None, disturbance_rate_estimate: typing.Any = None) -> TrackerOutput:
+    def compute(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, disturbance_estimate: typing.Any = None, disturbance_rate_estimate: typing.Any = None, reference_heading: typing.Any = None, reference_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> TrackerOutput:
         """
-        The law at one instant.
+        The law at one instant; reference_heading [rad] and reference_yaw_rate [rad/s] for a reference that carries them (a turn in place).
         """
     def compute_batch(self, positions: typing.Any, headings: typing.Any, reference_positions: typing.Any, reference_velocities: typing.Any, reference_accelerations: typing.Any = None, disturbance_estimates: typing.Any = None, disturbance_rate_estimates: typing.Any = None) -> dict:
         """
@@ -1020,11 +1020,11 @@ class Direction:
         ...
 class ReferenceState:
     """
-    X_d, Ẋ_d, Ẍ_d at one instant, and the direction of travel if it has one.
+    X_d, Ẋ_d, Ẍ_d at one instant, the direction of travel if it has one, and the robot's heading and yaw rate if it carries them (a turn in place).
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Direction]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Direction, bool, SO2, float]:
         ...
-    def __init__(self, position: typing.Any, velocity: typing.Any, acceleration: typing.Any = None, direction: Direction = ...) -> None:
+    def __init__(self, position: typing.Any, velocity: typing.Any, acceleration: typing.Any = None, direction: Direction = ..., heading: typing.Any = None, yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1039,20 +1039,31 @@ class ReferenceState:
     def direction(self) -> Direction:
         ...
     @property
+    def has_heading(self) -> bool:
+        ...
+    @property
+    def heading(self) -> typing.Any:
+        """
+        The heading [rad] the robot is to have, or None where the reference carries none.
+        """
+    @property
     def position(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
     def velocity(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    @property
+    def yaw_rate(self) -> float:
+        ...
 class PiecewisePolynomial:
     """
     Piecewise polynomial reference, degree ≤ 5, local time per segment.
     """
-    def __getstate__(self) -> tuple[list[float], typing.Any, AfterEnd, Direction]:
+    def __getstate__(self) -> tuple[list[float], typing.Any, AfterEnd, Direction, typing.Any, typing.Any, typing.Any]:
         ...
-    def __init__(self, breakpoints: typing.Any, coefficients: typing.Any, after_end: AfterEnd = ...) -> None:
+    def __init__(self, breakpoints: typing.Any, coefficients: typing.Any, after_end: AfterEnd = ..., directions: typing.Any = None, headings: typing.Any = None, turns: typing.Any = None) -> None:
         """
-        coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i.
+        coefficients[i, axis, k] multiplies (t − breakpoints[i])^k on segment i. Optional, per segment: directions (a Direction each; ANY: the reference's), headings [rad] (NaN: none; a turn in place has one) and turns[i, k], the coefficients of the angle turned from headings[i] in (t − breakpoints[i])^k.
         """
     def __reduce_ex__(self, protocol):
         ...
@@ -1064,10 +1075,22 @@ class PiecewisePolynomial:
         ...
     def coefficients(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+    def directions(self) -> list:
+        """
+        Each segment's own direction (ANY: the reference's).
+        """
     def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex, side: Side = ...) -> ReferenceState:
         ...
     def evaluate_many(self, times: typing.Any, side: Side = ...) -> dict:
         ...
+    def headings(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Each segment's heading at its start [rad], NaN where it carries none.
+        """
+    def turns(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        turns[i, k]: the angle turned from headings[i], coefficient of (t − breakpoints[i])^k.
+        """
     @property
     def after_end(self) -> AfterEnd:
         ...
@@ -1082,6 +1105,11 @@ class PiecewisePolynomial:
     @property
     def end_time(self) -> float:
         ...
+    @property
+    def has_heading(self) -> bool:
+        """
+        Whether a segment carries a heading of its own (a turn in place).
+        """
     @property
     def start_time(self) -> float:
         ...
@@ -1877,9 +1905,9 @@ class TrajectoryConstraints:
     max_centripetal_acceleration: typing.Any
     max_wheel_speed: typing.Any
     max_yaw_rate: typing.Any
-    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float, bool]:
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float, bool, float]:
         ...
-    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, reversed: bool = False) -> None:
+    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, reversed: bool = False, max_yaw_acceleration: typing.Any = None) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1910,6 +1938,14 @@ class TrajectoryConstraints:
         ...
     @max_speed.setter
     def max_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_yaw_acceleration(self) -> typing.Any:
+        """
+        |ṙ| in a turn in place [rad/s²] (a Route); None: each wheel within max_acceleration and max_deceleration.
+        """
+    @max_yaw_acceleration.setter
+    def max_yaw_acceleration(self, arg1: typing.Any) -> None:
         ...
     @property
     def reversed(self) -> bool:
@@ -1978,6 +2014,101 @@ class Trajectory:
     def samples(self) -> dict:
         """
         The profile: arrays t, s (arc length), x, y, heading, speed, yaw_rate, curvature and acceleration (the tangential acceleration over the interval that starts at each sample).
+        """
+class LegKind:
+    """
+    A leg of a Route: a drive (forwards or backwards) or a turn in place.
+    
+    Members:
+    
+      DRIVE
+    
+      TURN
+    """
+    DRIVE: typing.ClassVar[LegKind]
+    TURN: typing.ClassVar[LegKind]
+    __members__: typing.ClassVar[dict[str, LegKind]]
+    @typing.overload
+    def __eq__(self, other: LegKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LegKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Route:
+    """
+    A route through the robot's poses as a planner gives them (the heading is the way the robot faces): consecutive poses at one point are a turn in place, a segment whose chord points against the poses is driven backwards, and each leg is timed under the constraints (turns under max_yaw_rate and max_yaw_acceleration, each wheel within the centre's limits).
+    """
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints]:
+        ...
+    def __init__(self, poses: typing.Any, constraints: TrajectoryConstraints = ...) -> None:
+        """
+        poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces.
+        """
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def evaluate(self, t: typing.SupportsFloat | typing.SupportsIndex, side: Side = ...) -> ReferenceState:
+        ...
+    def reference(self) -> PiecewisePolynomial:
+        """
+        The route as a PiecewisePolynomial (each drive's direction, each turn's heading), for the Controller, the simulations and batch_simulate.
+        """
+    @property
+    def constraints(self) -> TrajectoryConstraints:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def legs(self) -> list:
+        """
+        Per leg a dict: kind, start, duration, first_pose, last_pose, and direction and length (a drive) or angle and peak_yaw_rate (a turn).
+        """
+    @property
+    def length(self) -> float:
+        """
+        The distance driven [m] (turns in place add none).
+        """
+    @property
+    def poses(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def samples(self) -> dict:
+        """
+        The profile as the robot drives it: arrays t, leg, x, y, heading (the robot's), speed (negative backwards), yaw_rate, curvature (of the robot's heading over its signed distance, so that speed × curvature is the yaw rate; 0 in a turn in place, where the yaw rate says the turn) and acceleration (signed as the speed).
         """
 def batch_simulate(base: SampledSimulationConfig, reference: typing.Any, initial_positions: typing.Any = None, initial_headings: typing.Any = None, kp: typing.Any = None, kr: typing.Any = None, gamma1: typing.Any = None, gamma2: typing.Any = None, disturbances: typing.Any = None, seeds: typing.Any = None, settle_after: typing.SupportsFloat | typing.SupportsIndex = 0.0, settle_band: typing.SupportsFloat | typing.SupportsIndex = 0.01, threads: typing.SupportsInt | typing.SupportsIndex = 0, record_every: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
     """

@@ -182,7 +182,8 @@ def _plan_command(args) -> None:
     defaults = dict(max_speed=1.0, max_acceleration=1.0, track_width=0.3, wheel_radius=0.05, step=0.01)
     chosen = {}
     for key in ("max_speed", "max_acceleration", "max_deceleration", "max_centripetal_acceleration", "max_yaw_rate",
-                "max_wheel_speed", "track_width", "wheel_radius", "step", "start_speed", "end_speed"):
+                "max_wheel_speed", "track_width", "wheel_radius", "step", "start_speed", "end_speed",
+                "max_yaw_acceleration"):
         value = getattr(args, key, None)
         chosen[key] = value if value is not None else limits.get(key, defaults.get(key))
     if chosen["max_deceleration"] is None:
@@ -191,16 +192,23 @@ def _plan_command(args) -> None:
         if chosen[key] is None:
             del chosen[key]
     chosen["reversed"] = bool(args.reversed or limits.get("reversed", False))
-    constraints = _core.TrajectoryConstraints(**chosen)
+    if chosen["reversed"]:  # the whole path driven backwards: the poses' headings are the direction of travel
+        trajectory = _core.Trajectory(poses, _core.TrajectoryConstraints(**chosen))
+    else:  # the robot's poses: repeated points turn in place, chords against the headings are driven backwards
+        del chosen["reversed"]
+        trajectory = _core.Route(poses, _core.TrajectoryConstraints(**chosen))
     check_output_folder(args.out)
-    trajectory = _core.Trajectory(poses, constraints)
-    written = [paths.write_trajectory_csv(trajectory, args.out / "trajectory.csv"),
-               paths.write_wpilib_json(trajectory, args.out / "trajectory.json")]
+    written = [paths.write_trajectory_csv(trajectory, args.out / "trajectory.csv")]
+    turns = [leg for leg in getattr(trajectory, "legs", []) if leg["kind"] == _core.LegKind.TURN]
+    if turns:
+        print(f"{len(turns)} turns in place: no WPILib JSON (it has none)")
+    else:
+        written.append(paths.write_wpilib_json(trajectory, args.out / "trajectory.json"))
     (args.out / "figures").mkdir(exist_ok=True)
     written.append(trajectory_figure(trajectory, args.out / "figures" / "trajectory.png"))
     s = trajectory.samples
     print(f"{len(poses)} poses: {trajectory.length:.3f} m in {trajectory.duration:.3f} s, {len(s['t'])} samples; "
-          f"top speed {s['speed'].max():.3f} m/s, largest |κ| {np.abs(s['curvature']).max():.3f} 1/m")
+          f"top speed {np.abs(s['speed']).max():.3f} m/s, largest |κ| {np.abs(s['curvature']).max():.3f} 1/m")
     print("written: " + ", ".join(str(p) for p in written))
 
 
@@ -258,6 +266,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")
     plan.add_argument("--max-yaw-rate", type=float, default=None, help="[rad/s] (default: none)")
     plan.add_argument("--max-wheel-speed", type=float, default=None, help="[rad/s] (default: none)")
+    plan.add_argument("--max-yaw-acceleration", type=float, default=None,
+                      help="[rad/s²] in a turn in place (default: each wheel within the accelerations)")
     plan.add_argument("--track-width", type=float, default=None, help="[m], for the wheel speeds (default 0.3)")
     plan.add_argument("--wheel-radius", type=float, default=None, help="[m], for the wheel speeds (default 0.05)")
     plan.add_argument("--step", type=float, default=None, help="arc length between samples [m] (default 0.01)")

@@ -7,7 +7,8 @@ CSV of poses: a header row with ``x`` and ``y`` [m] and optionally ``heading`` [
 start, from the previous one at the end, and along the bisector of the two in between.
 
 CSV of a trajectory: ``t, x, y, heading, v, yaw_rate, curvature, acceleration`` (SI units, one
-row per sample), as ``write_trajectory_csv`` writes it.
+row per sample), as ``write_trajectory_csv`` writes it. The heading is the robot's and v is
+negative where it drives backwards; rows at rest with a yaw rate are a turn in place.
 
 WPILib's trajectory JSON (``TrajectoryUtil.toPathweaverJson``): a list of states with ``time``,
 ``velocity``, ``acceleration``, ``curvature`` and ``pose`` = {``translation``: {``x``, ``y``},
@@ -166,13 +167,13 @@ def read_pathplanner(path: PathLike):
     return np.array(poses, float), limits
 
 
-def _table(trajectory: _core.Trajectory) -> Dict[str, np.ndarray]:
+def _table(trajectory: Union[_core.Trajectory, _core.Route]) -> Dict[str, np.ndarray]:
     s = trajectory.samples
     return {"t": s["t"], "x": s["x"], "y": s["y"], "heading": s["heading"], "v": s["speed"],
             "yaw_rate": s["yaw_rate"], "curvature": s["curvature"], "acceleration": s["acceleration"]}
 
 
-def write_trajectory_csv(trajectory: _core.Trajectory, path: PathLike) -> Path:
+def write_trajectory_csv(trajectory: Union[_core.Trajectory, _core.Route], path: PathLike) -> Path:
     """One row per sample: t, x, y, heading, v, yaw_rate, curvature, acceleration."""
     path = Path(path)
     table = _table(trajectory)
@@ -181,8 +182,11 @@ def write_trajectory_csv(trajectory: _core.Trajectory, path: PathLike) -> Path:
     return path
 
 
-def _reference(t, x, y, heading, v, curvature, acceleration, source) -> _core.PiecewisePolynomial:
-    """Quintic Hermite through the states: velocity v T, acceleration a T + v² κ N."""
+def _reference(t, x, y, heading, v, curvature, acceleration, source, yaw_rate=None) -> _core.PiecewisePolynomial:
+    """Quintic Hermite through the states: velocity v T, acceleration a T + v² κ N (T the robot's
+    heading, v negative backwards). Each interval says its direction by the sign of v; an
+    interval at rest whose yaw rate is not zero is a turn in place, its heading a cubic Hermite
+    between the two states' headings and yaw rates."""
     if len(t) < 2:
         raise _core.InvalidArgument(f"{source}: needs at least 2 states, got {len(t)}")
     if np.any(np.diff(t) <= 0):
@@ -203,22 +207,44 @@ def _reference(t, x, y, heading, v, curvature, acceleration, source) -> _core.Pi
         reference.direction = _core.Direction.BACKWARD
     elif np.all(v >= 0) and np.any(v > 0):
         reference.direction = _core.Direction.FORWARD
-    return reference
+    rate = np.zeros_like(v) if yaw_rate is None else np.asarray(yaw_rate, float)
+    turning = (v[:-1] == 0) & (v[1:] == 0) & ((rate[:-1] != 0) | (rate[1:] != 0))
+    mixed = reference.direction == _core.Direction.ANY and np.any(v != 0)
+    if not (mixed or np.any(turning)):
+        return reference
+    # per interval: its direction, and in a turn in place its heading
+    lo, hi = np.minimum(v[:-1], v[1:]), np.maximum(v[:-1], v[1:])
+    directions = [_core.Direction.BACKWARD if top <= 0 and low < 0 else _core.Direction.FORWARD
+                  if low >= 0 and top > 0 else _core.Direction.ANY for low, top in zip(lo, hi)]
+    headings = np.where(turning, heading[:-1], np.nan)
+    h = np.diff(t)
+    turned = np.angle(np.exp(1j * np.diff(heading)))  # each interval's turn, the shorter way
+    turns = np.zeros((len(h), 4))
+    turns[:, 1] = rate[:-1]
+    turns[:, 2] = (3 * turned / h - 2 * rate[:-1] - rate[1:]) / h
+    turns[:, 3] = (-2 * turned / h + rate[:-1] + rate[1:]) / h**2
+    return _core.PiecewisePolynomial(reference.breakpoints(), reference.coefficients(), _core.AfterEnd.HOLD,
+                                     directions=directions, headings=headings, turns=turns)
 
 
 def read_trajectory_csv(path: PathLike) -> _core.PiecewisePolynomial:
     """A trajectory CSV (as write_trajectory_csv writes it) as a reference."""
     c = _rows(path, TRAJECTORY_COLUMNS)
-    return _reference(c["t"], c["x"], c["y"], c["heading"], c["v"], c["curvature"], c["acceleration"], path)
+    return _reference(c["t"], c["x"], c["y"], c["heading"], c["v"], c["curvature"], c["acceleration"], path,
+                      c["yaw_rate"])
 
 
-def to_wpilib_json(trajectory: _core.Trajectory) -> List[dict]:
+def to_wpilib_json(trajectory: Union[_core.Trajectory, _core.Route]) -> List[dict]:
     """The states of WPILib's trajectory JSON. A reversed trajectory is written as WPILib writes
     one: the pose's rotation is the robot's (against the path), velocity and acceleration are
     negative, and the curvature is that of the robot's heading over its signed distance (so that
     v κ is still the yaw rate)."""
     table = dict(_table(trajectory))
-    if trajectory.constraints.reversed:
+    if isinstance(trajectory, _core.Route):  # the robot's heading and signed speeds already
+        if np.any((table["v"] == 0) & (table["yaw_rate"] != 0)):
+            raise _core.InvalidArgument("trajectory: WPILib's trajectory JSON has no turn in place (v = 0 with a yaw "
+                                        "rate); write it as CSV")
+    elif trajectory.constraints.reversed:
         table["heading"] = np.angle(np.exp(1j * (table["heading"] + np.pi)))
         for key in ("v", "acceleration", "curvature"):
             table[key] = -table[key]
@@ -229,7 +255,7 @@ def to_wpilib_json(trajectory: _core.Trajectory) -> List[dict]:
             for i in range(len(table["t"]))]
 
 
-def write_wpilib_json(trajectory: _core.Trajectory, path: PathLike) -> Path:
+def write_wpilib_json(trajectory: Union[_core.Trajectory, _core.Route], path: PathLike) -> Path:
     path = Path(path)
     path.write_text(json.dumps(to_wpilib_json(trajectory)))
     return path

@@ -87,7 +87,7 @@ def trajectory_figure(trajectory, path: Path) -> Path:
     points = ax_path.scatter(s["x"], s["y"], c=s["curvature"], s=3, cmap="coolwarm")
     fig.colorbar(points, ax=ax_path, label="curvature κ [1/m]")
     ax_path.set(xlabel="x [m]", ylabel="y [m]", title="path", aspect="equal")
-    ax_v.plot(s["t"], s["speed"], label="v")
+    ax_v.plot(s["t"], np.abs(s["speed"]), label="|v|")
     ax_v.axhline(c.max_speed, color="k", ls="--", lw=0.8, label="max_speed")
     if c.max_centripetal_acceleration is not None:
         with np.errstate(divide="ignore"):
@@ -95,7 +95,9 @@ def trajectory_figure(trajectory, path: Path) -> Path:
         ax_v.plot(s["t"], np.minimum(bound, 2 * c.max_speed), ":", lw=0.8, label="centripetal bound")
     ax_v.set(xlabel="t [s]", ylabel="speed [m/s]", title="speed", ylim=(0, 1.1 * 2 * c.max_speed))
     ax_v.legend(fontsize=8)
-    ax_a.step(s["t"], s["acceleration"], where="post", label="dv/dt")
+    # signed as the speed (negative backwards) in the file: here d|v|/dt over each interval
+    backwards = (s["speed"] < 0) | (np.append(s["speed"][1:], 0.0) < 0)
+    ax_a.step(s["t"], np.where(backwards, -1, 1) * s["acceleration"], where="post", label="d|v|/dt")
     ax_a.axhline(c.max_acceleration, color="k", ls="--", lw=0.8, label="limits")
     ax_a.axhline(-c.max_deceleration, color="k", ls="--", lw=0.8)
     ax_a.set(xlabel="t [s]", ylabel="tangential acceleration [m/s²]", title="acceleration")

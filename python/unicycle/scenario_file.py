@@ -31,7 +31,8 @@ class ConfigError(_core.InvalidArgument):
 
 #: The constraints of a [reference] of type path: TrajectoryConstraints' fields, each optional.
 PATH_LIMITS = ("max_speed", "max_acceleration", "max_deceleration", "max_centripetal_acceleration", "max_yaw_rate",
-               "max_wheel_speed", "track_width", "wheel_radius", "start_speed", "end_speed", "step")
+               "max_wheel_speed", "track_width", "wheel_radius", "start_speed", "end_speed", "step",
+               "max_yaw_acceleration")
 
 _SCHEMA = {
     "": {"duration", "step", "reference", "gains", "disturbance", "initial"},
@@ -172,9 +173,10 @@ def build_reference(ref: Dict[str, Any]):
                  arrays["velocities"], arrays["accelerations"])
 
 def build_path(ref: Dict[str, Any]):
-    """A [reference] of type path as the Trajectory it describes: ``poses`` rows of x, y (headings
-    chosen along the path) or x, y, heading [rad, or degrees with ``heading_deg = true``], and the
-    constraints of ``TrajectoryConstraints`` by their names."""
+    """A [reference] of type path as the Route it describes (a Trajectory driven backwards with
+    ``reversed = true``): ``poses`` rows of x, y (headings chosen along the path) or x, y, heading
+    [rad, or degrees with ``heading_deg = true``], and the constraints of ``TrajectoryConstraints``
+    by their names."""
     from .paths import headings_along
 
     r = "reference"
@@ -193,9 +195,13 @@ def build_path(ref: Dict[str, Any]):
     reversed_ = ref.get("reversed", False)
     if not isinstance(reversed_, bool):
         raise ConfigError(f"reference.reversed must be true or false, got {reversed_!r}")
-    limits["reversed"] = reversed_
+    if reversed_:
+        limits["reversed"] = True
     constraints = _wrap(r, "/".join(sorted(limits)) or "constraints", lambda: _core.TrajectoryConstraints(**limits))
-    return _wrap(r, "poses", _core.Trajectory, np.column_stack([poses[:, :2], heading]), constraints)
+    # reversed: the whole path driven backwards, the headings the direction of travel; otherwise the
+    # robot's poses, where a repeated point turns in place and a chord against the headings reverses
+    kind = _core.Trajectory if reversed_ else _core.Route
+    return _wrap(r, "poses", kind, np.column_stack([poses[:, :2], heading]), constraints)
 
 def build_gains(gains: Dict[str, Any]):
     """The [gains] table as (TrackerGains, EstimatorGains), the paper's where a key is missing."""

@@ -51,7 +51,16 @@ class Extreme {
     if (rng_.uniform(0, 1) < 0.8) return SO2<S>(static_cast<S>(rng_.uniform(-10, 10)));
     return SO2<S>::fromCosSinUnchecked(scalar(), scalar());
   }
-  ReferenceState<S> reference() { return {vector(), vector(), vector()}; }
+  /// A wild reference, a third of them carrying a (wild) heading and yaw rate.
+  ReferenceState<S> reference() {
+    ReferenceState<S> r{vector(), vector(), vector()};
+    if (rng_.uniform(0, 1) < 1.0 / 3) {
+      r.has_heading = true;
+      r.heading = heading();
+      r.yaw_rate = scalar();
+    }
+    return r;
+  }
   Random& rng() { return rng_; }
 
  private:

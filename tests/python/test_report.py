@@ -112,7 +112,7 @@ DEFAULT_MISSES = {("square_path", c) for c in ("ideal", "limited", "noisy", "del
                   ("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
                   ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"),
                   ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 33, "limited": 33, "noisy": 22, "delayed": 33, "real": 26}
+DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 23, "delayed": 34, "real": 26}
 DEFAULT_JITTER = "0.0072"
 
 
@@ -404,8 +404,8 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 24, "default": 11, "ltv": 6}),
-                        ("real", {"default": 19, "geometric_extended": 12})):
+    for c, expected in (("ideal", {"geometric_extended": 24, "default": 12, "ltv": 6}),
+                        ("real", {"default": 21, "geometric_extended": 11})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -427,7 +427,7 @@ def test_square_path_claims(R):
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
     assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.8", "0.156")
-    assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.0299")
+    assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
     for law in cmp.CONTROLLERS:  # every law's error falls, but the offset point's
@@ -439,4 +439,4 @@ def test_square_path_claims(R):
     assert R[("square_path", "none", "ideal", "default")]["min_speed"] >= 0
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.128", "0.165", "6.51", "15.1", "26.6", "47.5", "95.6"]
+        ["0.128", "0.165", "6.77", "14.7", "26.6", "47.5", "95.6"]

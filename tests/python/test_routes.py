@@ -1,0 +1,157 @@
+"""Routes (unicycle.Route): a planner's poses turned into drives, reversals and turns in place.
+The turn profile against an independent time-optimal profile written here, the law's
+turn-in-place branch against its formula, and the closed loop through the Python API."""
+
+import pickle
+
+import numpy as np
+import pytest
+import unicycle as uc
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+LIMITS = dict(max_speed=0.4, max_acceleration=0.4, max_deceleration=0.4, max_centripetal_acceleration=0.2,
+              max_yaw_rate=1.0, max_yaw_acceleration=2.0)
+
+# along x, a quarter turn in place, along y, half a turn, back down y, a quarter turn, and
+# backwards along x: every kind of leg
+POSES = np.array([[0, 0, 0], [1.5, 0, 0], [1.5, 0, np.pi / 2], [1.5, 1.5, np.pi / 2], [1.5, 1.5, -np.pi / 2],
+                  [1.5, 0.5, -np.pi / 2], [1.5, 0.5, 0], [0.5, 0.5, 0]], float)
+
+
+def wrap(a):
+    return np.angle(np.exp(1j * np.asarray(a)))
+
+
+def turn_profile(angle, rate, accel, tau):
+    """The time-optimal rest-to-rest turn under |r| ≤ rate, |ṙ| ≤ accel (bang-coast-bang),
+    written from its phases: the angle turned at tau and the total time."""
+    a = abs(angle)
+    peak = min(rate, np.sqrt(a * accel))
+    ramp = peak / accel
+    cruise = max(0.0, a / peak - ramp)
+    total = 2 * ramp + cruise
+    tau = np.clip(tau, 0, total)
+    up = 0.5 * accel * np.minimum(tau, ramp) ** 2
+    flat = peak * np.clip(tau - ramp, 0, cruise)
+    down_t = np.clip(tau - ramp - cruise, 0, ramp)
+    down = peak * down_t - 0.5 * accel * down_t**2
+    return np.sign(angle) * (up + flat + down), total
+
+
+def test_a_route_splits_poses_into_drives_turns_and_reversals():
+    route = uc.Route(POSES, uc.TrajectoryConstraints(**LIMITS))
+    legs = route.legs
+    assert [leg["kind"] for leg in legs] == [uc.LegKind.DRIVE, uc.LegKind.TURN] * 3 + [uc.LegKind.DRIVE]
+    assert [leg["direction"] for leg in legs if leg["kind"] == uc.LegKind.DRIVE] == [
+        uc.Direction.FORWARD, uc.Direction.FORWARD, uc.Direction.FORWARD, uc.Direction.BACKWARD]
+    np.testing.assert_allclose([leg["angle"] for leg in legs if leg["kind"] == uc.LegKind.TURN],
+                               [np.pi / 2, np.pi, np.pi / 2], atol=1e-12)
+    assert route.length == pytest.approx(1.5 + 1.5 + 1.0 + 1.0, rel=1e-3)
+    assert route.duration == pytest.approx(sum(leg["duration"] for leg in legs))
+    s = route.samples
+    assert np.all(np.diff(s["t"]) > 0)
+    back = s["leg"] == 6
+    assert np.all(s["speed"][back] <= 0) and s["speed"][back].min() < -0.3  # driven backwards ...
+    np.testing.assert_allclose(wrap(s["heading"][back]), 0, atol=1e-9)  # ... facing along +x
+    turning = np.isin(s["leg"], [1, 3, 5])
+    assert np.all(s["speed"][turning] == 0)
+    assert np.abs(s["yaw_rate"]).max() <= LIMITS["max_yaw_rate"] * (1 + 1e-12)
+    assert np.abs(s["speed"]).max() <= LIMITS["max_speed"] * (1 + 1e-12)
+
+
+@settings(max_examples=60, deadline=None)
+@given(angle=st.floats(-3.1, 3.1).filter(lambda a: abs(a) > 1e-3), rate=st.floats(0.2, 3), accel=st.floats(0.2, 5),
+       width=st.floats(0.1, 0.6))
+def test_a_turn_in_place_is_the_time_optimal_profile_of_its_wheel_limits(angle, rate, accel, width):
+    """The turn's limits are the constraints' own (max_yaw_rate, max_yaw_acceleration) within the
+    wheels' (each wheel no faster than max_speed, no harder than max_acceleration): the profile
+    equals the bang-coast-bang one written here at every sample."""
+    c = uc.TrajectoryConstraints(max_speed=0.5, max_acceleration=0.5, max_deceleration=0.7, max_yaw_rate=rate,
+                                 max_yaw_acceleration=accel, track_width=width)
+    route = uc.Route(np.array([[1, 2, 0.3], [1, 2, 0.3 + angle]]), c)
+    w = min(rate, 0.5 / (width / 2))
+    a = min(accel, 0.5 / (width / 2))
+    leg = route.legs[0]
+    assert leg["kind"] == uc.LegKind.TURN
+    s = route.samples
+    phi, total = turn_profile(angle, w, a, s["t"])
+    assert route.duration == pytest.approx(total, rel=1e-12)
+    np.testing.assert_allclose(wrap(s["heading"] - 0.3 - phi), 0, atol=1e-9)
+    for t in np.linspace(0, total, 17):
+        state = route.evaluate(t)
+        assert state.has_heading and np.all(state.velocity == 0)
+        assert wrap(state.heading - 0.3 - turn_profile(angle, w, a, t)[0]) == pytest.approx(0, abs=1e-9)
+
+
+@settings(max_examples=40, deadline=None)
+@given(error=st.floats(-1.5, 1.5), yaw_rate=st.floats(-2, 2), heading=st.floats(-3, 3),
+       mode=st.sampled_from([uc.HeadingMode.FORWARD_ONLY, uc.HeadingMode.BIDIRECTIONAL]))
+def test_the_law_in_a_turn_in_place_is_its_feedback_on_the_reference_heading(error, yaw_rate, heading, mode):
+    """At the reference's point (u = 0) the law holds the reference's heading and rate:
+    r = r_d − (k_r/5) sin θ̃ (one-way) or r_d − (k_r/2) tr/(1 + tr²) e_R (the paper's), v = 0."""
+    gains = uc.TrackerGains(kp=1.0, kr=10.0)
+    tracker = uc.GeometricTracker(gains, mode=mode)
+    out = tracker.compute([0.2, -0.1], heading + error, [0.2, -0.1], [0, 0], [0, 0], [0, 0], [0, 0],
+                          reference_heading=heading, reference_yaw_rate=yaw_rate)
+    if mode == uc.HeadingMode.FORWARD_ONLY:
+        expected = yaw_rate - 10.0 / 5 * np.sin(error)
+    else:
+        tr = 2 * np.cos(error)
+        expected = yaw_rate - 10.0 / 2 * tr / (1 + tr**2) * np.sin(error)
+    assert out.yaw_rate == pytest.approx(expected, abs=1e-12)
+    assert out.speed == pytest.approx(0, abs=1e-15)
+    assert out.status == uc.Status.DEGENERATE_REFERENCE
+
+
+def test_the_controller_follows_a_route_through_the_simulation():
+    """The default controller, 100 Hz on the exact plant: forwards on the forward legs, backwards
+    on the reversed one, within 0.3° of the reference's heading at the end of every turn in place
+    (the zero-order hold's lag α h / (2 k_r/5) = 0.29°), and at the last pose within 2 mm (the
+    100 Hz loop's own first-order error) and 0.1°."""
+    route = uc.Route(POSES, uc.TrajectoryConstraints(**LIMITS))
+    run = uc.simulate(uc.SampledSimulationConfig(duration=route.duration + 3), route.reference())
+    states = [route.evaluate(t, uc.Side.RIGHT) for t in run.t]
+    direction = np.array([int(s.direction) for s in states])
+    assert run.v[direction == int(uc.Direction.FORWARD)].min() >= 0
+    assert run.v[direction == int(uc.Direction.BACKWARD)].max() <= 0
+    for leg in route.legs:
+        if leg["kind"] == uc.LegKind.TURN:
+            end = leg["start"] + leg["duration"]
+            k = int(np.searchsorted(run.t, end))
+            assert abs(wrap(run.theta[k] - route.evaluate(run.t[k]).heading)) < np.radians(0.3), leg
+    assert np.linalg.norm(run.X[-1] - POSES[-1, :2]) < 2e-3
+    assert abs(wrap(run.theta[-1] - POSES[-1, 2])) < np.radians(0.1)
+
+
+def test_routes_and_their_references_pickle_with_their_headings():
+    route = uc.Route(POSES, uc.TrajectoryConstraints(**LIMITS))
+    again = pickle.loads(pickle.dumps(route))
+    assert again.duration == route.duration
+    ref = route.reference()
+    assert ref.has_heading
+    copy = pickle.loads(pickle.dumps(ref))
+    for t in np.linspace(0, route.duration, 101):
+        a, b = ref.evaluate(t), copy.evaluate(t)
+        assert (a.has_heading, a.direction) == (b.has_heading, b.direction)
+        np.testing.assert_array_equal(a.position, b.position)
+        if a.has_heading:  # headings pickle as angles: to the last bit of the angle
+            assert a.heading == pytest.approx(b.heading, abs=1e-15)
+            assert a.yaw_rate == b.yaw_rate
+    state = route.evaluate(route.legs[1]["start"] + 0.3)
+    back = pickle.loads(pickle.dumps(state))
+    assert (back.has_heading, back.yaw_rate) == (True, state.yaw_rate)
+    assert back.heading == pytest.approx(state.heading, abs=1e-15)
+
+
+@pytest.mark.parametrize("make,needle", [
+    (lambda: uc.Route(POSES, uc.TrajectoryConstraints(reversed=True)), "reversed"),
+    (lambda: uc.Route(np.array([[0, 0, 0], [0, 0, 0]])), "poses"),
+    (lambda: uc.ReferenceState([0, 0], [0, 0], yaw_rate=1.0), "yaw_rate needs a heading"),
+    (lambda: uc.ReferenceState([0, 0], [0, 0], heading=np.inf), "heading must be finite"),
+    (lambda: uc.PiecewisePolynomial([0, 1], np.zeros((1, 2, 1)), headings=[0.0, 1.0]), "headings must hold one"),
+    (lambda: uc.TrajectoryConstraints(max_yaw_acceleration=0), "max_yaw_acceleration"),
+])
+def test_bad_route_input_names_the_argument(make, needle):
+    with pytest.raises(uc.InvalidArgument, match=needle):
+        make()
