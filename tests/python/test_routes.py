@@ -155,3 +155,41 @@ def test_routes_and_their_references_pickle_with_their_headings():
 def test_bad_route_input_names_the_argument(make, needle):
     with pytest.raises(uc.InvalidArgument, match=needle):
         make()
+
+
+def test_the_plan_command_plans_a_route_and_its_csv_reads_back_as_the_same_reference(tmp_path):
+    """`unicycle plan` on the robot's poses with a turn in place and a reversal: a CSV (no WPILib
+    JSON: it has no turn in place) whose reference has the route's positions, its directions leg by
+    leg and its heading through each turn."""
+    from command_line import run_cli
+    from unicycle import paths
+
+    f = tmp_path / "poses.csv"
+    f.write_text("x,y,heading\n" + "\n".join(",".join(f"{v:.17g}" for v in row) for row in POSES) + "\n")
+    out = tmp_path / "out"
+    options = ["--max-speed", "0.4", "--max-acceleration", "0.4", "--max-centripetal-acceleration", "0.2",
+               "--max-yaw-rate", "1.0", "--max-yaw-acceleration", "2.0"]
+    proc = run_cli("plan", str(f), *options, "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "3 turns in place: no WPILib JSON" in proc.stdout
+    assert not (out / "trajectory.json").exists() and (out / "figures" / "trajectory.png").stat().st_size > 10_000
+    route = uc.Route(POSES, uc.TrajectoryConstraints(**LIMITS))
+    assert f"in {route.duration:.3f} s" in proc.stdout
+    written = paths.read_trajectory_csv(out / "trajectory.csv")
+    expected = route.reference()
+    for leg in route.legs:
+        for t in leg["start"] + leg["duration"] * np.array([0.1, 0.37, 0.5, 0.81]):
+            a, b = written.evaluate(t), expected.evaluate(t)
+            np.testing.assert_allclose(a.position, b.position, atol=1e-5)
+            assert a.direction == b.direction or leg["kind"] == uc.LegKind.TURN, (leg, t)
+            if leg["kind"] == uc.LegKind.TURN:
+                assert a.has_heading and abs(wrap(a.heading - b.heading)) < 1e-4, (leg, t)
+                assert a.yaw_rate == pytest.approx(b.yaw_rate, abs=1e-3)
+    with pytest.raises(uc.InvalidArgument, match="no turn in place"):
+        paths.to_wpilib_json(route)
+    # a route without turns keeps its WPILib JSON, reversals written as WPILib writes them
+    straight = uc.Route(np.array([[0, 0, 0], [1, 0, 0], [0.5, 0, 0]]), uc.TrajectoryConstraints(max_speed=0.4))
+    states = paths.to_wpilib_json(straight)
+    v = np.array([s["velocity"] for s in states])
+    assert v.max() > 0.3 and v.min() < -0.3  # forwards, then backwards facing the same way
+    assert {round(s["pose"]["rotation"]["radians"], 12) for s in states} == {0.0}
