@@ -1,4 +1,5 @@
-// From a path to a trajectory: generating one through 100 poses under the robot's limits, and
+// From a path to a trajectory: generating one through 100 poses under the robot's limits (with
+// the default shape and shaped for time), and
 // evaluating it (the Trajectory itself and its PiecewisePolynomial form) at the times a 100 Hz
 // controller asks for.
 #include <unicycle/unicycle.hpp>
@@ -36,16 +37,21 @@ TrajectoryConstraintsd limits() {
   return c;  // the default step: a sample every 0.01 m of arc length
 }
 
+/// state.range(0) = 1: shaped for time (optimize_shape).
 void TrajectoryGenerate100Poses(benchmark::State& state) {
   const auto poses = hundredPoses();
-  const auto c = limits();
+  auto c = limits();
+  c.optimize_shape = state.range(0) == 1;
+  double duration = 0;
   std::size_t samples = 0;
   for (auto _ : state) {
     Trajectoryd tr(poses, c);
     samples = tr.samples().size();
+    duration = tr.duration();
     benchmark::DoNotOptimize(tr);
   }
   state.counters["samples"] = static_cast<double>(samples);
+  state.counters["duration_s"] = duration;
 }
 
 /// evaluate(t) at the times of a 100 Hz loop, over and over from the start.
@@ -71,6 +77,6 @@ void TrajectoryReferenceEvaluate(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(TrajectoryGenerate100Poses)->Unit(benchmark::kMicrosecond);
+BENCHMARK(TrajectoryGenerate100Poses)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(TrajectoryEvaluate);
 BENCHMARK(TrajectoryReferenceEvaluate);

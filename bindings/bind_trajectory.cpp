@@ -104,32 +104,37 @@ void bindTrajectory(py::module_& m) {
   py::class_<C>(m, "TrajectoryConstraints",
                 "The limits a trajectory is timed under; None means no such limit (speed, acceleration and "
                 "deceleration are required).")
-      .def(
-          py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
-                      double b, double rho, double v0, double v1, double step, bool reversed, const py::handle& yaw_a) {
-            C c;
-            c.reversed = reversed;
-            c.max_speed = v;
-            c.max_acceleration = a;
-            c.max_deceleration = d;
-            c.max_centripetal_acceleration = limitArg(ac, "max_centripetal_acceleration");
-            c.max_yaw_rate = limitArg(r, "max_yaw_rate");
-            c.max_wheel_speed = limitArg(w, "max_wheel_speed");
-            c.max_yaw_acceleration = limitArg(yaw_a, "max_yaw_acceleration");
-            c.track_width = b;
-            c.wheel_radius = rho;
-            c.start_speed = v0;
-            c.end_speed = v1;
-            c.step = step;
-            c.validate();
-            return c;
-          }),
-          py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
-          py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
-          py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
-          py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01, py::arg("reversed") = false,
-          py::arg("max_yaw_acceleration") = py::none())
+      .def(py::init([](double v, double a, double d, const py::handle& ac, const py::handle& r, const py::handle& w,
+                       double b, double rho, double v0, double v1, double step, bool reversed, const py::handle& yaw_a,
+                       bool optimize_shape) {
+             C c;
+             c.reversed = reversed;
+             c.max_speed = v;
+             c.max_acceleration = a;
+             c.max_deceleration = d;
+             c.max_centripetal_acceleration = limitArg(ac, "max_centripetal_acceleration");
+             c.max_yaw_rate = limitArg(r, "max_yaw_rate");
+             c.max_wheel_speed = limitArg(w, "max_wheel_speed");
+             c.max_yaw_acceleration = limitArg(yaw_a, "max_yaw_acceleration");
+             c.optimize_shape = optimize_shape;
+             c.track_width = b;
+             c.wheel_radius = rho;
+             c.start_speed = v0;
+             c.end_speed = v1;
+             c.step = step;
+             c.validate();
+             return c;
+           }),
+           py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,
+           py::arg("max_centripetal_acceleration") = py::none(), py::arg("max_yaw_rate") = py::none(),
+           py::arg("max_wheel_speed") = py::none(), py::arg("track_width") = 0.3, py::arg("wheel_radius") = 0.05,
+           py::arg("start_speed") = 0.0, py::arg("end_speed") = 0.0, py::arg("step") = 0.01,
+           py::arg("reversed") = false, py::arg("max_yaw_acceleration") = py::none(), py::arg("optimize_shape") = false)
       .def_readwrite("reversed", &C::reversed, "The robot drives the path backwards (the reference says BACKWARD).")
+      .def_readwrite(
+          "optimize_shape", &C::optimize_shape,
+          "Shape the path for time: each inner pose's curvature and each segment's tangent length chosen for "
+          "the shortest duration (tens of ms for 100 poses), the curvature still continuous.")
       .def_property("max_speed", fieldGetter(&C::max_speed), validatedSetter(&C::max_speed))
       .def_property("max_acceleration", fieldGetter(&C::max_acceleration), validatedSetter(&C::max_acceleration))
       .def_property("max_deceleration", fieldGetter(&C::max_deceleration), validatedSetter(&C::max_deceleration))
@@ -163,7 +168,7 @@ void bindTrajectory(py::module_& m) {
            })
       .def(fieldPickle(&C::max_speed, &C::max_acceleration, &C::max_deceleration, &C::max_centripetal_acceleration,
                        &C::max_yaw_rate, &C::max_wheel_speed, &C::track_width, &C::wheel_radius, &C::start_speed,
-                       &C::end_speed, &C::step, &C::reversed, &C::max_yaw_acceleration));
+                       &C::end_speed, &C::step, &C::reversed, &C::max_yaw_acceleration, &C::optimize_shape));
 
   py::class_<Trajectoryd>(m, "Trajectory",
                           "A curvature-continuous path through poses (quintic Hermite), timed under constraints by "
@@ -175,6 +180,20 @@ void bindTrajectory(py::module_& m) {
       .def_property_readonly("duration", &Trajectoryd::duration)
       .def_property_readonly("length", &Trajectoryd::length)
       .def_property_readonly("constraints", &Trajectoryd::constraints)
+      .def_property_readonly(
+          "pose_curvatures",
+          [](const Trajectoryd& tr) {
+            const auto& k = tr.path().curvatures();
+            return py::array_t<double>(static_cast<py::ssize_t>(k.size()), k.data());
+          },
+          "The path's curvature at each pose [1/m] (0 unless shaped for time).")
+      .def_property_readonly(
+          "tangent_scales",
+          [](const Trajectoryd& tr) {
+            const auto& k = tr.path().scales();
+            return py::array_t<double>(static_cast<py::ssize_t>(k.size()), k.data());
+          },
+          "Each segment's tangent length over its chord (1.2 unless shaped for time).")
       .def_property_readonly(
           "samples",
           [](const Trajectoryd& tr) {

@@ -181,10 +181,22 @@ class PiecewisePolynomial {
         phi = phi * tau + s.turn(k);
       }
       out.has_heading = true;
-      out.heading = s.heading * SO2<Scalar>(phi);
+      out.heading = s.heading * turnBy(phi);
       out.yaw_rate = rate;
     }
     return out;
+  }
+
+  /// exp(φ): by its Taylor series below 0.05 rad, where a segment of a trajectory turns (each
+  /// series' first omitted term is below 1e-17 there), by cos and sin otherwise.
+  static SO2<Scalar> turnBy(Scalar phi) noexcept {
+    if (std::abs(phi) < Scalar(0.05)) {
+      const Scalar a2 = phi * phi;
+      const Scalar c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56)));
+      const Scalar s = phi * (1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72))));
+      return SO2<Scalar>::fromCosSinUnchecked(c, s);
+    }
+    return SO2<Scalar>(phi);
   }
 
   std::vector<Segment> segments_;

@@ -4,7 +4,10 @@
 //   1. Geometry: between consecutive poses (p_i, θ_i) a quintic Hermite segment with the pose's
 //      direction as its tangent, of magnitude 1.2 × the chord (WPILib's choice), and zero second
 //      derivative at the ends, so the curvature is 0 at every pose: continuous along the whole
-//      path. A pose's heading is the direction of travel through it.
+//      path. A pose's heading is the direction of travel through it. Shaped for time
+//      (TrajectoryConstraints::optimize_shape), each inner pose gets a curvature κ_i (the second
+//      derivative κ_i ‖d‖² along the normal on both sides, so the curvature stays continuous) and
+//      each segment a tangent length σ_j × its chord, chosen for the shortest time.
 //   2. Time: the path sampled every `step` metres of arc length (Simpson's rule on ‖p'(u)‖), a
 //      speed limit at each sample from the constraints (speed, centripetal acceleration,
 //      yaw rate |v κ|, wheel speeds |v| (1 ± κ b/2) / ρ), then the forward-backward pass:
@@ -58,6 +61,10 @@ struct TrajectoryConstraints {
   /// The robot drives the path backwards: it faces against the direction of travel, and the
   /// reference says so (ReferenceState::direction = kBackward; kForward otherwise).
   bool reversed = false;
+  /// Shape the path for time: choose the curvature at each inner pose and each segment's tangent
+  /// length (instead of zero and 1.2 × the chord) for the shortest duration under these limits
+  /// (see Trajectory). Costs tens of milliseconds for 100 poses instead of under one.
+  bool optimize_shape = false;
 
   void validate() const {
     detail::requirePositive("max_speed", max_speed);
@@ -99,7 +106,10 @@ class QuinticPath {
   using Vector = Vector2<Scalar>;
   static constexpr std::size_t kMaxPoses = std::size_t(1) << 20;
 
-  explicit QuinticPath(const std::vector<Pose<Scalar>>& poses) {
+  /// Through `poses`, the curvature at pose i `curvatures[i]` (default 0) and the tangents of
+  /// segment i `scales[i]` × its chord long (default 1.2, WPILib's choice).
+  explicit QuinticPath(const std::vector<Pose<Scalar>>& poses, const std::vector<Scalar>& curvatures = {},
+                       const std::vector<Scalar>& scales = {}) {
     if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
     if (poses.size() > kMaxPoses)
       detail::fail("poses", "must hold at most 2^20 poses, got " + std::to_string(poses.size()));
@@ -111,30 +121,62 @@ class QuinticPath {
       if (i > 0 && (poses[i].position - poses[i - 1].position).norm() < Scalar(1e-6))
         detail::fail(name, "must be at least 1e-6 m from the pose before it (a turn in place is not a path)");
     }
-    segments_.reserve(poses.size() - 1);
-    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
-      const Vector p0 = poses[i].position, p1 = poses[i + 1].position;
-      const Scalar scale = Scalar(1.2) * (p1 - p0).norm();
-      const Vector d0 = scale * poses[i].heading.forward(), d1 = scale * poses[i + 1].heading.forward();
-      Segment c;
-      c[0] = p0;
-      c[1] = d0;
-      c[2] = Vector::Zero();
-      c[3] = 10 * (p1 - p0) - 6 * d0 - 4 * d1;
-      c[4] = 15 * (p0 - p1) + 8 * d0 + 7 * d1;
-      c[5] = 6 * (p1 - p0) - 3 * d0 - 3 * d1;
-      segments_.push_back(c);
+    if (!curvatures.empty() && curvatures.size() != poses.size())
+      detail::fail("curvatures", "must hold one per pose (" + std::to_string(poses.size()) + "), got " +
+                                     std::to_string(curvatures.size()));
+    if (!scales.empty() && scales.size() + 1 != poses.size())
+      detail::fail("scales", "must hold one per segment (" + std::to_string(poses.size() - 1) + "), got " +
+                                 std::to_string(scales.size()));
+    curvatures_ = curvatures.empty() ? std::vector<Scalar>(poses.size(), Scalar(0)) : curvatures;
+    scales_ = scales.empty() ? std::vector<Scalar>(poses.size() - 1, Scalar(1.2)) : scales;
+    for (std::size_t i = 0; i < curvatures_.size(); ++i) {
+      detail::requireFinite("curvatures[" + std::to_string(i) + "]", curvatures_[i]);
+      detail::requireAtMost("curvatures[" + std::to_string(i) + "]", std::abs(curvatures_[i]), Scalar(1e6));
     }
+    for (std::size_t i = 0; i < scales_.size(); ++i)
+      if (!(scales_[i] >= Scalar(0.1) && scales_[i] <= Scalar(10)))
+        detail::fail("scales[" + std::to_string(i) + "]", "must be in [0.1, 10], got " + detail::toText(scales_[i]));
+    segments_.reserve(poses.size() - 1);
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i)
+      segments_.push_back(coefficients(poses[i], curvatures_[i], poses[i + 1], curvatures_[i + 1], scales_[i]));
   }
+
+  using Segment = std::array<Vector, 6>;
+  /// The quintic Hermite segment from pose a (curvature ka) to pose b (curvature kb): tangents
+  /// along the headings, scale × the chord long, second derivatives κ ‖d‖² along the left normals
+  /// (so that the curvature at each end is its κ, the same on both sides of a pose).
+  static Segment coefficients(const Pose<Scalar>& a, Scalar ka, const Pose<Scalar>& b, Scalar kb,
+                              Scalar scale) noexcept {
+    const Vector p0 = a.position, p1 = b.position;
+    const Scalar length = scale * (p1 - p0).norm();
+    const Vector t0 = a.heading.forward(), t1 = b.heading.forward();
+    const Vector d0 = length * t0, d1 = length * t1;
+    const Vector a0 = ka * length * length * Vector(-t0.y(), t0.x());
+    const Vector a1 = kb * length * length * Vector(-t1.y(), t1.x());
+    Segment c;
+    c[0] = p0;
+    c[1] = d0;
+    c[2] = a0 / 2;
+    c[3] = 10 * (p1 - p0) - 6 * d0 - 4 * d1 - Scalar(1.5) * a0 + a1 / 2;
+    c[4] = 15 * (p0 - p1) + 8 * d0 + 7 * d1 + Scalar(1.5) * a0 - a1;
+    c[5] = 6 * (p1 - p0) - 3 * d0 - 3 * d1 - a0 / 2 + a1 / 2;
+    return c;
+  }
+  static void evaluate(const Segment& c, Scalar u, Vector& p, Vector& dp, Vector& ddp) noexcept {
+    p = c[0] + u * (c[1] + u * (c[2] + u * (c[3] + u * (c[4] + u * c[5]))));
+    dp = c[1] + u * (2 * c[2] + u * (3 * c[3] + u * (4 * c[4] + u * 5 * c[5])));
+    ddp = 2 * c[2] + u * (6 * c[3] + u * (12 * c[4] + u * 20 * c[5]));
+  }
+
+  /// The curvature at each pose and each segment's tangent length over its chord.
+  const std::vector<Scalar>& curvatures() const noexcept { return curvatures_; }
+  const std::vector<Scalar>& scales() const noexcept { return scales_; }
 
   std::size_t segments() const noexcept { return segments_.size(); }
 
   /// p, p', p'' of segment i at u ∈ [0, 1].
   void evaluate(std::size_t i, Scalar u, Vector& p, Vector& dp, Vector& ddp) const noexcept {
-    const Segment& c = segments_[i];
-    p = c[0] + u * (c[1] + u * (c[2] + u * (c[3] + u * (c[4] + u * c[5]))));
-    dp = c[1] + u * (2 * c[2] + u * (3 * c[3] + u * (4 * c[4] + u * 5 * c[5])));
-    ddp = 2 * c[2] + u * (6 * c[3] + u * (12 * c[4] + u * 20 * c[5]));
+    evaluate(segments_[i], u, p, dp, ddp);
   }
 
   /// κ = (x' y'' − y' x'') / ‖p'‖³.
@@ -144,8 +186,8 @@ class QuinticPath {
   }
 
  private:
-  using Segment = std::array<Vector, 6>;
   std::vector<Segment> segments_;
+  std::vector<Scalar> curvatures_, scales_;
 };
 
 /// A polyline's corners as poses for a QuinticPath: each inner point where the polyline turns
@@ -245,6 +287,28 @@ class Trajectory {
       : path_(poses), poses_(poses), constraints_((constraints.validate(), constraints)) {
     sampleGeometry();
     timeProfile();
+    if (constraints.optimize_shape && poses.size() > 1) {
+      // The shape for time, kept only if the whole trajectory is faster than the default one
+      // (its search improves each pose's and segment's own stretch of the path).
+      std::vector<Scalar> curvatures, scales;
+      shapeForTime(curvatures, scales);
+      QuinticPath<Scalar> shaped(poses, curvatures, scales);
+      std::swap(path_, shaped);
+      std::vector<Sample> before;
+      std::swap(samples_, before);
+      bool faster = false;
+      try {
+        sampleGeometry();
+        timeProfile();
+        faster = duration() < before.back().t;
+      } catch (const std::invalid_argument&) {  // a shape the limits refuse: the default stays
+      }
+      if (!faster) {
+        std::swap(path_, shaped);
+        std::swap(samples_, before);
+        indexTimes();
+      }
+    }
   }
 
   const Constraints& constraints() const noexcept { return constraints_; }
@@ -417,9 +481,87 @@ class Trajectory {
     }
   }
 
+  /// The shape for time (Constraints::optimize_shape): coordinate descent over the curvature κ_i
+  /// at each inner pose and the tangent length σ_j of each segment, each by golden-section search
+  /// on the time to drive the segments it shapes (the pose's two, the segment itself): each
+  /// segment on 48 intervals, the speed bounded by the constraints at every point and by the
+  /// acceleration and deceleration from the ends, which are at the bound of their pose (or at
+  /// the start and end speeds). κ_i within ±2 over the shorter chord beside the pose, σ_j within
+  /// [0.5, 2]; four sweeps. Curvature stays continuous whatever the values: both segments at a
+  /// pose take its κ.
+  void shapeForTime(std::vector<Scalar>& curvatures, std::vector<Scalar>& scales) const {
+    const std::size_t n = poses_.size();
+    curvatures.assign(n, Scalar(0));
+    scales.assign(n - 1, Scalar(1.2));
+    std::vector<Scalar> chord(n - 1);
+    for (std::size_t j = 0; j + 1 < n; ++j) chord[j] = (poses_[j + 1].position - poses_[j].position).norm();
+    constexpr int kIntervals = 48;
+    std::array<Scalar, 2 * kIntervals + 1> ds{}, limit{};
+    // the time over segments [first, last] (at most two) with the current shape
+    auto stretch = [&](std::size_t first, std::size_t last) {
+      std::size_t m = 0;
+      Vector p, dp, ddp;
+      for (std::size_t j = first; j <= last; ++j) {
+        const auto c =
+            QuinticPath<Scalar>::coefficients(poses_[j], curvatures[j], poses_[j + 1], curvatures[j + 1], scales[j]);
+        QuinticPath<Scalar>::evaluate(c, 0, p, dp, ddp);
+        Scalar left = dp.norm();
+        if (j == first) limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
+        for (int k = 1; k <= kIntervals; ++k) {
+          QuinticPath<Scalar>::evaluate(c, (Scalar(k) - Scalar(0.5)) / kIntervals, p, dp, ddp);
+          const Scalar mid = dp.norm();
+          QuinticPath<Scalar>::evaluate(c, Scalar(k) / kIntervals, p, dp, ddp);
+          const Scalar right = dp.norm();
+          ds[m - 1] = (left + 4 * mid + right) / (6 * kIntervals);  // Simpson's rule on ‖p'‖
+          limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
+          left = right;
+        }
+      }
+      if (first == 0) limit[0] = std::min(limit[0], constraints_.start_speed);
+      if (last + 2 == n) limit[m - 1] = std::min(limit[m - 1], constraints_.end_speed);
+      for (std::size_t k = 0; k + 1 < m; ++k)
+        limit[k + 1] =
+            std::min(limit[k + 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_acceleration * ds[k]));
+      for (std::size_t k = m - 1; k > 0; --k)
+        limit[k - 1] =
+            std::min(limit[k - 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_deceleration * ds[k - 1]));
+      Scalar time = 0;
+      for (std::size_t k = 0; k + 1 < m; ++k) time += 2 * ds[k] / std::max(limit[k] + limit[k + 1], Scalar(1e-12));
+      return time;
+    };
+    // golden-section search of `value` in [lo, hi] on the time of segments [first, last]; the
+    // best value found is kept only if it is faster than the present one
+    auto search = [&](Scalar& value, Scalar lo, Scalar hi, std::size_t first, std::size_t last) {
+      const Scalar kept = value;
+      const Scalar now = stretch(first, last);
+      auto at = [&](Scalar x) {
+        value = x;
+        return stretch(first, last);
+      };
+      const Scalar g = Scalar(0.6180339887498949);
+      Scalar x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = at(x1), f2 = at(x2);
+      for (int k = 0; k < 16; ++k) {
+        if (f1 < f2) {
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = at(x1);
+        } else {
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = at(x2);
+        }
+      }
+      const Scalar best = (lo + hi) / 2;
+      if (!(at(best) < now)) value = kept;
+    };
+    for (int sweep = 0; sweep < 4; ++sweep) {
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        const Scalar range = 2 / std::min(chord[i - 1], chord[i]);
+        search(curvatures[i], -range, range, i - 1, i);
+      }
+      for (std::size_t j = 0; j + 1 < n; ++j) search(scales[j], Scalar(0.5), Scalar(2), j, j);
+    }
+  }
+
   /// The speed bound of the constraints at curvature κ.
-  Scalar speedLimit(Scalar kappa) const noexcept {
-    const Constraints& c = constraints_;
+  Scalar speedLimit(Scalar kappa) const noexcept { return speedLimit(constraints_, kappa); }
+  static Scalar speedLimit(const Constraints& c, Scalar kappa) noexcept {
     const Scalar k = std::abs(kappa);
     Scalar v = c.max_speed;
     if (k > 0) {

@@ -1905,9 +1905,9 @@ class TrajectoryConstraints:
     max_centripetal_acceleration: typing.Any
     max_wheel_speed: typing.Any
     max_yaw_rate: typing.Any
-    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float, bool, float]:
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float, float, bool, float, bool]:
         ...
-    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, reversed: bool = False, max_yaw_acceleration: typing.Any = None) -> None:
+    def __init__(self, max_speed: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_acceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_centripetal_acceleration: typing.Any = None, max_yaw_rate: typing.Any = None, max_wheel_speed: typing.Any = None, track_width: typing.SupportsFloat | typing.SupportsIndex = 0.3, wheel_radius: typing.SupportsFloat | typing.SupportsIndex = 0.05, start_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, end_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, step: typing.SupportsFloat | typing.SupportsIndex = 0.01, reversed: bool = False, max_yaw_acceleration: typing.Any = None, optimize_shape: bool = False) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1946,6 +1946,14 @@ class TrajectoryConstraints:
         """
     @max_yaw_acceleration.setter
     def max_yaw_acceleration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def optimize_shape(self) -> bool:
+        """
+        Shape the path for time: each inner pose's curvature and each segment's tangent length chosen for the shortest duration (tens of ms for 100 poses), the curvature still continuous.
+        """
+    @optimize_shape.setter
+    def optimize_shape(self, arg0: bool) -> None:
         ...
     @property
     def reversed(self) -> bool:
@@ -2011,9 +2019,19 @@ class Trajectory:
     def length(self) -> float:
         ...
     @property
+    def pose_curvatures(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The path's curvature at each pose [1/m] (0 unless shaped for time).
+        """
+    @property
     def samples(self) -> dict:
         """
         The profile: arrays t, s (arc length), x, y, heading, speed, yaw_rate, curvature and acceleration (the tangential acceleration over the interval that starts at each sample).
+        """
+    @property
+    def tangent_scales(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Each segment's tangent length over its chord (1.2 unless shaped for time).
         """
 class LegKind:
     """

@@ -46,7 +46,8 @@ TEST(Trajectory, EveryConstraintHoldsAtEverySample) {
   int generated = 0;
   for (int i = 0; i < randomCases(300); ++i) {
     const auto poses = randomPoses(rng, 2 + i % 9);
-    const auto c = randomConstraints(rng);
+    auto c = randomConstraints(rng);
+    c.optimize_shape = i % 2 == 1;  // every constraint holds on a path shaped for time as well
     std::unique_ptr<Trajectoryd> tr;
     try {
       tr = std::make_unique<Trajectoryd>(poses, c);
@@ -102,6 +103,40 @@ TEST(Trajectory, PassesThroughThePosesAlongTheirHeadingsWithZeroCurvature) {
       }
     }
   }
+}
+
+// Shaped for time (optimize_shape): never slower than the default shape, still through every
+// pose along its heading, and the curvature still continuous: both segments at a pose have its
+// curvature there. It is faster on most winding paths.
+TEST(Trajectory, ShapedForTimeIsNoSlowerAndKeepsTheCurvatureContinuous) {
+  Random rng(107);
+  int faster = 0, cases = 0;
+  for (int i = 0; i < randomCases(60); ++i) {
+    const auto poses = randomPoses(rng, 3 + i % 6);
+    auto c = randomConstraints(rng);
+    c.end_speed = 0;
+    if (!std::isfinite(c.max_centripetal_acceleration)) c.max_centripetal_acceleration = 1.0;
+    const Trajectoryd plain(poses, c);
+    c.optimize_shape = true;
+    const Trajectoryd shaped(poses, c);
+    ++cases;
+    ASSERT_LE(shaped.duration(), plain.duration()) << i;
+    faster += shaped.duration() < 0.99 * plain.duration();
+    const auto& path = shaped.path();
+    ASSERT_EQ(path.curvatures().size(), poses.size());
+    Eigen::Vector2d p, dp, ddp, q, dq, ddq;
+    for (std::size_t k = 0; k + 1 < path.segments(); ++k) {
+      path.evaluate(k, 1.0, p, dp, ddp);
+      path.evaluate(k + 1, 0.0, q, dq, ddq);
+      ASSERT_LT((p - poses[k + 1].position).norm(), 1e-9) << i << " " << k;
+      ASSERT_LT((q - poses[k + 1].position).norm(), 1e-12) << i << " " << k;
+      ASSERT_LT(std::abs(SO2d::fromCosSin(dq.x(), dq.y()).minus(poses[k + 1].heading)), 1e-12);
+      const double before = QuinticPathd::curvature(dp, ddp), after = QuinticPathd::curvature(dq, ddq);
+      ASSERT_NEAR(before, path.curvatures()[k + 1], 1e-9 * (1 + std::abs(before))) << i << " " << k;
+      ASSERT_NEAR(after, path.curvatures()[k + 1], 1e-9 * (1 + std::abs(after))) << i << " " << k;
+    }
+  }
+  EXPECT_GT(faster, cases / 2);
 }
 
 TEST(Trajectory, EvaluatesToAConsistentReferenceState) {

@@ -10,28 +10,38 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 
-def hermite_segment(p0, h0, p1, h1, u):
-    """p(u), p'(u), p''(u) of the quintic Hermite segment with tangents 1.2 |p1 - p0| along the
-    headings and zero second derivatives, from the basis functions."""
-    scale = 1.2 * np.linalg.norm(p1 - p0)
-    d0, d1 = scale * np.array([np.cos(h0), np.sin(h0)]), scale * np.array([np.cos(h1), np.sin(h1)])
+def hermite_segment(p0, h0, p1, h1, u, k0=0.0, k1=0.0, scale=1.2):
+    """p(u), p'(u), p''(u) of the quintic Hermite segment with tangents scale |p1 - p0| along the
+    headings and second derivatives k |d|² along the left normals (zero curvature unless shaped
+    for time), from the basis functions."""
+    length = scale * np.linalg.norm(p1 - p0)
+    t0, t1 = np.array([np.cos(h0), np.sin(h0)]), np.array([np.cos(h1), np.sin(h1)])
+    d0, d1 = length * t0, length * t1
+    a0, a1 = k0 * length**2 * np.array([-t0[1], t0[0]]), k1 * length**2 * np.array([-t1[1], t1[0]])
     u = u[:, None]
     H = [1 - 10 * u**3 + 15 * u**4 - 6 * u**5, u - 6 * u**3 + 8 * u**4 - 3 * u**5,
-         -4 * u**3 + 7 * u**4 - 3 * u**5, 10 * u**3 - 15 * u**4 + 6 * u**5]
+         -4 * u**3 + 7 * u**4 - 3 * u**5, 10 * u**3 - 15 * u**4 + 6 * u**5,
+         u**2 / 2 - 3 * u**3 / 2 + 3 * u**4 / 2 - u**5 / 2, u**3 / 2 - u**4 + u**5 / 2]
     dH = [-30 * u**2 + 60 * u**3 - 30 * u**4, 1 - 18 * u**2 + 32 * u**3 - 15 * u**4,
-          -12 * u**2 + 28 * u**3 - 15 * u**4, 30 * u**2 - 60 * u**3 + 30 * u**4]
+          -12 * u**2 + 28 * u**3 - 15 * u**4, 30 * u**2 - 60 * u**3 + 30 * u**4,
+          u - 9 * u**2 / 2 + 6 * u**3 - 5 * u**4 / 2, 3 * u**2 / 2 - 4 * u**3 + 5 * u**4 / 2]
     ddH = [-60 * u + 180 * u**2 - 120 * u**3, -36 * u + 96 * u**2 - 60 * u**3,
-           -24 * u + 84 * u**2 - 60 * u**3, 60 * u - 180 * u**2 + 120 * u**3]
-    coef = [p0, d0, d1, p1]
+           -24 * u + 84 * u**2 - 60 * u**3, 60 * u - 180 * u**2 + 120 * u**3,
+           1 - 9 * u + 18 * u**2 - 10 * u**3, 3 * u - 12 * u**2 + 10 * u**3]
+    coef = [p0, d0, d1, p1, a0, a1]
     return [sum(b * c for b, c in zip(basis, coef)) for basis in (H, dH, ddH)]
 
 
-def reference_duration(poses, c, per_segment=5000):
+def reference_duration(poses, c, per_segment=5000, curvatures=None, scales=None):
     """The time-optimal duration for the constraints on a dense sampling of the path."""
-    s_all, k_all = [0.0], [0.0]
-    for (x0, y0, h0), (x1, y1, h1) in zip(poses[:-1], poses[1:]):
+    n = len(poses)
+    curvatures = np.zeros(n) if curvatures is None else curvatures
+    scales = np.full(n - 1, 1.2) if scales is None else scales
+    s_all, k_all = [0.0], [abs(curvatures[0])]
+    for i, ((x0, y0, h0), (x1, y1, h1)) in enumerate(zip(poses[:-1], poses[1:])):
         u = np.linspace(0.0, 1.0, per_segment + 1)
-        _, dp, ddp = hermite_segment(np.array([x0, y0]), h0, np.array([x1, y1]), h1, u)
+        _, dp, ddp = hermite_segment(np.array([x0, y0]), h0, np.array([x1, y1]), h1, u, curvatures[i],
+                                     curvatures[i + 1], scales[i])
         speed = np.linalg.norm(dp, axis=1)
         ds = 0.5 * (speed[1:] + speed[:-1]) * np.diff(u)
         s_all.extend(s_all[-1] + np.cumsum(ds))
@@ -70,7 +80,8 @@ def paths(draw):
         max_deceleration=draw(st.floats(0.2, 3.0)),
         max_centripetal_acceleration=draw(st.one_of(st.none(), st.floats(0.1, 2.0))),
         max_yaw_rate=draw(st.one_of(st.none(), st.floats(0.3, 3.0))),
-        max_wheel_speed=draw(st.one_of(st.none(), st.floats(5.0, 40.0))), step=draw(st.floats(0.002, 0.01)))
+        max_wheel_speed=draw(st.one_of(st.none(), st.floats(5.0, 40.0))), step=draw(st.floats(0.002, 0.01)),
+        optimize_shape=draw(st.booleans()))
     return np.array(poses), c
 
 
@@ -93,8 +104,12 @@ def test_every_constraint_at_every_sample_and_the_duration_is_time_optimal(case)
     assert abs(np.angle(np.exp(1j * (s["heading"][-1] - poses[-1, 2])))) < 1e-12
     assert np.hypot(s["x"][0] - poses[0, 0], s["y"][0] - poses[0, 1]) < 1e-12
     assert np.hypot(s["x"][-1] - poses[-1, 0], s["y"][-1] - poses[-1, 1]) < 1e-12
-    # within 1 % of the time-optimal profile on a path sampled 5,000 times per segment
-    assert tr.duration == pytest.approx(reference_duration(poses, c), rel=0.01)
+    # within 1 % of the time-optimal profile on the same path (shaped for time or not) sampled
+    # 5,000 times per segment
+    if not c.optimize_shape:
+        assert np.all(tr.pose_curvatures == 0) and np.all(tr.tangent_scales == 1.2)
+    assert tr.duration == pytest.approx(reference_duration(poses, c, curvatures=tr.pose_curvatures,
+                                                           scales=tr.tangent_scales), rel=0.01)
 
 
 def test_the_trajectory_is_a_reference_the_controller_tracks():
@@ -169,6 +184,8 @@ def test_durations_against_wpilibs_trajectory_generator():
     second derivative at the inner poses from cubic splines (its curvature optimisation, which
     leaves the curvature discontinuous there) where this library keeps it zero, and the
     durations differ either way: 0.979 to 1.044 of WPILib's over these paths, 1.006 on average.
+    Shaped for time (optimize_shape: each inner pose's curvature and each segment's tangent length
+    chosen for time, the curvature still continuous) every path is shorter than WPILib's.
     """
     geometry = pytest.importorskip("wpimath.geometry")
     trajectory = pytest.importorskip("wpimath.trajectory")
@@ -184,9 +201,15 @@ def test_durations_against_wpilibs_trajectory_generator():
         config.addConstraint(constraint.CentripetalAccelerationConstraint(1.2))
         theirs = trajectory.TrajectoryGenerator.generateTrajectory(
             [geometry.Pose2d(x, y, geometry.Rotation2d(h)) for x, y, h in poses], config).totalTime()
-        ours = uc.Trajectory(poses, uc.TrajectoryConstraints(max_speed=1.5, max_acceleration=1.0, max_deceleration=1.0,
-                                                             max_centripetal_acceleration=1.2)).duration
-        (one if n == 2 else many).append(ours / theirs)
+        limits = dict(max_speed=1.5, max_acceleration=1.0, max_deceleration=1.0, max_centripetal_acceleration=1.2)
+        ours = uc.Trajectory(poses, uc.TrajectoryConstraints(**limits)).duration
+        shaped = uc.Trajectory(poses, uc.TrajectoryConstraints(**limits, optimize_shape=True)).duration
+        (one if n == 2 else many).append((ours / theirs, shaped / theirs))
+    one, many = np.array(one), np.array(many)
     assert len(one) >= 5 and len(many) >= 20
-    assert max(one) < 1.0005 and min(one) > 0.998
-    assert max(many) < 1.045 and min(many) > 0.975 and abs(np.mean(many) - 1) < 0.01
+    assert one[:, 0].max() < 1.0005 and one[:, 0].min() > 0.998
+    assert many[:, 0].max() < 1.045 and many[:, 0].min() > 0.975 and abs(many[:, 0].mean() - 1) < 0.01
+    # shaped for time: shorter than WPILib's on every path
+    print(f"shaped/WPILib: one segment {one[:, 1].min():.3f}..{one[:, 1].max():.3f} (mean {one[:, 1].mean():.3f}), "
+          f"more poses {many[:, 1].min():.3f}..{many[:, 1].max():.3f} (mean {many[:, 1].mean():.3f})")
+    assert one[:, 1].max() < 1 and many[:, 1].max() < 1
