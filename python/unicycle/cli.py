@@ -84,7 +84,7 @@ class _Progress:
 
 
 def run_config_file(path: Path, out: Optional[Path]) -> SimulationResult:
-    config, reference = build_config(load_toml(path))
+    config, reference = build_config(load_toml(path), Path(path).parent)
     if out is not None:
         check_output_folder(out)
     with _Progress(int(config.duration / config.step) + 1, "steps", Path(path).name) as bar:

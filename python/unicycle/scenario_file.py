@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import os
 from pathlib import Path
-from typing import Any, Dict
+from typing import Any, Dict, Optional
 
 import numpy as np
 
@@ -39,7 +39,7 @@ _SCHEMA = {
     "reference": {"type", "A", "B", "start", "velocity", "duration", "center", "radius",
                   "angular_rate", "phase", "times", "positions", "velocities", "accelerations",
                   "waypoints", "durations", "dwell", "half_width", "lap", "laps", "poses", "heading_deg", "reversed",
-                  *PATH_LIMITS},
+                  "file", *PATH_LIMITS},
     "gains": {"kp", "kr", "gamma1", "gamma2"},
     "disturbance": {"type", "delta", "delta_x", "delta_y", "rate", "c", "actuators"},
     "initial": {"position", "heading", "heading_deg", "disturbance_prior"},
@@ -54,6 +54,7 @@ _REFERENCE_KEYS = {
     "waypoints": ({"type", "waypoints", "durations"}, {"dwell"}),
     "figure_eight": ({"type"}, {"half_width", "lap", "laps"}),
     "path": ({"type", "poses"}, {"heading_deg", "reversed", *PATH_LIMITS}),
+    "trajectory": ({"type", "file"}, set()),
 }
 
 def _check_keys(table: Dict[str, Any], section: str, allowed) -> None:
@@ -132,8 +133,9 @@ def check_sections(data: Dict[str, Any], schema: Dict[str, set]) -> None:
                 raise ConfigError(f"'{section}' must be a table [{section}]")
             _check_keys(data[section], section, schema[section])
 
-def build_reference(ref: Dict[str, Any]):
-    """The [reference] table as a reference trajectory."""
+def build_reference(ref: Dict[str, Any], folder: Optional[Path] = None):
+    """The [reference] table as a reference trajectory; a relative ``file`` (type = "trajectory":
+    a trajectory CSV or WPILib JSON, as ``unicycle plan`` writes them) is in `folder`."""
     kind = _get(ref, "type", "reference", required=True)
     if not isinstance(kind, str) or kind not in _REFERENCE_KEYS:
         raise ConfigError(f"reference.type must be one of {', '.join(_REFERENCE_KEYS)}, got '{kind}'")
@@ -167,6 +169,19 @@ def build_reference(ref: Dict[str, Any]):
         return figure_eight(half_width, lap, laps)
     if kind == "path":
         return build_path(ref).reference()
+    if kind == "trajectory":
+        from . import paths
+
+        name = _get(ref, "file", r, required=True)
+        if not isinstance(name, str) or not name:
+            raise ConfigError(f"reference.file must be the path of a trajectory .csv or .json, got {name!r}")
+        file = Path(name) if folder is None or Path(name).is_absolute() else Path(folder) / name
+        if file.suffix not in (".csv", ".json"):
+            raise ConfigError(f"reference.file must be a trajectory .csv or WPILib .json, got '{name}'")
+        if not file.is_file():
+            raise ConfigError(f"reference.file: no such file: {file}")
+        read = paths.read_trajectory_csv if file.suffix == ".csv" else paths.read_wpilib_json
+        return _wrap(r, "file", read, file)
     arrays = {k: (_numbers(ref, k, r) if k in ref else None)
               for k in ("times", "positions", "velocities", "accelerations")}
     return _wrap("reference", "samples", _core.from_samples, arrays["times"], arrays["positions"],
@@ -266,10 +281,11 @@ def build_initial(init: Dict[str, Any]):
             raise ConfigError(f"initial.disturbance_prior must be two finite numbers, got {init['disturbance_prior']}")
     return position, heading, prior
 
-def build_config(data: Dict[str, Any]):
-    """Turns a parsed scenario file into (SimulationConfig, reference)."""
+def build_config(data: Dict[str, Any], folder: Optional[Path] = None):
+    """Turns a parsed scenario file into (SimulationConfig, reference); files it names are in
+    `folder` (the scenario file's) unless absolute."""
     check_sections(data, _SCHEMA)
-    reference = build_reference(_get(data, "reference", "", required=True))
+    reference = build_reference(_get(data, "reference", "", required=True), folder)
     tracker, estimator = build_gains(data.get("gains", {}))
     disturbance = build_disturbance(data.get("disturbance", {"type": "none"}))
     position, heading, prior = build_initial(data.get("initial", {}))

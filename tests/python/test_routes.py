@@ -193,3 +193,39 @@ def test_the_plan_command_plans_a_route_and_its_csv_reads_back_as_the_same_refer
     v = np.array([s["velocity"] for s in states])
     assert v.max() > 0.3 and v.min() < -0.3  # forwards, then backwards facing the same way
     assert {round(s["pose"]["rotation"]["radians"], 12) for s in states} == {0.0}
+
+
+def test_unicycle_simulate_runs_what_unicycle_plan_wrote(tmp_path):
+    """[reference] type = "trajectory", file = "...": the plan's CSV (a route with its turns and
+    reversal) run by `unicycle simulate`, the file found beside the scenario file; a missing file
+    or another suffix is named."""
+    from command_line import run_cli
+
+    f = tmp_path / "poses.csv"
+    f.write_text("x,y,heading\n" + "\n".join(",".join(f"{v:.17g}" for v in row) for row in POSES) + "\n")
+    plan = run_cli("plan", str(f), "--max-speed", "0.4", "--max-acceleration", "0.4", "--max-yaw-rate", "1.0",
+                   "--out", str(tmp_path / "plan"))
+    assert plan.returncode == 0, plan.stderr
+    route = uc.Route(POSES, uc.TrajectoryConstraints(max_speed=0.4, max_acceleration=0.4, max_deceleration=0.4,
+                                                     max_yaw_rate=1.0))
+    scenario = tmp_path / "route.toml"
+    scenario.write_text(f'duration = {route.duration + 3:.3f}\n[reference]\ntype = "trajectory"\n'
+                        'file = "plan/trajectory.csv"\n')
+    run = run_cli("simulate", str(scenario), "--out", str(tmp_path / "run"))
+    assert run.returncode == 0, run.stderr
+    # the run's reference is the file's, and the file's is the route's
+    table = np.genfromtxt(tmp_path / "run" / "route.csv", delimiter=",", names=True)
+    from unicycle import paths
+
+    written = paths.read_trajectory_csv(tmp_path / "plan" / "trajectory.csv")
+    for k in range(0, len(table), 97):
+        t = table["t"][k]
+        np.testing.assert_allclose([table["x_d"][k], table["y_d"][k]], written.evaluate(t).position, atol=1e-12)
+    s = route.samples
+    for k in range(0, len(s["t"]) - 1, 53):  # through every sample of the route
+        np.testing.assert_allclose(written.evaluate(s["t"][k], uc.Side.RIGHT).position, [s["x"][k], s["y"][k]],
+                                   atol=1e-9)
+    for text, needle in (('file = "nowhere.csv"', "no such file"), ('file = "route.toml"', ".csv or WPILib .json")):
+        scenario.write_text(f'duration = 10\n[reference]\ntype = "trajectory"\n{text}\n')
+        bad = run_cli("simulate", str(scenario))
+        assert bad.returncode == 2 and needle in bad.stderr and "Traceback" not in bad.stderr
