@@ -153,7 +153,9 @@ void bindTrajectory(py::module_& m) {
           "max_yaw_acceleration", [](const C& c) { return optionalLimit(c.max_yaw_acceleration); },
           validatedSetterWith<C>(
               [](C& c, const py::handle& v) { c.max_yaw_acceleration = limitArg(v, "max_yaw_acceleration"); }),
-          "|ṙ| in a turn in place [rad/s²] (a Route); None: each wheel within max_acceleration and max_deceleration.")
+          "The largest yaw acceleration in a turn in place [rad/s²] (a Route); None: each wheel within "
+          "max_acceleration "
+          "and max_deceleration.")
       .def_property("track_width", fieldGetter(&C::track_width), validatedSetter(&C::track_width))
       .def_property("wheel_radius", fieldGetter(&C::wheel_radius), validatedSetter(&C::wheel_radius))
       .def_property("start_speed", fieldGetter(&C::start_speed), validatedSetter(&C::start_speed))

@@ -1942,7 +1942,7 @@ class TrajectoryConstraints:
     @property
     def max_yaw_acceleration(self) -> typing.Any:
         """
-        |ṙ| in a turn in place [rad/s²] (a Route); None: each wheel within max_acceleration and max_deceleration.
+        The largest yaw acceleration in a turn in place [rad/s²] (a Route); None: each wheel within max_acceleration and max_deceleration.
         """
     @max_yaw_acceleration.setter
     def max_yaw_acceleration(self, arg1: typing.Any) -> None:

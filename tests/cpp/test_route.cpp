@@ -337,3 +337,39 @@ TEST(Route, TheControllerDrivesEveryLegAsTheRouteSays) {
 }
 
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// At a stop under a constant drift the robot can push back only along its heading: against a
+// drift it has estimated above stop_speed the default controller faces it instead of the
+// reference's heading, and stays within the stop tolerance (5 cm) of the end of a straight drive
+// for 30 s against a drift across it. Holding the reference's heading, the drift (3 cm/s) would
+// carry it past the tolerance within 2 s. (It does creep across: the heading's small error lets
+// 25 mm through in those 30 s.)
+TEST(Route, AtAStopTheDefaultFacesADriftBeforeTheReferenceHeading) {
+  TrajectoryConstraintsd c = routeLimits();
+  const Routed route({routePose(0, 0, 0), routePose(1.0, 0, 0)}, c);
+  const PiecewisePolynomiald reference = route.reference();
+  ControllerConfigd config;
+  config.period = 0.01;
+  Controllerd controller(config);
+  controller.reset({0, 0}, SO2d(0));
+  const Eigen::Vector2d drift(0, 0.03);  // across the path, 3 cm/s
+  const Unicycled plant(Disturbanced::constant(drift));
+  Pose<double> pose = route.poses().front();
+  double worst_settled = 0;
+  const double end = route.duration() + 30;
+  for (int k = 0; k * config.period < end; ++k) {
+    const double t = k * config.period;
+    const auto out = controller.command(t, pose.position, pose.heading, reference);
+    ASSERT_FALSE(isFault(out.status)) << t;
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, t);
+    if (t > route.duration())
+      worst_settled = std::max(worst_settled, (pose.position - route.poses().back().position).norm());
+  }
+  EXPECT_LT(worst_settled, config.stop_tolerance);
+  // facing against the drift (−y), not the reference's +x
+  EXPECT_LT(std::abs(angleBetween(SO2d(-M_PI / 2), pose.heading)), 5 * M_PI / 180);
+}
+
+}  // namespace unicycle::test
