@@ -30,6 +30,11 @@ py::array_t<double> posesArray(const std::vector<Pose<double>>& poses) {
   return a;
 }
 
+/// A 1-D NumPy array holding a copy of `values`.
+py::array_t<double> doubles(const std::vector<double>& values) {
+  return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+}
+
 /// A route's profile as the robot drives it, leg after leg (the sample where two legs meet once):
 /// each drive's samples with the robot's heading and signed speed, each turn on 64 intervals.
 py::dict routeSamples(const Routed& route) {
@@ -66,19 +71,16 @@ py::dict routeSamples(const Routed& route) {
            sign * q.curvature, sign * q.acceleration);
     }
   }
-  auto array = [](const std::vector<double>& values) {
-    return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
-  };
   py::dict out;
-  out["t"] = array(t);
-  out["leg"] = array(leg).attr("astype")("int64");
-  out["x"] = array(x);
-  out["y"] = array(y);
-  out["heading"] = array(heading);
-  out["speed"] = array(v);
-  out["yaw_rate"] = array(r);
-  out["curvature"] = array(k);
-  out["acceleration"] = array(a);
+  out["t"] = doubles(t);
+  out["leg"] = doubles(leg).attr("astype")("int64");
+  out["x"] = doubles(x);
+  out["y"] = doubles(y);
+  out["heading"] = doubles(heading);
+  out["speed"] = doubles(v);
+  out["yaw_rate"] = doubles(r);
+  out["curvature"] = doubles(k);
+  out["acceleration"] = doubles(a);
   return out;
 }
 
@@ -91,8 +93,8 @@ void bindTrajectory(py::module_& m) {
         const RoundedCorners<double> r = roundCorners<double>(rows2(points, "points"), max_deviation);
         py::dict out;
         out["poses"] = posesArray(r.poses);
-        out["deviation"] = py::array_t<double>(static_cast<py::ssize_t>(r.deviation.size()), r.deviation.data());
-        out["cut"] = py::array_t<double>(static_cast<py::ssize_t>(r.cut.size()), r.cut.data());
+        out["deviation"] = doubles(r.deviation);
+        out["cut"] = doubles(r.cut);
         return out;
       },
       py::arg("points"), py::arg("max_deviation"),
@@ -183,18 +185,10 @@ void bindTrajectory(py::module_& m) {
       .def_property_readonly("length", &Trajectoryd::length)
       .def_property_readonly("constraints", &Trajectoryd::constraints)
       .def_property_readonly(
-          "pose_curvatures",
-          [](const Trajectoryd& tr) {
-            const auto& k = tr.path().curvatures();
-            return py::array_t<double>(static_cast<py::ssize_t>(k.size()), k.data());
-          },
+          "pose_curvatures", [](const Trajectoryd& tr) { return doubles(tr.path().curvatures()); },
           "The path's curvature at each pose [1/m] (0 unless shaped for time).")
       .def_property_readonly(
-          "tangent_scales",
-          [](const Trajectoryd& tr) {
-            const auto& k = tr.path().scales();
-            return py::array_t<double>(static_cast<py::ssize_t>(k.size()), k.data());
-          },
+          "tangent_scales", [](const Trajectoryd& tr) { return doubles(tr.path().scales()); },
           "Each segment's tangent length over its chord (1.2 unless shaped for time).")
       .def_property_readonly(
           "samples",
