@@ -767,7 +767,12 @@ class Route {
     if (constraints.reversed)
       detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
     if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
-    for (std::size_t i = 0; i < poses.size(); ++i) poses[i].validate("poses[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const std::string name = "poses[" + std::to_string(i) + "]";
+      poses[i].validate(name);
+      if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
+        detail::fail(name + ".position", "must be within ±1e9 m");
+    }
     const Scalar half = constraints.track_width / 2;
     const Scalar turn_rate =
         std::min({constraints.max_yaw_rate, constraints.max_wheel_speed * constraints.wheel_radius / half,
@@ -803,8 +808,11 @@ class Route {
       c.end_speed = j + 1 == poses.size() ? constraints.end_speed : Scalar(0);
       try {
         drives_.emplace_back(travel, c);
-      } catch (const std::invalid_argument& e) {
-        detail::fail("poses[" + std::to_string(i) + ".." + std::to_string(j) + "]", e.what());
+      } catch (const std::invalid_argument& e) {  // the drive's own poses counted from its first
+        std::string what = e.what();
+        const std::string prefix = "unicycle: ";
+        if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
+        detail::fail("poses[" + std::to_string(i) + ".." + std::to_string(j) + "]", "as a drive: " + what);
       }
       legs_.push_back({Kind::kDrive, t, drives_.back().duration(), drives_.size() - 1, i, j});
       t += drives_.back().duration();

@@ -229,3 +229,56 @@ def test_unicycle_simulate_runs_what_unicycle_plan_wrote(tmp_path):
         scenario.write_text(f'duration = 10\n[reference]\ntype = "trajectory"\n{text}\n')
         bad = run_cli("simulate", str(scenario))
         assert bad.returncode == 2 and needle in bad.stderr and "Traceback" not in bad.stderr
+
+
+@st.composite
+def planner_poses(draw):
+    """Poses as a planner may give them: moves forwards and backwards, repeated points with new
+    headings (turns in place), repeated poses, and now and then a value no robot has."""
+    n = draw(st.integers(2, 7))
+    p, heading, rows = np.zeros(2), draw(st.floats(-3.1, 3.1)), []
+    for _ in range(n):
+        rows.append([p[0], p[1], heading])
+        kind = draw(st.sampled_from(["forward", "backward", "turn", "same"]))
+        if kind == "turn":
+            heading += draw(st.floats(-3.2, 3.2))
+        elif kind in ("forward", "backward"):
+            sign = 1 if kind == "forward" else -1
+            turn = draw(st.floats(-0.8, 0.8))
+            p = p + sign * draw(st.floats(0.05, 2.0)) * np.array([np.cos(heading + turn / 2), np.sin(heading + turn / 2)])
+            heading += turn
+    poses = np.array(rows)
+    if draw(st.integers(0, 9)) == 0:
+        poses[draw(st.integers(0, n - 1)), draw(st.integers(0, 2))] = draw(st.sampled_from([np.nan, np.inf, 1e300]))
+    return poses
+
+
+@settings(max_examples=150, deadline=None)
+@given(poses=planner_poses(), speed=st.floats(0.1, 2.0), rate=st.one_of(st.none(), st.floats(0.2, 4.0)))
+def test_any_planner_path_is_a_route_within_its_limits_or_a_named_error(poses, speed, rate):
+    """Whatever the poses, a Route is built and keeps its limits at every sample (the speed, the
+    yaw rate in its turns, the direction its legs say), or the error is an InvalidArgument that
+    names the poses."""
+    c = uc.TrajectoryConstraints(max_speed=speed, max_acceleration=0.5, max_deceleration=0.5, max_yaw_rate=rate,
+                                 max_centripetal_acceleration=0.5)
+    try:
+        route = uc.Route(poses, c)
+    except uc.InvalidArgument as e:
+        assert "poses" in str(e)
+        return
+    s = route.samples
+    assert np.all(np.isfinite(np.column_stack([s[k] for k in ("t", "x", "y", "heading", "speed", "yaw_rate")])))
+    assert np.all(np.diff(s["t"]) > 0)
+    assert np.abs(s["speed"]).max() <= speed * (1 + 1e-9)
+    if rate is not None:
+        assert np.abs(s["yaw_rate"]).max() <= rate * (1 + 1e-9)
+    for i, leg in enumerate(route.legs):
+        mine = s["speed"][s["leg"] == i]
+        if leg["kind"] == uc.LegKind.TURN:
+            assert np.all(mine == 0)
+        elif leg["direction"] == uc.Direction.BACKWARD:
+            assert np.all(mine <= 0)
+        else:
+            assert np.all(mine >= 0)
+    end = route.evaluate(route.duration + 1.0)
+    np.testing.assert_allclose(end.position, poses[-1, :2], atol=1e-9)
