@@ -47,6 +47,8 @@
   PREFIX template struct unicycle::TrajectoryConstraints<S>;   \
   PREFIX template class unicycle::QuinticPath<S>;              \
   PREFIX template class unicycle::Trajectory<S>;               \
+  PREFIX template class unicycle::TurnInPlace<S>;              \
+  PREFIX template class unicycle::Route<S>;                    \
   PREFIX template class unicycle::LtvUnicycleTracker<S>;
 
 #define UNICYCLE_INSTANTIATE_RUN(PREFIX, S, REF)                                                            \

@@ -283,33 +283,7 @@ class Trajectory {
     Scalar speed, acceleration, curvature, parameter, rate, rate_before;
   };
 
-  Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-      : path_(poses), poses_(poses), constraints_((constraints.validate(), constraints)) {
-    sampleGeometry();
-    timeProfile();
-    if (constraints.optimize_shape && poses.size() > 1) {
-      // The shape for time, kept only if the whole trajectory is faster than the default one
-      // (its search improves each pose's and segment's own stretch of the path).
-      std::vector<Scalar> curvatures, scales;
-      shapeForTime(curvatures, scales);
-      QuinticPath<Scalar> shaped(poses, curvatures, scales);
-      std::swap(path_, shaped);
-      std::vector<Sample> before;
-      std::swap(samples_, before);
-      bool faster = false;
-      try {
-        sampleGeometry();
-        timeProfile();
-        faster = duration() < before.back().t;
-      } catch (const std::invalid_argument&) {  // a shape the limits refuse: the default stays
-      }
-      if (!faster) {
-        std::swap(path_, shaped);
-        std::swap(samples_, before);
-        indexTimes();
-      }
-    }
-  }
+  Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints);
 
   const Constraints& constraints() const noexcept { return constraints_; }
   /// kBackward for a reversed trajectory, kForward otherwise: it says which way the robot faces.
@@ -349,47 +323,7 @@ class Trajectory {
   /// The trajectory as a PiecewisePolynomial: quintic Hermite through every sample's position,
   /// velocity and acceleration (the mean of the two intervals' tangential accelerations at a
   /// sample), holding the end.
-  PiecewisePolynomial<Scalar> reference() const {
-    std::vector<Scalar> times;  // fromSamples takes the scalar type
-    std::vector<Vector> positions, velocities, accelerations;
-    times.reserve(samples_.size());
-    positions.reserve(samples_.size());
-    velocities.reserve(samples_.size());
-    accelerations.reserve(samples_.size());
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      const Sample& s = samples_[i];
-      const Scalar before = i > 0 ? samples_[i - 1].acceleration : s.acceleration;
-      const Scalar after = i + 1 < samples_.size() ? s.acceleration : before;
-      const ReferenceState<Scalar> r = stateAt(s.parameter, s.speed, (before + after) / 2, s.curvature, 0);
-      times.push_back(static_cast<Scalar>(s.t));
-      positions.push_back(r.position);
-      velocities.push_back(r.velocity);
-      accelerations.push_back(r.acceleration);
-    }
-    const PiecewisePolynomial<Scalar> path =
-        references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
-    // The heading on each interval: a cubic Hermite of the angle turned, from the headings and yaw
-    // rates v κ at its two samples.
-    std::vector<typename PiecewisePolynomial<Scalar>::Segment> segments = path.segments();
-    SO2<Scalar> next = facing(samples_[0]);
-    for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
-      auto& seg = segments[i];
-      const SO2<Scalar> here = next;
-      next = facing(samples_[i + 1]);
-      const Scalar h = seg.end - seg.start, turned = (here.inverse() * next).log();
-      const Scalar r0 = samples_[i].speed * samples_[i].curvature,
-                   r1 = samples_[i + 1].speed * samples_[i + 1].curvature;
-      seg.has_heading = true;
-      seg.heading = here;
-      seg.turn.setZero();
-      seg.turn(1) = r0;
-      seg.turn(2) = (3 * turned / h - 2 * r0 - r1) / h;
-      seg.turn(3) = (-2 * turned / h + r0 + r1) / (h * h);
-    }
-    PiecewisePolynomial<Scalar> out(std::move(segments), AfterEnd::kHold);
-    out.setDirection(direction());
-    return out;
-  }
+  PiecewisePolynomial<Scalar> reference() const;
 
   /// The heading of travel at a sample: the unit tangent's direction.
   SO2<Scalar> heading(const Sample& s) const noexcept {
@@ -489,75 +423,7 @@ class Trajectory {
   /// the start and end speeds). κ_i within ±2 over the shorter chord beside the pose, σ_j within
   /// [0.5, 2]; four sweeps. Curvature stays continuous whatever the values: both segments at a
   /// pose take its κ.
-  void shapeForTime(std::vector<Scalar>& curvatures, std::vector<Scalar>& scales) const {
-    const std::size_t n = poses_.size();
-    curvatures.assign(n, Scalar(0));
-    scales.assign(n - 1, Scalar(1.2));
-    std::vector<Scalar> chord(n - 1);
-    for (std::size_t j = 0; j + 1 < n; ++j) chord[j] = (poses_[j + 1].position - poses_[j].position).norm();
-    constexpr int kIntervals = 48;
-    std::array<Scalar, 2 * kIntervals + 1> ds{}, limit{};
-    // the time over segments [first, last] (at most two) with the current shape
-    auto stretch = [&](std::size_t first, std::size_t last) {
-      std::size_t m = 0;
-      Vector p, dp, ddp;
-      for (std::size_t j = first; j <= last; ++j) {
-        const auto c =
-            QuinticPath<Scalar>::coefficients(poses_[j], curvatures[j], poses_[j + 1], curvatures[j + 1], scales[j]);
-        QuinticPath<Scalar>::evaluate(c, 0, p, dp, ddp);
-        Scalar left = dp.norm();
-        if (j == first) limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
-        for (int k = 1; k <= kIntervals; ++k) {
-          QuinticPath<Scalar>::evaluate(c, (Scalar(k) - Scalar(0.5)) / kIntervals, p, dp, ddp);
-          const Scalar mid = dp.norm();
-          QuinticPath<Scalar>::evaluate(c, Scalar(k) / kIntervals, p, dp, ddp);
-          const Scalar right = dp.norm();
-          ds[m - 1] = (left + 4 * mid + right) / (6 * kIntervals);  // Simpson's rule on ‖p'‖
-          limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
-          left = right;
-        }
-      }
-      if (first == 0) limit[0] = std::min(limit[0], constraints_.start_speed);
-      if (last + 2 == n) limit[m - 1] = std::min(limit[m - 1], constraints_.end_speed);
-      for (std::size_t k = 0; k + 1 < m; ++k)
-        limit[k + 1] =
-            std::min(limit[k + 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_acceleration * ds[k]));
-      for (std::size_t k = m - 1; k > 0; --k)
-        limit[k - 1] =
-            std::min(limit[k - 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_deceleration * ds[k - 1]));
-      Scalar time = 0;
-      for (std::size_t k = 0; k + 1 < m; ++k) time += 2 * ds[k] / std::max(limit[k] + limit[k + 1], Scalar(1e-12));
-      return time;
-    };
-    // golden-section search of `value` in [lo, hi] on the time of segments [first, last]; the
-    // best value found is kept only if it is faster than the present one
-    auto search = [&](Scalar& value, Scalar lo, Scalar hi, std::size_t first, std::size_t last) {
-      const Scalar kept = value;
-      const Scalar now = stretch(first, last);
-      auto at = [&](Scalar x) {
-        value = x;
-        return stretch(first, last);
-      };
-      const Scalar g = Scalar(0.6180339887498949);
-      Scalar x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = at(x1), f2 = at(x2);
-      for (int k = 0; k < 16; ++k) {
-        if (f1 < f2) {
-          hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = at(x1);
-        } else {
-          lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = at(x2);
-        }
-      }
-      const Scalar best = (lo + hi) / 2;
-      if (!(at(best) < now)) value = kept;
-    };
-    for (int sweep = 0; sweep < 4; ++sweep) {
-      for (std::size_t i = 1; i + 1 < n; ++i) {
-        const Scalar range = 2 / std::min(chord[i - 1], chord[i]);
-        search(curvatures[i], -range, range, i - 1, i);
-      }
-      for (std::size_t j = 0; j + 1 < n; ++j) search(scales[j], Scalar(0.5), Scalar(2), j, j);
-    }
-  }
+  void shapeForTime(std::vector<Scalar>& curvatures, std::vector<Scalar>& scales) const;
 
   /// The speed bound of the constraints at curvature κ.
   Scalar speedLimit(Scalar kappa) const noexcept { return speedLimit(constraints_, kappa); }
@@ -639,6 +505,149 @@ class Trajectory {
   std::vector<std::uint32_t> bucket_;  // the interval holding k · bucket_width_
   Time bucket_width_ = 1;
 };
+
+// Out of the class: in the compiled library's instantiation for code that links it (a member
+// defined in its class is instantiated, to be considered for inlining, in every unit).
+template <class Scalar_>
+Trajectory<Scalar_>::Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
+    : path_(poses), poses_(poses), constraints_((constraints.validate(), constraints)) {
+  sampleGeometry();
+  timeProfile();
+  if (constraints.optimize_shape && poses.size() > 1) {
+    // The shape for time, kept only if the whole trajectory is faster than the default one
+    // (its search improves each pose's and segment's own stretch of the path).
+    std::vector<Scalar> curvatures, scales;
+    shapeForTime(curvatures, scales);
+    QuinticPath<Scalar> shaped(poses, curvatures, scales);
+    std::swap(path_, shaped);
+    std::vector<Sample> before;
+    std::swap(samples_, before);
+    bool faster = false;
+    try {
+      sampleGeometry();
+      timeProfile();
+      faster = duration() < before.back().t;
+    } catch (const std::invalid_argument&) {  // a shape the limits refuse: the default stays
+    }
+    if (!faster) {
+      std::swap(path_, shaped);
+      std::swap(samples_, before);
+      indexTimes();
+    }
+  }
+}
+
+template <class Scalar_>
+PiecewisePolynomial<Scalar_> Trajectory<Scalar_>::reference() const {
+  std::vector<Scalar> times;  // fromSamples takes the scalar type
+  std::vector<Vector> positions, velocities, accelerations;
+  times.reserve(samples_.size());
+  positions.reserve(samples_.size());
+  velocities.reserve(samples_.size());
+  accelerations.reserve(samples_.size());
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    const Sample& s = samples_[i];
+    const Scalar before = i > 0 ? samples_[i - 1].acceleration : s.acceleration;
+    const Scalar after = i + 1 < samples_.size() ? s.acceleration : before;
+    const ReferenceState<Scalar> r = stateAt(s.parameter, s.speed, (before + after) / 2, s.curvature, 0);
+    times.push_back(static_cast<Scalar>(s.t));
+    positions.push_back(r.position);
+    velocities.push_back(r.velocity);
+    accelerations.push_back(r.acceleration);
+  }
+  const PiecewisePolynomial<Scalar> path =
+      references::fromSamples<Scalar>(times, positions, velocities, accelerations, AfterEnd::kHold);
+  // The heading on each interval: a cubic Hermite of the angle turned, from the headings and yaw
+  // rates v κ at its two samples.
+  std::vector<typename PiecewisePolynomial<Scalar>::Segment> segments = path.segments();
+  SO2<Scalar> next = facing(samples_[0]);
+  for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
+    auto& seg = segments[i];
+    const SO2<Scalar> here = next;
+    next = facing(samples_[i + 1]);
+    const Scalar h = seg.end - seg.start, turned = (here.inverse() * next).log();
+    const Scalar r0 = samples_[i].speed * samples_[i].curvature, r1 = samples_[i + 1].speed * samples_[i + 1].curvature;
+    seg.has_heading = true;
+    seg.heading = here;
+    seg.turn.setZero();
+    seg.turn(1) = r0;
+    seg.turn(2) = (3 * turned / h - 2 * r0 - r1) / h;
+    seg.turn(3) = (-2 * turned / h + r0 + r1) / (h * h);
+  }
+  PiecewisePolynomial<Scalar> out(std::move(segments), AfterEnd::kHold);
+  out.setDirection(direction());
+  return out;
+}
+
+template <class Scalar_>
+void Trajectory<Scalar_>::shapeForTime(std::vector<Scalar>& curvatures, std::vector<Scalar>& scales) const {
+  const std::size_t n = poses_.size();
+  curvatures.assign(n, Scalar(0));
+  scales.assign(n - 1, Scalar(1.2));
+  std::vector<Scalar> chord(n - 1);
+  for (std::size_t j = 0; j + 1 < n; ++j) chord[j] = (poses_[j + 1].position - poses_[j].position).norm();
+  constexpr int kIntervals = 48;
+  std::array<Scalar, 2 * kIntervals + 1> ds{}, limit{};
+  // the time over segments [first, last] (at most two) with the current shape
+  auto stretch = [&](std::size_t first, std::size_t last) {
+    std::size_t m = 0;
+    Vector p, dp, ddp;
+    for (std::size_t j = first; j <= last; ++j) {
+      const auto c =
+          QuinticPath<Scalar>::coefficients(poses_[j], curvatures[j], poses_[j + 1], curvatures[j + 1], scales[j]);
+      QuinticPath<Scalar>::evaluate(c, 0, p, dp, ddp);
+      Scalar left = dp.norm();
+      if (j == first) limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
+      for (int k = 1; k <= kIntervals; ++k) {
+        QuinticPath<Scalar>::evaluate(c, (Scalar(k) - Scalar(0.5)) / kIntervals, p, dp, ddp);
+        const Scalar mid = dp.norm();
+        QuinticPath<Scalar>::evaluate(c, Scalar(k) / kIntervals, p, dp, ddp);
+        const Scalar right = dp.norm();
+        ds[m - 1] = (left + 4 * mid + right) / (6 * kIntervals);  // Simpson's rule on ‖p'‖
+        limit[m++] = speedLimit(constraints_, QuinticPath<Scalar>::curvature(dp, ddp));
+        left = right;
+      }
+    }
+    if (first == 0) limit[0] = std::min(limit[0], constraints_.start_speed);
+    if (last + 2 == n) limit[m - 1] = std::min(limit[m - 1], constraints_.end_speed);
+    for (std::size_t k = 0; k + 1 < m; ++k)
+      limit[k + 1] = std::min(limit[k + 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_acceleration * ds[k]));
+    for (std::size_t k = m - 1; k > 0; --k)
+      limit[k - 1] =
+          std::min(limit[k - 1], std::sqrt(limit[k] * limit[k] + 2 * constraints_.max_deceleration * ds[k - 1]));
+    Scalar time = 0;
+    for (std::size_t k = 0; k + 1 < m; ++k) time += 2 * ds[k] / std::max(limit[k] + limit[k + 1], Scalar(1e-12));
+    return time;
+  };
+  // golden-section search of `value` in [lo, hi] on the time of segments [first, last]; the
+  // best value found is kept only if it is faster than the present one
+  auto search = [&](Scalar& value, Scalar lo, Scalar hi, std::size_t first, std::size_t last) {
+    const Scalar kept = value;
+    const Scalar now = stretch(first, last);
+    auto at = [&](Scalar x) {
+      value = x;
+      return stretch(first, last);
+    };
+    const Scalar g = Scalar(0.6180339887498949);
+    Scalar x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = at(x1), f2 = at(x2);
+    for (int k = 0; k < 16; ++k) {
+      if (f1 < f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = at(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = at(x2);
+      }
+    }
+    const Scalar best = (lo + hi) / 2;
+    if (!(at(best) < now)) value = kept;
+  };
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const Scalar range = 2 / std::min(chord[i - 1], chord[i]);
+      search(curvatures[i], -range, range, i - 1, i);
+    }
+    for (std::size_t j = 0; j + 1 < n; ++j) search(scales[j], Scalar(0.5), Scalar(2), j, j);
+  }
+}
 
 /// A turn in place at `position` from `heading` through the signed angle `angle`, timed as fast
 /// as |r| ≤ rate and |ṙ| ≤ acceleration allow: r ramps up at the acceleration, cruises at the
@@ -762,67 +771,7 @@ class Route {
     std::size_t first_pose, last_pose;
   };
 
-  Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-      : poses_(poses), constraints_((constraints.validate(), constraints)) {
-    if (constraints.reversed)
-      detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
-    if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const std::string name = "poses[" + std::to_string(i) + "]";
-      poses[i].validate(name);
-      if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
-        detail::fail(name + ".position", "must be within ±1e9 m");
-    }
-    const Scalar half = constraints.track_width / 2;
-    const Scalar turn_rate =
-        std::min({constraints.max_yaw_rate, constraints.max_wheel_speed * constraints.wheel_radius / half,
-                  constraints.max_speed / half});
-    const Scalar turn_acceleration = std::min(
-        constraints.max_yaw_acceleration, std::min(constraints.max_acceleration, constraints.max_deceleration) / half);
-    Time t = 0;
-    std::size_t i = 0;
-    while (i + 1 < poses.size()) {
-      const Vector d = poses[i + 1].position - poses[i].position;
-      if (d.norm() < Scalar(1e-6)) {  // a turn in place
-        const Scalar angle = (poses[i].heading.inverse() * poses[i + 1].heading).log();
-        if (std::abs(angle) > Scalar(1e-9)) {
-          turns_.emplace_back(poses[i].position, poses[i].heading, angle, turn_rate, turn_acceleration);
-          legs_.push_back({Kind::kTurn, t, turns_.back().duration(), turns_.size() - 1, i, i + 1});
-          t += turns_.back().duration();
-        }
-        ++i;
-        continue;
-      }
-      // a drive: as many segments as go the same way
-      const bool backward = isBackward(i);
-      std::size_t j = i + 1;
-      while (j + 1 < poses.size() && (poses[j + 1].position - poses[j].position).norm() >= Scalar(1e-6) &&
-             isBackward(j) == backward)
-        ++j;
-      std::vector<Pose<Scalar>> travel(poses.begin() + std::ptrdiff_t(i), poses.begin() + std::ptrdiff_t(j + 1));
-      if (backward)
-        for (Pose<Scalar>& p : travel) p.heading = turned(p.heading);
-      Constraints c = constraints;
-      c.reversed = backward;
-      c.start_speed = i == 0 ? constraints.start_speed : Scalar(0);
-      c.end_speed = j + 1 == poses.size() ? constraints.end_speed : Scalar(0);
-      try {
-        drives_.emplace_back(travel, c);
-      } catch (const std::invalid_argument& e) {  // the drive's own poses counted from its first
-        std::string what = e.what();
-        const std::string prefix = "unicycle: ";
-        if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
-        detail::fail("poses[" + std::to_string(i) + ".." + std::to_string(j) + "]", "as a drive: " + what);
-      }
-      legs_.push_back({Kind::kDrive, t, drives_.back().duration(), drives_.size() - 1, i, j});
-      t += drives_.back().duration();
-      i = j;
-    }
-    if (legs_.empty()) detail::fail("poses", "must move or turn: every pose is the first one");
-    starts_.reserve(legs_.size());
-    for (const Leg& leg : legs_) starts_.push_back(leg.start);
-    duration_ = t;
-  }
+  Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints);
 
   const Constraints& constraints() const noexcept { return constraints_; }
   const std::vector<Pose<Scalar>>& poses() const noexcept { return poses_; }
@@ -843,26 +792,7 @@ class Route {
 
   /// The route as one PiecewisePolynomial: each drive's segments (with its direction), each
   /// turn's (with its heading), holding the end.
-  PiecewisePolynomial<Scalar> reference() const {
-    using PP = PiecewisePolynomial<Scalar>;
-    std::vector<typename PP::Segment> segments;
-    for (const Leg& leg : legs_) {
-      if (leg.kind == Kind::kTurn) {
-        turns_[leg.index].appendSegments(leg.start, segments);
-        continue;
-      }
-      const Trajectory<Scalar>& drive = drives_[leg.index];
-      const PP part = drive.reference();
-      for (typename PP::Segment seg : part.segments()) {
-        seg.start = static_cast<Scalar>(leg.start + Time(seg.start));
-        seg.end = static_cast<Scalar>(leg.start + Time(seg.end));
-        seg.direction = drive.direction();
-        segments.push_back(seg);
-      }
-    }
-    for (std::size_t k = 1; k < segments.size(); ++k) segments[k].start = segments[k - 1].end;  // exactly contiguous
-    return PP(std::move(segments), AfterEnd::kHold);
-  }
+  PiecewisePolynomial<Scalar> reference() const;
 
  private:
   /// Whether segment i → i+1 points against the poses: dᵀ(f_i + f_{i+1}) < 0.
@@ -890,6 +820,91 @@ class Route {
   std::vector<TurnInPlace<Scalar>> turns_;
   Time duration_ = 0;
 };
+
+template <class Scalar_>
+Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
+    : poses_(poses), constraints_((constraints.validate(), constraints)) {
+  if (constraints.reversed)
+    detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
+  if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::string name = "poses[" + std::to_string(i) + "]";
+    poses[i].validate(name);
+    if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
+      detail::fail(name + ".position", "must be within ±1e9 m");
+  }
+  const Scalar half = constraints.track_width / 2;
+  const Scalar turn_rate =
+      std::min({constraints.max_yaw_rate, constraints.max_wheel_speed * constraints.wheel_radius / half,
+                constraints.max_speed / half});
+  const Scalar turn_acceleration = std::min(
+      constraints.max_yaw_acceleration, std::min(constraints.max_acceleration, constraints.max_deceleration) / half);
+  Time t = 0;
+  std::size_t i = 0;
+  while (i + 1 < poses.size()) {
+    const Vector d = poses[i + 1].position - poses[i].position;
+    if (d.norm() < Scalar(1e-6)) {  // a turn in place
+      const Scalar angle = (poses[i].heading.inverse() * poses[i + 1].heading).log();
+      if (std::abs(angle) > Scalar(1e-9)) {
+        turns_.emplace_back(poses[i].position, poses[i].heading, angle, turn_rate, turn_acceleration);
+        legs_.push_back({Kind::kTurn, t, turns_.back().duration(), turns_.size() - 1, i, i + 1});
+        t += turns_.back().duration();
+      }
+      ++i;
+      continue;
+    }
+    // a drive: as many segments as go the same way
+    const bool backward = isBackward(i);
+    std::size_t j = i + 1;
+    while (j + 1 < poses.size() && (poses[j + 1].position - poses[j].position).norm() >= Scalar(1e-6) &&
+           isBackward(j) == backward)
+      ++j;
+    std::vector<Pose<Scalar>> travel(poses.begin() + std::ptrdiff_t(i), poses.begin() + std::ptrdiff_t(j + 1));
+    if (backward)
+      for (Pose<Scalar>& p : travel) p.heading = turned(p.heading);
+    Constraints c = constraints;
+    c.reversed = backward;
+    c.start_speed = i == 0 ? constraints.start_speed : Scalar(0);
+    c.end_speed = j + 1 == poses.size() ? constraints.end_speed : Scalar(0);
+    try {
+      drives_.emplace_back(travel, c);
+    } catch (const std::invalid_argument& e) {  // the drive's own poses counted from its first
+      std::string what = e.what();
+      const std::string prefix = "unicycle: ";
+      if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
+      detail::fail("poses[" + std::to_string(i) + ".." + std::to_string(j) + "]", "as a drive: " + what);
+    }
+    legs_.push_back({Kind::kDrive, t, drives_.back().duration(), drives_.size() - 1, i, j});
+    t += drives_.back().duration();
+    i = j;
+  }
+  if (legs_.empty()) detail::fail("poses", "must move or turn: every pose is the first one");
+  starts_.reserve(legs_.size());
+  for (const Leg& leg : legs_) starts_.push_back(leg.start);
+  duration_ = t;
+}
+
+template <class Scalar_>
+PiecewisePolynomial<Scalar_> Route<Scalar_>::reference() const {
+  using PP = PiecewisePolynomial<Scalar>;
+  std::vector<typename PP::Segment> segments;
+  for (const Leg& leg : legs_) {
+    if (leg.kind == Kind::kTurn) {
+      turns_[leg.index].appendSegments(leg.start, segments);
+      continue;
+    }
+    const Trajectory<Scalar>& drive = drives_[leg.index];
+    const PP part = drive.reference();
+    for (typename PP::Segment seg : part.segments()) {
+      seg.start = static_cast<Scalar>(leg.start + Time(seg.start));
+      seg.end = static_cast<Scalar>(leg.start + Time(seg.end));
+      seg.direction = drive.direction();
+      segments.push_back(seg);
+    }
+  }
+  for (std::size_t k = 1; k < segments.size(); ++k) segments[k].start = segments[k - 1].end;  // exactly contiguous
+  return PP(std::move(segments), AfterEnd::kHold);
+}
 
 using TrajectoryConstraintsd = TrajectoryConstraints<double>;
 using TrajectoryConstraintsf = TrajectoryConstraints<float>;
