@@ -114,6 +114,8 @@ class SO2 {
     }
     return *this * SO2(w);
   }
+  /// R turned by half a turn, −R (both entries negated: exact).
+  SO2 halfTurn() const noexcept { return SO2(-c_, -s_, RawTag{}); }
   /// log(other⁻¹ R), in (−π, π]: the angle from other to this.
   Scalar minus(const SO2& other) const noexcept { return (other.inverse() * *this).log(); }
 

@@ -233,9 +233,7 @@ class GeometricTracker {
   }
 
   /// R turned by half a turn, −R: the frame in which a robot driving backwards drives forwards.
-  UNICYCLE_HOT_INLINE static SO2<Scalar> turned(const SO2<Scalar>& r) noexcept {
-    return SO2<Scalar>::fromCosSinUnchecked(-r.cos(), -r.sin());
-  }
+  UNICYCLE_HOT_INLINE static SO2<Scalar> turned(const SO2<Scalar>& r) noexcept { return r.halfTurn(); }
 
  private:
   /// The heading held where R_d is undefined or held: the reference's own when it carries one.

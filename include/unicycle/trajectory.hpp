@@ -334,7 +334,7 @@ class Trajectory {
   /// The way the robot faces at a sample: the heading of travel, turned half a turn when reversed.
   SO2<Scalar> facing(const Sample& s) const noexcept {
     const SO2<Scalar> h = heading(s);
-    return constraints_.reversed ? SO2<Scalar>::fromCosSinUnchecked(-h.cos(), -h.sin()) : h;
+    return constraints_.reversed ? h.halfTurn() : h;
   }
   Vector position(const Sample& s) const noexcept {
     Vector p, dp, ddp;
@@ -364,8 +364,8 @@ class Trajectory {
     r.direction = direction();
     // the way the robot faces: along the tangent, against it when reversed (defined at rest too)
     r.has_heading = true;
-    r.heading = constraints_.reversed ? SO2<Scalar>::fromCosSinUnchecked(-tangent.x(), -tangent.y())
-                                      : SO2<Scalar>::fromCosSinUnchecked(tangent.x(), tangent.y());
+    const SO2<Scalar> along = SO2<Scalar>::fromCosSinUnchecked(tangent.x(), tangent.y());
+    r.heading = constraints_.reversed ? along.halfTurn() : along;
     r.yaw_rate = v * kappa;
     return r;
   }
@@ -800,9 +800,6 @@ class Route {
     const Vector d = poses_[i + 1].position - poses_[i].position;
     return d.dot(poses_[i].heading.forward() + poses_[i + 1].heading.forward()) < 0;
   }
-  static SO2<Scalar> turned(const SO2<Scalar>& r) noexcept {
-    return SO2<Scalar>::fromCosSinUnchecked(-r.cos(), -r.sin());
-  }
   std::size_t legAt(Time t, Side side) const noexcept {
     // the first leg whose end is ≥ t (kLeft) or > t (kRight)
     std::size_t k = 0;
@@ -861,7 +858,7 @@ Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints&
       ++j;
     std::vector<Pose<Scalar>> travel(poses.begin() + std::ptrdiff_t(i), poses.begin() + std::ptrdiff_t(j + 1));
     if (backward)
-      for (Pose<Scalar>& p : travel) p.heading = turned(p.heading);
+      for (Pose<Scalar>& p : travel) p.heading = p.heading.halfTurn();
     Constraints c = constraints;
     c.reversed = backward;
     c.start_speed = i == 0 ? constraints.start_speed : Scalar(0);
