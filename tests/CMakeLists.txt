@@ -30,11 +30,6 @@ target_compile_definitions(unicycle_tests PRIVATE
 if(UNICYCLE_TEST_DOUBLE_ONLY)
   target_compile_definitions(unicycle_tests PRIVATE UNICYCLE_TEST_DOUBLE_ONLY)
 endif()
-# The test programs' own code at -O2 in Release (the library they link stays at -O3): it compiles
-# a fifth faster, and the suite runs in seconds either way.
-foreach(target unicycle_tests)
-  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
-endforeach()
 include(GoogleTest)
 gtest_discover_tests(unicycle_tests DISCOVERY_TIMEOUT 60)
 
@@ -54,3 +49,12 @@ endif()
 add_executable(unicycle_allocation_tests cpp/test_allocation.cpp)
 target_link_libraries(unicycle_allocation_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
 gtest_discover_tests(unicycle_allocation_tests DISCOVERY_TIMEOUT 60)
+
+# The test programs' own code at -O1 in Release (the library they link stays at -O3): the
+# simulations the tests run spend their time in the library's instantiations. -O1 compiles the
+# four test units in 222 s of CPU against 286 s at -O2, and the suite runs in the same seconds;
+# -O0 takes 166 s but the fine RK4 reference of the actuator test then runs for 42 s.
+set(UNICYCLE_TEST_OPTIONS "-O1" CACHE STRING "Compile options for the GoogleTest programs' own code in Release")
+foreach(target unicycle_tests unicycle_allocation_tests)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:${UNICYCLE_TEST_OPTIONS}>)
+endforeach()
