@@ -83,8 +83,9 @@ void bindController(py::module_& m) {
                       double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
                       const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl,
                       const EstimatorModeld& estimator_model, double reversal_angle, double reversal_window,
-                      double yaw_rate_filter_time, const LtvUnicycleTrackerd& ltv) {
+                      double yaw_rate_filter_time, const LtvUnicycleTrackerd& ltv, bool predict_hold) {
             ControllerConfigd c;
+            c.predict_hold = predict_hold;
             c.ltv = ltv.gains();
             c.reversal_angle = reversal_angle;
             c.reversal_window = reversal_window;
@@ -121,7 +122,8 @@ void bindController(py::module_& m) {
           py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
           py::arg("reversal_window") = ControllerConfigd().reversal_window,
           py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
-          py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"))
+          py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"),
+          py::arg("predict_hold") = ControllerConfigd().predict_hold)
       .def(
           "with_bandwidth",
           [](const ControllerConfigd& c, double position_tolerance, double speed_effort, double speed) {
@@ -139,6 +141,11 @@ void bindController(py::module_& m) {
       .def_property("yaw_rate_filter_time", fieldGetter(&ControllerConfigd::yaw_rate_filter_time),
                     validatedSetter(&ControllerConfigd::yaw_rate_filter_time))
       .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
+      .def_property("predict_hold", fieldGetter(&ControllerConfigd::predict_hold),
+                    validatedSetter(&ControllerConfigd::predict_hold),
+                    "The geometric law evaluated where its command acts, at the middle of its hold (input_delay "
+                    "periods on), from the measured pose carried forward through the commands already sent; off, "
+                    "at the pose as measured (the paper's law sampled).")
       .def_property_readonly(
           "ltv", [](const ControllerConfigd& c) { return LtvUnicycleTrackerd(c.ltv, c.period); },
           "The LTV baseline's tolerances, as a tracker at this period.")
@@ -165,12 +172,12 @@ void bindController(py::module_& m) {
            })
       .def(py::pickle(
           [](const ControllerConfigd& c) {
-            return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode,
-                                  c.input_delay, c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama),
-                                  SamsonTrackerd(c.samson), OffsetPointTrackerd(c.offset_point),
-                                  DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model,
-                                  c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
-                                  Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed);
+            return py::make_tuple(
+                c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode, c.input_delay,
+                c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama), SamsonTrackerd(c.samson),
+                OffsetPointTrackerd(c.offset_point), DynamicFeedbackLinearizationd(c.dynamic_linearization),
+                c.estimator_model, c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
+                Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed, c.predict_hold);
           },
           [](const py::tuple& t) {
             ControllerConfigd c;
@@ -199,6 +206,7 @@ void bindController(py::module_& m) {
               c.ltv.effort = t[19].cast<Vec2>();
               c.ltv.max_speed = t[20].cast<double>();
             }
+            if (t.size() > 21) c.predict_hold = t[21].cast<bool>();
             c.validate();
             return c;
           }));
@@ -278,7 +286,8 @@ void bindController(py::module_& m) {
                 return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
                                       s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
                                       s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
-                                      s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward);
+                                      s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward,
+                                      Vec2(s.reference_acceleration), s.reference_acceleration_known);
               },
               [](const py::tuple& t) {
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -305,6 +314,10 @@ void bindController(py::module_& m) {
                   s.rest_time = t[17].cast<double>();
                 }
                 if (t.size() > 18) s.yaw_feedforward = t[18].cast<double>();
+                if (t.size() > 20) {
+                  s.reference_acceleration = t[19].cast<Vec2>();
+                  s.reference_acceleration_known = t[20].cast<bool>();
+                }
                 p.controller.restore(s);
                 return p;
               }));

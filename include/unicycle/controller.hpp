@@ -92,6 +92,15 @@ struct ControllerConfig {
   int input_delay = 0;
   /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected, in (0, 0.5].
   Scalar heading_tolerance = Scalar(1e-3);
+  /// The geometric law evaluated where its command will act: at the middle of the period it is
+  /// held for, input_delay periods on. The measured pose is carried forward through the commands
+  /// already sent (the delay line's, then half a period of the last one), with the estimated
+  /// disturbance and yaw bias, and the reference by its velocity and acceleration. A command
+  /// computed from the pose at the start of its hold acts, on average, h/2 late: the
+  /// zero-order hold's error of order h (0.25 mm on the study's figure-eight), which this
+  /// removes to order h². Off, the law sees the pose as measured (the paper's law sampled).
+  /// The baselines always see the pose as measured, as published.
+  bool predict_hold = true;
 
   /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
   /// estimator and no yaw-rate filter (what `unicycle reproduce` runs).
@@ -101,6 +110,7 @@ struct ControllerConfig {
     c.estimator_model = EstimatorModel<Scalar>::paper();
     c.mode = HeadingMode::kBidirectional;
     c.yaw_rate_filter_time = 0;
+    c.predict_hold = false;
     return c;
   }
 
@@ -273,6 +283,10 @@ class Controller {
     Vector2<Scalar> travel = Vector2<Scalar>::Zero();  ///< the remembered unit direction of Ẋ_d
     Scalar rest_time = 0;                              ///< how long the reference has been at rest [s]
     Scalar yaw_feedforward = 0;  ///< the reference's yaw rate ω_r at the last step (yaw-rate filter)
+    /// The reference's acceleration at the last accepted step, when that step was the last one
+    /// (its change over the period carries the acceleration forward: predict_hold).
+    Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
+    bool reference_acceleration_known = false;
   };
   Snapshot snapshot() const noexcept {
     return {estimator_.snapshot(),
@@ -289,7 +303,9 @@ class Controller {
             direction_,
             travel_,
             rest_time_,
-            feedforward_};
+            feedforward_,
+            reference_acceleration_,
+            reference_acceleration_known_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -308,6 +324,7 @@ class Controller {
     detail::requireFinite("rest_time", s.rest_time);
     if (!(s.rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(s.rest_time));
     detail::requireFinite("yaw_feedforward", s.yaw_feedforward);
+    detail::requireFinite("reference_acceleration", s.reference_acceleration);
     SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
     estimator_.restore(s.estimator);                         // validates before anything changes
     extended_.restore(s.extended);
@@ -324,6 +341,8 @@ class Controller {
     travel_ = s.travel;
     rest_time_ = s.rest_time;
     feedforward_ = s.yaw_feedforward;
+    reference_acceleration_ = s.reference_acceleration;
+    reference_acceleration_known_ = s.reference_acceleration_known;
   }
 
   /// Starts from a measured pose, at rest, with optional priors on δ and δ̇. Throws on
@@ -350,6 +369,7 @@ class Controller {
     travel_ = Vector::Zero();
     rest_time_ = 0;
     feedforward_ = 0;
+    reference_acceleration_known_ = false;
   }
 
   /// One period with the reference state at this instant.
@@ -491,6 +511,7 @@ class Controller {
     SO2<Scalar> next_held = held;
     Scalar next_xi = xi_;
     TrackerOutput<Scalar> law;
+    Scalar lead = 0;  // how far ahead the law looked (predict_hold)
     if (config_.law == Law::kGeometric) {
       const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
       const GeometricTracker<Scalar>& tracker =
@@ -504,10 +525,35 @@ class Controller {
         headless.has_heading = false;
         to_track = &headless;
       }
-      law = extended_on_
-                ? tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, components, held, hold)
-                : tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, disturbance, disturbance_rate,
-                                  held, hold);
+      if (config_.predict_hold) {
+        DisturbanceEstimate<Scalar> ahead = components;
+        if (!extended_on_) {
+          ahead.drift = disturbance;
+          ahead.drift_rate = disturbance_rate;
+        }
+        const Hold where = holdAhead(position, heading, ahead);
+        lead = where.lead;
+        ahead.drift += where.lead * ahead.drift_rate;
+        // The reference at the lead, by its Taylor series; the jerk from the change of Ẍ_d over the
+        // last period (Ẍ_d enters r_d through u̇: held constant it would leave an error of order h).
+        ReferenceState<Scalar> led = *to_track;
+        const Vector jerk = reference_acceleration_known_
+                                ? Vector((led.acceleration - reference_acceleration_) / config_.period)
+                                : Vector::Zero();
+        led.position += where.lead * (led.velocity + (where.lead / 2) * (led.acceleration + (where.lead / 3) * jerk));
+        led.velocity += where.lead * (led.acceleration + (where.lead / 2) * jerk);
+        led.acceleration += where.lead * jerk;
+        if (led.has_heading) led.heading = led.heading.plus(where.lead * led.yaw_rate);
+        law = extended_on_
+                  ? tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead, held, hold)
+                  : tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead.drift,
+                                    ahead.drift_rate, held, hold);
+      } else {
+        law = extended_on_
+                  ? tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, components, held, hold)
+                  : tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, disturbance,
+                                    disturbance_rate, held, hold);
+      }
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
       // A baseline drives in the direction of travel too (its reference heading against Ẋ_d
@@ -527,11 +573,11 @@ class Controller {
     // The yaw-rate filter on r − ω_r, from the last command sent (a clipped r is not wound up).
     Scalar feedforward = 0;
     if (config_.yaw_rate_filter_time > 0) {
-      const Scalar speed2 = reference.velocity.squaredNorm();
+      // ω_r where the law looked
+      const Vector velocity = reference.velocity + lead * reference.acceleration;
+      const Scalar speed2 = velocity.squaredNorm();
       if (speed2 >= config_.stop_speed * config_.stop_speed)
-        feedforward = (reference.velocity.x() * reference.acceleration.y() -
-                       reference.velocity.y() * reference.acceleration.x()) /
-                      speed2;
+        feedforward = (velocity.x() * reference.acceleration.y() - velocity.y() * reference.acceleration.x()) / speed2;
       else if (reference.has_heading)
         feedforward = reference.yaw_rate;  // a turn in place
       const Scalar last = lastSent().yaw_rate - feedforward_;
@@ -554,6 +600,8 @@ class Controller {
     travel_ = travel.memory;
     rest_time_ = travel.rest_time;
     feedforward_ = feedforward;
+    reference_acceleration_ = reference.acceleration;
+    reference_acceleration_known_ = true;
     if (config_.law == Law::kDynamicFeedbackLinearization) {
       xi_ = next_xi;
       xi_started_ = true;
@@ -614,6 +662,37 @@ class Controller {
                                                       : std::numeric_limits<Scalar>::infinity();
   }
 
+  /// The pose where the command computed now acts, at the middle of its hold (predict_hold).
+  struct Hold {
+    Vector position;
+    SO2<Scalar> heading;
+    Scalar lead;  // from now [s]: input_delay + ½ periods
+  };
+  // Not forced inline, like nextTravel: the paper's path does not run it.
+  Hold holdAhead(const Vector& position, const SO2<Scalar>& heading,
+                 const DisturbanceEstimate<Scalar>& estimate) const noexcept {
+    Hold at{position, heading, 0};
+    // Each command in turn as the plant applies it: an arc at the heading rate r + b̂(v) (a
+    // chord of the arc: R at the piece's middle, shortened by sinc), the estimated drift and
+    // body slip along it.
+    const auto advance = [&](const Command<Scalar>& c, Scalar duration) {
+      const Scalar rate = c.yaw_rate + estimate.yawBiasAt(c.speed);
+      const Scalar half = rate * duration / 2;
+      const SO2<Scalar> middle = at.heading.plus(half);
+      const Scalar chord = std::abs(half) < Scalar(1e-2) ? Scalar(1) - half * half / 6 : std::sin(half) / half;
+      at.position += duration * (c.speed * chord * (middle * Vector::UnitX()) + estimate.drift +
+                                 (at.lead + duration / 2) * estimate.drift_rate +
+                                 std::abs(c.speed) * (middle * estimate.body_slip));
+      at.heading = at.heading.plus(2 * half);
+      at.lead += duration;
+    };
+    const int delay = config_.input_delay;
+    // pipeline_[head_] was in effect over the period that just ended; the next ones follow it.
+    for (int j = 1; j <= delay; ++j) advance(pipeline_[(head_ + j) % (delay + 1)], config_.period);
+    advance(lastSent(), config_.period / 2);
+    return at;
+  }
+
   /// The direction of travel's state after this period's reference (committed with the step).
   struct Travel {
     Direction direction;
@@ -663,6 +742,7 @@ class Controller {
       diagnostics->disturbance_rate_estimate = diagnostics->estimate.drift_rate;
     }
     anchored_ = false;
+    reference_acceleration_known_ = false;  // the next step is not a period after the last accepted one
     push(Command<Scalar>{});
     return status;
   }
@@ -705,7 +785,9 @@ class Controller {
   Direction direction_ = Direction::kAny;
   Vector travel_ = Vector::Zero();
   Scalar rest_time_ = 0;
-  Scalar feedforward_ = 0;  // ω_r at the last accepted step
+  Scalar feedforward_ = 0;                          // ω_r at the last accepted step
+  Vector reference_acceleration_ = Vector::Zero();  // Ẍ_d at the last accepted step
+  bool reference_acceleration_known_ = false;       // and that step was the one before this
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};
   int head_ = 0;
   SO2<Scalar> held_;

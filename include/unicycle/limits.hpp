@@ -61,6 +61,15 @@ struct CommandLimits {
       if (!(wheel_radius >= Scalar(1) / Scalar(kLargestMagnitude)))
         detail::fail("wheel_radius",
                      "must be ≥ " + detail::toText(1 / kLargestMagnitude) + " m, got " + detail::toText(wheel_radius));
+    } else {
+      // Unused without a wheel limit, but a value given must still be a length (not NaN).
+      auto length = [](const char* name, Scalar value) {
+        if (!(value >= Scalar(0) && value <= Scalar(kLargestMagnitude)))
+          detail::fail(name, "must be in [0, " + detail::toText(kLargestMagnitude) +
+                                 "] m (it is used with max_wheel_speed), got " + detail::toText(value));
+      };
+      length("track_width", track_width);
+      length("wheel_radius", wheel_radius);
     }
   }
 };

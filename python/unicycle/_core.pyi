@@ -1586,9 +1586,9 @@ class ControllerConfig:
         """
         The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.
         """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ...) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1622,6 +1622,14 @@ class ControllerConfig:
         ...
     @period.setter
     def period(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def predict_hold(self) -> bool:
+        """
+        The geometric law evaluated where its command acts, at the middle of its hold (input_delay periods on), from the measured pose carried forward through the commands already sent; off, at the pose as measured (the paper's law sampled).
+        """
+    @predict_hold.setter
+    def predict_hold(self, arg1: bool) -> None:
         ...
     @property
     def reversal_angle(self) -> float:
@@ -1705,7 +1713,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], bool]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...

@@ -193,6 +193,121 @@ TEST(SampledData, DepartsFromTheContinuousLoopAtFirstOrderInThePeriod) {
   EXPECT_LT(g1, 1e-3);
 }
 
+/// The study's figure-eight (lemniscate of Gerono, 3 m × 1.5 m, 40 s a lap) as a quintic Hermite
+/// reference through its exact samples every 0.1 s.
+PiecewisePolynomiald figureEight(double duration) {
+  const double a = 1.5, w = 2 * M_PI / 40;
+  std::vector<double> times;
+  std::vector<Eigen::Vector2d> p, v, acc;
+  for (int k = 0; k * 0.1 <= duration + 1e-9; ++k) {
+    const double t = k * 0.1, c = std::cos(w * t), s = std::sin(w * t), c2 = std::cos(2 * w * t),
+                 s2 = std::sin(2 * w * t);
+    times.push_back(t);
+    p.emplace_back(a * c, a / 2 * s2);
+    v.emplace_back(-a * w * s, a * w * c2);
+    acc.emplace_back(-a * w * w * c, -2 * a * w * w * s2);
+  }
+  return references::fromSamples(times, p, v, acc);
+}
+
+// With the hold predicted (ControllerConfig::predict_hold) the law is evaluated at the middle of
+// the period its command is held for, and where the curvature changes (the figure-eight) the
+// sampled loop departs from the continuous one at second order in the period (sixteenfold from
+// 5 ms to 20 ms); the law at the measured pose departs at first order (fourfold). (On the square
+// the reference's velocity jumps at each corner, within a period: first order for both. On a
+// circle the held command is the circle's, exact either way.)
+TEST(SampledData, WithTheHoldPredictedDepartsFromTheContinuousLoopAtSecondOrder) {
+  const PiecewisePolynomiald eight = figureEight(30);
+  SimulationConfigd continuous = SimulationConfigd::paper(30);
+  continuous.disturbance = Disturbanced::none();
+  continuous.initial_pose.position = Eigen::Vector2d(1.55, -0.03);
+  continuous.initial_pose.heading = SO2d(M_PI / 2 + 0.2);
+  continuous.step = 0.0005;
+  const auto cont = ClosedLoopSimulationd(continuous).run(eight);
+  auto gap = [&](double h, bool predict) {
+    SampledSimulationConfigd config;
+    config.controller = ControllerConfigd::paper();
+    config.controller.predict_hold = predict;
+    config.controller.period = h;
+    config.disturbance = continuous.disturbance;
+    config.initial_pose = continuous.initial_pose;
+    config.duration = continuous.duration;
+    const auto log = SampledSimulationd(config).run(eight);
+    double worst = 0;
+    for (Eigen::Index k = 0; k < log.size(); ++k) {
+      const double t = log.time(k);
+      const Eigen::Index j = static_cast<Eigen::Index>(std::llround(t / continuous.step));
+      if (j >= cont.size() || std::abs(cont.time(j) - t) > 1e-9) continue;
+      worst = std::max(worst, (log.position.row(k) - cont.position.row(j)).norm());
+    }
+    return worst;
+  };
+  const double g5 = gap(0.005, true), g20 = gap(0.02, true), plain5 = gap(0.005, false), plain20 = gap(0.02, false);
+  EXPECT_GT(g20 / g5, 12.0) << g5 << " " << g20;  // second order: 16
+  EXPECT_LT(g20 / g5, 20.0);
+  EXPECT_GT(plain20 / plain5, 3.0) << plain5 << " " << plain20;  // first order: 4
+  EXPECT_LT(plain20 / plain5, 5.0);
+  EXPECT_LT(g5, plain5 / 20) << g5 << " " << plain5;
+}
+
+// The pose the law looks at is, on an exact plant, the robot's pose where the command acts: the
+// measured pose carried through each command in the delay line in turn (a period each) and half a
+// period of the last one sent. The reference is carried by its velocity, its acceleration and the
+// acceleration's change over the last period.
+TEST(SampledData, ThePredictedHoldIsThePoseWhereTheCommandActs) {
+  for (int delay : {0, 1, 3}) {
+    ControllerConfigd config = ControllerConfigd::paper();
+    config.predict_hold = true;
+    config.input_delay = delay;
+    config.period = 0.02;
+    Controllerd controller(config);
+    const Circled circle(Eigen::Vector2d(0.2, -0.1), 1.5, 0.2);
+    const Unicycled plant(Disturbanced::none());
+    const GeometricTrackerd tracker(config.tracker, GeometricTrackerd::defaultMinimumSpeed(),
+                                    HeadingMode::kBidirectional);
+    Posed pose;
+    pose.position = Eigen::Vector2d(1.0, 0.3);
+    pose.heading = SO2d(0.4);
+    controller.reset(pose.position, pose.heading);  // the estimate starts at zero here
+    std::vector<Commandd> computed;                 // the command computed at each step
+    SO2d held = pose.heading;
+    Eigen::Vector2d previous_acceleration = Eigen::Vector2d::Zero();
+    int checked = 0;
+    for (int k = 0; k < 300; ++k) {
+      const double t = k * config.period;
+      // in effect over period j: the command computed at step j − delay (zero before)
+      const auto inEffect = [&](int j) { return j - delay >= 0 ? computed[j - delay] : Commandd{}; };
+      Posed ahead = pose;
+      for (int j = k; j < k + delay; ++j)
+        ahead = plant.exactStep(ahead, inEffect(j).speed, inEffect(j).yaw_rate, config.period);
+      const Commandd last = computed.empty() ? Commandd{} : computed.back();
+      ahead = plant.exactStep(ahead, last.speed, last.yaw_rate, config.period / 2);
+      const double lead = (delay + 0.5) * config.period;
+      ReferenceState<double> led = circle.evaluate(t, Side::kRight);
+      // the jerk: the change of the reference's acceleration over the last period
+      const Eigen::Vector2d jerk =
+          k > 0 ? Eigen::Vector2d((led.acceleration - previous_acceleration) / config.period) : Eigen::Vector2d::Zero();
+      previous_acceleration = led.acceleration;
+      led.position += lead * led.velocity + lead * lead / 2 * led.acceleration + lead * lead * lead / 6 * jerk;
+      led.velocity += lead * led.acceleration + lead * lead / 2 * jerk;
+      led.acceleration += lead * jerk;
+
+      const ControlOutputd out = controller.step(t, pose.position, pose.heading, circle);
+      ASSERT_EQ(out.status, Status::kOk);
+      const Eigen::Vector2d drift = out.estimate.drift + lead * out.estimate.drift_rate;
+      const TrackerOutputd expected = tracker.compute(ahead.position, ahead.heading, led, drift,
+                                                      out.estimate.drift_rate, held, HeadingHold::kWhenDegenerate);
+      EXPECT_NEAR(out.requested.speed, expected.speed, 1e-10) << delay << " " << k;
+      EXPECT_NEAR(out.requested.yaw_rate, expected.yaw_rate, 1e-10) << delay << " " << k;
+      checked += std::abs(last.speed) > 0.05 && k > delay;
+      held = out.tracker.desired_heading;
+      computed.push_back(out.command);
+      pose = plant.exactStep(pose, inEffect(k).speed, inEffect(k).yaw_rate, config.period);
+    }
+    EXPECT_GT(checked, 250);  // most steps carry a moving robot forward
+  }
+}
+
 TEST(SampledData, TracksThePaperSquareAtEveryRate) {
   for (double h : {0.001, 0.01, 0.05, 0.1}) {
     const auto log = sampledSquare(h);

@@ -286,6 +286,11 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
             std::string::npos);
   EXPECT_NE(controller([](auto& c) { c.limits.max_speed = 1e300; }).find("max_speed must be ≤"), std::string::npos);
   EXPECT_EQ(controller([](auto& c) { c.limits.max_speed = CommandLimitsd::kNone; }), "accepted");
+  // The wheel geometry is unused without a wheel-speed limit, but NaN is still not a length.
+  EXPECT_NE(controller([](auto& c) { c.limits.wheel_radius = std::nan(""); }).find("wheel_radius must be in [0, "),
+            std::string::npos);
+  EXPECT_NE(controller([](auto& c) { c.limits.track_width = -1; }).find("track_width must be in [0, "),
+            std::string::npos);
   // Durations whose sample count would overflow.
   EXPECT_NE(errorOf([] {
               SampledSimulationConfigd c;

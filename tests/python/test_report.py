@@ -107,12 +107,10 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "13.8"
-DEFAULT_MISSES = {("square_path", c) for c in ("ideal", "limited", "noisy", "delayed", "real")} | {
-                  ("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("figure_eight", "delayed"),
-                  ("figure_eight", "ideal"), ("figure_eight", "limited"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"),
-                  ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 23, "delayed": 34, "real": 26}
+DEFAULT_SQUARE_IDEAL = "13.9"
+DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("square_path", "noisy"),
+                  ("square_path", "real"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"), ("stop_and_go", "real")}
+DEFAULT_WINS = {"ideal": 33, "limited": 33, "noisy": 23, "delayed": 32, "real": 23}
 DEFAULT_JITTER = "0.0072"
 
 
@@ -207,8 +205,8 @@ def test_paper_slip_claims(R):
 
 def test_extended_estimate_claims(R):
     """The report's first paragraph: the rows of the disturbances beyond the paper's model."""
-    pairs = {("circle", "slip"): ("1.23e-05", "19.3"), ("circle", "wheel_radius"): ("0.00363", "33"),
-             ("circle", "servo"): ("0.0221", "8.65"), ("figure_eight", "slip"): ("0.254", "20.8")}
+    pairs = {("circle", "slip"): ("0.000245", "19.3"), ("circle", "wheel_radius"): ("0.00355", "33"),
+             ("circle", "servo"): ("0.0222", "8.65"), ("figure_eight", "slip"): ("0.00244", "20.8")}
     for (s, d), (ext, paper) in pairs.items():
         assert printed(1e3 * rms(R, s, d, "ideal", "geometric_extended"), ext), (s, d)
         assert printed(1e3 * rms(R, s, d, "ideal", "geometric"), paper), (s, d)
@@ -216,12 +214,12 @@ def test_extended_estimate_claims(R):
         assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
-    for c, count in (("ideal", 25), ("real", 27)):
+    for c, count in (("ideal", 27), ("real", 23)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
-    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "93.7")
+    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.5")
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
-    assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.02")
+    assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
 
 
@@ -309,11 +307,11 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (28, 28)
-    assert (ideal["geometric"], real["geometric"]) == (12, 7)
-    assert (ideal["dfl"], real["dfl"]) == (16, 16)
-    assert (ideal["geometric_forward"], real["geometric_forward"]) == (4, 4)
-    assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (30, 24)
+    assert (ideal["geometric"], real["geometric"]) == (9, 9)
+    assert (ideal["dfl"], real["dfl"]) == (15, 17)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (2, 4)
+    assert (ideal["kanayama"], real["kanayama"]) == (0, 1)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
     final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
@@ -392,7 +390,7 @@ def test_ltv_claims(R):
     # No integral action: on the smooth references a constant drift stays in its error.
     for s in SMOOTH:
         assert rms(R, s, "constant", "ideal", "ltv") > 10 * rms(R, s, "constant", "ideal", "default"), s
-    for s in ("figure_eight", "square", "heading_+179", "heading_-179"):
+    for s in ("square", "heading_+179", "heading_-179"):
         assert rms(R, s, "none", "ideal", "ltv") == min(rms(R, s, "none", "ideal", law) for law in cmp.CONTROLLERS), s
 
 
@@ -404,18 +402,18 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 24, "default": 12, "ltv": 6}),
-                        ("real", {"default": 21, "geometric_extended": 11})):
+    for c, expected in (("ideal", {"geometric_extended": 24, "default": 9, "ltv": 7}),
+                        ("real", {"default": 20, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
-    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.0542")
-    assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.024")
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.046")
+    assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.00113")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
-        ["5.56", "13", "13.8", "18.3", "46.1", "94.6"]
+        ["5.56", "13", "13.9", "18.3", "46.1", "94.6"]
     real = {law: e("square", "none", "real", law) for law in laws}
-    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.5")
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.7")
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
@@ -426,7 +424,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.8", "0.156")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.00192")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -439,4 +437,4 @@ def test_square_path_claims(R):
     assert R[("square_path", "none", "ideal", "default")]["min_speed"] >= 0
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.128", "0.165", "6.77", "14.7", "26.6", "47.5", "95.6"]
+        ["0.042", "0.0437", "6.77", "14.7", "26.6", "47.5", "95.6"]

@@ -94,6 +94,8 @@ class ControllerSpec:
     mode: object = _core.HeadingMode.BIDIRECTIONAL
     #: which disturbances its estimator models; None: the paper's estimator
     estimator_model: object = None
+    #: the law evaluated at the middle of its command's hold (``ControllerConfig.predict_hold``)
+    predict_hold: bool = False
     #: the Controller as a user gets it without choosing (``ControllerConfig()``: direction of
     #: travel, ``TrackerGains.robot()``, the estimates beyond the paper's, the yaw-rate filter);
     #: the suite sets only the condition
@@ -106,7 +108,7 @@ CONTROLLERS: Dict[str, ControllerSpec] = {c.name: c for c in (
     ControllerSpec("geometric_forward", "Geometric + I&I, forward only", _core.Law.GEOMETRIC,
                    _core.HeadingMode.FORWARD_ONLY),
     ControllerSpec("geometric_extended", "Geometric + I&I + body slip and yaw bias estimates", _core.Law.GEOMETRIC,
-                   estimator_model=_core.EstimatorModel.extended()),
+                   estimator_model=_core.EstimatorModel.extended(), predict_hold=True),
     ControllerSpec("kanayama", "Kanayama 1990", _core.Law.KANAYAMA),
     ControllerSpec("samson", "Samson (Ramsete)", _core.Law.SAMSON),
     ControllerSpec("offset_point", "Offset point (b = 0.2 m)", _core.Law.OFFSET_POINT),
@@ -157,7 +159,8 @@ def _own_config(controller: ControllerSpec, condition: str, gains=None):
     return _core.ControllerConfig(tracker=tracker, estimator=estimator, limits=limits, period=PERIOD,
                                   mode=controller.mode, input_delay=int(c.get("input_delay", 0)),
                                   law=controller.law, yaw_rate_filter_time=0.0,
-                                  estimator_model=controller.estimator_model or _core.EstimatorModel())
+                                  estimator_model=controller.estimator_model or _core.EstimatorModel(),
+                                  predict_hold=controller.predict_hold)
 
 def run_config(case: Case, disturbance, condition: str, controller: ControllerSpec, seed: int = 1, bandwidth=None):
     """The SampledSimulationConfig of one run of the study (at `bandwidth`, see controller_config)."""
