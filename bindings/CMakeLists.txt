@@ -1,12 +1,6 @@
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 3.0 CONFIG REQUIRED)
 
-# No link-time optimisation (pybind11's default in Release): the library the module links is
-# compiled without it, so LTO reached only the binding code, and its link took 36 s of a cold
-# build.
-if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-endif()
 pybind11_add_module(_core module.cpp
   bind_common.cpp bind_so2.cpp bind_estimator.cpp bind_tracker.cpp bind_plant.cpp bind_reference.cpp
   bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_controller.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp

@@ -81,9 +81,12 @@ struct ControllerConfig {
   /// reversal; a turn of more than reversal_angle within about this time is.
   Scalar reversal_window = Scalar(0.5);
   /// A first-order low-pass filter of this time constant [s] (0: none, at most 1) on the
-  /// feedback part of the commanded yaw rate, r − ω_r, where ω_r = (ẋ_d ÿ_d − ẏ_d ẍ_d)/‖Ẋ_d‖² is
-  /// the reference's own yaw rate (free of measurement noise, and passed unfiltered, so that the
-  /// filter does not lag the reference's turns): it keeps measurement noise out of r. Its state
+  /// feedback part of the commanded yaw rate, r − ω_ff. For the geometric law ω_ff = (w × ẇ)/‖w‖²
+  /// with w = Ẋ_d − δ̂_w, the rate at which the law heads with the robot on the reference against
+  /// the drift estimate (where the law looks, predict_hold); for the baselines, which do not use
+  /// the estimate, the reference's own yaw rate (w = Ẋ_d). Free of the position and heading
+  /// measurement and passed unfiltered, so that the filter lags neither the reference's turns
+  /// nor the drift's share of them: it keeps measurement noise out of r. Its state
   /// is the last command sent, so a limit that clipped r is not wound up. A constant correction
   /// passes unchanged; docs/comparison.md measures what it costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
@@ -282,7 +285,7 @@ class Controller {
     Direction direction = Direction::kAny;             ///< the direction of travel (kDirectionOfTravel)
     Vector2<Scalar> travel = Vector2<Scalar>::Zero();  ///< the remembered unit direction of Ẋ_d
     Scalar rest_time = 0;                              ///< how long the reference has been at rest [s]
-    Scalar yaw_feedforward = 0;  ///< the reference's yaw rate ω_r at the last step (yaw-rate filter)
+    Scalar yaw_feedforward = 0;  ///< the filter's feedforward ω_ff at the last step (yaw-rate filter)
     /// The reference's acceleration at the last accepted step, when that step was the last one
     /// (its change over the period carries the acceleration forward: predict_hold).
     Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
@@ -511,7 +514,10 @@ class Controller {
     SO2<Scalar> next_held = held;
     Scalar next_xi = xi_;
     TrackerOutput<Scalar> law;
-    Scalar lead = 0;  // how far ahead the law looked (predict_hold)
+    // The yaw-rate filter's feedforward: the rate of the direction of Ẋ_d − δ̂_w where the law
+    // looked (for the geometric law; the baselines, which do not use the estimate, get ω_r).
+    Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
+    Vector ff_drift = Vector::Zero(), ff_drift_rate = Vector::Zero();
     if (config_.law == Law::kGeometric) {
       const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
       const GeometricTracker<Scalar>& tracker =
@@ -532,7 +538,6 @@ class Controller {
           ahead.drift_rate = disturbance_rate;
         }
         const Hold where = holdAhead(position, heading, ahead);
-        lead = where.lead;
         ahead.drift += where.lead * ahead.drift_rate;
         // The reference at the lead, by its Taylor series; the jerk from the change of Ẍ_d over the
         // last period (Ẍ_d enters r_d through u̇: held constant it would leave an error of order h).
@@ -548,7 +553,13 @@ class Controller {
                   ? tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead, held, hold)
                   : tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead.drift,
                                     ahead.drift_rate, held, hold);
+        ff_velocity = led.velocity;
+        ff_acceleration = led.acceleration;
+        ff_drift = ahead.drift;
+        ff_drift_rate = ahead.drift_rate;
       } else {
+        ff_drift = drift;
+        ff_drift_rate = extended_on_ ? components.drift_rate : disturbance_rate;
         law = extended_on_
                   ? tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, components, held, hold)
                   : tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, disturbance,
@@ -570,15 +581,21 @@ class Controller {
       law.status = b.status;  // the baselines run as published, without the stop behaviour
     }
     Command<Scalar> requested{law.speed, law.yaw_rate};
-    // The yaw-rate filter on r − ω_r, from the last command sent (a clipped r is not wound up).
+    // The yaw-rate filter on r − ω_ff, from the last command sent (a clipped r is not wound up).
     Scalar feedforward = 0;
     if (config_.yaw_rate_filter_time > 0) {
-      // ω_r where the law looked
-      const Vector velocity = reference.velocity + lead * reference.acceleration;
-      const Scalar speed2 = velocity.squaredNorm();
-      if (speed2 >= config_.stop_speed * config_.stop_speed)
-        feedforward = (velocity.x() * reference.acceleration.y() - velocity.y() * reference.acceleration.x()) / speed2;
-      else if (reference.has_heading)
+      const Scalar stop2 = config_.stop_speed * config_.stop_speed;
+      if (ff_velocity.squaredNorm() >= stop2) {
+        // The way the law heads with the robot on the reference moves with Ẋ_d − δ̂_w: its rate
+        // holds the drift's share of the turns (a constant drift on a curve), free of the
+        // position and heading feedback, where measurement noise enters.
+        Vector w = ff_velocity - ff_drift, w_dot = ff_acceleration - ff_drift_rate;
+        if (!(w.squaredNorm() >= stop2)) {
+          w = ff_velocity;
+          w_dot = ff_acceleration;
+        }
+        feedforward = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w.squaredNorm();
+      } else if (reference.has_heading)
         feedforward = reference.yaw_rate;  // a turn in place
       const Scalar last = lastSent().yaw_rate - feedforward_;
       requested.yaw_rate = feedforward + last + yaw_filter_gain_ * (requested.yaw_rate - feedforward - last);
@@ -785,7 +802,7 @@ class Controller {
   Direction direction_ = Direction::kAny;
   Vector travel_ = Vector::Zero();
   Scalar rest_time_ = 0;
-  Scalar feedforward_ = 0;                          // ω_r at the last accepted step
+  Scalar feedforward_ = 0;                          // ω_ff at the last accepted step
   Vector reference_acceleration_ = Vector::Zero();  // Ẍ_d at the last accepted step
   bool reference_acceleration_known_ = false;       // and that step was the one before this
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};

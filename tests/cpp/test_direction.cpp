@@ -187,8 +187,8 @@ TEST(Direction, EveryLawDrivesAReferenceThatSaysBackwardBackwards) {
 
 // The yaw-rate filter passes a constant r unchanged: on a line under a constant drift the error
 // goes to zero as it does without the filter; on the circle, where the drift turns in the robot's
-// frame and r with it, the filter's lag costs a fraction of a millimetre; under measurement noise
-// it cuts the sample-to-sample change of r severalfold.
+// frame and r with it, too, since the drift's share of r is in the filter's feedforward; under
+// measurement noise it cuts the sample-to-sample change of r severalfold.
 TEST(Direction, TheYawRateFilterKeepsAConstantDriftRemovedAndCutsTheNoise) {
   const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
   const auto line = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.1), 100);
@@ -219,8 +219,9 @@ TEST(Direction, TheYawRateFilterKeepsAConstantDriftRemovedAndCutsTheNoise) {
   const double filtered_circle = jitter_and_error(circle, 0.1, 0.0).second;
   const double unfiltered_circle = jitter_and_error(circle, 0.0, 0.0).second;
   EXPECT_LT(unfiltered_circle, 1e-4);
-  EXPECT_GT(filtered_circle, unfiltered_circle);  // the lag is real
-  EXPECT_LT(filtered_circle, 1e-3);
+  // On the circle too: the feedforward is the rate of Ẋ_d − δ̂_w, so the drift's share of the
+  // turns is not lagged (with ω_r of Ẋ_d alone as the feedforward the filter lagged it).
+  EXPECT_NEAR(filtered_circle, unfiltered_circle, 0.05 * unfiltered_circle);
   const double noisy = jitter_and_error(circle, 0.0, 0.005).first;
   const double filtered = jitter_and_error(circle, 0.1, 0.005).first;
   EXPECT_LT(filtered, noisy / 5) << noisy << " " << filtered;

@@ -110,8 +110,8 @@ def sweeps(command):
 DEFAULT_SQUARE_IDEAL = "13.9"
 DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("square_path", "noisy"),
                   ("square_path", "real"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"), ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 33, "limited": 33, "noisy": 23, "delayed": 32, "real": 23}
-DEFAULT_JITTER = "0.0072"
+DEFAULT_WINS = {"ideal": 35, "limited": 33, "noisy": 24, "delayed": 33, "real": 24}
+DEFAULT_JITTER = "0.0086"
 
 
 def rms(R, s, d, c, law):
@@ -402,12 +402,12 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 24, "default": 9, "ltv": 7}),
+    for c, expected in (("ideal", {"geometric_extended": 23, "default": 13, "ltv": 7}),
                         ("real", {"default": 20, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
-    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.046")
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.00113")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.00113")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
@@ -424,7 +424,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.00192")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.000902")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -437,4 +437,4 @@ def test_square_path_claims(R):
     assert R[("square_path", "none", "ideal", "default")]["min_speed"] >= 0
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.042", "0.0437", "6.77", "14.7", "26.6", "47.5", "95.6"]
+        ["0.042", "0.0432", "6.77", "14.7", "26.6", "47.5", "95.6"]
