@@ -476,6 +476,7 @@ static void ClosedLoopStep_Library(benchmark::State& state) { closed_loop::runSt
 static void ClosedLoopCommand_Library(benchmark::State& state) { closed_loop::runCommand(state); }
 static void ClosedLoopCommandExtended_Library(benchmark::State& state) { closed_loop::runCommandExtended(state); }
 static void ClosedLoopCommandDefault_Library(benchmark::State& state) { closed_loop::runCommandDefault(state); }
+static void ClosedLoopCommandPredicted_Library(benchmark::State& state) { closed_loop::runCommandPredicted(state); }
 static void ClosedLoop_Flat(benchmark::State& state) {
   const SampledIIEstimatord lib(EstimatorGainsd::paper(), closed_loop::kPeriod);
   flat::Loop2 loop{{0.7, 0.0, 0.7, 2.5}, {}, 0.5, 2.0, closed_loop::kPeriod, 0.1};
@@ -502,6 +503,7 @@ BENCHMARK(ClosedLoopStep_Library);
 BENCHMARK(ClosedLoopCommand_Library);
 BENCHMARK(ClosedLoopCommandExtended_Library);
 BENCHMARK(ClosedLoopCommandDefault_Library);
+BENCHMARK(ClosedLoopCommandPredicted_Library);
 BENCHMARK(ClosedLoop_Flat);
 
 BENCHMARK_MAIN();

@@ -72,7 +72,20 @@ inline void runCommandExtended(benchmark::State& state) {
       c);
 }
 
-/// Controller::command as configured by default: direction of travel, the yaw-rate filter.
+/// Controller::command with the paper's law evaluated where its command acts (predict_hold).
+inline void runCommandPredicted(benchmark::State& state) {
+  unicycle::ControllerConfigd c = config();
+  c.predict_hold = true;
+  run(
+      state,
+      [](auto& controller, unicycle::Time t, const auto& pose, const auto& ref) {
+        return controller.command(t, pose.position, pose.heading, ref);
+      },
+      c);
+}
+
+/// Controller::command as configured by default: direction of travel, the yaw-rate filter,
+/// the estimates beyond the paper's, the law where its command acts.
 inline void runCommandDefault(benchmark::State& state) {
   unicycle::ControllerConfigd c;
   c.limits = config().limits;

@@ -531,40 +531,29 @@ class Controller {
         headless.has_heading = false;
         to_track = &headless;
       }
-      if (config_.predict_hold) {
-        DisturbanceEstimate<Scalar> ahead = components;
-        if (!extended_on_) {
-          ahead.drift = disturbance;
-          ahead.drift_rate = disturbance_rate;
-        }
-        const Hold where = holdAhead(position, heading, ahead);
-        ahead.drift += where.lead * ahead.drift_rate;
-        // The reference at the lead, by its Taylor series; the jerk from the change of Ẍ_d over the
-        // last period (Ẍ_d enters r_d through u̇: held constant it would leave an error of order h).
-        ReferenceState<Scalar> led = *to_track;
-        const Vector jerk = reference_acceleration_known_
-                                ? Vector((led.acceleration - reference_acceleration_) / config_.period)
-                                : Vector::Zero();
-        led.position += where.lead * (led.velocity + (where.lead / 2) * (led.acceleration + (where.lead / 3) * jerk));
-        led.velocity += where.lead * (led.acceleration + (where.lead / 2) * jerk);
-        led.acceleration += where.lead * jerk;
-        if (led.has_heading) led.heading = led.heading.plus(where.lead * led.yaw_rate);
-        law = extended_on_
-                  ? tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead, held, hold)
-                  : tracker.compute(detail::CheckedInputs{}, where.position, where.heading, led, ahead.drift,
-                                    ahead.drift_rate, held, hold);
-        ff_velocity = led.velocity;
-        ff_acceleration = led.acceleration;
-        ff_drift = ahead.drift;
-        ff_drift_rate = ahead.drift_rate;
-      } else {
-        ff_drift = drift;
-        ff_drift_rate = extended_on_ ? components.drift_rate : disturbance_rate;
-        law = extended_on_
-                  ? tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, components, held, hold)
-                  : tracker.compute(detail::CheckedInputs{}, position, heading, *to_track, disturbance,
-                                    disturbance_rate, held, hold);
+      // The law's inputs: as measured, or where its command acts (predict_hold). One call of the
+      // law per estimator kind: each is inlined whole, and a copy more pushed the step out of the
+      // instruction cache.
+      DisturbanceEstimate<Scalar> ahead = components;
+      if (!extended_on_) {
+        ahead.drift = disturbance;
+        ahead.drift_rate = disturbance_rate;
       }
+      Vector law_position = position;
+      SO2<Scalar> law_heading = heading;
+      ReferenceState<Scalar> led;
+      if (config_.predict_hold) {
+        lookAhead(position, heading, *to_track, ahead, law_position, law_heading, led);
+        to_track = &led;
+      }
+      law = extended_on_
+                ? tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, hold)
+                : tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
+                                  ahead.drift_rate, held, hold);
+      ff_velocity = to_track->velocity;
+      ff_acceleration = to_track->acceleration;
+      ff_drift = ahead.drift;
+      ff_drift_rate = ahead.drift_rate;
       if (law.status == Status::kOk) next_held = law.desired_heading;
     } else {
       // A baseline drives in the direction of travel too (its reference heading against Ẋ_d
@@ -708,6 +697,27 @@ class Controller {
     for (int j = 1; j <= delay; ++j) advance(pipeline_[(head_ + j) % (delay + 1)], config_.period);
     advance(lastSent(), config_.period / 2);
     return at;
+  }
+
+  /// predict_hold: the pose where the command computed now acts (holdAhead), the estimate carried
+  /// to it, and the reference there by its Taylor series; the jerk from the change of Ẍ_d over the
+  /// last period (Ẍ_d enters r_d through u̇: held constant it would leave an error of order h).
+  void lookAhead(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+                 DisturbanceEstimate<Scalar>& estimate, Vector& law_position, SO2<Scalar>& law_heading,
+                 ReferenceState<Scalar>& led) const noexcept {
+    const Hold where = holdAhead(position, heading, estimate);
+    const Scalar lead = where.lead;
+    law_position = where.position;
+    law_heading = where.heading;
+    estimate.drift += lead * estimate.drift_rate;
+    led = reference;
+    const Vector jerk = reference_acceleration_known_
+                            ? Vector((led.acceleration - reference_acceleration_) / config_.period)
+                            : Vector::Zero();
+    led.position += lead * (led.velocity + (lead / 2) * (led.acceleration + (lead / 3) * jerk));
+    led.velocity += lead * (led.acceleration + (lead / 2) * jerk);
+    led.acceleration += lead * jerk;
+    if (led.has_heading) led.heading = led.heading.plus(lead * led.yaw_rate);
   }
 
   /// The direction of travel's state after this period's reference (committed with the step).
