@@ -248,12 +248,13 @@ void bindReference(py::module_& m) {
 
   m.def(
       "rest_to_rest",
-      [](const py::handle& waypoints, const py::handle& durations, double dwell) {
+      [](const py::handle& waypoints, const py::handle& durations, double dwell, bool face_next) {
         const auto w = rows2(waypoints, "waypoints");
-        return references::restToRest<double>(w, vec1(durations, "durations"), dwell);
+        return references::restToRest<double>(w, vec1(durations, "durations"), dwell, face_next);
       },
-      py::arg("waypoints"), py::arg("durations"), py::arg("dwell") = 0.0,
-      "Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.");
+      py::arg("waypoints"), py::arg("durations"), py::arg("dwell") = 0.0, py::arg("face_next") = false,
+      "Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last; with "
+      "`face_next` each pause carries the heading of the move after it (the robot turns during the pause).");
 }
 
 }  // namespace unicycle_py

@@ -400,10 +400,13 @@ PiecewisePolynomial<Scalar> fromSamples(const std::vector<Scalar>& times, const 
 /// Rest-to-rest motion through waypoints: from each waypoint to the next along a straight
 /// line with the quintic time law s(σ) = 10σ³ − 15σ⁴ + 6σ⁵ (σ = τ/T: zero velocity and
 /// acceleration at both ends), pausing `dwell` seconds at each intermediate waypoint, and
-/// holding the last one for ever after. durations[i] is the time of move i.
+/// holding the last one for ever after. durations[i] is the time of move i. With `face_next`
+/// each pause carries a heading, the direction of the move after it (as a planner's route turns
+/// in place at a stop), so that a controller turns the robot during the pause rather than when
+/// the next move sets off; a move of zero length leaves its pause without one.
 template <class Scalar>
 PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypoints,
-                                       const std::vector<Scalar>& durations, Scalar dwell = 0) {
+                                       const std::vector<Scalar>& durations, Scalar dwell = 0, bool face_next = false) {
   using PP = PiecewisePolynomial<Scalar>;
   if (waypoints.size() < 2)
     detail::fail("waypoints", "must hold at least 2 points, got " + std::to_string(waypoints.size()));
@@ -431,6 +434,11 @@ PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypo
       typename PP::Coefficients hold = PP::Coefficients::Zero();
       hold.col(0) = waypoints[i + 1];
       segments.push_back({t, t + dwell, hold});
+      const Vector2<Scalar> next = waypoints[i + 2] - waypoints[i + 1];
+      if (face_next && detail::allFinite(next) && next.squaredNorm() > Scalar(0)) {
+        segments.back().has_heading = true;
+        segments.back().heading = SO2<Scalar>(std::atan2(next.y(), next.x()));
+      }
       t += dwell;
     }
   }

@@ -2152,9 +2152,9 @@ def parabola(A: typing.SupportsFloat | typing.SupportsIndex = 0.05, B: typing.Su
     """
     The paper's Table 2.
     """
-def rest_to_rest(waypoints: typing.Any, durations: typing.Any, dwell: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> PiecewisePolynomial:
+def rest_to_rest(waypoints: typing.Any, durations: typing.Any, dwell: typing.SupportsFloat | typing.SupportsIndex = 0.0, face_next: bool = False) -> PiecewisePolynomial:
     """
-    Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last.
+    Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last; with `face_next` each pause carries the heading of the move after it (the robot turns during the pause).
     """
 def round_corners(points: typing.Any, max_deviation: typing.SupportsFloat | typing.SupportsIndex) -> dict:
     """

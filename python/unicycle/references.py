@@ -56,9 +56,10 @@ def back_and_forth(amplitude: float = 1.0, period: float = 20.0, duration: float
         duration)
 
 def stop_and_go():
-    """A 2 m × 1.5 m loop of rest-to-rest moves of 10 s, pausing 4 s at every corner."""
+    """A 2 m × 1.5 m loop of rest-to-rest moves of 10 s, pausing 4 s at every corner, each pause
+    facing the move after it (as a planner's route turns in place at a stop)."""
     corners = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.5], [0.0, 1.5], [0.0, 0.0]]
-    return _core.rest_to_rest(corners, [10.0] * 4, 4.0)
+    return _core.rest_to_rest(corners, [10.0] * 4, 4.0, face_next=True)
 
 def square_path(side: float = 4.5, corner_deviation: float = 0.05, max_speed: float = 0.15,
                 max_acceleration: float = 0.1, max_centripetal_acceleration: float = 0.05):

@@ -399,6 +399,38 @@ TEST(StopAndGo, StartsAndEndsAtRestWithinLimits) {
   }
 }
 
+// With face_next each pause carries the heading of the move after it, and the default Controller
+// turns the robot during the pause: when the next move sets off it already faces it, and the
+// move is tracked an order of magnitude closer than when it turns as the move starts.
+TEST(StopAndGo, PausesThatFaceTheNextMoveAreTurnedDuringThePause) {
+  const std::vector<Eigen::Vector2d> waypoints{{0, 0}, {2, 0}, {2, 1.5}, {0, 1.5}};
+  const auto plain = references::restToRest<double>(waypoints, {10, 10, 10}, 4.0);
+  const auto faced = references::restToRest<double>(waypoints, {10, 10, 10}, 4.0, true);
+  // the pauses are [10, 14] and [24, 28]: headings of the moves after them, at rest
+  const ReferenceState<double> pause = faced.evaluate(12.0);
+  ASSERT_TRUE(pause.has_heading);
+  EXPECT_NEAR(pause.heading.minus(SO2d(M_PI / 2)), 0.0, 1e-15);
+  EXPECT_EQ(pause.yaw_rate, 0.0);
+  EXPECT_NEAR(faced.evaluate(26.0).heading.minus(SO2d(M_PI)), 0.0, 1e-15);
+  EXPECT_FALSE(faced.evaluate(5.0).has_heading);  // the moves carry none
+  EXPECT_FALSE(plain.evaluate(12.0).has_heading);
+  auto run = [&](const PiecewisePolynomiald& reference) {
+    SampledSimulationConfigd config;  // the default Controller
+    config.duration = 38;
+    return SampledSimulationd(config).run(reference);
+  };
+  const auto turned = run(faced), late = run(plain);
+  const Eigen::Index set_off = 1400;  // t = 14 s: the second move sets off
+  EXPECT_LT(std::abs(SO2d(turned.heading(set_off)).minus(SO2d(M_PI / 2))), 0.01);
+  EXPECT_GT(std::abs(SO2d(late.heading(set_off)).minus(SO2d(M_PI / 2))), 1.0);
+  double worst_turned = 0, worst_late = 0;
+  for (Eigen::Index k = set_off; k < 2400; ++k) {  // the second move
+    worst_turned = std::max(worst_turned, (turned.position.row(k) - turned.reference.row(k)).norm());
+    worst_late = std::max(worst_late, (late.position.row(k) - late.reference.row(k)).norm());
+  }
+  EXPECT_LT(worst_turned, worst_late / 10) << worst_turned << " " << worst_late;
+}
+
 TEST(StopAndGo, RestToRestReferenceStartsAndEndsAtRest) {
   const auto r = references::restToRest<double>({{0, 0}, {1, 2}}, {5});
   EXPECT_EQ(r.evaluate(0, Side::kRight).velocity, Eigen::Vector2d::Zero());

@@ -109,8 +109,8 @@ def sweeps(command):
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.9"
 DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("square_path", "noisy"),
-                  ("square_path", "real"), ("stop_and_go", "ideal"), ("stop_and_go", "noisy"), ("stop_and_go", "real")}
-DEFAULT_WINS = {"ideal": 35, "limited": 33, "noisy": 24, "delayed": 33, "real": 24}
+                  ("square_path", "real"), ("stop_and_go", "noisy")}
+DEFAULT_WINS = {"ideal": 33, "limited": 31, "noisy": 24, "delayed": 31, "real": 24}
 DEFAULT_JITTER = "0.0086"
 
 
@@ -195,7 +195,7 @@ def test_slowly_varying_drift_claims(R):
 def test_paper_slip_claims(R):
     won = sum(rms(R, s, "slip", c, "geometric") < best_baseline(R, s, "slip", c)
               for s in cmp.SUITE for c in cmp.CONDITIONS)
-    assert won == 31
+    assert won == 35
     ratios = [best_baseline(R, s, "slip", c) / rms(R, s, "slip", c, "geometric") for s in SMOOTH for c in cmp.CONDITIONS]
     assert f"{min(ratios):.1f}" == "2.1" and f"{max(ratios):.0f}" == "19"
     assert f"{1e3 * R[('circle', 'slip', 'ideal', 'geometric')]['final_estimate_error']:.1f}" == "11.7"
@@ -214,7 +214,7 @@ def test_extended_estimate_claims(R):
         assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
-    for c, count in (("ideal", 27), ("real", 23)):
+    for c, count in (("ideal", 28), ("real", 24)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.5")
@@ -265,7 +265,7 @@ def test_corners_reversals_and_stops_claims(R):
     for s in ("square", "back_and_forth"):
         for c in cmp.CONDITIONS:
             assert rms(R, s, "slip", c, "dfl") < rms(R, s, "slip", c, "geometric"), (s, c)
-    pairs = {"square": ("231", "18.3"), "back_and_forth": ("19.4", "0.666"), "stop_and_go": ("45.9", "0.598")}
+    pairs = {"square": ("231", "18.3"), "back_and_forth": ("19.4", "0.666"), "stop_and_go": ("21.9", "0.598")}
     for s, (geo, dfl) in pairs.items():
         assert printed(1e3 * rms(R, s, "none", "ideal", "geometric"), geo)
         assert printed(1e3 * rms(R, s, "none", "ideal", "dfl"), dfl)
@@ -307,9 +307,9 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (30, 24)
-    assert (ideal["geometric"], real["geometric"]) == (9, 9)
-    assert (ideal["dfl"], real["dfl"]) == (15, 17)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (31, 25)
+    assert (ideal["geometric"], real["geometric"]) == (8, 9)
+    assert (ideal["dfl"], real["dfl"]) == (15, 16)
     assert (ideal["geometric_forward"], real["geometric_forward"]) == (2, 4)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 1)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
@@ -318,7 +318,7 @@ def test_rows_won_and_figure_captions(runs, R):
     assert final["geometric"] < 2e-3 and min(final[b] for b in BASELINES) > 0.04
     # Stop and go, slip, real.
     assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "dfl"), "35")
-    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "geometric"), "57.1")
+    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "geometric"), "30.8")
 
 
 def test_smooth_references_without_disturbance_claims(R):
@@ -402,8 +402,8 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 23, "default": 13, "ltv": 7}),
-                        ("real", {"default": 20, "geometric_extended": 14})):
+    for c, expected in (("ideal", {"geometric_extended": 23, "default": 14, "ltv": 5}),
+                        ("real", {"default": 21, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
