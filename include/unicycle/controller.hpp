@@ -6,8 +6,10 @@
 //      touched (the estimator's state stays bit for bit as it was);
 //   2. update the estimator with the pose and the command that was actually applied over the
 //      period that just ended (after a fault: re-anchor on the pose instead);
-//   3. run the tracker with the estimates; at a stop (reference at rest, robot close to it) it
-//      holds the last desired heading (stop and go, see ControllerConfig::stop_speed);
+//   3. run the tracker with the estimates, where its command will act (the pose carried to the
+//      middle of the coming hold, ControllerConfig::predict_hold); at a stop (reference at
+//      rest, robot close to it) it holds the last desired heading or the reference's (stop and
+//      go, see ControllerConfig::stop_speed); the yaw-rate filter on its feedback part;
 //   4. limit the command (magnitudes, then rates against the previous applied command).
 // The estimator is always fed the limited command, never the requested one: feeding it the
 // request would read the saturation as a disturbance and bias the estimate.
