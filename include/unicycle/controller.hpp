@@ -20,6 +20,7 @@
 #include "unicycle/estimator.hpp"
 #include "unicycle/extended_estimator.hpp"
 #include "unicycle/limits.hpp"
+#include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
@@ -670,47 +671,32 @@ class Controller {
                                                       : std::numeric_limits<Scalar>::infinity();
   }
 
-  /// The pose where the command computed now acts, at the middle of its hold (predict_hold).
-  struct Hold {
-    Vector position;
-    SO2<Scalar> heading;
-    Scalar lead;  // from now [s]: input_delay + ½ periods
-  };
-  // Not forced inline, like nextTravel: the paper's path does not run it.
-  Hold holdAhead(const Vector& position, const SO2<Scalar>& heading,
-                 const DisturbanceEstimate<Scalar>& estimate) const noexcept {
-    Hold at{position, heading, 0};
-    // Each command in turn as the plant applies it: an arc at the heading rate r + b̂(v) (a
-    // chord of the arc: R at the piece's middle, shortened by sinc), the estimated drift and
-    // body slip along it.
+  /// predict_hold: the pose where the command computed now acts, at the middle of its hold, the
+  /// estimate carried to it, and the reference there by its Taylor series; the jerk from the
+  /// change of Ẍ_d over the last period (Ẍ_d enters r_d through u̇: held constant it would leave
+  /// an error of order h). Not forced inline, like nextTravel: the paper's path does not run it,
+  /// and forced into the step it made the default slower.
+  void lookAhead(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
+                 DisturbanceEstimate<Scalar>& estimate, Vector& law_position, SO2<Scalar>& law_heading,
+                 ReferenceState<Scalar>& led) const noexcept {
+    law_position = position;
+    law_heading = heading;
+    Scalar lead = 0;  // from now [s]: input_delay + ½ periods at the end
+    // Each command in turn as the plant applies it: the arc at the heading rate r + b̂(v), with
+    // the estimated drift and body slip along it.
     const auto advance = [&](const Command<Scalar>& c, Scalar duration) {
       const Scalar rate = c.yaw_rate + estimate.yawBiasAt(c.speed);
-      const Scalar half = rate * duration / 2;
-      const SO2<Scalar> middle = at.heading.plus(half);
-      const Scalar chord = std::abs(half) < Scalar(1e-2) ? Scalar(1) - half * half / 6 : std::sin(half) / half;
-      at.position += duration * (c.speed * chord * (middle * Vector::UnitX()) + estimate.drift +
-                                 (at.lead + duration / 2) * estimate.drift_rate +
-                                 std::abs(c.speed) * (middle * estimate.body_slip));
-      at.heading = at.heading.plus(2 * half);
-      at.lead += duration;
+      const ArcIntegral<Scalar> arc = arcIntegral(law_heading, rate, duration);
+      law_position += c.speed * arc.forward +
+                      std::abs(c.speed) * (estimate.body_slip.x() * arc.forward + estimate.body_slip.y() * arc.left) +
+                      duration * (estimate.drift + (lead + duration / 2) * estimate.drift_rate);
+      law_heading = law_heading.plus(rate * duration);
+      lead += duration;
     };
     const int delay = config_.input_delay;
     // pipeline_[head_] was in effect over the period that just ended; the next ones follow it.
     for (int j = 1; j <= delay; ++j) advance(pipeline_[(head_ + j) % (delay + 1)], config_.period);
     advance(lastSent(), config_.period / 2);
-    return at;
-  }
-
-  /// predict_hold: the pose where the command computed now acts (holdAhead), the estimate carried
-  /// to it, and the reference there by its Taylor series; the jerk from the change of Ẍ_d over the
-  /// last period (Ẍ_d enters r_d through u̇: held constant it would leave an error of order h).
-  void lookAhead(const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
-                 DisturbanceEstimate<Scalar>& estimate, Vector& law_position, SO2<Scalar>& law_heading,
-                 ReferenceState<Scalar>& led) const noexcept {
-    const Hold where = holdAhead(position, heading, estimate);
-    const Scalar lead = where.lead;
-    law_position = where.position;
-    law_heading = where.heading;
     estimate.drift += lead * estimate.drift_rate;
     led = reference;
     const Vector jerk = reference_acceleration_known_

@@ -435,7 +435,7 @@ PiecewisePolynomial<Scalar> restToRest(const std::vector<Vector2<Scalar>>& waypo
       hold.col(0) = waypoints[i + 1];
       segments.push_back({t, t + dwell, hold});
       const Vector2<Scalar> next = waypoints[i + 2] - waypoints[i + 1];
-      if (face_next && detail::allFinite(next) && next.squaredNorm() > Scalar(0)) {
+      if (face_next && next.squaredNorm() > Scalar(0)) {  // a non-finite waypoint throws below
         segments.back().has_heading = true;
         segments.back().heading = SO2<Scalar>(std::atan2(next.y(), next.x()));
       }

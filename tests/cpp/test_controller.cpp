@@ -168,22 +168,24 @@ SampledLogd sampledSquare(double h) {
   return SampledSimulationd(config).run(references::square<double>());
 }
 
+/// The largest distance between the sampled robot and the continuous one, where both logs have
+/// a row (the continuous log has one every `step` seconds).
+double worstGap(const SampledLogd& log, const SimulationLog<double>& cont, double step) {
+  double worst = 0;
+  for (Eigen::Index k = 0; k < log.size(); ++k) {
+    const double t = log.time(k);
+    const Eigen::Index j = static_cast<Eigen::Index>(std::llround(t / step));
+    if (j >= cont.size() || std::abs(cont.time(j) - t) > 1e-9) continue;
+    worst = std::max(worst, (log.position.row(k) - cont.position.row(j)).norm());
+  }
+  return worst;
+}
+
 // The sampled loop (zero-order hold) departs from the continuous loop of the paper by O(h):
 // the largest distance between the two robots grows with h, about tenfold from 1 ms to 10 ms.
 TEST(SampledData, DepartsFromTheContinuousLoopAtFirstOrderInThePeriod) {
   const auto cont = ClosedLoopSimulationd(SimulationConfigd::paper(120)).run(references::square<double>());
-  auto gap = [&](double h) {
-    const auto log = sampledSquare(h);
-    double worst = 0;
-    for (Eigen::Index k = 0; k < log.size(); ++k) {
-      // The continuous log has a row every 0.01 s; compare where both have one.
-      const double t = log.time(k);
-      const Eigen::Index j = static_cast<Eigen::Index>(std::llround(t / 0.01));
-      if (std::abs(cont.time(j) - t) > 1e-9) continue;
-      worst = std::max(worst, (log.position.row(k) - cont.position.row(j)).norm());
-    }
-    return worst;
-  };
+  auto gap = [&](double h) { return worstGap(sampledSquare(h), cont, 0.01); };
   const double g1 = gap(0.001), g10 = gap(0.01), g50 = gap(0.05), g100 = gap(0.1);
   EXPECT_LT(g1, g10);
   EXPECT_LT(g10, g50);
@@ -232,15 +234,7 @@ TEST(SampledData, WithTheHoldPredictedDepartsFromTheContinuousLoopAtSecondOrder)
     config.disturbance = continuous.disturbance;
     config.initial_pose = continuous.initial_pose;
     config.duration = continuous.duration;
-    const auto log = SampledSimulationd(config).run(eight);
-    double worst = 0;
-    for (Eigen::Index k = 0; k < log.size(); ++k) {
-      const double t = log.time(k);
-      const Eigen::Index j = static_cast<Eigen::Index>(std::llround(t / continuous.step));
-      if (j >= cont.size() || std::abs(cont.time(j) - t) > 1e-9) continue;
-      worst = std::max(worst, (log.position.row(k) - cont.position.row(j)).norm());
-    }
-    return worst;
+    return worstGap(SampledSimulationd(config).run(eight), cont, continuous.step);
   };
   const double g5 = gap(0.005, true), g20 = gap(0.02, true), plain5 = gap(0.005, false), plain20 = gap(0.02, false);
   EXPECT_GT(g20 / g5, 12.0) << g5 << " " << g20;  // second order: 16

@@ -144,15 +144,15 @@ def test_commands_always_finite_and_within_limits(kp, kr, g1, g2, vmax, rmax, pe
             assert out.speed >= 0.0
 
 
-def _study_run(case, disturbance, condition, filter_time, predict_hold=True):
-    """One run of the study's default controller with another yaw-rate filter: the settled RMS
-    error and the RMS change of r between samples."""
+def _study_run(case, disturbance, condition, controller="default", **settings):
+    """One run of the study with the controller's configuration changed by `settings`: the
+    settled RMS error and the RMS change of r between samples."""
     from unicycle.study import suite
 
     config = suite.run_config(suite.SUITE[case], suite.DISTURBANCES[disturbance](), condition,
-                              suite.CONTROLLERS["default"])
-    config.controller.yaw_rate_filter_time = filter_time
-    config.controller.predict_hold = predict_hold
+                              suite.CONTROLLERS[controller])
+    for name, value in settings.items():
+        setattr(config.controller, name, value)
     log = uc.SampledSimulation(config).run(suite.SUITE[case].reference())
     t = np.asarray(log.time)
     settled = t >= suite.SUITE[case].settle_after
@@ -164,30 +164,21 @@ def test_the_yaw_rate_filter_costs_nothing_against_a_constant_drift_and_cuts_the
     # Its feedforward is the rate of Ẋ_d − δ̂_w, so the drift's share of the turns is not lagged:
     # on the figure-eight, whose curvature changes all the time, the filtered error is the
     # unfiltered one (with the reference's own ω_r as the feedforward it was 26 times larger).
-    filtered, _ = _study_run("figure_eight", "constant", "ideal", 0.1)
-    unfiltered, _ = _study_run("figure_eight", "constant", "ideal", 0.0)
+    filtered, _ = _study_run("figure_eight", "constant", "ideal", yaw_rate_filter_time=0.1)
+    unfiltered, _ = _study_run("figure_eight", "constant", "ideal", yaw_rate_filter_time=0.0)
     assert filtered == pytest.approx(unfiltered, rel=0.05)
     assert unfiltered < 2e-5
     # and under the study's noise it cuts the change of r between samples tenfold
-    _, noisy = _study_run("circle", "none", "noisy", 0.0)
-    _, quiet = _study_run("circle", "none", "noisy", 0.1)
+    _, noisy = _study_run("circle", "none", "noisy", yaw_rate_filter_time=0.0)
+    _, quiet = _study_run("circle", "none", "noisy", yaw_rate_filter_time=0.1)
     assert quiet < noisy / 10
 
 
 def test_the_law_where_its_command_acts_is_second_order_in_the_period():
-    # The figure-eight without disturbance: the law at the middle of its hold (predict_hold)
-    # keeps an error of order h², at the measured pose of order h.
-    from unicycle.study import suite
-
+    # The figure-eight without disturbance (settled after 40 s): the law at the middle of its
+    # hold (predict_hold) keeps an error of order h², at the measured pose of order h.
     def rms(period, predict):
-        config = suite.run_config(suite.SUITE["figure_eight"], suite.DISTURBANCES["none"](), "ideal",
-                                  suite.CONTROLLERS["geometric"])
-        config.controller.period = period
-        config.controller.predict_hold = predict
-        log = uc.SampledSimulation(config).run(suite.SUITE["figure_eight"].reference())
-        t = np.asarray(log.time)
-        e = np.linalg.norm(np.asarray(log.position) - np.asarray(log.reference), axis=1)[t >= 40]
-        return float(np.sqrt(np.mean(e**2)))
+        return _study_run("figure_eight", "none", "ideal", "geometric", period=period, predict_hold=predict)[0]
 
     assert 3.5 < rms(0.02, True) / rms(0.01, True) < 4.5
     assert 1.8 < rms(0.02, False) / rms(0.01, False) < 2.2
