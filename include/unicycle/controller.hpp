@@ -66,7 +66,9 @@ struct ControllerConfig {
   /// and the robot is within stop_tolerance [m] of it; it resumes when the reference moves
   /// faster or the error exceeds twice the tolerance (hysteresis). Stopped, it keeps the heading
   /// it stopped with and drives along it only (v = uᵀ R e1 → 0): a unicycle cannot remove a
-  /// sideways error at a standstill without manoeuvring, and trying makes it spin.
+  /// sideways error at a standstill without manoeuvring, and trying makes it spin. In the
+  /// direction of travel it holds that position both ways, backing no faster than stop_speed
+  /// (HeadingHold::kAlwaysBothWays): held to one way, measurement noise ratchets it forwards.
   Scalar stop_speed = Scalar(0.01);
   Scalar stop_tolerance = Scalar(0.05);
   /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
@@ -522,7 +524,13 @@ class Controller {
     Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
     Vector ff_drift = Vector::Zero(), ff_drift_rate = Vector::Zero();
     if (config_.law == Law::kGeometric) {
-      const HeadingHold hold = stopped ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate;
+      // At a stop in the direction of travel the position is held along the held heading both
+      // ways (HeadingHold::kAlwaysBothWays), against the direction of travel no faster than
+      // stop_speed (below it the stop's own test reads the robot as at rest): a position held,
+      // not a reversal.
+      const HeadingHold hold = !stopped                                          ? HeadingHold::kWhenDegenerate
+                               : config_.mode == HeadingMode::kDirectionOfTravel ? HeadingHold::kAlwaysBothWays
+                                                                                 : HeadingHold::kAlways;
       const GeometricTracker<Scalar>& tracker =
           config_.mode == HeadingMode::kDirectionOfTravel && travel.direction == Direction::kBackward ? reverse_tracker_
                                                                                                       : tracker_;
@@ -558,6 +566,9 @@ class Controller {
       ff_drift = ahead.drift;
       ff_drift_rate = ahead.drift_rate;
       if (law.status == Status::kOk) next_held = law.desired_heading;
+      if (hold == HeadingHold::kAlwaysBothWays)
+        law.speed = travel.direction == Direction::kBackward ? std::min(law.speed, config_.stop_speed)
+                                                             : std::max(law.speed, -config_.stop_speed);
     } else {
       // A baseline drives in the direction of travel too (its reference heading against Ẋ_d
       // when backwards); the bidirectional mode gives it the reference as it is.

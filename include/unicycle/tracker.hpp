@@ -54,6 +54,12 @@ enum class HeadingHold : int {
   kWhenDegenerate = 0,
   /// Whatever ‖u‖ (a controller at a stop): status kStopped.
   kAlways = 1,
+  /// As kAlways, and the one-way modes drive along the held heading both ways, v = uᵀ R e1
+  /// (a Controller's stop in the direction of travel). A stop holds a position: clamped to one
+  /// way, v = max(uᵀ R e1, 0), zero-mean measurement noise would ratchet the robot forwards past
+  /// the stop, where it could not come back. The heading feedback stays the one-way law's, so
+  /// a turn in place towards the next move still turns the shorter way at any angle.
+  kAlwaysBothWays = 2,
 };
 
 template <class Scalar>
@@ -304,7 +310,8 @@ class GeometricTracker {
                                  const ReferenceState<Scalar>& reference, const Vector& disturbance_estimate,
                                  const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                  HeadingHold hold_mode) const noexcept {
-    const bool hold = hold_mode == HeadingHold::kAlways;
+    const bool hold = hold_mode != HeadingHold::kWhenDegenerate;
+    const bool one_way = oneWay() && hold_mode != HeadingHold::kAlwaysBothWays;
     Output out;
     if (kCheckInputs &&
         !detail::allFiniteScalars<Scalar>(
@@ -322,7 +329,7 @@ class GeometricTracker {
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
     const Scalar along = out.u.dot(forward);                                      // ‖u‖ cos θ̃
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
-    out.speed = oneWay() ? std::max(along, Scalar(0)) * boundScale(out.u.squaredNorm()) : along;
+    out.speed = oneWay() ? (one_way ? std::max(along, Scalar(0)) : along) * boundScale(out.u.squaredNorm()) : along;
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
@@ -376,8 +383,8 @@ class GeometricTracker {
     const Vector u0 = -gains_.kp * (position - reference.position) - estimate.drift + reference.velocity;
     const Scalar a = u0.dot(forward);
     const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
-    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
-    const bool clamped = oneWay() && a < 0;                                // v held at 0
+    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());                 // dv/da
+    const bool clamped = oneWay() && a < 0 && hold_mode != HeadingHold::kAlwaysBothWays;  // v held at 0
     out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0.squaredNorm()) : Scalar(1));
     const Scalar magnitude = std::abs(out.speed);
     out.u = u0 - magnitude * slip;
@@ -396,7 +403,7 @@ class GeometricTracker {
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();
     const Scalar norm2 = out.u.squaredNorm();
     Scalar rho;  // the heading's true rate the law asks for
-    if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode == HeadingHold::kAlways)) {
+    if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode != HeadingHold::kWhenDegenerate)) {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
       rho = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     } else {

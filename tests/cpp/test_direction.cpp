@@ -3,7 +3,9 @@
 // reference driven backwards, and the yaw-rate filter.
 #include "support.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace unicycle::test {
 namespace {
@@ -156,14 +158,54 @@ TEST(Direction, AReversalOfTheReferenceIsDrivenBackwards) {
 }
 
 // A stop longer than the reversal window ends the direction: the next move is driven forwards,
-// the robot turning round at the stop.
+// the robot turning round at the stop. At the stop (10 s to 14 s) it holds its position both
+// ways along its heading, backing no faster than stop_speed.
 TEST(Direction, AfterAStopTheNextMoveIsDrivenForwards) {
   const ControllerConfigd config;
   const LoopRun run = closedLoop(config, thereStopAndBack(), 22, poseAt(0, 0.1, 0));
-  for (std::size_t k = 0; k < run.speed.size(); ++k) ASSERT_GE(run.speed[k], 0.0) << k;
+  for (std::size_t k = 0; k < run.speed.size(); ++k) {
+    const double t = k * config.period;
+    ASSERT_GE(run.speed[k], t >= 10 && t < 14 ? -config.stop_speed : 0.0) << k;
+  }
   EXPECT_EQ(run.direction.back(), Direction::kForward);
   EXPECT_LT(run.final_error, 0.05);
   EXPECT_LT(std::cos(run.pose.heading.log()), -0.9);  // it turned round to drive back
+}
+
+// A stop under measurement noise: the position is held both ways along the held heading, so
+// zero-mean noise leaves the robot where it stopped. The forward-only mode, which clamps
+// v = max(uᵀ R e1, 0) there too, is ratcheted forwards by the same noise, past the stop, where
+// it cannot come back.
+TEST(Direction, AStopUnderNoiseHoldsItsPosition) {
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.005);  // 5 mm
+  const PiecewisePolynomiald reference({segment(0, 5, {0, 0}, {0.2, 0}), segment(5, 30, {1, 0}, {0, 0})},
+                                       AfterEnd::kHold);
+  double held = 0, ratcheted = 0, backing = 0;
+  for (const HeadingMode mode : {HeadingMode::kDirectionOfTravel, HeadingMode::kForwardOnly}) {
+    ControllerConfigd config;
+    config.mode = mode;
+    Controllerd controller(config);
+    controller.reset({0, 0}, SO2d(0));
+    const Unicycled plant(Disturbanced::none());
+    Pose<double> pose = poseAt(0, 0, 0);
+    random.seed(7);
+    double worst = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const double t = k * config.period;
+      const Eigen::Vector2d measured = pose.position + Eigen::Vector2d(noise(random), noise(random));
+      const auto out = controller.command(measured, pose.heading, reference.evaluate(t, Side::kRight));
+      ASSERT_FALSE(isFault(out.status)) << t;
+      if (mode == HeadingMode::kDirectionOfTravel) backing = std::min(backing, out.command.speed);
+      pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, t);
+      if (t >= 20) worst = std::max(worst, (pose.position - Eigen::Vector2d(1, 0)).norm());
+    }
+    (mode == HeadingMode::kDirectionOfTravel ? held : ratcheted) = worst;
+  }
+  EXPECT_LT(held, 0.0015);      // within 1.5 mm of the stop over its last 10 s under 5 mm noise
+  EXPECT_GT(ratcheted, 0.004);  // one way only: more than 4 mm past it
+  EXPECT_GE(backing, -ControllerConfigd().stop_speed);
+  EXPECT_LT(backing, 0.0);  // it did back, to hold the position
 }
 
 // A reference that says backward is driven backwards by every law, from the start and to

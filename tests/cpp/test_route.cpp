@@ -314,11 +314,13 @@ TEST(Route, TheControllerDrivesEveryLegAsTheRouteSays) {
       const auto out = controller.command(t, pose.position, pose.heading, reference);
       ASSERT_FALSE(isFault(out.status)) << int(law) << " " << t;
       const ReferenceState<double> ref = route.evaluate(t, Side::kRight);
+      // in a turn in place (a stop) the position is held both ways, no faster than stop_speed
+      const double slack = ref.velocity.norm() < config.stop_speed ? config.stop_speed : 0.0;
       if (law == Law::kGeometric && ref.direction == Direction::kForward) {
-        ASSERT_GE(out.command.speed, 0) << t;
+        ASSERT_GE(out.command.speed, -slack) << t;
       }
       if (law == Law::kGeometric && ref.direction == Direction::kBackward) {
-        ASSERT_LE(out.command.speed, 0) << t;
+        ASSERT_LE(out.command.speed, slack) << t;
       }
       pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, t);
       for (const auto& leg : route.legs()) {  // the last sample of each turn

@@ -205,11 +205,14 @@ def test_a_reversed_pathplanner_path_is_planned_backwards_and_written_as_wpilib_
     assert moving and all(s["velocity"] < 0 for s in moving)  # WPILib's reversed convention
     reference = paths.read_wpilib_json(out / "trajectory.json")
     assert reference.direction == uc.Direction.BACKWARD
-    # The robot follows it backwards: the default Controller, every command v <= 0.
-    config = uc.SampledSimulationConfig(uc.ControllerConfig(), uc.Disturbance.paper(), poses[0, :2].tolist(),
+    # The robot follows it backwards: the default Controller, every command v <= 0 while the
+    # reference moves (at its end, a stop, the position is held both ways, at most stop_speed).
+    controller = uc.ControllerConfig()
+    config = uc.SampledSimulationConfig(controller, uc.Disturbance.paper(), poses[0, :2].tolist(),
                                         float(poses[0, 2]) + np.pi, duration=reference.end_time)
     result = uc.simulate(config, reference)
-    assert result.v.max() <= 0.0
+    moving = np.array([np.linalg.norm(reference.evaluate(t).velocity) >= controller.stop_speed for t in result.t])
+    assert result.v[moving].max() <= 0.0 and result.v.max() <= controller.stop_speed
     assert np.linalg.norm(result.error[-1]) < 0.01
 
 

@@ -108,9 +108,8 @@ def sweeps(command):
 
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.9"
-DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real"), ("square_path", "noisy"),
-                  ("square_path", "real"), ("stop_and_go", "noisy")}
-DEFAULT_WINS = {"ideal": 33, "limited": 31, "noisy": 24, "delayed": 31, "real": 24}
+DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real")}
+DEFAULT_WINS = {"ideal": 34, "limited": 32, "noisy": 27, "delayed": 32, "real": 27}
 DEFAULT_JITTER = "0.0086"
 
 
@@ -218,6 +217,16 @@ def test_extended_estimate_claims(R):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.5")
+    # The settled error with a 3 % larger wheel, square and circle, `ideal`: the error once the
+    # run has settled (its last sample) is below 0.5 mm with the extended estimates, where the
+    # paper's estimator keeps millimetres.
+    final = {(s, law): 1e3 * R[(s, "wheel_radius", "ideal", law)]["final_position_error"]
+             for s in ("square", "circle") for law in ("geometric_extended", "default", "geometric")}
+    for s in ("square", "circle"):
+        assert max(final[(s, "geometric_extended")], final[(s, "default")]) < 0.5, s
+    assert [cmp._fmt(final[k]) for k in (("square", "geometric_extended"), ("circle", "geometric_extended"),
+                                         ("square", "geometric"), ("circle", "geometric"))] == \
+        ["0.0671", "0.000232", "6.2", "33"]
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
@@ -348,11 +357,19 @@ def test_default_controller_claims(R):
     """The report's first section: the Controller as a user gets it (``default``)."""
     laws = list(cmp.CONTROLLERS)
     # It never drives backwards on the square, the circle, the figure-eight or stop and go, with
-    # or without a disturbance, under every condition.
+    # or without a disturbance, under every condition: at a stop it holds its position both ways
+    # along its heading, backing no faster than stop_speed; wherever the reference moves, v ≥ 0.
+    stop_speed = uc.ControllerConfig().stop_speed
     for s in ("square", "circle", "figure_eight", "stop_and_go"):
         for d in cmp.DISTURBANCES:
             for c in cmp.CONDITIONS:
-                assert R[(s, d, c, "default")]["min_speed"] >= 0, (s, d, c)
+                assert R[(s, d, c, "default")]["min_speed"] >= -stop_speed, (s, d, c)
+    # (Under `real` the delayed, rate-limited command carries a stop's backing a few periods into
+    # the move; without them, v ≥ 0 from the first sample the reference moves.)
+    case = cmp.SUITE["stop_and_go"]
+    run, reference = cmp.trace(case, "none", "noisy", "default"), case.reference()
+    moving = np.array([np.linalg.norm(reference.evaluate(t).velocity) >= stop_speed for t in run.t])
+    assert run.v[moving].min() >= 0 and run.v[~moving].min() < 0
     # The square without disturbance: within 1.5× of the best law in every condition.
     for c in cmp.CONDITIONS:
         best = min(rms(R, "square", "none", c, law) for law in laws)
@@ -403,7 +420,7 @@ def test_equal_bandwidth_claims(E):
         return E[(s, d, c, law)]["rms_position_error"]
 
     for c, expected in (("ideal", {"geometric_extended": 23, "default": 14, "ltv": 5}),
-                        ("real", {"default": 21, "geometric_extended": 14})):
+                        ("real", {"default": 22, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -424,7 +441,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.000902")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.000912")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -434,7 +451,7 @@ def test_square_path_claims(R):
     # no reversal on the feasible square: the paper's law's lowest v is a last correction at the stop
     assert R[("square", "none", "ideal", "geometric")]["min_speed"] < -0.4
     assert -1e-3 < R[("square_path", "none", "ideal", "geometric")]["min_speed"] <= 0
-    assert R[("square_path", "none", "ideal", "default")]["min_speed"] >= 0
+    assert -1e-3 < R[("square_path", "none", "ideal", "default")]["min_speed"] <= 0  # the stop's hold
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
         ["0.042", "0.0432", "6.77", "14.7", "26.6", "47.5", "95.6"]

@@ -113,8 +113,11 @@ def test_the_controller_follows_a_route_through_the_simulation():
     run = uc.simulate(uc.SampledSimulationConfig(duration=route.duration + 3), route.reference())
     states = [route.evaluate(t, uc.Side.RIGHT) for t in run.t]
     direction = np.array([int(s.direction) for s in states])
-    assert run.v[direction == int(uc.Direction.FORWARD)].min() >= 0
-    assert run.v[direction == int(uc.Direction.BACKWARD)].max() <= 0
+    # in a turn in place (a stop) the position is held both ways, at most stop_speed
+    stop_speed = uc.ControllerConfig().stop_speed
+    slack = np.where([np.linalg.norm(s.velocity) < stop_speed for s in states], stop_speed, 0.0)
+    assert (run.v + slack)[direction == int(uc.Direction.FORWARD)].min() >= 0
+    assert (run.v - slack)[direction == int(uc.Direction.BACKWARD)].max() <= 0
     for leg in route.legs:
         if leg["kind"] == uc.LegKind.TURN:
             end = leg["start"] + leg["duration"]
