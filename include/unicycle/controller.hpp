@@ -505,8 +505,13 @@ class Controller {
     // direction less the drift estimate, so that the robot turns in place towards the move before
     // it is fast enough to leave the stop, and faces the drift it must push against (not u: at a
     // stop u is mostly the position's noise).
+    // A reference that passes through rest to reverse (slower than stop_speed for less than
+    // reversal_window) keeps the direction, and its move away reads as the reversal: the robot
+    // is not turned towards it, only to drive it backwards a moment later.
     if (stopped && config_.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward &&
-        (!reference.has_heading || drifting)) {
+        (!reference.has_heading || drifting) &&
+        !(travel.direction == Direction::kForward &&
+          reference.velocity.dot(travel.memory) < reversal_cos_ * travel.memory.norm() * reference.velocity.norm())) {
       // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
       const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
       const Vector feed = reference.velocity - drift;

@@ -157,6 +157,35 @@ TEST(Direction, AReversalOfTheReferenceIsDrivenBackwards) {
   EXPECT_NEAR(std::cos(run.pose.heading.log()), 1.0, 1e-3);  // still facing +x: it never turned
 }
 
+// A reference that slows through rest and comes back (x = 0.4 t − 0.04 t², at rest at t = 5 s
+// for a moment shorter than the reversal window) is driven backwards after it without a turn:
+// the robot is not turned towards the move away, which is the reversal.
+TEST(Direction, AReferenceThatPassesThroughRestIsReversedWithoutATurn) {
+  Segment s{0, 10, PiecewisePolynomiald::Coefficients::Zero()};
+  s.coefficients(0, 1) = 0.4;
+  s.coefficients(0, 2) = -0.04;
+  const PiecewisePolynomiald reference({s}, AfterEnd::kHold);
+  const ControllerConfigd config;
+  Controllerd controller(config);
+  controller.reset({0, 0}, SO2d(0));
+  const Unicycled plant(Disturbanced::none());
+  Pose<double> pose = poseAt(0, 0, 0);
+  double worst_heading = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = k * config.period;
+    const auto out = controller.command(pose.position, pose.heading, reference.evaluate(t, Side::kRight));
+    ASSERT_FALSE(isFault(out.status)) << t;
+    if (t > 5.5) {
+      ASSERT_LE(out.command.speed, 0.0) << t;
+      ASSERT_EQ(controller.direction(), Direction::kBackward) << t;
+    }
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, t);
+    worst_heading = std::max(worst_heading, std::abs(pose.heading.log()));
+  }
+  EXPECT_LT(worst_heading, 1e-3);
+  EXPECT_LT((pose.position - reference.evaluate(10).position).norm(), 1e-3);
+}
+
 // A stop longer than the reversal window ends the direction: the next move is driven forwards,
 // the robot turning round at the stop. At the stop (10 s to 14 s) it holds its position both
 // ways along its heading, backing no faster than stop_speed.

@@ -228,6 +228,9 @@ def test_extended_estimate_claims(R):
                                          ("square", "geometric"), ("circle", "geometric"))] == \
         ["0.0671", "0.000232", "6.2", "33"]
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
+    # back and forth slows through rest to reverse: reversed without a turn at the stop
+    assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "default"), "0.00211")
+    assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
 
@@ -419,7 +422,7 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 23, "default": 14, "ltv": 5}),
+    for c, expected in (("ideal", {"geometric_extended": 22, "default": 15, "ltv": 5}),
                         ("real", {"default": 22, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
