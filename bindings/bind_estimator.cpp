@@ -128,9 +128,14 @@ void bindEstimator(py::module_& m) {
              m.validate();
              return m;
            }),
-           py::arg("drift") = true, py::arg("body_slip") = false, py::arg("yaw_bias") = false,
-           py::arg("body_slip_gain") = 1.0, py::arg("body_slip_speed") = 0.05, py::arg("max_body_slip") = 0.5,
-           py::arg("yaw_bias_gain") = 0.5, py::arg("yaw_bias_speed") = 0.5, py::arg("filter_time") = 1.0)
+           py::arg("drift") = EstimatorModeld{}.drift, py::arg("body_slip") = EstimatorModeld{}.body_slip,
+           py::arg("yaw_bias") = EstimatorModeld{}.yaw_bias,
+           py::arg("body_slip_gain") = EstimatorModeld{}.body_slip_gain,
+           py::arg("body_slip_speed") = EstimatorModeld{}.body_slip_speed,
+           py::arg("max_body_slip") = EstimatorModeld{}.max_body_slip,
+           py::arg("yaw_bias_gain") = EstimatorModeld{}.yaw_bias_gain,
+           py::arg("yaw_bias_speed") = EstimatorModeld{}.yaw_bias_speed,
+           py::arg("filter_time") = EstimatorModeld{}.filter_time)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
       .def_static("extended", &EstimatorModeld::extended, "Drift, body slip and yaw bias.")
       .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
