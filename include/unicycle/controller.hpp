@@ -69,6 +69,8 @@ struct ControllerConfig {
   /// sideways error at a standstill without manoeuvring, and trying makes it spin. In the
   /// direction of travel it holds that position both ways, backing no faster than stop_speed
   /// (HeadingHold::kAlwaysBothWays): held to one way, measurement noise ratchets it forwards.
+  /// Moving slower than twice stop_speed (setting off, coming to rest), it heads along Ẋ_d
+  /// rather than u, which there is mostly the position's noise.
   Scalar stop_speed = Scalar(0.01);
   Scalar stop_tolerance = Scalar(0.05);
   /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
@@ -562,10 +564,38 @@ class Controller {
         lookAhead(position, heading, *to_track, ahead, law_position, law_heading, led);
         to_track = &led;
       }
+      // Setting off or coming to rest (the reference slower than twice stop_speed) in the
+      // direction of travel, the robot heads along Ẋ_d (less the drift estimate, once that is
+      // above stop_speed) rather than along u: there u/‖u‖ is mostly the position's noise
+      // (5 mm of it against 15 mm/s of reference), and following it turned the robot by tenths
+      // of a radian at each reversal. v stays uᵀ R e1; the sideways error is taken up once the
+      // reference is faster.
+      HeadingHold law_hold = hold;
+      ReferenceState<Scalar> slow;
+      bool slowly = false;
+      const Scalar slow_speed = 2 * config_.stop_speed;
+      if (!stopped && config_.mode == HeadingMode::kDirectionOfTravel && !to_track->has_heading &&
+          reference.velocity.squaredNorm() < slow_speed * slow_speed) {
+        const bool against = ahead.drift.squaredNorm() >= config_.stop_speed * config_.stop_speed;
+        const Vector w = against ? Vector(to_track->velocity - ahead.drift) : to_track->velocity;
+        const Vector w_dot = against ? Vector(to_track->acceleration - ahead.drift_rate) : to_track->acceleration;
+        const Scalar w2 = w.squaredNorm();
+        if (w2 >= config_.stop_speed * config_.stop_speed) {
+          slow = *to_track;
+          const Scalar inverse = (travel.direction == Direction::kBackward ? Scalar(-1) : Scalar(1)) / std::sqrt(w2);
+          slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
+          slow.heading = SO2<Scalar>::fromCosSinUnchecked(w.x() * inverse, w.y() * inverse);
+          slow.yaw_rate = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w2;
+          to_track = &slow;
+          law_hold = HeadingHold::kAlways;
+          slowly = true;
+        }
+      }
       law = extended_on_
-                ? tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, hold)
+                ? tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, law_hold)
                 : tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
-                                  ahead.drift_rate, held, hold);
+                                  ahead.drift_rate, held, law_hold);
+      if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
       ff_velocity = to_track->velocity;
       ff_acceleration = to_track->acceleration;
       ff_drift = ahead.drift;

@@ -186,6 +186,25 @@ TEST(Direction, AReferenceThatPassesThroughRestIsReversedWithoutATurn) {
   EXPECT_LT((pose.position - reference.evaluate(10).position).norm(), 1e-3);
 }
 
+// Setting off slowly (the reference slower than twice stop_speed), the robot heads along Ẋ_d,
+// whatever the position error: u/‖u‖ is there mostly the position's noise. Faster, the law's own
+// R_d = u/‖u‖ turns it towards the reference (1 cm to its left at 0.05 m/s: about −0.2 rad).
+TEST(Direction, SettingOffSlowlyTheRobotHeadsAlongTheReference) {
+  const ControllerConfigd config;
+  for (const double speed : {0.015, 0.05}) {
+    Controllerd controller(config);
+    controller.reset({0, 0.01}, SO2d(0));
+    const auto reference = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(speed, 0), 60);
+    const auto out = controller.step(Eigen::Vector2d(0, 0.01), SO2d(0), reference.evaluate(0));
+    EXPECT_EQ(out.status, Status::kOk) << speed;
+    EXPECT_GT(out.command.speed, 0) << speed;
+    if (speed < 2 * config.stop_speed)
+      EXPECT_NEAR(out.tracker.desired_heading.log(), 0, 1e-12);
+    else
+      EXPECT_LT(out.tracker.desired_heading.log(), -0.15);
+  }
+}
+
 // A stop longer than the reversal window ends the direction: the next move is driven forwards,
 // the robot turning round at the stop. At the stop (10 s to 14 s) it holds its position both
 // ways along its heading, backing no faster than stop_speed.

@@ -108,7 +108,7 @@ def sweeps(command):
 
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.9"
-DEFAULT_MISSES = {("back_and_forth", "noisy"), ("circle", "noisy"), ("circle", "real")}
+DEFAULT_MISSES = {("circle", "noisy"), ("circle", "real")}
 DEFAULT_WINS = {"ideal": 34, "limited": 32, "noisy": 27, "delayed": 32, "real": 27}
 DEFAULT_JITTER = "0.0086"
 
