@@ -69,8 +69,9 @@ struct ControllerConfig {
   /// sideways error at a standstill without manoeuvring, and trying makes it spin. In the
   /// direction of travel it holds that position both ways, backing no faster than stop_speed
   /// (HeadingHold::kAlwaysBothWays): held to one way, measurement noise ratchets it forwards.
-  /// Moving slower than twice stop_speed (setting off, coming to rest), it heads along Ẋ_d
-  /// rather than u, which there is mostly the position's noise.
+  /// Setting off or coming to rest (slower than twice stop_speed, passing through that band
+  /// within about reversal_window), it heads along Ẋ_d rather than u, which there is mostly
+  /// the position's noise.
   Scalar stop_speed = Scalar(0.01);
   Scalar stop_tolerance = Scalar(0.05);
   /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
@@ -564,18 +565,24 @@ class Controller {
         lookAhead(position, heading, *to_track, ahead, law_position, law_heading, led);
         to_track = &led;
       }
-      // Setting off or coming to rest (the reference slower than twice stop_speed) in the
-      // direction of travel, the robot heads along Ẋ_d (less the drift estimate, once that is
-      // above stop_speed) rather than along u: there u/‖u‖ is mostly the position's noise
-      // (5 mm of it against 15 mm/s of reference), and following it turned the robot by tenths
-      // of a radian at each reversal. v stays uᵀ R e1; the sideways error is taken up once the
-      // reference is faster.
+      // Setting off or coming to rest (the reference slower than twice stop_speed, and passing
+      // through that band within about reversal_window: |Ẍ_d · Ẋ_d/‖Ẋ_d‖| ≥ 2 stop_speed /
+      // reversal_window) in the direction of travel, the robot heads along Ẋ_d (less the drift
+      // estimate, once that is above stop_speed) rather than along u: there u/‖u‖ is mostly the
+      // position's noise (5 mm of it against 15 mm/s of reference), and following it turned the
+      // robot by tenths of a radian at each reversal. v stays uᵀ R e1; the sideways error is
+      // taken up once the reference is faster. A reference that crawls (slow and not setting off
+      // or stopping) keeps the law's own R_d, so that its sideways error still converges.
       HeadingHold law_hold = hold;
       ReferenceState<Scalar> slow;
       bool slowly = false;
       const Scalar slow_speed = 2 * config_.stop_speed;
+      const Scalar speed2 = reference.velocity.squaredNorm();
+      const Scalar tangential = reference.acceleration.dot(reference.velocity);  // ‖Ẋ_d‖ · its rate
       if (!stopped && config_.mode == HeadingMode::kDirectionOfTravel && !to_track->has_heading &&
-          reference.velocity.squaredNorm() < slow_speed * slow_speed) {
+          speed2 < slow_speed * slow_speed &&
+          tangential * tangential * config_.reversal_window * config_.reversal_window >=
+              slow_speed * slow_speed * speed2) {
         const bool against = ahead.drift.squaredNorm() >= config_.stop_speed * config_.stop_speed;
         const Vector w = against ? Vector(to_track->velocity - ahead.drift) : to_track->velocity;
         const Vector w_dot = against ? Vector(to_track->acceleration - ahead.drift_rate) : to_track->acceleration;

@@ -186,23 +186,31 @@ TEST(Direction, AReferenceThatPassesThroughRestIsReversedWithoutATurn) {
   EXPECT_LT((pose.position - reference.evaluate(10).position).norm(), 1e-3);
 }
 
-// Setting off slowly (the reference slower than twice stop_speed), the robot heads along Ẋ_d,
-// whatever the position error: u/‖u‖ is there mostly the position's noise. Faster, the law's own
-// R_d = u/‖u‖ turns it towards the reference (1 cm to its left at 0.05 m/s: about −0.2 rad).
+// Setting off slowly (the reference slower than twice stop_speed and accelerating through that
+// band), the robot heads along Ẋ_d, whatever the position error: u/‖u‖ is there mostly the
+// position's noise. Faster, the law's own R_d = u/‖u‖ turns it towards the reference (1 cm to
+// its left at 0.05 m/s: about −0.2 rad). A reference that crawls at 0.015 m/s (not setting off)
+// keeps the law's own R_d, and the sideways centimetre converges.
 TEST(Direction, SettingOffSlowlyTheRobotHeadsAlongTheReference) {
   const ControllerConfigd config;
-  for (const double speed : {0.015, 0.05}) {
+  Segment s{0, 60, PiecewisePolynomiald::Coefficients::Zero()};
+  s.coefficients(0, 2) = 0.05;  // x = 0.05 t²: v = 0.1 t, 0.015 m/s at 0.15 s, 0.05 m/s at 0.5 s
+  const PiecewisePolynomiald setting_off({s}, AfterEnd::kHold);
+  for (const double t : {0.15, 0.5}) {
     Controllerd controller(config);
-    controller.reset({0, 0.01}, SO2d(0));
-    const auto reference = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(speed, 0), 60);
-    const auto out = controller.step(Eigen::Vector2d(0, 0.01), SO2d(0), reference.evaluate(0));
-    EXPECT_EQ(out.status, Status::kOk) << speed;
-    EXPECT_GT(out.command.speed, 0) << speed;
-    if (speed < 2 * config.stop_speed)
+    const ReferenceState<double> ref = setting_off.evaluate(t);
+    controller.reset(ref.position + Eigen::Vector2d(0, 0.01), SO2d(0));
+    const auto out = controller.step(ref.position + Eigen::Vector2d(0, 0.01), SO2d(0), ref);
+    EXPECT_EQ(out.status, Status::kOk) << t;
+    EXPECT_GT(out.command.speed, 0) << t;
+    if (ref.velocity.norm() < 2 * config.stop_speed)
       EXPECT_NEAR(out.tracker.desired_heading.log(), 0, 1e-12);
     else
       EXPECT_LT(out.tracker.desired_heading.log(), -0.15);
   }
+  const auto crawl = references::line<double>(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.015, 0), 120);
+  const LoopRun run = closedLoop(config, crawl, 60, poseAt(0, 0.01, 0));
+  EXPECT_LT(run.final_error, 1e-3);
 }
 
 // A stop longer than the reversal window ends the direction: the next move is driven forwards,
