@@ -514,7 +514,7 @@ class Controller {
     if (stopped && config_.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward &&
         (!reference.has_heading || drifting) &&
         !(travel.direction == Direction::kForward &&
-          reference.velocity.dot(travel.memory) < reversal_cos_ * travel.memory.norm() * reference.velocity.norm())) {
+          reversesAgainst(reference.velocity, reference.velocity.norm(), travel.memory))) {
       // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
       const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
       const Vector feed = reference.velocity - drift;
@@ -565,38 +565,15 @@ class Controller {
         lookAhead(position, heading, *to_track, ahead, law_position, law_heading, led);
         to_track = &led;
       }
-      // Setting off or coming to rest (the reference slower than twice stop_speed, and passing
-      // through that band within about reversal_window: |Ẍ_d · Ẋ_d/‖Ẋ_d‖| ≥ 2 stop_speed /
-      // reversal_window) in the direction of travel, the robot heads along Ẋ_d (less the drift
-      // estimate, once that is above stop_speed) rather than along u: there u/‖u‖ is mostly the
-      // position's noise (5 mm of it against 15 mm/s of reference), and following it turned the
-      // robot by tenths of a radian at each reversal. v stays uᵀ R e1; the sideways error is
-      // taken up once the reference is faster. A reference that crawls (slow and not setting off
-      // or stopping) keeps the law's own R_d, so that its sideways error still converges.
+      // Setting off or coming to rest in the direction of travel, the robot heads along Ẋ_d
+      // rather than along u (slowHeading).
       HeadingHold law_hold = hold;
       ReferenceState<Scalar> slow;
-      bool slowly = false;
-      const Scalar slow_speed = 2 * config_.stop_speed;
-      const Scalar speed2 = reference.velocity.squaredNorm();
-      const Scalar tangential = reference.acceleration.dot(reference.velocity);  // ‖Ẋ_d‖ · its rate
-      if (!stopped && config_.mode == HeadingMode::kDirectionOfTravel && !to_track->has_heading &&
-          speed2 < slow_speed * slow_speed &&
-          tangential * tangential * config_.reversal_window * config_.reversal_window >=
-              slow_speed * slow_speed * speed2) {
-        const bool against = ahead.drift.squaredNorm() >= config_.stop_speed * config_.stop_speed;
-        const Vector w = against ? Vector(to_track->velocity - ahead.drift) : to_track->velocity;
-        const Vector w_dot = against ? Vector(to_track->acceleration - ahead.drift_rate) : to_track->acceleration;
-        const Scalar w2 = w.squaredNorm();
-        if (w2 >= config_.stop_speed * config_.stop_speed) {
-          slow = *to_track;
-          const Scalar inverse = (travel.direction == Direction::kBackward ? Scalar(-1) : Scalar(1)) / std::sqrt(w2);
-          slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
-          slow.heading = SO2<Scalar>::fromCosSinUnchecked(w.x() * inverse, w.y() * inverse);
-          slow.yaw_rate = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w2;
-          to_track = &slow;
-          law_hold = HeadingHold::kAlways;
-          slowly = true;
-        }
+      const bool slowly = !stopped && config_.mode == HeadingMode::kDirectionOfTravel && !to_track->has_heading &&
+                          slowHeading(reference, *to_track, ahead, travel.direction, slow);
+      if (slowly) {
+        to_track = &slow;
+        law_hold = HeadingHold::kAlways;
       }
       law = extended_on_
                 ? tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, law_hold)
@@ -724,6 +701,44 @@ class Controller {
                                                       : std::numeric_limits<Scalar>::infinity();
   }
 
+  /// Setting off or coming to rest (the reference slower than twice stop_speed, and passing
+  /// through that band within about reversal_window: |Ẍ_d · Ẋ_d/‖Ẋ_d‖| ≥ 2 stop_speed /
+  /// reversal_window): true, with `slow` the reference for the tracker's held branch: `to_track`
+  /// with a heading along Ẋ_d (less the drift estimate, once that is above stop_speed) and its
+  /// rate. There u/‖u‖ is mostly the position's noise (5 mm of it against 15 mm/s of
+  /// reference), and following it turned the robot by tenths of a radian at each reversal. v
+  /// stays uᵀ R e1; the sideways error is taken up once the reference is faster. A reference
+  /// that crawls (slow and not setting off or stopping) keeps the law's own R_d, so that its
+  /// sideways error still converges. `reference` is Ẋ_d as given, `to_track` where the law looks.
+  bool slowHeading(const ReferenceState<Scalar>& reference, const ReferenceState<Scalar>& to_track,
+                   const DisturbanceEstimate<Scalar>& ahead, Direction direction,
+                   ReferenceState<Scalar>& slow) const noexcept {
+    const Scalar slow_speed = 2 * config_.stop_speed, stop2 = config_.stop_speed * config_.stop_speed;
+    const Scalar speed2 = reference.velocity.squaredNorm();
+    const Scalar tangential = reference.acceleration.dot(reference.velocity);  // ‖Ẋ_d‖ · its rate
+    if (!(speed2 < slow_speed * slow_speed &&
+          tangential * tangential * config_.reversal_window * config_.reversal_window >=
+              slow_speed * slow_speed * speed2))
+      return false;
+    const bool against = ahead.drift.squaredNorm() >= stop2;
+    const Vector w = against ? Vector(to_track.velocity - ahead.drift) : to_track.velocity;
+    const Vector w_dot = against ? Vector(to_track.acceleration - ahead.drift_rate) : to_track.acceleration;
+    const Scalar w2 = w.squaredNorm();
+    if (!(w2 >= stop2)) return false;
+    slow = to_track;
+    const Scalar inverse = (direction == Direction::kBackward ? Scalar(-1) : Scalar(1)) / std::sqrt(w2);
+    slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
+    slow.heading = SO2<Scalar>::fromCosSinUnchecked(w.x() * inverse, w.y() * inverse);
+    slow.yaw_rate = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w2;
+    return true;
+  }
+
+  /// Ẋ_d (`velocity`, of norm `speed`) turned by more than reversal_angle against the remembered
+  /// direction of travel `memory`: a reversal of the reference.
+  bool reversesAgainst(const Vector& velocity, Scalar speed, const Vector& memory) const noexcept {
+    return velocity.dot(memory) < reversal_cos_ * memory.norm() * speed;
+  }
+
   /// predict_hold: the pose where the command computed now acts, at the middle of its hold, the
   /// estimate carried to it, and the reference there by its Taylor series; the jerk from the
   /// change of Ẍ_d over the last period (Ẍ_d enters r_d through u̇: held constant it would leave
@@ -785,7 +800,7 @@ class Controller {
       if (next.direction == Direction::kAny) {
         next.direction = Direction::kForward;  // the first motion, or the first after a stop
         next.memory = now;
-      } else if (now.dot(next.memory) < reversal_cos_ * next.memory.norm()) {
+      } else if (reversesAgainst(now, Scalar(1), next.memory)) {
         // Ẋ_d turned by more than the reversal angle against its remembered direction
         next.direction = next.direction == Direction::kForward ? Direction::kBackward : Direction::kForward;
         next.memory = now;

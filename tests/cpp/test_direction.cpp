@@ -36,6 +36,7 @@ PiecewisePolynomiald thereStopAndBack() {
 struct LoopRun {
   std::vector<double> speed;
   std::vector<Direction> direction;
+  std::vector<double> heading;  // the plant's heading angle after each step
   Pose<double> pose;
   double final_error = 0;
 };
@@ -58,6 +59,7 @@ LoopRun closedLoop(const ControllerConfigd& config, const Ref& reference, double
     run.speed.push_back(out.command.speed);
     run.direction.push_back(controller.direction());
     run.pose = plant.exactStep(run.pose, out.command.speed, out.command.yaw_rate, config.period, t);
+    run.heading.push_back(run.pose.heading.log());
   }
   run.final_error = (run.pose.position - reference.evaluate(n * config.period).position).norm();
   return run;
@@ -164,26 +166,16 @@ TEST(Direction, AReferenceThatPassesThroughRestIsReversedWithoutATurn) {
   Segment s{0, 10, PiecewisePolynomiald::Coefficients::Zero()};
   s.coefficients(0, 1) = 0.4;
   s.coefficients(0, 2) = -0.04;
-  const PiecewisePolynomiald reference({s}, AfterEnd::kHold);
   const ControllerConfigd config;
-  Controllerd controller(config);
-  controller.reset({0, 0}, SO2d(0));
-  const Unicycled plant(Disturbanced::none());
-  Pose<double> pose = poseAt(0, 0, 0);
-  double worst_heading = 0;
-  for (int k = 0; k < 1000; ++k) {
-    const double t = k * config.period;
-    const auto out = controller.command(pose.position, pose.heading, reference.evaluate(t, Side::kRight));
-    ASSERT_FALSE(isFault(out.status)) << t;
-    if (t > 5.5) {
-      ASSERT_LE(out.command.speed, 0.0) << t;
-      ASSERT_EQ(controller.direction(), Direction::kBackward) << t;
+  const LoopRun run = closedLoop(config, PiecewisePolynomiald({s}, AfterEnd::kHold), 10, poseAt(0, 0, 0));
+  for (std::size_t k = 0; k < run.speed.size(); ++k) {
+    if (k * config.period > 5.5) {
+      ASSERT_LE(run.speed[k], 0.0) << k;
+      ASSERT_EQ(run.direction[k], Direction::kBackward) << k;
     }
-    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period, t);
-    worst_heading = std::max(worst_heading, std::abs(pose.heading.log()));
+    ASSERT_LT(std::abs(run.heading[k]), 1e-3) << k;
   }
-  EXPECT_LT(worst_heading, 1e-3);
-  EXPECT_LT((pose.position - reference.evaluate(10).position).norm(), 1e-3);
+  EXPECT_LT(run.final_error, 1e-3);
 }
 
 // Setting off slowly (the reference slower than twice stop_speed and accelerating through that
