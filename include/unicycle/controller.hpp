@@ -495,13 +495,13 @@ class Controller {
     const bool stopped = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
                          (position - reference.position).squaredNorm() <= tolerance * tolerance;
     // The direction of travel: the reference's own, or the one its motion has had.
+    const Vector drift = extended_on_ ? components.drift : disturbance;
     Travel travel{direction_, travel_, rest_time_};
-    if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference);
+    if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference, heading, drift);
     SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
     // At a stop the reference's own heading is held (a turn in place, a pose to face), unless a
     // drift estimate above stop_speed must be fought: the robot can only push back along its
     // heading, so the position comes first, as in the cascade, and the reference heading waits.
-    const Vector drift = extended_on_ ? components.drift : disturbance;
     const bool drifting = stopped && drift.squaredNorm() > config_.stop_speed * config_.stop_speed;
     // Not driving backwards (a stop ends the direction: the next move is driven forwards), at a
     // stop while the reference sets off or against a drift: the held heading is the reference's
@@ -784,7 +784,18 @@ class Controller {
   };
   // Not forced inline: it runs in the direction-of-travel mode only, and forced into the step it
   // cost the paper's path its inlining.
-  Travel nextTravel(const ReferenceState<Scalar>& reference) const noexcept {
+  //
+  // At a reversal the new direction is the way the robot faces along the velocity it is to
+  // drive. Without a drift that is the flip: the robot still faces the old motion. Against a
+  // drift δ̂_w, the law's u ≈ Ẋ_d − δ̂_w turns by half a turn as Ẋ_d passes through rest, and a
+  // robot that followed it (turning to hold its place) faces the new motion less the drift: it
+  // keeps its direction and goes on turning with u; flipped, it would turn back in place while
+  // the drift carried it off. That turn peaks at |Ẍ_d|/|δ̂_⊥| rad/s (δ̂_⊥ the drift across the
+  // motion), reached within about |δ̂_⊥|/|Ẍ_d| s: a robot whose yaw-rate or yaw-acceleration
+  // limit forbids it has not followed u, and takes the direction it faces along Ẋ_d alone, the
+  // way it will drive once the reference is faster than the drift.
+  Travel nextTravel(const ReferenceState<Scalar>& reference, const SO2<Scalar>& heading,
+                    const Vector& drift) const noexcept {
     Travel next{direction_, travel_, rest_time_};
     const Scalar speed2 = reference.velocity.squaredNorm();
     if (!(speed2 >= config_.stop_speed * config_.stop_speed)) {
@@ -802,7 +813,13 @@ class Controller {
         next.memory = now;
       } else if (reversesAgainst(now, Scalar(1), next.memory)) {
         // Ẋ_d turned by more than the reversal angle against its remembered direction
-        next.direction = next.direction == Direction::kForward ? Direction::kBackward : Direction::kForward;
+        const Scalar across = std::abs(now.x() * drift.y() - now.y() * drift.x());
+        const Scalar along = std::abs(reference.acceleration.dot(now));
+        const bool followed = along <= config_.limits.max_yaw_rate * across &&
+                              along * along <= config_.limits.max_yaw_acceleration * across * across;
+        const Vector drive = followed ? Vector(reference.velocity - drift) : now;
+        next.direction =
+            drive.x() * heading.cos() + drive.y() * heading.sin() >= 0 ? Direction::kForward : Direction::kBackward;
         next.memory = now;
       } else {
         next.memory += travel_gain_ * (now - next.memory);

@@ -37,6 +37,7 @@ struct LoopRun {
   std::vector<double> speed;
   std::vector<Direction> direction;
   std::vector<double> heading;  // the plant's heading angle after each step
+  std::vector<double> error;    // the position error after each step
   Pose<double> pose;
   double final_error = 0;
 };
@@ -60,6 +61,7 @@ LoopRun closedLoop(const ControllerConfigd& config, const Ref& reference, double
     run.direction.push_back(controller.direction());
     run.pose = plant.exactStep(run.pose, out.command.speed, out.command.yaw_rate, config.period, t);
     run.heading.push_back(run.pose.heading.log());
+    run.error.push_back((run.pose.position - reference.evaluate((k + 1) * config.period).position).norm());
   }
   run.final_error = (run.pose.position - reference.evaluate(n * config.period).position).norm();
   return run;
@@ -176,6 +178,43 @@ TEST(Direction, AReferenceThatPassesThroughRestIsReversedWithoutATurn) {
     ASSERT_LT(std::abs(run.heading[k]), 1e-3) << k;
   }
   EXPECT_LT(run.final_error, 1e-3);
+}
+
+/// x = sin(πt/10), y = 0: through rest for an instant at t = 5, 15, 25, 35, reversing there.
+struct Swing {
+  ReferenceState<double> evaluate(double t, Side = Side::kRight) const {
+    const double w = M_PI / 10;
+    ReferenceState<double> r;
+    r.position = {std::sin(w * t), 0};
+    r.velocity = {w * std::cos(w * t), 0};
+    r.acceleration = {-w * w * std::sin(w * t), 0};
+    return r;
+  }
+};
+
+// Against a drift across the motion (0.02 m/s, estimated), the law's u ≈ Ẋ_d − δ̂ turns by half
+// a turn each time Ẋ_d passes through rest, and a robot without limits follows it: it faces the
+// new motion less the drift at the reversal, keeps its direction (forwards throughout) and goes
+// on turning; the error stays below 14 mm. Flipped at each reversal as without a drift, it
+// turned back in place while the drift carried it off: 52 mm. With a yaw-rate limit of 1 rad/s
+// the turn (which peaks at |Ẍ_d|/|δ_⊥| = 4.9 rad/s) cannot be followed, and the robot takes the
+// way it faces along Ẋ_d alone: the direction flips at each reversal.
+TEST(Direction, AgainstADriftAReversalThroughRestIsFollowedWhereTheLimitsAllow) {
+  const Disturbanced drift = Disturbanced::constant(Eigen::Vector2d(0, 0.02));
+  const ControllerConfigd free;
+  const LoopRun run = closedLoop(free, Swing{}, 40, poseAt(0, 0, 0), Direction::kAny, drift);
+  const int per_second = static_cast<int>(std::lround(1 / free.period));
+  double worst = 0;
+  for (std::size_t k = 10 * per_second; k < run.speed.size(); ++k) {
+    ASSERT_EQ(run.direction[k], Direction::kForward) << k;
+    worst = std::max(worst, run.error[k]);
+  }
+  EXPECT_LT(worst, 0.02);  // flipped at each reversal: 0.052
+  ControllerConfigd limited;
+  limited.limits.max_yaw_rate = 1;
+  const LoopRun slow = closedLoop(limited, Swing{}, 40, poseAt(0, 0, 0), Direction::kAny, drift);
+  for (const double t : {17.0, 37.0}) EXPECT_EQ(slow.direction[t * per_second], Direction::kForward) << t;
+  for (const double t : {7.0, 27.0}) EXPECT_EQ(slow.direction[t * per_second], Direction::kBackward) << t;
 }
 
 // Setting off slowly (the reference slower than twice stop_speed and accelerating through that

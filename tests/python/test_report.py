@@ -109,7 +109,7 @@ def sweeps(command):
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.9"
 DEFAULT_MISSES = {("circle", "noisy"), ("circle", "real")}
-DEFAULT_WINS = {"ideal": 34, "limited": 32, "noisy": 27, "delayed": 32, "real": 27}
+DEFAULT_WINS = {"ideal": 35, "limited": 32, "noisy": 28, "delayed": 34, "real": 27}
 DEFAULT_JITTER = "0.0086"
 
 
@@ -231,6 +231,12 @@ def test_extended_estimate_claims(R):
     # back and forth slows through rest to reverse: reversed without a turn at the stop
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "default"), "0.00211")
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
+    # Against a drift, each pass through rest is followed in the direction the robot faces
+    # (nextTravel): back and forth with the constant drift, the lowest of every law.
+    for c, shown in (("ideal", "2.11"), ("real", "41.6")):
+        assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
+        assert rms(R, "back_and_forth", "constant", c, "default") == \
+            min(rms(R, "back_and_forth", "constant", c, law) for law in cmp.CONTROLLERS), c
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
 
@@ -422,13 +428,16 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 22, "default": 15, "ltv": 5}),
+    for c, expected in (("ideal", {"geometric_extended": 21, "default": 17, "ltv": 5}),
                         ("real", {"default": 22, "geometric_extended": 14})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
     assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.00113")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.00113")
+    for d, shown in (("constant", "2.05"), ("drift", "3.35")):
+        assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
+        assert e("back_and_forth", d, "ideal", "default") == min(e("back_and_forth", d, "ideal", law) for law in laws)
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
         ["5.56", "13", "13.9", "18.3", "46.1", "94.6"]
