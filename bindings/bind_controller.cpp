@@ -109,7 +109,7 @@ void bindController(py::module_& m) {
             return c;
           }),
           py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
-          py::arg_v("estimator", EstimatorGainsd::paper(), "EstimatorGains.paper()"),
+          py::arg_v("estimator", EstimatorGainsd::robot(), "EstimatorGains.robot()"),
           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
           py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,

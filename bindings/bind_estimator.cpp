@@ -14,6 +14,9 @@ void bindEstimator(py::module_& m) {
            }),
            py::arg("gamma1") = 0.5, py::arg("gamma2") = 0.0625)
       .def_static("paper", &EstimatorGainsd::paper, "Γ1 = 0.5 I, Γ2 = 0.0625 I.")
+      .def_static("robot", &EstimatorGainsd::robot,
+                  "The Controller's default: Γ1 = (√2/4) I, Γ2 = 0.0625 I (the paper's natural frequency at "
+                  "damping 1/√2: less of the position's noise in the estimate).")
       .def_property(
           "gamma1", [](const EstimatorGainsd& g) { return g.gamma1; },
           validatedSetterWith<EstimatorGainsd>(

@@ -53,9 +53,10 @@ struct ControllerConfig {
   /// The LTV baseline's Bryson tolerances; its LQR is discretised at `period`.
   typename LtvUnicycleTracker<Scalar>::Gains ltv;
 
-  /// The default is TrackerGains::robot(); paper() gives the paper's.
+  /// The defaults are TrackerGains::robot() and EstimatorGains::robot(); paper() gives the
+  /// paper's.
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
-  EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::paper();
+  EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
   /// Which disturbances are estimated: by default the world drift, a body-frame slip and a
   /// yaw-rate bias (EstimatorModel::extended(), extended_estimator.hpp); paper() estimates the
   /// paper's drift alone; EstimatorModel::off() nothing at all.
@@ -118,6 +119,7 @@ struct ControllerConfig {
   static ControllerConfig paper() {
     ControllerConfig c;
     c.tracker = TrackerGains<Scalar>::paper();
+    c.estimator = EstimatorGains<Scalar>::paper();
     c.estimator_model = EstimatorModel<Scalar>::paper();
     c.mode = HeadingMode::kBidirectional;
     c.yaw_rate_filter_time = 0;

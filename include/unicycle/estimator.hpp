@@ -38,6 +38,12 @@ struct EstimatorGains {
   }
   /// The paper's Section 4: Γ1 = 0.5 I, Γ2 = 0.0625 I (double pole at −0.25).
   static EstimatorGains paper() { return isotropic(Scalar(0.5), Scalar(0.0625)); }
+  /// The Controller's default: the paper's natural frequency (ω_n = √γ2 = 0.25 rad/s) at
+  /// damping 1/√2 instead of 1, Γ1 = (√2/4) I, Γ2 = 0.0625 I. The position's noise reaches δ̂
+  /// through Γ1 X directly, and 0.71× the paper's Γ1 passes 0.71× of it, for an overshoot of
+  /// 4 % in the estimate's response to a step of the disturbance (docs/comparison.md measures
+  /// both sides: the noise rows gain, the drive's error rows in `ideal` lose).
+  static EstimatorGains robot() { return isotropic(Scalar(0.35355339059327373), Scalar(0.0625)); }
 
   /// A_Z = [[−Γ1, I], [−Γ2, 0]], eq. (7).
   Matrix4<Scalar> errorMatrix() const noexcept {

@@ -174,6 +174,11 @@ class EstimatorGains:
         """
         Γ1 = 0.5 I, Γ2 = 0.0625 I.
         """
+    @staticmethod
+    def robot() -> EstimatorGains:
+        """
+        The Controller's default: Γ1 = (√2/4) I, Γ2 = 0.0625 I (the paper's natural frequency at damping 1/√2: less of the position's noise in the estimate).
+        """
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]]:
         ...
     def __init__(self, gamma1: typing.Any = 0.5, gamma2: typing.Any = 0.0625) -> None:

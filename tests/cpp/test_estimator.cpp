@@ -61,6 +61,19 @@ TYPED_TEST(EstimatorTest, PaperGainsGiveDoublePoleAtMinusQuarter) {
   }
 }
 
+// The Controller's default keeps the paper's natural frequency (|p| = 0.25 rad/s) at damping
+// 1/√2: the poles −0.25 (1 ± i)/√2, each of multiplicity two (one pair per axis).
+TYPED_TEST(EstimatorTest, RobotGainsKeepThePapersFrequencyAtDampingOneOverRootTwo) {
+  using S = TypeParam;
+  for (const auto& p : EstimatorGains<S>::robot().poles()) {
+    EXPECT_NEAR(std::abs(p), S(0.25), pick<S>(1e-9, 1e-5));
+    EXPECT_NEAR(p.real(), S(-0.25 / std::sqrt(2.0)), pick<S>(1e-9, 1e-5));
+  }
+  EXPECT_EQ(ControllerConfig<S>().estimator.gamma1, EstimatorGains<S>::robot().gamma1);
+  EXPECT_EQ(ControllerConfig<S>::paper().estimator.gamma1, EstimatorGains<S>::paper().gamma1);
+  EXPECT_EQ(ControllerConfig<S>::paper().estimator.gamma2, EstimatorGains<S>::paper().gamma2);
+}
+
 TYPED_TEST(EstimatorTest, RejectsGainsThatAreNotSymmetricPositiveDefinite) {
   using S = TypeParam;
   auto message = [](const EstimatorGains<S>& g) {

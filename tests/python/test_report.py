@@ -108,9 +108,9 @@ def sweeps(command):
 
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "13.9"
-DEFAULT_MISSES = {("circle", "noisy"), ("circle", "real")}
-DEFAULT_WINS = {"ideal": 35, "limited": 32, "noisy": 28, "delayed": 34, "real": 27}
-DEFAULT_JITTER = "0.0086"
+DEFAULT_MISSES = set()
+DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 27, "delayed": 34, "real": 35}
+DEFAULT_JITTER = "0.0078"
 
 
 def rms(R, s, d, c, law):
@@ -233,7 +233,7 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
-    for c, shown in (("ideal", "2.11"), ("real", "41.6")):
+    for c, shown in (("ideal", "2.07"), ("real", "43")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert rms(R, "back_and_forth", "constant", c, "default") == \
             min(rms(R, "back_and_forth", "constant", c, law) for law in cmp.CONTROLLERS), c
@@ -465,5 +465,5 @@ def test_square_path_claims(R):
     assert -1e-3 < R[("square_path", "none", "ideal", "geometric")]["min_speed"] <= 0
     assert -1e-3 < R[("square_path", "none", "ideal", "default")]["min_speed"] <= 0  # the stop's hold
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
-    assert [slip[k] for k in ("geometric_extended", "default", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.042", "0.0432", "6.77", "14.7", "26.6", "47.5", "95.6"]
+    assert [slip[k] for k in ("default", "geometric_extended", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
+        ["0.011", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
