@@ -473,7 +473,7 @@ double settledError(const Disturbanced& disturbance, const EstimatorModeld& mode
   return std::sqrt(sum / count);
 }
 
-// The targets as claims: with the paper's slip on a circle the paper's estimator leaves
+// The extended estimates' targets as claims: with the paper's slip on a circle the paper's estimator leaves
 // about 19 mm and the extended one under 0.1 mm; a 3 % radius error on one wheel under 0.5 mm.
 TEST(ExtendedController, RemovesTheBodySlipAndTheRadiusErrorOnACircle) {
   const Circle<double> circle(Eigen::Vector2d(0, 0), 1.5, 0.2);
