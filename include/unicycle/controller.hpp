@@ -499,7 +499,7 @@ class Controller {
     // The direction of travel: the reference's own, or the one its motion has had.
     const Vector drift = extended_on_ ? components.drift : disturbance;
     Travel travel{direction_, travel_, rest_time_};
-    if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference, heading, drift);
+    if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference, position, heading, drift);
     SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
     // At a stop the reference's own heading is held (a turn in place, a pose to face), unless a
     // drift estimate above stop_speed must be fought: the robot can only push back along its
@@ -788,15 +788,18 @@ class Controller {
   // cost the paper's path its inlining.
   //
   // At a reversal the new direction is the way the robot faces along the velocity it is to
-  // drive. Without a drift that is the flip: the robot still faces the old motion. Against a
-  // drift δ̂_w, the law's u ≈ Ẋ_d − δ̂_w turns by half a turn as Ẋ_d passes through rest, and a
-  // robot that followed it (turning to hold its place) faces the new motion less the drift: it
-  // keeps its direction and goes on turning with u; flipped, it would turn back in place while
-  // the drift carried it off. That turn peaks at |Ẍ_d|/|δ̂_⊥| rad/s (δ̂_⊥ the drift across the
-  // motion), reached within about |δ̂_⊥|/|Ẍ_d| s: a robot whose yaw-rate or yaw-acceleration
-  // limit forbids it has not followed u, and takes the direction it faces along Ẋ_d alone, the
-  // way it will drive once the reference is faster than the drift.
-  Travel nextTravel(const ReferenceState<Scalar>& reference, const SO2<Scalar>& heading,
+  // drive, Ẋ_d − K_P e − δ̂_w (the law's u but for the body slip). Converged and without a drift
+  // that is the flip: the robot still faces the old motion. Farther from the reference than
+  // stop_tolerance, K_P e dominates, and the robot drives towards it the way it faces (flipped,
+  // it turned in place while a fast reference ran off); nearer, e is left out, so that the
+  // position's noise does not choose. Against a drift δ̂_w, u turns by half a turn as Ẋ_d passes
+  // through rest, and a robot that followed it (turning to hold its place) faces the new motion
+  // less the drift: it keeps its direction and goes on turning with u; flipped, it would turn
+  // back in place while the drift carried it off. That turn peaks at |Ẍ_d|/|δ̂_⊥| rad/s (δ̂_⊥
+  // the drift across the motion), reached within about |δ̂_⊥|/|Ẍ_d| s: where the yaw-rate or
+  // yaw-acceleration limit forbids it, the robot has not followed u, and the drift's share,
+  // which swings by half a turn within that time, is left out of the choice.
+  Travel nextTravel(const ReferenceState<Scalar>& reference, const Vector& position, const SO2<Scalar>& heading,
                     const Vector& drift) const noexcept {
     Travel next{direction_, travel_, rest_time_};
     const Scalar speed2 = reference.velocity.squaredNorm();
@@ -819,7 +822,12 @@ class Controller {
         const Scalar along = std::abs(reference.acceleration.dot(now));
         const bool followed = along <= config_.limits.max_yaw_rate * across &&
                               along * along <= config_.limits.max_yaw_acceleration * across * across;
-        const Vector drive = followed ? Vector(reference.velocity - drift) : now;
+        const Vector error = position - reference.position;
+        Vector drive = reference.velocity;
+        if (error.squaredNorm() > config_.stop_tolerance * config_.stop_tolerance) drive -= tracker_.gains().kp * error;
+        // the drift's share where the turn can be followed and leaves u decided (above stop_speed:
+        // below, the choice would be the estimate's noise)
+        if (followed && (drive - drift).squaredNorm() >= config_.stop_speed * config_.stop_speed) drive -= drift;
         next.direction =
             drive.x() * heading.cos() + drive.y() * heading.sin() >= 0 ? Direction::kForward : Direction::kBackward;
         next.memory = now;

@@ -217,6 +217,26 @@ TEST(Direction, AgainstADriftAReversalThroughRestIsFollowedWhereTheLimitsAllow) 
   for (const double t : {7.0, 27.0}) EXPECT_EQ(slow.direction[t * per_second], Direction::kBackward) << t;
 }
 
+// Far from the reference when it reverses (0.3 s after it sets off 0.5 m to the robot's side, the
+// robot facing it), the robot drives on
+// towards it the way it faces: u = Ẋ_d − K_P e points at the reference more than along its new
+// motion. Flipped as a converged robot is, it would stand and turn its back towards u while the
+// reference ran off.
+TEST(Direction, FarFromTheReferenceAtAReversalTheRobotDrivesOnTowardsIt) {
+  const PiecewisePolynomiald reference({segment(0, 0.3, {0, 0}, {0.2, 0}), segment(0.3, 20, {0.06, 0}, {-0.2, 0})},
+                                       AfterEnd::kHold);
+  const ControllerConfigd config;
+  const LoopRun run = closedLoop(config, reference, 20, poseAt(0, 0.5, -M_PI / 2));
+  const int per_second = static_cast<int>(std::lround(1 / config.period));
+  double slowest = 1;
+  for (int k = 0; k < 20 * per_second; ++k) {
+    ASSERT_EQ(run.direction[k], Direction::kForward) << k;
+    if (k > per_second / 5 && k < 2 * per_second) slowest = std::min(slowest, run.speed[k]);
+  }
+  EXPECT_GT(slowest, 0.05);
+  EXPECT_LT(run.final_error, 0.01);
+}
+
 // Setting off slowly (the reference slower than twice stop_speed and accelerating through that
 // band), the robot heads along Ẋ_d, whatever the position error: u/‖u‖ is there mostly the
 // position's noise. Faster, the law's own R_d = u/‖u‖ turns it towards the reference (1 cm to
