@@ -79,7 +79,10 @@ struct ControllerConfig {
   /// forward-only law) unless the reference says backward (ReferenceState::direction), and
   /// changes direction only where the reference does: when Ẋ_d turns by more than
   /// reversal_angle against the direction it has had over the last reversal_window, or when
-  /// the reference says so. A reference at rest for longer than reversal_window is a stop: its
+  /// the reference says so. At a reversal it takes the way the robot faces along the velocity
+  /// it is to drive: the flip for a robot on the reference, its direction kept for one that
+  /// turned with a drift through rest or is still driving towards the reference from afar
+  /// (Controller::nextTravel). A reference at rest for longer than reversal_window is a stop: its
   /// next motion is driven forwards again. It never reverses at a corner (a 90° turn of Ẋ_d).
   /// The same direction is given to the baselines. kBidirectional is the paper's law (11).
   HeadingMode mode = HeadingMode::kDirectionOfTravel;
