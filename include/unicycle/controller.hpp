@@ -621,7 +621,7 @@ class Controller {
           w = ff_velocity;
           w_dot = ff_acceleration;
         }
-        feedforward = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w.squaredNorm();
+        feedforward = directionRate(w, w_dot);
       } else if (reference.has_heading)
         feedforward = reference.yaw_rate;  // a turn in place
       const Scalar last = lastSent().yaw_rate - feedforward_;
@@ -734,8 +734,13 @@ class Controller {
     const Scalar inverse = (direction == Direction::kBackward ? Scalar(-1) : Scalar(1)) / std::sqrt(w2);
     slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
     slow.heading = SO2<Scalar>::fromCosSinUnchecked(w.x() * inverse, w.y() * inverse);
-    slow.yaw_rate = (w.x() * w_dot.y() - w.y() * w_dot.x()) / w2;
+    slow.yaw_rate = directionRate(w, w_dot);
     return true;
+  }
+
+  /// The rate of the direction of w (w ≠ 0) as it changes at ẇ: (w × ẇ)/‖w‖².
+  UNICYCLE_HOT_INLINE static Scalar directionRate(const Vector& w, const Vector& w_dot) noexcept {
+    return (w.x() * w_dot.y() - w.y() * w_dot.x()) / w.squaredNorm();
   }
 
   /// Ẋ_d (`velocity`, of norm `speed`) turned by more than reversal_angle against the remembered
@@ -831,8 +836,7 @@ class Controller {
         // the drift's share where the turn can be followed and leaves u decided (above stop_speed:
         // below, the choice would be the estimate's noise)
         if (followed && (drive - drift).squaredNorm() >= config_.stop_speed * config_.stop_speed) drive -= drift;
-        next.direction =
-            drive.x() * heading.cos() + drive.y() * heading.sin() >= 0 ? Direction::kForward : Direction::kBackward;
+        next.direction = drive.dot(heading.forward()) >= 0 ? Direction::kForward : Direction::kBackward;
         next.memory = now;
       } else {
         next.memory += travel_gain_ * (now - next.memory);

@@ -292,6 +292,10 @@ class GeometricTracker {
  private:
   /// The one-way laws (forward-only, and backward-only in the turned frame).
   UNICYCLE_HOT_INLINE bool oneWay() const noexcept { return mode_ != HeadingMode::kBidirectional; }
+  /// The one-way modes' v ≥ 0 applies under `hold_mode` (not at a stop held both ways).
+  UNICYCLE_HOT_INLINE bool clampsSpeed(HeadingHold hold_mode) const noexcept {
+    return oneWay() && hold_mode != HeadingHold::kAlwaysBothWays;
+  }
   /// min(1, bound/‖u‖) for ‖u‖² = norm2.
   UNICYCLE_HOT_INLINE Scalar boundScale(Scalar norm2) const noexcept {
     return norm2 > speed_bound_ * speed_bound_ ? speed_bound_ / std::sqrt(norm2) : Scalar(1);
@@ -311,7 +315,6 @@ class GeometricTracker {
                                  const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
                                  HeadingHold hold_mode) const noexcept {
     const bool hold = hold_mode != HeadingHold::kWhenDegenerate;
-    const bool one_way = oneWay() && hold_mode != HeadingHold::kAlwaysBothWays;
     Output out;
     if (kCheckInputs &&
         !detail::allFiniteScalars<Scalar>(
@@ -329,7 +332,9 @@ class GeometricTracker {
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
     const Scalar along = out.u.dot(forward);                                      // ‖u‖ cos θ̃
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
-    out.speed = oneWay() ? (one_way ? std::max(along, Scalar(0)) : along) * boundScale(out.u.squaredNorm()) : along;
+    out.speed = oneWay()
+                    ? (clampsSpeed(hold_mode) ? std::max(along, Scalar(0)) : along) * boundScale(out.u.squaredNorm())
+                    : along;
     // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
     out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
                 disturbance_rate_estimate + reference.acceleration;
@@ -383,8 +388,8 @@ class GeometricTracker {
     const Vector u0 = -gains_.kp * (position - reference.position) - estimate.drift + reference.velocity;
     const Scalar a = u0.dot(forward);
     const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
-    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());                 // dv/da
-    const bool clamped = oneWay() && a < 0 && hold_mode != HeadingHold::kAlwaysBothWays;  // v held at 0
+    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
+    const bool clamped = clampsSpeed(hold_mode) && a < 0;                  // v held at 0
     out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0.squaredNorm()) : Scalar(1));
     const Scalar magnitude = std::abs(out.speed);
     out.u = u0 - magnitude * slip;
