@@ -117,6 +117,11 @@ def rms(R, s, d, c, law):
     return R[(s, d, c, law)]["rms_position_error"]
 
 
+def best_law(R, s, d, c):
+    """The lowest RMS error of every controller of the study in one row."""
+    return min(rms(R, s, d, c, law) for law in cmp.CONTROLLERS)
+
+
 def best_baseline(R, s, d, c, metric="rms_position_error"):
     return min(R[(s, d, c, b)][metric] for b in BASELINES)
 
@@ -235,8 +240,7 @@ def test_extended_estimate_claims(R):
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     for c, shown in (("ideal", "2.07"), ("real", "43")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
-        assert rms(R, "back_and_forth", "constant", c, "default") == \
-            min(rms(R, "back_and_forth", "constant", c, law) for law in cmp.CONTROLLERS), c
+        assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
 
@@ -381,14 +385,13 @@ def test_default_controller_claims(R):
     assert run.v[moving].min() >= 0 and run.v[~moving].min() < 0
     # The square without disturbance: within 1.5× of the best law in every condition.
     for c in cmp.CONDITIONS:
-        best = min(rms(R, "square", "none", c, law) for law in laws)
-        assert rms(R, "square", "none", c, "default") <= 1.5 * best, c
+        assert rms(R, "square", "none", c, "default") <= 1.5 * best_law(R, "square", "none", c), c
     assert printed(1e3 * rms(R, "square", "none", "ideal", "default"), DEFAULT_SQUARE_IDEAL)
     # Every other row without disturbance within 2× of the best or below 0.1 mm, but these.
     misses = set()
     for s in cmp.SUITE:
         for c in cmp.CONDITIONS:
-            mine, best = rms(R, s, "none", c, "default"), min(rms(R, s, "none", c, law) for law in laws)
+            mine, best = rms(R, s, "none", c, "default"), best_law(R, s, "none", c)
             if s != "square" and not (mine <= 2 * best or mine < 1e-4):
                 misses.add((s, c))
     assert misses == DEFAULT_MISSES
@@ -417,7 +420,7 @@ def test_ltv_claims(R):
     for s in SMOOTH:
         assert rms(R, s, "constant", "ideal", "ltv") > 10 * rms(R, s, "constant", "ideal", "default"), s
     for s in ("square", "heading_+179", "heading_-179"):
-        assert rms(R, s, "none", "ideal", "ltv") == min(rms(R, s, "none", "ideal", law) for law in cmp.CONTROLLERS), s
+        assert rms(R, s, "none", "ideal", "ltv") == best_law(R, s, "none", "ideal"), s
 
 
 def test_equal_bandwidth_claims(E):
@@ -437,7 +440,7 @@ def test_equal_bandwidth_claims(E):
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.00113")
     for d, shown in (("constant", "2.05"), ("drift", "3.35")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
-        assert e("back_and_forth", d, "ideal", "default") == min(e("back_and_forth", d, "ideal", law) for law in laws)
+        assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
         ["5.56", "13", "13.9", "18.3", "46.1", "94.6"]
