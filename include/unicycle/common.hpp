@@ -24,6 +24,14 @@
 #define UNICYCLE_HOT_INLINE inline
 #endif
 
+/// On a function that must stay a call: a path of its own that, inlined, would push its
+/// caller's hot path past the inliner's budget.
+#if defined(__GNUC__) || defined(__clang__)
+#define UNICYCLE_NOINLINE __attribute__((noinline))
+#else
+#define UNICYCLE_NOINLINE
+#endif
+
 namespace unicycle {
 
 template <class Scalar>

@@ -460,6 +460,23 @@ class Controller {
   UNICYCLE_HOT_INLINE Status advance(const Vector& position, const SO2<Scalar>& heading,
                                      const ReferenceState<Scalar>& reference, Output* diagnostics,
                                      Result& result) noexcept {
+    return extended_on_ ? advanceExtended(position, heading, reference, diagnostics, result)
+                        : advanceWith<false>(position, heading, reference, diagnostics, result);
+  }
+
+  /// The period with the estimates beyond the paper's: a function of its own, inside which the
+  /// extended estimator and law are inlined whole, so that neither path carries the other's code.
+  UNICYCLE_NOINLINE Status advanceExtended(const Vector& position, const SO2<Scalar>& heading,
+                                           const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                           Result& result) noexcept {
+    return advanceWith<true>(position, heading, reference, diagnostics, result);
+  }
+
+  /// advance() for one estimator kind (kExtended: SampledExtendedEstimator, else the paper's).
+  template <bool kExtended>
+  UNICYCLE_HOT_INLINE Status advanceWith(const Vector& position, const SO2<Scalar>& heading,
+                                         const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                         Result& result) noexcept {
     // In range and a rotation implies finite (both tests are false for NaN and ±∞): the hot path
     // tests once, and only a rejected input is looked at again for the status that names it.
     if (!detail::allInRange<Scalar>({position.x(), position.y(), reference.position.x(), reference.position.y(),
@@ -482,7 +499,7 @@ class Controller {
     typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
     typename SampledExtendedEstimator<Scalar>::Snapshot& extended = proposal_;  // scratch, filled whole
     DisturbanceEstimate<Scalar> components;
-    if (extended_on_) {
+    if constexpr (kExtended) {
       // Held, or after a fault: the pose re-anchors and the estimates stay.
       if (extended_.propose(position, heading, pipeline_[head_].speed, pipeline_[head_].yaw_rate,
                             estimates_held_ || !anchored_, extended) != Status::kOk)
@@ -500,7 +517,7 @@ class Controller {
     const bool stopped = reference.velocity.squaredNorm() < config_.stop_speed * config_.stop_speed &&
                          (position - reference.position).squaredNorm() <= tolerance * tolerance;
     // The direction of travel: the reference's own, or the one its motion has had.
-    const Vector drift = extended_on_ ? components.drift : disturbance;
+    const Vector drift = kExtended ? components.drift : disturbance;
     Travel travel{direction_, travel_, rest_time_};
     if (config_.mode == HeadingMode::kDirectionOfTravel) travel = nextTravel(reference, position, heading, drift);
     SO2<Scalar> held = stopped && !stopped_ ? heading : held_;  // the heading it stopped with
@@ -559,7 +576,7 @@ class Controller {
       // law per estimator kind: each is inlined whole, and a copy more pushed the step out of the
       // instruction cache.
       DisturbanceEstimate<Scalar> ahead = components;
-      if (!extended_on_) {
+      if constexpr (!kExtended) {
         ahead.drift = disturbance;
         ahead.drift_rate = disturbance_rate;
       }
@@ -580,10 +597,11 @@ class Controller {
         to_track = &slow;
         law_hold = HeadingHold::kAlways;
       }
-      law = extended_on_
-                ? tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, law_hold)
-                : tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
-                                  ahead.drift_rate, held, law_hold);
+      if constexpr (kExtended)
+        law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, law_hold);
+      else
+        law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
+                              ahead.drift_rate, held, law_hold);
       if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
       ff_velocity = to_track->velocity;
       ff_acceleration = to_track->acceleration;
@@ -633,7 +651,7 @@ class Controller {
         limiter_.apply(detail::CheckedInputs{}, requested, lastSent(), config_.period);
     if (isFault(law.status) || limited.status != Status::kOk) return fault(Status::kOutOfRange, diagnostics);
     // Everything is in range: the step is committed.
-    if (extended_on_)
+    if constexpr (kExtended)
       extended_.accept(extended);
     else
       estimator_.accept(estimate, position, heading);
@@ -656,7 +674,7 @@ class Controller {
       diagnostics->requested = requested;
       diagnostics->saturated = limited.saturated;
       diagnostics->tracker = law;
-      if (extended_on_) {
+      if constexpr (kExtended) {
         diagnostics->estimate = components;
         diagnostics->disturbance_estimate = components.at(limited.command.speed, heading);
         diagnostics->disturbance_rate_estimate = components.drift_rate;

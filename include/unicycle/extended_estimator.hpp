@@ -135,6 +135,8 @@ class SampledExtendedEstimator {
       : observer_(observer),
         model_((model.validate(observer.period()), model)),
         period_(observer.period()),
+        inverse_period_(1 / observer.period()),
+        inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
         smoothing_(std::exp(-observer.period() / model.filter_time)) {}
 
   const Model& model() const noexcept { return model_; }
@@ -154,26 +156,26 @@ class SampledExtendedEstimator {
   /// The state after one period from finite inputs (the pose at its end, the command held over
   /// it), in `next`, without taking it; kOutOfRange when an estimate would leave the library's
   /// range. `hold`: the estimates stay, the pose re-anchors.
-  Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate, bool hold,
-                 Snapshot& next) const noexcept {
+  UNICYCLE_HOT_INLINE Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate,
+                                     bool hold, Snapshot& next) const noexcept {
     next = state_;
     next.position = position;
     next.heading = heading;
     if (hold) return Status::kOk;
     const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
     // The turn made over the period, from the two measured headings.
-    const Scalar turned = relativeAngle(state_.heading, heading);
-    const ArcIntegral<Scalar> arc = arcIntegral(state_.heading, turned / h, h);
-    const Vector residual = (position - state_.position - speed * arc.forward) / h;  // w̄
+    const Scalar turned = relativeAngle(state_.heading, heading), turn_rate = turned * inverse_period_;
+    const ArcIntegral<Scalar> arc = arcIntegral(state_.heading, turn_rate, h);
+    const Vector residual = (position - state_.position - speed * arc.forward) * inverse_period_;  // w̄
     if (model_.yaw_bias) {
       // ϑ = φ/h − r = b0 + b1 v, regressor q = (1, v/v_s), both through H; normalised gradient.
-      next.yaw_output = a * state_.yaw_output + b * (turned / h - yaw_rate);
-      next.yaw_regressor = a * state_.yaw_regressor + b * Vector(1, speed / model_.yaw_bias_speed);
+      next.yaw_output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
+      next.yaw_regressor = a * state_.yaw_regressor + b * Vector(1, speed * inverse_yaw_bias_speed_);
       const Vector& q = next.yaw_regressor;
       const Vector beta(state_.yaw_bias.x(), state_.yaw_bias.y() * model_.yaw_bias_speed);
       const Scalar error = next.yaw_output - q.dot(beta);
       const Vector step = (model_.yaw_bias_gain * h * error / (Scalar(0.01) + q.squaredNorm())) * q;
-      next.yaw_bias += Vector(step.x(), step.y() / model_.yaw_bias_speed);
+      next.yaw_bias += Vector(step.x(), step.y() * inverse_yaw_bias_speed_);
     }
     const Matrix4<Scalar>& phi = observer_.transition();
     const Eigen::Matrix<Scalar, 4, 2>& gain = observer_.inputGain();  // G, applied to h w̄
@@ -181,8 +183,9 @@ class SampledExtendedEstimator {
       // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
       // before this period), both through H.
       Eigen::Matrix<Scalar, 2, 2> regressor;
-      regressor.col(0) = (std::abs(speed) / h) * arc.forward;
-      regressor.col(1) = (std::abs(speed) / h) * arc.left;
+      const Scalar scale = std::abs(speed) * inverse_period_;
+      regressor.col(0) = scale * arc.forward;
+      regressor.col(1) = scale * arc.left;
       Eigen::Matrix<Scalar, 2, 2> psi = regressor;
       Vector output = residual;
       if (model_.drift) {
@@ -196,8 +199,8 @@ class SampledExtendedEstimator {
       const Scalar floor = model_.body_slip_speed;
       const Scalar norm = floor * floor + z.squaredNorm() / 2;
       Vector c = state_.body_slip + (model_.body_slip_gain * h / norm) * (z.transpose() * error);
-      const Scalar size = c.norm();
-      if (size > model_.max_body_slip) c *= model_.max_body_slip / size;  // onto the ball ‖c‖ ≤ c_max
+      const Scalar size2 = c.squaredNorm();  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
+      if (size2 > model_.max_body_slip * model_.max_body_slip) c *= model_.max_body_slip / std::sqrt(size2);
       next.body_slip = c;
       if (model_.drift) next.omega = phi * state_.omega + gain * (h * regressor);
     }
@@ -219,7 +222,7 @@ class SampledExtendedEstimator {
   }
 
   /// The estimates a state holds, for the tracker.
-  Estimate estimate(const Snapshot& s) const noexcept {
+  UNICYCLE_HOT_INLINE Estimate estimate(const Snapshot& s) const noexcept {
     Estimate e;
     Vector4<Scalar> drift = s.xi;
     if (model_.body_slip && model_.drift) drift -= s.omega * s.body_slip;
@@ -251,17 +254,27 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
   }
 
-  /// Log(R_aᵀ R_b) in (−π, π]. A turn of one period is small: φ = 2 atan(s / (1 + c)) by its
-  /// series for |s / (1 + c)| < 0.05 (|φ| < 0.1; the first term left out, t¹¹/11, is below
-  /// 2e-16 relative), std::atan2 otherwise.
+  /// Log(R_aᵀ R_b) in (−π, π]. A turn of one period is small: for |s| < 0.05 (|φ| < 0.05) φ =
+  /// asin(s) by its series, multiplications only (the first term left out, (231/13312) s¹³, is
+  /// below 5e-18 relative); up to |φ| < 0.1 φ = 2 atan(s / (1 + c)) by its series, t = s / (1 + c)
+  /// < 0.05 (the first term left out, t¹²/13, is below 2e-17 relative; a series that stopped at
+  /// t⁹/9 was off by 9e-15 relative at 0.1 rad); std::atan2 beyond.
   UNICYCLE_HOT_INLINE static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept {
     const Scalar s = a.cos() * b.sin() - a.sin() * b.cos(), c = a.cos() * b.cos() + a.sin() * b.sin();
     if (c > 0) {
+      if (std::abs(s) < Scalar(0.05)) {
+        const Scalar s2 = s * s;
+        return s * (1 + s2 * (Scalar(1.0 / 6) +
+                              s2 * (Scalar(3.0 / 40) +
+                                    s2 * (Scalar(5.0 / 112) + s2 * (Scalar(35.0 / 1152) + s2 * Scalar(63.0 / 2816))))));
+      }
       const Scalar t = s / (1 + c);
       if (std::abs(t) < Scalar(0.05)) {
         const Scalar t2 = t * t;
         return 2 * t *
-               (1 + t2 * (Scalar(-1.0 / 3) + t2 * (Scalar(1.0 / 5) + t2 * (Scalar(-1.0 / 7) + t2 * Scalar(1.0 / 9)))));
+               (1 + t2 * (Scalar(-1.0 / 3) +
+                          t2 * (Scalar(1.0 / 5) +
+                                t2 * (Scalar(-1.0 / 7) + t2 * (Scalar(1.0 / 9) + t2 * Scalar(-1.0 / 11))))));
       }
     }
     return std::atan2(s, c);
@@ -271,7 +284,9 @@ class SampledExtendedEstimator {
   SampledIIEstimator<Scalar> observer_;  // Φ and G of the drift observer
   Model model_;
   Scalar period_;
-  Scalar smoothing_;  // exp(−h/τ_f)
+  Scalar inverse_period_;          // 1/h
+  Scalar inverse_yaw_bias_speed_;  // 1/v_s
+  Scalar smoothing_;               // exp(−h/τ_f)
   Snapshot state_;
 };
 

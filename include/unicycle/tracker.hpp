@@ -222,9 +222,10 @@ class GeometricTracker {
   /// With ĉ = 0 and b̂ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 (the estimator's bound) keeps
   /// 1 + s ĉ_x ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for any slip a robot
   /// drives with).
-  Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
-                 const ReferenceState<Scalar>& reference, const DisturbanceEstimate<Scalar>& estimate,
-                 const SO2<Scalar>& held_heading, HeadingHold hold_mode) const noexcept {
+  UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
+                                     const ReferenceState<Scalar>& reference,
+                                     const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
+                                     HeadingHold hold_mode) const noexcept {
     const bool backward = mode_ == HeadingMode::kBackwardOnly;
     DisturbanceEstimate<Scalar> used = estimate;
     if (backward) {  // the same δ and bias in the turned frame
@@ -412,11 +413,14 @@ class GeometricTracker {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
       rho = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     } else {
-      const Scalar feedback = headingFeedback(out.trace, out.attitude_error);
-      const Scalar constant = (out.u.x() * p.y() - out.u.y() * p.x()) / norm2;  // A
-      const Scalar coupling = (out.u.x() * q.y() - out.u.y() * q.x()) / norm2;  // B
-      const Scalar denominator = std::max(1 - coupling, Scalar(0.5));
-      out.desired_yaw_rate = (constant - coupling * feedback) / denominator;
+      // The feedback as in law(): bidirectional, in along and across, so that it does not wait
+      // for the square root of R_d.
+      const Scalar feedback = oneWay() ? headingFeedback(out.trace, out.attitude_error)
+                                       : gains_.kr * along * across / (norm2 + 4 * along * along);
+      // A = constant/‖u‖², B = coupling/‖u‖²: r_d = (A − B·feedback) / max(1 − B, 1/2), one division.
+      const Scalar constant = out.u.x() * p.y() - out.u.y() * p.x();
+      const Scalar coupling = out.u.x() * q.y() - out.u.y() * q.x();
+      out.desired_yaw_rate = (constant - coupling * feedback) / std::max(norm2 - coupling, norm2 / 2);
       rho = out.desired_yaw_rate - feedback;
     }
     out.u_dot = p + rho * q;

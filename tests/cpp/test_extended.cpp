@@ -3,6 +3,7 @@
 #include "support.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace unicycle::test {
 namespace {
@@ -242,6 +243,26 @@ TEST(ExtendedEstimator, SampledFormIsExactOverAHeldPeriod) {
   EXPECT_LT((est.estimate().body_slip - c).norm(), 1e-13);
   EXPECT_LT(est.estimate().drift.norm(), 1e-13);
   EXPECT_LT(std::abs(est.estimate().yaw_bias), 1e-13);
+}
+
+// The measured turn Log(R_aᵀ R_b) is std::atan2's angle in each of its three branches (the asin
+// series below 0.05 rad, the half-angle tangent's series below 0.1 rad, atan2 itself beyond), to
+// a few units in the last place, in double and float, either sign, from any start heading.
+TYPED_TEST(ExtendedTest, MeasuredTurnIsTheAngleInEveryBranch) {
+  using S = TypeParam;
+  const S ulp = std::numeric_limits<S>::epsilon();
+  for (const double start : {0.0, 0.7, -2.9, 3.1}) {
+    for (const double phi : {1e-9, 1e-4, 0.01, 0.0499, 0.0501, 0.07, 0.0999, 0.1001, 0.5, 1.5, 3.0}) {
+      for (const double sign : {1.0, -1.0}) {
+        const SO2<S> a(static_cast<S>(start));
+        const SO2<S> b = a * SO2<S>(static_cast<S>(sign * phi));
+        const S expected = std::atan2(a.cos() * b.sin() - a.sin() * b.cos(), a.cos() * b.cos() + a.sin() * b.sin());
+        const S got = SampledExtendedEstimator<S>::relativeAngle(a, b);
+        EXPECT_LE(std::abs(got - expected), 4 * ulp * std::abs(expected))
+            << "start " << start << " turn " << sign * phi;
+      }
+    }
+  }
 }
 
 // The swapping lemma, step by step: ξ⁰ − Ω c (the state's observer on the raw residual minus its
