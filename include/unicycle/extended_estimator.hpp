@@ -164,8 +164,11 @@ class SampledExtendedEstimator {
     if (hold) return Status::kOk;
     const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
     // The turn made over the period, from the two measured headings.
-    const Scalar turned = relativeAngle(state_.heading, heading), turn_rate = turned * inverse_period_;
-    const ArcIntegral<Scalar> arc = arcIntegral(state_.heading, turn_rate, h);
+    const MeasuredTurn turn = measuredTurn(state_.heading, heading);
+    const Scalar turn_rate = turn.angle * inverse_period_;
+    ArcIntegral<Scalar> arc;  // f = ∫₀ʰ R_k exp(φ s/h) e1 ds and J f
+    arc.forward = state_.heading * Vector(h * turn.along, h * turn.across);
+    arc.left = state_.heading * Vector(-h * turn.across, h * turn.along);
     const Vector residual = (position - state_.position - speed * arc.forward) * inverse_period_;  // w̄
     if (model_.yaw_bias) {
       // ϑ = φ/h − r = b0 + b1 v, regressor q = (1, v/v_s), both through H; normalised gradient.
@@ -254,20 +257,52 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
   }
 
-  /// Log(R_aᵀ R_b) in (−π, π]. A turn of one period is small: for |s| < 0.05 (|φ| < 0.05) φ =
-  /// asin(s) by its series, multiplications only (the first term left out, (231/13312) s¹³, is
-  /// below 5e-18 relative); up to |φ| < 0.1 φ = 2 atan(s / (1 + c)) by its series, t = s / (1 + c)
-  /// < 0.05 (the first term left out, t¹²/13, is below 2e-17 relative; a series that stopped at
-  /// t⁹/9 was off by 9e-15 relative at 0.1 rad); std::atan2 beyond.
-  UNICYCLE_HOT_INLINE static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept {
+  /// The turn from R_a to R_b: φ = Log(R_aᵀ R_b) in (−π, π], and sin(φ)/φ and (1 − cos φ)/φ,
+  /// the arc turned along per unit of time (arcIntegral's, from the measured sine and cosine).
+  struct MeasuredTurn {
+    Scalar angle;   ///< φ
+    Scalar along;   ///< sin(φ)/φ
+    Scalar across;  ///< (1 − cos φ)/φ
+  };
+
+  /// A turn of one period is small: for |s| < 0.05 (s = sin φ, |φ| < 0.05) φ = asin(s),
+  /// sin(φ)/φ = s/asin(s) and (1 − cos φ)/φ = (1 − √(1 − s²))/asin(s) by their series in s, which
+  /// need no division and do not wait for one another (the first terms left out, of s¹² and s¹³,
+  /// are below 3e-18 relative). Beyond, φ from largerTurn, and s/φ, (1 − c)/φ.
+  UNICYCLE_HOT_INLINE static MeasuredTurn measuredTurn(const Rotation& a, const Rotation& b) noexcept {
     const Scalar s = a.cos() * b.sin() - a.sin() * b.cos(), c = a.cos() * b.cos() + a.sin() * b.sin();
+    if (c > 0 && std::abs(s) < Scalar(0.05)) {
+      const Scalar s2 = s * s;
+      MeasuredTurn t;
+      t.angle = s * (1 + s2 * (Scalar(1.0 / 6) +
+                               s2 * (Scalar(3.0 / 40) + s2 * (Scalar(5.0 / 112) +
+                                                              s2 * (Scalar(35.0 / 1152) + s2 * Scalar(63.0 / 2816))))));
+      t.along = 1 + s2 * (Scalar(-1.0 / 6) +
+                          s2 * (Scalar(-17.0 / 360) +
+                                s2 * (Scalar(-367.0 / 15120) +
+                                      s2 * (Scalar(-27859.0 / 1814400) + s2 * Scalar(-1295803.0 / 119750400)))));
+      t.across =
+          s * (Scalar(0.5) +
+               s2 * (Scalar(1.0 / 24) + s2 * (Scalar(13.0 / 720) + s2 * (Scalar(1283.0 / 120960) +
+                                                                         s2 * (Scalar(26021.0 / 3628800) +
+                                                                               s2 * Scalar(2519137.0 / 479001600))))));
+      return t;
+    }
+    MeasuredTurn t;
+    t.angle = largerTurn(s, c);  // |φ| ≥ 0.05
+    t.along = s / t.angle;
+    t.across = (c > 0 ? s * s / (1 + c) : 1 - c) / t.angle;  // 1 − c without its cancellation
+    return t;
+  }
+
+  /// Log(R_aᵀ R_b) in (−π, π] (measuredTurn's angle).
+  static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept { return measuredTurn(a, b).angle; }
+
+  /// φ from s = sin φ, c = cos φ for |φ| ≥ 0.05: up to |φ| < 0.1, 2 atan(t) by its series in
+  /// t = s / (1 + c) < 0.05 (the first term left out, t¹²/13, is below 2e-17 relative; a series
+  /// that stopped at t⁹/9 was off by 9e-15 relative at 0.1 rad); std::atan2 beyond.
+  UNICYCLE_HOT_INLINE static Scalar largerTurn(Scalar s, Scalar c) noexcept {
     if (c > 0) {
-      if (std::abs(s) < Scalar(0.05)) {
-        const Scalar s2 = s * s;
-        return s * (1 + s2 * (Scalar(1.0 / 6) +
-                              s2 * (Scalar(3.0 / 40) +
-                                    s2 * (Scalar(5.0 / 112) + s2 * (Scalar(35.0 / 1152) + s2 * Scalar(63.0 / 2816))))));
-      }
       const Scalar t = s / (1 + c);
       if (std::abs(t) < Scalar(0.05)) {
         const Scalar t2 = t * t;

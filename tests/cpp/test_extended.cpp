@@ -247,7 +247,8 @@ TEST(ExtendedEstimator, SampledFormIsExactOverAHeldPeriod) {
 
 // The measured turn Log(R_aᵀ R_b) is std::atan2's angle in each of its three branches (the asin
 // series below 0.05 rad, the half-angle tangent's series below 0.1 rad, atan2 itself beyond), to
-// a few units in the last place, in double and float, either sign, from any start heading.
+// a few units in the last place, in double and float, either sign, from any start heading; the
+// arc's sin(φ)/φ and (1 − cos φ)/φ are those of that angle.
 TYPED_TEST(ExtendedTest, MeasuredTurnIsTheAngleInEveryBranch) {
   using S = TypeParam;
   const S ulp = std::numeric_limits<S>::epsilon();
@@ -256,10 +257,17 @@ TYPED_TEST(ExtendedTest, MeasuredTurnIsTheAngleInEveryBranch) {
       for (const double sign : {1.0, -1.0}) {
         const SO2<S> a(static_cast<S>(start));
         const SO2<S> b = a * SO2<S>(static_cast<S>(sign * phi));
-        const S expected = std::atan2(a.cos() * b.sin() - a.sin() * b.cos(), a.cos() * b.cos() + a.sin() * b.sin());
-        const S got = SampledExtendedEstimator<S>::relativeAngle(a, b);
-        EXPECT_LE(std::abs(got - expected), 4 * ulp * std::abs(expected))
-            << "start " << start << " turn " << sign * phi;
+        const S sine = a.cos() * b.sin() - a.sin() * b.cos(), cosine = a.cos() * b.cos() + a.sin() * b.sin();
+        const S expected = std::atan2(sine, cosine);
+        const auto turn = SampledExtendedEstimator<S>::measuredTurn(a, b);
+        EXPECT_LE(std::abs(turn.angle - expected), 4 * ulp * std::abs(expected)) << start << " " << sign * phi;
+        EXPECT_EQ(SampledExtendedEstimator<S>::relativeAngle(a, b), turn.angle);
+        // sin and cos of the measured angle are the measured sine and cosine (to rounding); a turn
+        // below float's rounding is none, φ = 0: sin(φ)/φ = 1, (1 − cos φ)/φ = 0
+        const S versine = cosine > 0 ? sine * sine / (1 + cosine) : 1 - cosine;  // 1 − cos φ, accurately
+        const S along = expected == 0 ? S(1) : sine / expected, across = expected == 0 ? S(0) : versine / expected;
+        EXPECT_LE(std::abs(turn.along - along), 8 * ulp) << start << " " << sign * phi;
+        EXPECT_LE(std::abs(turn.across - across), 8 * ulp) << start << " " << sign * phi;
       }
     }
   }
