@@ -320,6 +320,24 @@ static void EstimatorUpdate_Flat(benchmark::State& state) {
 BENCHMARK(EstimatorUpdate_Library);
 BENCHMARK(EstimatorUpdate_Flat);
 
+// The estimator of the disturbances beyond the paper's (drift, body slip, yaw bias) alone, one
+// period of propose and accept on a robot that drives and turns: against EstimatorUpdate_Library.
+static void ExtendedEstimatorUpdate(benchmark::State& state) {
+  SampledExtendedEstimatord e(EstimatorGainsd::paper(), EstimatorModeld::extended(), 0.01);
+  Eigen::Vector2d x(0.0, 0.0);
+  SO2d heading(0.3);
+  const SO2d turn(0.005);
+  e.reset(x, heading);
+  SampledExtendedEstimatord::Snapshot next;
+  for (auto _ : state) {
+    x += 1.5e-3 * heading.forward();
+    heading = heading * turn;
+    if (e.propose(x, heading, 0.15, 0.5, false, next) == Status::kOk) e.accept(next);
+    benchmark::DoNotOptimize(e.snapshot());
+  }
+}
+BENCHMARK(ExtendedEstimatorUpdate);
+
 // Tracker and estimator together: what one control period costs before limits and checks.
 static void TrackerPlusEstimator_Library(benchmark::State& state) {
   const GeometricTrackerd tracker(TrackerGainsd::paper());

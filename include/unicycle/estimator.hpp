@@ -238,11 +238,17 @@ class SampledIIEstimator {
                                      State& next) const noexcept {
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄
-    // ξ ← Φ ξ + G h w̄ column by column (each term a packet operation on two rows at once): it
-    // inlines into the caller's step, where Eigen's product kernel stayed a call.
-    next = transition_.col(0) * estimate_(0) + transition_.col(1) * estimate_(1) + transition_.col(2) * estimate_(2) +
-           transition_.col(3) * estimate_(3) + input_gain_.col(0) * residual.x() + input_gain_.col(1) * residual.y();
+    next = propagate(estimate_, residual.x(), residual.y());
     return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;
+  }
+
+  /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), column
+  /// by column (each term a packet operation on two rows at once): it inlines into the caller's
+  /// step, where Eigen's product kernel stayed a call.
+  template <class Column>
+  UNICYCLE_HOT_INLINE State propagate(const Column& x, Scalar wx, Scalar wy) const noexcept {
+    return transition_.col(0) * x(0) + transition_.col(1) * x(1) + transition_.col(2) * x(2) +
+           transition_.col(3) * x(3) + input_gain_.col(0) * wx + input_gain_.col(1) * wy;
   }
 
   /// Takes an estimate from propose() with the pose it was made from.

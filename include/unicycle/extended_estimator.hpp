@@ -162,52 +162,74 @@ class SampledExtendedEstimator {
     next.position = position;
     next.heading = heading;
     if (hold) return Status::kOk;
+    // In scalars throughout: a 2-vector built from two scalars and read back as one packet waits
+    // for the store to reach memory (no forwarding from two stores to one load), and this chain
+    // is the step's longest.
     const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
     // The turn made over the period, from the two measured headings.
     const MeasuredTurn turn = measuredTurn(state_.heading, heading);
     const Scalar turn_rate = turn.angle * inverse_period_;
-    ArcIntegral<Scalar> arc;  // f = ∫₀ʰ R_k exp(φ s/h) e1 ds and J f
-    arc.forward = state_.heading * Vector(h * turn.along, h * turn.across);
-    arc.left = state_.heading * Vector(-h * turn.across, h * turn.along);
-    const Vector residual = (position - state_.position - speed * arc.forward) * inverse_period_;  // w̄
+    // f = ∫₀ʰ R_k exp(φ s/h) e1 ds = h R_k (along, across), and J f
+    const Scalar c0 = state_.heading.cos(), s0 = state_.heading.sin();
+    const Scalar fx = h * (c0 * turn.along - s0 * turn.across), fy = h * (s0 * turn.along + c0 * turn.across);
+    // h w̄ = X_{k+1} − X_k − v f
+    const Scalar dx = position.x() - state_.position.x() - speed * fx;
+    const Scalar dy = position.y() - state_.position.y() - speed * fy;
     if (model_.yaw_bias) {
       // ϑ = φ/h − r = b0 + b1 v, regressor q = (1, v/v_s), both through H; normalised gradient.
-      next.yaw_output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
-      next.yaw_regressor = a * state_.yaw_regressor + b * Vector(1, speed * inverse_yaw_bias_speed_);
-      const Vector& q = next.yaw_regressor;
-      const Vector beta(state_.yaw_bias.x(), state_.yaw_bias.y() * model_.yaw_bias_speed);
-      const Scalar error = next.yaw_output - q.dot(beta);
-      const Vector step = (model_.yaw_bias_gain * h * error / (Scalar(0.01) + q.squaredNorm())) * q;
-      next.yaw_bias += Vector(step.x(), step.y() * inverse_yaw_bias_speed_);
+      const Scalar output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
+      const Scalar q0 = a * state_.yaw_regressor.x() + b;
+      const Scalar q1 = a * state_.yaw_regressor.y() + b * speed * inverse_yaw_bias_speed_;
+      const Scalar error = output - q0 * state_.yaw_bias.x() - q1 * state_.yaw_bias.y() * model_.yaw_bias_speed;
+      const Scalar step = model_.yaw_bias_gain * h * error / (Scalar(0.01) + q0 * q0 + q1 * q1);
+      next.yaw_output = output;
+      next.yaw_regressor = Vector(q0, q1);
+      next.yaw_bias =
+          Vector(state_.yaw_bias.x() + step * q0, state_.yaw_bias.y() + step * q1 * inverse_yaw_bias_speed_);
     }
-    const Matrix4<Scalar>& phi = observer_.transition();
-    const Eigen::Matrix<Scalar, 4, 2>& gain = observer_.inputGain();  // G, applied to h w̄
     if (model_.body_slip) {
       // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
-      // before this period), both through H.
-      Eigen::Matrix<Scalar, 2, 2> regressor;
-      const Scalar scale = std::abs(speed) * inverse_period_;
-      regressor.col(0) = scale * arc.forward;
-      regressor.col(1) = scale * arc.left;
-      Eigen::Matrix<Scalar, 2, 2> psi = regressor;
-      Vector output = residual;
+      // before this period), both through H. Ψ = [[p, r], [q, t]], J f = (−fy, fx).
+      const Scalar m = std::abs(speed) * inverse_period_;
+      Scalar p = m * fx, q = m * fy, r = -m * fy, t = m * fx;
+      Scalar yx = dx * inverse_period_, yy = dy * inverse_period_;
       if (model_.drift) {
-        psi -= state_.omega.template topRows<2>();
-        output -= state_.xi.template head<2>();
+        p -= state_.omega(0, 0);
+        q -= state_.omega(1, 0);
+        r -= state_.omega(0, 1);
+        t -= state_.omega(1, 1);
+        yx -= state_.xi(0);
+        yy -= state_.xi(1);
       }
-      next.slip_output = a * state_.slip_output + b * output;
-      next.slip_regressor = a * state_.slip_regressor + b * psi;
-      const Eigen::Matrix<Scalar, 2, 2>& z = next.slip_regressor;
-      const Vector error = next.slip_output - z * state_.body_slip;
+      const auto& z0 = state_.slip_regressor;
+      p = a * z0(0, 0) + b * p;
+      q = a * z0(1, 0) + b * q;
+      r = a * z0(0, 1) + b * r;
+      t = a * z0(1, 1) + b * t;
+      yx = a * state_.slip_output.x() + b * yx;
+      yy = a * state_.slip_output.y() + b * yy;
+      const Scalar cx = state_.body_slip.x(), cy = state_.body_slip.y();
+      const Scalar ex = yx - (p * cx + r * cy), ey = yy - (q * cx + t * cy);  // Y_f − Ψ_f ĉ
       const Scalar floor = model_.body_slip_speed;
-      const Scalar norm = floor * floor + z.squaredNorm() / 2;
-      Vector c = state_.body_slip + (model_.body_slip_gain * h / norm) * (z.transpose() * error);
-      const Scalar size2 = c.squaredNorm();  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
-      if (size2 > model_.max_body_slip * model_.max_body_slip) c *= model_.max_body_slip / std::sqrt(size2);
-      next.body_slip = c;
-      if (model_.drift) next.omega = phi * state_.omega + gain * (h * regressor);
+      const Scalar gain = model_.body_slip_gain * h / (floor * floor + (p * p + q * q + r * r + t * t) / 2);
+      Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (r * ex + t * ey);  // ĉ + μ h Ψ_fᵀ e / n
+      const Scalar size2 = nx * nx + ny * ny;  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
+      if (size2 > model_.max_body_slip * model_.max_body_slip) {
+        const Scalar shrink = model_.max_body_slip / std::sqrt(size2);
+        nx *= shrink;
+        ny *= shrink;
+      }
+      next.slip_output = Vector(yx, yy);
+      next.slip_regressor << p, r, q, t;
+      next.body_slip = Vector(nx, ny);
+      // Ω ← Φ Ω + G h M, h M = |v| [f, J f]
+      if (model_.drift) {
+        const Scalar v = std::abs(speed);
+        next.omega.col(0) = observer_.propagate(state_.omega.col(0), v * fx, v * fy);
+        next.omega.col(1) = observer_.propagate(state_.omega.col(1), -v * fy, v * fx);
+      }
     }
-    if (model_.drift) next.xi = phi * state_.xi + gain * (h * residual);
+    if (model_.drift) next.xi = observer_.propagate(state_.xi, dx, dy);  // ξ ← Φ ξ + G h w̄
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
