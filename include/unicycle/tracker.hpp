@@ -384,30 +384,42 @@ class GeometricTracker {
                                          const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
                                          HeadingHold hold_mode) const noexcept {
     Output out;
-    const Vector forward = heading.forward(), left = heading.left();
-    const Vector slip = heading * estimate.body_slip;  // R ĉ
-    const Vector u0 = -gains_.kp * (position - reference.position) - estimate.drift + reference.velocity;
-    const Scalar a = u0.dot(forward);
+    // In scalars, as the extended estimator: no 2-vector built from scalars is read back as a
+    // packet. R e1 = (c, s), R e2 = (−s, c).
+    const Scalar c = heading.cos(), s = heading.sin();
+    const Scalar slip_x = c * estimate.body_slip.x() - s * estimate.body_slip.y();  // R ĉ
+    const Scalar slip_y = s * estimate.body_slip.x() + c * estimate.body_slip.y();
+    const Scalar k00 = gains_.kp(0, 0), k01 = gains_.kp(0, 1), k10 = gains_.kp(1, 0), k11 = gains_.kp(1, 1);
+    const Scalar ex = position.x() - reference.position.x(), ey = position.y() - reference.position.y();
+    const Scalar u0x = -(k00 * ex + k01 * ey) - estimate.drift.x() + reference.velocity.x();
+    const Scalar u0y = -(k10 * ex + k11 * ey) - estimate.drift.y() + reference.velocity.y();
+    const Scalar a = u0x * c + u0y * s;
     const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
     const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
     const bool clamped = clampsSpeed(hold_mode) && a < 0;                  // v held at 0
-    out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0.squaredNorm()) : Scalar(1));
+    out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0x * u0x + u0y * u0y) : Scalar(1));
     const Scalar magnitude = std::abs(out.speed);
-    out.u = u0 - magnitude * slip;
+    const Scalar ux = u0x - magnitude * slip_x, uy = u0y - magnitude * slip_y;
     // u̇0 = −K_P (Ẋ̂ − Ẋ_d) − δ̂'_w + Ẍ_d with Ẋ̂ = v R e1 + δ̂_w + |v| R ĉ
-    const Vector u0_dot = -gains_.kp * (out.speed * forward + estimate.drift + magnitude * slip - reference.velocity) -
-                          estimate.drift_rate + reference.acceleration;
+    const Scalar wx = out.speed * c + estimate.drift.x() + magnitude * slip_x - reference.velocity.x();
+    const Scalar wy = out.speed * s + estimate.drift.y() + magnitude * slip_y - reference.velocity.y();
+    const Scalar u0x_dot = -(k00 * wx + k01 * wy) - estimate.drift_rate.x() + reference.acceleration.x();
+    const Scalar u0y_dot = -(k10 * wx + k11 * wy) - estimate.drift_rate.y() + reference.acceleration.y();
     // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
-    Vector p = u0_dot, q = Vector::Zero();
+    Scalar px = u0x_dot, py = u0y_dot, qx = 0, qy = 0;
     if (!clamped) {
       const Scalar k = sign * scale;
-      p -= (k * u0_dot.dot(forward)) * slip;
-      q = -(k * u0.dot(left)) * slip - magnitude * Vector(-slip.y(), slip.x());
+      const Scalar kp_dot = k * (u0x_dot * c + u0y_dot * s), kq = k * (-u0x * s + u0y * c);
+      px -= kp_dot * slip_x;
+      py -= kp_dot * slip_y;
+      qx = -kq * slip_x + magnitude * slip_y;
+      qy = -kq * slip_y - magnitude * slip_x;
     }
+    out.u = Vector(ux, uy);
     const Scalar bias = estimate.yawBiasAt(out.speed);
-    const Scalar along = out.u.dot(forward);
-    const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();
-    const Scalar norm2 = out.u.squaredNorm();
+    const Scalar along = ux * c + uy * s;
+    const Scalar across = ux * s - uy * c;
+    const Scalar norm2 = ux * ux + uy * uy;
     Scalar rho;  // the heading's true rate the law asks for
     if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode != HeadingHold::kWhenDegenerate)) {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
@@ -418,12 +430,12 @@ class GeometricTracker {
       const Scalar feedback = oneWay() ? headingFeedback(out.trace, out.attitude_error)
                                        : gains_.kr * along * across / (norm2 + 4 * along * along);
       // A = constant/‖u‖², B = coupling/‖u‖²: r_d = (A − B·feedback) / max(1 − B, 1/2), one division.
-      const Scalar constant = out.u.x() * p.y() - out.u.y() * p.x();
-      const Scalar coupling = out.u.x() * q.y() - out.u.y() * q.x();
+      const Scalar constant = ux * py - uy * px;
+      const Scalar coupling = ux * qy - uy * qx;
       out.desired_yaw_rate = (constant - coupling * feedback) / std::max(norm2 - coupling, norm2 / 2);
       rho = out.desired_yaw_rate - feedback;
     }
-    out.u_dot = p + rho * q;
+    out.u_dot = Vector(px + rho * qx, py + rho * qy);
     out.yaw_rate = rho - bias;
     return out;
   }
