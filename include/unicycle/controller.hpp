@@ -566,7 +566,9 @@ class Controller {
                                                                                                       : tracker_;
       // against a drift at a stop, the held heading above rather than the reference's
       const ReferenceState<Scalar>* to_track = &reference;
-      ReferenceState<Scalar> headless;
+      // The law's scratch references are copies (inlined), not default constructions, which the
+      // inliner left as calls in a caller this large.
+      ReferenceState<Scalar> headless = reference;
       if (drifting && reference.has_heading) {
         headless = reference;
         headless.has_heading = false;
@@ -582,7 +584,7 @@ class Controller {
       }
       Vector law_position = position;
       SO2<Scalar> law_heading = heading;
-      ReferenceState<Scalar> led;
+      ReferenceState<Scalar> led = reference;
       if (config_.predict_hold) {
         lookAhead(position, heading, *to_track, ahead, law_position, law_heading, led);
         to_track = &led;
@@ -590,7 +592,7 @@ class Controller {
       // Setting off or coming to rest in the direction of travel, the robot heads along Ẋ_d
       // rather than along u (slowHeading).
       HeadingHold law_hold = hold;
-      ReferenceState<Scalar> slow;
+      ReferenceState<Scalar> slow = reference;
       const bool slowly = !stopped && config_.mode == HeadingMode::kDirectionOfTravel && !to_track->has_heading &&
                           slowHeading(reference, *to_track, ahead, travel.direction, slow);
       if (slowly) {

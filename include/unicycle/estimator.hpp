@@ -242,13 +242,16 @@ class SampledIIEstimator {
     return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;
   }
 
-  /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), column
-  /// by column (each term a packet operation on two rows at once): it inlines into the caller's
-  /// step, where Eigen's product kernel stayed a call.
+  /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), row by
+  /// row on scalars: it inlines into the caller's step, where Eigen's product kernel stayed a
+  /// call, and so did its expression's constructor in a caller as large as the Controller's step.
   template <class Column>
   UNICYCLE_HOT_INLINE State propagate(const Column& x, Scalar wx, Scalar wy) const noexcept {
-    return transition_.col(0) * x(0) + transition_.col(1) * x(1) + transition_.col(2) * x(2) +
-           transition_.col(3) * x(3) + input_gain_.col(0) * wx + input_gain_.col(1) * wy;
+    State next;
+    for (int i = 0; i < 4; ++i)
+      next(i) = transition_(i, 0) * x(0) + transition_(i, 1) * x(1) + transition_(i, 2) * x(2) +
+                transition_(i, 3) * x(3) + input_gain_(i, 0) * wx + input_gain_(i, 1) * wy;
+    return next;
   }
 
   /// Takes an estimate from propose() with the pose it was made from.

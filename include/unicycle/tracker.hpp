@@ -93,6 +93,9 @@ struct TrackerGains {
 /// The command and every intermediate quantity of the law, for logging and analysis.
 template <class Scalar>
 struct TrackerOutput {
+  /// Defined, and forced inline: in a caller as large as the Controller's step the implicit one
+  /// was left a call.
+  UNICYCLE_HOT_INLINE TrackerOutput() noexcept {}
   Scalar speed = 0;                                 ///< v
   Scalar yaw_rate = 0;                              ///< r
   Vector2<Scalar> u = Vector2<Scalar>::Zero();      ///< virtual input u, eq. (8)
@@ -108,6 +111,7 @@ struct TrackerOutput {
 /// δ = δ_w + |v| R c and θ̇ = r + b0 + b1 v.
 template <class Scalar>
 struct DisturbanceEstimate {
+  UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}  ///< zero (forced inline, as TrackerOutput's)
   Vector2<Scalar> drift = Vector2<Scalar>::Zero();       ///< δ̂_w, world frame
   Vector2<Scalar> drift_rate = Vector2<Scalar>::Zero();  ///< δ̂'_w
   Vector2<Scalar> body_slip = Vector2<Scalar>::Zero();   ///< ĉ, body frame, per unit |v|
@@ -280,7 +284,7 @@ class GeometricTracker {
   /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
   /// one-way laws' (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond), with R̃ in the
   /// turned frame for kBackwardOnly.
-  Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
+  UNICYCLE_HOT_INLINE Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
     if (oneWay()) {
       const Scalar gain = gains_.kr / Scalar(5);
       if (trace >= Scalar(0)) return gain * attitude_error;
