@@ -552,7 +552,7 @@ class Controller {
     // The yaw-rate filter's feedforward: the rate of the direction of Ẋ_d − δ̂_w where the law
     // looked (for the geometric law; the baselines, which do not use the estimate, get ω_r).
     Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
-    Vector ff_drift = Vector::Zero(), ff_drift_rate = Vector::Zero();
+    Vector ff_drift(Scalar(0), Scalar(0)), ff_drift_rate(Scalar(0), Scalar(0));
     if (config_.law == Law::kGeometric) {
       // At a stop in the direction of travel the position is held along the held heading both
       // ways (HeadingHold::kAlwaysBothWays), against the direction of travel no faster than

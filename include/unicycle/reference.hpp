@@ -28,9 +28,11 @@ enum class Direction : int {
 /// one: the geometric law where it holds a heading (at rest), the posture-error baselines always.
 template <class Scalar>
 struct ReferenceState {
-  Vector2<Scalar> position = Vector2<Scalar>::Zero();
-  Vector2<Scalar> velocity = Vector2<Scalar>::Zero();
-  Vector2<Scalar> acceleration = Vector2<Scalar>::Zero();
+  // Zeros as (0, 0), not Zero(): in a caller as large as the Controller's step GCC left the
+  // constructor from Zero()'s expression a call.
+  Vector2<Scalar> position = Vector2<Scalar>(Scalar(0), Scalar(0));
+  Vector2<Scalar> velocity = Vector2<Scalar>(Scalar(0), Scalar(0));
+  Vector2<Scalar> acceleration = Vector2<Scalar>(Scalar(0), Scalar(0));
   Direction direction = Direction::kAny;
   bool has_heading = false;             ///< heading and yaw_rate are the reference's (otherwise unused)
   SO2<Scalar> heading = SO2<Scalar>();  ///< the way the robot is to face

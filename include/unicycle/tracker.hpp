@@ -94,16 +94,16 @@ struct TrackerGains {
 template <class Scalar>
 struct TrackerOutput {
   /// Defined, and forced inline: in a caller as large as the Controller's step the implicit one
-  /// was left a call.
+  /// was left a call (and so was the constructor from Zero()'s expression: zeros are (0, 0)).
   UNICYCLE_HOT_INLINE TrackerOutput() noexcept {}
-  Scalar speed = 0;                                 ///< v
-  Scalar yaw_rate = 0;                              ///< r
-  Vector2<Scalar> u = Vector2<Scalar>::Zero();      ///< virtual input u, eq. (8)
-  Vector2<Scalar> u_dot = Vector2<Scalar>::Zero();  ///< u̇ with the estimates for δ, δ̇
-  SO2<Scalar> desired_heading;                      ///< R_d
-  Scalar attitude_error = 0;                        ///< e_R = sin θ̃
-  Scalar trace = 2;                                 ///< tr(R̃) = 2 cos θ̃
-  Scalar desired_yaw_rate = 0;                      ///< r_d
+  Scalar speed = 0;                                               ///< v
+  Scalar yaw_rate = 0;                                            ///< r
+  Vector2<Scalar> u = Vector2<Scalar>(Scalar(0), Scalar(0));      ///< virtual input u, eq. (8)
+  Vector2<Scalar> u_dot = Vector2<Scalar>(Scalar(0), Scalar(0));  ///< u̇ with the estimates for δ, δ̇
+  SO2<Scalar> desired_heading;                                    ///< R_d
+  Scalar attitude_error = 0;                                      ///< e_R = sin θ̃
+  Scalar trace = 2;                                               ///< tr(R̃) = 2 cos θ̃
+  Scalar desired_yaw_rate = 0;                                    ///< r_d
   Status status = Status::kOk;
 };
 
@@ -111,12 +111,12 @@ struct TrackerOutput {
 /// δ = δ_w + |v| R c and θ̇ = r + b0 + b1 v.
 template <class Scalar>
 struct DisturbanceEstimate {
-  UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}  ///< zero (forced inline, as TrackerOutput's)
-  Vector2<Scalar> drift = Vector2<Scalar>::Zero();       ///< δ̂_w, world frame
-  Vector2<Scalar> drift_rate = Vector2<Scalar>::Zero();  ///< δ̂'_w
-  Vector2<Scalar> body_slip = Vector2<Scalar>::Zero();   ///< ĉ, body frame, per unit |v|
-  Scalar yaw_bias = 0;                                   ///< b̂0 [rad/s]
-  Scalar yaw_bias_per_speed = 0;                         ///< b̂1 [rad/m]
+  UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}                ///< zero (forced inline, as TrackerOutput's)
+  Vector2<Scalar> drift = Vector2<Scalar>(Scalar(0), Scalar(0));       ///< δ̂_w, world frame
+  Vector2<Scalar> drift_rate = Vector2<Scalar>(Scalar(0), Scalar(0));  ///< δ̂'_w
+  Vector2<Scalar> body_slip = Vector2<Scalar>(Scalar(0), Scalar(0));   ///< ĉ, body frame, per unit |v|
+  Scalar yaw_bias = 0;                                                 ///< b̂0 [rad/s]
+  Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
 
   /// δ̂ at forward speed v and heading R.
   UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
