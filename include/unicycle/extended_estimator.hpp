@@ -102,8 +102,9 @@ struct EstimatorModel {
 
 /// The sampled-data estimator of EstimatorModel (this file's comment): each component can be
 /// switched on or off; holding it (a fault, a known loss of traction) keeps every estimate and
-/// re-anchors on each new pose. Its step is left to the compiler to inline: forced into the
-/// Controller's step beside the paper's path, it made that path exceed the inliner's budget.
+/// re-anchors on each new pose. Its step is forced inline: the Controller runs it in a step of
+/// its own (Controller::advanceExtended), apart from the paper's path, whose inliner budget it
+/// exceeded when the two shared one step.
 template <class Scalar_>
 class SampledExtendedEstimator {
  public:
