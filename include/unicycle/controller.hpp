@@ -570,7 +570,6 @@ class Controller {
       // inliner left as calls in a caller this large.
       ReferenceState<Scalar> headless = reference;
       if (drifting && reference.has_heading) {
-        headless = reference;
         headless.has_heading = false;
         to_track = &headless;
       }

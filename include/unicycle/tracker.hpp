@@ -351,15 +351,18 @@ class GeometricTracker {
     }
     // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
     out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
-    if (oneWay()) {
-      out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
-    } else {
-      // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11). With tr = 2 along/‖u‖ and
-      // e_R = across/‖u‖ the term is k_r · along · across / (‖u‖² + 4 along²): the same value,
-      // computed without the square root, so that r waits for no more than two divisions.
-      out.yaw_rate = out.desired_yaw_rate - gains_.kr * along * across / (norm2 + 4 * along * along);
-    }
+    out.yaw_rate = out.desired_yaw_rate - feedbackAlong(out, along, across, norm2);
     return out;
+  }
+
+  /// headingFeedback where R_d = u/‖u‖, from along = uᵀ R e1, across = ‖u‖ sin θ̃ and ‖u‖²
+  /// (`out` holding tr(R̃) and e_R). For eq. (11), with tr = 2 along/‖u‖ and e_R = across/‖u‖,
+  /// (k_r/2) tr / (1 + tr²) e_R is k_r · along · across / (‖u‖² + 4 along²): the same value,
+  /// computed without the square root, so that r waits for no more than two divisions.
+  UNICYCLE_HOT_INLINE Scalar feedbackAlong(const Output& out, Scalar along, Scalar across,
+                                           Scalar norm2) const noexcept {
+    return oneWay() ? headingFeedback(out.trace, out.attitude_error)
+                    : gains_.kr * along * across / (norm2 + 4 * along * along);
   }
 
   /// R_d = u/‖u‖ (eq. 3) with tr(R̃) = 2 cos θ̃ and e_R = sin θ̃ (eq. 9) into `out`, from
@@ -429,10 +432,7 @@ class GeometricTracker {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
       rho = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
     } else {
-      // The feedback as in law(): bidirectional, in along and across, so that it does not wait
-      // for the square root of R_d.
-      const Scalar feedback = oneWay() ? headingFeedback(out.trace, out.attitude_error)
-                                       : gains_.kr * along * across / (norm2 + 4 * along * along);
+      const Scalar feedback = feedbackAlong(out, along, across, norm2);
       // A = constant/‖u‖², B = coupling/‖u‖²: r_d = (A − B·feedback) / max(1 − B, 1/2), one division.
       const Scalar constant = ux * py - uy * px;
       const Scalar coupling = ux * qy - uy * qx;

@@ -218,10 +218,9 @@ TEST(Direction, AgainstADriftAReversalThroughRestIsFollowedWhereTheLimitsAllow) 
 }
 
 // Far from the reference when it reverses (0.3 s after it sets off 0.5 m to the robot's side, the
-// robot facing it), the robot drives on
-// towards it the way it faces: u = Ẋ_d − K_P e points at the reference more than along its new
-// motion. Flipped as a converged robot is, it would stand and turn its back towards u while the
-// reference ran off.
+// robot facing it), the robot drives on towards it the way it faces: u = Ẋ_d − K_P e points at the
+// reference more than along its new motion. Flipped as a converged robot is, it would stand and
+// turn its back towards u while the reference ran off.
 TEST(Direction, FarFromTheReferenceAtAReversalTheRobotDrivesOnTowardsIt) {
   const PiecewisePolynomiald reference({segment(0, 0.3, {0, 0}, {0.2, 0}), segment(0.3, 20, {0.06, 0}, {-0.2, 0})},
                                        AfterEnd::kHold);
