@@ -238,20 +238,20 @@ class SampledIIEstimator {
                                      State& next) const noexcept {
     const Vector commanded = speed * arcIntegral(heading_, yaw_rate, period_).forward;
     const Vector residual = position - position_ - commanded;  // = h w̄
-    next = propagate(estimate_, residual.x(), residual.y());
+    propagate(estimate_, residual.x(), residual.y(), next);
     return detail::allInRange<Scalar>({next(0), next(1), next(2), next(3)}) ? Status::kOk : Status::kOutOfRange;
   }
 
-  /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), row by
-  /// row on scalars: it inlines into the caller's step, where Eigen's product kernel stayed a
-  /// call, and so did its expression's constructor in a caller as large as the Controller's step.
-  template <class Column>
-  UNICYCLE_HOT_INLINE State propagate(const Column& x, Scalar wx, Scalar wy) const noexcept {
-    State next;
+  /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), into
+  /// `next` (not aliasing x: a State or a column of one), row by row on scalars. It inlines into
+  /// the caller's step, where Eigen's product kernel stayed a call; and each row is stored where
+  /// it is read: a result returned and then copied was stored as scalars and read back as
+  /// packets, a load that waits for the stores to reach memory.
+  template <class Column, class Destination>
+  UNICYCLE_HOT_INLINE void propagate(const Column& x, Scalar wx, Scalar wy, Destination&& next) const noexcept {
     for (int i = 0; i < 4; ++i)
       next(i) = transition_(i, 0) * x(0) + transition_(i, 1) * x(1) + transition_(i, 2) * x(2) +
                 transition_(i, 3) * x(3) + input_gain_(i, 0) * wx + input_gain_(i, 1) * wy;
-    return next;
   }
 
   /// Takes an estimate from propose() with the pose it was made from.

@@ -226,11 +226,11 @@ class SampledExtendedEstimator {
       // Ω ← Φ Ω + G h M, h M = |v| [f, J f]
       if (model_.drift) {
         const Scalar v = std::abs(speed);
-        next.omega.col(0) = observer_.propagate(state_.omega.col(0), v * fx, v * fy);
-        next.omega.col(1) = observer_.propagate(state_.omega.col(1), -v * fy, v * fx);
+        observer_.propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
+        observer_.propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
       }
     }
-    if (model_.drift) next.xi = observer_.propagate(state_.xi, dx, dy);  // ξ ← Φ ξ + G h w̄
+    if (model_.drift) observer_.propagate(state_.xi, dx, dy, next.xi);  // ξ ← Φ ξ + G h w̄
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
@@ -249,11 +249,14 @@ class SampledExtendedEstimator {
 
   /// The estimates a state holds, for the tracker.
   UNICYCLE_HOT_INLINE Estimate estimate(const Snapshot& s) const noexcept {
+    // δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ), in scalars: the state was just stored as such.
     Estimate e;
-    Vector4<Scalar> drift = s.xi;
-    if (model_.body_slip && model_.drift) drift -= s.omega * s.body_slip;
-    e.drift = drift.template head<2>();
-    e.drift_rate = drift.template tail<2>();
+    const bool slip = model_.body_slip && model_.drift;
+    const Scalar cx = slip ? s.body_slip.x() : Scalar(0), cy = slip ? s.body_slip.y() : Scalar(0);
+    e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy),
+                     s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy));
+    e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy),
+                          s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy));
     e.body_slip = s.body_slip;
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
