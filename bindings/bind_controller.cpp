@@ -287,7 +287,8 @@ void bindController(py::module_& m) {
                                       s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
                                       s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
                                       s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward,
-                                      Vec2(s.reference_acceleration), s.reference_acceleration_known);
+                                      Vec2(s.reference_acceleration), s.reference_acceleration_known,
+                                      s.yaw_filter_stage);
               },
               [](const py::tuple& t) {
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -318,6 +319,7 @@ void bindController(py::module_& m) {
                   s.reference_acceleration = t[19].cast<Vec2>();
                   s.reference_acceleration_known = t[20].cast<bool>();
                 }
+                if (t.size() > 21) s.yaw_filter_stage = t[21].cast<double>();
                 p.controller.restore(s);
                 return p;
               }));

@@ -24,6 +24,7 @@
 #include "unicycle/reference.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
+#include "unicycle/yaw_rate_filter.hpp"
 
 #include <array>
 
@@ -92,14 +93,14 @@ struct ControllerConfig {
   /// [period, 10]. A steady turn at any rate lags it by less than a quarter turn and is never a
   /// reversal; a turn of more than reversal_angle within about this time is.
   Scalar reversal_window = Scalar(0.5);
-  /// A first-order low-pass filter of this time constant [s] (0: none, at most 1) on the
-  /// feedback part of the commanded yaw rate, r − ω_ff. For the geometric law ω_ff = (w × ẇ)/‖w‖²
-  /// with w = Ẋ_d − δ̂_w, the rate at which the law heads with the robot on the reference against
-  /// the drift estimate (where the law looks, predict_hold); for the baselines, which do not use
-  /// the estimate, the reference's own yaw rate (w = Ẋ_d). Free of the position and heading
-  /// measurement and passed unfiltered, so that the filter lags neither the reference's turns
-  /// nor the drift's share of them: it keeps measurement noise out of r. Its state
-  /// is the last command sent, so a limit that clipped r is not wound up. A constant correction
+  /// A low-pass filter of this time constant [s] (0: none, at most 1) on the feedback part of
+  /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each
+  /// (YawRateFilter, whose lag at low frequency is this time less one period). For the geometric law ω_ff = (w ×
+  /// ẇ)/‖w‖² with w = Ẋ_d − δ̂_w, the rate at which the law heads with the robot on the reference against the drift
+  /// estimate (where the law looks, predict_hold); for the baselines, which do not use the estimate, the reference's
+  /// own yaw rate (w = Ẋ_d). Free of the position and heading measurement and passed unfiltered, so that the filter
+  /// lags neither the reference's turns nor the drift's share of them: it keeps measurement noise out of r. Its state
+  /// is its first stage and the last command sent, so a limit that clipped r is not wound up. A constant correction
   /// passes unchanged; docs/comparison.md measures what it costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
@@ -236,8 +237,7 @@ class Controller {
         extended_(estimator_, config.estimator_model),
         extended_on_(config.estimator_model.beyondPaper()),
         limiter_(config.limits),
-        yaw_filter_gain_(config.yaw_rate_filter_time > 0 ? -std::expm1(-config.period / config.yaw_rate_filter_time)
-                                                         : Scalar(1)),
+        yaw_filter_(config.yaw_rate_filter_time, config.period),
         travel_gain_(-std::expm1(-config.period / config.reversal_window)),
         reversal_cos_(std::cos(config.reversal_angle)) {
     reset(Vector::Zero(), SO2<Scalar>());
@@ -303,6 +303,7 @@ class Controller {
     /// (its change over the period carries the acceleration forward: predict_hold).
     Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
     bool reference_acceleration_known = false;
+    Scalar yaw_filter_stage = 0;  ///< the yaw-rate filter's first stage, relative to yaw_feedforward
   };
   Snapshot snapshot() const noexcept {
     return {estimator_.snapshot(),
@@ -321,7 +322,8 @@ class Controller {
             rest_time_,
             feedforward_,
             reference_acceleration_,
-            reference_acceleration_known_};
+            reference_acceleration_known_,
+            yaw_stage_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -340,6 +342,7 @@ class Controller {
     detail::requireFinite("rest_time", s.rest_time);
     if (!(s.rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(s.rest_time));
     detail::requireFinite("yaw_feedforward", s.yaw_feedforward);
+    detail::requireFinite("yaw_filter_stage", s.yaw_filter_stage);
     detail::requireFinite("reference_acceleration", s.reference_acceleration);
     SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
     estimator_.restore(s.estimator);                         // validates before anything changes
@@ -357,6 +360,7 @@ class Controller {
     travel_ = s.travel;
     rest_time_ = s.rest_time;
     feedforward_ = s.yaw_feedforward;
+    yaw_stage_ = s.yaw_filter_stage;
     reference_acceleration_ = s.reference_acceleration;
     reference_acceleration_known_ = s.reference_acceleration_known;
   }
@@ -385,6 +389,7 @@ class Controller {
     travel_ = Vector::Zero();
     rest_time_ = 0;
     feedforward_ = 0;
+    yaw_stage_ = 0;
     reference_acceleration_known_ = false;
   }
 
@@ -628,8 +633,8 @@ class Controller {
     }
     Command<Scalar> requested{law.speed, law.yaw_rate};
     // The yaw-rate filter on r − ω_ff, from the last command sent (a clipped r is not wound up).
-    Scalar feedforward = 0;
-    if (config_.yaw_rate_filter_time > 0) {
+    Scalar feedforward = 0, next_stage = 0;
+    if (yaw_filter_.enabled()) {
       const Scalar stop2 = config_.stop_speed * config_.stop_speed;
       if (ff_velocity.squaredNorm() >= stop2) {
         // The way the law heads with the robot on the reference moves with Ẋ_d − δ̂_w: its rate
@@ -643,8 +648,8 @@ class Controller {
         feedforward = directionRate(w, w_dot);
       } else if (reference.has_heading)
         feedforward = reference.yaw_rate;  // a turn in place
-      const Scalar last = lastSent().yaw_rate - feedforward_;
-      requested.yaw_rate = feedforward + last + yaw_filter_gain_ * (requested.yaw_rate - feedforward - last);
+      requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
+                                                           lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
     }
 
     // 4. Limits, the rates against the last command sent.
@@ -663,6 +668,7 @@ class Controller {
     travel_ = travel.memory;
     rest_time_ = travel.rest_time;
     feedforward_ = feedforward;
+    yaw_stage_ = next_stage;
     reference_acceleration_ = reference.acceleration;
     reference_acceleration_known_ = true;
     if (config_.law == Law::kDynamicFeedbackLinearization) {
@@ -915,12 +921,13 @@ class Controller {
   bool extended_on_ = false;
   bool estimates_held_ = false;
   CommandLimiter<Scalar> limiter_;
-  Scalar yaw_filter_gain_;  // 1 − exp(−h/τ) of the yaw-rate filter
-  Scalar travel_gain_;      // 1 − exp(−h/window) of the direction memory
-  Scalar reversal_cos_;     // cos(reversal_angle)
+  YawRateFilter<Scalar> yaw_filter_;
+  Scalar travel_gain_;   // 1 − exp(−h/window) of the direction memory
+  Scalar reversal_cos_;  // cos(reversal_angle)
   Direction direction_ = Direction::kAny;
   Vector travel_ = Vector::Zero();
   Scalar rest_time_ = 0;
+  Scalar yaw_stage_ = 0;                            // the yaw-rate filter's first stage, relative to feedforward_
   Scalar feedforward_ = 0;                          // ω_ff at the last accepted step
   Vector reference_acceleration_ = Vector::Zero();  // Ẍ_d at the last accepted step
   bool reference_acceleration_known_ = false;       // and that step was the one before this

@@ -21,3 +21,4 @@
 #include "unicycle/trajectory.hpp"
 #include "unicycle/tuning.hpp"
 #include "unicycle/version.hpp"
+#include "unicycle/yaw_rate_filter.hpp"

@@ -375,6 +375,73 @@ TEST(Direction, TheYawRateFilterKeepsAConstantDriftRemovedAndCutsTheNoise) {
   EXPECT_LT(filtered, noisy / 5) << noisy << " " << filtered;
 }
 
+// The filter's two stages against their closed forms: from rest, a step x of the feedback part
+// gives x (1 − a^k (1 + g k)) after k periods (a = 1 − g), and a ramp is followed 2a/g periods
+// late (τ − h + h²/(3τ)). One stage, or stages not in series, give neither.
+TEST(Direction, TheYawRateFilterIsTwoStagesOfHalfItsTime) {
+  const double h = 0.01, tau = 0.1;
+  const YawRateFilterd filter(tau, h);
+  ASSERT_TRUE(filter.enabled());
+  const double g = -std::expm1(-2 * h / tau), a = 1 - g;
+  EXPECT_DOUBLE_EQ(filter.gain(), g);
+  double y = 0, stage = 0;
+  for (int k = 1; k <= 60; ++k) {
+    double next = 0;
+    y = filter.apply(0.3, y, stage, next);
+    stage = next;
+    EXPECT_NEAR(y, 0.3 * (1 - std::pow(a, k) * (1 + g * k)), 1e-15) << k;
+  }
+  y = stage = 0;
+  for (int k = 1; k <= 2000; ++k) {  // x_k = k h: settled, y = x less 2a/g periods
+    double next = 0;
+    y = filter.apply(k * h, y, stage, next);
+    stage = next;
+  }
+  EXPECT_NEAR((2000 * h - y) / h, 2 * a / g, 1e-9);
+  EXPECT_NEAR(2 * a / g * h, tau - h + h * h / (3 * tau), 1e-4 * h);  // 1/(e^x − 1) = 1/x − 1/2 + x/12 − …
+  // τ = 0: r passes unchanged
+  const YawRateFilterd none(0, h);
+  EXPECT_FALSE(none.enabled());
+  double next = 0;
+  EXPECT_EQ(none.apply(0.7, -0.2, 0.1, next), 0.7);
+  EXPECT_THROW(YawRateFilterd(1.5, h), std::invalid_argument);
+  EXPECT_THROW(YawRateFilterd(0.1, 0), std::invalid_argument);
+}
+
+// The filter's first stage is state: a Controller restored from a snapshot taken mid-turn gives
+// the commands of the one that ran on, bit for bit; one whose stage was lost does not.
+TEST(Direction, TheYawRateFiltersStageIsInTheSnapshot) {
+  const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
+  const Unicycled plant(Disturbanced::constant(Eigen::Vector2d(0.03, -0.02)));
+  Controllerd controller{ControllerConfigd()};
+  Pose<double> pose{{1.6, -0.1}, SO2d(1.2)};
+  controller.reset(pose.position, pose.heading);
+  double t = 0;
+  for (int k = 0; k < 150; ++k) {
+    t += 0.01;
+    const auto out = controller.step(t, pose.position, pose.heading, circle);
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
+  }
+  const auto snapshot = controller.snapshot();
+  ASSERT_NE(snapshot.yaw_filter_stage, 0.0);
+  Controllerd restored{ControllerConfigd()}, stageless{ControllerConfigd()};
+  restored.restore(snapshot);
+  auto lost = snapshot;
+  lost.yaw_filter_stage = 0;
+  stageless.restore(lost);
+  const double r = controller.step(t + 0.01, pose.position, pose.heading, circle).command.yaw_rate;
+  EXPECT_EQ(restored.step(t + 0.01, pose.position, pose.heading, circle).command.yaw_rate, r);
+  EXPECT_NE(stageless.step(t + 0.01, pose.position, pose.heading, circle).command.yaw_rate, r);
+  auto bad = snapshot;
+  bad.yaw_filter_stage = std::numeric_limits<double>::quiet_NaN();
+  try {
+    restored.restore(bad);
+    ADD_FAILURE() << "a NaN stage was restored";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("yaw_filter_stage"), std::string::npos);
+  }
+}
+
 TEST(Direction, ConfigurationAndSnapshotErrorsNameTheField) {
   auto message = [](const ControllerConfigd& c) {
     try {

@@ -168,10 +168,15 @@ def test_the_yaw_rate_filter_costs_nothing_against_a_constant_drift_and_cuts_the
     unfiltered, _ = _study_run("figure_eight", "constant", "ideal", yaw_rate_filter_time=0.0)
     assert filtered == pytest.approx(unfiltered, rel=0.05)
     assert unfiltered < 2e-5
-    # and under the study's noise it cuts the change of r between samples tenfold
+    # and under the study's noise it cuts the change of r between samples twentyfold (its two
+    # stages: one stage of the same lag cut it twelvefold)
     _, noisy = _study_run("circle", "none", "noisy", yaw_rate_filter_time=0.0)
     _, quiet = _study_run("circle", "none", "noisy", yaw_rate_filter_time=0.1)
-    assert quiet < noisy / 10
+    assert quiet < noisy / 20
+    # under `real` (noise, limits, delay) it lowers the position error: noise in r turns the robot
+    filtered_real, _ = _study_run("circle", "none", "real", yaw_rate_filter_time=0.1)
+    unfiltered_real, _ = _study_run("circle", "none", "real", yaw_rate_filter_time=0.0)
+    assert filtered_real < 0.95 * unfiltered_real
 
 
 def test_the_law_where_its_command_acts_is_second_order_in_the_period():

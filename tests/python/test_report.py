@@ -107,10 +107,10 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "13.9"
+DEFAULT_SQUARE_IDEAL = "13.8"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 27, "delayed": 34, "real": 35}
-DEFAULT_JITTER = "0.0078"
+DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 27, "delayed": 34, "real": 39}
+DEFAULT_JITTER = "0.0051"
 
 
 def rms(R, s, d, c, law):
@@ -238,7 +238,7 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
-    for c, shown in (("ideal", "2.07"), ("real", "43")):
+    for c, shown in (("ideal", "2.07"), ("real", "48.7")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
@@ -432,7 +432,7 @@ def test_equal_bandwidth_claims(E):
         return E[(s, d, c, law)]["rms_position_error"]
 
     for c, expected in (("ideal", {"geometric_extended": 21, "default": 17, "ltv": 5}),
-                        ("real", {"default": 22, "geometric_extended": 14})):
+                        ("real", {"default": 34, "geometric_extended": 5})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -443,9 +443,9 @@ def test_equal_bandwidth_claims(E):
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
-        ["5.56", "13", "13.9", "18.3", "46.1", "94.6"]
+        ["5.56", "13", "13.8", "18.3", "46.1", "94.6"]
     real = {law: e("square", "none", "real", law) for law in laws}
-    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.7")
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.6")
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
@@ -456,7 +456,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.9", "0.000912")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.8", "0.000912")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"

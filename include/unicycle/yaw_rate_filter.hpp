@@ -1,0 +1,60 @@
+// The yaw-rate filter of the Controller: a low-pass on the feedback part of the commanded yaw
+// rate, r − ω_ff, with the feedforward ω_ff (free of any measurement) passed unfiltered.
+//
+// Two first-order stages of τ/2 each, gain g = 1 − exp(−2h/τ), a = 1 − g:
+//
+//   s_k = s_{k−1} + g (x_k − s_{k−1})          x_k = r_k − ω_ff,k, the law's feedback part
+//   y_k = y_{k−1} + g (s_k − y_{k−1})          y_{k−1} = r sent at k−1 − ω_ff,k−1
+//   r = ω_ff,k + y_k
+//
+// Its state is the first stage s and the last command sent (so a limit that clipped r is not
+// wound up). To a step of x from rest the output is x (1 − a^k (1 + g k)), and its lag at low
+// frequency (the group delay) is 2a/g h ≈ τ − h: the same as one stage of τ for the turns of the
+// reference, whose rate is in ω_ff anyway. What two stages buy over one is what measurement
+// noise brings to r from one sample to the next, above the heading loop's bandwidth: one stage
+// passes it as 1/(ωτ), two as 4/(ωτ)². docs/real-robots.md measures both.
+#pragma once
+
+#include "unicycle/common.hpp"
+
+#include <cmath>
+
+namespace unicycle {
+
+template <class Scalar>
+class YawRateFilter {
+ public:
+  /// The filter of time constant `filter_time` τ [s] (0: none, r passes unchanged) at `period` h.
+  /// Throws std::invalid_argument naming the argument unless τ is in [0, 1] and h > 0.
+  YawRateFilter(Scalar filter_time, Scalar period) {
+    detail::requireFinite("yaw_rate_filter_time", filter_time);
+    if (!(filter_time >= Scalar(0) && filter_time <= Scalar(1)))
+      detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(filter_time));
+    detail::requirePositive("period", period);
+    gain_ = filter_time > 0 ? Scalar(-std::expm1(-2 * period / filter_time)) : Scalar(1);
+    enabled_ = filter_time > 0;
+  }
+
+  /// True unless the filter time is 0.
+  bool enabled() const noexcept { return enabled_; }
+  /// g = 1 − exp(−2h/τ), each stage's gain (1 without a filter).
+  Scalar gain() const noexcept { return gain_; }
+
+  /// One period, in the coordinates relative to the feedforward: `feedback` the law's r − ω_ff,
+  /// `last` the last r sent less the feedforward of its step, `stage` the first stage's state.
+  /// Returns y (r = ω_ff + y) and writes the first stage's new state to `next_stage`, for the
+  /// caller to keep only once its step is taken.
+  UNICYCLE_HOT_INLINE Scalar apply(Scalar feedback, Scalar last, Scalar stage, Scalar& next_stage) const noexcept {
+    next_stage = stage + gain_ * (feedback - stage);
+    return last + gain_ * (next_stage - last);
+  }
+
+ private:
+  Scalar gain_ = 1;
+  bool enabled_ = false;
+};
+
+using YawRateFilterd = YawRateFilter<double>;
+using YawRateFilterf = YawRateFilter<float>;
+
+}  // namespace unicycle
