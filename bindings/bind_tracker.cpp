@@ -23,7 +23,7 @@ void bindTracker(py::module_& m) {
            py::arg("kp") = 0.7, py::arg("kr") = 2.5)
       .def_static("paper", &TrackerGainsd::paper, "K_P = 0.7 I, k_r = 2.5.")
       .def_static("robot", &TrackerGainsd::robot,
-                  "The Controller's default: K_P = I, k_r = 10 (one-way heading loop and turn in place at 2 rad/s).")
+                  "The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s).")
       .def_property(
           "kp", [](const TrackerGainsd& g) { return g.kp; },
           validatedSetterWith<TrackerGainsd>([](TrackerGainsd& g, const py::handle& v) { g.kp = mat2(v, "kp"); }))

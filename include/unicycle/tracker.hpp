@@ -77,10 +77,12 @@ struct TrackerGains {
   }
   /// The paper's Section 4: K_P = 0.7 I, k_r = 2.5.
   static TrackerGains paper() { return isotropic(Scalar(0.7), Scalar(2.5)); }
-  /// The Controller's default: K_P = I (the translational loop at 1 rad/s) and k_r = 10, which
-  /// gives the one-way laws a heading loop at k_r/5 = 2 rad/s and a turn in place at 2 rad/s
-  /// (the paper's k_r/5 = 0.5 rad/s took 3 s to turn a corner of the square).
-  static TrackerGains robot() { return isotropic(Scalar(1), Scalar(10)); }
+  /// The Controller's default: K_P = I (the translational loop at 1 rad/s) and k_r = 15, which
+  /// gives the one-way laws a heading loop at k_r/5 = 3 rad/s and a turn in place at 3 rad/s
+  /// (the paper's k_r/5 = 0.5 rad/s took 3 s to turn a corner of the square). With the yaw-rate
+  /// filter's two stages of 0.05 s that loop's poles are −6.6 ± 0.9j and −26.7 rad/s: damped at
+  /// 0.99, as fast as the filter lets it be without overshoot.
+  static TrackerGains robot() { return isotropic(Scalar(1), Scalar(15)); }
 
   /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
   /// most kLargestGain.

@@ -7,7 +7,7 @@
 // law's gains then put its linearised closed loop at ω (the posture laws at the reference speed
 // V, which their lateral dynamics depend on):
 //
-//   geometric (eqs. 8, 11)  K_P = ω I, k_r = 10 ω (the heading loop at k_r/5 = 2ω, faster than
+//   geometric (eqs. 8, 11)  K_P = ω I, k_r = 15 ω (the heading loop at k_r/5 = 3ω, faster than
 //                           the translation it steers, as the cascade asks), Γ1 = ω I,
 //                           Γ2 = ω²/4 I (the estimate's double pole at ω/2)
 //   Kanayama                K_x = ω, K_y = ω²/V², K_θ = 2ω/V (e_y critically damped at ω)
@@ -35,7 +35,7 @@ ControllerConfig<Scalar> withBandwidth(ControllerConfig<Scalar> config, Scalar p
   const Scalar w = speed_effort / position_tolerance;
   if (!(w <= Scalar(100)))
     detail::fail("speed_effort", "over position_tolerance must be at most 100 rad/s, got " + detail::toText(w));
-  config.tracker = TrackerGains<Scalar>::isotropic(w, 10 * w);
+  config.tracker = TrackerGains<Scalar>::isotropic(w, 15 * w);
   config.estimator = EstimatorGains<Scalar>::isotropic(w, w * w / 4);
   config.kanayama = {w, w * w / (speed * speed), 2 * w / speed};
   config.samson = {w * w / (speed * speed), Scalar(0.7)};

@@ -487,7 +487,7 @@ class TrackerGains:
     @staticmethod
     def robot() -> TrackerGains:
         """
-        The Controller's default: K_P = I, k_r = 10 (one-way heading loop and turn in place at 2 rad/s).
+        The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s).
         """
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], float]:
         ...
@@ -1718,7 +1718,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], bool]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], bool, float]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...

@@ -675,7 +675,7 @@ TEST(Tuning, EveryLawAtOneBandwidthSettlesOnTheSameTimeScale) {
   const double tolerance = 0.05, effort = 0.05, speed = 0.3, w = effort / tolerance;
   const ControllerConfigd config = withBandwidth(ControllerConfigd(), tolerance, effort, speed);
   EXPECT_EQ(config.tracker.kp, Eigen::Matrix2d::Identity() * w);
-  EXPECT_EQ(config.tracker.kr, 10 * w);
+  EXPECT_EQ(config.tracker.kr, 15 * w);
   EXPECT_EQ(config.estimator.gamma2, Eigen::Matrix2d::Identity() * (w * w / 4));
   EXPECT_NEAR(config.kanayama.ky, w * w / (speed * speed), 1e-12);
   EXPECT_NEAR(config.dynamic_linearization.kd, 2 * w, 1e-12);

@@ -292,8 +292,9 @@ TEST(Route, ARejectedReferenceHeadingChangesNothing) {
 // The default controller on the route, on the exact plant at 100 Hz: forwards (v ≥ 0) on the
 // forward legs, backwards (v ≤ 0) on the reversed one; every law that takes a reference heading
 // ends every turn in place within 0.3° of it (a zero-order hold on a yaw rate ramping at α lags
-// by α h / 2, which a heading loop at k = 2 rad/s turns into α h / (2k) = 0.29°; without the
-// reference's yaw rate a 1 rad/s turn would lag by 1/k rad, 29°), and ends the route within 2 mm
+// by α h / 2, which the default's heading loop at k = 3 rad/s turns into α h / (2k) = 0.19°, one
+// at 2 rad/s into 0.29°; without the reference's yaw rate a 1 rad/s turn would lag by 1/k rad,
+// 19° to 29°), and ends the route within 2 mm
 // (the 100 Hz loop's own first-order error, 1.2 mm on a Trajectory) and 0.1° of the last pose.
 TEST(Route, TheControllerDrivesEveryLegAsTheRouteSays) {
   const Routed route = testRoute();

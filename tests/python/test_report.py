@@ -107,10 +107,10 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "13.8"
+DEFAULT_SQUARE_IDEAL = "9.28"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 34, "limited": 33, "noisy": 27, "delayed": 34, "real": 39}
-DEFAULT_JITTER = "0.0051"
+DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 29, "delayed": 37, "real": 38}
+DEFAULT_JITTER = "0.0065"
 
 
 def rms(R, s, d, c, law):
@@ -238,7 +238,7 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
-    for c, shown in (("ideal", "2.07"), ("real", "48.7")):
+    for c, shown in (("ideal", "1.25"), ("real", "46.2")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
@@ -419,8 +419,12 @@ def test_ltv_claims(R):
     # No integral action: on the smooth references a constant drift stays in its error.
     for s in SMOOTH:
         assert rms(R, s, "constant", "ideal", "ltv") > 10 * rms(R, s, "constant", "ideal", "default"), s
-    for s in ("square", "heading_+179", "heading_-179"):
+    for s in ("heading_+179", "heading_-179"):
         assert rms(R, s, "none", "ideal", "ltv") == best_law(R, s, "none", "ideal"), s
+    # the square: the LTV controller the best baseline, the default below it
+    assert rms(R, "square", "none", "ideal", "default") == best_law(R, "square", "none", "ideal")
+    assert rms(R, "square", "none", "ideal", "ltv") == min(rms(R, "square", "none", "ideal", law)
+                                                          for law in cmp.CONTROLLERS if law != "default")
 
 
 def test_equal_bandwidth_claims(E):
@@ -431,21 +435,21 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"geometric_extended": 21, "default": 17, "ltv": 5}),
-                        ("real", {"default": 34, "geometric_extended": 5})):
+    for c, expected in (("ideal", {"default": 21, "geometric_extended": 21, "ltv": 4}),
+                        ("real", {"default": 37, "geometric_extended": 3})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
-    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.00113")
-    assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.00113")
-    for d, shown in (("constant", "2.05"), ("drift", "3.35")):
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000909")
+    assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.000912")
+    for d, shown in (("constant", "1.23"), ("drift", "1.96")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
-        ["5.56", "13", "13.8", "18.3", "46.1", "94.6"]
+        ["5.56", "8.63", "9.28", "18.3", "46.1", "59.5"]
     real = {law: e("square", "none", "real", law) for law in laws}
-    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.6")
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.2")
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
@@ -456,7 +460,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("13.8", "0.000912")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("9.28", "0.000859")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -469,4 +473,4 @@ def test_square_path_claims(R):
     assert -1e-3 < R[("square_path", "none", "ideal", "default")]["min_speed"] <= 0  # the stop's hold
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("default", "geometric_extended", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.011", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
+        ["0.0105", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
