@@ -138,7 +138,8 @@ class SampledExtendedEstimator {
         period_(observer.period()),
         inverse_period_(1 / observer.period()),
         inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
-        smoothing_(std::exp(-observer.period() / model.filter_time)) {}
+        smoothing_(std::exp(-observer.period() / model.filter_time)),
+        decoupled_(axesDecoupled(observer)) {}
 
   const Model& model() const noexcept { return model_; }
   const SampledIIEstimator<Scalar>& driftObserver() const noexcept { return observer_; }
@@ -159,10 +160,16 @@ class SampledExtendedEstimator {
   /// range. `hold`: the estimates stay, the pose re-anchors.
   UNICYCLE_HOT_INLINE Status propose(const Vector& position, const Rotation& heading, Scalar speed, Scalar yaw_rate,
                                      bool hold, Snapshot& next) const noexcept {
-    next = state_;
+    if (hold) {
+      next = state_;
+      next.position = position;
+      next.heading = heading;
+      return Status::kOk;
+    }
+    // Every field of `next` is written once below (a whole copy first, then overwritten, cost the
+    // step as much as the observer's updates it held).
     next.position = position;
     next.heading = heading;
-    if (hold) return Status::kOk;
     // In scalars throughout: a 2-vector built from two scalars and read back as one packet waits
     // for the store to reach memory (no forwarding from two stores to one load), and this chain
     // is the step's longest.
@@ -187,6 +194,10 @@ class SampledExtendedEstimator {
       next.yaw_regressor = Vector(q0, q1);
       next.yaw_bias =
           Vector(state_.yaw_bias.x() + step * q0, state_.yaw_bias.y() + step * q1 * inverse_yaw_bias_speed_);
+    } else {
+      next.yaw_output = state_.yaw_output;
+      next.yaw_regressor = state_.yaw_regressor;
+      next.yaw_bias = state_.yaw_bias;
     }
     if (model_.body_slip) {
       // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
@@ -226,11 +237,21 @@ class SampledExtendedEstimator {
       // Ω ← Φ Ω + G h M, h M = |v| [f, J f]
       if (model_.drift) {
         const Scalar v = std::abs(speed);
-        observer_.propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
-        observer_.propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
+        propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
+        propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
+      } else {
+        next.omega = state_.omega;
       }
+    } else {
+      next.slip_output = state_.slip_output;
+      next.slip_regressor = state_.slip_regressor;
+      next.body_slip = state_.body_slip;
+      next.omega = state_.omega;
     }
-    if (model_.drift) observer_.propagate(state_.xi, dx, dy, next.xi);  // ξ ← Φ ξ + G h w̄
+    if (model_.drift)
+      propagate(state_.xi, dx, dy, next.xi);  // ξ ← Φ ξ + G h w̄
+    else
+      next.xi = state_.xi;
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
@@ -342,12 +363,39 @@ class SampledExtendedEstimator {
   }
 
  private:
+  /// The drift observer's Φ x + G w into `next`: with diagonal Γ1 and Γ2 (the paper's, and every
+  /// isotropic gain) the axes do not couple, and each row takes its own axis only (three
+  /// products instead of six; the products left out are exact zeros, so the value is the same up
+  /// to the sign of a zero).
+  template <class Column, class Destination>
+  UNICYCLE_HOT_INLINE void propagate(const Column& x, Scalar wx, Scalar wy, Destination&& next) const noexcept {
+    if (!decoupled_) return observer_.propagate(x, wx, wy, next);
+    const auto& phi = observer_.transition();
+    const auto& g = observer_.inputGain();
+    const Scalar x0 = x(0), x1 = x(1), x2 = x(2), x3 = x(3);
+    next(0) = phi(0, 0) * x0 + phi(0, 2) * x2 + g(0, 0) * wx;
+    next(1) = phi(1, 1) * x1 + phi(1, 3) * x3 + g(1, 1) * wy;
+    next(2) = phi(2, 0) * x0 + phi(2, 2) * x2 + g(2, 0) * wx;
+    next(3) = phi(3, 1) * x1 + phi(3, 3) * x3 + g(3, 1) * wy;
+  }
+  /// True when Φ and G couple no x with a y (propagate's short form applies).
+  static bool axesDecoupled(const SampledIIEstimator<Scalar>& observer) noexcept {
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j)
+        if ((i + j) % 2 == 1 && observer.transition()(i, j) != 0) return false;
+      for (int j = 0; j < 2; ++j)
+        if ((i + j) % 2 == 1 && observer.inputGain()(i, j) != 0) return false;
+    }
+    return true;
+  }
+
   SampledIIEstimator<Scalar> observer_;  // Φ and G of the drift observer
   Model model_;
   Scalar period_;
   Scalar inverse_period_;          // 1/h
   Scalar inverse_yaw_bias_speed_;  // 1/v_s
   Scalar smoothing_;               // exp(−h/τ_f)
+  bool decoupled_;                 // axesDecoupled(observer_)
   Snapshot state_;
 };
 

@@ -276,12 +276,24 @@ TYPED_TEST(ExtendedTest, MeasuredTurnIsTheAngleInEveryBranch) {
 // The swapping lemma, step by step: ξ⁰ − Ω c (the state's observer on the raw residual minus its
 // response to the regressor, times the true c) is the paper's observer driven by w̄ − M c, which
 // this test runs itself from the transition Φ and gain G.
+// With the paper's gains the axes do not couple and the observer's step takes each row's own axis
+// only; with a Γ1 that couples them it takes every product. Both are checked against Φ x + G w.
+void swappingLemmaHolds(const EstimatorGainsd& gains);
 TEST(ExtendedEstimator, SwappingLemmaHoldsAtEveryStep) {
+  EstimatorGainsd coupled = EstimatorGainsd::paper();
+  coupled.gamma1 << 0.5, 0.1, 0.1, 0.4;
+  for (const EstimatorGainsd& gains : {EstimatorGainsd::paper(), coupled}) {
+    SCOPED_TRACE(gains.gamma1(0, 1));
+    swappingLemmaHolds(gains);
+  }
+}
+
+void swappingLemmaHolds(const EstimatorGainsd& gains) {
   const Eigen::Vector2d c(0.03, 0.1), drift(0.02, -0.01);
   const Unicycled plant(Disturbanced::bodySlip(c));
   EstimatorModeld model;
   model.body_slip = true;
-  SampledExtendedEstimatord est(EstimatorGainsd::paper(), model, 0.01);
+  SampledExtendedEstimatord est(gains, model, 0.01);
   const auto& observer = est.driftObserver();
   Posed pose;
   est.reset(pose.position, pose.heading);
