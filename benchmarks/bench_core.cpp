@@ -375,7 +375,7 @@ BENCHMARK(TrackerPlusEstimator_Flat);
 
 // One period of the real-time Controller: checks, estimator, tracker, limits, delay line.
 static void ControllerStep_Library(benchmark::State& state) {
-  ControllerConfigd config;
+  ControllerConfigd config = ControllerConfigd::paper();  // the flat loop's law
   config.limits.max_speed = 0.25;
   config.limits.max_yaw_rate = 0.8;
   Controllerd controller(config);
