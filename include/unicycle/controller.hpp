@@ -99,7 +99,8 @@ struct ControllerConfig {
   /// ẇ)/‖w‖² with w = Ẋ_d − δ̂_w, the rate at which the law heads with the robot on the reference against the drift
   /// estimate (where the law looks, predict_hold); for the baselines, which do not use the estimate, the reference's
   /// own yaw rate (w = Ẋ_d). Free of the position and heading measurement and passed unfiltered, so that the filter
-  /// lags neither the reference's turns nor the drift's share of them: it keeps measurement noise out of r. Its state
+  /// lags neither the reference's turns nor the drift's share of them; less the yaw-rate bias the law cancels
+  /// (b̂0 + b̂1 v, an estimate too), which so reaches r whole. It keeps measurement noise out of r. Its state
   /// is its first stage and the last command sent, so a limit that clipped r is not wound up. A constant correction
   /// passes unchanged; docs/comparison.md measures what it costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
@@ -558,6 +559,7 @@ class Controller {
     // looked (for the geometric law; the baselines, which do not use the estimate, get ω_r).
     Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
     Vector ff_drift(Scalar(0), Scalar(0)), ff_drift_rate(Scalar(0), Scalar(0));
+    Scalar ff_bias = 0;  // the yaw-rate bias the law cancels, b̂0 + b̂1 v
     if (config_.law == Law::kGeometric) {
       // At a stop in the direction of travel the position is held along the held heading both
       // ways (HeadingHold::kAlwaysBothWays), against the direction of travel no faster than
@@ -609,6 +611,7 @@ class Controller {
         law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
                               ahead.drift_rate, held, law_hold);
       if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
+      if constexpr (kExtended) ff_bias = ahead.yawBiasAt(law.speed);
       ff_velocity = to_track->velocity;
       ff_acceleration = to_track->acceleration;
       ff_drift = ahead.drift;
@@ -645,9 +648,12 @@ class Controller {
           w = ff_velocity;
           w_dot = ff_acceleration;
         }
-        feedforward = directionRate(w, w_dot);
-      } else if (reference.has_heading)
-        feedforward = reference.yaw_rate;  // a turn in place
+        feedforward = directionRate(w, w_dot) - ff_bias;
+      } else if (reference.has_heading) {
+        feedforward = reference.yaw_rate - ff_bias;  // a turn in place
+      } else {
+        feedforward = -ff_bias;
+      }
       requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
                                                            lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
     }

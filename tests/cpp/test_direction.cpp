@@ -442,6 +442,37 @@ TEST(Direction, TheYawRateFiltersStageIsInTheSnapshot) {
   }
 }
 
+// The yaw-rate bias the law cancels (b̂0 + b̂1 v) is in the filter's feedforward: a change of the
+// estimate reaches r in the same step, whole, rather than through the two stages (g² of it).
+TEST(Direction, TheYawBiasCancelledBypassesTheYawRateFilter) {
+  const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
+  ControllerConfigd config;
+  config.predict_hold = false;  // the pose ahead would turn with the bias too
+  Controllerd controller(config);
+  Pose<double> pose{{1.52, 0.01}, SO2d(M_PI / 2)};
+  controller.reset(pose.position, pose.heading);
+  const Unicycled plant(Disturbanced::none());
+  double t = 0;
+  for (int k = 0; k < 200; ++k) {
+    t += 0.01;
+    const auto out = controller.step(t, pose.position, pose.heading, circle);
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
+  }
+  auto held = controller.snapshot();
+  held.estimates_held = true;  // the estimates stay over the step
+  auto biased = held;
+  biased.extended.yaw_bias += Eigen::Vector2d(0.2, 0.1);  // b̂0 + 0.2 rad/s, b̂1 + 0.1 rad/m
+  Controllerd a(config), b(config);
+  a.restore(held);
+  b.restore(biased);
+  const auto ra = a.step(t + 0.01, pose.position, pose.heading, circle);
+  const auto rb = b.step(t + 0.01, pose.position, pose.heading, circle);
+  ASSERT_EQ(ra.status, Status::kOk);
+  const double v = rb.command.speed, change = 0.2 + 0.1 * v;
+  EXPECT_NEAR(ra.command.speed, v, 1e-12);
+  EXPECT_NEAR(rb.command.yaw_rate - ra.command.yaw_rate, -change, 1e-12);
+}
+
 TEST(Direction, ConfigurationAndSnapshotErrorsNameTheField) {
   auto message = [](const ControllerConfigd& c) {
     try {

@@ -110,7 +110,7 @@ def sweeps(command):
 DEFAULT_SQUARE_IDEAL = "9.28"
 DEFAULT_MISSES = set()
 DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 29, "delayed": 37, "real": 38}
-DEFAULT_JITTER = "0.0065"
+DEFAULT_JITTER = "0.0066"
 
 
 def rms(R, s, d, c, law):
@@ -435,7 +435,7 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 21, "geometric_extended": 21, "ltv": 4}),
+    for c, expected in (("ideal", {"default": 24, "geometric_extended": 20, "ltv": 4}),
                         ("real", {"default": 37, "geometric_extended": 3})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
