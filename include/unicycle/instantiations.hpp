@@ -38,6 +38,7 @@
   PREFIX template struct unicycle::SimulationLog<S>;           \
   PREFIX template class unicycle::ClosedLoopSimulation<S>;     \
   PREFIX template class unicycle::CommandLimiter<S>;           \
+  PREFIX template class unicycle::YawRateFilter<S>;            \
   PREFIX template struct unicycle::CommandLimits<S>;           \
   PREFIX template struct unicycle::ControllerConfig<S>;        \
   PREFIX template class unicycle::Controller<S>;               \
