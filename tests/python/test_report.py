@@ -409,6 +409,8 @@ def test_default_yaw_rate_under_noise_claims():
     mine = jitter("default")
     assert mine <= min(jitter(b) for b in BASELINES + ("ltv",))
     assert f"{mine:.4f}" == DEFAULT_JITTER
+    # the report's prose says the same figure
+    assert f"its r changes by {DEFAULT_JITTER} rad/s RMS" in " ".join(REPORT.read_text().split())
     assert [f"{jitter(k):.4f}" for k in ("samson", "kanayama")] == ["0.0103", "0.0121"]
     assert f"{jitter('ltv'):.3f}" == "0.124"
 
