@@ -94,15 +94,16 @@ struct ControllerConfig {
   /// reversal; a turn of more than reversal_angle within about this time is.
   Scalar reversal_window = Scalar(0.5);
   /// A low-pass filter of this time constant [s] (0: none, at most 1) on the feedback part of
-  /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each
-  /// (YawRateFilter, whose lag at low frequency is this time less one period). For the geometric law ω_ff = (w ×
-  /// ẇ)/‖w‖² with w = Ẋ_d − δ̂_w, the rate at which the law heads with the robot on the reference against the drift
-  /// estimate (where the law looks, predict_hold); for the baselines, which do not use the estimate, the reference's
-  /// own yaw rate (w = Ẋ_d). Free of the position and heading measurement and passed unfiltered, so that the filter
-  /// lags neither the reference's turns nor the drift's share of them; less the yaw-rate bias the law cancels
-  /// (b̂0 + b̂1 v, an estimate too), which so reaches r whole. It keeps measurement noise out of r. Its state
-  /// is its first stage and the last command sent, so a limit that clipped r is not wound up. A constant correction
-  /// passes unchanged; docs/comparison.md measures what it costs in lag.
+  /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each (YawRateFilter;
+  /// its lag at low frequency is this time less about one period). For the geometric law
+  /// ω_ff = (w × ẇ)/‖w‖² − (b̂0 + b̂1 v), with w = Ẋ_d − δ̂_w: the rate at which the law heads with
+  /// the robot on the reference against the drift estimate (where the law looks, predict_hold),
+  /// less the yaw-rate bias the law cancels; for the baselines, which do not use the estimates,
+  /// the reference's own yaw rate (w = Ẋ_d). Free of the position and heading measurement and
+  /// passed unfiltered, so that the filter lags neither the reference's turns, nor the drift's
+  /// share of them, nor the bias: it keeps measurement noise out of r. Its state is its first
+  /// stage and the last command sent, so a limit that clipped r is not wound up. A constant
+  /// correction passes unchanged; docs/real-robots.md measures what it costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
