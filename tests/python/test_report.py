@@ -238,8 +238,10 @@ def test_extended_estimate_claims(R):
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "dfl"), "0.666")
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
+    prose = " ".join(REPORT.read_text().split())
     for c, shown in (("ideal", "1.25"), ("real", "46.2")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
+        assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric_extended"), "1.03")
     assert printed(1e3 * rms(R, "circle", "constant", "real", "geometric"), "0.878")
