@@ -387,5 +387,6 @@ void bindControllerBank(py::module_& m);
 void bindSampledSimulation(py::module_& m);
 void bindBatch(py::module_& m);
 void bindTrajectory(py::module_& m);
+void bindYawRateFilter(py::module_& m);
 
 }  // namespace unicycle_py

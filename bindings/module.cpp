@@ -19,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
   bindSimulation(m);
   bindLimits(m);
   bindBaselines(m);
+  bindYawRateFilter(m);
   bindController(m);
   bindControllerBank(m);
   bindSampledSimulation(m);

@@ -26,7 +26,7 @@ class YawRateFilter {
  public:
   /// The filter of time constant `filter_time` τ [s] (0: none, r passes unchanged) at `period` h.
   /// Throws std::invalid_argument naming the argument unless τ is in [0, 1] and h > 0.
-  YawRateFilter(Scalar filter_time, Scalar period) {
+  YawRateFilter(Scalar filter_time, Scalar period) : filter_time_(filter_time), period_(period) {
     detail::requireFinite("yaw_rate_filter_time", filter_time);
     if (!(filter_time >= Scalar(0) && filter_time <= Scalar(1)))
       detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(filter_time));
@@ -35,6 +35,10 @@ class YawRateFilter {
     enabled_ = filter_time > 0;
   }
 
+  /// τ [s], as given.
+  Scalar filterTime() const noexcept { return filter_time_; }
+  /// h [s], as given.
+  Scalar period() const noexcept { return period_; }
   /// True unless the filter time is 0.
   bool enabled() const noexcept { return enabled_; }
   /// g = 1 − exp(−2h/τ), each stage's gain (1 without a filter).
@@ -50,6 +54,8 @@ class YawRateFilter {
   }
 
  private:
+  Scalar filter_time_;
+  Scalar period_;
   Scalar gain_ = 1;
   bool enabled_ = false;
 };

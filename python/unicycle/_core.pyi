@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'YawRateFilter', 'batch_simulate', 'circle', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -1514,6 +1514,40 @@ class LtvUnicycleTracker:
         ...
     @property
     def tolerance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+class YawRateFilter:
+    """
+    The Controller's yaw-rate filter: two first-order stages of filter_time/2 on the feedback part of r, r - omega_ff (0: none).
+    """
+    def __getstate__(self) -> tuple[float, float]:
+        ...
+    def __init__(self, filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, period: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def apply(self, feedback: typing.SupportsFloat | typing.SupportsIndex, last: typing.SupportsFloat | typing.SupportsIndex, stage: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        One period: (y, next_stage) from the law's feedback part, the last output and the first stage's state.
+        """
+    @property
+    def enabled(self) -> bool:
+        """
+        False when filter_time is 0.
+        """
+    @property
+    def filter_time(self) -> float:
+        ...
+    @property
+    def gain(self) -> float:
+        """
+        Each stage's gain, 1 - exp(-2 period / filter_time).
+        """
+    @property
+    def period(self) -> float:
         ...
 class Law:
     """

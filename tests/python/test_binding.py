@@ -199,6 +199,7 @@ def _instances():
         "Route": uc.Route([[0.0, 0.0, 0.0], [1.0, 0.5, 0.3], [1.0, 0.5, 2.0]], uc.TrajectoryConstraints(max_speed=0.4)),
         "LtvUnicycleTracker": uc.LtvUnicycleTracker((0.1, 0.2, 1.0), (0.5, 1.5), max_speed=1.0, period=0.01),
         "DifferentialDrive": uc.DifferentialDrive(0.3, 0.05, 0.051),
+        "YawRateFilter": uc.YawRateFilter(0.1, 0.01),
     }
 
 

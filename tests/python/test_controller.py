@@ -1,5 +1,7 @@
 """Limits, sampled-data control, stop and go, forward-only mode and bad input, from Python."""
 
+import math
+
 import numpy as np
 import pytest
 import unicycle as uc
@@ -177,6 +179,29 @@ def test_the_yaw_rate_filter_costs_nothing_against_a_constant_drift_and_cuts_the
     filtered_real, _ = _study_run("circle", "none", "real", yaw_rate_filter_time=0.1)
     unfiltered_real, _ = _study_run("circle", "none", "real", yaw_rate_filter_time=0.0)
     assert filtered_real < 0.95 * unfiltered_real
+
+
+def test_the_yaw_rate_filter_is_two_first_order_stages_in_series():
+    # The C++ filter, stepped from Python as the Controller steps it (its output is the next
+    # step's `last`), against SciPy's lfilter of two first-order sections in series.
+    from scipy.signal import lfilter
+
+    f = uc.YawRateFilter(0.1, 0.01)
+    g = -math.expm1(-2 * 0.01 / 0.1)
+    assert f.enabled and f.gain == pytest.approx(g, rel=1e-15)
+    x = np.random.default_rng(3).normal(size=400)
+    y, last, stage = [], 0.0, 0.0
+    for feedback in x:
+        last, stage = f.apply(feedback, last, stage)
+        y.append(last)
+    section = ([g], [1.0, -(1.0 - g)])
+    np.testing.assert_allclose(y, lfilter(*section, lfilter(*section, x)), rtol=0, atol=1e-12)
+    # one section alone is not it
+    assert np.abs(np.asarray(y) - lfilter(*section, x)).max() > 0.1
+    off = uc.YawRateFilter(0.0, 0.01)
+    assert not off.enabled and off.apply(0.7, -0.2, 0.1)[0] == 0.7
+    with pytest.raises(uc.InvalidArgument, match="yaw_rate_filter_time"):
+        uc.YawRateFilter(1.5, 0.01)
 
 
 def test_the_law_where_its_command_acts_is_second_order_in_the_period():
