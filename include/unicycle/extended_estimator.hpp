@@ -37,6 +37,7 @@
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace unicycle {
@@ -139,7 +140,12 @@ class SampledExtendedEstimator {
         inverse_period_(1 / observer.period()),
         inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
         smoothing_(std::exp(-observer.period() / model.filter_time)),
-        decoupled_(axesDecoupled(observer)) {}
+        decoupled_(axesDecoupled(observer)) {
+    const auto& phi = observer_.transition();
+    const auto& g = observer_.inputGain();
+    axes_ = {phi(0, 0), phi(0, 2), g(0, 0), phi(1, 1), phi(1, 3), g(1, 1),
+             phi(2, 0), phi(2, 2), g(2, 0), phi(3, 1), phi(3, 3), g(3, 1)};
+  }
 
   const Model& model() const noexcept { return model_; }
   const SampledIIEstimator<Scalar>& driftObserver() const noexcept { return observer_; }
@@ -370,13 +376,15 @@ class SampledExtendedEstimator {
   template <class Column, class Destination>
   UNICYCLE_HOT_INLINE void propagate(const Column& x, Scalar wx, Scalar wy, Destination&& next) const noexcept {
     if (!decoupled_) return observer_.propagate(x, wx, wy, next);
-    const auto& phi = observer_.transition();
-    const auto& g = observer_.inputGain();
     const Scalar x0 = x(0), x1 = x(1), x2 = x(2), x3 = x(3);
-    next(0) = phi(0, 0) * x0 + phi(0, 2) * x2 + g(0, 0) * wx;
-    next(1) = phi(1, 1) * x1 + phi(1, 3) * x3 + g(1, 1) * wy;
-    next(2) = phi(2, 0) * x0 + phi(2, 2) * x2 + g(2, 0) * wx;
-    next(3) = phi(3, 1) * x1 + phi(3, 3) * x3 + g(3, 1) * wy;
+    const Scalar n0 = axes_[0] * x0 + axes_[1] * x2 + axes_[2] * wx;
+    const Scalar n1 = axes_[3] * x1 + axes_[4] * x3 + axes_[5] * wy;
+    const Scalar n2 = axes_[6] * x0 + axes_[7] * x2 + axes_[8] * wx;
+    const Scalar n3 = axes_[9] * x1 + axes_[10] * x3 + axes_[11] * wy;
+    next(0) = n0;
+    next(1) = n1;
+    next(2) = n2;
+    next(3) = n3;
   }
   /// True when Φ and G couple no x with a y (propagate's short form applies).
   static bool axesDecoupled(const SampledIIEstimator<Scalar>& observer) noexcept {
@@ -396,6 +404,7 @@ class SampledExtendedEstimator {
   Scalar inverse_yaw_bias_speed_;  // 1/v_s
   Scalar smoothing_;               // exp(−h/τ_f)
   bool decoupled_;                 // axesDecoupled(observer_)
+  std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate
   Snapshot state_;
 };
 
