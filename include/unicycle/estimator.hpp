@@ -249,9 +249,12 @@ class SampledIIEstimator {
   /// packets, a load that waits for the stores to reach memory.
   template <class Column, class Destination>
   UNICYCLE_HOT_INLINE void propagate(const Column& x, Scalar wx, Scalar wy, Destination&& next) const noexcept {
+    const Scalar x0 = x(0), x1 = x(1), x2 = x(2), x3 = x(3);
+    Scalar row[4];
     for (int i = 0; i < 4; ++i)
-      next(i) = transition_(i, 0) * x(0) + transition_(i, 1) * x(1) + transition_(i, 2) * x(2) +
-                transition_(i, 3) * x(3) + input_gain_(i, 0) * wx + input_gain_(i, 1) * wy;
+      row[i] = transition_(i, 0) * x0 + transition_(i, 1) * x1 + transition_(i, 2) * x2 + transition_(i, 3) * x3 +
+               input_gain_(i, 0) * wx + input_gain_(i, 1) * wy;
+    for (int i = 0; i < 4; ++i) next(i) = row[i];  // after all are computed: a store could alias x or Φ
   }
 
   /// Takes an estimate from propose() with the pose it was made from.
