@@ -182,9 +182,7 @@ struct ControllerConfig {
     detail::requireFinite("reversal_window", reversal_window);
     if (!(reversal_window >= period && reversal_window <= Scalar(10)))
       detail::fail("reversal_window", "must be in [period, 10] s, got " + detail::toText(reversal_window));
-    detail::requireFinite("yaw_rate_filter_time", yaw_rate_filter_time);
-    if (!(yaw_rate_filter_time >= Scalar(0) && yaw_rate_filter_time <= Scalar(1)))
-      detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(yaw_rate_filter_time));
+    YawRateFilter<Scalar>::validateFilterTime(yaw_rate_filter_time);
     if (input_delay < 0 || input_delay > kMaxInputDelay)
       detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
                                       std::to_string(input_delay));
@@ -649,12 +647,11 @@ class Controller {
           w = ff_velocity;
           w_dot = ff_acceleration;
         }
-        feedforward = directionRate(w, w_dot) - ff_bias;
+        feedforward = directionRate(w, w_dot);
       } else if (reference.has_heading) {
-        feedforward = reference.yaw_rate - ff_bias;  // a turn in place
-      } else {
-        feedforward = -ff_bias;
+        feedforward = reference.yaw_rate;  // a turn in place
       }
+      feedforward -= ff_bias;  // the bias the law cancels, passed whole
       requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
                                                            lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
     }

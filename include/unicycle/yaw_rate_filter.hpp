@@ -27,12 +27,17 @@ class YawRateFilter {
   /// The filter of time constant `filter_time` τ [s] (0: none, r passes unchanged) at `period` h.
   /// Throws std::invalid_argument naming the argument unless τ is in [0, 1] and h > 0.
   YawRateFilter(Scalar filter_time, Scalar period) : filter_time_(filter_time), period_(period) {
+    validateFilterTime(filter_time);
+    detail::requirePositive("period", period);
+    gain_ = filter_time > 0 ? Scalar(-std::expm1(-2 * period / filter_time)) : Scalar(1);
+  }
+
+  /// Throws std::invalid_argument naming yaw_rate_filter_time unless it is in [0, 1] s (the
+  /// bound ControllerConfig::validate applies too).
+  static void validateFilterTime(Scalar filter_time) {
     detail::requireFinite("yaw_rate_filter_time", filter_time);
     if (!(filter_time >= Scalar(0) && filter_time <= Scalar(1)))
       detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(filter_time));
-    detail::requirePositive("period", period);
-    gain_ = filter_time > 0 ? Scalar(-std::expm1(-2 * period / filter_time)) : Scalar(1);
-    enabled_ = filter_time > 0;
   }
 
   /// τ [s], as given.
@@ -40,7 +45,7 @@ class YawRateFilter {
   /// h [s], as given.
   Scalar period() const noexcept { return period_; }
   /// True unless the filter time is 0.
-  bool enabled() const noexcept { return enabled_; }
+  bool enabled() const noexcept { return filter_time_ > 0; }
   /// g = 1 − exp(−2h/τ), each stage's gain (1 without a filter).
   Scalar gain() const noexcept { return gain_; }
 
@@ -57,7 +62,6 @@ class YawRateFilter {
   Scalar filter_time_;
   Scalar period_;
   Scalar gain_ = 1;
-  bool enabled_ = false;
 };
 
 using YawRateFilterd = YawRateFilter<double>;
