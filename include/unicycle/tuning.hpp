@@ -14,10 +14,20 @@
 //   Samson (Ramsete)        b = ω²/V², ζ = 0.7 (e_y at natural frequency ω)
 //   offset point            K = ω
 //   dynamic linearisation   K_p = ω², K_d = 2ω (critically damped at ω)
-//   LTV (WPILib)            tolerances (x_tol, x_tol, 1 rad), efforts (v_eff, 2ω · 1 rad/s)
+//   LTV (WPILib)            tolerances (x_tol, x_tol, θ_tol), efforts (v_eff, r_eff) with
+//                           r_eff = x_tol ω²/V, θ_tol = r_eff/(√2 ω): e_x at ω, and e_y, whose
+//                           linearisation ė_y = V e_θ, ė_θ = u_r is a double integrator of
+//                           LQR natural frequency ω_n² = V r_eff/x_tol and damping from
+//                           2ζω_n = √(2ω_n² + r_eff²/θ_tol²), critically damped at ω
+//
+// Every law's lateral loop is thus at ω, the LTV controller's included. (A heading tolerance of
+// 1 rad and a yaw effort of 2ω would put the LTV controller's at √(2Vω/x_tol): 3.5 rad/s at
+// ω = 1 rad/s, V = 0.3 m/s and x_tol = 5 cm, a stiffer lateral loop than any other law has.)
 //
 // The limits, the period, the delay and the mode are left as they are: they are the robot's.
 #pragma once
+
+#include <cmath>
 
 #include "unicycle/controller.hpp"
 
@@ -41,8 +51,10 @@ ControllerConfig<Scalar> withBandwidth(ControllerConfig<Scalar> config, Scalar p
   config.samson = {w * w / (speed * speed), Scalar(0.7)};
   config.offset_point.k = w;
   config.dynamic_linearization = {w * w, 2 * w};
-  config.ltv.tolerance = Eigen::Matrix<Scalar, 3, 1>(position_tolerance, position_tolerance, Scalar(1));
-  config.ltv.effort = Vector2<Scalar>(speed_effort, 2 * w);
+  const Scalar yaw_effort = position_tolerance * w * w / speed;
+  config.ltv.tolerance =
+      Eigen::Matrix<Scalar, 3, 1>(position_tolerance, position_tolerance, yaw_effort / (std::sqrt(Scalar(2)) * w));
+  config.ltv.effort = Vector2<Scalar>(speed_effort, yaw_effort);
   config.validate();
   return config;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <random>
 
 namespace unicycle::test {
@@ -726,6 +727,45 @@ TEST(Tuning, EveryLawAtOneBandwidthSettlesOnTheSameTimeScale) {
   }
   EXPECT_THROW(withBandwidth(ControllerConfigd(), -1.0, effort, speed), std::invalid_argument);
   EXPECT_THROW(withBandwidth(ControllerConfigd(), 1e-6, 1.0, speed), std::invalid_argument);
+}
+
+// The LTV controller at equal bandwidth: its LQR's closed loop, linearised at the reference speed
+// V and sampled at the Controller's period, has all three poles at ω (along the path, and the
+// lateral double integrator critically damped), as the other laws' loops are. The Bryson weights
+// of 1 rad and 2ω put the lateral pair at √(2Vω/x_tol) instead, 3.5ω for the study's tolerances.
+TEST(Tuning, TheLtvControllersLoopIsAtTheSameBandwidth) {
+  // the continuous-time natural frequency and damping of the closed loop's lateral pair
+  auto lateral = [](const LtvUnicycleTrackerd::Gains& gains, double speed, double period) {
+    const auto k = LtvUnicycleTrackerd::solveGain(speed, gains, period);
+    // the error's exact sampled model, as the LQR is solved on it
+    Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
+    a(1, 2) = speed * period;
+    Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+    b(0, 0) = period;
+    b(2, 1) = period;
+    b(1, 1) = speed * period * period / 2;
+    const Eigen::Matrix3d closed = a - b * k;
+    EXPECT_NEAR(closed(1, 0), 0.0, 1e-12);  // e_x is decoupled from e_y, e_θ
+    const Eigen::Vector2cd z = Eigen::Matrix2d(closed.bottomRightCorner<2, 2>()).eigenvalues();
+    const std::complex<double> s1 = std::log(z(0)) / period, s2 = std::log(z(1)) / period;
+    const double wn = std::sqrt((s1 * s2).real());
+    return std::tuple{-std::log(closed(0, 0)) / period, wn, -(s1 + s2).real() / (2 * wn)};
+  };
+  for (const auto& [tolerance, effort, speed, period] :
+       {std::tuple{0.05, 0.05, 0.3, 0.01}, std::tuple{0.1, 0.2, 0.5, 0.02}, std::tuple{0.02, 0.01, 0.15, 0.005}}) {
+    const double w = effort / tolerance;
+    const ControllerConfigd config = withBandwidth(ControllerConfigd(), tolerance, effort, speed);
+    const auto [along, wn, zeta] = lateral(config.ltv, speed, period);
+    EXPECT_NEAR(along, w, 0.01 * w) << tolerance;
+    EXPECT_NEAR(wn, w, 0.01 * w) << tolerance;
+    EXPECT_NEAR(zeta, 1.0, 0.01) << tolerance;
+    LtvUnicycleTrackerd::Gains stiff = config.ltv;
+    stiff.tolerance.z() = 1;
+    stiff.effort.y() = 2 * w;
+    EXPECT_NEAR(std::get<1>(lateral(stiff, speed, period)), std::sqrt(2 * speed * w / tolerance),
+                0.01 * std::sqrt(2 * speed * w / tolerance))
+        << tolerance;
+  }
 }
 
 }  // namespace unicycle::test

@@ -117,9 +117,9 @@ def rms(R, s, d, c, law):
     return R[(s, d, c, law)]["rms_position_error"]
 
 
-def best_law(R, s, d, c):
-    """The lowest RMS error of every controller of the study in one row."""
-    return min(rms(R, s, d, c, law) for law in cmp.CONTROLLERS)
+def best_law(R, s, d, c, laws=None):
+    """The lowest RMS error of every controller of the study (or of `laws`) in one row."""
+    return min(rms(R, s, d, c, law) for law in (laws or cmp.CONTROLLERS))
 
 
 def best_baseline(R, s, d, c, metric="rms_position_error"):
@@ -439,8 +439,9 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 24, "geometric_extended": 20, "ltv": 4}),
-                        ("real", {"default": 37, "geometric_extended": 3})):
+    for c, expected in (("ideal", {"default": 24, "geometric_extended": 20, "geometric": 7, "geometric_forward": 4,
+                                   "dfl": 2, "ltv": 0}),
+                        ("real", {"default": 38, "geometric_extended": 3, "geometric": 2, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -449,9 +450,32 @@ def test_equal_bandwidth_claims(E):
     for d, shown in (("constant", "1.23"), ("drift", "1.96")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
+    # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
+    outside = BASELINES + ("ltv",)
+    for c, shown in (("ideal", ("1.49e-06", "0.00492")), ("real", ("0.523", "1.04"))):
+        lost = [(s, d) for s in cmp.SUITE for d in disturbed
+                if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
+                                                                              e(s, d, c, "default")))]
+        assert lost == [("heading_+179", "servo"), ("heading_-179", "servo")], c
+        assert (cmp._fmt(1e3 * e("heading_+179", "servo", c, "dfl")),
+                cmp._fmt(1e3 * e("heading_+179", "servo", c, "default"))) == shown, c
+    assert (cmp._fmt(1e3 * e("square", "drift", "ideal", "default")),
+            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("9.06", "5.31")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
-    assert [square[k] for k in ("ltv", "geometric_forward", "default", "dfl", "kanayama", "geometric")] == \
-        ["5.56", "8.63", "9.28", "18.3", "46.1", "59.5"]
+    assert [square[k] for k in ("geometric_forward", "default", "geometric_extended", "dfl", "ltv", "kanayama",
+                                "geometric")] == ["8.63", "9.28", "14.4", "18.3", "27.1", "46.1", "59.5"]
+    # the LTV controller with a stiffer lateral loop (heading tolerance 1 rad, yaw effort 2ω): 3.5 rad/s
+    case = cmp.SUITE["square"]
+    config = cmp.run_config(case, cmp.DISTURBANCES["none"](), "ideal", cmp.CONTROLLERS["ltv"],
+                            bandwidth=cmp.EQUAL_BANDWIDTH)
+    state = list(config.controller.__getstate__())
+    state[18][2], state[19][1] = 1.0, 2.0
+    stiff = uc.ControllerConfig.__new__(uc.ControllerConfig)
+    stiff.__setstate__(tuple(state))
+    config.controller = stiff
+    out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                            settle_band=cmp.SETTLE_BAND, threads=1)
+    assert cmp._fmt(1e3 * out["rms_position_error"][0]) == "5.56"
     real = {law: e("square", "none", "real", law) for law in laws}
     assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.2")
     # At ω = 1 the default's tracker gains are its own.
