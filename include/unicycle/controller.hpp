@@ -543,10 +543,14 @@ class Controller {
         !(travel.direction == Direction::kForward &&
           reversesAgainst(reference.velocity, reference.velocity.norm(), travel.memory))) {
       // towards Ẋ_d − δ̂: the way the robot must head to move with the reference against the drift
+      // A reference coming to rest is followed only while it is faster than the drift estimate:
+      // below it Ẋ_d − δ̂ can point anywhere, backwards once Ẋ_d is below the drift along it, and
+      // the robot keeps the heading it last took.
       const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
       const Vector feed = reference.velocity - drift;
-      const Scalar feed2 = feed.squaredNorm();
-      if ((drifting || reference.velocity.squaredNorm() > minimum2) && feed2 > minimum2) {
+      const Scalar feed2 = feed.squaredNorm(), speed2 = reference.velocity.squaredNorm();
+      const bool followed = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
+      if ((drifting || (followed && speed2 > minimum2)) && feed2 > minimum2) {
         const Scalar inverse = Scalar(1) / std::sqrt(feed2);
         held = SO2<Scalar>::fromCosSinUnchecked(feed.x() * inverse, feed.y() * inverse);
       }

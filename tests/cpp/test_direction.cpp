@@ -36,6 +36,7 @@ PiecewisePolynomiald thereStopAndBack() {
 /// direction: returns the commanded speeds and the last pose.
 struct LoopRun {
   std::vector<double> speed;
+  std::vector<double> yaw_rate;
   std::vector<Direction> direction;
   std::vector<double> heading;  // the plant's heading angle after each step
   std::vector<double> error;    // the position error after each step
@@ -59,6 +60,7 @@ LoopRun closedLoop(const ControllerConfigd& config, const Ref& reference, double
     const auto out = controller.command(run.pose.position, run.pose.heading, ref);
     EXPECT_FALSE(isFault(out.status)) << t;
     run.speed.push_back(out.command.speed);
+    run.yaw_rate.push_back(out.command.yaw_rate);
     run.direction.push_back(controller.direction());
     run.pose = plant.exactStep(run.pose, out.command.speed, out.command.yaw_rate, config.period, t);
     run.heading.push_back(run.pose.heading.log());
@@ -216,6 +218,28 @@ TEST(Direction, AgainstADriftAReversalThroughRestIsFollowedWhereTheLimitsAllow) 
   const LoopRun slow = closedLoop(limited, Swing{}, 40, poseAt(0, 0, 0), Direction::kAny, drift);
   for (const double t : {17.0, 37.0}) EXPECT_EQ(slow.direction[t * per_second], Direction::kForward) << t;
   for (const double t : {7.0, 27.0}) EXPECT_EQ(slow.direction[t * per_second], Direction::kBackward) << t;
+}
+
+// A drift along the motion below stop_speed (5 mm/s, estimated): each time the reference slows
+// through rest its Ẋ_d falls below the drift before it reverses, and Ẋ_d − δ̂ points backwards
+// while the robot is, for the stop's test, at rest. The robot keeps the heading it stopped with
+// and drives the reversal backwards: only a reference that sets off is turned towards. Aimed at
+// Ẋ_d − δ̂ there, it turned by up to half a turn at each reversal (a yaw rate of 3 rad/s).
+TEST(Direction, ComingToRestAgainstASmallDriftTheRobotDoesNotTurn) {
+  const Disturbanced drift = Disturbanced::constant(Eigen::Vector2d(0.005, 0));
+  const ControllerConfigd config;
+  const LoopRun run = closedLoop(config, Swing{}, 40, poseAt(0, 0, 0), Direction::kAny, drift);
+  const int per_second = static_cast<int>(std::lround(1 / config.period));
+  double turn = 0, rate = 0, worst = 0;
+  for (std::size_t k = 10 * per_second; k < run.speed.size(); ++k) {
+    turn = std::max(turn, std::abs(run.heading[k]));
+    rate = std::max(rate, std::abs(run.yaw_rate[k]));
+    worst = std::max(worst, run.error[k]);
+  }
+  EXPECT_LT(turn, 0.01);
+  EXPECT_LT(rate, 0.05);
+  EXPECT_LT(worst, 0.005);
+  for (const double t : {7.0, 27.0}) EXPECT_EQ(run.direction[t * per_second], Direction::kBackward) << t;
 }
 
 // Far from the reference when it reverses (0.3 s after it sets off 0.5 m to the robot's side, the
