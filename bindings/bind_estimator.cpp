@@ -113,11 +113,14 @@ void bindEstimator(py::module_& m) {
             return e;
           }));
 
-  py::class_<EstimatorModeld>(m, "EstimatorModel",
-                              "Which disturbances the Controller estimates: the paper's drift alone by default, a "
-                              "body-frame slip ‖v‖ R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.")
+  py::class_<EstimatorModeld>(
+      m, "EstimatorModel",
+      "Which disturbances the Controller estimates: the paper's drift alone by default, a "
+      "body-frame slip ‖v‖ R c, a yaw-rate bias b0 + b1 v and a yaw-rate scale s (θ̇ = (1 + s) r + b0 "
+      "+ b1 v) beyond it, or nothing.")
       .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
-                       double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time) {
+                       double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time,
+                       bool yaw_scale, double yaw_scale_rate, double max_yaw_scale) {
              EstimatorModeld m;
              m.drift = drift;
              m.body_slip = body_slip;
@@ -128,6 +131,9 @@ void bindEstimator(py::module_& m) {
              m.yaw_bias_gain = yaw_bias_gain;
              m.yaw_bias_speed = yaw_bias_speed;
              m.filter_time = filter_time;
+             m.yaw_scale = yaw_scale;
+             m.yaw_scale_rate = yaw_scale_rate;
+             m.max_yaw_scale = max_yaw_scale;
              m.validate();
              return m;
            }),
@@ -138,14 +144,21 @@ void bindEstimator(py::module_& m) {
            py::arg("max_body_slip") = EstimatorModeld{}.max_body_slip,
            py::arg("yaw_bias_gain") = EstimatorModeld{}.yaw_bias_gain,
            py::arg("yaw_bias_speed") = EstimatorModeld{}.yaw_bias_speed,
-           py::arg("filter_time") = EstimatorModeld{}.filter_time)
+           py::arg("filter_time") = EstimatorModeld{}.filter_time, py::arg("yaw_scale") = EstimatorModeld{}.yaw_scale,
+           py::arg("yaw_scale_rate") = EstimatorModeld{}.yaw_scale_rate,
+           py::arg("max_yaw_scale") = EstimatorModeld{}.max_yaw_scale)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
-      .def_static("extended", &EstimatorModeld::extended, "Drift, body slip and yaw bias.")
+      .def_static("extended", &EstimatorModeld::extended, "Drift, body slip, yaw bias and yaw scale.")
       .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
       .def_property_readonly("beyond_paper", &EstimatorModeld::beyondPaper)
       .def_property("drift", fieldGetter(&EstimatorModeld::drift), validatedSetter(&EstimatorModeld::drift))
       .def_property("body_slip", fieldGetter(&EstimatorModeld::body_slip), validatedSetter(&EstimatorModeld::body_slip))
       .def_property("yaw_bias", fieldGetter(&EstimatorModeld::yaw_bias), validatedSetter(&EstimatorModeld::yaw_bias))
+      .def_property("yaw_scale", fieldGetter(&EstimatorModeld::yaw_scale), validatedSetter(&EstimatorModeld::yaw_scale))
+      .def_property("yaw_scale_rate", fieldGetter(&EstimatorModeld::yaw_scale_rate),
+                    validatedSetter(&EstimatorModeld::yaw_scale_rate))
+      .def_property("max_yaw_scale", fieldGetter(&EstimatorModeld::max_yaw_scale),
+                    validatedSetter(&EstimatorModeld::max_yaw_scale))
       .def_property("body_slip_gain", fieldGetter(&EstimatorModeld::body_slip_gain),
                     validatedSetter(&EstimatorModeld::body_slip_gain))
       .def_property("body_slip_speed", fieldGetter(&EstimatorModeld::body_slip_speed),
@@ -162,17 +175,19 @@ void bindEstimator(py::module_& m) {
            [](const EstimatorModeld& m) {
              auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
              return "EstimatorModel(drift=" + flag(m.drift) + ", body_slip=" + flag(m.body_slip) +
-                    ", yaw_bias=" + flag(m.yaw_bias) + ")";
+                    ", yaw_bias=" + flag(m.yaw_bias) + ", yaw_scale=" + flag(m.yaw_scale) + ")";
            })
-      .def(fieldPickle(&EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
-                       &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed,
-                       &EstimatorModeld::max_body_slip, &EstimatorModeld::yaw_bias_gain,
-                       &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time));
+      // the yaw scale's three fields came last: a model pickled without them loads with it off
+      .def(fieldPickleSince<9>(
+          &EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
+          &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed, &EstimatorModeld::max_body_slip,
+          &EstimatorModeld::yaw_bias_gain, &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time,
+          &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
-                                   "δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.")
+                                   "δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.")
       .def(py::init([](const py::handle& drift, const py::handle& drift_rate, const py::handle& body_slip,
-                       double yaw_bias, double yaw_bias_per_speed) {
+                       double yaw_bias, double yaw_bias_per_speed, double yaw_scale) {
              DisturbanceEstimated e;
              e.drift = vec2(drift, "drift");
              e.drift_rate = vec2(drift_rate, "drift_rate");
@@ -181,16 +196,25 @@ void bindEstimator(py::module_& m) {
              detail::requireFinite("yaw_bias_per_speed", yaw_bias_per_speed);
              e.yaw_bias = yaw_bias;
              e.yaw_bias_per_speed = yaw_bias_per_speed;
+             detail::requireFinite("yaw_scale", yaw_scale);
+             if (!(std::abs(yaw_scale) <= 0.9))
+               detail::fail("yaw_scale", "must be in [−0.9, 0.9], got " + detail::toText(yaw_scale));
+             e.yaw_scale = yaw_scale;
              return e;
            }),
            py::arg("drift") = py::make_tuple(0.0, 0.0), py::arg("drift_rate") = py::make_tuple(0.0, 0.0),
            py::arg("body_slip") = py::make_tuple(0.0, 0.0), py::arg("yaw_bias") = 0.0,
-           py::arg("yaw_bias_per_speed") = 0.0)
+           py::arg("yaw_bias_per_speed") = 0.0, py::arg("yaw_scale") = 0.0)
       .def_property_readonly("drift", [](const DisturbanceEstimated& e) { return toArray(e.drift); })
       .def_property_readonly("drift_rate", [](const DisturbanceEstimated& e) { return toArray(e.drift_rate); })
       .def_property_readonly("body_slip", [](const DisturbanceEstimated& e) { return toArray(e.body_slip); })
       .def_readonly("yaw_bias", &DisturbanceEstimated::yaw_bias)
       .def_readonly("yaw_bias_per_speed", &DisturbanceEstimated::yaw_bias_per_speed)
+      .def_readonly("yaw_scale", &DisturbanceEstimated::yaw_scale)
+      .def("turn_rate", &DisturbanceEstimated::turnRate, py::arg("speed"), py::arg("yaw_rate"),
+           "The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.")
+      .def("yaw_rate_for", &DisturbanceEstimated::yawRateFor, py::arg("speed"), py::arg("rate"),
+           "The command r that turns the heading at `rate` at speed v.")
       .def(
           "at",
           [](const DisturbanceEstimated& e, double v, const py::handle& h) {
@@ -200,11 +224,12 @@ void bindEstimator(py::module_& m) {
       .def("__repr__",
            [](const DisturbanceEstimated& e) {
              return "DisturbanceEstimate(drift=" + fmt(e.drift) + ", body_slip=" + fmt(e.body_slip) +
-                    ", yaw_bias=" + fmt(e.yaw_bias) + ", yaw_bias_per_speed=" + fmt(e.yaw_bias_per_speed) + ")";
+                    ", yaw_bias=" + fmt(e.yaw_bias) + ", yaw_bias_per_speed=" + fmt(e.yaw_bias_per_speed) +
+                    ", yaw_scale=" + fmt(e.yaw_scale) + ")";
            })
-      .def(fieldPickle(&DisturbanceEstimated::drift, &DisturbanceEstimated::drift_rate,
-                       &DisturbanceEstimated::body_slip, &DisturbanceEstimated::yaw_bias,
-                       &DisturbanceEstimated::yaw_bias_per_speed));
+      .def(fieldPickleSince<5>(&DisturbanceEstimated::drift, &DisturbanceEstimated::drift_rate,
+                               &DisturbanceEstimated::body_slip, &DisturbanceEstimated::yaw_bias,
+                               &DisturbanceEstimated::yaw_bias_per_speed, &DisturbanceEstimated::yaw_scale));
 
   using Extended = SampledExtendedEstimatord;
   py::class_<Extended>(m, "SampledExtendedEstimator",

@@ -348,16 +348,17 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
   return py::make_tuple(o.speed, o.yaw_rate, o.status);
 }
 
-/// The extended estimator's state as a tuple of its fields, and back (checked by restore()).
+/// The extended estimator's state as a tuple of its fields, and back (checked by restore()); a
+/// state of 10 fields (before the yaw scale) loads with ŝ = 0.
 inline py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
   return py::make_tuple(Eigen::Vector4d(s.xi), Eigen::Matrix<double, 4, 2>(s.omega), s.body_slip, s.yaw_bias,
                         s.slip_output, Eigen::Matrix2d(s.slip_regressor), s.yaw_output, s.yaw_regressor, s.position,
-                        s.heading);
+                        s.heading, s.yaw_scale, s.yaw_scale_regressor);
 }
 inline SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
   const auto t = state.cast<py::tuple>();
-  if (t.size() != 10)
-    throw py::value_error("the extended estimator's state must have 10 fields, got " + std::to_string(t.size()));
+  if (t.size() != 10 && t.size() != 12)
+    throw py::value_error("the extended estimator's state must have 10 or 12 fields, got " + std::to_string(t.size()));
   SampledExtendedEstimatord::Snapshot s;
   s.xi = t[0].cast<Eigen::Vector4d>();
   s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
@@ -369,6 +370,10 @@ inline SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& s
   s.yaw_regressor = t[7].cast<Vec2>();
   s.position = t[8].cast<Vec2>();
   s.heading = t[9].cast<SO2d>();
+  if (t.size() == 12) {
+    s.yaw_scale = t[10].cast<double>();
+    s.yaw_scale_regressor = t[11].cast<double>();
+  }
   return s;
 }
 

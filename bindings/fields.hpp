@@ -22,20 +22,32 @@ struct HasValidate<T, std::void_t<decltype(std::declval<const T&>().validate())>
 
 /// Pickling of a value struct from the list of its fields: the state is the tuple of the fields,
 /// and a restored object is validated (when its type has validate()) before it is returned, so
-/// that a state edited by hand cannot make an object the constructors would refuse.
+/// that a state edited by hand cannot make an object the constructors would refuse. A state of
+/// at least `Oldest` fields (the struct as an older version pickled it, its fields being a
+/// prefix of today's) loads with the fields it lacks at their defaults.
+template <std::size_t Oldest, class T, class... V>
+auto fieldPickleSince(V T::*... fields) {
+  static_assert(Oldest >= 1 && Oldest <= sizeof...(V));
+  return py::pickle(
+      [fields...](const T& self) { return py::make_tuple(self.*fields...); },
+      [fields...](const py::tuple& state) {
+        if (state.size() < Oldest || state.size() > sizeof...(V))
+          throw py::value_error("pickled state must have " +
+                                (Oldest == sizeof...(V) ? std::string() : std::to_string(Oldest) + " to ") +
+                                std::to_string(sizeof...(V)) + " fields, got " + std::to_string(state.size()));
+        T out{};
+        std::size_t i = 0;
+        ((i < state.size() ? static_cast<void>(out.*fields = state[i].template cast<V>()) : static_cast<void>(0), ++i),
+         ...);
+        if constexpr (HasValidate<T>::value) out.validate();
+        return out;
+      });
+}
+
+/// fieldPickleSince with every field required.
 template <class T, class... V>
 auto fieldPickle(V T::*... fields) {
-  return py::pickle([fields...](const T& self) { return py::make_tuple(self.*fields...); },
-                    [fields...](const py::tuple& state) {
-                      if (state.size() != sizeof...(V))
-                        throw py::value_error("pickled state must have " + std::to_string(sizeof...(V)) +
-                                              " fields, got " + std::to_string(state.size()));
-                      T out{};
-                      std::size_t i = 0;
-                      ((out.*fields = state[i++].template cast<V>()), ...);
-                      if constexpr (HasValidate<T>::value) out.validate();
-                      return out;
-                    });
+  return fieldPickleSince<sizeof...(V)>(fields...);
 }
 
 // --- Configurations: read-write from Python, valid at all times -----------------------------

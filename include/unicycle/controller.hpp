@@ -562,7 +562,7 @@ class Controller {
     // looked (for the geometric law; the baselines, which do not use the estimate, get ω_r).
     Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
     Vector ff_drift(Scalar(0), Scalar(0)), ff_drift_rate(Scalar(0), Scalar(0));
-    Scalar ff_bias = 0;  // the yaw-rate bias the law cancels, b̂0 + b̂1 v
+    Scalar ff_bias = 0, ff_gain = 1;  // the law's r = (ρ − b̂0 − b̂1 v)/(1 + ŝ): b̂0 + b̂1 v, 1/(1 + ŝ)
     if (config_.law == Law::kGeometric) {
       // At a stop in the direction of travel the position is held along the held heading both
       // ways (HeadingHold::kAlwaysBothWays), against the direction of travel no faster than
@@ -614,7 +614,10 @@ class Controller {
         law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
                               ahead.drift_rate, held, law_hold);
       if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
-      if constexpr (kExtended) ff_bias = ahead.yawBiasAt(law.speed);
+      if constexpr (kExtended) {
+        ff_bias = ahead.yawBiasAt(law.speed);
+        ff_gain = 1 / (1 + ahead.yaw_scale);
+      }
       ff_velocity = to_track->velocity;
       ff_acceleration = to_track->acceleration;
       ff_drift = ahead.drift;
@@ -655,7 +658,7 @@ class Controller {
       } else if (reference.has_heading) {
         feedforward = reference.yaw_rate;  // a turn in place
       }
-      feedforward -= ff_bias;  // the bias the law cancels, passed whole
+      feedforward = (feedforward - ff_bias) * ff_gain;  // the bias and scale the law cancels, passed whole
       requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
                                                            lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
     }
@@ -793,10 +796,10 @@ class Controller {
     law_position = position;
     law_heading = heading;
     Scalar lead = 0;  // from now [s]: input_delay + ½ periods at the end
-    // Each command in turn as the plant applies it: the arc at the heading rate r + b̂(v), with
+    // Each command in turn as the plant applies it: the arc at the heading rate (1 + ŝ) r + b̂(v), with
     // the estimated drift and body slip along it.
     const auto advance = [&](const Command<Scalar>& c, Scalar duration) {
-      const Scalar rate = c.yaw_rate + estimate.yawBiasAt(c.speed);
+      const Scalar rate = estimate.turnRate(c.speed, c.yaw_rate);
       const ArcIntegral<Scalar> arc = arcIntegral(law_heading, rate, duration);
       law_position += c.speed * arc.forward +
                       std::abs(c.speed) * (estimate.body_slip.x() * arc.forward + estimate.body_slip.y() * arc.left) +

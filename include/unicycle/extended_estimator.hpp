@@ -1,14 +1,15 @@
 // Beyond the paper's disturbance model: a world-frame drift, a body-frame slip that scales with
-// speed and a yaw-rate bias, estimated from the poses a sampled-data controller measures.
+// speed, a yaw-rate bias and a yaw-rate scale, estimated from the poses a sampled-data
+// controller measures.
 //
-//   Ẋ = v R e1 + δ_w + |v| R c,    θ̇ = r + b0 + b1 v         (c, b0, b1 constant)
+//   Ẋ = v R e1 + δ_w + |v| R c,    θ̇ = (1 + s) r + b0 + b1 v      (c, b0, b1, s constant)
 //
 // Over period k the command (v, r) is held and the pose is measured at both ends:
 //
 //   φ_k = Log(R_kᵀ R_{k+1})              the turn made (on SO(2): no angle is unwound)
 //   f_k = ∫₀ʰ R_k exp(φ_k s/h) e1 ds      the arc turned along (exact for a constant true rate)
 //   w̄_k = (X_{k+1} − X_k − v f_k) / h    = δ_w + M_k c,   M_k = |v| [f_k, J f_k] / h  (≈ |v| R)
-//   ϑ_k = φ_k / h − r                    = b0 + b1 v
+//   ϑ_k = φ_k / h − r                    = b0 + b1 v + s r
 //
 // World drift: the paper's I&I estimator in its exact sampled form, ξ = (δ̂_w, δ̂'_w),
 // ξ_{k+1} = Φ ξ_k + G h w̄_k (estimator.hpp). Body slip, by the swapping lemma: Ω_{k+1} = Φ Ω_k
@@ -27,8 +28,10 @@
 // V = ‖c − ĉ‖² does not increase (up to the decaying ε) for μ_c h ≤ 1; Ψ(c − ĉ) → 0 always, and
 // ĉ → c exponentially when Ψ is persistently exciting (the robot turns or changes speed). On a
 // straight line at constant speed Ψ → 0: ĉ holds and the drift observer takes the whole sum,
-// δ̂_w + |v| R ĉ → δ_w + |v| R c at the paper's rate. The yaw bias follows the normalised
-// gradient on H ϑ with the regressor H (1, v/v_s). docs/disturbances.md has the derivation.
+// δ̂_w + |v| R ĉ → δ_w + |v| R c at the paper's rate. The yaw bias and scale follow the
+// normalised gradient on H ϑ with the regressor H (1, v/v_s, r/r_s), ŝ projected onto
+// |ŝ| ≤ s_max. A track width the model gets wrong (or a servo pair's yaw gain) is s; one wheel's
+// radius gives both s and b1. docs/disturbances.md has the derivation.
 #pragma once
 
 #include "unicycle/common.hpp"
@@ -37,6 +40,7 @@
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -48,23 +52,27 @@ template <class Scalar>
 struct EstimatorModel {
   bool drift = true;                      ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
   bool body_slip = false;                 ///< c of δ = |v| R c
-  bool yaw_bias = false;                  ///< b0, b1 of θ̇ = r + b0 + b1 v
+  bool yaw_bias = false;                  ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
+  bool yaw_scale = false;                 ///< s of θ̇ = (1 + s) r + b0 + b1 v
   Scalar body_slip_gain = Scalar(1);      ///< μ_c [1/s]
   Scalar body_slip_speed = Scalar(0.05);  ///< σ [m/s]: below it the slip is learned more slowly
   Scalar max_body_slip = Scalar(0.5);     ///< ‖ĉ‖ is kept at most this (a projection)
   Scalar yaw_bias_gain = Scalar(0.5);     ///< μ_b [1/s]
   Scalar yaw_bias_speed = Scalar(0.5);    ///< v_s [m/s]: the speed that scales b1 against b0
+  Scalar yaw_scale_rate = Scalar(1);      ///< r_s [rad/s]: the yaw rate that scales s against b0
+  Scalar max_yaw_scale = Scalar(0.5);     ///< |ŝ| is kept at most this (a projection): 1 + ŝ ≥ 0.1
   /// τ_f [s] of the low-pass H through which both regressions pass: measurement noise enters
   /// the residuals differenced (n_{k+1} − n_k)/h, and H brings it down to about n/τ_f.
   Scalar filter_time = Scalar(1);
 
   /// The paper's estimator alone.
   static EstimatorModel paper() noexcept { return {}; }
-  /// Every component: drift, body slip and yaw bias.
+  /// Every component: drift, body slip, yaw bias and yaw scale.
   static EstimatorModel extended() noexcept {
     EstimatorModel m;
     m.body_slip = true;
     m.yaw_bias = true;
+    m.yaw_scale = true;
     return m;
   }
   /// No estimate at all: the tracker sees δ̂ = 0 (a with/without comparison).
@@ -74,13 +82,16 @@ struct EstimatorModel {
     return m;
   }
   /// Anything but the paper's estimator alone.
-  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias; }
+  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias || yaw_scale; }
+  /// The yaw regression runs (the bias, the scale or both).
+  bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
 
   /// The checks of validate(period) at the shortest period a Controller takes (1 ms).
   void validate() const { validate(Scalar(1e-3)); }
 
   /// Throws std::invalid_argument naming the field: gains > 0 with μ h ≤ 1 (the normalised
-  /// gradient's V then never increases), speeds > 0, max_body_slip in (0, 0.9].
+  /// gradient's V then never increases), speeds and rates > 0, max_body_slip and max_yaw_scale in
+  /// (0, 0.9].
   void validate(Scalar period) const {
     const std::pair<const char*, Scalar> gains[] = {{"estimator_model.body_slip_gain", body_slip_gain},
                                                     {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
@@ -94,6 +105,10 @@ struct EstimatorModel {
     detail::requireAtMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude);
     detail::requirePositive("estimator_model.yaw_bias_speed", yaw_bias_speed);
     detail::requireAtMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude);
+    detail::requirePositive("estimator_model.yaw_scale_rate", yaw_scale_rate);
+    detail::requireAtMost("estimator_model.yaw_scale_rate", yaw_scale_rate, kLargestMagnitude);
+    detail::requirePositive("estimator_model.max_yaw_scale", max_yaw_scale);
+    detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, 0.9);
     detail::requirePositive("estimator_model.filter_time", filter_time);
     detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
     detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
@@ -121,11 +136,13 @@ class SampledExtendedEstimator {
     Eigen::Matrix<Scalar, 4, 2> omega = Eigen::Matrix<Scalar, 4, 2>::Zero();  ///< Ω
     Vector body_slip = Vector::Zero();                                        ///< ĉ
     Vector yaw_bias = Vector::Zero();                                         ///< (b̂0, b̂1)
+    Scalar yaw_scale = 0;                                                     ///< ŝ
     // The regressions through the low-pass H (pole exp(−h/τ_f)): Y_f, Ψ_f, ϑ_f, q_f.
     Vector slip_output = Vector::Zero();
     Eigen::Matrix<Scalar, 2, 2> slip_regressor = Eigen::Matrix<Scalar, 2, 2>::Zero();
     Scalar yaw_output = 0;
     Vector yaw_regressor = Vector::Zero();
+    Scalar yaw_scale_regressor = 0;
     Vector position = Vector::Zero();  ///< the pose at the period's start
     Rotation heading;
   };
@@ -139,6 +156,7 @@ class SampledExtendedEstimator {
         period_(observer.period()),
         inverse_period_(1 / observer.period()),
         inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
+        inverse_yaw_scale_rate_(1 / model.yaw_scale_rate),
         smoothing_(std::exp(-observer.period() / model.filter_time)),
         decoupled_(axesDecoupled(observer)) {
     const auto& phi = observer_.transition();
@@ -189,21 +207,30 @@ class SampledExtendedEstimator {
     // h w̄ = X_{k+1} − X_k − v f
     const Scalar dx = position.x() - state_.position.x() - speed * fx;
     const Scalar dy = position.y() - state_.position.y() - speed * fy;
-    if (model_.yaw_bias) {
-      // ϑ = φ/h − r = b0 + b1 v, regressor q = (1, v/v_s), both through H; normalised gradient.
+    if (model_.yawRegression()) {
+      // ϑ = φ/h − r = b0 + b1 v + s r, regressor q = (1, v/v_s, r/r_s) (the components switched
+      // off are zero), all through H; normalised gradient, ŝ projected onto |ŝ| ≤ s_max.
       const Scalar output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
-      const Scalar q0 = a * state_.yaw_regressor.x() + b;
-      const Scalar q1 = a * state_.yaw_regressor.y() + b * speed * inverse_yaw_bias_speed_;
-      const Scalar error = output - q0 * state_.yaw_bias.x() - q1 * state_.yaw_bias.y() * model_.yaw_bias_speed;
-      const Scalar step = model_.yaw_bias_gain * h * error / (Scalar(0.01) + q0 * q0 + q1 * q1);
+      const bool bias = model_.yaw_bias, scale = model_.yaw_scale;
+      const Scalar q0 = bias ? a * state_.yaw_regressor.x() + b : Scalar(0);
+      const Scalar q1 = bias ? a * state_.yaw_regressor.y() + b * speed * inverse_yaw_bias_speed_ : Scalar(0);
+      const Scalar q2 = scale ? a * state_.yaw_scale_regressor + b * yaw_rate * inverse_yaw_scale_rate_ : Scalar(0);
+      const Scalar error = output - q0 * state_.yaw_bias.x() - q1 * state_.yaw_bias.y() * model_.yaw_bias_speed -
+                           q2 * state_.yaw_scale * model_.yaw_scale_rate;
+      const Scalar step = model_.yaw_bias_gain * h * error / (Scalar(0.01) + q0 * q0 + q1 * q1 + q2 * q2);
       next.yaw_output = output;
       next.yaw_regressor = Vector(q0, q1);
+      next.yaw_scale_regressor = q2;
       next.yaw_bias =
           Vector(state_.yaw_bias.x() + step * q0, state_.yaw_bias.y() + step * q1 * inverse_yaw_bias_speed_);
+      next.yaw_scale = std::clamp(state_.yaw_scale + step * q2 * inverse_yaw_scale_rate_, -model_.max_yaw_scale,
+                                  model_.max_yaw_scale);
     } else {
       next.yaw_output = state_.yaw_output;
       next.yaw_regressor = state_.yaw_regressor;
+      next.yaw_scale_regressor = state_.yaw_scale_regressor;
       next.yaw_bias = state_.yaw_bias;
+      next.yaw_scale = state_.yaw_scale;
     }
     if (model_.body_slip) {
       // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
@@ -261,7 +288,7 @@ class SampledExtendedEstimator {
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
-                                       next.yaw_bias.y()})
+                                       next.yaw_bias.y(), next.yaw_scale})
                ? Status::kOk
                : Status::kOutOfRange;
   }
@@ -287,6 +314,7 @@ class SampledExtendedEstimator {
     e.body_slip = s.body_slip;
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
+    e.yaw_scale = s.yaw_scale;
     return e;
   }
   Estimate estimate() const noexcept { return estimate(state_); }
@@ -308,6 +336,10 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.slip_regressor", s.slip_regressor);
     detail::requireFinite("extended.yaw_output", s.yaw_output);
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
+    detail::requireFinite("extended.yaw_scale", s.yaw_scale);
+    detail::requireFinite("extended.yaw_scale_regressor", s.yaw_scale_regressor);
+    if (!(std::abs(s.yaw_scale) <= Scalar(0.9)))
+      detail::fail("extended.yaw_scale", "must be in [−0.9, 0.9], got " + detail::toText(s.yaw_scale));
   }
 
   /// The turn from R_a to R_b: φ = Log(R_aᵀ R_b) in (−π, π], and sin(φ)/φ and (1 − cos φ)/φ,
@@ -402,6 +434,7 @@ class SampledExtendedEstimator {
   Scalar period_;
   Scalar inverse_period_;          // 1/h
   Scalar inverse_yaw_bias_speed_;  // 1/v_s
+  Scalar inverse_yaw_scale_rate_;  // 1/r_s
   Scalar smoothing_;               // exp(−h/τ_f)
   bool decoupled_;                 // axesDecoupled(observer_)
   std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate

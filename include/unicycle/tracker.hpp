@@ -110,7 +110,7 @@ struct TrackerOutput {
 };
 
 /// What an estimator beyond the paper's knows of the disturbance (extended_estimator.hpp):
-/// δ = δ_w + |v| R c and θ̇ = r + b0 + b1 v.
+/// δ = δ_w + |v| R c and θ̇ = (1 + s) r + b0 + b1 v.
 template <class Scalar>
 struct DisturbanceEstimate {
   UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}                ///< zero (forced inline, as TrackerOutput's)
@@ -119,6 +119,7 @@ struct DisturbanceEstimate {
   Vector2<Scalar> body_slip = Vector2<Scalar>(Scalar(0), Scalar(0));   ///< ĉ, body frame, per unit |v|
   Scalar yaw_bias = 0;                                                 ///< b̂0 [rad/s]
   Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
+  Scalar yaw_scale = 0;                                                ///< ŝ, in (−1, 1)
 
   /// δ̂ at forward speed v and heading R.
   UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
@@ -126,6 +127,14 @@ struct DisturbanceEstimate {
   }
   /// b̂0 + b̂1 v.
   UNICYCLE_HOT_INLINE Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
+  /// The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.
+  UNICYCLE_HOT_INLINE Scalar turnRate(Scalar speed, Scalar yaw_rate) const noexcept {
+    return (1 + yaw_scale) * yaw_rate + yawBiasAt(speed);
+  }
+  /// The command r that turns the heading at `rate` at speed v: turnRate's inverse.
+  UNICYCLE_HOT_INLINE Scalar yawRateFor(Scalar speed, Scalar rate) const noexcept {
+    return (rate - yawBiasAt(speed)) / (1 + yaw_scale);
+  }
 };
 
 template <class Scalar_>
@@ -215,19 +224,19 @@ class GeometricTracker {
     return inRange(out, held);
   }
 
-  /// The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = r + b0 + b1 v), for
-  /// a caller that has checked every input finite. δ̂ depends on the v it commands, and δ̂' on
-  /// v̇ and on the heading's true rate ρ = r + b̂0 + b̂1 v, so both v and r_d are fixed points;
+  /// The law with an estimate beyond the paper's (δ = δ_w + |v| R c, θ̇ = (1 + s) r + b0 + b1 v),
+  /// for a caller that has checked every input finite. δ̂ depends on the v it commands, and δ̂' on
+  /// v̇ and on the heading's true rate ρ = (1 + ŝ) r + b̂0 + b̂1 v, so both v and r_d are fixed points;
   /// each is affine in its unknown and is solved in closed form (docs/disturbances.md):
   ///
   ///   u0 = −K_P (X − X_d) − δ̂_w + Ẋ_d,  a = u0ᵀ R e1,  s = sign(a)
   ///   v  = a / (1 + s ĉ_x),   u = u0 − |v| R ĉ          (uᵀ R e1 = v, as in eq. 3)
   ///   u̇  = p + ρ q,   r_d = (u × u̇)/‖u‖² = A + B ρ,   ρ = r_d − feedback
-  ///   ⇒ r_d = (A − B · feedback) / (1 − B),   r = ρ − b̂0 − b̂1 v.
+  ///   ⇒ r_d = (A − B · feedback) / (1 − B),   r = (ρ − b̂0 − b̂1 v) / (1 + ŝ).
   ///
-  /// With ĉ = 0 and b̂ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 (the estimator's bound) keeps
-  /// 1 + s ĉ_x ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for any slip a robot
-  /// drives with).
+  /// With ĉ = 0, b̂ = 0 and ŝ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 and |ŝ| ≤ 0.9 (the
+  /// estimator's bounds) keep 1 + s ĉ_x ≥ 0.1 and 1 + ŝ ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for
+  /// any slip a robot drives with).
   UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
                                      const ReferenceState<Scalar>& reference,
                                      const DisturbanceEstimate<Scalar>& estimate, const SO2<Scalar>& held_heading,
@@ -442,7 +451,7 @@ class GeometricTracker {
       rho = out.desired_yaw_rate - feedback;
     }
     out.u_dot = Vector(px + rho * qx, py + rho * qy);
-    out.yaw_rate = rho - bias;
+    out.yaw_rate = (rho - bias) / (1 + estimate.yaw_scale);
     return out;
   }
 

@@ -292,15 +292,16 @@ class SampledIIEstimator:
         ...
 class EstimatorModel:
     """
-    Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip ‖v‖ R c and a yaw-rate bias b0 + b1 v beyond it, or nothing.
+    Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip ‖v‖ R c, a yaw-rate bias b0 + b1 v and a yaw-rate scale s (θ̇ = (1 + s) r + b0 + b1 v) beyond it, or nothing.
     """
     body_slip: bool
     drift: bool
     yaw_bias: bool
+    yaw_scale: bool
     @staticmethod
     def extended() -> EstimatorModel:
         """
-        Drift, body slip and yaw bias.
+        Drift, body slip, yaw bias and yaw scale.
         """
     @staticmethod
     def off() -> EstimatorModel:
@@ -312,9 +313,9 @@ class EstimatorModel:
         """
         The paper's drift estimator alone.
         """
-    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float]:
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float]:
         ...
-    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -350,6 +351,12 @@ class EstimatorModel:
     def max_body_slip(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def max_yaw_scale(self) -> float:
+        ...
+    @max_yaw_scale.setter
+    def max_yaw_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def yaw_bias_gain(self) -> float:
         ...
     @yaw_bias_gain.setter
@@ -361,13 +368,19 @@ class EstimatorModel:
     @yaw_bias_speed.setter
     def yaw_bias_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def yaw_scale_rate(self) -> float:
+        ...
+    @yaw_scale_rate.setter
+    def yaw_scale_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class DisturbanceEstimate:
     """
-    δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = r + b̂0 + b̂1 v: what the estimator knows.
+    δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float]:
         ...
-    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -378,6 +391,14 @@ class DisturbanceEstimate:
     def at(self, speed: typing.SupportsFloat | typing.SupportsIndex, heading: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         δ̂ at forward speed v and heading R.
+        """
+    def turn_rate(self, speed: typing.SupportsFloat | typing.SupportsIndex, yaw_rate: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.
+        """
+    def yaw_rate_for(self, speed: typing.SupportsFloat | typing.SupportsIndex, rate: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        The command r that turns the heading at `rate` at speed v.
         """
     @property
     def body_slip(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -393,6 +414,9 @@ class DisturbanceEstimate:
         ...
     @property
     def yaw_bias_per_speed(self) -> float:
+        ...
+    @property
+    def yaw_scale(self) -> float:
         ...
 class SampledExtendedEstimator:
     """

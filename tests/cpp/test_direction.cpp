@@ -111,6 +111,7 @@ TEST(Direction, BackwardOnlyIsTheForwardLawOfTheTurnedRobot) {
     e.body_slip = rng.vector(-0.2, 0.2);
     e.yaw_bias = rng.uniform(-0.1, 0.1);
     e.yaw_bias_per_speed = rng.uniform(-0.3, 0.3);
+    e.yaw_scale = rng.uniform(-0.2, 0.2);
     const auto ext =
         backward.compute(detail::CheckedInputs{}, x, heading, ref, e, heading, HeadingHold::kWhenDegenerate);
     ASSERT_EQ(ext.status, Status::kOk);
@@ -121,8 +122,8 @@ TEST(Direction, BackwardOnlyIsTheForwardLawOfTheTurnedRobot) {
     if (ext.speed < 0) {
       EXPECT_NEAR(ext.u.dot(heading.forward()), ext.speed, 1e-12);
     }
-    // r + b̂0 + b̂1 v is the heading's rate the law asks for, r_d − feedback
-    EXPECT_NEAR(ext.yaw_rate + e.yawBiasAt(ext.speed),
+    // (1 + ŝ) r + b̂0 + b̂1 v is the heading's rate the law asks for, r_d − feedback
+    EXPECT_NEAR(e.turnRate(ext.speed, ext.yaw_rate),
                 ext.desired_yaw_rate - backward.headingFeedback(ext.trace, ext.attitude_error), 1e-12);
   }
   EXPECT_THROW(GeometricTrackerd(TrackerGainsd::paper(), 1e-8, HeadingMode::kDirectionOfTravel), std::invalid_argument);

@@ -188,8 +188,9 @@ TYPED_TEST(ExtendedTest, OnAStraightLineTheSumConverges) {
   EXPECT_LT((est.estimate().at(v, heading) - truth).norm(), pick<S>(1e-9, 1e-3));
 }
 
-// The yaw bias b0 + b1 v: both parts converge when the speed changes; the sum at one speed.
-TYPED_TEST(ExtendedTest, YawBiasConvergesOnSO2) {
+// The yaw bias b0 + b1 v and the yaw scale s: every part converges when the speed and the yaw
+// rate change. One wheel's radius makes all three (and a body slip along the heading).
+TYPED_TEST(ExtendedTest, YawBiasAndScaleConvergeOnSO2) {
   using S = TypeParam;
   Disturbance<S> d;
   ActuatorErrors<S> a;
@@ -199,14 +200,54 @@ TYPED_TEST(ExtendedTest, YawBiasConvergesOnSO2) {
   // is a body slip c_x = 0.01.
   d.actuators.right_radius_scale = S(1.02);
   d.actuators.track_width = S(0.3);
-  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 40000, [](S t) {
+  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 200000, [](S t) {  // 2000 s
     return Vector2<S>(std::fmod(t, S(10)) < S(5) ? S(0.2) : S(0.5), S(0.3) * std::sin(S(0.2) * t));
   });
   // The right wheel's 2 % also scales r by 1 %: (s_r (v + r b/2) − (v − r b/2)) / b
-  // = r (1 + 0.01) + 0.02 v / b; the scale error is outside b0 + b1 v and leaves a residue of
-  // about 1 % of r in the bias.
-  EXPECT_NEAR(est.estimate().yaw_bias, S(0.04), S(4e-3));
-  EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0.02 / 0.3), S(1e-2));
+  // = r (1 + 0.01) + 0.02 v / b: s = 0.01. Without the scale in the model it left a residue of
+  // about 1 % of r in the bias (b0 within 4e-3, b1 within 1e-2).
+  // The scale's mode is the slowest: r's 0.3 rad/s against r_s = 1 rad/s excite it weakly
+  // (its error 2.5e-3 at 400 s, 8e-5 at 2000 s: about 0.002/s).
+  EXPECT_NEAR(est.estimate().yaw_bias, S(0.04), S(1e-5));
+  EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0.02 / 0.3), S(2e-5));
+  EXPECT_NEAR(est.estimate().yaw_scale, S(0.01), S(1.5e-4));
+}
+
+// A track the model gets 5 % too narrow (a servo pair's yaw gain of 0.95, θ̇ = 0.95 r) is the
+// scale alone: s = −0.05. Turning in place at two rates, then driving straight, every estimate
+// is exact; the bias b0 alone (the scale left out) learns −0.05 r of the turn and carries it
+// into the straight, where it turns the robot at 0.05 rad/s.
+TYPED_TEST(ExtendedTest, YawScaleOfATurnInPlaceIsNotABias) {
+  using S = TypeParam;
+  Disturbance<S> d;
+  d.actuators.track_scale = S(1 / 0.95);
+  const auto schedule = [](S t) {
+    const S phase = std::fmod(t, S(20));
+    return phase < S(5) ? Vector2<S>(S(0), S(1)) : phase < S(10) ? Vector2<S>(S(0), S(-0.5)) : Vector2<S>(S(0.3), S(0));
+  };
+  EstimatorModel<S> model = EstimatorModel<S>::extended();
+  auto est = runOpenLoop<S>(d, model, S(0.01), 60000, schedule);
+  EXPECT_NEAR(est.estimate().yaw_scale, S(-0.05), pick<S>(1e-6, 1e-4));
+  EXPECT_NEAR(est.estimate().yaw_bias, S(0), pick<S>(1e-6, 1e-4));
+  EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0), pick<S>(1e-5, 1e-4));
+  model.yaw_scale = false;
+  auto without = runOpenLoop<S>(d, model, S(0.01), 59000, schedule);  // ends 0.5 s into a turn at −0.5 rad/s
+  EXPECT_GT(std::abs(without.estimate().turnRate(S(0.3), S(0))), S(0.005));
+  EXPECT_NEAR(est.estimate().turnRate(S(0.3), S(0)), S(0), pick<S>(1e-6, 1e-4));
+}
+
+// Not exciting: at one yaw rate and one speed only the sum b0 + b1 v + s r is identified, and it
+// converges; the parts stay where the gradient left them.
+TYPED_TEST(ExtendedTest, AtOneRateTheSumOfBiasAndScaleConverges) {
+  using S = TypeParam;
+  Disturbance<S> d;
+  d.actuators.yaw_bias = S(0.03);
+  d.actuators.track_scale = S(1 / 0.9);  // s = −0.1
+  auto est =
+      runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 20000, [](S) { return Vector2<S>(S(0.2), S(0.5)); });
+  const auto e = est.estimate();
+  EXPECT_NEAR(e.turnRate(S(0.2), S(0.5)), S(0.03 + 0.9 * 0.5), pick<S>(1e-7, 1e-4));
+  EXPECT_GT(std::abs(e.yaw_scale + S(0.1)), S(0.01));  // the parts are not
 }
 
 TYPED_TEST(ExtendedTest, YawBiasAloneIsExact) {
@@ -215,7 +256,9 @@ TYPED_TEST(ExtendedTest, YawBiasAloneIsExact) {
   d.actuators.yaw_bias = S(0.05);
   // Speeds of 0.1 and 0.8 m/s: regressors (1, v/v_s) 47° apart, the slower mode of the
   // normalised gradient at μ_b (1 − cos 47°)/2 ≈ 0.08 /s.
-  auto est = runOpenLoop<S>(d, EstimatorModel<S>::extended(), S(0.01), 60000,
+  EstimatorModel<S> model = EstimatorModel<S>::extended();
+  model.yaw_scale = false;  // at one yaw rate b0 and s r are one (AtOneRateTheSumOfBiasAndScaleConverges)
+  auto est = runOpenLoop<S>(d, model, S(0.01), 60000,
                             [](S t) { return Vector2<S>(std::fmod(t, S(10)) < S(5) ? S(0.1) : S(0.8), S(0.4)); });
   EXPECT_NEAR(est.estimate().yaw_bias, S(0.05), pick<S>(1e-9, 1e-4));
   EXPECT_NEAR(est.estimate().yaw_bias_per_speed, S(0), pick<S>(1e-9, 1e-4));
@@ -343,7 +386,8 @@ TEST(ExtendedEstimator, LyapunovFunctionsNeverIncrease) {
       ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, s), Status::kOk);
       est.accept(s);
       const double slip_next = (c - s.body_slip).squaredNorm();
-      const Eigen::Vector2d beta_error(0.03 - s.yaw_bias.x(), -s.yaw_bias.y() * model.yaw_bias_speed);
+      const Eigen::Vector3d beta_error(0.03 - s.yaw_bias.x(), -s.yaw_bias.y() * model.yaw_bias_speed,
+                                       -s.yaw_scale * model.yaw_scale_rate);
       const double yaw_next = beta_error.squaredNorm();
       ASSERT_LE(slip_next, slip_v * (1 + 1e-12) + 1e-26) << k;  // up to rounding: ĉ reaches c to 1e-13
       ASSERT_LE(yaw_next, yaw_v * (1 + 1e-12) + 1e-26) << k;
@@ -425,6 +469,7 @@ LawCase randomCase(std::mt19937_64& rng, bool extended) {
     c.estimate.body_slip = Eigen::Vector2d(0.3 * u(rng), 0.3 * u(rng));
     c.estimate.yaw_bias = 0.1 * u(rng);
     c.estimate.yaw_bias_per_speed = 0.2 * u(rng);
+    c.estimate.yaw_scale = 0.2 * u(rng);
   }
   return c;
 }
@@ -461,7 +506,7 @@ TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
       // The state moved by dt along the predicted motion, the command held.
       const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
                                         c.heading, HeadingHold::kWhenDegenerate);
-      const double rho = out0.yaw_rate + c.estimate.yawBiasAt(out0.speed);
+      const double rho = c.estimate.turnRate(out0.speed, out0.yaw_rate);
       LawCase m = c;
       m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
       m.heading = c.heading.plus(dt * rho);

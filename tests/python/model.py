@@ -98,11 +98,11 @@ def extended_u(X, theta, Xd, Xd_dot, drift, c):
     return u0 - abs(v) * (R @ c), v
 
 
-def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, kr=2.5, eps=1e-6):
+def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s=0.0, kr=2.5, eps=1e-6):
     """The law beyond the paper's model (K_P = 0.7 I), with u̇ taken by central differences of
     extended_u along the predicted motion (Ẋ = v R e1 + δ_w + |v| R c, θ̇ = ρ, the reference and
     the drift moving), and the fixed point ρ = r_d(ρ) − feedback solved from two evaluations:
-    r_d is affine in ρ."""
+    r_d is affine in ρ. The command r turns the heading at ρ = (1 + s) r + b0 + b1 v."""
     u, v = extended_u(X, theta, Xd, Xd_dot, drift, c)
     R = rot(theta)
     velocity = v * (R @ E1) + drift + abs(v) * (R @ c)
@@ -123,4 +123,4 @@ def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1
     feedback = kr / 2 * tr / (1 + tr**2) * e_R
     a0, a1 = r_d(0.0), r_d(1.0) - r_d(0.0)
     rho = (a0 - feedback) / (1 - a1)          # ρ = a0 + a1 ρ − feedback
-    return {"v": v, "r": rho - b0 - b1 * v, "u": u, "r_d": rho + feedback, "u_dot": u_dot(rho)}
+    return {"v": v, "r": (rho - b0 - b1 * v) / (1 + s), "u": u, "r_d": rho + feedback, "u_dot": u_dot(rho)}

@@ -21,12 +21,12 @@ def test_extended_law_matches_the_model_at_random_states(rng):
         Xd_dot, Xd_ddot = rng.uniform(-0.5, 0.5, 2), rng.uniform(-0.3, 0.3, 2)
         drift, drift_rate = rng.uniform(-0.1, 0.1, 2), rng.uniform(-0.05, 0.05, 2)
         c = rng.uniform(-0.3, 0.3, 2)
-        b0, b1 = rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)
-        estimate = uc.DisturbanceEstimate(drift, drift_rate, c, b0, b1)
+        b0, b1, s = rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)
+        estimate = uc.DisturbanceEstimate(drift, drift_rate, c, b0, b1, s)
         out = tracker.compute_extended(X, theta, Xd, Xd_dot, Xd_ddot, estimate)
         if np.linalg.norm(out.u) < 0.05 or abs(out.speed) < 0.02:
             continue  # away from ‖u‖ = 0 and from the kink of |v|
-        m = extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1)
+        m = extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s)
         assert out.speed == pytest.approx(m["v"], abs=1e-12)
         np.testing.assert_allclose(out.u, m["u"], atol=1e-12)
         np.testing.assert_allclose(out.u_dot, m["u_dot"], atol=1e-7)
@@ -149,9 +149,50 @@ def test_off_held_and_pickled_controllers():
     assert ctl.estimate.body_slip.tobytes() == twin.estimate.body_slip.tobytes()
 
 
+def test_yaw_scale_is_estimated_and_pickles_from_older_states():
+    """A track 5 % wider than the model's (θ̇ = r / 1.05): turning in place at two rates and
+    driving straight, the estimator's ŝ reaches 1/1.05 − 1 and the heading's rate it predicts for
+    a straight is zero. States pickled before the scale (a model of 9 fields, an estimate of 5,
+    an estimator state of 10) still load, with the scale off and zero."""
+    drive = uc.ActuatorErrors(track_scale=1.05)
+    plant = uc.Unicycle(uc.Disturbance.actuators_only(drive))
+    est = uc.SampledExtendedEstimator(uc.EstimatorGains.paper(), uc.EstimatorModel.extended(), 0.01)
+    pose = uc.Pose([0.0, 0.0], 0.3)
+    est.reset(pose.position, pose.heading)
+    for k in range(60000):
+        phase = (0.01 * k) % 20.0
+        v, r = (0.0, 1.0) if phase < 5 else (0.0, -0.5) if phase < 10 else (0.3, 0.0)
+        pose = plant.exact_step(pose, v, r, 0.01)
+        assert est.update(pose.position, pose.heading, v, r) == uc.Status.OK
+    e = est.estimate
+    assert e.yaw_scale == pytest.approx(1 / 1.05 - 1, abs=1e-6)
+    assert e.turn_rate(0.3, 0.0) == pytest.approx(0.0, abs=1e-6)
+    assert e.yaw_rate_for(0.3, e.turn_rate(0.3, 0.7)) == pytest.approx(0.7, abs=1e-15)
+    model = uc.EstimatorModel.extended()
+    assert model.yaw_scale and pickle.loads(pickle.dumps(model)).yaw_scale
+    old = uc.EstimatorModel.__new__(uc.EstimatorModel)
+    old.__setstate__(model.__getstate__()[:9])
+    assert not old.yaw_scale and old.yaw_bias
+    with pytest.raises(ValueError, match="9 to 12 fields, got 8"):
+        uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
+    older = uc.DisturbanceEstimate.__new__(uc.DisturbanceEstimate)
+    older.__setstate__(e.__getstate__()[:5])
+    assert older.yaw_scale == 0.0 and older.yaw_bias == e.yaw_bias
+    state = est.__getstate__()
+    assert pickle.loads(pickle.dumps(est)).estimate.yaw_scale == e.yaw_scale
+    before = uc.SampledExtendedEstimator.__new__(uc.SampledExtendedEstimator)
+    before.__setstate__(state[:3] + (state[3][:10],))
+    assert before.estimate.yaw_scale == 0.0 and before.estimate.yaw_bias == e.yaw_bias
+    with pytest.raises(uc.InvalidArgument, match="yaw_scale"):
+        uc.DisturbanceEstimate(yaw_scale=0.95)
+    with pytest.raises(uc.InvalidArgument, match="max_yaw_scale"):
+        uc.EstimatorModel(max_yaw_scale=1.0)
+
+
 @pytest.mark.parametrize("field, value, bound", [
     ("body_slip_gain", 200.0, "times the period must be at most 1"), ("max_body_slip", 0.95, "0.9"),
-    ("filter_time", 0.0, "filter_time"), ("yaw_bias_speed", -1.0, "yaw_bias_speed")])
+    ("filter_time", 0.0, "filter_time"), ("yaw_bias_speed", -1.0, "yaw_bias_speed"),
+    ("yaw_scale_rate", 0.0, "yaw_scale_rate"), ("max_yaw_scale", 0.95, "0.9")])
 def test_estimator_model_errors_name_the_field(field, value, bound):
     model = uc.EstimatorModel.extended()
     before = pickle.dumps(model)

@@ -109,7 +109,7 @@ def sweeps(command):
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "9.28"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 29, "delayed": 37, "real": 38}
+DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 38}
 DEFAULT_JITTER = "0.0066"
 
 
@@ -209,8 +209,8 @@ def test_paper_slip_claims(R):
 
 def test_extended_estimate_claims(R):
     """The report's first paragraph: the rows of the disturbances beyond the paper's model."""
-    pairs = {("circle", "slip"): ("0.000245", "19.3"), ("circle", "wheel_radius"): ("0.00355", "33"),
-             ("circle", "servo"): ("0.0222", "8.65"), ("figure_eight", "slip"): ("0.00244", "20.8")}
+    pairs = {("circle", "slip"): ("0.000245", "19.3"), ("circle", "wheel_radius"): ("0.0035", "33"),
+             ("circle", "servo"): ("0.0221", "8.65"), ("figure_eight", "slip"): ("0.00244", "20.8")}
     for (s, d), (ext, paper) in pairs.items():
         assert printed(1e3 * rms(R, s, d, "ideal", "geometric_extended"), ext), (s, d)
         assert printed(1e3 * rms(R, s, d, "ideal", "geometric"), paper), (s, d)
@@ -221,7 +221,7 @@ def test_extended_estimate_claims(R):
     for c, count in (("ideal", 28), ("real", 24)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
-    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.5")
+    assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.9")
     # The settled error with a 3 % larger wheel, square and circle, `ideal`: the error once the
     # run has settled (its last sample) is below 0.5 mm with the extended estimates, where the
     # paper's estimator keeps millimetres.
@@ -231,7 +231,7 @@ def test_extended_estimate_claims(R):
         assert max(final[(s, "geometric_extended")], final[(s, "default")]) < 0.5, s
     assert [cmp._fmt(final[k]) for k in (("square", "geometric_extended"), ("circle", "geometric_extended"),
                                          ("square", "geometric"), ("circle", "geometric"))] == \
-        ["0.0671", "0.000232", "6.2", "33"]
+        ["0.0666", "0.000232", "6.2", "33"]
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "dfl"), "18.1")
     # back and forth slows through rest to reverse: reversed without a turn at the stop
     assert printed(1e3 * rms(R, "back_and_forth", "none", "ideal", "default"), "0.00211")
@@ -335,7 +335,7 @@ def test_rows_won_and_figure_captions(runs, R):
     assert (ideal["geometric"], real["geometric"]) == (8, 9)
     assert (ideal["dfl"], real["dfl"]) == (15, 16)
     assert (ideal["geometric_forward"], real["geometric_forward"]) == (2, 4)
-    assert (ideal["kanayama"], real["kanayama"]) == (0, 1)
+    assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
     final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
@@ -439,9 +439,9 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 24, "geometric_extended": 20, "geometric": 7, "geometric_forward": 4,
+    for c, expected in (("ideal", {"default": 23, "geometric_extended": 20, "geometric": 7, "geometric_forward": 4,
                                    "dfl": 2, "ltv": 0}),
-                        ("real", {"default": 38, "geometric_extended": 3, "geometric": 2, "dfl": 2, "ltv": 0})):
+                        ("real", {"default": 39, "geometric_extended": 3, "geometric": 2, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -452,7 +452,7 @@ def test_equal_bandwidth_claims(E):
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00492")), ("real", ("0.523", "1.04"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00387")), ("real", ("0.523", "1.04"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
