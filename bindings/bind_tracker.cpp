@@ -100,7 +100,8 @@ void bindTracker(py::module_& m) {
           py::arg("reference_acceleration") = py::none(),
           py::arg_v("estimate", DisturbanceEstimated(), "DisturbanceEstimate()"), py::arg("held_heading") = py::none(),
           py::arg("hold") = false,
-          "The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = r + b0 + b1 v), the fixed points "
+          "The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = (1 + s) r + b0 + b1 v), the fixed "
+          "points "
           "of v and r_d solved in closed form.")
       .def(
           "compute_batch",

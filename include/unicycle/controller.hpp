@@ -58,8 +58,8 @@ struct ControllerConfig {
   /// paper's.
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
-  /// Which disturbances are estimated: by default the world drift, a body-frame slip and a
-  /// yaw-rate bias (EstimatorModel::extended(), extended_estimator.hpp); paper() estimates the
+  /// Which disturbances are estimated: by default the world drift, a body-frame slip, a yaw-rate
+  /// bias and a yaw-rate scale (EstimatorModel::extended(), extended_estimator.hpp); paper() estimates the
   /// paper's drift alone; EstimatorModel::off() nothing at all.
   EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::extended();
   CommandLimits<Scalar> limits;
@@ -96,14 +96,13 @@ struct ControllerConfig {
   /// A low-pass filter of this time constant [s] (0: none, at most 1) on the feedback part of
   /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each (YawRateFilter;
   /// its lag at low frequency is this time less about one period). For the geometric law
-  /// ω_ff = (w × ẇ)/‖w‖² − (b̂0 + b̂1 v), with w = Ẋ_d − δ̂_w: the rate at which the law heads with
-  /// the robot on the reference against the drift estimate (where the law looks, predict_hold),
-  /// less the yaw-rate bias the law cancels; for the baselines, which do not use the estimates,
-  /// the reference's own yaw rate (w = Ẋ_d). Free of the position and heading measurement and
-  /// passed unfiltered, so that the filter lags neither the reference's turns, nor the drift's
-  /// share of them, nor the bias: it keeps measurement noise out of r. Its state is its first
-  /// stage and the last command sent, so a limit that clipped r is not wound up. A constant
-  /// correction passes unchanged; docs/real-robots.md measures what it costs in lag.
+  /// ω_ff = ((w × ẇ)/‖w‖² − b̂0 − b̂1 v)/(1 + ŝ), with w = Ẋ_d − δ̂_w: the rate at which the law
+  /// heads with the robot on the reference against the drift estimate (where the law looks,
+  /// predict_hold), with the yaw-rate bias and scale the law cancels; for the baselines, which do not use the
+  /// estimates, the reference's own yaw rate (w = Ẋ_d). Free of the position and heading measurement and passed
+  /// unfiltered, so that the filter lags neither the reference's turns, nor the drift's share of them, nor the bias: it
+  /// keeps measurement noise out of r. Its state is its first stage and the last command sent, so a limit that clipped
+  /// r is not wound up. A constant correction passes unchanged; docs/real-robots.md measures what it costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.

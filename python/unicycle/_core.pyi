@@ -612,7 +612,7 @@ class GeometricTracker:
         """
     def compute_extended(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, estimate: DisturbanceEstimate = ..., held_heading: typing.Any = None, hold: bool = False) -> TrackerOutput:
         """
-        The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = r + b0 + b1 v), the fixed points of v and r_d solved in closed form.
+        The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = (1 + s) r + b0 + b1 v), the fixed points of v and r_d solved in closed form.
         """
     @property
     def gains(self) -> TrackerGains:
