@@ -189,6 +189,29 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
         uc.EstimatorModel(max_yaw_scale=1.0)
 
 
+def test_a_track_error_is_taken_out_by_the_yaw_scale():
+    """A track 5 % wider than the model's, no lag (the default controller, the study's scenarios
+    at `ideal`): with the yaw-rate scale estimated the error on stop and go (turns in place
+    before each move) is at most 0.6 times what the bias b0 + b1 v alone leaves (0.51 measured),
+    on the figure-eight (a yaw rate that changes all the time) at most 0.75 times (0.68)."""
+    from unicycle import study as cmp
+    from unicycle.study import suite
+
+    track = scenario_file.build_disturbance({"type": "none", "actuators": {"track_scale": 1 / 0.95}})
+    for name, factor in (("stop_and_go", 0.6), ("figure_eight", 0.75)):
+        case = cmp.SUITE[name]
+        errors = []
+        for scale in (True, False):
+            config = suite.run_config(case, track, "ideal", cmp.CONTROLLERS["default"])
+            controller = config.controller
+            controller.estimator_model = uc.EstimatorModel(body_slip=True, yaw_bias=True, yaw_scale=scale)
+            config.controller = controller
+            out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                                    settle_band=cmp.SETTLE_BAND, threads=1)
+            errors.append(float(out["rms_position_error"][0]))
+        assert errors[0] < factor * errors[1], (name, errors)
+
+
 @pytest.mark.parametrize("field, value, bound", [
     ("body_slip_gain", 200.0, "times the period must be at most 1"), ("max_body_slip", 0.95, "0.9"),
     ("filter_time", 0.0, "filter_time"), ("yaw_bias_speed", -1.0, "yaw_bias_speed"),
