@@ -101,8 +101,7 @@ void bindTracker(py::module_& m) {
           py::arg_v("estimate", DisturbanceEstimated(), "DisturbanceEstimate()"), py::arg("held_heading") = py::none(),
           py::arg("hold") = false,
           "The law with an estimate beyond the paper's (δ = δ_w + ‖v‖ R c, θ̇ = (1 + s) r + b0 + b1 v), the fixed "
-          "points "
-          "of v and r_d solved in closed form.")
+          "points of v and r_d solved in closed form.")
       .def(
           "compute_batch",
           [](const GeometricTrackerd& t, const py::handle& x, const py::handle& th, const py::handle& rp,

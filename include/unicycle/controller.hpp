@@ -59,8 +59,8 @@ struct ControllerConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
   /// Which disturbances are estimated: by default the world drift, a body-frame slip, a yaw-rate
-  /// bias and a yaw-rate scale (EstimatorModel::extended(), extended_estimator.hpp); paper() estimates the
-  /// paper's drift alone; EstimatorModel::off() nothing at all.
+  /// bias and a yaw-rate scale (EstimatorModel::extended(), extended_estimator.hpp); paper()
+  /// estimates the paper's drift alone; EstimatorModel::off() nothing at all.
   EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::extended();
   CommandLimits<Scalar> limits;
   Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
@@ -98,11 +98,13 @@ struct ControllerConfig {
   /// its lag at low frequency is this time less about one period). For the geometric law
   /// ω_ff = ((w × ẇ)/‖w‖² − b̂0 − b̂1 v)/(1 + ŝ), with w = Ẋ_d − δ̂_w: the rate at which the law
   /// heads with the robot on the reference against the drift estimate (where the law looks,
-  /// predict_hold), with the yaw-rate bias and scale the law cancels; for the baselines, which do not use the
-  /// estimates, the reference's own yaw rate (w = Ẋ_d). Free of the position and heading measurement and passed
-  /// unfiltered, so that the filter lags neither the reference's turns, nor the drift's share of them, nor the bias: it
-  /// keeps measurement noise out of r. Its state is its first stage and the last command sent, so a limit that clipped
-  /// r is not wound up. A constant correction passes unchanged; docs/real-robots.md measures what it costs in lag.
+  /// predict_hold), with the yaw-rate bias and scale the law cancels; for the baselines, which
+  /// do not use the estimates, the reference's own yaw rate (w = Ẋ_d). Free of the position and
+  /// heading measurement and passed unfiltered, so that the filter lags neither the reference's
+  /// turns, nor the drift's share of them, nor the bias: it keeps measurement noise out of r.
+  /// Its state is its first stage and the last command sent, so a limit that clipped r is not
+  /// wound up. A constant correction passes unchanged; docs/real-robots.md measures what it
+  /// costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
@@ -795,8 +797,8 @@ class Controller {
     law_position = position;
     law_heading = heading;
     Scalar lead = 0;  // from now [s]: input_delay + ½ periods at the end
-    // Each command in turn as the plant applies it: the arc at the heading rate (1 + ŝ) r + b̂(v), with
-    // the estimated drift and body slip along it.
+    // Each command in turn as the plant applies it: the arc at the heading rate (1 + ŝ) r + b̂(v),
+    // with the estimated drift and body slip along it.
     const auto advance = [&](const Command<Scalar>& c, Scalar duration) {
       const Scalar rate = estimate.turnRate(c.speed, c.yaw_rate);
       const ArcIntegral<Scalar> arc = arcIntegral(law_heading, rate, duration);

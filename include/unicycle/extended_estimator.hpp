@@ -60,7 +60,7 @@ struct EstimatorModel {
   Scalar yaw_bias_gain = Scalar(0.5);     ///< μ_b [1/s]
   Scalar yaw_bias_speed = Scalar(0.5);    ///< v_s [m/s]: the speed that scales b1 against b0
   Scalar yaw_scale_rate = Scalar(1);      ///< r_s [rad/s]: the yaw rate that scales s against b0
-  Scalar max_yaw_scale = Scalar(0.5);     ///< |ŝ| is kept at most this (a projection): 1 + ŝ ≥ 0.1
+  Scalar max_yaw_scale = Scalar(0.5);     ///< |ŝ| is kept at most this (a projection; at most 0.9)
   /// τ_f [s] of the low-pass H through which both regressions pass: measurement noise enters
   /// the residuals differenced (n_{k+1} − n_k)/h, and H brings it down to about n/τ_f.
   Scalar filter_time = Scalar(1);
