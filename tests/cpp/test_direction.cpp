@@ -499,6 +499,41 @@ TEST(Direction, TheYawBiasCancelledBypassesTheYawRateFilter) {
   EXPECT_NEAR(rb.command.yaw_rate - ra.command.yaw_rate, -change, 1e-12);
 }
 
+// The yaw-rate scale the law cancels divides the filter's feedforward as it divides the law's r:
+// converged on the circle (the feedback part of r near zero), ŝ + 0.1 changes r in the same step
+// to the same heading rate, (1 + ŝ) r. The feedback part's share of the change is filtered, as
+// any feedback is; here it is below 1e-7 rad/s. Without the division the feedforward kept the old
+// scale and the filter let through a small part of the 12 mrad/s step.
+TEST(Direction, TheYawScaleCancelledDividesTheFeedforward) {
+  const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
+  ControllerConfigd config;
+  config.predict_hold = false;
+  Controllerd controller(config);
+  Pose<double> pose{{1.52, 0.01}, SO2d(M_PI / 2)};
+  controller.reset(pose.position, pose.heading);
+  const Unicycled plant(Disturbanced::none());
+  double t = 0;
+  for (int k = 0; k < 3000; ++k) {
+    t += 0.01;
+    const auto out = controller.step(t, pose.position, pose.heading, circle);
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
+  }
+  auto held = controller.snapshot();
+  held.estimates_held = true;
+  auto scaled = held;
+  scaled.extended.yaw_scale += 0.1;
+  Controllerd a(config), c(config);
+  a.restore(held);
+  c.restore(scaled);
+  const auto ra = a.step(t + 0.01, pose.position, pose.heading, circle);
+  const auto rc = c.step(t + 0.01, pose.position, pose.heading, circle);
+  ASSERT_EQ(ra.status, Status::kOk);
+  ASSERT_EQ(rc.status, Status::kOk);
+  const double s = held.extended.yaw_scale, bias = a.estimate().yawBiasAt(ra.command.speed);
+  EXPECT_NEAR((1 + s + 0.1) * rc.command.yaw_rate + bias, (1 + s) * ra.command.yaw_rate + bias, 1e-7);
+  EXPECT_GT(std::abs(rc.command.yaw_rate - ra.command.yaw_rate), 0.01);
+}
+
 TEST(Direction, ConfigurationAndSnapshotErrorsNameTheField) {
   auto message = [](const ControllerConfigd& c) {
     try {
