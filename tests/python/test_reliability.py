@@ -226,6 +226,7 @@ def test_per_step_calls_give_finite_commands_or_documented_errors(x, h, rp, rv, 
     ctl.reset([0.0, 0.0], 0.1)
     calls = [
         lambda: uc.GeometricTracker().compute(x, h, rp, rv, ra, d, dr),
+        lambda: uc.GeometricTracker().compute_extended(x, h, rp, rv, ra, uc.DisturbanceEstimate(d, dr, d, 0.05, 0.1, 0.2)),
         lambda: uc.KanayamaTracker().compute(x, h, rp, rv, ra),
         lambda: uc.SamsonTracker().compute(x, h, rp, rv, ra),
         lambda: uc.OffsetPointTracker().compute(x, h, rp, rv, ra),
@@ -261,6 +262,8 @@ def test_constructors_and_configs_validate_or_raise_documented_errors(a, b, c, d
         lambda: uc.SampledSimulationConfig(duration=a, start_time=b, position_noise=c, heading_noise=d),
         lambda: uc.SimulationConfig(duration=a, step=b),
         lambda: uc.SampledIIEstimator(uc.EstimatorGains(), a),
+        lambda: uc.EstimatorModel(yaw_scale=True, yaw_scale_rate=a, max_yaw_scale=b, yaw_bias_gain=c, filter_time=d),
+        lambda: uc.DisturbanceEstimate(yaw_bias=a, yaw_bias_per_speed=b, yaw_scale=c),
         lambda: uc.circle([a, b], c, d), lambda: uc.line([a, b], [c, d], 1.0), lambda: uc.square(a),
         lambda: uc.parabola(a, b), lambda: uc.Disturbance.constant([a, b]),
         lambda: uc.Disturbance.speed_proportional_slip(a, b), lambda: uc.Disturbance.rotating_drift([a, b], c),
