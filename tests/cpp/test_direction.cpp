@@ -468,31 +468,44 @@ TEST(Direction, TheYawRateFiltersStageIsInTheSnapshot) {
   }
 }
 
-// The yaw-rate bias the law cancels (b̂0 + b̂1 v) is in the filter's feedforward: a change of the
-// estimate reaches r in the same step, whole, rather than through the two stages (g² of it).
-TEST(Direction, TheYawBiasCancelledBypassesTheYawRateFilter) {
+/// The default controller (predict_hold off: the pose ahead would turn with the estimates too)
+/// after `steps` periods on the circle of r = 1.5 m from just off it, the estimates then held;
+/// one more step from that snapshot as given and from `changed(snapshot)`.
+template <class Change>
+std::pair<ControlOutput<double>, ControlOutput<double>> stepOnTheCircleWith(int steps, Change&& changed,
+                                                                            Controllerd::Snapshot& held) {
   const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
   ControllerConfigd config;
-  config.predict_hold = false;  // the pose ahead would turn with the bias too
+  config.predict_hold = false;
   Controllerd controller(config);
   Pose<double> pose{{1.52, 0.01}, SO2d(M_PI / 2)};
   controller.reset(pose.position, pose.heading);
   const Unicycled plant(Disturbanced::none());
   double t = 0;
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < steps; ++k) {
     t += 0.01;
     const auto out = controller.step(t, pose.position, pose.heading, circle);
     pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
   }
-  auto held = controller.snapshot();
+  held = controller.snapshot();
   held.estimates_held = true;  // the estimates stay over the step
-  auto biased = held;
-  biased.extended.yaw_bias += Eigen::Vector2d(0.2, 0.1);  // b̂0 + 0.2 rad/s, b̂1 + 0.1 rad/m
   Controllerd a(config), b(config);
   a.restore(held);
-  b.restore(biased);
-  const auto ra = a.step(t + 0.01, pose.position, pose.heading, circle);
-  const auto rb = b.step(t + 0.01, pose.position, pose.heading, circle);
+  b.restore(changed(held));
+  return {a.step(t + 0.01, pose.position, pose.heading, circle), b.step(t + 0.01, pose.position, pose.heading, circle)};
+}
+
+// The yaw-rate bias the law cancels (b̂0 + b̂1 v) is in the filter's feedforward: a change of the
+// estimate reaches r in the same step, whole, rather than through the two stages (g² of it).
+TEST(Direction, TheYawBiasCancelledBypassesTheYawRateFilter) {
+  Controllerd::Snapshot held;
+  const auto [ra, rb] = stepOnTheCircleWith(
+      200,
+      [](Controllerd::Snapshot s) {
+        s.extended.yaw_bias += Eigen::Vector2d(0.2, 0.1);  // b̂0 + 0.2 rad/s, b̂1 + 0.1 rad/m
+        return s;
+      },
+      held);
   ASSERT_EQ(ra.status, Status::kOk);
   const double v = rb.command.speed, change = 0.2 + 0.1 * v;
   EXPECT_NEAR(ra.command.speed, v, 1e-12);
@@ -505,31 +518,20 @@ TEST(Direction, TheYawBiasCancelledBypassesTheYawRateFilter) {
 // any feedback is; here it is below 1e-7 rad/s. Without the division the feedforward kept the old
 // scale and the filter let through a small part of the 12 mrad/s step.
 TEST(Direction, TheYawScaleCancelledDividesTheFeedforward) {
-  const Circled circle(Eigen::Vector2d::Zero(), 1.5, 0.2);
-  ControllerConfigd config;
-  config.predict_hold = false;
-  Controllerd controller(config);
-  Pose<double> pose{{1.52, 0.01}, SO2d(M_PI / 2)};
-  controller.reset(pose.position, pose.heading);
-  const Unicycled plant(Disturbanced::none());
-  double t = 0;
-  for (int k = 0; k < 3000; ++k) {
-    t += 0.01;
-    const auto out = controller.step(t, pose.position, pose.heading, circle);
-    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
-  }
-  auto held = controller.snapshot();
-  held.estimates_held = true;
-  auto scaled = held;
-  scaled.extended.yaw_scale += 0.1;
-  Controllerd a(config), c(config);
-  a.restore(held);
-  c.restore(scaled);
-  const auto ra = a.step(t + 0.01, pose.position, pose.heading, circle);
-  const auto rc = c.step(t + 0.01, pose.position, pose.heading, circle);
+  Controllerd::Snapshot held;
+  const auto [ra, rc] = stepOnTheCircleWith(
+      3000,
+      [](Controllerd::Snapshot s) {
+        s.extended.yaw_scale += 0.1;
+        return s;
+      },
+      held);
   ASSERT_EQ(ra.status, Status::kOk);
   ASSERT_EQ(rc.status, Status::kOk);
-  const double s = held.extended.yaw_scale, bias = a.estimate().yawBiasAt(ra.command.speed);
+  DisturbanceEstimated e;
+  e.yaw_bias = held.extended.yaw_bias.x();
+  e.yaw_bias_per_speed = held.extended.yaw_bias.y();
+  const double s = held.extended.yaw_scale, bias = e.yawBiasAt(ra.command.speed);
   EXPECT_NEAR((1 + s + 0.1) * rc.command.yaw_rate + bias, (1 + s) * ra.command.yaw_rate + bias, 1e-7);
   EXPECT_GT(std::abs(rc.command.yaw_rate - ra.command.yaw_rate), 0.01);
 }
