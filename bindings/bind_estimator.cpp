@@ -196,9 +196,7 @@ void bindEstimator(py::module_& m) {
              detail::requireFinite("yaw_bias_per_speed", yaw_bias_per_speed);
              e.yaw_bias = yaw_bias;
              e.yaw_bias_per_speed = yaw_bias_per_speed;
-             detail::requireFinite("yaw_scale", yaw_scale);
-             if (!(std::abs(yaw_scale) <= 0.9))
-               detail::fail("yaw_scale", "must be in [−0.9, 0.9], got " + detail::toText(yaw_scale));
+             DisturbanceEstimated::requireYawScale("yaw_scale", yaw_scale);
              e.yaw_scale = yaw_scale;
              return e;
            }),

@@ -563,7 +563,9 @@ class Controller {
     // looked (for the geometric law; the baselines, which do not use the estimate, get ω_r).
     Vector ff_velocity = reference.velocity, ff_acceleration = reference.acceleration;
     Vector ff_drift(Scalar(0), Scalar(0)), ff_drift_rate(Scalar(0), Scalar(0));
-    Scalar ff_bias = 0, ff_gain = 1;  // the law's r = (ρ − b̂0 − b̂1 v)/(1 + ŝ): b̂0 + b̂1 v, 1/(1 + ŝ)
+    // The yaw-rate bias and scale the law cancels, and the speed it commanded (none: zero).
+    DisturbanceEstimate<Scalar> ff_estimate;
+    Scalar ff_speed = 0;
     if (config_.law == Law::kGeometric) {
       // At a stop in the direction of travel the position is held along the held heading both
       // ways (HeadingHold::kAlwaysBothWays), against the direction of travel no faster than
@@ -616,8 +618,8 @@ class Controller {
                               ahead.drift_rate, held, law_hold);
       if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
       if constexpr (kExtended) {
-        ff_bias = ahead.yawBiasAt(law.speed);
-        ff_gain = 1 / (1 + ahead.yaw_scale);
+        ff_estimate = ahead;
+        ff_speed = law.speed;
       }
       ff_velocity = to_track->velocity;
       ff_acceleration = to_track->acceleration;
@@ -659,7 +661,7 @@ class Controller {
       } else if (reference.has_heading) {
         feedforward = reference.yaw_rate;  // a turn in place
       }
-      feedforward = (feedforward - ff_bias) * ff_gain;  // the bias and scale the law cancels, passed whole
+      feedforward = ff_estimate.yawRateFor(ff_speed, feedforward);  // the bias and scale the law cancels, whole
       requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
                                                            lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
     }

@@ -108,7 +108,7 @@ struct EstimatorModel {
     detail::requirePositive("estimator_model.yaw_scale_rate", yaw_scale_rate);
     detail::requireAtMost("estimator_model.yaw_scale_rate", yaw_scale_rate, kLargestMagnitude);
     detail::requirePositive("estimator_model.max_yaw_scale", max_yaw_scale);
-    detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, 0.9);
+    detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, DisturbanceEstimate<Scalar>::kMaxYawScale);
     detail::requirePositive("estimator_model.filter_time", filter_time);
     detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
     detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
@@ -336,10 +336,8 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.slip_regressor", s.slip_regressor);
     detail::requireFinite("extended.yaw_output", s.yaw_output);
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
-    detail::requireFinite("extended.yaw_scale", s.yaw_scale);
+    Estimate::requireYawScale("extended.yaw_scale", s.yaw_scale);
     detail::requireFinite("extended.yaw_scale_regressor", s.yaw_scale_regressor);
-    if (!(std::abs(s.yaw_scale) <= Scalar(0.9)))
-      detail::fail("extended.yaw_scale", "must be in [−0.9, 0.9], got " + detail::toText(s.yaw_scale));
   }
 
   /// The turn from R_a to R_b: φ = Log(R_aᵀ R_b) in (−π, π], and sin(φ)/φ and (1 − cos φ)/φ,

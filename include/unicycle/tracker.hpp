@@ -119,7 +119,15 @@ struct DisturbanceEstimate {
   Vector2<Scalar> body_slip = Vector2<Scalar>(Scalar(0), Scalar(0));   ///< ĉ, body frame, per unit |v|
   Scalar yaw_bias = 0;                                                 ///< b̂0 [rad/s]
   Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
-  Scalar yaw_scale = 0;                                                ///< ŝ, in (−1, 1)
+  Scalar yaw_scale = 0;                                                ///< ŝ, |ŝ| ≤ kMaxYawScale
+
+  /// The largest |ŝ| an estimate may hold: 1 + ŝ ≥ 0.1, what the law divides by.
+  static constexpr double kMaxYawScale = 0.9;
+  /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
+  static void requireYawScale(std::string_view name, Scalar s) {
+    detail::requireFinite(name, s);
+    if (!(std::abs(s) <= Scalar(kMaxYawScale))) detail::fail(name, "must be in [−0.9, 0.9], got " + detail::toText(s));
+  }
 
   /// δ̂ at forward speed v and heading R.
   UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
@@ -434,7 +442,6 @@ class GeometricTracker {
       qy = -kq * slip_y - magnitude * slip_x;
     }
     out.u = Vector(ux, uy);
-    const Scalar bias = estimate.yawBiasAt(out.speed);
     const Scalar along = ux * c + uy * s;
     const Scalar across = ux * s - uy * c;
     const Scalar norm2 = ux * ux + uy * uy;
@@ -451,7 +458,7 @@ class GeometricTracker {
       rho = out.desired_yaw_rate - feedback;
     }
     out.u_dot = Vector(px + rho * qx, py + rho * qy);
-    out.yaw_rate = (rho - bias) / (1 + estimate.yaw_scale);
+    out.yaw_rate = estimate.yawRateFor(out.speed, rho);
     return out;
   }
 
