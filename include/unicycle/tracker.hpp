@@ -28,15 +28,19 @@ enum class HeadingMode : int {
   kBidirectional = 0,
   /// Never v < 0; θ̃ = 0 the only stable heading equilibrium (θ̃ = π repels):
   ///   v = max(0, uᵀ R e1),
-  ///   r = r_d − (k_r / 5) · e_R                when tr(R̃) ≥ 0 (|θ̃| ≤ π/2),
-  ///   r = r_d − (k_r / 5) · sign(e_R)          otherwise (sign(0) = +1: turn left when exactly
-  ///                                             reversed).
-  /// With exact estimates θ̃' = −(k_r/5) sin θ̃ inside the quarter turns: the paper's law's own
-  /// local rate at θ̃ = 0 (its gain (k_r/2)·tr/(1+tr²) is k_r/5 at tr = 2), so the two modes
-  /// agree to first order near alignment and differ only where the paper's law would reverse.
-  /// Outside, the robot turns in place at the constant rate k_r/5 (v = 0) and reaches
-  /// |θ̃| = π/2 in finite time. V = 1 − cos θ̃ then decreases, θ̃ → 0, Ψ → 0 and the
-  /// translational loop converges as in the paper's cascade argument.
+  ///   r = r_d − (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R  when tr(R̃) ≥ 2/√6 (|θ̃| ≤ 65.9°): eq. (11),
+  ///   r = r_d − k_r (√5/10) sign(e_R)           otherwise (sign(0) = +1: turn left when
+  ///                                             exactly reversed).
+  /// The paper's feedback k_r cos θ̃ sin θ̃/(1 + 4 cos² θ̃) grows with |θ̃| up to its peak
+  /// k_r √5/10 at cos² θ̃ = 1/6 and then falls to zero at the quarter turn, where the paper's law
+  /// would reverse; this law keeps the peak from there to the half turn. So it is the paper's law
+  /// exactly up to 65.9° (the same r, and below `speed_bound` the same v), continuous, and |θ̃'|
+  /// never falls as |θ̃| grows. With exact estimates V = 1 − cos θ̃ decreases wherever
+  /// sin θ̃ ≠ 0; beyond the peak the robot turns at the constant rate k_r √5/10 (v = 0 past the
+  /// quarter turn) and reaches 65.9° in finite time. Then θ̃ → 0, Ψ → 0 and the translational
+  /// loop converges as in the paper's cascade argument. (An earlier form, (k_r/5) sin θ̃ inside
+  /// the quarter turns, agreed with the paper's law only to first order and turned up to 1.22×
+  /// slower, at 51°: 12 % more error on the square's corners.)
   kForwardOnly = 1,
   /// Never v > 0: the forward-only law run on the robot turned half a turn (R → −R, v → −v,
   /// the same r; the body slip estimate ĉ → −ĉ and b̂1 → −b̂1 in that frame). θ̃ = π is the
@@ -78,10 +82,11 @@ struct TrackerGains {
   /// The paper's Section 4: K_P = 0.7 I, k_r = 2.5.
   static TrackerGains paper() { return isotropic(Scalar(0.7), Scalar(2.5)); }
   /// The Controller's default: K_P = I (the translational loop at 1 rad/s) and k_r = 15, which
-  /// gives the one-way laws a heading loop at k_r/5 = 3 rad/s and a turn in place at 3 rad/s
-  /// (the paper's k_r/5 = 0.5 rad/s took 3 s to turn a corner of the square). With the yaw-rate
-  /// filter's two stages of 0.05 s that loop's poles are −6.6 ± 0.9j and −26.7 rad/s: damped at
-  /// 0.99, as fast as the filter lets it be without overshoot.
+  /// gives the one-way laws a heading loop at k_r/5 = 3 rad/s and a turn in place at
+  /// k_r √5/10 = 3.35 rad/s (the paper's k_r = 2.5, a heading loop at 0.5 rad/s, took 3 s to
+  /// turn a corner of the square). With the yaw-rate filter's two stages of 0.05 s that loop's
+  /// poles are −6.6 ± 0.9j and −26.7 rad/s: damped at 0.99, as fast as the filter lets it be
+  /// without overshoot.
   static TrackerGains robot() { return isotropic(Scalar(1), Scalar(15)); }
 
   /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
@@ -194,7 +199,7 @@ class GeometricTracker {
   /// the same branch whatever ‖u‖ (HeadingHold::kAlways: a controller at a stop), with status
   /// kStopped. A reference that carries a heading (a turn in place) gives that branch its
   /// heading and rate instead: R_d = the reference's heading, r_d = its yaw rate, so that
-  /// θ̃' = −feedback and the heading error decays as in the one-way law's quarter turns.
+  /// θ̃' = −feedback and the heading error decays as the one-way law's feedback drives it.
   /// Non-finite input gives a zero command with kNonFiniteInput; finite input whose command or
   /// intermediates would leave the library's range (kLargestMagnitude) gives a zero command with
   /// kOutOfRange. The command is therefore always finite.
@@ -300,14 +305,14 @@ class GeometricTracker {
                    hold ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
   }
 
-  /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R, or the
-  /// one-way laws' (k_r/5) e_R (quarter turns) and (k_r/5) sign(e_R) (beyond), with R̃ in the
-  /// turned frame for kBackwardOnly.
+  /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R; the one-way
+  /// laws' is the same up to its peak (tr(R̃) ≥ 2/√6) and the peak k_r √5/10 sign(e_R) beyond,
+  /// with R̃ in the turned frame for kBackwardOnly.
   UNICYCLE_HOT_INLINE Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
     if (oneWay()) {
-      const Scalar gain = gains_.kr / Scalar(5);
-      if (trace >= Scalar(0)) return gain * attitude_error;
-      return attitude_error >= Scalar(0) ? gain : -gain;
+      if (trace >= kPeakTrace) return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
+      const Scalar peak = gains_.kr * kPeakFeedback;
+      return attitude_error >= Scalar(0) ? peak : -peak;
     }
     // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
     return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
@@ -461,6 +466,11 @@ class GeometricTracker {
     out.yaw_rate = estimate.yawRateFor(out.speed, rho);
     return out;
   }
+
+  /// The paper's feedback (k_r/2) tr/(1 + tr²) e_R = k_r cos θ̃ sin θ̃/(1 + 4 cos² θ̃) peaks where
+  /// cos 2θ̃ = −2/3: tr = 2 cos θ̃ = 2/√6 (|θ̃| = 65.9°), at k_r √5/10.
+  static constexpr Scalar kPeakTrace = Scalar(0.81649658092772603);
+  static constexpr Scalar kPeakFeedback = Scalar(0.22360679774997897);
 
   Gains gains_;
   Scalar minimum_speed_;

@@ -480,40 +480,54 @@ TEST(ForwardOnly, ContinuousLoopHasOnlyTheForwardEquilibrium) {
   }
 }
 
-TEST(ForwardOnly, HeadingErrorDecaysLikeMinusSine) {
+// The forward-only law's heading feedback, with exact estimates θ̃' = r − r_d: the paper's
+// k_r cos θ̃ sin θ̃/(1 + 4 cos² θ̃) up to its peak at cos² θ̃ = 1/6 (|θ̃| = 65.9°), then that peak,
+// k_r √5/10, with the sign of sin θ̃ (+ exactly reversed). So it is continuous, it never falls as
+// |θ̃| grows (V = 1 − cos θ̃ decreases everywhere but at θ̃ = π), and v ≥ 0.
+TEST(ForwardOnly, HeadingFeedbackIsThePapersUpToItsPeakThenThePeak) {
   const GeometricTrackerd tracker(TrackerGainsd::paper(), 1e-8, HeadingMode::kForwardOnly);
+  const double kr = TrackerGainsd::paper().kr, peak_angle = std::acos(1 / std::sqrt(6.0));
   ReferenceState<double> ref;
   ref.velocity = Eigen::Vector2d(0.4, 0.0);
-  for (double tt : {-3.0, -2.0, -1.0, -0.1, 0.1, 1.0, 1.5, 2.0, 3.0, M_PI}) {
+  auto feedback = [&](double tt) {
     const auto out =
         tracker.compute(Eigen::Vector2d::Zero(), SO2d(tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-    const double rate = out.yaw_rate - out.desired_yaw_rate;  // θ̃' with exact estimates
-    const double gain = 2.5 / 5;
-    if (std::cos(tt) >= 0) {
-      EXPECT_NEAR(rate, -gain * std::sin(tt), 1e-12) << tt;
-    } else {
-      EXPECT_NEAR(rate, std::sin(tt) > 0 || tt == M_PI ? -gain : gain, 1e-12) << tt;
-    }
-    EXPECT_GE(out.speed, 0.0);
+    EXPECT_GE(out.speed, 0.0) << tt;
+    return out.desired_yaw_rate - out.yaw_rate;  // −θ̃'
+  };
+  for (double tt : {-3.0, -2.0, -1.5, -1.0, -0.1, 0.1, 1.0, 1.1, 1.2, 1.5, 2.0, 3.0, M_PI}) {
+    const double c = std::cos(tt), sn = std::sin(tt);
+    const double expected = std::abs(tt) <= peak_angle ? kr * c * sn / (1 + 4 * c * c)
+                                                       : (sn > 0 || tt == M_PI ? 1 : -1) * kr * std::sqrt(5.0) / 10;
+    EXPECT_NEAR(feedback(tt), expected, 1e-12) << tt;
+  }
+  // continuous at the peak, and |feedback| never falls as |θ̃| grows
+  EXPECT_NEAR(feedback(peak_angle - 1e-9), feedback(peak_angle + 1e-9), 1e-8);
+  double previous = 0;
+  for (double tt = 0; tt < M_PI; tt += 0.01) {  // below π, where sin θ̃ > 0
+    ASSERT_GE(feedback(tt), previous - 1e-15) << tt;
+    ASSERT_NEAR(feedback(-tt), -feedback(tt), 1e-15) << tt;
+    previous = feedback(tt);
   }
 }
 
-// Near alignment the forward-only law is the paper's law: the same r to first order in θ̃, so
-// that choosing the mode changes what happens beyond a quarter turn and nothing else.
-TEST(ForwardOnly, AgreesWithThePapersLawNearAlignment) {
+// Up to the paper's feedback's peak the forward-only law is the paper's law, exactly: choosing
+// the mode changes what happens only where the paper's law would turn ever more slowly towards
+// a reversal (|θ̃| > 65.9°) or reverse.
+TEST(ForwardOnly, IsThePapersLawUpToThePeakOfItsFeedback) {
   const GeometricTrackerd forward(TrackerGainsd::paper(), 1e-8, HeadingMode::kForwardOnly);
   const GeometricTrackerd paper(TrackerGainsd::paper(), 1e-8, HeadingMode::kBidirectional);
   ReferenceState<double> ref;
   ref.velocity = Eigen::Vector2d(0.3, 0.1);
   ref.acceleration = Eigen::Vector2d(-0.02, 0.05);
   const double psi = std::atan2(0.1, 0.3);
-  for (double tt : {-1e-3, -1e-4, 1e-5, 1e-3}) {
+  for (double tt : {-1.15, -0.7, -1e-3, -1e-4, 1e-5, 1e-3, 0.7, 1.15}) {
     const auto f =
         forward.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
     const auto p =
         paper.compute(Eigen::Vector2d::Zero(), SO2d(psi + tt), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-    const double feedback = p.yaw_rate - p.desired_yaw_rate;
-    EXPECT_NEAR(f.yaw_rate - f.desired_yaw_rate, feedback, 1e-5 * std::abs(feedback)) << tt;
+    EXPECT_NEAR(f.yaw_rate, p.yaw_rate, 1e-12 * (1 + std::abs(p.yaw_rate))) << tt;
+    EXPECT_NEAR(f.desired_yaw_rate, p.desired_yaw_rate, 1e-12) << tt;
     EXPECT_EQ(f.speed, p.speed) << tt;
   }
 }

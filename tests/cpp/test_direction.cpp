@@ -80,9 +80,10 @@ Pose<double> poseAt(double x, double y, double theta) {
 }  // namespace
 
 // The backward-only law is the forward-only law of the robot turned half a turn: v ≤ 0, the
-// heading error measured from the turned heading decays like −(k_r/5) sin inside the quarter
-// turns, and the estimates beyond the paper's are turned with it (δ̂ = δ̂_w + |v| R ĉ and the
-// yaw bias b̂0 + b̂1 v act on the robot as it is, not as it is turned).
+// heading error measured from the turned heading has the forward-only law's feedback (the
+// paper's up to its peak at 65.9°, then the peak), and the estimates beyond the paper's are
+// turned with it (δ̂ = δ̂_w + |v| R ĉ and the yaw bias b̂0 + b̂1 v act on the robot as it is, not
+// as it is turned).
 TEST(Direction, BackwardOnlyIsTheForwardLawOfTheTurnedRobot) {
   const GeometricTrackerd backward(TrackerGainsd::paper(), 1e-8, HeadingMode::kBackwardOnly);
   Random rng(31);
@@ -98,9 +99,10 @@ TEST(Direction, BackwardOnlyIsTheForwardLawOfTheTurnedRobot) {
     EXPECT_LE(out.speed, 0.0);
     // θ̃ of the turned robot, from −R_d to −R: the same as from R_d to R.
     const double turned_error = heading.minus(out.desired_heading);
-    if (std::cos(turned_error) >= 0) {
-      EXPECT_NEAR(out.yaw_rate - out.desired_yaw_rate, -2.5 / 5 * std::sin(turned_error), 1e-9);
-    }
+    const double c = std::cos(turned_error), sn = std::sin(turned_error);
+    EXPECT_NEAR(out.yaw_rate - out.desired_yaw_rate,
+                c * c >= 1.0 / 6 && c > 0 ? -2.5 * c * sn / (1 + 4 * c * c) : (sn >= 0 ? -2.5 : 2.5) * std::sqrt(0.05),
+                1e-9);
     // R_d is the robot's own desired heading: against u.
     EXPECT_NEAR(out.desired_heading.forward().dot(out.u.normalized()), -1.0, 1e-12);
     EXPECT_NEAR(out.speed, std::min(0.0, out.u.dot(heading.forward())), 1e-12);

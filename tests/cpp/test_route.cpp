@@ -195,21 +195,30 @@ TEST(Route, RefusesWhatItCannotDo) {
       "poses[1..2]");
 }
 
-// With a reference heading where R_d is held, θ̃' = r − r_d = −feedback: the one-way law's
-// quarter-turn rate, θ̃' = −(k_r/5) sin θ̃, so tan(θ̃/2) = tan(θ̃₀/2) e^{−k_r t/5} while the
-// reference turns in place. Without the reference's yaw rate (r_d = 0) the error would grow by
-// r_d t.
+// With a reference heading where R_d is held, θ̃' = r − r_d = −feedback: below the peak of the
+// one-way law's feedback (|θ̃| < 65.9°) the paper's, θ̃' = −k_r cos θ̃ sin θ̃/(1 + 4 cos² θ̃),
+// whose solution keeps tan θ̃ sin⁴ θ̃ e^{k_r t} constant (separate the variables: (1 + 4 cos²)/(sin
+// cos) = 1/(sin cos) + 4 cos/sin) while the reference turns in place. Without the reference's yaw
+// rate (r_d = 0) the error would grow by r_d t.
 TEST(Route, TheGeometricLawTracksATurnInPlaceAtItsHeadingRate) {
   for (const HeadingMode mode : {HeadingMode::kForwardOnly, HeadingMode::kBackwardOnly}) {
     const GeometricTrackerd tracker(TrackerGainsd::robot(), 1e-6, mode);
     const TurnInPlaced turn({0.3, -0.2}, SO2d(0.4), 2.5, 0.8, 1.5);
-    const double k = TrackerGainsd::robot().kr / 5, e0 = 0.6;
+    const double k = TrackerGainsd::robot().kr, e0 = 0.6;
+    // θ̃(t) from tan θ̃ sin⁴ θ̃ = tan θ̃₀ sin⁴ θ̃₀ e^{−k t}, increasing in θ̃ on (0, π/2): bisection
+    auto invariant = [](double e) { return std::tan(e) * std::pow(std::sin(e), 4); };
+    auto predictedAt = [&](double t) {
+      const double target = invariant(e0) * std::exp(-k * t);
+      double lo = 0, hi = e0;
+      for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (invariant((lo + hi) / 2) < target ? lo : hi) = (lo + hi) / 2;
+      return (lo + hi) / 2;
+    };
     // the reference's heading is the way the robot faces, driving either way
     SO2d heading = turn.startHeading() * SO2d(e0);
     const double h = 1e-3;
     for (int n = 0; n * h < turn.duration(); ++n) {
       const double t = n * h;
-      const double predicted = 2 * std::atan(std::tan(e0 / 2) * std::exp(-k * t));
+      const double predicted = predictedAt(t);
       const ReferenceState<double> ref = turn.evaluate(t);
       ASSERT_NEAR(angleBetween(ref.heading, heading), predicted, 2e-6) << t;
       // RK4 on θ' = r(θ, t): the position stays at the reference (u = 0, v = 0)

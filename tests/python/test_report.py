@@ -107,7 +107,7 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "9.28"
+DEFAULT_SQUARE_IDEAL = "8.12"
 DEFAULT_MISSES = set()
 DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 38}
 DEFAULT_JITTER = "0.0066"
@@ -218,7 +218,7 @@ def test_extended_estimate_claims(R):
         assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
-    for c, count in (("ideal", 28), ("real", 24)):
+    for c, count in (("ideal", 28), ("real", 23)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.9")
@@ -239,7 +239,7 @@ def test_extended_estimate_claims(R):
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     prose = " ".join(REPORT.read_text().split())
-    for c, shown in (("ideal", "1.25"), ("real", "46.2")):
+    for c, shown in (("ideal", "1.23"), ("real", "46")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
@@ -264,7 +264,7 @@ def test_region_of_attraction_claims(sweeps):
         assert s.converged.size == 777 and s.converged.all(), (s.scenario, s.condition, s.controller)
     median = {k[2]: s.settling_percentile(50) for k, s in sweeps.items() if k[:2] == ("circle", "ideal")}
     assert [cmp._fmt(median[k]) for k in ("geometric", "kanayama", "samson", "dfl", "geometric_forward")] == \
-        ["7.4", "11.1", "11.9", "5.92", "9.43"]
+        ["7.4", "11.1", "11.9", "5.92", "8.96"]
     assert median["geometric"] < min(median["kanayama"], median["samson"])
     assert median["dfl"] < median["geometric"]
 
@@ -293,7 +293,7 @@ def test_corners_reversals_and_stops_claims(R):
     for s, (geo, dfl) in pairs.items():
         assert printed(1e3 * rms(R, s, "none", "ideal", "geometric"), geo)
         assert printed(1e3 * rms(R, s, "none", "ideal", "dfl"), dfl)
-    assert printed(1e3 * rms(R, "square", "none", "ideal", "geometric_forward"), "61.2")
+    assert printed(1e3 * rms(R, "square", "none", "ideal", "geometric_forward"), "53.2")
     trace = cmp.trace(cmp.SUITE["square"], "none", "ideal", "geometric")
     error = np.linalg.norm(trace.error, axis=1)
     assert f"{error[trace.t >= 20].max():.2f}" == "0.80"
@@ -321,8 +321,8 @@ def test_noise_claims(R):
 
 
 def test_forward_only_and_smooth_claims(R):
-    assert f"{rms(R, 'parabola', 'slip', 'ideal', 'geometric_forward') / rms(R, 'parabola', 'slip', 'ideal', 'geometric'):.1f}" == "35.6"
-    assert f"{rms(R, 'back_and_forth', 'none', 'ideal', 'geometric_forward') / rms(R, 'back_and_forth', 'none', 'ideal', 'geometric'):.2f}" == "8.95"
+    assert f"{rms(R, 'parabola', 'slip', 'ideal', 'geometric_forward') / rms(R, 'parabola', 'slip', 'ideal', 'geometric'):.1f}" == "30.6"
+    assert f"{rms(R, 'back_and_forth', 'none', 'ideal', 'geometric_forward') / rms(R, 'back_and_forth', 'none', 'ideal', 'geometric'):.2f}" == "6.97"
     assert printed(1e3 * rms(R, "circle", "none", "ideal", "geometric"), "2.61e-05")
     assert printed(1e3 * rms(R, "circle", "none", "ideal", "dfl"), "2.4e-10")
     offset = [m["rms_position_error"] for k, m in R.items() if k[3] == "offset_point"]
@@ -331,10 +331,10 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (31, 25)
-    assert (ideal["geometric"], real["geometric"]) == (8, 9)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (31, 24)
+    assert (ideal["geometric"], real["geometric"]) == (8, 11)
     assert (ideal["dfl"], real["dfl"]) == (15, 16)
-    assert (ideal["geometric_forward"], real["geometric_forward"]) == (2, 4)
+    assert (ideal["geometric_forward"], real["geometric_forward"]) == (5, 5)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
     # Figure-eight, constant drift, real: the paper's law ends near 1 mm, every baseline at 4 cm or more.
@@ -439,7 +439,7 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 23, "geometric_extended": 20, "geometric": 7, "geometric_forward": 4,
+    for c, expected in (("ideal", {"default": 22, "geometric_extended": 18, "geometric": 7, "geometric_forward": 6,
                                    "dfl": 2, "ltv": 0}),
                         ("real", {"default": 39, "geometric_extended": 3, "geometric": 2, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
@@ -447,12 +447,12 @@ def test_equal_bandwidth_claims(E):
         assert max(won, key=won.get) == next(iter(expected)), c
     assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000909")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.000912")
-    for d, shown in (("constant", "1.23"), ("drift", "1.96")):
+    for d, shown in (("constant", "1.21"), ("drift", "1.88")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00387")), ("real", ("0.523", "1.04"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00341")), ("real", ("0.523", "1.04"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
@@ -460,10 +460,10 @@ def test_equal_bandwidth_claims(E):
         assert (cmp._fmt(1e3 * e("heading_+179", "servo", c, "dfl")),
                 cmp._fmt(1e3 * e("heading_+179", "servo", c, "default"))) == shown, c
     assert (cmp._fmt(1e3 * e("square", "drift", "ideal", "default")),
-            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("9.06", "5.31")
+            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("8.03", "5.31")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("geometric_forward", "default", "geometric_extended", "dfl", "ltv", "kanayama",
-                                "geometric")] == ["8.63", "9.28", "14.4", "18.3", "27.1", "46.1", "59.5"]
+                                "geometric")] == ["7.58", "8.12", "14.4", "18.3", "27.1", "46.1", "59.5"]
     # the LTV controller with a stiffer lateral loop (heading tolerance 1 rad, yaw effort 2ω): 3.5 rad/s
     case = cmp.SUITE["square"]
     config = cmp.run_config(case, cmp.DISTURBANCES["none"](), "ideal", cmp.CONTROLLERS["ltv"],
@@ -477,7 +477,29 @@ def test_equal_bandwidth_claims(E):
                             settle_band=cmp.SETTLE_BAND, threads=1)
     assert cmp._fmt(1e3 * out["rms_position_error"][0]) == "5.56"
     real = {law: e("square", "none", "real", law) for law in laws}
-    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.2")
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.3")
+    # the square's rows with a disturbance: four of five to the forward-only mode; the default's
+    # share of the gap is its filter's lag (and, on the parabola with the constant drift, all)
+    square_rows = [best_law(E, "square", d, "ideal") for d in disturbed]
+    assert sum(v == e("square", d, "ideal", "geometric_forward") for v, d in zip(square_rows, disturbed)) == 4
+    assert (cmp._fmt(1e3 * e("square", "slip", "ideal", "geometric_forward")),
+            cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "8.42")
+
+    def unfiltered_default(scenario, disturbance):
+        case = cmp.SUITE[scenario]
+        config = cmp.run_config(case, cmp.DISTURBANCES[disturbance](), "ideal", cmp.CONTROLLERS["default"],
+                                bandwidth=cmp.EQUAL_BANDWIDTH)
+        controller = config.controller
+        controller.yaw_rate_filter_time = 0.0
+        config.controller = controller
+        out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                                settle_band=cmp.SETTLE_BAND, threads=1)
+        return out["rms_position_error"][0]
+
+    assert cmp._fmt(1e3 * unfiltered_default("square", "slip")) == "7.96"
+    assert (cmp._fmt(1e3 * e("parabola", "constant", "ideal", "default")),
+            cmp._fmt(1e3 * e("parabola", "constant", "ideal", "geometric_extended"))) == ("1.74", "1.66")
+    assert cmp._fmt(1e3 * unfiltered_default("parabola", "constant")) == "1.66"
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
@@ -488,7 +510,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("9.28", "0.000859")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("8.12", "0.000859")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"

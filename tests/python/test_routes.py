@@ -89,15 +89,16 @@ def test_a_turn_in_place_is_the_time_optimal_profile_of_its_wheel_limits(angle, 
        mode=st.sampled_from([uc.HeadingMode.FORWARD_ONLY, uc.HeadingMode.BIDIRECTIONAL]))
 def test_the_law_in_a_turn_in_place_is_its_feedback_on_the_reference_heading(error, yaw_rate, heading, mode):
     """At the reference's point (u = 0) the law holds the reference's heading and rate:
-    r = r_d − (k_r/5) sin θ̃ (one-way) or r_d − (k_r/2) tr/(1 + tr²) e_R (the paper's), v = 0."""
+    r = r_d − (k_r/2) tr/(1 + tr²) e_R (the paper's; the one-way law's up to its peak at
+    tr = 2/√6, then k_r √5/10 sign(e_R)), v = 0."""
     gains = uc.TrackerGains(kp=1.0, kr=10.0)
     tracker = uc.GeometricTracker(gains, mode=mode)
     out = tracker.compute([0.2, -0.1], heading + error, [0.2, -0.1], [0, 0], [0, 0], [0, 0], [0, 0],
                           reference_heading=heading, reference_yaw_rate=yaw_rate)
-    if mode == uc.HeadingMode.FORWARD_ONLY:
-        expected = yaw_rate - 10.0 / 5 * np.sin(error)
+    tr = 2 * np.cos(error)
+    if mode == uc.HeadingMode.FORWARD_ONLY and tr < 2 / np.sqrt(6):
+        expected = yaw_rate - 10.0 * np.sqrt(5) / 10 * (1 if np.sin(error) >= 0 else -1)
     else:
-        tr = 2 * np.cos(error)
         expected = yaw_rate - 10.0 / 2 * tr / (1 + tr**2) * np.sin(error)
     assert out.yaw_rate == pytest.approx(expected, abs=1e-12)
     assert out.speed == pytest.approx(0, abs=1e-15)
