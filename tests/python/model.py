@@ -39,6 +39,34 @@ def tracker(X, R, Xd, Xd_dot, Xd_ddot, delta_hat, delta_rate_hat, KP, kr):
     return {"v": v, "r": r, "u": u, "u_dot": u_dot, "e_R": e_R, "tr": tr, "r_d": r_d}
 
 
+def one_way_tracker(X, R, Xd, Xd_dot, Xd_ddot, delta_hat, delta_rate_hat, KP, kr):
+    """The forward-only law, characterised without its closed form: v = max(0, uᵀ R e1), and
+    the heading feedback the running maximum of the paper's, sign(θ̃) max over 0 ≤ φ ≤ |θ̃| of
+    k_r cos φ sin φ / (1 + 4 cos² φ) (found numerically), so that it never falls as |θ̃| grows.
+    Returns a dict with v, r, r_d, feedback."""
+    from scipy.optimize import minimize_scalar
+
+    u = -KP @ (X - Xd) - delta_hat + Xd_dot
+    v = max(0.0, u @ (R @ E1))
+    u_dot = -KP @ (v * (R @ E1) + delta_hat - Xd_dot) - delta_rate_hat + Xd_ddot
+    r_d = (u[0] * u_dot[1] - u[1] * u_dot[0]) / (u @ u)
+    Rd = np.column_stack([u, J @ u]) / np.linalg.norm(u)
+    Rt = Rd.T @ R
+    error = np.arctan2(vee(0.5 * (Rt - Rt.T)), np.trace(Rt) / 2)  # θ̃ in (−π, π]
+
+    def paper(phi):
+        return kr * np.cos(phi) * np.sin(phi) / (1 + 4 * np.cos(phi) ** 2)
+
+    size = abs(error)
+    best = paper(size)
+    if size > 0:
+        inner = minimize_scalar(lambda phi: -paper(phi), bounds=(0.0, size), method="bounded",
+                                options={"xatol": 1e-12})
+        best = max(best, -inner.fun)
+    feedback = best if error >= 0 else -best
+    return {"v": v, "r": r_d - feedback, "r_d": r_d, "feedback": feedback}
+
+
 def estimator_rates(eta, X, commanded_velocity, G1, G2):
     """η̇ of eq. (6) with β1 = −Γ1 X, β2 = −Γ2 X (∂β/∂X = −Γ)."""
     eta1, eta2 = eta[:2], eta[2:]

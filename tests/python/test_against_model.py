@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import unicycle as uc
 from conftest import random_spd
-from model import estimator_rates, rot, tracker
+from model import estimator_rates, one_way_tracker, rot, tracker
 
 N = 10_000
 
@@ -40,6 +40,37 @@ def test_tracker_matches_model_at_random_states(rng, gains_seed):
     for key, value in worst.items():
         assert value < 1e-10, (key, value)
     assert np.all(np.abs(out["attitude_error"]) <= 1.0)
+
+
+@pytest.mark.parametrize("gains_seed", range(2))
+def test_forward_only_tracker_matches_model_at_random_states(rng, gains_seed):
+    """The forward-only law's closed form (the paper's feedback up to its peak at 65.9°, then the
+    peak) against its definition in the model: the running maximum of the paper's feedback."""
+    kp = random_spd(rng, 0.2, 2.0) if gains_seed else np.eye(2) * 0.7
+    kr = rng.uniform(0.5, 15.0) if gains_seed else 2.5
+    tr = uc.GeometricTracker(uc.TrackerGains(kp, kr), mode=uc.HeadingMode.FORWARD_ONLY)
+    n = 2000
+    X = rng.uniform(-5, 5, (n, 2))
+    theta = rng.uniform(-np.pi, np.pi, n)
+    Xd = X + rng.uniform(-2, 2, (n, 2))
+    Xd_dot = rng.uniform(-1, 1, (n, 2))
+    Xd_ddot = rng.uniform(-0.5, 0.5, (n, 2))
+    dh = rng.uniform(-0.3, 0.3, (n, 2))
+    dr = rng.uniform(-0.1, 0.1, (n, 2))
+    out = tr.compute_batch(X, theta, Xd, Xd_dot, Xd_ddot, dh, dr)
+    keep = np.linalg.norm(out["u"], axis=1) > 0.05
+    assert keep.sum() > 0.95 * n
+    worst = {"v": 0.0, "r": 0.0, "r_d": 0.0}
+    beyond = 0
+    for i in np.flatnonzero(keep):
+        m = one_way_tracker(X[i], rot(theta[i]), Xd[i], Xd_dot[i], Xd_ddot[i], dh[i], dr[i], kp, kr)
+        worst["v"] = max(worst["v"], rel(out["speed"][i], m["v"]))
+        worst["r"] = max(worst["r"], rel(out["yaw_rate"][i], m["r"]))
+        worst["r_d"] = max(worst["r_d"], rel(out["desired_yaw_rate"][i], m["r_d"]))
+        beyond += abs(out["attitude_error"][i]) > np.sin(np.arccos(1 / np.sqrt(6))) or out["trace"][i] < 0
+    for key, value in worst.items():
+        assert value < 1e-10, (key, value)
+    assert beyond > 0.4 * keep.sum()  # the states beyond the peak, where it is not the paper's law
 
 
 def test_estimator_rates_match_model(rng):
