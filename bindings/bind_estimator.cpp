@@ -3,6 +3,41 @@
 
 namespace unicycle_py {
 
+py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
+  return py::make_tuple(Eigen::Vector4d(s.xi), Eigen::Matrix<double, 4, 2>(s.omega), s.body_slip, s.yaw_bias,
+                        s.slip_output, Eigen::Matrix2d(s.slip_regressor), s.yaw_output, s.yaw_regressor, s.position,
+                        s.heading, s.yaw_scale, s.yaw_scale_regressor, s.actuator_lag, Eigen::Vector4d(s.omega_lag),
+                        s.lag_regressor, s.last_speed);
+}
+SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
+  const auto t = state.cast<py::tuple>();
+  if (t.size() != 10 && t.size() != 12 && t.size() != 16)
+    throw py::value_error("the extended estimator's state must have 10, 12 or 16 fields, got " +
+                          std::to_string(t.size()));
+  SampledExtendedEstimatord::Snapshot s;
+  s.xi = t[0].cast<Eigen::Vector4d>();
+  s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
+  s.body_slip = t[2].cast<Vec2>();
+  s.yaw_bias = t[3].cast<Vec2>();
+  s.slip_output = t[4].cast<Vec2>();
+  s.slip_regressor = t[5].cast<Eigen::Matrix2d>();
+  s.yaw_output = t[6].cast<double>();
+  s.yaw_regressor = t[7].cast<Vec2>();
+  s.position = t[8].cast<Vec2>();
+  s.heading = t[9].cast<SO2d>();
+  if (t.size() >= 12) {
+    s.yaw_scale = t[10].cast<double>();
+    s.yaw_scale_regressor = t[11].cast<double>();
+  }
+  if (t.size() == 16) {
+    s.actuator_lag = t[12].cast<double>();
+    s.omega_lag = t[13].cast<Eigen::Vector4d>();
+    s.lag_regressor = t[14].cast<Vec2>();
+    s.last_speed = t[15].cast<double>();
+  }
+  return s;
+}
+
 void bindEstimator(py::module_& m) {
   py::class_<EstimatorGainsd>(m, "EstimatorGains", "Γ1, Γ2: symmetric positive definite 2x2 (a scalar s means s·I).")
       .def(py::init([](const py::handle& gamma1, const py::handle& gamma2) {
@@ -120,7 +155,8 @@ void bindEstimator(py::module_& m) {
       "+ b1 v) beyond it, or nothing.")
       .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
                        double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time,
-                       bool yaw_scale, double yaw_scale_rate, double max_yaw_scale) {
+                       bool yaw_scale, double yaw_scale_rate, double max_yaw_scale, bool actuator_lag,
+                       double max_actuator_lag, double actuator_lag_weight) {
              EstimatorModeld m;
              m.drift = drift;
              m.body_slip = body_slip;
@@ -134,6 +170,9 @@ void bindEstimator(py::module_& m) {
              m.yaw_scale = yaw_scale;
              m.yaw_scale_rate = yaw_scale_rate;
              m.max_yaw_scale = max_yaw_scale;
+             m.actuator_lag = actuator_lag;
+             m.max_actuator_lag = max_actuator_lag;
+             m.actuator_lag_weight = actuator_lag_weight;
              m.validate();
              return m;
            }),
@@ -146,9 +185,13 @@ void bindEstimator(py::module_& m) {
            py::arg("yaw_bias_speed") = EstimatorModeld{}.yaw_bias_speed,
            py::arg("filter_time") = EstimatorModeld{}.filter_time, py::arg("yaw_scale") = EstimatorModeld{}.yaw_scale,
            py::arg("yaw_scale_rate") = EstimatorModeld{}.yaw_scale_rate,
-           py::arg("max_yaw_scale") = EstimatorModeld{}.max_yaw_scale)
+           py::arg("max_yaw_scale") = EstimatorModeld{}.max_yaw_scale,
+           py::arg("actuator_lag") = EstimatorModeld{}.actuator_lag,
+           py::arg("max_actuator_lag") = EstimatorModeld{}.max_actuator_lag,
+           py::arg("actuator_lag_weight") = EstimatorModeld{}.actuator_lag_weight)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
-      .def_static("extended", &EstimatorModeld::extended, "Drift, body slip, yaw bias and yaw scale.")
+      .def_static("extended", &EstimatorModeld::extended,
+                  "Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).")
       .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
       .def_property_readonly("beyond_paper", &EstimatorModeld::beyondPaper)
       .def_property("drift", fieldGetter(&EstimatorModeld::drift), validatedSetter(&EstimatorModeld::drift))
@@ -159,6 +202,12 @@ void bindEstimator(py::module_& m) {
                     validatedSetter(&EstimatorModeld::yaw_scale_rate))
       .def_property("max_yaw_scale", fieldGetter(&EstimatorModeld::max_yaw_scale),
                     validatedSetter(&EstimatorModeld::max_yaw_scale))
+      .def_property("actuator_lag", fieldGetter(&EstimatorModeld::actuator_lag),
+                    validatedSetter(&EstimatorModeld::actuator_lag))
+      .def_property("max_actuator_lag", fieldGetter(&EstimatorModeld::max_actuator_lag),
+                    validatedSetter(&EstimatorModeld::max_actuator_lag))
+      .def_property("actuator_lag_weight", fieldGetter(&EstimatorModeld::actuator_lag_weight),
+                    validatedSetter(&EstimatorModeld::actuator_lag_weight))
       .def_property("body_slip_gain", fieldGetter(&EstimatorModeld::body_slip_gain),
                     validatedSetter(&EstimatorModeld::body_slip_gain))
       .def_property("body_slip_speed", fieldGetter(&EstimatorModeld::body_slip_speed),
@@ -175,19 +224,22 @@ void bindEstimator(py::module_& m) {
            [](const EstimatorModeld& m) {
              auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
              return "EstimatorModel(drift=" + flag(m.drift) + ", body_slip=" + flag(m.body_slip) +
-                    ", yaw_bias=" + flag(m.yaw_bias) + ", yaw_scale=" + flag(m.yaw_scale) + ")";
+                    ", yaw_bias=" + flag(m.yaw_bias) + ", yaw_scale=" + flag(m.yaw_scale) +
+                    ", actuator_lag=" + flag(m.actuator_lag) + ")";
            })
-      // the yaw scale's three fields came last: a model pickled without them loads with it off
+      // the yaw scale's three fields, then the actuator lag's three, came last: a model pickled
+      // without them loads with them off
       .def(fieldPickleSince<9>(
           &EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
           &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed, &EstimatorModeld::max_body_slip,
           &EstimatorModeld::yaw_bias_gain, &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time,
-          &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale));
+          &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale,
+          &EstimatorModeld::actuator_lag, &EstimatorModeld::max_actuator_lag, &EstimatorModeld::actuator_lag_weight));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
                                    "δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.")
       .def(py::init([](const py::handle& drift, const py::handle& drift_rate, const py::handle& body_slip,
-                       double yaw_bias, double yaw_bias_per_speed, double yaw_scale) {
+                       double yaw_bias, double yaw_bias_per_speed, double yaw_scale, double actuator_lag) {
              DisturbanceEstimated e;
              e.drift = vec2(drift, "drift");
              e.drift_rate = vec2(drift_rate, "drift_rate");
@@ -198,17 +250,20 @@ void bindEstimator(py::module_& m) {
              e.yaw_bias_per_speed = yaw_bias_per_speed;
              DisturbanceEstimated::requireYawScale("yaw_scale", yaw_scale);
              e.yaw_scale = yaw_scale;
+             DisturbanceEstimated::requireActuatorLag("actuator_lag", actuator_lag);
+             e.actuator_lag = actuator_lag;
              return e;
            }),
            py::arg("drift") = py::make_tuple(0.0, 0.0), py::arg("drift_rate") = py::make_tuple(0.0, 0.0),
            py::arg("body_slip") = py::make_tuple(0.0, 0.0), py::arg("yaw_bias") = 0.0,
-           py::arg("yaw_bias_per_speed") = 0.0, py::arg("yaw_scale") = 0.0)
+           py::arg("yaw_bias_per_speed") = 0.0, py::arg("yaw_scale") = 0.0, py::arg("actuator_lag") = 0.0)
       .def_property_readonly("drift", [](const DisturbanceEstimated& e) { return toArray(e.drift); })
       .def_property_readonly("drift_rate", [](const DisturbanceEstimated& e) { return toArray(e.drift_rate); })
       .def_property_readonly("body_slip", [](const DisturbanceEstimated& e) { return toArray(e.body_slip); })
       .def_readonly("yaw_bias", &DisturbanceEstimated::yaw_bias)
       .def_readonly("yaw_bias_per_speed", &DisturbanceEstimated::yaw_bias_per_speed)
       .def_readonly("yaw_scale", &DisturbanceEstimated::yaw_scale)
+      .def_readonly("actuator_lag", &DisturbanceEstimated::actuator_lag)
       .def("turn_rate", &DisturbanceEstimated::turnRate, py::arg("speed"), py::arg("yaw_rate"),
            "The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.")
       .def("yaw_rate_for", &DisturbanceEstimated::yawRateFor, py::arg("speed"), py::arg("rate"),
@@ -223,11 +278,12 @@ void bindEstimator(py::module_& m) {
            [](const DisturbanceEstimated& e) {
              return "DisturbanceEstimate(drift=" + fmt(e.drift) + ", body_slip=" + fmt(e.body_slip) +
                     ", yaw_bias=" + fmt(e.yaw_bias) + ", yaw_bias_per_speed=" + fmt(e.yaw_bias_per_speed) +
-                    ", yaw_scale=" + fmt(e.yaw_scale) + ")";
+                    ", yaw_scale=" + fmt(e.yaw_scale) + ", actuator_lag=" + fmt(e.actuator_lag) + ")";
            })
       .def(fieldPickleSince<5>(&DisturbanceEstimated::drift, &DisturbanceEstimated::drift_rate,
                                &DisturbanceEstimated::body_slip, &DisturbanceEstimated::yaw_bias,
-                               &DisturbanceEstimated::yaw_bias_per_speed, &DisturbanceEstimated::yaw_scale));
+                               &DisturbanceEstimated::yaw_bias_per_speed, &DisturbanceEstimated::yaw_scale,
+                               &DisturbanceEstimated::actuator_lag));
 
   using Extended = SampledExtendedEstimatord;
   py::class_<Extended>(m, "SampledExtendedEstimator",

@@ -349,33 +349,10 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
 }
 
 /// The extended estimator's state as a tuple of its fields, and back (checked by restore()); a
-/// state of 10 fields (before the yaw scale) loads with ŝ = 0.
-inline py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
-  return py::make_tuple(Eigen::Vector4d(s.xi), Eigen::Matrix<double, 4, 2>(s.omega), s.body_slip, s.yaw_bias,
-                        s.slip_output, Eigen::Matrix2d(s.slip_regressor), s.yaw_output, s.yaw_regressor, s.position,
-                        s.heading, s.yaw_scale, s.yaw_scale_regressor);
-}
-inline SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
-  const auto t = state.cast<py::tuple>();
-  if (t.size() != 10 && t.size() != 12)
-    throw py::value_error("the extended estimator's state must have 10 or 12 fields, got " + std::to_string(t.size()));
-  SampledExtendedEstimatord::Snapshot s;
-  s.xi = t[0].cast<Eigen::Vector4d>();
-  s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
-  s.body_slip = t[2].cast<Vec2>();
-  s.yaw_bias = t[3].cast<Vec2>();
-  s.slip_output = t[4].cast<Vec2>();
-  s.slip_regressor = t[5].cast<Eigen::Matrix2d>();
-  s.yaw_output = t[6].cast<double>();
-  s.yaw_regressor = t[7].cast<Vec2>();
-  s.position = t[8].cast<Vec2>();
-  s.heading = t[9].cast<SO2d>();
-  if (t.size() == 12) {
-    s.yaw_scale = t[10].cast<double>();
-    s.yaw_scale_regressor = t[11].cast<double>();
-  }
-  return s;
-}
+/// state of 10 fields (before the yaw scale) loads with ŝ = 0, one of 12 (before the actuator
+/// lag) with τ̂ = 0. Defined in bind_estimator.cpp.
+py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s);
+SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state);
 
 // --- One bind function per header, called in this order by module.cpp ----------------------
 void bindCommon(py::module_& m);

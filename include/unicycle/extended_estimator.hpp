@@ -32,6 +32,15 @@
 // normalised gradient on H ϑ with the regressor H (1, v/v_s, r/r_s), ŝ projected onto
 // |ŝ| ≤ s_max. A track width the model gets wrong (or a servo pair's yaw gain) is s; one wheel's
 // radius gives both s and b1. docs/disturbances.md has the derivation.
+//
+// The wheels' first-order lag (EstimatorModel::actuator_lag, off unless asked for): v_a
+// follows the command with v̇_a = (v_c − v_a)/τ, so over a period the robot travels
+// ∫ v_a = h v_c − τ Δv_a, short by τ Δv_a along the arc. With Δv_a ≈ Δv_c (the command's change,
+// which v_a follows τ later: first order in τ over the command's own rate of change) this is a
+// third column of the same regression, w̄ = δ_w + M c + m_τ τ with m_τ = −(Δv_c/h) f/h (≈ −v̇ R e1),
+// its own column of Ω, and τ̂ projected onto [0, τ_max]; the law commands v + τ̂ v̇ for the v it
+// asks of the wheels. Not exact: a command that changes within τ leaves a residual of second
+// order in τ v̈.
 #pragma once
 
 #include "unicycle/common.hpp"
@@ -50,24 +59,31 @@ namespace unicycle {
 /// paper's. The default is the paper's estimator alone.
 template <class Scalar>
 struct EstimatorModel {
-  bool drift = true;                      ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
-  bool body_slip = false;                 ///< c of δ = |v| R c
-  bool yaw_bias = false;                  ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
-  bool yaw_scale = false;                 ///< s of θ̇ = (1 + s) r + b0 + b1 v
-  Scalar body_slip_gain = Scalar(1);      ///< μ_c [1/s]
-  Scalar body_slip_speed = Scalar(0.05);  ///< σ [m/s]: below it the slip is learned more slowly
-  Scalar max_body_slip = Scalar(0.5);     ///< ‖ĉ‖ is kept at most this (a projection)
-  Scalar yaw_bias_gain = Scalar(0.5);     ///< μ_b [1/s]
-  Scalar yaw_bias_speed = Scalar(0.5);    ///< v_s [m/s]: the speed that scales b1 against b0
-  Scalar yaw_scale_rate = Scalar(1);      ///< r_s [rad/s]: the yaw rate that scales s against b0
-  Scalar max_yaw_scale = Scalar(0.5);     ///< |ŝ| is kept at most this (a projection; at most 0.9)
+  bool drift = true;       ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
+  bool body_slip = false;  ///< c of δ = |v| R c
+  bool yaw_bias = false;   ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
+  bool yaw_scale = false;  ///< s of θ̇ = (1 + s) r + b0 + b1 v
+  /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag (off in extended(): see
+  /// docs/disturbances.md for what it costs where there is none)
+  bool actuator_lag = false;
+  Scalar body_slip_gain = Scalar(1);       ///< μ_c [1/s]
+  Scalar body_slip_speed = Scalar(0.05);   ///< σ [m/s]: below it the slip is learned more slowly
+  Scalar max_body_slip = Scalar(0.5);      ///< ‖ĉ‖ is kept at most this (a projection)
+  Scalar yaw_bias_gain = Scalar(0.5);      ///< μ_b [1/s]
+  Scalar yaw_bias_speed = Scalar(0.5);     ///< v_s [m/s]: the speed that scales b1 against b0
+  Scalar yaw_scale_rate = Scalar(1);       ///< r_s [rad/s]: the yaw rate that scales s against b0
+  Scalar max_yaw_scale = Scalar(0.5);      ///< |ŝ| is kept at most this (a projection; at most 0.9)
+  Scalar max_actuator_lag = Scalar(0.25);  ///< τ̂ is kept in [0, this] [s] (a projection; at most 1)
+  /// w of the normalised gradient's Γ = diag(1, 1, w) over (c_x, c_y, τ): the lag's regressor
+  /// (an acceleration, ~v̇) is smaller than the slip's (~|v|), and w = 25 weighs it as if 5× larger
+  Scalar actuator_lag_weight = Scalar(25);
   /// τ_f [s] of the low-pass H through which both regressions pass: measurement noise enters
   /// the residuals differenced (n_{k+1} − n_k)/h, and H brings it down to about n/τ_f.
   Scalar filter_time = Scalar(1);
 
   /// The paper's estimator alone.
   static EstimatorModel paper() noexcept { return {}; }
-  /// Every component: drift, body slip, yaw bias and yaw scale.
+  /// Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).
   static EstimatorModel extended() noexcept {
     EstimatorModel m;
     m.body_slip = true;
@@ -82,7 +98,7 @@ struct EstimatorModel {
     return m;
   }
   /// Anything but the paper's estimator alone.
-  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias || yaw_scale; }
+  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag; }
   /// The yaw regression runs (the bias, the scale or both).
   bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
 
@@ -111,6 +127,10 @@ struct EstimatorModel {
     detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, DisturbanceEstimate<Scalar>::kMaxYawScale);
     detail::requirePositive("estimator_model.filter_time", filter_time);
     detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
+    detail::requirePositive("estimator_model.max_actuator_lag", max_actuator_lag);
+    detail::requireAtMost("estimator_model.max_actuator_lag", max_actuator_lag, 1);
+    detail::requirePositive("estimator_model.actuator_lag_weight", actuator_lag_weight);
+    detail::requireAtMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4);
     detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
     detail::requireAtMost("estimator_model.max_body_slip", max_body_slip, 0.9);
   }
@@ -137,6 +157,10 @@ class SampledExtendedEstimator {
     Vector body_slip = Vector::Zero();                                        ///< ĉ
     Vector yaw_bias = Vector::Zero();                                         ///< (b̂0, b̂1)
     Scalar yaw_scale = 0;                                                     ///< ŝ
+    Scalar actuator_lag = 0;                                                  ///< τ̂
+    Vector4<Scalar> omega_lag = Vector4<Scalar>::Zero();                      ///< Ω's column of τ
+    Vector lag_regressor = Vector::Zero();                                    ///< Ψ_f's column of τ
+    Scalar last_speed = 0;                                                    ///< the command v of the period before
     // The regressions through the low-pass H (pole exp(−h/τ_f)): Y_f, Ψ_f, ϑ_f, q_f.
     Vector slip_output = Vector::Zero();
     Eigen::Matrix<Scalar, 2, 2> slip_regressor = Eigen::Matrix<Scalar, 2, 2>::Zero();
@@ -188,6 +212,7 @@ class SampledExtendedEstimator {
       next = state_;
       next.position = position;
       next.heading = heading;
+      next.last_speed = speed;
       return Status::kOk;
     }
     // Every field of `next` is written once below (a whole copy first, then overwritten, cost the
@@ -232,54 +257,21 @@ class SampledExtendedEstimator {
       next.yaw_bias = state_.yaw_bias;
       next.yaw_scale = state_.yaw_scale;
     }
-    if (model_.body_slip) {
-      // M = |v| [f, J f] / h; Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
-      // before this period), both through H. Ψ = [[p, r], [q, t]], J f = (−fy, fx).
-      const Scalar m = std::abs(speed) * inverse_period_;
-      Scalar p = m * fx, q = m * fy, r = -m * fy, t = m * fx;
-      Scalar yx = dx * inverse_period_, yy = dy * inverse_period_;
-      if (model_.drift) {
-        p -= state_.omega(0, 0);
-        q -= state_.omega(1, 0);
-        r -= state_.omega(0, 1);
-        t -= state_.omega(1, 1);
-        yx -= state_.xi(0);
-        yy -= state_.xi(1);
-      }
-      const auto& z0 = state_.slip_regressor;
-      p = a * z0(0, 0) + b * p;
-      q = a * z0(1, 0) + b * q;
-      r = a * z0(0, 1) + b * r;
-      t = a * z0(1, 1) + b * t;
-      yx = a * state_.slip_output.x() + b * yx;
-      yy = a * state_.slip_output.y() + b * yy;
-      const Scalar cx = state_.body_slip.x(), cy = state_.body_slip.y();
-      const Scalar ex = yx - (p * cx + r * cy), ey = yy - (q * cx + t * cy);  // Y_f − Ψ_f ĉ
-      const Scalar floor = model_.body_slip_speed;
-      const Scalar gain = model_.body_slip_gain * h / (floor * floor + (p * p + q * q + r * r + t * t) / 2);
-      Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (r * ex + t * ey);  // ĉ + μ h Ψ_fᵀ e / n
-      const Scalar size2 = nx * nx + ny * ny;  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
-      if (size2 > model_.max_body_slip * model_.max_body_slip) {
-        const Scalar shrink = model_.max_body_slip / std::sqrt(size2);
-        nx *= shrink;
-        ny *= shrink;
-      }
-      next.slip_output = Vector(yx, yy);
-      next.slip_regressor << p, r, q, t;
-      next.body_slip = Vector(nx, ny);
-      // Ω ← Φ Ω + G h M, h M = |v| [f, J f]
-      if (model_.drift) {
-        const Scalar v = std::abs(speed);
-        propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
-        propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
-      } else {
-        next.omega = state_.omega;
-      }
-    } else {
+    next.last_speed = speed;
+    if (model_.actuator_lag)
+      translational<true>(speed, fx, fy, dx, dy, next);
+    else if (model_.body_slip)
+      translational<false>(speed, fx, fy, dx, dy, next);
+    else {
       next.slip_output = state_.slip_output;
       next.slip_regressor = state_.slip_regressor;
       next.body_slip = state_.body_slip;
       next.omega = state_.omega;
+    }
+    if (!model_.actuator_lag) {
+      next.omega_lag = state_.omega_lag;
+      next.lag_regressor = state_.lag_regressor;
+      next.actuator_lag = state_.actuator_lag;
     }
     if (model_.drift)
       propagate(state_.xi, dx, dy, next.xi);  // ξ ← Φ ξ + G h w̄
@@ -288,7 +280,8 @@ class SampledExtendedEstimator {
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
-                                       next.yaw_bias.y(), next.yaw_scale})
+                                       next.yaw_bias.y(), next.yaw_scale, next.omega_lag(0), next.omega_lag(1),
+                                       next.omega_lag(2), next.omega_lag(3)})
                ? Status::kOk
                : Status::kOutOfRange;
   }
@@ -305,16 +298,18 @@ class SampledExtendedEstimator {
   UNICYCLE_HOT_INLINE Estimate estimate(const Snapshot& s) const noexcept {
     // δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ), in scalars: the state was just stored as such.
     Estimate e;
-    const bool slip = model_.body_slip && model_.drift;
+    const bool slip = model_.body_slip && model_.drift, lag = model_.actuator_lag && model_.drift;
     const Scalar cx = slip ? s.body_slip.x() : Scalar(0), cy = slip ? s.body_slip.y() : Scalar(0);
-    e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy),
-                     s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy));
-    e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy),
-                          s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy));
+    const Scalar tau = lag ? s.actuator_lag : Scalar(0);
+    e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy + s.omega_lag(0) * tau),
+                     s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy + s.omega_lag(1) * tau));
+    e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy + s.omega_lag(2) * tau),
+                          s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy + s.omega_lag(3) * tau));
     e.body_slip = s.body_slip;
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
     e.yaw_scale = s.yaw_scale;
+    e.actuator_lag = model_.actuator_lag ? s.actuator_lag : Scalar(0);
     return e;
   }
   Estimate estimate() const noexcept { return estimate(state_); }
@@ -338,6 +333,10 @@ class SampledExtendedEstimator {
     detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
     Estimate::requireYawScale("extended.yaw_scale", s.yaw_scale);
     detail::requireFinite("extended.yaw_scale_regressor", s.yaw_scale_regressor);
+    Estimate::requireActuatorLag("extended.actuator_lag", s.actuator_lag);
+    detail::requireFinite("extended.omega_lag", s.omega_lag);
+    detail::requireFinite("extended.lag_regressor", s.lag_regressor);
+    detail::requireFinite("extended.last_speed", s.last_speed);
   }
 
   /// The turn from R_a to R_b: φ = Log(R_aᵀ R_b) in (−π, π], and sin(φ)/φ and (1 − cos φ)/φ,
@@ -399,6 +398,91 @@ class SampledExtendedEstimator {
   }
 
  private:
+  /// The regression of the translation into `next` (this file's comment): the body slip c, and
+  /// with kLag the actuator lag τ as its third column. Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the
+  /// lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
+  /// before this period), both through H.
+  template <bool kLag>
+  UNICYCLE_HOT_INLINE void translational(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
+                                         Snapshot& next) const noexcept {
+    const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
+    const bool slip = model_.body_slip;
+    // M = |v| [f, J f] / h; the lag's column m_τ = −(Δv/h) f/h, Δv the command's change
+    const Scalar m = slip ? std::abs(speed) * inverse_period_ : Scalar(0);
+    Scalar p = m * fx, q = m * fy, r = -m * fy, t = m * fx;
+    Scalar yx = dx * inverse_period_, yy = dy * inverse_period_;
+    Scalar lx = 0, ly = 0;
+    const Scalar change = kLag ? (speed - state_.last_speed) * inverse_period_ : Scalar(0);  // Δv/h
+    if constexpr (kLag) {
+      lx = -change * fx * inverse_period_;
+      ly = -change * fy * inverse_period_;
+    }
+    if (model_.drift) {
+      p -= state_.omega(0, 0);
+      q -= state_.omega(1, 0);
+      r -= state_.omega(0, 1);
+      t -= state_.omega(1, 1);
+      yx -= state_.xi(0);
+      yy -= state_.xi(1);
+      if constexpr (kLag) {
+        lx -= state_.omega_lag(0);
+        ly -= state_.omega_lag(1);
+      }
+    }
+    const auto& z0 = state_.slip_regressor;
+    p = a * z0(0, 0) + b * p;
+    q = a * z0(1, 0) + b * q;
+    r = a * z0(0, 1) + b * r;
+    t = a * z0(1, 1) + b * t;
+    yx = a * state_.slip_output.x() + b * yx;
+    yy = a * state_.slip_output.y() + b * yy;
+    const Scalar cx = state_.body_slip.x(), cy = state_.body_slip.y();
+    Scalar ex = yx - (p * cx + r * cy), ey = yy - (q * cx + t * cy);  // Y_f − Ψ_f θ̂
+    const Scalar floor = model_.body_slip_speed;
+    Scalar norm = floor * floor + (p * p + q * q + r * r + t * t) / 2;
+    const Scalar tau = state_.actuator_lag, weight = model_.actuator_lag_weight;  // Γ = diag(1, 1, w)
+    if constexpr (kLag) {
+      lx = a * state_.lag_regressor.x() + b * lx;
+      ly = a * state_.lag_regressor.y() + b * ly;
+      ex -= lx * tau;
+      ey -= ly * tau;
+      norm += weight * (lx * lx + ly * ly);
+    }
+    const Scalar gain = model_.body_slip_gain * h / norm;
+    next.slip_output = Vector(yx, yy);
+    next.slip_regressor << p, r, q, t;
+    if (slip) {
+      Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (r * ex + t * ey);  // ĉ + μ h Ψ_fᵀ e / n
+      const Scalar size2 = nx * nx + ny * ny;  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
+      if (size2 > model_.max_body_slip * model_.max_body_slip) {
+        const Scalar shrink = model_.max_body_slip / std::sqrt(size2);
+        nx *= shrink;
+        ny *= shrink;
+      }
+      next.body_slip = Vector(nx, ny);
+    } else {
+      next.body_slip = state_.body_slip;
+    }
+    if constexpr (kLag) {
+      next.lag_regressor = Vector(lx, ly);
+      next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
+    }
+    // Ω ← Φ Ω + G h M, h M = |v| [f, J f]; the lag's column takes h m_τ = −Δv f/h
+    if (model_.drift) {
+      if (slip) {
+        const Scalar v = std::abs(speed);
+        propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
+        propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
+      } else {
+        next.omega = state_.omega;
+      }
+      if constexpr (kLag) propagate(state_.omega_lag, -change * fx, -change * fy, next.omega_lag);
+    } else {
+      next.omega = state_.omega;
+      if constexpr (kLag) next.omega_lag = state_.omega_lag;
+    }
+  }
+
   /// The drift observer's Φ x + G w into `next`: with diagonal Γ1 and Γ2 (the paper's, and every
   /// isotropic gain) the axes do not couple, and each row takes its own axis only (three
   /// products instead of six; the products left out are exact zeros, so the value is the same up

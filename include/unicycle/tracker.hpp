@@ -125,9 +125,15 @@ struct DisturbanceEstimate {
   Scalar yaw_bias = 0;                                                 ///< b̂0 [rad/s]
   Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
   Scalar yaw_scale = 0;                                                ///< ŝ, |ŝ| ≤ kMaxYawScale
+  Scalar actuator_lag = 0;  ///< τ̂ [s], in [0, 1]: the command leads the speed the law asks for by τ̂ v̇
 
   /// The largest |ŝ| an estimate may hold: 1 + ŝ ≥ 0.1, what the law divides by.
   static constexpr double kMaxYawScale = 0.9;
+  /// Throws std::invalid_argument naming `name` unless τ is finite and in [0, 1] s.
+  static void requireActuatorLag(std::string_view name, Scalar lag) {
+    detail::requireFinite(name, lag);
+    if (!(lag >= 0 && lag <= 1)) detail::fail(name, "must be in [0, 1] s, got " + detail::toText(lag));
+  }
   /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
   static void requireYawScale(std::string_view name, Scalar s) {
     detail::requireFinite(name, s);
@@ -438,9 +444,11 @@ class GeometricTracker {
     const Scalar u0y_dot = -(k10 * wx + k11 * wy) - estimate.drift_rate.y() + reference.acceleration.y();
     // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
     Scalar px = u0x_dot, py = u0y_dot, qx = 0, qy = 0;
+    Scalar kp_dot = 0, kq = 0;  // v̇ = sign (kp_dot + ρ kq)
     if (!clamped) {
       const Scalar k = sign * scale;
-      const Scalar kp_dot = k * (u0x_dot * c + u0y_dot * s), kq = k * (-u0x * s + u0y * c);
+      kp_dot = k * (u0x_dot * c + u0y_dot * s);
+      kq = k * (-u0x * s + u0y * c);
       px -= kp_dot * slip_x;
       py -= kp_dot * slip_y;
       qx = -kq * slip_x + magnitude * slip_y;
@@ -464,6 +472,11 @@ class GeometricTracker {
     }
     out.u_dot = Vector(px + rho * qx, py + rho * qy);
     out.yaw_rate = estimate.yawRateFor(out.speed, rho);
+    if (!clamped && estimate.actuator_lag > 0) {
+      // the wheels deliver v_a = v_c − τ v̇: command v + τ̂ v̇, never against a one-way mode
+      const Scalar lead = out.speed + estimate.actuator_lag * sign * (kp_dot + rho * kq);
+      out.speed = clampsSpeed(hold_mode) ? std::max(lead, Scalar(0)) : lead;
+    }
     return out;
   }
 

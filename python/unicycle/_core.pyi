@@ -294,6 +294,7 @@ class EstimatorModel:
     """
     Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip ‖v‖ R c, a yaw-rate bias b0 + b1 v and a yaw-rate scale s (θ̇ = (1 + s) r + b0 + b1 v) beyond it, or nothing.
     """
+    actuator_lag: bool
     body_slip: bool
     drift: bool
     yaw_bias: bool
@@ -301,7 +302,7 @@ class EstimatorModel:
     @staticmethod
     def extended() -> EstimatorModel:
         """
-        Drift, body slip, yaw bias and yaw scale.
+        Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).
         """
     @staticmethod
     def off() -> EstimatorModel:
@@ -313,15 +314,21 @@ class EstimatorModel:
         """
         The paper's drift estimator alone.
         """
-    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float]:
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float]:
         ...
-    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def actuator_lag_weight(self) -> float:
+        ...
+    @actuator_lag_weight.setter
+    def actuator_lag_weight(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def beyond_paper(self) -> bool:
@@ -343,6 +350,12 @@ class EstimatorModel:
         ...
     @filter_time.setter
     def filter_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_actuator_lag(self) -> float:
+        ...
+    @max_actuator_lag.setter
+    def max_actuator_lag(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_body_slip(self) -> float:
@@ -378,9 +391,9 @@ class DisturbanceEstimate:
     """
     δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float]:
         ...
-    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0, actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -400,6 +413,9 @@ class DisturbanceEstimate:
         """
         The command r that turns the heading at `rate` at speed v.
         """
+    @property
+    def actuator_lag(self) -> float:
+        ...
     @property
     def body_slip(self) -> numpy.typing.NDArray[numpy.float64]:
         ...

@@ -531,6 +531,57 @@ TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
   EXPECT_GT(checked, randomCases() / 2);
 }
 
+// The lead of the wheels' lag: with τ̂ the law commands v + τ̂ v̇, v̇ the rate of the v it asks for
+// along the motion it predicts (by central differences, with τ̂ = 0), and leaves everything else
+// as it was; in the forward-only mode the lead never makes v negative.
+TEST(ExtendedLaw, TheLagsLeadIsTheLagTimesTheLawsAcceleration) {
+  std::mt19937_64 rng(13);
+  const GeometricTrackerd tracker(TrackerGainsd::paper());
+  const GeometricTrackerd forward(TrackerGainsd::paper(), GeometricTrackerd::defaultMinimumSpeed(),
+                                  HeadingMode::kForwardOnly);
+  int checked = 0;
+  for (int i = 0; i < randomCases(); ++i) {
+    LawCase c = randomCase(rng, true);
+    c.estimate.actuator_lag = 0;
+    const auto at = [&](double dt) {
+      const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
+                                        c.heading, HeadingHold::kWhenDegenerate);
+      const double rho = c.estimate.turnRate(out0.speed, out0.yaw_rate);
+      LawCase m = c;
+      m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
+      m.heading = c.heading.plus(dt * rho);
+      m.reference.position = c.reference.position + dt * c.reference.velocity;
+      m.reference.velocity = c.reference.velocity + dt * c.reference.acceleration;
+      m.estimate.drift = c.estimate.drift + dt * c.estimate.drift_rate;
+      return tracker.compute(detail::CheckedInputs{}, m.position, m.heading, m.reference, m.estimate, m.heading,
+                             HeadingHold::kWhenDegenerate);
+    };
+    const auto out = at(0);
+    if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
+    const auto ahead = at(1e-6), behind = at(-1e-6);
+    if (ahead.speed * behind.speed <= 0) continue;  // |v| is not differentiable at v = 0
+    const double v_dot = (ahead.speed - behind.speed) / 2e-6;
+    DisturbanceEstimate<double> lagging = c.estimate;
+    lagging.actuator_lag = 0.07;
+    const auto lead = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, lagging, c.heading,
+                                      HeadingHold::kWhenDegenerate);
+    EXPECT_NEAR(lead.speed, out.speed + 0.07 * v_dot, 1e-7 * (1 + std::abs(v_dot))) << i;
+    // (to rounding: each call site is inlined and contracted on its own)
+    EXPECT_NEAR(lead.yaw_rate, out.yaw_rate, 1e-12 * (1 + std::abs(out.yaw_rate)));
+    EXPECT_NEAR(lead.desired_yaw_rate, out.desired_yaw_rate, 1e-12 * (1 + std::abs(out.desired_yaw_rate)));
+    EXPECT_LT((lead.u - out.u).norm(), 1e-12 * (1 + out.u.norm()));
+    EXPECT_LT((lead.u_dot - out.u_dot).norm(), 1e-12 * (1 + out.u_dot.norm()));
+    lagging.actuator_lag = 1.0;  // the largest: a lead that would reverse is clipped at rest
+    EXPECT_GE(forward
+                  .compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, lagging, c.heading,
+                           HeadingHold::kWhenDegenerate)
+                  .speed,
+              0.0);
+    ++checked;
+  }
+  EXPECT_GT(checked, randomCases() / 2);
+}
+
 /// The Controller on a reference through the exact plant with a disturbance: RMS position error
 /// after `settle` seconds.
 template <class Ref>
@@ -577,6 +628,53 @@ TEST(ExtendedController, RemovesTheBodySlipAndTheRadiusErrorOnACircle) {
   ActuatorErrorsd bias;
   bias.yaw_bias = 0.05;
   EXPECT_LT(settledError(Disturbanced::actuatorsOnly(bias), EstimatorModeld::extended(), circle, 60, 30, start), 1e-4);
+}
+
+// The wheels' first-order lag on a rest-to-rest route (three laps of four moves with pauses that
+// face the next move): with the lag estimated, τ̂ is within 8 % of the drive's τ from 20 s on, and
+// the error after 40 s at most a tenth of what the same estimates leave without it (measured
+// 15-19× lower at τ = 0.03, 0.05 and 0.1 s).
+TEST(ExtendedController, EstimatesAndLeadsTheWheelsLag) {
+  std::vector<Eigen::Vector2d> points{{0, 0}};
+  std::vector<double> durations;
+  for (int lap = 0; lap < 3; ++lap) {
+    for (const Eigen::Vector2d& p :
+         {Eigen::Vector2d(2, 0), Eigen::Vector2d(2, 1.5), Eigen::Vector2d(0.5, 1.5), Eigen::Vector2d(0, 0)})
+      points.push_back(p);
+    for (double d : {8.0, 6.0, 7.0, 6.0}) durations.push_back(d);
+  }
+  const auto route = references::restToRest<double>(points, durations, 2.0, true);
+  for (double tau : {0.03, 0.05, 0.1}) {
+    ActuatorErrorsd drive;
+    drive.wheel_lag = tau;
+    const Unicycled plant(Disturbanced::actuatorsOnly(drive));
+    double error[2];
+    for (bool lag : {false, true}) {
+      ControllerConfigd config;
+      config.estimator_model = EstimatorModeld::extended();
+      config.estimator_model.actuator_lag = lag;
+      Controllerd controller(config);
+      Posed pose;
+      Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
+      controller.reset(pose.position, pose.heading);
+      double sum = 0;
+      int count = 0;
+      for (int k = 0; k <= 10500; ++k) {
+        const double t = k * config.period;
+        const auto ref = route.evaluate(t, Side::kRight);
+        if (t >= 40) {
+          sum += (pose.position - ref.position).squaredNorm();
+          ++count;
+        }
+        const auto out = controller.command(pose.position, pose.heading, ref);
+        ASSERT_FALSE(isFault(out.status));
+        pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
+        if (t >= 20) ASSERT_NEAR(controller.estimate().actuator_lag, lag ? tau : 0.0, 0.08 * tau) << t;
+      }
+      error[lag] = std::sqrt(sum / count);
+    }
+    EXPECT_LT(error[1], error[0] / 10) << tau;
+  }
 }
 
 // Off, the law sees no estimate; held, the estimates stay while the controller steps.

@@ -173,7 +173,7 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     old = uc.EstimatorModel.__new__(uc.EstimatorModel)
     old.__setstate__(model.__getstate__()[:9])
     assert not old.yaw_scale and old.yaw_bias
-    with pytest.raises(ValueError, match="9 to 12 fields, got 8"):
+    with pytest.raises(ValueError, match="9 to 15 fields, got 8"):
         uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
     older = uc.DisturbanceEstimate.__new__(uc.DisturbanceEstimate)
     older.__setstate__(e.__getstate__()[:5])
@@ -187,6 +187,79 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
         uc.DisturbanceEstimate(yaw_scale=0.95)
     with pytest.raises(uc.InvalidArgument, match="max_yaw_scale"):
         uc.EstimatorModel(max_yaw_scale=1.0)
+
+
+def test_actuator_lag_is_estimated_and_pickles_from_older_states():
+    """The wheels' first-order lag (τ = 0.05 s) under a speed and a yaw rate that change all the
+    time: with EstimatorModel.actuator_lag the estimator's τ̂ is within 5 % of τ from 40 s on,
+    its body slip stays below 1e-3 (the lag is not read as a slip), and on the same drive without
+    a lag τ̂ stays below 0.005 s. States pickled before the lag (a model of 12 fields, an estimate
+    of 6, an estimator state of 12) still load, with the lag off and zero."""
+    model = uc.EstimatorModel.extended()
+    assert not model.actuator_lag  # switched on by hand
+    model.actuator_lag = True
+    for lag in (0.05, 0.0):
+        plant = uc.Unicycle(uc.Disturbance.actuators_only(uc.ActuatorErrors(wheel_lag=lag)))
+        est = uc.SampledExtendedEstimator(uc.EstimatorGains.paper(), model, 0.01)
+        pose, wheels = uc.Pose([0.0, 0.0], 0.3), np.zeros(2)
+        est.reset(pose.position, pose.heading)
+        for k in range(10000):
+            t = 0.01 * k
+            v, r = 0.3 + 0.2 * np.sin(0.5 * t), 0.3 * np.sin(0.2 * t)
+            pose, wheels = plant.exact_step_with_wheels(pose, wheels, v, r, 0.01)
+            assert est.update(pose.position, pose.heading, v, r) == uc.Status.OK
+            if t >= 40:
+                e = est.estimate
+                if lag:
+                    assert e.actuator_lag == pytest.approx(lag, rel=0.05), t
+                else:
+                    assert e.actuator_lag < 0.005, t
+                assert np.linalg.norm(e.body_slip) < 1e-3, t
+    assert pickle.loads(pickle.dumps(model)).actuator_lag
+    old = uc.EstimatorModel.__new__(uc.EstimatorModel)
+    old.__setstate__(model.__getstate__()[:12])
+    assert not old.actuator_lag and old.yaw_scale
+    e = est.estimate
+    older = uc.DisturbanceEstimate.__new__(uc.DisturbanceEstimate)
+    older.__setstate__(e.__getstate__()[:6])
+    assert older.actuator_lag == 0.0 and older.yaw_scale == e.yaw_scale
+    state = est.__getstate__()
+    assert len(state[3]) == 16
+    assert pickle.loads(pickle.dumps(est)).estimate.actuator_lag == e.actuator_lag
+    before = uc.SampledExtendedEstimator.__new__(uc.SampledExtendedEstimator)
+    before.__setstate__(state[:3] + (state[3][:12],))
+    assert before.estimate.actuator_lag == 0.0 and before.estimate.yaw_scale == e.yaw_scale
+    with pytest.raises(uc.InvalidArgument, match="actuator_lag"):
+        uc.DisturbanceEstimate(actuator_lag=1.5)
+    with pytest.raises(uc.InvalidArgument, match="max_actuator_lag"):
+        uc.EstimatorModel(max_actuator_lag=2.0)
+    with pytest.raises(uc.InvalidArgument, match="actuator_lag_weight"):
+        uc.EstimatorModel(actuator_lag_weight=0.0)
+
+
+def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
+    """The study's servo pair (a track 5 % wide, both wheels lagging by 50 ms), `ideal`: the
+    default with the lag estimated keeps at most a tenth of the error it keeps without on stop
+    and go and back and forth (4.31 → 0.089 and 2.97 → 0.115 mm measured), below the LTV
+    controller's (0.255 and 16.5 mm)."""
+    from unicycle import study as cmp
+    from unicycle.study import suite
+
+    for name in ("stop_and_go", "back_and_forth"):
+        case = cmp.SUITE[name]
+        errors = {}
+        for law, lag in (("default", False), ("default", True), ("ltv", False)):
+            config = suite.run_config(case, cmp.DISTURBANCES["servo"](), "ideal", cmp.CONTROLLERS[law])
+            controller = config.controller
+            estimates = controller.estimator_model
+            estimates.actuator_lag = lag
+            controller.estimator_model = estimates
+            config.controller = controller
+            out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                                    settle_band=cmp.SETTLE_BAND, threads=1)
+            errors[(law, lag)] = float(out["rms_position_error"][0])
+        assert errors[("default", True)] < errors[("default", False)] / 10, (name, errors)
+        assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
 
 
 def test_a_track_error_is_taken_out_by_the_yaw_scale():
