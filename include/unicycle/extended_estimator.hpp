@@ -212,11 +212,12 @@ class SampledExtendedEstimator {
       next = state_;
       next.position = position;
       next.heading = heading;
-      next.last_speed = speed;
+      if (model_.actuator_lag) next.last_speed = speed;
       return Status::kOk;
     }
     // Every field of `next` is written once below (a whole copy first, then overwritten, cost the
-    // step as much as the observer's updates it held).
+    // step as much as the observer's updates it held); the lag's fields only when the lag is
+    // estimated (otherwise nothing reads them).
     next.position = position;
     next.heading = heading;
     // In scalars throughout: a 2-vector built from two scalars and read back as one packet waits
@@ -257,7 +258,6 @@ class SampledExtendedEstimator {
       next.yaw_bias = state_.yaw_bias;
       next.yaw_scale = state_.yaw_scale;
     }
-    next.last_speed = speed;
     if (model_.actuator_lag)
       translational<true>(speed, fx, fy, dx, dy, next);
     else if (model_.body_slip)
@@ -268,11 +268,6 @@ class SampledExtendedEstimator {
       next.body_slip = state_.body_slip;
       next.omega = state_.omega;
     }
-    if (!model_.actuator_lag) {
-      next.omega_lag = state_.omega_lag;
-      next.lag_regressor = state_.lag_regressor;
-      next.actuator_lag = state_.actuator_lag;
-    }
     if (model_.drift)
       propagate(state_.xi, dx, dy, next.xi);  // ξ ← Φ ξ + G h w̄
     else
@@ -280,8 +275,9 @@ class SampledExtendedEstimator {
     return detail::allInRange<Scalar>({next.xi(0), next.xi(1), next.xi(2), next.xi(3), next.omega(0, 0),
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
-                                       next.yaw_bias.y(), next.yaw_scale, next.omega_lag(0), next.omega_lag(1),
-                                       next.omega_lag(2), next.omega_lag(3)})
+                                       next.yaw_bias.y(), next.yaw_scale}) &&
+                   (!model_.actuator_lag || detail::allInRange<Scalar>({next.omega_lag(0), next.omega_lag(1),
+                                                                        next.omega_lag(2), next.omega_lag(3)}))
                ? Status::kOk
                : Status::kOutOfRange;
   }
@@ -298,13 +294,17 @@ class SampledExtendedEstimator {
   UNICYCLE_HOT_INLINE Estimate estimate(const Snapshot& s) const noexcept {
     // δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ), in scalars: the state was just stored as such.
     Estimate e;
-    const bool slip = model_.body_slip && model_.drift, lag = model_.actuator_lag && model_.drift;
+    const bool slip = model_.body_slip && model_.drift;
     const Scalar cx = slip ? s.body_slip.x() : Scalar(0), cy = slip ? s.body_slip.y() : Scalar(0);
-    const Scalar tau = lag ? s.actuator_lag : Scalar(0);
-    e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy + s.omega_lag(0) * tau),
-                     s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy + s.omega_lag(1) * tau));
-    e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy + s.omega_lag(2) * tau),
-                          s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy + s.omega_lag(3) * tau));
+    e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy),
+                     s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy));
+    e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy),
+                          s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy));
+    if (model_.actuator_lag && model_.drift) {  // − Ω_τ τ̂
+      const Scalar tau = s.actuator_lag;
+      e.drift -= Vector(s.omega_lag(0) * tau, s.omega_lag(1) * tau);
+      e.drift_rate -= Vector(s.omega_lag(2) * tau, s.omega_lag(3) * tau);
+    }
     e.body_slip = s.body_slip;
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
@@ -464,6 +464,7 @@ class SampledExtendedEstimator {
       next.body_slip = state_.body_slip;
     }
     if constexpr (kLag) {
+      next.last_speed = speed;
       next.lag_regressor = Vector(lx, ly);
       next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
     }
