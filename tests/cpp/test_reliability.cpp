@@ -84,6 +84,7 @@ TYPED_TEST(ReliabilityTest, ControllerCommandsAreFiniteAndRejectedStepsChangeNot
     config.limits.max_acceleration = S(1);
     config.law = static_cast<Law>(run % 5);
     config.mode = run % 2 ? HeadingMode::kForwardOnly : HeadingMode::kBidirectional;
+    config.estimator_model.actuator_lag = run % 3 == 0;  // the lag's column and lead as well
     Controller<S> controller(config);
     const CommandLimiter<S> limiter(config.limits);
     for (int k = 0; k < 1000; ++k) {
@@ -107,6 +108,16 @@ TYPED_TEST(ReliabilityTest, ControllerCommandsAreFiniteAndRejectedStepsChangeNot
         const auto after = controller.snapshot();
         // The estimator is exactly as before the call.
         ASSERT_EQ(std::memcmp(&before.estimator, &after.estimator, sizeof before.estimator), 0);
+        // (field by field: the extended state has padding that a copy need not keep)
+        const auto &e0 = before.extended, &e1 = after.extended;
+        ASSERT_TRUE(e0.xi == e1.xi && e0.omega == e1.omega && e0.body_slip == e1.body_slip &&
+                    e0.yaw_bias == e1.yaw_bias && e0.yaw_scale == e1.yaw_scale && e0.actuator_lag == e1.actuator_lag &&
+                    e0.omega_lag == e1.omega_lag && e0.lag_regressor == e1.lag_regressor &&
+                    e0.last_speed == e1.last_speed && e0.slip_output == e1.slip_output &&
+                    e0.slip_regressor == e1.slip_regressor && e0.yaw_output == e1.yaw_output &&
+                    e0.yaw_regressor == e1.yaw_regressor && e0.yaw_scale_regressor == e1.yaw_scale_regressor &&
+                    e0.position == e1.position && e0.heading.cos() == e1.heading.cos() &&
+                    e0.heading.sin() == e1.heading.sin());
       } else {
         ++accepted;
         ASSERT_TRUE(controller.estimator().estimate().allFinite());

@@ -264,6 +264,8 @@ def test_constructors_and_configs_validate_or_raise_documented_errors(a, b, c, d
         lambda: uc.SampledIIEstimator(uc.EstimatorGains(), a),
         lambda: uc.EstimatorModel(yaw_scale=True, yaw_scale_rate=a, max_yaw_scale=b, yaw_bias_gain=c, filter_time=d),
         lambda: uc.DisturbanceEstimate(yaw_bias=a, yaw_bias_per_speed=b, yaw_scale=c),
+        lambda: uc.EstimatorModel(actuator_lag=True, max_actuator_lag=a, actuator_lag_weight=b, body_slip_gain=c),
+        lambda: uc.DisturbanceEstimate(actuator_lag=a, yaw_scale=b),
         lambda: uc.circle([a, b], c, d), lambda: uc.line([a, b], [c, d], 1.0), lambda: uc.square(a),
         lambda: uc.parabola(a, b), lambda: uc.Disturbance.constant([a, b]),
         lambda: uc.Disturbance.speed_proportional_slip(a, b), lambda: uc.Disturbance.rotating_drift([a, b], c),
