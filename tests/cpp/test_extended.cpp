@@ -474,6 +474,22 @@ LawCase randomCase(std::mt19937_64& rng, bool extended) {
   return c;
 }
 
+/// The law at the state of `c` moved by dt along the motion it predicts (Ẋ = v R e1 + δ̂,
+/// θ̇ = (1 + ŝ) r + b̂0 + b̂1 v, the reference and the drift moving), the command held.
+TrackerOutput<double> alongThePrediction(const GeometricTrackerd& tracker, const LawCase& c, double dt) {
+  const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate, c.heading,
+                                    HeadingHold::kWhenDegenerate);
+  const double rho = c.estimate.turnRate(out0.speed, out0.yaw_rate);
+  LawCase m = c;
+  m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
+  m.heading = c.heading.plus(dt * rho);
+  m.reference.position = c.reference.position + dt * c.reference.velocity;
+  m.reference.velocity = c.reference.velocity + dt * c.reference.acceleration;
+  m.estimate.drift = c.estimate.drift + dt * c.estimate.drift_rate;
+  return tracker.compute(detail::CheckedInputs{}, m.position, m.heading, m.reference, m.estimate, m.heading,
+                         HeadingHold::kWhenDegenerate);
+}
+
 // With ĉ = 0 and b̂ = 0 the extended law is the paper's.
 TEST(ExtendedLaw, WithoutSlipOrBiasIsThePapersLaw) {
   std::mt19937_64 rng(11);
@@ -502,20 +518,7 @@ TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
   int checked = 0;
   for (int i = 0; i < randomCases(); ++i) {
     const LawCase c = randomCase(rng, true);
-    const auto at = [&](double dt) {
-      // The state moved by dt along the predicted motion, the command held.
-      const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
-                                        c.heading, HeadingHold::kWhenDegenerate);
-      const double rho = c.estimate.turnRate(out0.speed, out0.yaw_rate);
-      LawCase m = c;
-      m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
-      m.heading = c.heading.plus(dt * rho);
-      m.reference.position = c.reference.position + dt * c.reference.velocity;
-      m.reference.velocity = c.reference.velocity + dt * c.reference.acceleration;
-      m.estimate.drift = c.estimate.drift + dt * c.estimate.drift_rate;
-      return tracker.compute(detail::CheckedInputs{}, m.position, m.heading, m.reference, m.estimate, m.heading,
-                             HeadingHold::kWhenDegenerate);
-    };
+    const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
     const auto out = at(0);
     if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
     // v = uᵀ R e1 (eq. 3) with the slip of the speed it commands.
@@ -543,19 +546,7 @@ TEST(ExtendedLaw, TheLagsLeadIsTheLagTimesTheLawsAcceleration) {
   for (int i = 0; i < randomCases(); ++i) {
     LawCase c = randomCase(rng, true);
     c.estimate.actuator_lag = 0;
-    const auto at = [&](double dt) {
-      const auto out0 = tracker.compute(detail::CheckedInputs{}, c.position, c.heading, c.reference, c.estimate,
-                                        c.heading, HeadingHold::kWhenDegenerate);
-      const double rho = c.estimate.turnRate(out0.speed, out0.yaw_rate);
-      LawCase m = c;
-      m.position = c.position + dt * (out0.speed * c.heading.forward() + c.estimate.at(out0.speed, c.heading));
-      m.heading = c.heading.plus(dt * rho);
-      m.reference.position = c.reference.position + dt * c.reference.velocity;
-      m.reference.velocity = c.reference.velocity + dt * c.reference.acceleration;
-      m.estimate.drift = c.estimate.drift + dt * c.estimate.drift_rate;
-      return tracker.compute(detail::CheckedInputs{}, m.position, m.heading, m.reference, m.estimate, m.heading,
-                             HeadingHold::kWhenDegenerate);
-    };
+    const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
     const auto out = at(0);
     if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
     const auto ahead = at(1e-6), behind = at(-1e-6);

@@ -14,18 +14,19 @@ def rel(a, b):
     return np.max(np.abs(a - b) / (1.0 + np.abs(b)))
 
 
+def random_states(rng, n):
+    """n random poses, references (position, velocity, acceleration) and estimates (δ̂, δ̂')."""
+    X = rng.uniform(-5, 5, (n, 2))
+    return (X, rng.uniform(-np.pi, np.pi, n), X + rng.uniform(-2, 2, (n, 2)), rng.uniform(-1, 1, (n, 2)),
+            rng.uniform(-0.5, 0.5, (n, 2)), rng.uniform(-0.3, 0.3, (n, 2)), rng.uniform(-0.1, 0.1, (n, 2)))
+
+
 @pytest.mark.parametrize("gains_seed", range(4))
 def test_tracker_matches_model_at_random_states(rng, gains_seed):
     kp = random_spd(rng, 0.2, 2.0) if gains_seed else np.eye(2) * 0.7
     kr = rng.uniform(0.5, 5.0) if gains_seed else 2.5
     tr = uc.GeometricTracker(uc.TrackerGains(kp, kr))
-    X = rng.uniform(-5, 5, (N, 2))
-    theta = rng.uniform(-np.pi, np.pi, N)
-    Xd = X + rng.uniform(-2, 2, (N, 2))
-    Xd_dot = rng.uniform(-1, 1, (N, 2))
-    Xd_ddot = rng.uniform(-0.5, 0.5, (N, 2))
-    dh = rng.uniform(-0.3, 0.3, (N, 2))
-    dr = rng.uniform(-0.1, 0.1, (N, 2))
+    X, theta, Xd, Xd_dot, Xd_ddot, dh, dr = random_states(rng, N)
     out = tr.compute_batch(X, theta, Xd, Xd_dot, Xd_ddot, dh, dr)
     keep = np.linalg.norm(out["u"], axis=1) > 0.05  # away from the undefined ‖u‖ = 0
     assert keep.sum() > 0.95 * N
@@ -50,13 +51,7 @@ def test_forward_only_tracker_matches_model_at_random_states(rng, gains_seed):
     kr = rng.uniform(0.5, 15.0) if gains_seed else 2.5
     tr = uc.GeometricTracker(uc.TrackerGains(kp, kr), mode=uc.HeadingMode.FORWARD_ONLY)
     n = 2000
-    X = rng.uniform(-5, 5, (n, 2))
-    theta = rng.uniform(-np.pi, np.pi, n)
-    Xd = X + rng.uniform(-2, 2, (n, 2))
-    Xd_dot = rng.uniform(-1, 1, (n, 2))
-    Xd_ddot = rng.uniform(-0.5, 0.5, (n, 2))
-    dh = rng.uniform(-0.3, 0.3, (n, 2))
-    dr = rng.uniform(-0.1, 0.1, (n, 2))
+    X, theta, Xd, Xd_dot, Xd_ddot, dh, dr = random_states(rng, n)
     out = tr.compute_batch(X, theta, Xd, Xd_dot, Xd_ddot, dh, dr)
     keep = np.linalg.norm(out["u"], axis=1) > 0.05
     assert keep.sum() > 0.95 * n

@@ -149,6 +149,20 @@ def test_off_held_and_pickled_controllers():
     assert ctl.estimate.body_slip.tobytes() == twin.estimate.body_slip.tobytes()
 
 
+def _each_refused(*cases):
+    """Each (field, build): build() raises InvalidArgument naming the field."""
+    for field, build in cases:
+        with pytest.raises(uc.InvalidArgument, match=field):
+            build()
+
+
+def _loaded(cls, state):
+    """An object of `cls` unpickled from `state` (a tuple of its fields, perhaps an older one)."""
+    obj = cls.__new__(cls)
+    obj.__setstate__(state)
+    return obj
+
+
 def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     """A track 5 % wider than the model's (θ̇ = r / 1.05): turning in place at two rates and
     driving straight, the estimator's ŝ reaches 1/1.05 − 1 and the heading's rate it predicts for
@@ -170,23 +184,18 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     assert e.yaw_rate_for(0.3, e.turn_rate(0.3, 0.7)) == pytest.approx(0.7, abs=1e-15)
     model = uc.EstimatorModel.extended()
     assert model.yaw_scale and pickle.loads(pickle.dumps(model)).yaw_scale
-    old = uc.EstimatorModel.__new__(uc.EstimatorModel)
-    old.__setstate__(model.__getstate__()[:9])
+    old = _loaded(uc.EstimatorModel, model.__getstate__()[:9])
     assert not old.yaw_scale and old.yaw_bias
     with pytest.raises(ValueError, match="9 to 15 fields, got 8"):
         uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
-    older = uc.DisturbanceEstimate.__new__(uc.DisturbanceEstimate)
-    older.__setstate__(e.__getstate__()[:5])
+    older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:5])
     assert older.yaw_scale == 0.0 and older.yaw_bias == e.yaw_bias
     state = est.__getstate__()
     assert pickle.loads(pickle.dumps(est)).estimate.yaw_scale == e.yaw_scale
-    before = uc.SampledExtendedEstimator.__new__(uc.SampledExtendedEstimator)
-    before.__setstate__(state[:3] + (state[3][:10],))
+    before = _loaded(uc.SampledExtendedEstimator, state[:3] + (state[3][:10],))
     assert before.estimate.yaw_scale == 0.0 and before.estimate.yaw_bias == e.yaw_bias
-    with pytest.raises(uc.InvalidArgument, match="yaw_scale"):
-        uc.DisturbanceEstimate(yaw_scale=0.95)
-    with pytest.raises(uc.InvalidArgument, match="max_yaw_scale"):
-        uc.EstimatorModel(max_yaw_scale=1.0)
+    _each_refused(("yaw_scale", lambda: uc.DisturbanceEstimate(yaw_scale=0.95)),
+                  ("max_yaw_scale", lambda: uc.EstimatorModel(max_yaw_scale=1.0)))
 
 
 def test_actuator_lag_is_estimated_and_pickles_from_older_states():
@@ -216,25 +225,19 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
                     assert e.actuator_lag < 0.005, t
                 assert np.linalg.norm(e.body_slip) < 1e-3, t
     assert pickle.loads(pickle.dumps(model)).actuator_lag
-    old = uc.EstimatorModel.__new__(uc.EstimatorModel)
-    old.__setstate__(model.__getstate__()[:12])
+    old = _loaded(uc.EstimatorModel, model.__getstate__()[:12])
     assert not old.actuator_lag and old.yaw_scale
     e = est.estimate
-    older = uc.DisturbanceEstimate.__new__(uc.DisturbanceEstimate)
-    older.__setstate__(e.__getstate__()[:6])
+    older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:6])
     assert older.actuator_lag == 0.0 and older.yaw_scale == e.yaw_scale
     state = est.__getstate__()
     assert len(state[3]) == 16
     assert pickle.loads(pickle.dumps(est)).estimate.actuator_lag == e.actuator_lag
-    before = uc.SampledExtendedEstimator.__new__(uc.SampledExtendedEstimator)
-    before.__setstate__(state[:3] + (state[3][:12],))
+    before = _loaded(uc.SampledExtendedEstimator, state[:3] + (state[3][:12],))
     assert before.estimate.actuator_lag == 0.0 and before.estimate.yaw_scale == e.yaw_scale
-    with pytest.raises(uc.InvalidArgument, match="actuator_lag"):
-        uc.DisturbanceEstimate(actuator_lag=1.5)
-    with pytest.raises(uc.InvalidArgument, match="max_actuator_lag"):
-        uc.EstimatorModel(max_actuator_lag=2.0)
-    with pytest.raises(uc.InvalidArgument, match="actuator_lag_weight"):
-        uc.EstimatorModel(actuator_lag_weight=0.0)
+    _each_refused(("actuator_lag", lambda: uc.DisturbanceEstimate(actuator_lag=1.5)),
+                  ("max_actuator_lag", lambda: uc.EstimatorModel(max_actuator_lag=2.0)),
+                  ("actuator_lag_weight", lambda: uc.EstimatorModel(actuator_lag_weight=0.0)))
 
 
 def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
