@@ -263,6 +263,9 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
             errors[(law, lag)] = float(out["rms_position_error"][0])
         assert errors[("default", True)] < errors[("default", False)] / 10, (name, errors)
         assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
+        if name == "stop_and_go":  # the figures docs/comparison.md and docs/disturbances.md print
+            assert [cmp._fmt(1e3 * errors[k]) for k in (("default", False), ("default", True), ("ltv", False))] == \
+                ["4.31", "0.0892", "0.255"]
 
 
 def test_a_track_error_is_taken_out_by_the_yaw_scale():
