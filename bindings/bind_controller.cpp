@@ -288,7 +288,7 @@ void bindController(py::module_& m) {
                                       s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
                                       s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward,
                                       Vec2(s.reference_acceleration), s.reference_acceleration_known,
-                                      s.yaw_filter_stage);
+                                      s.yaw_filter_stage, s.yaw_lead, s.reference_rate);
               },
               [](const py::tuple& t) {
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
@@ -320,6 +320,10 @@ void bindController(py::module_& m) {
                   s.reference_acceleration_known = t[20].cast<bool>();
                 }
                 if (t.size() > 21) s.yaw_filter_stage = t[21].cast<double>();
+                if (t.size() > 23) {
+                  s.yaw_lead = t[22].cast<double>();
+                  s.reference_rate = t[23].cast<double>();
+                }
                 p.controller.restore(s);
                 return p;
               }));

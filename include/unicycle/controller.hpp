@@ -305,6 +305,8 @@ class Controller {
     Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
     bool reference_acceleration_known = false;
     Scalar yaw_filter_stage = 0;  ///< the yaw-rate filter's first stage, relative to yaw_feedforward
+    Scalar yaw_lead = 0;          ///< the lag's lead τ̂ ω̇_ref added to the last command's r (actuator_lag)
+    Scalar reference_rate = 0;    ///< ω_ref, the reference's own direction rate, at the last step
   };
   Snapshot snapshot() const noexcept {
     return {estimator_.snapshot(),
@@ -324,7 +326,9 @@ class Controller {
             feedforward_,
             reference_acceleration_,
             reference_acceleration_known_,
-            yaw_stage_};
+            yaw_stage_,
+            yaw_lead_,
+            reference_rate_};
   }
   void restore(const Snapshot& s) {
     if (s.head < 0 || s.head > config_.input_delay)
@@ -344,6 +348,8 @@ class Controller {
     if (!(s.rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(s.rest_time));
     detail::requireFinite("yaw_feedforward", s.yaw_feedforward);
     detail::requireFinite("yaw_filter_stage", s.yaw_filter_stage);
+    detail::requireFinite("yaw_lead", s.yaw_lead);
+    detail::requireFinite("reference_rate", s.reference_rate);
     detail::requireFinite("reference_acceleration", s.reference_acceleration);
     SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
     estimator_.restore(s.estimator);                         // validates before anything changes
@@ -362,6 +368,8 @@ class Controller {
     rest_time_ = s.rest_time;
     feedforward_ = s.yaw_feedforward;
     yaw_stage_ = s.yaw_filter_stage;
+    yaw_lead_ = s.yaw_lead;
+    reference_rate_ = s.reference_rate;
     reference_acceleration_ = s.reference_acceleration;
     reference_acceleration_known_ = s.reference_acceleration_known;
   }
@@ -391,6 +399,8 @@ class Controller {
     rest_time_ = 0;
     feedforward_ = 0;
     yaw_stage_ = 0;
+    yaw_lead_ = 0;
+    reference_rate_ = 0;
     reference_acceleration_known_ = false;
   }
 
@@ -645,7 +655,7 @@ class Controller {
     }
     Command<Scalar> requested{law.speed, law.yaw_rate};
     // The yaw-rate filter on r − ω_ff, from the last command sent (a clipped r is not wound up).
-    Scalar feedforward = 0, next_stage = 0;
+    Scalar feedforward = 0, next_stage = 0, next_lead = 0, next_reference_rate = 0;
     if (yaw_filter_.enabled()) {
       const Scalar stop2 = config_.stop_speed * config_.stop_speed;
       if (ff_velocity.squaredNorm() >= stop2) {
@@ -662,8 +672,24 @@ class Controller {
         feedforward = reference.yaw_rate;  // a turn in place
       }
       feedforward = ff_estimate.yawRateFor(ff_speed, feedforward);  // the bias and scale the law cancels, whole
-      requested.yaw_rate = feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
-                                                           lastSent().yaw_rate - feedforward_, yaw_stage_, next_stage);
+      // (the last command less its feedforward and its lag's lead: the filter's own output)
+      requested.yaw_rate =
+          feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
+                                          lastSent().yaw_rate - feedforward_ - yaw_lead_, yaw_stage_, next_stage);
+      if constexpr (kExtended) {
+        if (components.actuator_lag > 0) {
+          // The wheels deliver r − τ ṙ: r leads by τ̂ ω̇_ref, the rate of change of the reference's
+          // own direction rate (no measurement in it, so no noise is led), after the filter.
+          const Scalar own = ff_velocity.squaredNorm() >= stop2 ? directionRate(ff_velocity, ff_acceleration)
+                             : reference.has_heading            ? reference.yaw_rate
+                                                                : Scalar(0);
+          if (reference_acceleration_known_) {
+            next_lead = components.actuator_lag * (own - reference_rate_) / config_.period;
+            requested.yaw_rate += next_lead;
+          }
+          next_reference_rate = own;
+        }
+      }
     }
 
     // 4. Limits, the rates against the last command sent.
@@ -683,6 +709,8 @@ class Controller {
     rest_time_ = travel.rest_time;
     feedforward_ = feedforward;
     yaw_stage_ = next_stage;
+    yaw_lead_ = next_lead;
+    reference_rate_ = next_reference_rate;
     reference_acceleration_ = reference.acceleration;
     reference_acceleration_known_ = true;
     if (config_.law == Law::kDynamicFeedbackLinearization) {
@@ -900,6 +928,7 @@ class Controller {
     anchored_ = false;
     reference_acceleration_known_ = false;  // the next step is not a period after the last accepted one
     push(Command<Scalar>{});
+    yaw_lead_ = 0;  // the zero command sent holds no lead
     return status;
   }
 
@@ -943,6 +972,8 @@ class Controller {
   Scalar rest_time_ = 0;
   Scalar yaw_stage_ = 0;                            // the yaw-rate filter's first stage, relative to feedforward_
   Scalar feedforward_ = 0;                          // ω_ff at the last accepted step
+  Scalar yaw_lead_ = 0;                             // the lag's lead in the last command's r
+  Scalar reference_rate_ = 0;                       // ω_ref at the last accepted step
   Vector reference_acceleration_ = Vector::Zero();  // Ẍ_d at the last accepted step
   bool reference_acceleration_known_ = false;       // and that step was the one before this
   std::array<Command<Scalar>, ControllerConfig<Scalar>::kMaxInputDelay + 1> pipeline_{};

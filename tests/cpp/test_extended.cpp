@@ -668,6 +668,57 @@ TEST(ExtendedController, EstimatesAndLeadsTheWheelsLag) {
   }
 }
 
+// The yaw half of the lag's lead: two controllers fed the same poses on a figure-eight (quintic
+// pieces through its samples: a curvature that changes all the time), one holding τ̂ = 0.05 s and one τ̂ = 0. Their r
+// differ by τ̂ (ω_ref,k − ω_ref,k−1)/h, ω_ref = (Ẋ_d × Ẍ_d)/‖Ẋ_d‖² the reference's own direction rate, from the second
+// step on: the yaw-rate filter's state is the same in both (the lead is kept out of the filter's memory of the last
+// command).
+TEST(ExtendedController, TheYawRateLeadsByTheLagTimesTheReferencesTurnRate) {
+  ControllerConfigd config;
+  config.estimator_model = EstimatorModeld::extended();
+  config.estimator_model.actuator_lag = true;
+  config.predict_hold = false;  // the reference at the measured time, as ω_ref below
+  std::vector<double> times;
+  std::vector<Eigen::Vector2d> positions, velocities, accelerations;
+  for (int i = 0; i <= 80; ++i) {  // x = sin(ωt), y = ½ sin(2ωt), ω = 0.2 rad/s
+    const double t = 0.5 * i, w = 0.2;
+    times.push_back(t);
+    positions.emplace_back(std::sin(w * t), 0.5 * std::sin(2 * w * t));
+    velocities.emplace_back(w * std::cos(w * t), w * std::cos(2 * w * t));
+    accelerations.emplace_back(-w * w * std::sin(w * t), -2 * w * w * std::sin(2 * w * t));
+  }
+  const auto reference = references::fromSamples<double>(times, positions, velocities, accelerations);
+  Controllerd lagging(config), plain(config);
+  const auto start = reference.evaluate(0.0, Side::kRight);
+  for (Controllerd* c : {&lagging, &plain})
+    c->reset(start.position, SO2d(std::atan2(start.velocity.y(), start.velocity.x())));
+  auto snapshot = lagging.snapshot();
+  snapshot.extended.actuator_lag = 0.05;
+  lagging.restore(snapshot);
+  lagging.holdEstimates(true);
+  plain.holdEstimates(true);
+  const auto rate = [](const ReferenceState<double>& r) {
+    return (r.velocity.x() * r.acceleration.y() - r.velocity.y() * r.acceleration.x()) / r.velocity.squaredNorm();
+  };
+  double previous = 0;
+  int led = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = 0.01 * k;
+    const auto ref = reference.evaluate(t, Side::kRight);
+    const Eigen::Vector2d position = ref.position + Eigen::Vector2d(0.01 * std::sin(0.3 * t), -0.005);
+    const SO2d heading(std::atan2(ref.velocity.y(), ref.velocity.x()) + 0.05 * std::cos(0.2 * t));
+    const auto a = lagging.command(position, heading, ref), b = plain.command(position, heading, ref);
+    ASSERT_EQ(a.status, b.status);
+    if (k > 0) {
+      const double lead = 0.05 * (rate(ref) - previous) / 0.01;
+      ASSERT_NEAR(a.command.yaw_rate - b.command.yaw_rate, lead, 1e-9 * (1 + std::abs(lead))) << t;
+      led += std::abs(lead) > 1e-4;
+    }
+    previous = rate(ref);
+  }
+  EXPECT_GT(led, 1000);
+}
+
 // Off, the law sees no estimate; held, the estimates stay while the controller steps.
 TEST(ExtendedController, OffAndHeld) {
   ControllerConfigd config;
