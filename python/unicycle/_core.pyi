@@ -1792,7 +1792,7 @@ class Controller:
     """
     The sampled-data controller for a real-time loop: estimator, tracker and limits, once per period.
     """
-    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], bool, float]:
+    def __getstate__(self) -> tuple[ControllerConfig, typing.Any, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], SO2, list, int, SO2, bool, bool, float, bool, float, tuple, bool, Direction, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], bool, float, float, float]:
         ...
     def __init__(self, config: ControllerConfig, reference: typing.Any = None) -> None:
         ...
