@@ -9,7 +9,8 @@ modelled, which its estimator must take out. The loop is what a robot runs: read
 
     python examples/mujoco_robot.py --tilt 3 --duration 60
 
-prints the RMS and final tracking errors of the run. Needs the ``mujoco`` package (the
+prints the RMS and final tracking errors of the run (``--estimate-lag``: with the servos' lag
+estimated and led as well). Needs the ``mujoco`` package (the
 ``physics`` extra: ``pip install unicycle[physics]``).
 """
 
@@ -122,9 +123,16 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tilt", type=float, default=3.0, help="floor tilt [deg]")
     parser.add_argument("--duration", type=float, default=60.0)
+    parser.add_argument("--estimate-lag", action="store_true",
+                        help="estimate the wheel servos' lag as well (EstimatorModel.actuator_lag)")
     args = parser.parse_args(argv)
     reference = uc.circle([0.0, 1.0], 1.0, 0.25)
-    result = run(reference, args.duration, args.tilt, start=(0.0, 0.0, 0.0))
+    config = None
+    if args.estimate_lag:
+        model = uc.EstimatorModel.extended()
+        model.actuator_lag = True
+        config = uc.ControllerConfig(estimator_model=model)
+    result = run(reference, args.duration, args.tilt, config=config, start=(0.0, 0.0, 0.0))
     print(f"RMS error after 20 s: {1e3 * result.rms_error(20.0):.2f} mm; "
           f"final: {1e3 * result.error[-1]:.2f} mm; min speed {result.speed.min():.3f} m/s")
     return 0
