@@ -658,37 +658,38 @@ class Controller {
     Scalar feedforward = 0, next_stage = 0, next_lead = 0, next_reference_rate = 0;
     if (yaw_filter_.enabled()) {
       const Scalar stop2 = config_.stop_speed * config_.stop_speed;
+      // With the actuator lag estimated, r leads by τ̂ ω̇_ref (below): ω_ref is the reference's
+      // own direction rate, the feedforward without the drift.
+      const bool leads = components.actuator_lag > 0;
+      Scalar own = 0;  // ω_ref
       if (ff_velocity.squaredNorm() >= stop2) {
         // The way the law heads with the robot on the reference moves with Ẋ_d − δ̂_w: its rate
         // holds the drift's share of the turns (a constant drift on a curve), free of the
         // position and heading feedback, where measurement noise enters.
         Vector w = ff_velocity - ff_drift, w_dot = ff_acceleration - ff_drift_rate;
-        if (!(w.squaredNorm() >= stop2)) {
+        const bool drifted = w.squaredNorm() >= stop2;
+        if (!drifted) {
           w = ff_velocity;
           w_dot = ff_acceleration;
         }
         feedforward = directionRate(w, w_dot);
+        if (leads) own = drifted ? directionRate(ff_velocity, ff_acceleration) : feedforward;
       } else if (reference.has_heading) {
-        feedforward = reference.yaw_rate;  // a turn in place
+        feedforward = own = reference.yaw_rate;  // a turn in place
       }
       feedforward = ff_estimate.yawRateFor(ff_speed, feedforward);  // the bias and scale the law cancels, whole
       // (the last command less its feedforward and its lag's lead: the filter's own output)
       requested.yaw_rate =
           feedforward + yaw_filter_.apply(requested.yaw_rate - feedforward,
                                           lastSent().yaw_rate - feedforward_ - yaw_lead_, yaw_stage_, next_stage);
-      if constexpr (kExtended) {
-        if (components.actuator_lag > 0) {
-          // The wheels deliver r − τ ṙ: r leads by τ̂ ω̇_ref, the rate of change of the reference's
-          // own direction rate (no measurement in it, so no noise is led), after the filter.
-          const Scalar own = ff_velocity.squaredNorm() >= stop2 ? directionRate(ff_velocity, ff_acceleration)
-                             : reference.has_heading            ? reference.yaw_rate
-                                                                : Scalar(0);
-          if (reference_acceleration_known_) {
-            next_lead = components.actuator_lag * (own - reference_rate_) / config_.period;
-            requested.yaw_rate += next_lead;
-          }
-          next_reference_rate = own;
+      if (leads) {
+        // The wheels deliver r − τ ṙ: r leads by τ̂ ω̇_ref (no measurement in ω_ref, so no noise
+        // is led), after the filter.
+        if (reference_acceleration_known_) {
+          next_lead = components.actuator_lag * (own - reference_rate_) / config_.period;
+          requested.yaw_rate += next_lead;
         }
+        next_reference_rate = own;
       }
     }
 

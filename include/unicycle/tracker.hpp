@@ -315,8 +315,7 @@ class GeometricTracker {
   /// laws' is the same up to its peak (tr(R̃) ≥ 2/√6) and the peak k_r √5/10 sign(e_R) beyond,
   /// with R̃ in the turned frame for kBackwardOnly.
   UNICYCLE_HOT_INLINE Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
-    if (oneWay()) {
-      if (trace >= kPeakTrace) return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
+    if (oneWay() && trace < kPeakTrace) {  // beyond the peak: the peak
       const Scalar peak = gains_.kr * kPeakFeedback;
       return attitude_error >= Scalar(0) ? peak : -peak;
     }
