@@ -43,3 +43,25 @@ from hypothesis import HealthCheck, settings  # noqa: E402
 settings.register_profile("short", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("long", max_examples=5000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("long" if os.environ.get("UNICYCLE_LONG") else "short")
+
+
+def study_row_rms(scenario, disturbance, condition, controller, adjust=None, bandwidth=None):
+    """The RMS position error of one row of the comparison study (seed 1, settled as the study
+    settles), `disturbance` a name of the study's or a Disturbance. `adjust(config)` changes the
+    row's ControllerConfig first, in place or by returning the one to run instead."""
+    import unicycle as uc
+    from unicycle import study as cmp
+    from unicycle.study import suite
+
+    case = cmp.SUITE[scenario]
+    if isinstance(disturbance, str):
+        disturbance = cmp.DISTURBANCES[disturbance]()
+    config = suite.run_config(case, disturbance, condition, cmp.CONTROLLERS[controller], bandwidth=bandwidth)
+    if adjust is not None:
+        controller_config = config.controller
+        replaced = adjust(controller_config)
+        config.controller = controller_config if replaced is None else replaced
+    out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                            settle_band=cmp.SETTLE_BAND, threads=1)
+    return float(out["rms_position_error"][0])
+

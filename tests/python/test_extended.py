@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import scipy.integrate
 import unicycle as uc
+from conftest import study_row_rms
 from model import E1, extended_tracker, rot
 from unicycle import scenario_file
 
@@ -246,21 +247,17 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
     and go and back and forth (4.31 → 0.089 and 2.97 → 0.115 mm measured), below the LTV
     controller's (0.255 and 16.5 mm)."""
     from unicycle import study as cmp
-    from unicycle.study import suite
+
+    def lag_estimated(on):
+        def adjust(config):
+            estimates = config.estimator_model
+            estimates.actuator_lag = on
+            config.estimator_model = estimates
+        return adjust
 
     for name in ("stop_and_go", "back_and_forth"):
-        case = cmp.SUITE[name]
-        errors = {}
-        for law, lag in (("default", False), ("default", True), ("ltv", False)):
-            config = suite.run_config(case, cmp.DISTURBANCES["servo"](), "ideal", cmp.CONTROLLERS[law])
-            controller = config.controller
-            estimates = controller.estimator_model
-            estimates.actuator_lag = lag
-            controller.estimator_model = estimates
-            config.controller = controller
-            out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
-                                    settle_band=cmp.SETTLE_BAND, threads=1)
-            errors[(law, lag)] = float(out["rms_position_error"][0])
+        errors = {(law, lag): study_row_rms(name, "servo", "ideal", law, lag_estimated(lag))
+                  for law, lag in (("default", False), ("default", True), ("ltv", False))}
         assert errors[("default", True)] < errors[("default", False)] / 10, (name, errors)
         assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
         if name == "stop_and_go":  # the figures docs/comparison.md and docs/disturbances.md print
@@ -273,21 +270,15 @@ def test_a_track_error_is_taken_out_by_the_yaw_scale():
     at `ideal`): with the yaw-rate scale estimated the error on stop and go (turns in place
     before each move) is at most 0.6 times what the bias b0 + b1 v alone leaves (0.51 measured),
     on the figure-eight (a yaw rate that changes all the time) at most 0.75 times (0.68)."""
-    from unicycle import study as cmp
-    from unicycle.study import suite
-
     track = scenario_file.build_disturbance({"type": "none", "actuators": {"track_scale": 1 / 0.95}})
+
+    def estimates(scale):
+        def adjust(config):
+            config.estimator_model = uc.EstimatorModel(body_slip=True, yaw_bias=True, yaw_scale=scale)
+        return adjust
+
     for name, factor in (("stop_and_go", 0.6), ("figure_eight", 0.75)):
-        case = cmp.SUITE[name]
-        errors = []
-        for scale in (True, False):
-            config = suite.run_config(case, track, "ideal", cmp.CONTROLLERS["default"])
-            controller = config.controller
-            controller.estimator_model = uc.EstimatorModel(body_slip=True, yaw_bias=True, yaw_scale=scale)
-            config.controller = controller
-            out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
-                                    settle_band=cmp.SETTLE_BAND, threads=1)
-            errors.append(float(out["rms_position_error"][0]))
+        errors = [study_row_rms(name, track, "ideal", "default", estimates(scale)) for scale in (True, False)]
         assert errors[0] < factor * errors[1], (name, errors)
 
 

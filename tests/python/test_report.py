@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import unicycle as uc
+from conftest import study_row_rms
 from unicycle import study as cmp
 
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
@@ -465,17 +466,14 @@ def test_equal_bandwidth_claims(E):
     assert [square[k] for k in ("geometric_forward", "default", "geometric_extended", "dfl", "ltv", "kanayama",
                                 "geometric")] == ["7.58", "8.12", "14.4", "18.3", "27.1", "46.1", "59.5"]
     # the LTV controller with a stiffer lateral loop (heading tolerance 1 rad, yaw effort 2ω): 3.5 rad/s
-    case = cmp.SUITE["square"]
-    config = cmp.run_config(case, cmp.DISTURBANCES["none"](), "ideal", cmp.CONTROLLERS["ltv"],
-                            bandwidth=cmp.EQUAL_BANDWIDTH)
-    state = list(config.controller.__getstate__())
-    state[18][2], state[19][1] = 1.0, 2.0
-    stiff = uc.ControllerConfig.__new__(uc.ControllerConfig)
-    stiff.__setstate__(tuple(state))
-    config.controller = stiff
-    out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
-                            settle_band=cmp.SETTLE_BAND, threads=1)
-    assert cmp._fmt(1e3 * out["rms_position_error"][0]) == "5.56"
+    def stiffer(config):
+        state = list(config.__getstate__())
+        state[18][2], state[19][1] = 1.0, 2.0
+        stiff = uc.ControllerConfig.__new__(uc.ControllerConfig)
+        stiff.__setstate__(tuple(state))
+        return stiff
+
+    assert cmp._fmt(1e3 * study_row_rms("square", "none", "ideal", "ltv", stiffer, cmp.EQUAL_BANDWIDTH)) == "5.56"
     real = {law: e("square", "none", "real", law) for law in laws}
     assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.3")
     # the square's rows with a disturbance: four of five to the forward-only mode; the default's
@@ -486,15 +484,9 @@ def test_equal_bandwidth_claims(E):
             cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "8.42")
 
     def unfiltered_default(scenario, disturbance):
-        case = cmp.SUITE[scenario]
-        config = cmp.run_config(case, cmp.DISTURBANCES[disturbance](), "ideal", cmp.CONTROLLERS["default"],
-                                bandwidth=cmp.EQUAL_BANDWIDTH)
-        controller = config.controller
-        controller.yaw_rate_filter_time = 0.0
-        config.controller = controller
-        out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
-                                settle_band=cmp.SETTLE_BAND, threads=1)
-        return out["rms_position_error"][0]
+        def unfiltered(config):
+            config.yaw_rate_filter_time = 0.0
+        return study_row_rms(scenario, disturbance, "ideal", "default", unfiltered, cmp.EQUAL_BANDWIDTH)
 
     assert cmp._fmt(1e3 * unfiltered_default("square", "slip")) == "7.96"
     assert (cmp._fmt(1e3 * e("parabola", "constant", "ideal", "default")),
