@@ -197,7 +197,10 @@ class SampledIIEstimator {
     detail::requireFinite("rate_prior", rate_prior);
     position_ = position;
     heading_ = heading;
-    estimate_ << disturbance_prior, rate_prior;
+    // Fixed-size halves: the comma initializer's dynamic blocks carry a packet path GCC 12 reads as
+    // out of bounds for float (-Warray-bounds), though it never runs for two elements.
+    estimate_.template head<2>() = disturbance_prior;
+    estimate_.template tail<2>() = rate_prior;
   }
 
   /// Takes the pose as the new start of a period without touching the estimates: for a

@@ -198,7 +198,10 @@ class SampledExtendedEstimator {
     detail::requireFinite("disturbance_prior", disturbance_prior);
     detail::requireFinite("rate_prior", rate_prior);
     state_ = Snapshot{};
-    if (model_.drift) state_.xi << disturbance_prior, rate_prior;
+    if (model_.drift) {  // fixed-size halves, as SampledIIEstimator::reset
+      state_.xi.template head<2>() = disturbance_prior;
+      state_.xi.template tail<2>() = rate_prior;
+    }
     state_.position = position;
     state_.heading = heading;
   }

@@ -660,7 +660,9 @@ TEST(ExtendedController, EstimatesAndLeadsTheWheelsLag) {
         const auto out = controller.command(pose.position, pose.heading, ref);
         ASSERT_FALSE(isFault(out.status));
         pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
-        if (t >= 20) ASSERT_NEAR(controller.estimate().actuator_lag, lag ? tau : 0.0, 0.08 * tau) << t;
+        if (t >= 20) {
+          ASSERT_NEAR(controller.estimate().actuator_lag, lag ? tau : 0.0, 0.08 * tau) << t;
+        }
       }
       error[lag] = std::sqrt(sum / count);
     }

@@ -262,7 +262,9 @@ TEST(Trajectory, RoundedCornersPassEachCornerAtTheStatedDeviation) {
       const double short_side = std::min((points[c + 1] - points[c]).norm(), (points[c + 2] - points[c + 1]).norm());
       // at most the stated deviation, and exactly it unless a segment is too short for it
       ASSERT_LE(r.deviation[c], max_deviation * (1 + 1e-12));
-      if (r.cut[c] < 0.45 * short_side * (1 - 1e-9)) ASSERT_NEAR(r.deviation[c], max_deviation, 1e-12);
+      if (r.cut[c] < 0.45 * short_side * (1 - 1e-9)) {
+        ASSERT_NEAR(r.deviation[c], max_deviation, 1e-12);
+      }
       // the turn's segment (2c + 1) passes the corner at that distance: its closest point
       double closest = std::numeric_limits<double>::infinity();
       Eigen::Vector2d p, dp, ddp;
