@@ -21,7 +21,8 @@ void bindBaselines(py::module_& m) {
            })
       .def(py::pickle(
           [](const KanayamaTrackerd& t) { return py::make_tuple(t.gains().kx, t.gains().ky, t.gains().ktheta); },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "KanayamaTracker", {3});
             return KanayamaTrackerd({t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()});
           }));
 
@@ -40,7 +41,8 @@ void bindBaselines(py::module_& m) {
              return "SamsonTracker(b=" + fmt(t.gains().b) + ", zeta=" + fmt(t.gains().zeta) + ")";
            })
       .def(py::pickle([](const SamsonTrackerd& t) { return py::make_tuple(t.gains().b, t.gains().zeta); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "SamsonTracker", {2});
                         return SamsonTrackerd({t[0].cast<double>(), t[1].cast<double>()});
                       }));
 
@@ -58,7 +60,8 @@ void bindBaselines(py::module_& m) {
              return "OffsetPointTracker(offset=" + fmt(t.gains().offset) + ", k=" + fmt(t.gains().k) + ")";
            })
       .def(py::pickle([](const OffsetPointTrackerd& t) { return py::make_tuple(t.gains().offset, t.gains().k); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "OffsetPointTracker", {2});
                         return OffsetPointTrackerd({t[0].cast<double>(), t[1].cast<double>()});
                       }));
 
@@ -83,7 +86,8 @@ void bindBaselines(py::module_& m) {
              return "DynamicFeedbackLinearization(kp=" + fmt(t.gains().kp) + ", kd=" + fmt(t.gains().kd) + ")";
            })
       .def(py::pickle([](const DynamicFeedbackLinearizationd& t) { return py::make_tuple(t.gains().kp, t.gains().kd); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "DynamicFeedbackLinearization", {2});
                         return DynamicFeedbackLinearizationd({t[0].cast<double>(), t[1].cast<double>()});
                       }));
 
@@ -128,7 +132,8 @@ void bindBaselines(py::module_& m) {
             return py::make_tuple(Eigen::Vector3d(t.gains().tolerance), Vec2(t.gains().effort), t.gains().max_speed,
                                   t.period());
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "LtvUnicycleTracker", {4});
             LtvUnicycleTrackerd::Gains g;
             g.tolerance = t[0].cast<Eigen::Vector3d>();
             g.effort = t[1].cast<Vec2>();

@@ -179,7 +179,8 @@ void bindController(py::module_& m) {
                 c.estimator_model, c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
                 Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed, c.predict_hold);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "ControllerConfig", {14, 15, 18, 21, 22});
             ControllerConfigd c;
             c.tracker = t[0].cast<TrackerGainsd>();
             c.estimator = t[1].cast<EstimatorGainsd>();
@@ -195,18 +196,18 @@ void bindController(py::module_& m) {
             c.samson = t[11].cast<SamsonTrackerd>().gains();
             c.offset_point = t[12].cast<OffsetPointTrackerd>().gains();
             c.dynamic_linearization = t[13].cast<DynamicFeedbackLinearizationd>().gains();
-            if (t.size() > 14) c.estimator_model = t[14].cast<EstimatorModeld>();
-            if (t.size() > 17) {
+            if (t.has(15)) c.estimator_model = t[14].cast<EstimatorModeld>();
+            if (t.has(18)) {
               c.reversal_angle = t[15].cast<double>();
               c.reversal_window = t[16].cast<double>();
               c.yaw_rate_filter_time = t[17].cast<double>();
             }
-            if (t.size() > 20) {
+            if (t.has(21)) {
               c.ltv.tolerance = t[18].cast<Eigen::Vector3d>();
               c.ltv.effort = t[19].cast<Vec2>();
               c.ltv.max_speed = t[20].cast<double>();
             }
-            if (t.size() > 21) c.predict_hold = t[21].cast<bool>();
+            if (t.has(22)) c.predict_hold = t[21].cast<bool>();
             c.validate();
             return c;
           }));
@@ -290,7 +291,8 @@ void bindController(py::module_& m) {
                                       Vec2(s.reference_acceleration), s.reference_acceleration_known,
                                       s.yaw_filter_stage, s.yaw_lead, s.reference_rate);
               },
-              [](const py::tuple& t) {
+              [](const py::tuple& state) {
+                const PickledState t(state, "Controller", {12, 13, 15, 18, 19, 21, 22, 24});
                 PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
                 Controllerd::Snapshot s;
                 s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
@@ -302,25 +304,25 @@ void bindController(py::module_& m) {
                 s.stopped = t[9].cast<bool>();
                 s.xi = t[10].cast<double>();
                 s.xi_started = t[11].cast<bool>();
-                if (t.size() > 12) s.last_time = t[12].cast<double>();
-                if (t.size() > 13) {
+                if (t.has(13)) s.last_time = t[12].cast<double>();
+                if (t.has(15)) {
                   s.extended = extendedStateFrom(t[13]);
                   s.estimates_held = t[14].cast<bool>();
                 } else {
                   s.extended = p.controller.snapshot().extended;
                 }
-                if (t.size() > 17) {
+                if (t.has(18)) {
                   s.direction = t[15].cast<Direction>();
                   s.travel = t[16].cast<Vec2>();
                   s.rest_time = t[17].cast<double>();
                 }
-                if (t.size() > 18) s.yaw_feedforward = t[18].cast<double>();
-                if (t.size() > 20) {
+                if (t.has(19)) s.yaw_feedforward = t[18].cast<double>();
+                if (t.has(21)) {
                   s.reference_acceleration = t[19].cast<Vec2>();
                   s.reference_acceleration_known = t[20].cast<bool>();
                 }
-                if (t.size() > 21) s.yaw_filter_stage = t[21].cast<double>();
-                if (t.size() > 23) {
+                if (t.has(22)) s.yaw_filter_stage = t[21].cast<double>();
+                if (t.has(24)) {
                   s.yaw_lead = t[22].cast<double>();
                   s.reference_rate = t[23].cast<double>();
                 }

@@ -80,7 +80,8 @@ void bindControllerBank(py::module_& m) {
             py::object ref = std::visit([](const auto& r) { return py::cast(r); }, b.reference.variant());
             return py::make_tuple(b.bank.config(), ref, controllers);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "ControllerBank", {3});
             const auto controllers = t[2].cast<py::list>();
             PyControllerBank b{ControllerBankd(t[0].cast<ControllerConfigd>(), controllers.size()),
                                requireReference(t[1])};

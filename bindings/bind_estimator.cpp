@@ -10,10 +10,7 @@ py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
                         s.lag_regressor, s.last_speed);
 }
 SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
-  const auto t = state.cast<py::tuple>();
-  if (t.size() != 10 && t.size() != 12 && t.size() != 16)
-    throw py::value_error("the extended estimator's state must have 10, 12 or 16 fields, got " +
-                          std::to_string(t.size()));
+  const PickledState t(state.cast<py::tuple>(), "extended estimator", {10, 12, 16});
   SampledExtendedEstimatord::Snapshot s;
   s.xi = t[0].cast<Eigen::Vector4d>();
   s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
@@ -25,11 +22,11 @@ SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
   s.yaw_regressor = t[7].cast<Vec2>();
   s.position = t[8].cast<Vec2>();
   s.heading = t[9].cast<SO2d>();
-  if (t.size() >= 12) {
+  if (t.has(12)) {
     s.yaw_scale = t[10].cast<double>();
     s.yaw_scale_regressor = t[11].cast<double>();
   }
-  if (t.size() == 16) {
+  if (t.has(16)) {
     s.actuator_lag = t[12].cast<double>();
     s.omega_lag = t[13].cast<Eigen::Vector4d>();
     s.lag_regressor = t[14].cast<Vec2>();
@@ -100,7 +97,8 @@ void bindEstimator(py::module_& m) {
              return "IIEstimator(gamma1=" + fmt(e.gains().gamma1) + ", gamma2=" + fmt(e.gains().gamma2) + ")";
            })
       .def(py::pickle([](const IIEstimatord& e) { return py::make_tuple(e.gains(), Eigen::Vector4d(e.state())); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "IIEstimator", {2});
                         IIEstimatord e(t[0].cast<EstimatorGainsd>());
                         e.setState(t[1].cast<Eigen::Vector4d>());
                         return e;
@@ -142,7 +140,8 @@ void bindEstimator(py::module_& m) {
             const auto s = e.snapshot();
             return py::make_tuple(e.gains(), e.period(), Eigen::Vector4d(s.estimate), s.position, s.heading);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "SampledIIEstimator", {5});
             SampledIIEstimatord e(t[0].cast<EstimatorGainsd>(), t[1].cast<double>());
             e.restore({t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()});
             return e;
@@ -321,7 +320,8 @@ void bindEstimator(py::module_& m) {
             return py::make_tuple(e.driftObserver().gains(), e.model(), e.driftObserver().period(),
                                   extendedState(e.snapshot()));
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "SampledExtendedEstimator", {4});
             Extended e(t[0].cast<EstimatorGainsd>(), t[1].cast<EstimatorModeld>(), t[2].cast<double>());
             e.restore(extendedStateFrom(t[3]));
             return e;

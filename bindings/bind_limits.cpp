@@ -92,7 +92,10 @@ void bindLimits(py::module_& m) {
       .def("__repr__",
            [](const CommandLimiterd& l) { return "CommandLimiter(max_speed=" + fmt(l.limits().max_speed) + ")"; })
       .def(py::pickle([](const CommandLimiterd& l) { return py::make_tuple(l.limits()); },
-                      [](const py::tuple& t) { return CommandLimiterd(t[0].cast<CommandLimitsd>()); }));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "CommandLimiter", {1});
+                        return CommandLimiterd(t[0].cast<CommandLimitsd>());
+                      }));
 }
 
 }  // namespace unicycle_py

@@ -118,12 +118,11 @@ void bindPlant(py::module_& m) {
              return kindText(d) + drive;
            })
       .def(py::pickle([](const Disturbanced& d) { return py::make_tuple(d.kind, d.parameters, d.rate, d.actuators); },
-                      [](const py::tuple& t) {
-                        if (t.size() != 3 && t.size() != 4)
-                          throw py::value_error("pickled state must have 4 fields, got " + std::to_string(t.size()));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "Disturbance", {3, 4});
                         Disturbanced d =
                             Disturbanced::make(t[0].cast<DisturbanceKind>(), t[1].cast<Vec2>(), t[2].cast<double>());
-                        if (t.size() == 4) d.actuators = t[3].cast<ActuatorErrorsd>();
+                        if (t.has(4)) d.actuators = t[3].cast<ActuatorErrorsd>();
                         d.validate();
                         return d;
                       }));
@@ -175,7 +174,10 @@ void bindPlant(py::module_& m) {
           py::arg("wheels"), py::arg("speed"), py::arg("yaw_rate"), "(v, r) the drive delivers now.")
       .def("__repr__", [](const Unicycled&) { return std::string("Unicycle()"); })
       .def(py::pickle([](const Unicycled& u) { return py::make_tuple(u.disturbance()); },
-                      [](const py::tuple& t) { return Unicycled(t[0].cast<Disturbanced>()); }));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "Unicycle", {1});
+                        return Unicycled(t[0].cast<Disturbanced>());
+                      }));
 
   py::class_<DifferentialDrived>(
       m, "DifferentialDrive", "The drive's kinematics: body rates (v, r) to wheel angular speeds, back, and odometry.")
@@ -212,7 +214,8 @@ void bindPlant(py::module_& m) {
            })
       .def(py::pickle(
           [](const DifferentialDrived& d) { return py::make_tuple(d.trackWidth(), d.leftRadius(), d.rightRadius()); },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "DifferentialDrive", {3});
             return DifferentialDrived(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>());
           }));
 }

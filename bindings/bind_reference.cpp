@@ -187,9 +187,8 @@ void bindReference(py::module_& m) {
             return py::make_tuple(r.breakpoints(), self.attr("coefficients")(), r.afterEnd(), r.direction(),
                                   self.attr("directions")(), self.attr("headings")(), self.attr("turns")());
           },
-          [](const py::tuple& t) {
-            if (t.size() != 7)
-              throw py::value_error("pickled state must have 7 fields, got " + std::to_string(t.size()));
+          [](const py::tuple& state) {
+            const PickledState t(state, "PiecewisePolynomial", {7});
             PiecewisePolynomiald out = piecewise(t[0], t[1], t[2].cast<AfterEnd>(), t[4], t[5], t[6]);
             out.setDirection(t[3].cast<Direction>());
             return out;
@@ -216,7 +215,8 @@ void bindReference(py::module_& m) {
            })
       .def(py::pickle(
           [](const Circled& c) { return py::make_tuple(c.center(), c.radius(), c.angularRate(), c.phase()); },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "Circle", {4});
             return Circled(t[0].cast<Vec2>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>());
           }));
 

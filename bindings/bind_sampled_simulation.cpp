@@ -67,7 +67,8 @@ void bindSampledSimulation(py::module_& m) {
             return py::make_tuple(c.controller, c.disturbance, c.initial_pose, c.disturbance_prior, c.start_time,
                                   c.duration, c.position_noise, c.heading_noise, c.seed);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "SampledSimulationConfig", {9});
             SampledSimulationConfigd c;
             c.controller = t[0].cast<ControllerConfigd>();
             c.disturbance = t[1].cast<Disturbanced>();
@@ -92,12 +93,18 @@ void bindSampledSimulation(py::module_& m) {
           [](const SampledLogd& l) {
             return py::make_tuple(logState(l), l.requested_speed, l.requested_yaw_rate, l.saturated);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "SampledLog", {4});
             SampledLogd l;
             restoreLog(l, t[0].cast<py::tuple>());
             l.requested_speed = t[1].cast<Eigen::VectorXd>();
             l.requested_yaw_rate = t[2].cast<Eigen::VectorXd>();
             l.saturated = t[3].cast<Eigen::VectorXi>();
+            for (const auto& [name, rows] :
+                 {std::pair<const char*, Eigen::Index>{"requested_speed", l.requested_speed.size()},
+                  {"requested_yaw_rate", l.requested_yaw_rate.size()},
+                  {"saturated", l.saturated.size()}})
+              requireLogRows("SampledLog", name, rows, l.time.size());
             return l;
           }));
 
@@ -120,7 +127,10 @@ void bindSampledSimulation(py::module_& m) {
              return "SampledSimulation(period=" + fmt(s.config().controller.period) + ")";
            })
       .def(py::pickle([](const SampledSimulationd& s) { return py::make_tuple(s.config()); },
-                      [](const py::tuple& t) { return SampledSimulationd(t[0].cast<SampledSimulationConfigd>()); }));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "SampledSimulation", {1});
+                        return SampledSimulationd(t[0].cast<SampledSimulationConfigd>());
+                      }));
 }
 
 }  // namespace unicycle_py

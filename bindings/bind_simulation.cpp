@@ -74,7 +74,8 @@ void bindSimulation(py::module_& m) {
             return py::make_tuple(c.tracker, c.estimator, c.disturbance, c.initial_pose, c.disturbance_prior,
                                   c.rate_prior, c.start_time, c.duration, c.step, c.minimum_speed, c.mode);
           },
-          [](const py::tuple& t) {
+          [](const py::tuple& state) {
+            const PickledState t(state, "SimulationConfig", {11});
             SimulationConfigd c;
             c.tracker = t[0].cast<TrackerGainsd>();
             c.estimator = t[1].cast<EstimatorGainsd>();
@@ -98,9 +99,9 @@ void bindSimulation(py::module_& m) {
       .def("__repr__",
            [](const SimulationLog<double>& l) { return "SimulationLog(rows=" + std::to_string(l.size()) + ")"; })
       .def(py::pickle([](const SimulationLog<double>& l) { return logState(l); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
                         SimulationLog<double> l;
-                        restoreLog(l, t);
+                        restoreLog(l, state);
                         return l;
                       }));
 
@@ -135,7 +136,10 @@ void bindSimulation(py::module_& m) {
              return "ClosedLoopSimulation(duration=" + fmt(s.config().duration) + ")";
            })
       .def(py::pickle([](const ClosedLoopSimulationd& s) { return py::make_tuple(s.config()); },
-                      [](const py::tuple& t) { return ClosedLoopSimulationd(t[0].cast<SimulationConfigd>()); }));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "ClosedLoopSimulation", {1});
+                        return ClosedLoopSimulationd(t[0].cast<SimulationConfigd>());
+                      }));
 }
 
 }  // namespace unicycle_py

@@ -54,9 +54,16 @@ void bindSo2(py::module_& m) {
           "__mul__", [](const SO2d& a, const py::array& x) { return toArray(a * vec2(x, "vector")); },
           py::is_operator())
       .def("__repr__", [](const SO2d& r) { return "SO2(angle=" + fmt(r.angle()) + ")"; })
-      .def(py::pickle(
-          [](const SO2d& r) { return py::make_tuple(r.cos(), r.sin()); },
-          [](const py::tuple& t) { return SO2d::fromCosSinUnchecked(t[0].cast<double>(), t[1].cast<double>()); }));
+      .def(py::pickle([](const SO2d& r) { return py::make_tuple(r.cos(), r.sin()); },
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "SO2", {2});
+                        // kept bit for bit (fromCosSin would rescale it), but only a rotation is kept
+                        const double c = t[0].cast<double>(), s = t[1].cast<double>();
+                        if (!(std::abs(std::hypot(c, s) - 1) <= defaultTolerance<double>()))
+                          throw py::value_error("pickled SO2 state must be (cos θ, sin θ) of norm 1, got (" + fmt(c) +
+                                                ", " + fmt(s) + ")");
+                        return SO2d::fromCosSinUnchecked(c, s);
+                      }));
 }
 
 }  // namespace unicycle_py

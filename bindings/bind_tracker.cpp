@@ -153,7 +153,8 @@ void bindTracker(py::module_& m) {
              return "GeometricTracker(kp=" + fmt(t.gains().kp) + ", kr=" + fmt(t.gains().kr) + ")";
            })
       .def(py::pickle([](const GeometricTrackerd& t) { return py::make_tuple(t.gains(), t.minimumSpeed(), t.mode()); },
-                      [](const py::tuple& t) {
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "GeometricTracker", {3});
                         return GeometricTrackerd(t[0].cast<TrackerGainsd>(), t[1].cast<double>(),
                                                  t[2].cast<HeadingMode>());
                       }));

@@ -229,7 +229,10 @@ void bindTrajectory(py::module_& m) {
            "The trajectory as a PiecewisePolynomial (quintic Hermite through every sample), for the Controller, the "
            "simulations and batch_simulate.")
       .def(py::pickle([](const Trajectoryd& tr) { return py::make_tuple(posesArray(tr.poses()), tr.constraints()); },
-                      [](const py::tuple& t) { return Trajectoryd(posesArg(t[0]), t[1].cast<C>()); }))
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "Trajectory", {2});
+                        return Trajectoryd(posesArg(t[0]), t[1].cast<C>());
+                      }))
       .def("__repr__", [](const Trajectoryd& tr) {
         return "Trajectory(length=" + fmt(tr.length()) + ", duration=" + fmt(tr.duration()) +
                ", samples=" + std::to_string(tr.samples().size()) + ")";
@@ -292,7 +295,10 @@ void bindTrajectory(py::module_& m) {
            "The route as a PiecewisePolynomial (each drive's direction, each turn's heading), for the Controller, the "
            "simulations and batch_simulate.")
       .def(py::pickle([](const Routed& r) { return py::make_tuple(posesArray(r.poses()), r.constraints()); },
-                      [](const py::tuple& t) { return Routed(posesArg(t[0]), t[1].cast<C>()); }))
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "Route", {2});
+                        return Routed(posesArg(t[0]), t[1].cast<C>());
+                      }))
       .def("__repr__", [](const Routed& r) {
         return "Route(legs=" + std::to_string(r.legs().size()) + ", duration=" + fmt(r.duration()) + ")";
       });

@@ -27,7 +27,10 @@ void bindYawRateFilter(py::module_& m) {
              return "YawRateFilter(filter_time=" + fmt(f.filterTime()) + ", period=" + fmt(f.period()) + ")";
            })
       .def(py::pickle([](const YawRateFilterd& f) { return py::make_tuple(f.filterTime(), f.period()); },
-                      [](const py::tuple& t) { return YawRateFilterd(t[0].cast<double>(), t[1].cast<double>()); }));
+                      [](const py::tuple& state) {
+                        const PickledState t(state, "YawRateFilter", {2});
+                        return YawRateFilterd(t[0].cast<double>(), t[1].cast<double>());
+                      }));
 }
 
 }  // namespace unicycle_py

@@ -255,7 +255,15 @@ inline py::tuple logState(const SimulationLog<double>& l) {
   return py::make_tuple(l.time, l.position, l.heading, l.reference, l.attitude_error, l.speed, l.yaw_rate,
                         l.disturbance, l.estimate, l.status);
 }
-inline void restoreLog(SimulationLog<double>& l, const py::tuple& t) {
+/// Throws a ValueError unless a restored log's column has the rows of its time column.
+inline void requireLogRows(const char* what, const char* column, Eigen::Index rows, Eigen::Index time_rows) {
+  if (rows != time_rows)
+    throw py::value_error(std::string("pickled ") + what + " state: " + column + " has " + std::to_string(rows) +
+                          " rows, time has " + std::to_string(time_rows));
+}
+/// A log from logState's tuple; every column must have the time's rows.
+inline void restoreLog(SimulationLog<double>& l, const py::tuple& state) {
+  const PickledState t(state, "SimulationLog", {10});
   l.time = t[0].cast<Eigen::VectorXd>();
   l.position = t[1].cast<RowsX2>();
   l.heading = t[2].cast<Eigen::VectorXd>();
@@ -266,6 +274,16 @@ inline void restoreLog(SimulationLog<double>& l, const py::tuple& t) {
   l.disturbance = t[7].cast<RowsX2>();
   l.estimate = t[8].cast<RowsX2>();
   l.status = t[9].cast<Eigen::VectorXi>();
+  const std::pair<const char*, Eigen::Index> columns[] = {{"position", l.position.rows()},
+                                                          {"heading", l.heading.size()},
+                                                          {"reference", l.reference.rows()},
+                                                          {"attitude_error", l.attitude_error.size()},
+                                                          {"speed", l.speed.size()},
+                                                          {"yaw_rate", l.yaw_rate.size()},
+                                                          {"disturbance", l.disturbance.rows()},
+                                                          {"estimate", l.estimate.rows()},
+                                                          {"status", l.status.size()}};
+  for (const auto& [name, rows] : columns) requireLogRows("SimulationLog", name, rows, l.time.size());
 }
 
 // --- What the Controller's and the simulations' bindings share -----------------------------

@@ -4,10 +4,14 @@
 
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace unicycle_py {
 
@@ -49,6 +53,38 @@ template <class T, class... V>
 auto fieldPickle(V T::*... fields) {
   return fieldPickleSince<sizeof...(V)>(fields...);
 }
+
+/// A pickled state read by hand: the tuple, checked to have one of the lengths the versions of
+/// `what` wrote (oldest first, each a prefix of the next: a group of fields added at once is
+/// either there whole or not at all). Any other length is refused with a ValueError naming
+/// `what` and the lengths, so that a state cut short or run long is never half read.
+class PickledState {
+ public:
+  PickledState(const py::tuple& state, std::string what, std::initializer_list<std::size_t> sizes)
+      : tuple_(state), what_(std::move(what)), sizes_(sizes) {
+    if (std::find(sizes_.begin(), sizes_.end(), tuple_.size()) != sizes_.end()) return;
+    std::string lengths;
+    for (std::size_t i = 0; i < sizes_.size(); ++i)
+      lengths += (i == 0 ? "" : i + 1 == sizes_.size() ? " or " : ", ") + std::to_string(sizes_[i]);
+    throw py::value_error("pickled " + what_ + " state must have " + lengths + " fields, got " +
+                          std::to_string(tuple_.size()));
+  }
+
+  /// True when the state holds the fields of the version that wrote `size` of them (one of the
+  /// lengths given: asking for another is a mistake of the loader, not of the state).
+  bool has(std::size_t size) const {
+    if (std::find(sizes_.begin(), sizes_.end(), size) == sizes_.end())
+      throw std::logic_error("no version of the pickled " + what_ + " state has " + std::to_string(size) + " fields");
+    return tuple_.size() >= size;
+  }
+  std::size_t size() const noexcept { return tuple_.size(); }
+  py::object operator[](std::size_t i) const { return tuple_[i]; }
+
+ private:
+  py::tuple tuple_;
+  std::string what_;
+  std::vector<std::size_t> sizes_;
+};
 
 // --- Configurations: read-write from Python, valid at all times -----------------------------
 

@@ -220,6 +220,74 @@ def test_every_class_pickles():
             assert repr(copy) == repr(obj), (name, protocol)
 
 
+def _all_instances():
+    """_instances() and the classes test_baselines and the round-trip test pickle."""
+    return {**_instances(), "SO2": uc.SO2(0.3), "TrackerGains": uc.TrackerGains(), "EstimatorGains": uc.EstimatorGains(),
+            "Disturbance": uc.Disturbance.paper(), "Pose": uc.Pose([1.0, 2.0], 0.5), "PiecewisePolynomial": uc.square(),
+            "Circle": uc.circle([1.0, 0.0], 2.0, 0.1, 0.3), "SimulationConfig": uc.SimulationConfig.paper(120.0),
+            "GeometricTracker": uc.GeometricTracker(), "KanayamaTracker": uc.KanayamaTracker(),
+            "SamsonTracker": uc.SamsonTracker(), "OffsetPointTracker": uc.OffsetPointTracker(),
+            "DynamicFeedbackLinearization": uc.DynamicFeedbackLinearization()}
+
+
+def _unpickled(obj, state):
+    fresh = type(obj).__new__(type(obj))
+    fresh.__setstate__(state)
+    return fresh
+
+
+def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
+    """Every class refuses a state one field longer than it writes and the empty state with a
+    ValueError that says how many fields it takes, instead of reading what is there and dropping
+    the rest (a longer state) or failing with an IndexError (a shorter one). The versioned states
+    load at every length a version wrote and at no length between: a Controller state of 16
+    fields (the 15 of the version with the extended estimator and one of the three the next
+    version added together) is refused."""
+    import re
+
+    for name, obj in _all_instances().items():
+        state = obj.__getstate__()
+        for bad in (state + (0.0,), ()):
+            with pytest.raises(ValueError, match=f"fields, got {len(bad)}"):
+                _unpickled(obj, bad)
+            assert type(_unpickled(obj, state)) is type(obj), name
+    controller = _instances()["Controller"]
+    state = controller.__getstate__()
+    for size in (12, 13, 15, 18, 19, 21, 22, 24):
+        assert type(_unpickled(controller, state[:size])) is uc.Controller
+    for size in (14, 16, 17, 20, 23):
+        with pytest.raises(ValueError, match=re.escape("Controller state must have 12, 13, 15, 18, 19, 21, 22 or "
+                                                       f"24 fields, got {size}")):
+            _unpickled(controller, state[:size])
+    config = uc.ControllerConfig()
+    for size in (16, 17, 19, 20):
+        with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21 or 22 fields"):
+            _unpickled(config, config.__getstate__()[:size])
+    extended = _instances()["SampledExtendedEstimator"].__getstate__()
+    with pytest.raises(ValueError, match="extended estimator state must have 10, 12 or 16 fields, got 13"):
+        _unpickled(_instances()["SampledExtendedEstimator"], extended[:3] + (extended[3][:13],))
+
+
+def test_a_pickled_state_that_breaks_an_invariant_is_refused():
+    """A state edited by hand cannot make what the constructors refuse: an SO2 that is not a
+    rotation, a log whose columns have different lengths."""
+    with pytest.raises(ValueError, match="SO2 state must be"):
+        _unpickled(uc.SO2(0.0), (2.0, 0.0))
+    with pytest.raises(ValueError, match="SO2 state must be"):
+        _unpickled(uc.SO2(0.0), (float("nan"), 0.0))
+    assert _unpickled(uc.SO2(0.3), uc.SO2(0.3).__getstate__()).angle() == uc.SO2(0.3).angle()
+    log = _instances()["SimulationLog"]
+    state = list(log.__getstate__())
+    state[5] = state[5][:-1]
+    with pytest.raises(ValueError, match="SimulationLog state: speed has"):
+        _unpickled(log, tuple(state))
+    sampled = _instances()["SampledLog"]
+    state = list(sampled.__getstate__())
+    state[2] = state[2][:-1]
+    with pytest.raises(ValueError, match="SampledLog state: requested_yaw_rate has"):
+        _unpickled(sampled, tuple(state))
+
+
 def test_unpickled_controller_continues_identically():
     ctl = _instances()["Controller"]
     twin = pickle.loads(pickle.dumps(ctl))
