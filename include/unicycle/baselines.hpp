@@ -365,9 +365,7 @@ class LtvUnicycleTracker {
     for (int i = 0; i < 2; ++i) detail::requireGain("effort", gains.effort(i));
     detail::requirePositive("max_speed", gains.max_speed);
     detail::requireAtMost("max_speed", gains.max_speed, Scalar(20));
-    detail::requireFinite("period", period);
-    if (!(period >= Scalar(1e-3) && period <= Scalar(1)))
-      detail::fail("period", "must be in [0.001, 1] s, got " + detail::toText(period));
+    detail::requireInRange("period", period, 1e-3, 1, "s");
   }
 
   explicit LtvUnicycleTracker(const Gains& gains = {}, Scalar period = Scalar(0.02));

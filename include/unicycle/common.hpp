@@ -221,6 +221,24 @@ void requireAtMost(std::string_view parameter, Scalar value, double bound) {
   if (!(value <= static_cast<Scalar>(bound))) fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
 }
 
+/// A bound as a message shows it: 0.9, not the 0.90000000000000002 of toText's 17 digits.
+inline std::string boundText(double bound) {
+  std::ostringstream out;
+  out.precision(15);
+  out << bound;
+  return out.str();
+}
+
+/// Finite and in [lowest, highest]; the message gives the interval, then `unit` ("s", "m").
+template <class Scalar>
+void requireInRange(std::string_view parameter, Scalar value, double lowest, double highest,
+                    std::string_view unit = {}) {
+  requireFinite(parameter, value);
+  if (!(value >= static_cast<Scalar>(lowest) && value <= static_cast<Scalar>(highest)))
+    fail(parameter, "must be in [" + boundText(lowest) + ", " + boundText(highest) + "]" +
+                        (unit.empty() ? std::string() : " " + std::string(unit)) + ", got " + toText(value));
+}
+
 /// A gain: finite, > 0 and at most kLargestGain.
 template <class Scalar>
 void requireGain(std::string_view parameter, Scalar value) {

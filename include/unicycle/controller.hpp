@@ -161,9 +161,7 @@ struct ControllerConfig {
                      "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, "
                      "kDynamicFeedbackLinearization, kLtv");
     }
-    detail::requireFinite("period", period);
-    if (!(period >= Scalar(1e-3) && period <= Scalar(0.1)))
-      detail::fail("period", "must be in [0.001, 0.1] s (1000 Hz to 10 Hz), got " + detail::toText(period));
+    detail::requireInRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)");
     estimator_model.validate(period);
     detail::requirePositive("stop_speed", stop_speed);
     detail::requirePositive("stop_tolerance", stop_tolerance);

@@ -105,14 +105,8 @@ struct ActuatorErrors {
     const std::pair<const char*, Scalar> scales[] = {{"actuators.left_radius_scale", left_radius_scale},
                                                      {"actuators.right_radius_scale", right_radius_scale},
                                                      {"actuators.track_scale", track_scale}};
-    for (const auto& [name, value] : scales) {
-      detail::requireFinite(name, value);
-      if (!(value >= Scalar(0.5) && value <= Scalar(2)))
-        detail::fail(name, "must be in [0.5, 2], got " + detail::toText(value));
-    }
-    detail::requireFinite("actuators.wheel_lag", wheel_lag);
-    if (!(wheel_lag >= 0 && wheel_lag <= 10))
-      detail::fail("actuators.wheel_lag", "must be in [0, 10] s, got " + detail::toText(wheel_lag));
+    for (const auto& [name, value] : scales) detail::requireInRange(name, value, 0.5, 2);
+    detail::requireInRange("actuators.wheel_lag", wheel_lag, 0, 10, "s");
     detail::requireFinite("actuators.yaw_bias", yaw_bias);
     detail::requireAtMost("actuators.yaw_bias", std::abs(yaw_bias), 100);
   }

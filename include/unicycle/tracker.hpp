@@ -130,14 +130,10 @@ struct DisturbanceEstimate {
   /// The largest |ŝ| an estimate may hold: 1 + ŝ ≥ 0.1, what the law divides by.
   static constexpr double kMaxYawScale = 0.9;
   /// Throws std::invalid_argument naming `name` unless τ is finite and in [0, 1] s.
-  static void requireActuatorLag(std::string_view name, Scalar lag) {
-    detail::requireFinite(name, lag);
-    if (!(lag >= 0 && lag <= 1)) detail::fail(name, "must be in [0, 1] s, got " + detail::toText(lag));
-  }
+  static void requireActuatorLag(std::string_view name, Scalar lag) { detail::requireInRange(name, lag, 0, 1, "s"); }
   /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
   static void requireYawScale(std::string_view name, Scalar s) {
-    detail::requireFinite(name, s);
-    if (!(std::abs(s) <= Scalar(kMaxYawScale))) detail::fail(name, "must be in [−0.9, 0.9], got " + detail::toText(s));
+    detail::requireInRange(name, s, -kMaxYawScale, kMaxYawScale);
   }
 
   /// δ̂ at forward speed v and heading R.

@@ -134,8 +134,7 @@ class QuinticPath {
       detail::requireAtMost("curvatures[" + std::to_string(i) + "]", std::abs(curvatures_[i]), Scalar(1e6));
     }
     for (std::size_t i = 0; i < scales_.size(); ++i)
-      if (!(scales_[i] >= Scalar(0.1) && scales_[i] <= Scalar(10)))
-        detail::fail("scales[" + std::to_string(i) + "]", "must be in [0.1, 10], got " + detail::toText(scales_[i]));
+      detail::requireInRange("scales[" + std::to_string(i) + "]", scales_[i], 0.1, 10);
     segments_.reserve(poses.size() - 1);
     for (std::size_t i = 0; i + 1 < poses.size(); ++i)
       segments_.push_back(coefficients(poses[i], curvatures_[i], poses[i + 1], curvatures_[i + 1], scales_[i]));

@@ -35,9 +35,7 @@ class YawRateFilter {
   /// Throws std::invalid_argument naming yaw_rate_filter_time unless it is in [0, 1] s (the
   /// bound ControllerConfig::validate applies too).
   static void validateFilterTime(Scalar filter_time) {
-    detail::requireFinite("yaw_rate_filter_time", filter_time);
-    if (!(filter_time >= Scalar(0) && filter_time <= Scalar(1)))
-      detail::fail("yaw_rate_filter_time", "must be in [0, 1] s, got " + detail::toText(filter_time));
+    detail::requireInRange("yaw_rate_filter_time", filter_time, 0, 1, "s");
   }
 
   /// τ [s], as given.
