@@ -77,53 +77,55 @@ void bindController(py::module_& m) {
       .value("LTV", Law::kLtv);
 
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
-      .def(
-          py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                      double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
-                      double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
-                      const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl,
-                      const EstimatorModeld& estimator_model, double reversal_angle, double reversal_window,
-                      double yaw_rate_filter_time, const LtvUnicycleTrackerd& ltv, bool predict_hold) {
-            ControllerConfigd c;
-            c.predict_hold = predict_hold;
-            c.ltv = ltv.gains();
-            c.reversal_angle = reversal_angle;
-            c.reversal_window = reversal_window;
-            c.yaw_rate_filter_time = yaw_rate_filter_time;
-            c.estimator_model = estimator_model;
-            c.law = law;
-            c.kanayama = kanayama.gains();
-            c.samson = samson.gains();
-            c.offset_point = offset_point.gains();
-            c.dynamic_linearization = dfl.gains();
-            c.tracker = tg;
-            c.estimator = eg;
-            c.limits = limits;
-            c.period = period;
-            c.stop_speed = stop_speed;
-            c.stop_tolerance = stop_tolerance;
-            c.mode = mode;
-            c.input_delay = input_delay;
-            c.heading_tolerance = heading_tolerance;
-            c.validate();
-            return c;
-          }),
-          py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
-          py::arg_v("estimator", EstimatorGainsd::robot(), "EstimatorGains.robot()"),
-          py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
-          py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
-          py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,
-          py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
-          py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
-          py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
-          py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
-          py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
-          py::arg_v("estimator_model", ControllerConfigd().estimator_model, "EstimatorModel.extended()"),
-          py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
-          py::arg("reversal_window") = ControllerConfigd().reversal_window,
-          py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
-          py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"),
-          py::arg("predict_hold") = ControllerConfigd().predict_hold)
+      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
+                       double heading_tolerance, Law law, const KanayamaTrackerd& kanayama,
+                       const SamsonTrackerd& samson, const OffsetPointTrackerd& offset_point,
+                       const DynamicFeedbackLinearizationd& dfl, const EstimatorModeld& estimator_model,
+                       double reversal_angle, double reversal_window, double yaw_rate_filter_time,
+                       const LtvUnicycleTrackerd& ltv, bool predict_hold, double yaw_rate_filter_band) {
+             ControllerConfigd c;
+             c.yaw_rate_filter_band = yaw_rate_filter_band;
+             c.predict_hold = predict_hold;
+             c.ltv = ltv.gains();
+             c.reversal_angle = reversal_angle;
+             c.reversal_window = reversal_window;
+             c.yaw_rate_filter_time = yaw_rate_filter_time;
+             c.estimator_model = estimator_model;
+             c.law = law;
+             c.kanayama = kanayama.gains();
+             c.samson = samson.gains();
+             c.offset_point = offset_point.gains();
+             c.dynamic_linearization = dfl.gains();
+             c.tracker = tg;
+             c.estimator = eg;
+             c.limits = limits;
+             c.period = period;
+             c.stop_speed = stop_speed;
+             c.stop_tolerance = stop_tolerance;
+             c.mode = mode;
+             c.input_delay = input_delay;
+             c.heading_tolerance = heading_tolerance;
+             c.validate();
+             return c;
+           }),
+           py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
+           py::arg_v("estimator", EstimatorGainsd::robot(), "EstimatorGains.robot()"),
+           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+           py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,
+           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
+           py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
+           py::arg_v("estimator_model", ControllerConfigd().estimator_model, "EstimatorModel.extended()"),
+           py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
+           py::arg("reversal_window") = ControllerConfigd().reversal_window,
+           py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
+           py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"),
+           py::arg("predict_hold") = ControllerConfigd().predict_hold,
+           py::arg("yaw_rate_filter_band") = ControllerConfigd().yaw_rate_filter_band)
       .def(
           "with_bandwidth",
           [](const ControllerConfigd& c, double position_tolerance, double speed_effort, double speed) {
@@ -140,6 +142,10 @@ void bindController(py::module_& m) {
                     validatedSetter(&ControllerConfigd::reversal_window))
       .def_property("yaw_rate_filter_time", fieldGetter(&ControllerConfigd::yaw_rate_filter_time),
                     validatedSetter(&ControllerConfigd::yaw_rate_filter_time))
+      .def_property("yaw_rate_filter_band", fieldGetter(&ControllerConfigd::yaw_rate_filter_band),
+                    validatedSetter(&ControllerConfigd::yaw_rate_filter_band),
+                    "B [rad/s] of the yaw-rate filter: of a change of r's feedback part, all but B passes at once "
+                    "(inf: the linear filter).")
       .def_property("law", fieldGetter(&ControllerConfigd::law), validatedSetter(&ControllerConfigd::law))
       .def_property("predict_hold", fieldGetter(&ControllerConfigd::predict_hold),
                     validatedSetter(&ControllerConfigd::predict_hold),
@@ -172,15 +178,16 @@ void bindController(py::module_& m) {
            })
       .def(py::pickle(
           [](const ControllerConfigd& c) {
-            return py::make_tuple(
-                c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode, c.input_delay,
-                c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama), SamsonTrackerd(c.samson),
-                OffsetPointTrackerd(c.offset_point), DynamicFeedbackLinearizationd(c.dynamic_linearization),
-                c.estimator_model, c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
-                Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed, c.predict_hold);
+            return py::make_tuple(c.tracker, c.estimator, c.limits, c.period, c.stop_speed, c.stop_tolerance, c.mode,
+                                  c.input_delay, c.heading_tolerance, c.law, KanayamaTrackerd(c.kanayama),
+                                  SamsonTrackerd(c.samson), OffsetPointTrackerd(c.offset_point),
+                                  DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model,
+                                  c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
+                                  Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed, c.predict_hold,
+                                  c.yaw_rate_filter_band);
           },
           [](const py::tuple& state) {
-            const PickledState t(state, "ControllerConfig", {14, 15, 18, 21, 22});
+            const PickledState t(state, "ControllerConfig", {14, 15, 18, 21, 22, 23});
             ControllerConfigd c;
             c.tracker = t[0].cast<TrackerGainsd>();
             c.estimator = t[1].cast<EstimatorGainsd>();
@@ -208,6 +215,7 @@ void bindController(py::module_& m) {
               c.ltv.max_speed = t[20].cast<double>();
             }
             if (t.has(22)) c.predict_hold = t[21].cast<bool>();
+            if (t.has(23)) c.yaw_rate_filter_band = t[22].cast<double>();
             c.validate();
             return c;
           }));

@@ -6,11 +6,13 @@ namespace unicycle_py {
 void bindYawRateFilter(py::module_& m) {
   py::class_<YawRateFilterd>(m, "YawRateFilter",
                              "The Controller's yaw-rate filter: two first-order stages of filter_time/2 on the "
-                             "feedback part of r, r - omega_ff (0: none).")
-      .def(py::init<double, double>(), py::arg("filter_time") = ControllerConfigd().yaw_rate_filter_time,
-           py::arg("period") = ControllerConfigd().period)
+                             "feedback part of r, r - omega_ff (0: none), each kept within band of it (inf: the "
+                             "linear filter).")
+      .def(py::init<double, double, double>(), py::arg("filter_time") = ControllerConfigd().yaw_rate_filter_time,
+           py::arg("period") = ControllerConfigd().period, py::arg("band") = ControllerConfigd().yaw_rate_filter_band)
       .def_property_readonly("filter_time", &YawRateFilterd::filterTime)
       .def_property_readonly("period", &YawRateFilterd::period)
+      .def_property_readonly("band", &YawRateFilterd::band, "B [rad/s]: the stages are kept within B of the input.")
       .def_property_readonly("enabled", &YawRateFilterd::enabled, "False when filter_time is 0.")
       .def_property_readonly("gain", &YawRateFilterd::gain, "Each stage's gain, 1 - exp(-2 period / filter_time).")
       .def(
@@ -24,12 +26,15 @@ void bindYawRateFilter(py::module_& m) {
           "One period: (y, next_stage) from the law's feedback part, the last output and the first stage's state.")
       .def("__repr__",
            [](const YawRateFilterd& f) {
-             return "YawRateFilter(filter_time=" + fmt(f.filterTime()) + ", period=" + fmt(f.period()) + ")";
+             return "YawRateFilter(filter_time=" + fmt(f.filterTime()) + ", period=" + fmt(f.period()) +
+                    ", band=" + fmt(f.band()) + ")";
            })
-      .def(py::pickle([](const YawRateFilterd& f) { return py::make_tuple(f.filterTime(), f.period()); },
+      .def(py::pickle([](const YawRateFilterd& f) { return py::make_tuple(f.filterTime(), f.period(), f.band()); },
                       [](const py::tuple& state) {
-                        const PickledState t(state, "YawRateFilter", {2});
-                        return YawRateFilterd(t[0].cast<double>(), t[1].cast<double>());
+                        // a state from before the band (2 fields) takes the default, as every field added
+                        const PickledState t(state, "YawRateFilter", {2, 3});
+                        return t.has(3) ? YawRateFilterd(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>())
+                                        : YawRateFilterd(t[0].cast<double>(), t[1].cast<double>());
                       }));
 }
 

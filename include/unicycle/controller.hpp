@@ -106,6 +106,12 @@ struct ControllerConfig {
   /// wound up. A constant correction passes unchanged; docs/real-robots.md measures what it
   /// costs in lag.
   Scalar yaw_rate_filter_time = Scalar(0.1);
+  /// The yaw-rate filter's band B [rad/s], > 0 (∞: the linear filter): both stages are kept
+  /// within B of the feedback part, so that of a change larger than B (a corner of the
+  /// reference) all but B passes at once. It should sit well above what measurement noise moves
+  /// the unfiltered feedback by between samples: the study's 5 mm / 0.01 rad move it by about
+  /// 0.1 rad/s RMS. docs/real-robots.md measures it.
+  Scalar yaw_rate_filter_band = Scalar(YawRateFilter<Scalar>::kDefaultBand);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
   int input_delay = 0;
@@ -182,6 +188,7 @@ struct ControllerConfig {
     if (!(reversal_window >= period && reversal_window <= Scalar(10)))
       detail::fail("reversal_window", "must be in [period, 10] s, got " + detail::toText(reversal_window));
     YawRateFilter<Scalar>::validateFilterTime(yaw_rate_filter_time);
+    YawRateFilter<Scalar>::validateBand(yaw_rate_filter_band);
     if (input_delay < 0 || input_delay > kMaxInputDelay)
       detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
                                       std::to_string(input_delay));
@@ -236,7 +243,7 @@ class Controller {
         extended_(estimator_, config.estimator_model),
         extended_on_(config.estimator_model.beyondPaper()),
         limiter_(config.limits),
-        yaw_filter_(config.yaw_rate_filter_time, config.period),
+        yaw_filter_(config.yaw_rate_filter_time, config.period, config.yaw_rate_filter_band),
         travel_gain_(-std::expm1(-config.period / config.reversal_window)),
         reversal_cos_(std::cos(config.reversal_angle)) {
     reset(Vector::Zero(), SO2<Scalar>());
@@ -555,8 +562,11 @@ class Controller {
       // A reference coming to rest is followed only while it is faster than the drift estimate:
       // below it Ẋ_d − δ̂ can point anywhere, backwards once Ẋ_d is below the drift along it, and
       // the robot keeps the heading it last took.
+      // The drift is taken off only once it is above stop_speed (as slowHeading does): a smaller
+      // estimate, against a reference that sets off from rest, turned the aim by up to
+      // atan(‖δ̂‖/‖Ẋ_d‖), 0.2 rad for 20 µm/s against 0.1 mm/s, and the robot with it.
       const Scalar minimum2 = tracker_.minimumSpeed() * tracker_.minimumSpeed();
-      const Vector feed = reference.velocity - drift;
+      const Vector feed = drifting ? Vector(reference.velocity - drift) : reference.velocity;
       const Scalar feed2 = feed.squaredNorm(), speed2 = reference.velocity.squaredNorm();
       const bool followed = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
       if ((drifting || (followed && speed2 > minimum2)) && feed2 > minimum2) {
@@ -633,7 +643,10 @@ class Controller {
       ff_acceleration = to_track->acceleration;
       ff_drift = ahead.drift;
       ff_drift_rate = ahead.drift_rate;
-      if (law.status == Status::kOk) next_held = law.desired_heading;
+      // At a stop the law's R_d is the held heading, or the reference's where it carries one (a
+      // turn in place, a pause that faces the next move): that heading is held from then on, and
+      // a move that sets off from the pause does not start from the heading before it.
+      if (law.status == Status::kOk || law.status == Status::kStopped) next_held = law.desired_heading;
       if (hold == HeadingHold::kAlwaysBothWays)
         law.speed = travel.direction == Direction::kBackward ? std::min(law.speed, config_.stop_speed)
                                                              : std::max(law.speed, -config_.stop_speed);

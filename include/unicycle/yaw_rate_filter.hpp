@@ -7,6 +7,13 @@
 //   y_k = y_{k−1} + g (s_k − y_{k−1})          y_{k−1} = r sent at k−1 − ω_ff,k−1
 //   r = ω_ff,k + y_k
 //
+// Both stages are then kept within a band B of x (|s − x| ≤ B, |y − x| ≤ B): of a change of the
+// feedback, what exceeds B passes at once and only the last B goes through the stages. B sits
+// far above what measurement noise moves x by (the study's 5 mm / 0.01 rad: about 0.1 rad/s RMS
+// against B = 1 rad/s), so noise meets the linear filter, while a corner of the reference, a
+// heading error of a quarter turn that asks for the feedback's full rate, is turned without
+// waiting for the stages. B = ∞ is the linear filter alone.
+//
 // Its state is the first stage s and the last command sent (so a limit that clipped r is not
 // wound up). To a step of x from rest the output is x (1 − a^k (1 + g k)), and its lag at low
 // frequency (the group delay) is 2a/g h ≈ τ − h: the same as one stage of τ for the turns of the
@@ -17,17 +24,25 @@
 
 #include "unicycle/common.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace unicycle {
 
 template <class Scalar>
 class YawRateFilter {
  public:
-  /// The filter of time constant `filter_time` τ [s] (0: none, r passes unchanged) at `period` h.
-  /// Throws std::invalid_argument naming the argument unless τ is in [0, 1] and h > 0.
-  YawRateFilter(Scalar filter_time, Scalar period) : filter_time_(filter_time), period_(period) {
+  /// The Controller's band B [rad/s] (ControllerConfig::yaw_rate_filter_band's default).
+  static constexpr double kDefaultBand = 1;
+
+  /// The filter of time constant `filter_time` τ [s] (0: none, r passes unchanged) at `period` h,
+  /// its stages kept within `band` B [rad/s] of the input (∞: the linear filter). Throws
+  /// std::invalid_argument naming the argument unless τ is in [0, 1], h > 0 and B > 0.
+  YawRateFilter(Scalar filter_time, Scalar period, Scalar band = Scalar(kDefaultBand))
+      : filter_time_(filter_time), period_(period), band_(band) {
     validateFilterTime(filter_time);
+    validateBand(band);
     detail::requirePositive("period", period);
     gain_ = filter_time > 0 ? Scalar(-std::expm1(-2 * period / filter_time)) : Scalar(1);
   }
@@ -38,10 +53,19 @@ class YawRateFilter {
     detail::requireInRange("yaw_rate_filter_time", filter_time, 0, 1, "s");
   }
 
+  /// Throws std::invalid_argument naming yaw_rate_filter_band unless it is > 0 rad/s (∞ allowed:
+  /// the linear filter; NaN refused).
+  static void validateBand(Scalar band) {
+    if (!(band > Scalar(0)))
+      detail::fail("yaw_rate_filter_band", "must be > 0 rad/s (∞: the linear filter), got " + detail::toText(band));
+  }
+
   /// τ [s], as given.
   Scalar filterTime() const noexcept { return filter_time_; }
   /// h [s], as given.
   Scalar period() const noexcept { return period_; }
+  /// B [rad/s], as given.
+  Scalar band() const noexcept { return band_; }
   /// True unless the filter time is 0.
   bool enabled() const noexcept { return filter_time_ > 0; }
   /// g = 1 − exp(−2h/τ), each stage's gain (1 without a filter).
@@ -50,15 +74,17 @@ class YawRateFilter {
   /// One period, in the coordinates relative to the feedforward: `feedback` the law's r − ω_ff,
   /// `last` the last r sent less the feedforward of its step, `stage` the first stage's state.
   /// Returns y (r = ω_ff + y) and writes the first stage's new state to `next_stage`, for the
-  /// caller to keep only once its step is taken.
+  /// caller to keep only once its step is taken; both within the band of `feedback`.
   UNICYCLE_HOT_INLINE Scalar apply(Scalar feedback, Scalar last, Scalar stage, Scalar& next_stage) const noexcept {
-    next_stage = stage + gain_ * (feedback - stage);
-    return last + gain_ * (next_stage - last);
+    const Scalar low = feedback - band_, high = feedback + band_;  // ±∞ for the linear filter
+    next_stage = std::clamp(stage + gain_ * (feedback - stage), low, high);
+    return std::clamp(last + gain_ * (next_stage - last), low, high);
   }
 
  private:
   Scalar filter_time_;
   Scalar period_;
+  Scalar band_;
   Scalar gain_ = 1;
 };
 

@@ -1557,11 +1557,11 @@ class LtvUnicycleTracker:
         ...
 class YawRateFilter:
     """
-    The Controller's yaw-rate filter: two first-order stages of filter_time/2 on the feedback part of r, r - omega_ff (0: none).
+    The Controller's yaw-rate filter: two first-order stages of filter_time/2 on the feedback part of r, r - omega_ff (0: none), each kept within band of it (inf: the linear filter).
     """
-    def __getstate__(self) -> tuple[float, float]:
+    def __getstate__(self) -> tuple[float, float, float]:
         ...
-    def __init__(self, filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, period: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+    def __init__(self, filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, period: typing.SupportsFloat | typing.SupportsIndex = 0.01, band: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1572,6 +1572,11 @@ class YawRateFilter:
     def apply(self, feedback: typing.SupportsFloat | typing.SupportsIndex, last: typing.SupportsFloat | typing.SupportsIndex, stage: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
         """
         One period: (y, next_stage) from the law's feedback part, the last output and the first stage's state.
+        """
+    @property
+    def band(self) -> float:
+        """
+        B [rad/s]: the stages are kept within B of the input.
         """
     @property
     def enabled(self) -> bool:
@@ -1665,9 +1670,9 @@ class ControllerConfig:
         """
         The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.
         """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool, float]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True, yaw_rate_filter_band: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1733,6 +1738,14 @@ class ControllerConfig:
         ...
     @stop_tolerance.setter
     def stop_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate_filter_band(self) -> float:
+        """
+        B [rad/s] of the yaw-rate filter: of a change of r's feedback part, all but B passes at once (inf: the linear filter).
+        """
+    @yaw_rate_filter_band.setter
+    def yaw_rate_filter_band(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def yaw_rate_filter_time(self) -> float:

@@ -436,6 +436,70 @@ TEST(Direction, TheYawRateFilterIsTwoStagesOfHalfItsTime) {
   EXPECT_THROW(YawRateFilterd(0.1, 0), std::invalid_argument);
 }
 
+// The band: of a step x larger than B from rest, x − B passes at once and the last B follows the
+// two stages' step response, y_k = x − B + B (1 − a^(k−1) (1 + g (k − 1))); an input that stays
+// within B of the stages (noise of 0.2 around a slow sine) meets the linear filter bit for bit;
+// the output is never more than B from the input. B must be > 0 (∞ is the linear filter).
+TEST(Direction, TheYawRateFiltersBandPassesAllButItAtOnce) {
+  const double h = 0.01, tau = 0.1, band = 1;
+  const YawRateFilterd filter(tau, h, band), linear(tau, h, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(YawRateFilterd(tau, h).band(), band);  // the Controller's default
+  const double g = filter.gain(), a = 1 - g, x = 2.5;
+  double y = 0, stage = 0;
+  for (int k = 1; k <= 60; ++k) {
+    double next = 0;
+    y = filter.apply(x, y, stage, next);
+    stage = next;
+    EXPECT_NEAR(y, x - band + band * (1 - std::pow(a, k - 1) * (1 + g * (k - 1))), 1e-15) << k;
+  }
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> noise(-0.2, 0.2);
+  double yb = 0, sb = 0, yl = 0, sl = 0, widest = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double input = 0.5 * std::sin(0.01 * k) + noise(random);
+    double nb = 0, nl = 0;
+    yb = filter.apply(input, yb, sb, nb);
+    yl = linear.apply(input, yl, sl, nl);
+    sb = nb;
+    sl = nl;
+    ASSERT_EQ(yb, yl) << k;
+  }
+  yb = sb = 0;
+  for (int k = 0; k < 2000; ++k) {  // steps of up to 6 rad/s every 0.3 s
+    const double input = (k / 30 % 2 ? 3.0 : -3.0) * std::sin(0.1 * k) + noise(random);
+    double nb = 0;
+    yb = filter.apply(input, yb, sb, nb);
+    sb = nb;
+    widest = std::max(widest, std::abs(yb - input));
+  }
+  EXPECT_LE(widest, band * (1 + 1e-15));  // to the rounding of (x − B) − x
+  EXPECT_GT(widest, 0.99 * band);         // and the band acted
+  for (double bad : {0.0, -1.0, std::nan("")}) EXPECT_THROW(YawRateFilterd(tau, h, bad), std::invalid_argument);
+  ControllerConfigd c;
+  c.yaw_rate_filter_band = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+// A faced pause: its heading is held when the pause ends, and the move that sets off from it
+// starts without a turn. The held heading was the one from before the pause, and at the instant
+// the reference left the pause (at rest still, without a heading) the law asked for its full
+// rate back towards it, −3.35 rad/s for one sample.
+TEST(Direction, APauseThatFacesTheNextMoveLeavesItsHeadingHeld) {
+  const std::vector<Eigen::Vector2d> waypoints{{0, 0}, {2, 0}, {2, 1.5}};
+  const auto faced = references::restToRest<double>(waypoints, {10, 10}, 4.0, true);
+  SampledSimulationConfigd config;  // the default Controller
+  config.duration = 16;
+  const auto log = SampledSimulationd(config).run(faced);
+  double worst_rate = 0;
+  for (Eigen::Index k = 1390; k <= 1420; ++k) worst_rate = std::max(worst_rate, std::abs(log.yaw_rate(k)));
+  EXPECT_LT(worst_rate, 0.01);  // from 13.9 to 14.2 s: facing π/2 already, no turn
+  Controllerd controller(config.controller);
+  controller.reset(log.position.row(0).transpose(), SO2d(log.heading(0)));
+  for (Eigen::Index k = 0; k < 1300; ++k)
+    controller.command(log.position.row(k).transpose(), SO2d(log.heading(k)), faced.evaluate(log.time(k)));
+  EXPECT_NEAR(controller.heldHeading().minus(SO2d(M_PI / 2)), 0.0, 1e-3);  // in the pause: its heading
+}
+
 // The filter's first stage is state: a Controller restored from a snapshot taken mid-turn gives
 // the commands of the one that ran on, bit for bit; one whose stage was lost does not.
 TEST(Direction, TheYawRateFiltersStageIsInTheSnapshot) {

@@ -261,7 +261,7 @@ def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
             _unpickled(controller, state[:size])
     config = uc.ControllerConfig()
     for size in (16, 17, 19, 20):
-        with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21 or 22 fields"):
+        with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21, 22 or 23 fields"):
             _unpickled(config, config.__getstate__()[:size])
     extended = _instances()["SampledExtendedEstimator"].__getstate__()
     with pytest.raises(ValueError, match="extended estimator state must have 10, 12 or 16 fields, got 13"):

@@ -186,7 +186,7 @@ def test_the_yaw_rate_filter_is_two_first_order_stages_in_series():
     # step's `last`), against SciPy's lfilter of two first-order sections in series.
     from scipy.signal import lfilter
 
-    f = uc.YawRateFilter(0.1, 0.01)
+    f = uc.YawRateFilter(0.1, 0.01, band=math.inf)  # the linear filter: no band
     g = -math.expm1(-2 * 0.01 / 0.1)
     assert f.enabled and f.gain == pytest.approx(g, rel=1e-15)
     x = np.random.default_rng(3).normal(size=400)
@@ -202,6 +202,36 @@ def test_the_yaw_rate_filter_is_two_first_order_stages_in_series():
     assert not off.enabled and off.apply(0.7, -0.2, 0.1)[0] == 0.7
     with pytest.raises(uc.InvalidArgument, match="yaw_rate_filter_time"):
         uc.YawRateFilter(1.5, 0.01)
+
+
+def test_the_yaw_rate_filters_band_against_an_independent_model():
+    # Both stages clipped to within B of the input, written out in NumPy, against the C++ filter
+    # on inputs that step by up to 6 rad/s: the same outputs; never more than B from the input;
+    # and on the same input the linear filter (B = inf) is more than B from it.
+    f = uc.YawRateFilter(0.1, 0.01, band=0.8)
+    assert f.band == 0.8 and uc.YawRateFilter().band == uc.ControllerConfig().yaw_rate_filter_band == 1.0
+    g = f.gain
+    rng = np.random.default_rng(11)
+    x = np.repeat(rng.uniform(-3.0, 3.0, size=40), 25) + rng.normal(scale=0.1, size=1000)
+    y, last, stage = [], 0.0, 0.0
+    model, model_stage = [], 0.0
+    m_last = 0.0
+    for feedback in x:
+        last, stage = f.apply(feedback, last, stage)
+        y.append(last)
+        model_stage = min(max(model_stage + g * (feedback - model_stage), feedback - 0.8), feedback + 0.8)
+        m_last = min(max(m_last + g * (model_stage - m_last), feedback - 0.8), feedback + 0.8)
+        model.append(m_last)
+    np.testing.assert_allclose(y, model, rtol=0, atol=1e-12)
+    assert np.abs(np.asarray(y) - x).max() <= 0.8 * (1 + 1e-15)
+    linear, last, stage = [], 0.0, 0.0
+    for feedback in x:
+        last, stage = uc.YawRateFilter(0.1, 0.01, band=math.inf).apply(feedback, last, stage)
+        linear.append(last)
+    assert np.abs(np.asarray(linear) - x).max() > 2.0
+    for bad in (0.0, -1.0, math.nan):
+        with pytest.raises(uc.InvalidArgument, match="yaw_rate_filter_band"):
+            uc.ControllerConfig(yaw_rate_filter_band=bad)
 
 
 def test_the_law_where_its_command_acts_is_second_order_in_the_period():

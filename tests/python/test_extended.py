@@ -244,7 +244,7 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
 def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
     """The study's servo pair (a track 5 % wide, both wheels lagging by 50 ms), `ideal`: the
     default with the lag estimated keeps at most a tenth of the error it keeps without on stop
-    and go and back and forth (4.31 → 0.089 and 2.97 → 0.115 mm measured), below the LTV
+    and go and back and forth (4.31 → 0.0895 and 2.9 → 0.116 mm measured), below the LTV
     controller's (0.255 and 16.5 mm)."""
     from unicycle import study as cmp
 
@@ -262,7 +262,7 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
         assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
         if name == "stop_and_go":  # the figures docs/comparison.md and docs/disturbances.md print
             assert [cmp._fmt(1e3 * errors[k]) for k in (("default", False), ("default", True), ("ltv", False))] == \
-                ["4.31", "0.0892", "0.255"]
+                ["4.31", "0.0895", "0.255"]
 
 
 def test_a_track_error_is_taken_out_by_the_yaw_scale():

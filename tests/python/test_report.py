@@ -108,10 +108,10 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "8.12"
+DEFAULT_SQUARE_IDEAL = "6.96"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 38}
-DEFAULT_JITTER = "0.0066"
+DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 39}
+DEFAULT_JITTER = "0.0057"
 
 
 def rms(R, s, d, c, law):
@@ -219,7 +219,7 @@ def test_extended_estimate_claims(R):
         assert rms(R, "circle", d, "real", "geometric_extended") < 1e-3, d
     assert printed(1e3 * rms(R, "figure_eight", "none", "ideal", "geometric"), "0.253")
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
-    for c, count in (("ideal", 28), ("real", 23)):
+    for c, count in (("ideal", 29), ("real", 23)):
         won = field_wins(R, c, disturbances=disturbed)["geometric_extended"]
         assert (won, len(cmp.SUITE) * len(disturbed)) == (count, 45), c
     assert printed(1e3 * rms(R, "square", "wheel_radius", "ideal", "geometric_extended"), "92.9")
@@ -240,7 +240,7 @@ def test_extended_estimate_claims(R):
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     prose = " ".join(REPORT.read_text().split())
-    for c, shown in (("ideal", "1.23"), ("real", "46")):
+    for c, shown in (("ideal", "1.24"), ("real", "43.2")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
@@ -286,11 +286,14 @@ def test_half_turn_symmetry_of_the_papers_law():
 def test_corners_reversals_and_stops_claims(R):
     for s in ("square", "back_and_forth", "stop_and_go"):
         for c in cmp.CONDITIONS:
-            assert rms(R, s, "none", c, "dfl") < rms(R, s, "none", c, "geometric"), (s, c)
+            lower = rms(R, s, "none", c, "dfl") < rms(R, s, "none", c, "geometric")
+            assert lower == ((s, c) != ("stop_and_go", "limited")), (s, c)
+    assert (cmp._fmt(1e3 * rms(R, "stop_and_go", "none", "limited", "geometric")),
+            cmp._fmt(1e3 * rms(R, "stop_and_go", "none", "limited", "dfl"))) == ("9.18", "10.7")
     for s in ("square", "back_and_forth"):
         for c in cmp.CONDITIONS:
             assert rms(R, s, "slip", c, "dfl") < rms(R, s, "slip", c, "geometric"), (s, c)
-    pairs = {"square": ("231", "18.3"), "back_and_forth": ("19.4", "0.666"), "stop_and_go": ("21.9", "0.598")}
+    pairs = {"square": ("231", "18.3"), "back_and_forth": ("19.4", "0.666"), "stop_and_go": ("9.64", "0.598")}
     for s, (geo, dfl) in pairs.items():
         assert printed(1e3 * rms(R, s, "none", "ideal", "geometric"), geo)
         assert printed(1e3 * rms(R, s, "none", "ideal", "dfl"), dfl)
@@ -332,9 +335,9 @@ def test_forward_only_and_smooth_claims(R):
 
 def test_rows_won_and_figure_captions(runs, R):
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
-    assert (ideal["geometric_extended"], real["geometric_extended"]) == (31, 24)
-    assert (ideal["geometric"], real["geometric"]) == (8, 11)
-    assert (ideal["dfl"], real["dfl"]) == (15, 16)
+    assert (ideal["geometric_extended"], real["geometric_extended"]) == (32, 25)
+    assert (ideal["geometric"], real["geometric"]) == (8, 12)
+    assert (ideal["dfl"], real["dfl"]) == (14, 14)
     assert (ideal["geometric_forward"], real["geometric_forward"]) == (5, 5)
     assert (ideal["kanayama"], real["kanayama"]) == (0, 2)
     assert ideal["samson"] == real["samson"] == ideal["offset_point"] == real["offset_point"] == 0
@@ -342,8 +345,12 @@ def test_rows_won_and_figure_captions(runs, R):
     final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
     assert final["geometric"] < 2e-3 and min(final[b] for b in BASELINES) > 0.04
     # Stop and go, slip, real.
-    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "dfl"), "35")
-    assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", "geometric"), "30.8")
+    shown = {"default": "1.8", "geometric_extended": "10.1", "geometric": "20.6", "dfl": "35"}
+    for law, value in shown.items():
+        assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", law), value), law
+    prose = " ".join(REPORT.read_text().split())
+    assert ("the default 1.8 mm, the paper's law with the extended estimates 10.1 mm, the paper's law 20.6 mm, "
+            "the dynamic linearisation 35 mm") in prose
 
 
 def test_smooth_references_without_disturbance_claims(R):
@@ -440,20 +447,20 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 22, "geometric_extended": 18, "geometric": 7, "geometric_forward": 6,
+    for c, expected in (("ideal", {"default": 26, "geometric_extended": 18, "geometric": 6, "geometric_forward": 3,
                                    "dfl": 2, "ltv": 0}),
-                        ("real", {"default": 39, "geometric_extended": 3, "geometric": 2, "dfl": 2, "ltv": 0})):
+                        ("real", {"default": 39, "geometric_extended": 3, "geometric": 1, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
-    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000909")
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000908")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.000912")
-    for d, shown in (("constant", "1.21"), ("drift", "1.88")):
+    for d, shown in (("constant", "1.22"), ("drift", "1.88")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00341")), ("real", ("0.523", "1.04"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00304")), ("real", ("0.523", "1.04"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
@@ -461,10 +468,10 @@ def test_equal_bandwidth_claims(E):
         assert (cmp._fmt(1e3 * e("heading_+179", "servo", c, "dfl")),
                 cmp._fmt(1e3 * e("heading_+179", "servo", c, "default"))) == shown, c
     assert (cmp._fmt(1e3 * e("square", "drift", "ideal", "default")),
-            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("8.03", "5.31")
+            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("7.05", "5.31")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
-    assert [square[k] for k in ("geometric_forward", "default", "geometric_extended", "dfl", "ltv", "kanayama",
-                                "geometric")] == ["7.58", "8.12", "14.4", "18.3", "27.1", "46.1", "59.5"]
+    assert [square[k] for k in ("default", "geometric_forward", "geometric_extended", "dfl", "ltv", "kanayama",
+                                "geometric")] == ["6.96", "7.58", "14.4", "18.3", "27.1", "46.1", "59.5"]
     # the LTV controller with a stiffer lateral loop (heading tolerance 1 rad, yaw effort 2ω): 3.5 rad/s
     def stiffer(config):
         state = list(config.__getstate__())
@@ -475,23 +482,28 @@ def test_equal_bandwidth_claims(E):
 
     assert cmp._fmt(1e3 * study_row_rms("square", "none", "ideal", "ltv", stiffer, cmp.EQUAL_BANDWIDTH)) == "5.56"
     real = {law: e("square", "none", "real", law) for law in laws}
-    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.3")
-    # the square's rows with a disturbance: four of five to the forward-only mode; the default's
-    # share of the gap is its filter's lag (and, on the parabola with the constant drift, all)
+    assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.1")
+    # the square's rows with a disturbance: four of five to the default (the turning drift to the
+    # paper's law), which the linear filter's lag had given to the forward-only mode; with the band
+    # the filter lags no more than the unfiltered default does (and, on the parabola with the
+    # constant drift, less)
     square_rows = [best_law(E, "square", d, "ideal") for d in disturbed]
-    assert sum(v == e("square", d, "ideal", "geometric_forward") for v, d in zip(square_rows, disturbed)) == 4
+    assert sum(v == e("square", d, "ideal", "default") for v, d in zip(square_rows, disturbed)) == 4
     assert (cmp._fmt(1e3 * e("square", "slip", "ideal", "geometric_forward")),
-            cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "8.42")
+            cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "7.21")
 
-    def unfiltered_default(scenario, disturbance):
-        def unfiltered(config):
-            config.yaw_rate_filter_time = 0.0
-        return study_row_rms(scenario, disturbance, "ideal", "default", unfiltered, cmp.EQUAL_BANDWIDTH)
+    def default_with(scenario, disturbance, **fields):
+        def adjust(config):
+            for name, value in fields.items():
+                setattr(config, name, value)
+        return cmp._fmt(1e3 * study_row_rms(scenario, disturbance, "ideal", "default", adjust, cmp.EQUAL_BANDWIDTH))
 
-    assert cmp._fmt(1e3 * unfiltered_default("square", "slip")) == "7.96"
+    assert default_with("square", "slip", yaw_rate_filter_time=0.0) == "7.96"
+    assert default_with("square", "slip", yaw_rate_filter_band=math.inf) == "8.42"
     assert (cmp._fmt(1e3 * e("parabola", "constant", "ideal", "default")),
-            cmp._fmt(1e3 * e("parabola", "constant", "ideal", "geometric_extended"))) == ("1.74", "1.66")
-    assert cmp._fmt(1e3 * unfiltered_default("parabola", "constant")) == "1.66"
+            cmp._fmt(1e3 * e("parabola", "constant", "ideal", "geometric_extended"))) == ("1.4", "1.66")
+    assert default_with("parabola", "constant", yaw_rate_filter_time=0.0) == "1.66"
+    assert default_with("parabola", "constant", yaw_rate_filter_band=math.inf) == "1.74"
     # At ω = 1 the default's tracker gains are its own.
     config = uc.ControllerConfig().with_bandwidth(**cmp.EQUAL_BANDWIDTH)
     assert config.tracker.kr == uc.TrackerGains.robot().kr and (config.tracker.kp == uc.TrackerGains.robot().kp).all()
@@ -502,7 +514,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("8.12", "0.000859")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("6.96", "0.000859")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -515,4 +527,4 @@ def test_square_path_claims(R):
     assert -1e-3 < R[("square_path", "none", "ideal", "default")]["min_speed"] <= 0  # the stop's hold
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("default", "geometric_extended", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
-        ["0.0105", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
+        ["0.0106", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
