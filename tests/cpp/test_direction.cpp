@@ -245,6 +245,30 @@ TEST(Direction, ComingToRestAgainstASmallDriftTheRobotDoesNotTurn) {
   for (const double t : {7.0, 27.0}) EXPECT_EQ(run.direction[t * per_second], Direction::kBackward) << t;
 }
 
+// Setting off from rest with a drift estimate below stop_speed (5 mm/s across the move, from the
+// prior): the robot is aimed along Ẋ_d, not along Ẋ_d − δ̂, which while Ẋ_d is a fraction of a
+// millimetre per second points almost along −δ̂, a quarter turn off.
+TEST(Direction, SettingOffAgainstASmallDriftEstimateTheRobotIsNotTurnedAside) {
+  const auto reference = references::restToRest<double>({{0, 0}, {2, 0}}, {10});
+  const ControllerConfigd config;
+  Controllerd controller(config);
+  const Unicycled plant;
+  Posed pose;
+  controller.reset(pose.position, pose.heading, Eigen::Vector2d(0, 0.005));
+  double turn = 0;
+  int stopped = 0;
+  for (int k = 0; k < 100; ++k) {  // the first second: the reference below stop_speed for half of it
+    const auto out = controller.command(k * config.period, pose.position, pose.heading, reference);
+    ASSERT_FALSE(isFault(out.status));
+    pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, config.period);
+    if (!controller.stopped()) continue;  // beyond, the law's own R_d heads against the estimate
+    turn = std::max(turn, std::abs(pose.heading.angle()));
+    ++stopped;
+  }
+  EXPECT_GT(stopped, 40);
+  EXPECT_LT(turn, 1e-6);  // aimed at Ẋ_d − δ̂ it turned towards −δ̂, by up to a quarter turn
+}
+
 // Far from the reference when it reverses (0.3 s after it sets off 0.5 m to the robot's side, the
 // robot facing it), the robot drives on towards it the way it faces: u = Ẋ_d − K_P e points at the
 // reference more than along its new motion. Flipped as a converged robot is, it would stand and
