@@ -570,8 +570,7 @@ class Controller {
       const Scalar feed2 = feed.squaredNorm(), speed2 = reference.velocity.squaredNorm();
       const bool followed = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
       if ((drifting || (followed && speed2 > minimum2)) && feed2 > minimum2) {
-        const Scalar inverse = Scalar(1) / std::sqrt(feed2);
-        held = SO2<Scalar>::fromCosSinUnchecked(feed.x() * inverse, feed.y() * inverse);
+        held = headingAlong(feed, Scalar(1) / std::sqrt(feed2), components.body_slip, Scalar(1));
       }
     }
     SO2<Scalar> next_held = held;
@@ -810,11 +809,21 @@ class Controller {
     const Scalar w2 = w.squaredNorm();
     if (!(w2 >= stop2)) return false;
     slow = to_track;
-    const Scalar inverse = (direction == Direction::kBackward ? Scalar(-1) : Scalar(1)) / std::sqrt(w2);
     slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
-    slow.heading = SO2<Scalar>::fromCosSinUnchecked(w.x() * inverse, w.y() * inverse);
+    slow.heading = headingAlong(w, Scalar(1) / std::sqrt(w2), ahead.body_slip,
+                                direction == Direction::kBackward ? Scalar(-1) : Scalar(1));
     slow.yaw_rate = directionRate(w, w_dot);
     return true;
+  }
+
+  /// The heading R at which a robot driving one way (`sign` of v) moves along w (1/‖w‖ given)
+  /// with the body slip |v| R c estimated: R (sign e1 + c) ∥ w, so R = dir(w) dir(sign e1 + c)ᵀ.
+  /// Without a slip estimate it is dir(sign w), bit for bit; ‖ĉ‖ < 1 keeps sign e1 + c off zero.
+  static SO2<Scalar> headingAlong(const Vector& w, Scalar inverse_norm, const Vector& slip, Scalar sign) noexcept {
+    const Scalar wx = w.x() * inverse_norm, wy = w.y() * inverse_norm;
+    const Scalar dx = sign + slip.x(), dy = slip.y(), inverse = Scalar(1) / std::sqrt(dx * dx + dy * dy);
+    const Scalar cx = dx * inverse, cy = dy * inverse;
+    return SO2<Scalar>::fromCosSinUnchecked(wx * cx + wy * cy, wy * cx - wx * cy);
   }
 
   /// The rate of the direction of w (w ≠ 0) as it changes at ẇ: (w × ẇ)/‖w‖².

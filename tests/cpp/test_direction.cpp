@@ -266,7 +266,33 @@ TEST(Direction, SettingOffAgainstASmallDriftEstimateTheRobotIsNotTurnedAside) {
     ++stopped;
   }
   EXPECT_GT(stopped, 40);
-  EXPECT_LT(turn, 1e-6);  // aimed at Ẋ_d − δ̂ it turned towards −δ̂, by up to a quarter turn
+  // aimed at Ẋ_d − δ̂ it turned towards −δ̂, by 0.77 rad; what is left is the angle the aim
+  // takes for the body slip estimated meanwhile, atan(ĉ_y / (1 + ĉ_x)) (7e-6 rad)
+  EXPECT_LT(turn, 1e-4);
+}
+
+// Setting off slowly with a body slip estimated, the robot heads so that it moves along Ẋ_d:
+// R (e1 + ĉ) ∥ Ẋ_d, so with ĉ = (0, 0.1) (the paper's slip) R_d is Ẋ_d's direction turned by
+// −atan(0.1), and backwards R (−e1 + ĉ) ∥ Ẋ_d. Heading along Ẋ_d itself, the slip carried the
+// robot sideways by a tenth of its speed: stop and go with the paper's slip at equal bandwidth
+// kept 0.307 mm, 0.0407 mm now.
+TEST(Direction, SettingOffSlowlyTheRobotHeadsAgainstTheEstimatedBodySlip) {
+  for (const double sign : {1.0, -1.0}) {
+    ControllerConfigd config;
+    Controllerd controller(config);
+    const SO2d start(sign > 0 ? 0.0 : M_PI);
+    controller.reset(Eigen::Vector2d::Zero(), start);
+    auto snapshot = controller.snapshot();
+    snapshot.extended.body_slip = Eigen::Vector2d(0, 0.1);
+    controller.restore(snapshot);
+    ReferenceState<double> ref{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.015, 0), Eigen::Vector2d(0.1, 0)};
+    if (sign < 0) ref.direction = Direction::kBackward;
+    const auto out = controller.step(Eigen::Vector2d::Zero(), start, ref);
+    ASSERT_FALSE(isFault(out.status));
+    const double expected = std::atan2(0.0, 1.0) - std::atan2(0.1, sign);  // dir(Ẋ_d) − dir(sign e1 + ĉ)
+    EXPECT_NEAR(out.tracker.desired_heading.minus(SO2d(expected)), 0.0, 1e-3) << sign;
+    EXPECT_GT(std::abs(out.tracker.desired_heading.minus(SO2d(sign > 0 ? 0.0 : M_PI))), 0.09) << sign;
+  }
 }
 
 // Far from the reference when it reverses (0.3 s after it sets off 0.5 m to the robot's side, the

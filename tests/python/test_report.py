@@ -240,7 +240,7 @@ def test_extended_estimate_claims(R):
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     prose = " ".join(REPORT.read_text().split())
-    for c, shown in (("ideal", "1.24"), ("real", "43.2")):
+    for c, shown in (("ideal", "1.25"), ("real", "43.2")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
@@ -345,11 +345,11 @@ def test_rows_won_and_figure_captions(runs, R):
     final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
     assert final["geometric"] < 2e-3 and min(final[b] for b in BASELINES) > 0.04
     # Stop and go, slip, real.
-    shown = {"default": "1.8", "geometric_extended": "10.1", "geometric": "20.6", "dfl": "35"}
+    shown = {"default": "1.64", "geometric_extended": "10.1", "geometric": "20.6", "dfl": "35"}
     for law, value in shown.items():
         assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", law), value), law
     prose = " ".join(REPORT.read_text().split())
-    assert ("the default 1.8 mm, the paper's law with the extended estimates 10.1 mm, the paper's law 20.6 mm, "
+    assert ("the default 1.64 mm, the paper's law with the extended estimates 10.1 mm, the paper's law 20.6 mm, "
             "the dynamic linearisation 35 mm") in prose
 
 
@@ -447,7 +447,7 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 26, "geometric_extended": 18, "geometric": 6, "geometric_forward": 3,
+    for c, expected in (("ideal", {"default": 27, "geometric_extended": 17, "geometric": 6, "geometric_forward": 3,
                                    "dfl": 2, "ltv": 0}),
                         ("real", {"default": 39, "geometric_extended": 3, "geometric": 1, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
@@ -455,7 +455,7 @@ def test_equal_bandwidth_claims(E):
         assert max(won, key=won.get) == next(iter(expected)), c
     assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000908")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.000912")
-    for d, shown in (("constant", "1.22"), ("drift", "1.88")):
+    for d, shown in (("constant", "1.22"), ("drift", "1.87")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
