@@ -36,7 +36,8 @@ auto fieldPickleSince(V T::*... fields) {
       [fields...](const T& self) { return py::make_tuple(self.*fields...); },
       [fields...](const py::tuple& state) {
         if (state.size() < Oldest || state.size() > sizeof...(V))
-          throw py::value_error("pickled state must have " +
+          throw py::value_error("pickled " + py::type::of<T>().attr("__name__").template cast<std::string>() +
+                                " state must have " +
                                 (Oldest == sizeof...(V) ? std::string() : std::to_string(Oldest) + " to ") +
                                 std::to_string(sizeof...(V)) + " fields, got " + std::to_string(state.size()));
         T out{};

@@ -238,7 +238,7 @@ def _unpickled(obj, state):
 
 def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
     """Every class refuses a state one field longer than it writes and the empty state with a
-    ValueError that says how many fields it takes, instead of reading what is there and dropping
+    ValueError that names it and says how many fields it takes, instead of reading what is there and dropping
     the rest (a longer state) or failing with an IndexError (a shorter one). The versioned states
     load at every length a version wrote and at no length between: a Controller state of 16
     fields (the 15 of the version with the extended estimator and one of the three the next
@@ -248,7 +248,7 @@ def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
     for name, obj in _all_instances().items():
         state = obj.__getstate__()
         for bad in (state + (0.0,), ()):
-            with pytest.raises(ValueError, match=f"fields, got {len(bad)}"):
+            with pytest.raises(ValueError, match=f"pickled {name} state must have .* fields, got {len(bad)}$"):
                 _unpickled(obj, bad)
             assert type(_unpickled(obj, state)) is type(obj), name
     controller = _instances()["Controller"]
