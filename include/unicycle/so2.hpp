@@ -25,14 +25,21 @@ class SO2 {
   explicit SO2(Scalar angle) noexcept : c_(std::cos(angle)), s_(std::sin(angle)) {}
 
   /// From (cos θ, sin θ), scaled onto the unit circle; throws if the pair is not finite or is
-  /// (numerically) zero, where no direction is defined.
+  /// (numerically) zero, where no direction is defined. A pair whose norm overflows is scaled
+  /// by its larger entry first (divided by an infinite norm it was (0, 0), not a rotation).
   static SO2 fromCosSin(Scalar c, Scalar s) {
     detail::requireFinite("cos", c);
     detail::requireFinite("sin", s);
-    const Scalar norm = std::hypot(c, s);
+    Scalar norm = std::hypot(c, s);
     if (!(norm > std::numeric_limits<Scalar>::min()))
       detail::fail("(cos, sin)",
                    "must have a non-zero norm, got (" + detail::toText(c) + ", " + detail::toText(s) + ")");
+    if (!(norm <= std::numeric_limits<Scalar>::max())) {  // finite entries whose norm overflows
+      const Scalar largest = std::max(std::abs(c), std::abs(s));
+      c /= largest;
+      s /= largest;
+      norm = std::hypot(c, s);
+    }
     return SO2(c / norm, s / norm, RawTag{});
   }
 

@@ -107,6 +107,12 @@ TYPED_TEST(SO2Test, FromMatrixValidatesAndProjects) {
   EXPECT_THROW(G::fromMatrix(nan_matrix), std::invalid_argument);
   EXPECT_THROW(G::fromCosSin(S(0), S(0)), std::invalid_argument);
   EXPECT_TRUE(G::fromCosSin(S(3), S(4)).isApprox(G(std::atan2(S(4), S(3))), Tol<S>::value));
+  // finite entries whose norm overflows are still a rotation (an infinite norm made them (0, 0))
+  const S largest = std::numeric_limits<S>::max();
+  for (const G& r : {G::fromCosSin(largest, largest), G::fromCosSin(-largest, largest / 4)}) {
+    EXPECT_NEAR(std::abs(r.normError()), S(0), Tol<S>::value);
+  }
+  EXPECT_TRUE(G::fromCosSin(largest, largest).isApprox(G(detail::pi<S>() / 4), Tol<S>::value));
 }
 
 TYPED_TEST(SO2Test, NoDriftAfterTenMillionCompositions) {
