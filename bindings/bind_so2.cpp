@@ -58,11 +58,11 @@ void bindSo2(py::module_& m) {
                       [](const py::tuple& state) {
                         const PickledState t(state, "SO2", {2});
                         // kept bit for bit (fromCosSin would rescale it), but only a rotation is kept
-                        const double c = t[0].cast<double>(), s = t[1].cast<double>();
-                        if (!(std::abs(std::hypot(c, s) - 1) <= defaultTolerance<double>()))
-                          throw py::value_error("pickled SO2 state must be (cos θ, sin θ) of norm 1, got (" + fmt(c) +
-                                                ", " + fmt(s) + ")");
-                        return SO2d::fromCosSinUnchecked(c, s);
+                        const SO2d r = SO2d::fromCosSinUnchecked(t[0].cast<double>(), t[1].cast<double>());
+                        if (!(std::abs(r.normError()) <= defaultTolerance<double>()))
+                          throw py::value_error("pickled SO2 state must be (cos θ, sin θ) of norm 1, got (" +
+                                                fmt(r.cos()) + ", " + fmt(r.sin()) + ")");
+                        return r;
                       }));
 }
 
