@@ -206,12 +206,10 @@ def _instances():
 def test_every_class_pickles():
     import unicycle._core as core
 
-    instances = _instances()
+    instances = _all_instances()
     classes = [n for n in dir(core) if isinstance(getattr(core, n), type) and not issubclass(getattr(core, n), int)
                and not issubclass(getattr(core, n), BaseException) and not hasattr(getattr(core, n), "__members__")]
-    covered = set(instances) | {"SO2", "TrackerGains", "EstimatorGains", "Disturbance", "Pose", "PiecewisePolynomial",
-                                "Circle", "SimulationConfig", "GeometricTracker", "KanayamaTracker", "SamsonTracker",
-                                "OffsetPointTracker", "DynamicFeedbackLinearization"}  # pickled in test_baselines
+    covered = set(instances)
     assert set(classes) <= covered, set(classes) - covered
     for name, obj in instances.items():
         # Every protocol: 0 and 1 reduce through copyreg, which once aborted the interpreter.
@@ -221,7 +219,8 @@ def test_every_class_pickles():
 
 
 def _all_instances():
-    """_instances() and the classes test_baselines and the round-trip test pickle."""
+    """One instance of every class of the module: _instances() and the ones test_baselines and the
+    round-trip test pickle with other values."""
     return {**_instances(), "SO2": uc.SO2(0.3), "TrackerGains": uc.TrackerGains(), "EstimatorGains": uc.EstimatorGains(),
             "Disturbance": uc.Disturbance.paper(), "Pose": uc.Pose([1.0, 2.0], 0.5), "PiecewisePolynomial": uc.square(),
             "Circle": uc.circle([1.0, 0.0], 2.0, 0.1, 0.3), "SimulationConfig": uc.SimulationConfig.paper(120.0),
