@@ -187,6 +187,9 @@ class SampledExtendedEstimator {
     const auto& g = observer_.inputGain();
     axes_ = {phi(0, 0), phi(0, 2), g(0, 0), phi(1, 1), phi(1, 3), g(1, 1),
              phi(2, 0), phi(2, 2), g(2, 0), phi(3, 1), phi(3, 3), g(3, 1)};
+    isotropic_ = decoupled_ && axes_[0] == axes_[3] && axes_[1] == axes_[4] && axes_[2] == axes_[5] &&
+                 axes_[6] == axes_[9] && axes_[7] == axes_[10] && axes_[8] == axes_[11];
+    structured_ = isotropic_;
   }
 
   const Model& model() const noexcept { return model_; }
@@ -204,6 +207,7 @@ class SampledExtendedEstimator {
     }
     state_.position = position;
     state_.heading = heading;
+    structured_ = isotropic_;
   }
 
   /// The state after one period from finite inputs (the pose at its end, the command held over
@@ -321,6 +325,19 @@ class SampledExtendedEstimator {
   void restore(const Snapshot& s) {
     validate(s);
     state_ = s;
+    structured_ = isotropic_ && isStructured(s);
+  }
+
+  /// True when the slip's columns of Ω and Ψ_f are J-paired: Ω's second column is J Ω's first
+  /// on each of its halves, Ψ_f = [[p, −q], [q, p]]. With isotropic Γ1 and Γ2 every state the
+  /// estimator reaches from reset() is, exactly (the second column's update is the first's with
+  /// its inputs turned by J, and Φ acts on both axes alike), and propose() then updates the first
+  /// column alone.
+  static bool isStructured(const Snapshot& s) noexcept {
+    const auto& o = s.omega;
+    const auto& z = s.slip_regressor;
+    return o(0, 1) == -o(1, 0) && o(1, 1) == o(0, 0) && o(2, 1) == -o(3, 0) && o(3, 1) == o(2, 0) &&
+           z(0, 1) == -z(1, 0) && z(1, 1) == z(0, 0);
   }
   /// Throws std::invalid_argument naming the first field of `s` that is not finite.
   static void validate(const Snapshot& s) {
@@ -408,6 +425,9 @@ class SampledExtendedEstimator {
   template <bool kLag>
   UNICYCLE_HOT_INLINE void translational(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
                                          Snapshot& next) const noexcept {
+    if constexpr (!kLag) {
+      if (structured_ && model_.drift) return pairedSlip(speed, fx, fy, dx, dy, next);
+    }
     const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
     const bool slip = model_.body_slip;
     // M = |v| [f, J f] / h; the lag's column m_τ = −(Δv/h) f/h, Δv the command's change
@@ -487,6 +507,43 @@ class SampledExtendedEstimator {
     }
   }
 
+  /// translational<false> for a J-paired state (isStructured) with the drift observed: Ψ_f =
+  /// [[p, −q], [q, p]] and Ω's second column J-paired with its first, so only p, q and the first
+  /// column are updated (as one complex number ψ = p + i q: Ψ_f ĉ = ψ ĉ, Ψ_fᵀ e = conj(ψ) e,
+  /// ½‖Ψ_f‖²_F = |ψ|²), the same values as the general form's.
+  UNICYCLE_HOT_INLINE void pairedSlip(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
+                                      Snapshot& next) const noexcept {
+    const Scalar h = period_, a = smoothing_, b = 1 - smoothing_, inverse_h = inverse_period_;
+    const Scalar v = std::abs(speed), m = v * inverse_h;
+    const Scalar o0 = state_.omega(0, 0), o1 = state_.omega(1, 0), o2 = state_.omega(2, 0), o3 = state_.omega(3, 0);
+    const Scalar x0 = state_.xi(0), x1 = state_.xi(1);
+    const Scalar p = a * state_.slip_regressor(0, 0) + b * (m * fx - o0);
+    const Scalar q = a * state_.slip_regressor(1, 0) + b * (m * fy - o1);
+    const Scalar yx = a * state_.slip_output.x() + b * (dx * inverse_h - x0);
+    const Scalar yy = a * state_.slip_output.y() + b * (dy * inverse_h - x1);
+    const Scalar cx = state_.body_slip.x(), cy = state_.body_slip.y();
+    const Scalar ex = yx - (p * cx - q * cy), ey = yy - (q * cx + p * cy);  // Y_f − ψ ĉ
+    const Scalar floor = model_.body_slip_speed, limit = model_.max_body_slip;
+    const Scalar gain = model_.body_slip_gain * h / (floor * floor + (p * p + q * q));
+    Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (p * ey - q * ex);  // ĉ + μ h conj(ψ) e / n
+    const Scalar size2 = nx * nx + ny * ny;                                         // onto the ball ‖c‖ ≤ c_max
+    if (size2 > limit * limit) {
+      const Scalar shrink = limit / std::sqrt(size2);
+      nx *= shrink;
+      ny *= shrink;
+    }
+    // Ω's first column ← Φ Ω + G h |v| f, the second J-paired with it
+    const Scalar w0 = v * fx, w1 = v * fy;
+    const Scalar n0 = axes_[0] * o0 + axes_[1] * o2 + axes_[2] * w0;
+    const Scalar n1 = axes_[0] * o1 + axes_[1] * o3 + axes_[2] * w1;
+    const Scalar n2 = axes_[6] * o0 + axes_[7] * o2 + axes_[8] * w0;
+    const Scalar n3 = axes_[6] * o1 + axes_[7] * o3 + axes_[8] * w1;
+    next.slip_output = Vector(yx, yy);
+    next.slip_regressor << p, -q, q, p;
+    next.body_slip = Vector(nx, ny);
+    next.omega << n0, -n1, n1, n0, n2, -n3, n3, n2;
+  }
+
   /// The drift observer's Φ x + G w into `next`: with diagonal Γ1 and Γ2 (the paper's, and every
   /// isotropic gain) the axes do not couple, and each row takes its own axis only (three
   /// products instead of six; the products left out are exact zeros, so the value is the same up
@@ -524,6 +581,8 @@ class SampledExtendedEstimator {
   Scalar smoothing_;               // exp(−h/τ_f)
   bool decoupled_;                 // axesDecoupled(observer_)
   std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate
+  bool isotropic_ = false;         // decoupled_, and both axes alike
+  bool structured_ = false;        // isotropic_, and the state isStructured (pairedSlip applies)
   Snapshot state_;
 };
 

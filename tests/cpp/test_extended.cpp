@@ -427,6 +427,57 @@ TEST(ExtendedEstimator, DriftAloneIsThePapersEstimator) {
 }
 
 // Held, the estimates stay bit for bit and only the anchor moves; the model validates μ h ≤ 1.
+// With isotropic gains the slip's second column of Ω (and of Ψ_f) is J times its first at every
+// step, and propose() updates the first alone. Against the general form (the same gains but for
+// one part in 1e13 on one axis, which it takes whole): the same estimates to 1e-10 over a run with
+// slip, drift and turns, and the pairing exact at every step. A restored state that is not paired
+// is carried by the general form: its unpaired part decays as Φᵏ instead of being dropped.
+TEST(ExtendedEstimator, IsotropicGainsPairTheSlipsColumnsAndKeepTheGeneralFormsEstimates) {
+  EstimatorGainsd nearly = EstimatorGainsd::paper();
+  nearly.gamma1(1, 1) *= 1 + 1e-13;
+  const Eigen::Vector2d c(0.03, 0.1), drift(0.02, -0.01);
+  const Unicycled plant(Disturbanced::bodySlip(c));
+  SampledExtendedEstimatord paired(EstimatorGainsd::paper(), EstimatorModeld::extended(), 0.01);
+  SampledExtendedEstimatord general(nearly, EstimatorModeld::extended(), 0.01);
+  Posed pose;
+  paired.reset(pose.position, pose.heading);
+  general.reset(pose.position, pose.heading);
+  double worst = 0;
+  SampledExtendedEstimatord::Snapshot s;
+  for (int k = 0; k < 3000; ++k) {
+    const double v = 0.3 + 0.1 * std::sin(0.01 * k), r = 0.4 * std::cos(0.007 * k);
+    Posed next = plant.exactStep(pose, v, r, 0.01);
+    next.position += drift * 0.01;
+    ASSERT_EQ(paired.propose(next.position, next.heading, v, r, false, s), Status::kOk);
+    paired.accept(s);
+    ASSERT_TRUE(SampledExtendedEstimatord::isStructured(s)) << k;
+    ASSERT_EQ(general.propose(next.position, next.heading, v, r, false, s), Status::kOk);
+    general.accept(s);
+    const auto a = paired.estimate(), b = general.estimate();
+    worst = std::max(
+        {worst, (a.drift - b.drift).norm(), (a.drift_rate - b.drift_rate).norm(), (a.body_slip - b.body_slip).norm()});
+    pose = next;
+  }
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT((paired.estimate().body_slip - c).norm(), 1e-3);  // and it estimates the slip
+  // A restored state whose second column is not paired: both forms carry it alike.
+  SampledExtendedEstimatord::Snapshot unpaired = paired.snapshot();
+  unpaired.omega(0, 1) += 0.5;
+  EXPECT_FALSE(SampledExtendedEstimatord::isStructured(unpaired));
+  paired.restore(unpaired);
+  general.restore(unpaired);
+  for (int k = 0; k < 100; ++k) {
+    Posed next = plant.exactStep(pose, 0.3, 0.2, 0.01);
+    ASSERT_EQ(paired.propose(next.position, next.heading, 0.3, 0.2, false, s), Status::kOk);
+    paired.accept(s);
+    ASSERT_EQ(general.propose(next.position, next.heading, 0.3, 0.2, false, s), Status::kOk);
+    general.accept(s);
+    pose = next;
+  }
+  EXPECT_NEAR(paired.snapshot().omega(0, 1), general.snapshot().omega(0, 1), 1e-10);
+  EXPECT_GT(std::abs(paired.snapshot().omega(0, 1) + paired.snapshot().omega(1, 0)), 0.1);  // still unpaired
+}
+
 TEST(ExtendedEstimator, HoldKeepsTheEstimatesAndModelIsValidated) {
   SampledExtendedEstimatord est(EstimatorGainsd::paper(), EstimatorModeld::extended(), 0.01);
   est.reset(Eigen::Vector2d(0, 0), SO2d(0), Eigen::Vector2d(0.1, 0.2));
