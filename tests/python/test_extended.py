@@ -313,3 +313,35 @@ def test_scenario_tables_name_the_drive_and_the_body_slip():
         scenario_file.build_disturbance({"type": "none", "actuators": {"left_radius_scale": 3.0}})
     with pytest.raises(scenario_file.ConfigError, match=r"missing key 'c' in \[disturbance\]"):
         scenario_file.build_disturbance({"type": "body_slip"})
+
+
+def test_what_the_estimate_costs_under_noise():
+    """docs/real-robots.md, "What the disturbance estimate costs under noise": under `real` on
+    the circle without a disturbance the estimate about doubles the error at equal bandwidth
+    (the position's noise through Γ1), less at the robot's gains; with a constant drift it is
+    what keeps the error at a millimetre."""
+    from unicycle import study as cmp
+
+    def off(config):
+        config.estimator_model = uc.EstimatorModel.off()
+
+    gains = {"equal": cmp.EQUAL_BANDWIDTH, "own": None}
+    rows = {(d, g, est): 1e3 * study_row_rms("circle", d, "real", "default", None if est else off, bandwidth=gains[g])
+            for d in ("none", "constant") for g in gains for est in (True, False)}
+    dfl = 1e3 * study_row_rms("circle", "none", "real", "dfl", bandwidth=gains["equal"])
+    table = {("none", "equal", True): 1.1, ("none", "equal", False): 0.526, ("none", "own", True): 0.872,
+             ("constant", "equal", True): 1.12, ("constant", "own", True): 0.872, ("constant", "equal", False): 42.6}
+    for key, printed in table.items():
+        assert rows[key] == pytest.approx(printed, rel=0.01), key
+    assert dfl == pytest.approx(0.61, rel=0.01)
+    assert 1.8 < rows["none", "equal", True] / rows["none", "equal", False] < 2.4
+    assert rows["none", "own", True] < rows["none", "equal", True]  # Γ1 = 0.35 I passes less
+    assert dfl < rows["none", "equal", True]
+    for g in gains:
+        assert rows["constant", g, False] > 30 * rows["constant", g, True]
+    line = {(d, est): 1e3 * study_row_rms("heading_+179", d, "real", "default", None if est else off,
+                                          bandwidth=gains["equal"]) for d in ("none", "constant") for est in (True, False)}
+    for key, printed in {("none", True): 1.01, ("none", False): 0.59, ("constant", True): 1.01,
+                         ("constant", False): 41.8}.items():
+        assert line[key] == pytest.approx(printed, rel=0.01), key
+    assert 1e3 * study_row_rms("heading_+179", "none", "real", "dfl", bandwidth=gains["equal"]) == pytest.approx(0.509, rel=0.01)
