@@ -155,7 +155,7 @@ void bindEstimator(py::module_& m) {
       .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
                        double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time,
                        bool yaw_scale, double yaw_scale_rate, double max_yaw_scale, bool actuator_lag,
-                       double max_actuator_lag, double actuator_lag_weight) {
+                       double max_actuator_lag, double actuator_lag_weight, bool speed_scale) {
              EstimatorModeld m;
              m.drift = drift;
              m.body_slip = body_slip;
@@ -172,6 +172,7 @@ void bindEstimator(py::module_& m) {
              m.actuator_lag = actuator_lag;
              m.max_actuator_lag = max_actuator_lag;
              m.actuator_lag_weight = actuator_lag_weight;
+             m.speed_scale = speed_scale;
              m.validate();
              return m;
            }),
@@ -187,7 +188,8 @@ void bindEstimator(py::module_& m) {
            py::arg("max_yaw_scale") = EstimatorModeld{}.max_yaw_scale,
            py::arg("actuator_lag") = EstimatorModeld{}.actuator_lag,
            py::arg("max_actuator_lag") = EstimatorModeld{}.max_actuator_lag,
-           py::arg("actuator_lag_weight") = EstimatorModeld{}.actuator_lag_weight)
+           py::arg("actuator_lag_weight") = EstimatorModeld{}.actuator_lag_weight,
+           py::arg("speed_scale") = EstimatorModeld{}.speed_scale)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
       .def_static("extended", &EstimatorModeld::extended,
                   "Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).")
@@ -203,6 +205,9 @@ void bindEstimator(py::module_& m) {
                     validatedSetter(&EstimatorModeld::max_yaw_scale))
       .def_property("actuator_lag", fieldGetter(&EstimatorModeld::actuator_lag),
                     validatedSetter(&EstimatorModeld::actuator_lag))
+      .def_property("speed_scale", fieldGetter(&EstimatorModeld::speed_scale),
+                    validatedSetter(&EstimatorModeld::speed_scale),
+                    "The forward slip as a speed scale k v R e1 (signed with v) in place of c_x |v| R e1.")
       .def_property("max_actuator_lag", fieldGetter(&EstimatorModeld::max_actuator_lag),
                     validatedSetter(&EstimatorModeld::max_actuator_lag))
       .def_property("actuator_lag_weight", fieldGetter(&EstimatorModeld::actuator_lag_weight),
@@ -224,21 +229,24 @@ void bindEstimator(py::module_& m) {
              auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
              return "EstimatorModel(drift=" + flag(m.drift) + ", body_slip=" + flag(m.body_slip) +
                     ", yaw_bias=" + flag(m.yaw_bias) + ", yaw_scale=" + flag(m.yaw_scale) +
-                    ", actuator_lag=" + flag(m.actuator_lag) + ")";
+                    ", actuator_lag=" + flag(m.actuator_lag) + ", speed_scale=" + flag(m.speed_scale) + ")";
            })
-      // the yaw scale's three fields, then the actuator lag's three, came last: a model pickled
-      // without them loads with them off
+      // the yaw scale's three fields, then the actuator lag's three, then the speed scale came
+      // last: a model pickled without them loads with them off
       .def(fieldPickleSince<9>(
           &EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
           &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed, &EstimatorModeld::max_body_slip,
           &EstimatorModeld::yaw_bias_gain, &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time,
           &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale,
-          &EstimatorModeld::actuator_lag, &EstimatorModeld::max_actuator_lag, &EstimatorModeld::actuator_lag_weight));
+          &EstimatorModeld::actuator_lag, &EstimatorModeld::max_actuator_lag, &EstimatorModeld::actuator_lag_weight,
+          &EstimatorModeld::speed_scale));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
-                                   "δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.")
+                                   "δ̂ = δ̂_w + ‖v‖ R ĉ + k̂ v R e1 and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator "
+                                   "knows.")
       .def(py::init([](const py::handle& drift, const py::handle& drift_rate, const py::handle& body_slip,
-                       double yaw_bias, double yaw_bias_per_speed, double yaw_scale, double actuator_lag) {
+                       double yaw_bias, double yaw_bias_per_speed, double yaw_scale, double actuator_lag,
+                       double speed_scale) {
              DisturbanceEstimated e;
              e.drift = vec2(drift, "drift");
              e.drift_rate = vec2(drift_rate, "drift_rate");
@@ -251,11 +259,14 @@ void bindEstimator(py::module_& m) {
              e.yaw_scale = yaw_scale;
              DisturbanceEstimated::requireActuatorLag("actuator_lag", actuator_lag);
              e.actuator_lag = actuator_lag;
+             DisturbanceEstimated::requireSpeedScale("speed_scale", speed_scale);
+             e.speed_scale = speed_scale;
              return e;
            }),
            py::arg("drift") = py::make_tuple(0.0, 0.0), py::arg("drift_rate") = py::make_tuple(0.0, 0.0),
            py::arg("body_slip") = py::make_tuple(0.0, 0.0), py::arg("yaw_bias") = 0.0,
-           py::arg("yaw_bias_per_speed") = 0.0, py::arg("yaw_scale") = 0.0, py::arg("actuator_lag") = 0.0)
+           py::arg("yaw_bias_per_speed") = 0.0, py::arg("yaw_scale") = 0.0, py::arg("actuator_lag") = 0.0,
+           py::arg("speed_scale") = 0.0)
       .def_property_readonly("drift", [](const DisturbanceEstimated& e) { return toArray(e.drift); })
       .def_property_readonly("drift_rate", [](const DisturbanceEstimated& e) { return toArray(e.drift_rate); })
       .def_property_readonly("body_slip", [](const DisturbanceEstimated& e) { return toArray(e.body_slip); })
@@ -263,6 +274,7 @@ void bindEstimator(py::module_& m) {
       .def_readonly("yaw_bias_per_speed", &DisturbanceEstimated::yaw_bias_per_speed)
       .def_readonly("yaw_scale", &DisturbanceEstimated::yaw_scale)
       .def_readonly("actuator_lag", &DisturbanceEstimated::actuator_lag)
+      .def_readonly("speed_scale", &DisturbanceEstimated::speed_scale)
       .def("turn_rate", &DisturbanceEstimated::turnRate, py::arg("speed"), py::arg("yaw_rate"),
            "The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.")
       .def("yaw_rate_for", &DisturbanceEstimated::yawRateFor, py::arg("speed"), py::arg("rate"),
@@ -277,12 +289,13 @@ void bindEstimator(py::module_& m) {
            [](const DisturbanceEstimated& e) {
              return "DisturbanceEstimate(drift=" + fmt(e.drift) + ", body_slip=" + fmt(e.body_slip) +
                     ", yaw_bias=" + fmt(e.yaw_bias) + ", yaw_bias_per_speed=" + fmt(e.yaw_bias_per_speed) +
-                    ", yaw_scale=" + fmt(e.yaw_scale) + ", actuator_lag=" + fmt(e.actuator_lag) + ")";
+                    ", yaw_scale=" + fmt(e.yaw_scale) + ", actuator_lag=" + fmt(e.actuator_lag) +
+                    ", speed_scale=" + fmt(e.speed_scale) + ")";
            })
       .def(fieldPickleSince<5>(&DisturbanceEstimated::drift, &DisturbanceEstimated::drift_rate,
                                &DisturbanceEstimated::body_slip, &DisturbanceEstimated::yaw_bias,
                                &DisturbanceEstimated::yaw_bias_per_speed, &DisturbanceEstimated::yaw_scale,
-                               &DisturbanceEstimated::actuator_lag));
+                               &DisturbanceEstimated::actuator_lag, &DisturbanceEstimated::speed_scale));
 
   using Extended = SampledExtendedEstimatord;
   py::class_<Extended>(m, "SampledExtendedEstimator",

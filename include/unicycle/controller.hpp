@@ -570,7 +570,8 @@ class Controller {
       const Scalar feed2 = feed.squaredNorm(), speed2 = reference.velocity.squaredNorm();
       const bool followed = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
       if ((drifting || (followed && speed2 > minimum2)) && feed2 > minimum2) {
-        held = headingAlong(feed, Scalar(1) / std::sqrt(feed2), components.body_slip, Scalar(1));
+        held =
+            headingAlong(feed, Scalar(1) / std::sqrt(feed2), components.body_slip, components.speed_scale, Scalar(1));
       }
     }
     SO2<Scalar> next_held = held;
@@ -810,18 +811,26 @@ class Controller {
     if (!(w2 >= stop2)) return false;
     slow = to_track;
     slow.has_heading = true;  // the tracker's held branch: R_d = this heading, r_d = its rate
-    slow.heading = headingAlong(w, Scalar(1) / std::sqrt(w2), ahead.body_slip,
+    slow.heading = headingAlong(w, Scalar(1) / std::sqrt(w2), ahead.body_slip, ahead.speed_scale,
                                 direction == Direction::kBackward ? Scalar(-1) : Scalar(1));
     slow.yaw_rate = directionRate(w, w_dot);
     return true;
   }
 
   /// The heading R at which a robot driving one way (`sign` of v) moves along w (1/‖w‖ given)
-  /// with the body slip |v| R c estimated: R (sign e1 + c) ∥ w, so R = dir(w) dir(sign e1 + c)ᵀ.
-  /// Without a slip estimate it is dir(sign w), bit for bit; ‖ĉ‖ < 1 keeps sign e1 + c off zero.
-  static SO2<Scalar> headingAlong(const Vector& w, Scalar inverse_norm, const Vector& slip, Scalar sign) noexcept {
+  /// with the body slip |v| R c and the speed scale k estimated: R (sign (1 + k) e1 + c) ∥ w, so
+  /// R = dir(w) dir(sign (1 + k) e1 + c)ᵀ. Without either estimate it is dir(sign w), bit for bit;
+  /// the estimator's bounds keep sign (1 + k) e1 + c off zero, and an estimate that does not
+  /// (built by hand) gets dir(sign w).
+  static SO2<Scalar> headingAlong(const Vector& w, Scalar inverse_norm, const Vector& slip, Scalar speed_scale,
+                                  Scalar sign) noexcept {
     const Scalar wx = w.x() * inverse_norm, wy = w.y() * inverse_norm;
-    const Scalar dx = sign + slip.x(), dy = slip.y(), inverse = Scalar(1) / std::sqrt(dx * dx + dy * dy);
+    Scalar dx = sign * (1 + speed_scale) + slip.x(), dy = slip.y();
+    if (!(dx * dx + dy * dy > Scalar(1e-6))) {
+      dx = sign;
+      dy = 0;
+    }
+    const Scalar inverse = Scalar(1) / std::sqrt(dx * dx + dy * dy);
     const Scalar cx = dx * inverse, cy = dy * inverse;
     return SO2<Scalar>::fromCosSinUnchecked(wx * cx + wy * cy, wy * cx - wx * cy);
   }
@@ -853,7 +862,7 @@ class Controller {
     const auto advance = [&](const Command<Scalar>& c, Scalar duration) {
       const Scalar rate = estimate.turnRate(c.speed, c.yaw_rate);
       const ArcIntegral<Scalar> arc = arcIntegral(law_heading, rate, duration);
-      law_position += c.speed * arc.forward +
+      law_position += c.speed * (1 + estimate.speed_scale) * arc.forward +
                       std::abs(c.speed) * (estimate.body_slip.x() * arc.forward + estimate.body_slip.y() * arc.left) +
                       duration * (estimate.drift + (lead + duration / 2) * estimate.drift_rate);
       law_heading = law_heading.plus(rate * duration);

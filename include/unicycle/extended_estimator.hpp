@@ -33,6 +33,10 @@
 // |ŝ| ≤ s_max. A track width the model gets wrong (or a servo pair's yaw gain) is s; one wheel's
 // radius gives both s and b1. docs/disturbances.md has the derivation.
 //
+// The speed scale (EstimatorModel::speed_scale, off unless asked for): the forward part of the slip
+// as k v R e1 instead of c_x |v| R e1, the regression's first column v f / h instead of |v| f / h
+// (the same forwards; backwards of the other sign, as a wheel radius or a loss of traction gives).
+//
 // The wheels' first-order lag (EstimatorModel::actuator_lag, off unless asked for): v_a
 // follows the command with v̇_a = (v_c − v_a)/τ, so over a period the robot travels
 // ∫ v_a = h v_c − τ Δv_a, short by τ Δv_a along the arc. With Δv_a ≈ Δv_c (the command's change,
@@ -66,6 +70,12 @@ struct EstimatorModel {
   /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag (off in extended(): see
   /// docs/disturbances.md for what it costs where there is none)
   bool actuator_lag = false;
+  /// The forward part of the slip as a speed scale, k v R e1 (the robot delivers (1 + k) v along
+  /// its heading), in place of the body slip's |v| c_x R e1: the same while driving forwards, of
+  /// the opposite sign backwards, as a wheel radius or a loss of traction gives. The regression's
+  /// first parameter is then k (DisturbanceEstimate::speed_scale) and the estimate's c_x is 0.
+  /// Off unless asked for (docs/disturbances.md).
+  bool speed_scale = false;
   Scalar body_slip_gain = Scalar(1);       ///< μ_c [1/s]
   Scalar body_slip_speed = Scalar(0.05);   ///< σ [m/s]: below it the slip is learned more slowly
   Scalar max_body_slip = Scalar(0.5);      ///< ‖ĉ‖ is kept at most this (a projection)
@@ -98,7 +108,9 @@ struct EstimatorModel {
     return m;
   }
   /// Anything but the paper's estimator alone.
-  bool beyondPaper() const noexcept { return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag; }
+  bool beyondPaper() const noexcept {
+    return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag || speed_scale;
+  }
   /// The yaw regression runs (the bias, the scale or both).
   bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
 
@@ -187,8 +199,8 @@ class SampledExtendedEstimator {
     const auto& g = observer_.inputGain();
     axes_ = {phi(0, 0), phi(0, 2), g(0, 0), phi(1, 1), phi(1, 3), g(1, 1),
              phi(2, 0), phi(2, 2), g(2, 0), phi(3, 1), phi(3, 3), g(3, 1)};
-    isotropic_ = decoupled_ && axes_[0] == axes_[3] && axes_[1] == axes_[4] && axes_[2] == axes_[5] &&
-                 axes_[6] == axes_[9] && axes_[7] == axes_[10] && axes_[8] == axes_[11];
+    isotropic_ = !model_.speed_scale && decoupled_ && axes_[0] == axes_[3] && axes_[1] == axes_[4] &&
+                 axes_[2] == axes_[5] && axes_[6] == axes_[9] && axes_[7] == axes_[10] && axes_[8] == axes_[11];
     structured_ = isotropic_;
   }
 
@@ -267,7 +279,7 @@ class SampledExtendedEstimator {
     }
     if (model_.actuator_lag)
       translational<true>(speed, fx, fy, dx, dy, next);
-    else if (model_.body_slip)
+    else if (model_.body_slip || model_.speed_scale)
       translational<false>(speed, fx, fy, dx, dy, next);
     else {
       next.slip_output = state_.slip_output;
@@ -301,7 +313,7 @@ class SampledExtendedEstimator {
   UNICYCLE_HOT_INLINE Estimate estimate(const Snapshot& s) const noexcept {
     // δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ), in scalars: the state was just stored as such.
     Estimate e;
-    const bool slip = model_.body_slip && model_.drift;
+    const bool slip = (model_.body_slip || model_.speed_scale) && model_.drift;
     const Scalar cx = slip ? s.body_slip.x() : Scalar(0), cy = slip ? s.body_slip.y() : Scalar(0);
     e.drift = Vector(s.xi(0) - (s.omega(0, 0) * cx + s.omega(0, 1) * cy),
                      s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy));
@@ -312,7 +324,9 @@ class SampledExtendedEstimator {
       e.drift -= Vector(s.omega_lag(0) * tau, s.omega_lag(1) * tau);
       e.drift_rate -= Vector(s.omega_lag(2) * tau, s.omega_lag(3) * tau);
     }
-    e.body_slip = s.body_slip;
+    // with the speed scale the first parameter is k (of v R e1), not the forward slip c_x
+    e.body_slip = model_.speed_scale ? Vector(Scalar(0), s.body_slip.y()) : s.body_slip;
+    e.speed_scale = model_.speed_scale ? s.body_slip.x() : Scalar(0);
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
     e.yaw_scale = s.yaw_scale;
@@ -429,10 +443,12 @@ class SampledExtendedEstimator {
       if (structured_ && model_.drift) return pairedSlip(speed, fx, fy, dx, dy, next);
     }
     const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
-    const bool slip = model_.body_slip;
-    // M = |v| [f, J f] / h; the lag's column m_τ = −(Δv/h) f/h, Δv the command's change
+    const bool slip = model_.body_slip, scale = model_.speed_scale;
+    // M = |v| [f, J f] / h, its first column v f / h for the speed scale; the lag's column
+    // m_τ = −(Δv/h) f/h, Δv the command's change
     const Scalar m = slip ? std::abs(speed) * inverse_period_ : Scalar(0);
-    Scalar p = m * fx, q = m * fy, r = -m * fy, t = m * fx;
+    const Scalar m0 = scale ? speed * inverse_period_ : m;
+    Scalar p = m0 * fx, q = m0 * fy, r = -m * fy, t = m * fx;
     Scalar yx = dx * inverse_period_, yy = dy * inverse_period_;
     Scalar lx = 0, ly = 0;
     const Scalar change = kLag ? (speed - state_.last_speed) * inverse_period_ : Scalar(0);  // Δv/h
@@ -474,7 +490,7 @@ class SampledExtendedEstimator {
     const Scalar gain = model_.body_slip_gain * h / norm;
     next.slip_output = Vector(yx, yy);
     next.slip_regressor << p, r, q, t;
-    if (slip) {
+    if (slip || scale) {
       Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (r * ex + t * ey);  // ĉ + μ h Ψ_fᵀ e / n
       const Scalar size2 = nx * nx + ny * ny;  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
       if (size2 > model_.max_body_slip * model_.max_body_slip) {
@@ -491,11 +507,12 @@ class SampledExtendedEstimator {
       next.lag_regressor = Vector(lx, ly);
       next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
     }
-    // Ω ← Φ Ω + G h M, h M = |v| [f, J f]; the lag's column takes h m_τ = −Δv f/h
+    // Ω ← Φ Ω + G h M, h M = |v| [f, J f] (v f first for the speed scale); the lag's column
+    // takes h m_τ = −Δv f/h
     if (model_.drift) {
-      if (slip) {
-        const Scalar v = std::abs(speed);
-        propagate(state_.omega.col(0), v * fx, v * fy, next.omega.col(0));
+      if (slip || scale) {
+        const Scalar v = slip ? std::abs(speed) : Scalar(0), v0 = scale ? speed : v;
+        propagate(state_.omega.col(0), v0 * fx, v0 * fy, next.omega.col(0));
         propagate(state_.omega.col(1), -v * fy, v * fx, next.omega.col(1));
       } else {
         next.omega = state_.omega;
@@ -581,7 +598,7 @@ class SampledExtendedEstimator {
   Scalar smoothing_;               // exp(−h/τ_f)
   bool decoupled_;                 // axesDecoupled(observer_)
   std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate
-  bool isotropic_ = false;         // decoupled_, and both axes alike
+  bool isotropic_ = false;         // decoupled_, both axes alike, M's columns J-paired (no speed scale)
   bool structured_ = false;        // isotropic_, and the state isStructured (pairedSlip applies)
   Snapshot state_;
 };

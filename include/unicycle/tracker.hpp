@@ -115,7 +115,9 @@ struct TrackerOutput {
 };
 
 /// What an estimator beyond the paper's knows of the disturbance (extended_estimator.hpp):
-/// δ = δ_w + |v| R c and θ̇ = (1 + s) r + b0 + b1 v.
+/// δ = δ_w + |v| R c + k v R e1 and θ̇ = (1 + s) r + b0 + b1 v (the robot delivers (1 + k) v
+/// along its heading: a speed scale, which changes sign with v where the forward part of c does
+/// not).
 template <class Scalar>
 struct DisturbanceEstimate {
   UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}                ///< zero (forced inline, as TrackerOutput's)
@@ -126,19 +128,26 @@ struct DisturbanceEstimate {
   Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
   Scalar yaw_scale = 0;                                                ///< ŝ, |ŝ| ≤ kMaxYawScale
   Scalar actuator_lag = 0;  ///< τ̂ [s], in [0, 1]: the command leads the speed the law asks for by τ̂ v̇
+  Scalar speed_scale = 0;   ///< k̂, |k̂| ≤ kMaxSpeedScale: the robot delivers (1 + k̂) v along its heading
 
   /// The largest |ŝ| an estimate may hold: 1 + ŝ ≥ 0.1, what the law divides by.
   static constexpr double kMaxYawScale = 0.9;
+  /// The largest |k̂| an estimate may hold: 1 + k̂ ≥ 0.1.
+  static constexpr double kMaxSpeedScale = 0.9;
   /// Throws std::invalid_argument naming `name` unless τ is finite and in [0, 1] s.
   static void requireActuatorLag(std::string_view name, Scalar lag) { detail::requireInRange(name, lag, 0, 1, "s"); }
   /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
   static void requireYawScale(std::string_view name, Scalar s) {
     detail::requireInRange(name, s, -kMaxYawScale, kMaxYawScale);
   }
+  /// Throws std::invalid_argument naming `name` unless k is finite and |k| ≤ kMaxSpeedScale.
+  static void requireSpeedScale(std::string_view name, Scalar k) {
+    detail::requireInRange(name, k, -kMaxSpeedScale, kMaxSpeedScale);
+  }
 
   /// δ̂ at forward speed v and heading R.
   UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
-    return drift + std::abs(speed) * (heading * body_slip);
+    return drift + std::abs(speed) * (heading * body_slip) + speed * speed_scale * heading.forward();
   }
   /// b̂0 + b̂1 v.
   UNICYCLE_HOT_INLINE Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
@@ -245,11 +254,11 @@ class GeometricTracker {
   /// each is affine in its unknown and is solved in closed form (docs/disturbances.md):
   ///
   ///   u0 = −K_P (X − X_d) − δ̂_w + Ẋ_d,  a = u0ᵀ R e1,  s = sign(a)
-  ///   v  = a / (1 + s ĉ_x),   u = u0 − |v| R ĉ          (uᵀ R e1 = v, as in eq. 3)
+  ///   v  = a / (1 + k̂ + s ĉ_x),   u = u0 − |v| R ĉ    (uᵀ R e1 = (1 + k̂) v: eq. 3's direction)
   ///   u̇  = p + ρ q,   r_d = (u × u̇)/‖u‖² = A + B ρ,   ρ = r_d − feedback
   ///   ⇒ r_d = (A − B · feedback) / (1 − B),   r = (ρ − b̂0 − b̂1 v) / (1 + ŝ).
   ///
-  /// With ĉ = 0, b̂ = 0 and ŝ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 and |ŝ| ≤ 0.9 (the
+  /// With ĉ = 0, k̂ = 0, b̂ = 0 and ŝ = 0 this is the paper's law. ‖ĉ‖ ≤ 0.9 and |ŝ| ≤ 0.9 (the
   /// estimator's bounds) keep 1 + s ĉ_x ≥ 0.1 and 1 + ŝ ≥ 0.1; 1 − B is kept at least 1/2 (B = O(‖ĉ‖), far from 1 for
   /// any slip a robot drives with).
   UNICYCLE_HOT_INLINE Output compute(detail::CheckedInputs, const Vector& position, const SO2<Scalar>& heading,
@@ -427,17 +436,19 @@ class GeometricTracker {
     const Scalar u0y = -(k10 * ex + k11 * ey) - estimate.drift.y() + reference.velocity.y();
     const Scalar a = u0x * c + u0y * s;
     const Scalar sign = a >= 0 ? Scalar(1) : Scalar(-1);
-    const Scalar scale = Scalar(1) / (1 + sign * estimate.body_slip.x());  // dv/da
-    const bool clamped = clampsSpeed(hold_mode) && a < 0;                  // v held at 0
+    // dv/da; 1 + k̂ + s ĉ_x ≥ 0.1 for the estimator's bounds, kept so for any estimate
+    const Scalar scale = Scalar(1) / std::max(1 + estimate.speed_scale + sign * estimate.body_slip.x(), Scalar(0.1));
+    const bool clamped = clampsSpeed(hold_mode) && a < 0;  // v held at 0
     out.speed = clamped ? Scalar(0) : a * scale * (oneWay() ? boundScale(u0x * u0x + u0y * u0y) : Scalar(1));
     const Scalar magnitude = std::abs(out.speed);
     const Scalar ux = u0x - magnitude * slip_x, uy = u0y - magnitude * slip_y;
-    // u̇0 = −K_P (Ẋ̂ − Ẋ_d) − δ̂'_w + Ẍ_d with Ẋ̂ = v R e1 + δ̂_w + |v| R ĉ
-    const Scalar wx = out.speed * c + estimate.drift.x() + magnitude * slip_x - reference.velocity.x();
-    const Scalar wy = out.speed * s + estimate.drift.y() + magnitude * slip_y - reference.velocity.y();
+    // u̇0 = −K_P (Ẋ̂ − Ẋ_d) − δ̂'_w + Ẍ_d with Ẋ̂ = (1 + k̂) v R e1 + δ̂_w + |v| R ĉ
+    const Scalar delivered = out.speed * (1 + estimate.speed_scale);
+    const Scalar wx = delivered * c + estimate.drift.x() + magnitude * slip_x - reference.velocity.x();
+    const Scalar wy = delivered * s + estimate.drift.y() + magnitude * slip_y - reference.velocity.y();
     const Scalar u0x_dot = -(k00 * wx + k01 * wy) - estimate.drift_rate.x() + reference.acceleration.x();
     const Scalar u0y_dot = -(k10 * wx + k11 * wy) - estimate.drift_rate.y() + reference.acceleration.y();
-    // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
+    // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + k̂ + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
     Scalar px = u0x_dot, py = u0y_dot, qx = 0, qy = 0;
     Scalar kp_dot = 0, kq = 0;  // v̇ = sign (kp_dot + ρ kq)
     if (!clamped) {

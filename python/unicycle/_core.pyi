@@ -314,9 +314,9 @@ class EstimatorModel:
         """
         The paper's drift estimator alone.
         """
-    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float]:
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float, bool]:
         ...
-    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0) -> None:
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0, speed_scale: bool = False) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -370,6 +370,14 @@ class EstimatorModel:
     def max_yaw_scale(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def speed_scale(self) -> bool:
+        """
+        The forward slip as a speed scale k v R e1 (signed with v) in place of c_x |v| R e1.
+        """
+    @speed_scale.setter
+    def speed_scale(self, arg1: bool) -> None:
+        ...
+    @property
     def yaw_bias_gain(self) -> float:
         ...
     @yaw_bias_gain.setter
@@ -389,11 +397,11 @@ class EstimatorModel:
         ...
 class DisturbanceEstimate:
     """
-    δ̂ = δ̂_w + ‖v‖ R ĉ and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.
+    δ̂ = δ̂_w + ‖v‖ R ĉ + k̂ v R e1 and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator knows.
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, float]:
         ...
-    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0, actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, drift: typing.Any = (0.0, 0.0), drift_rate: typing.Any = (0.0, 0.0), body_slip: typing.Any = (0.0, 0.0), yaw_bias: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_bias_per_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0, actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -424,6 +432,9 @@ class DisturbanceEstimate:
         ...
     @property
     def drift_rate(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def speed_scale(self) -> float:
         ...
     @property
     def yaw_bias(self) -> float:

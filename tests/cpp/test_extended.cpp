@@ -594,6 +594,34 @@ TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
   EXPECT_GT(checked, randomCases() / 2);
 }
 
+// With a speed scale k̂ (the robot delivers (1 + k̂) v along its heading) the fixed points hold
+// as above with uᵀ R e1 = (1 + k̂) v, and u̇ and r_d are again the derivatives along the motion the
+// law predicts (Ẋ = (1 + k̂) v R e1 + δ̂_w + |v| R ĉ), both ways of driving.
+TEST(ExtendedLaw, FixedPointsAndDerivativesHoldWithASpeedScale) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const GeometricTrackerd tracker(TrackerGainsd::paper());
+  int checked = 0, backwards = 0;
+  for (int i = 0; i < randomCases(); ++i) {
+    LawCase c = randomCase(rng, true);
+    c.estimate.speed_scale = 0.3 * u(rng);
+    const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
+    const auto out = at(0);
+    if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
+    EXPECT_NEAR((1 + c.estimate.speed_scale) * out.speed, out.u.dot(c.heading.forward()), 1e-14);
+    const auto ahead = at(1e-6), behind = at(-1e-6);
+    if (ahead.speed * behind.speed <= 0) continue;
+    const Eigen::Vector2d u_dot = (ahead.u - behind.u) / 2e-6;
+    EXPECT_LT((u_dot - out.u_dot).norm(), 1e-6 * (1 + out.u_dot.norm())) << i;
+    const double rd = ahead.desired_heading.minus(behind.desired_heading) / 2e-6;
+    EXPECT_NEAR(rd, out.desired_yaw_rate, 1e-6 * (1 + std::abs(rd))) << i;
+    ++checked;
+    backwards += out.speed < 0;
+  }
+  EXPECT_GT(checked, randomCases() / 2);
+  EXPECT_GT(backwards, randomCases() / 8);
+}
+
 // The lead of the wheels' lag: with τ̂ the law commands v + τ̂ v̇, v̇ the rate of the v it asks for
 // along the motion it predicts (by central differences, with τ̂ = 0), and leaves everything else
 // as it was; in the forward-only mode the lead never makes v negative.
@@ -679,6 +707,52 @@ TEST(ExtendedController, RemovesTheBodySlipAndTheRadiusErrorOnACircle) {
   ActuatorErrorsd bias;
   bias.yaw_bias = 0.05;
   EXPECT_LT(settledError(Disturbanced::actuatorsOnly(bias), EstimatorModeld::extended(), circle, 60, 30, start), 1e-4);
+}
+
+/// x_d = A sin(2πt/T) along a line at `angle`: the reference reverses every T/2.
+struct BackAndForth {
+  double amplitude = 1.0, period = 20.0;
+  SO2d along = SO2d(0.4);
+  ReferenceState<double> evaluate(double t, Side) const {
+    const double w = 2 * M_PI / period;
+    ReferenceState<double> r;
+    r.position = amplitude * std::sin(w * t) * along.forward();
+    r.velocity = amplitude * w * std::cos(w * t) * along.forward();
+    r.acceleration = -amplitude * w * w * std::sin(w * t) * along.forward();
+    return r;
+  }
+};
+
+// A forward speed error that changes sign with v (one wheel 3 % large: (1 + k) v with k = 0.015,
+// and a yaw bias b1 v) on a reference that reverses every 10 s: the body slip's |v| c_x cannot
+// hold it across a reversal, the speed scale k v can. With it the settled error is at most a
+// fifth, and k̂ is the mean radius error.
+TEST(ExtendedController, TheSpeedScaleHoldsAWheelRadiusErrorThroughReversals) {
+  ActuatorErrorsd radius;
+  radius.right_radius_scale = 1.03;
+  const Disturbanced wheel = Disturbanced::actuatorsOnly(radius);
+  Posed start;
+  start.position = Eigen::Vector2d(0.0, 0.1);
+  start.heading = SO2d(0.4);
+  EstimatorModeld scaled = EstimatorModeld::extended();
+  scaled.speed_scale = true;
+  const double slip = settledError(wheel, EstimatorModeld::extended(), BackAndForth{}, 80, 40, start);
+  const double scale = settledError(wheel, scaled, BackAndForth{}, 80, 40, start);
+  EXPECT_LT(scale, slip / 5) << slip << " " << scale;
+  // the estimate itself, on the same run
+  ControllerConfigd config;
+  config.estimator_model = scaled;
+  Controllerd controller(config);
+  const Unicycled plant(wheel);
+  Posed pose = start;
+  Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
+  controller.reset(pose.position, pose.heading);
+  for (int k = 0; k <= 8000; ++k) {
+    const auto out = controller.command(pose.position, pose.heading, BackAndForth{}.evaluate(k * 0.01, Side::kRight));
+    pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
+  }
+  EXPECT_NEAR(controller.estimate().speed_scale, 0.015, 1e-3);
+  EXPECT_EQ(controller.estimate().body_slip.x(), 0.0);
 }
 
 // The wheels' first-order lag on a rest-to-rest route (three laps of four moves with pauses that

@@ -115,30 +115,31 @@ def parabola_pieces(A=0.05, B=0.001):
     ]
 
 
-def extended_u(X, theta, Xd, Xd_dot, drift, c):
-    """u = u0 − |v| R c with v = uᵀ R e1, solved by fixed-point iteration (it contracts for
-    |c_x| < 1), not by the C++'s closed form. Returns (u, v)."""
+def extended_u(X, theta, Xd, Xd_dot, drift, c, k=0.0):
+    """u = u0 − |v| R c with (1 + k) v = uᵀ R e1 (the robot delivers (1 + k) v along its
+    heading), solved by fixed-point iteration (it contracts for |c_x| < 1 + k), not by the C++'s
+    closed form. Returns (u, v)."""
     R = rot(theta)
     u0 = -0.7 * (X - Xd) - drift + Xd_dot
-    v = u0 @ (R @ E1)
+    v = u0 @ (R @ E1) / (1 + k)
     for _ in range(200):
-        v = (u0 - abs(v) * (R @ c)) @ (R @ E1)
+        v = (u0 - abs(v) * (R @ c)) @ (R @ E1) / (1 + k)
     return u0 - abs(v) * (R @ c), v
 
 
-def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s=0.0, kr=2.5, eps=1e-6):
+def extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s=0.0, kr=2.5, eps=1e-6, k=0.0):
     """The law beyond the paper's model (K_P = 0.7 I), with u̇ taken by central differences of
-    extended_u along the predicted motion (Ẋ = v R e1 + δ_w + |v| R c, θ̇ = ρ, the reference and
+    extended_u along the predicted motion (Ẋ = (1 + k) v R e1 + δ_w + |v| R c, θ̇ = ρ, the reference and
     the drift moving), and the fixed point ρ = r_d(ρ) − feedback solved from two evaluations:
     r_d is affine in ρ. The command r turns the heading at ρ = (1 + s) r + b0 + b1 v."""
-    u, v = extended_u(X, theta, Xd, Xd_dot, drift, c)
+    u, v = extended_u(X, theta, Xd, Xd_dot, drift, c, k)
     R = rot(theta)
-    velocity = v * (R @ E1) + drift + abs(v) * (R @ c)
+    velocity = (1 + k) * v * (R @ E1) + drift + abs(v) * (R @ c)
 
     def u_dot(rho):
         def at(dt):
             return extended_u(X + dt * velocity, theta + dt * rho, Xd + dt * Xd_dot, Xd_dot + dt * Xd_ddot,
-                              drift + dt * drift_rate, c)[0]
+                              drift + dt * drift_rate, c, k)[0]
         return (at(eps) - at(-eps)) / (2 * eps)
 
     def r_d(rho):

@@ -23,11 +23,12 @@ def test_extended_law_matches_the_model_at_random_states(rng):
         drift, drift_rate = rng.uniform(-0.1, 0.1, 2), rng.uniform(-0.05, 0.05, 2)
         c = rng.uniform(-0.3, 0.3, 2)
         b0, b1, s = rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)
-        estimate = uc.DisturbanceEstimate(drift, drift_rate, c, b0, b1, s)
+        k = rng.uniform(-0.2, 0.2) if rng.uniform() < 0.5 else 0.0  # the speed scale, in half the states
+        estimate = uc.DisturbanceEstimate(drift, drift_rate, c, b0, b1, s, speed_scale=k)
         out = tracker.compute_extended(X, theta, Xd, Xd_dot, Xd_ddot, estimate)
         if np.linalg.norm(out.u) < 0.05 or abs(out.speed) < 0.02:
             continue  # away from ‖u‖ = 0 and from the kink of |v|
-        m = extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s)
+        m = extended_tracker(X, theta, Xd, Xd_dot, Xd_ddot, drift, drift_rate, c, b0, b1, s, k=k)
         assert out.speed == pytest.approx(m["v"], abs=1e-12)
         np.testing.assert_allclose(out.u, m["u"], atol=1e-12)
         np.testing.assert_allclose(out.u_dot, m["u_dot"], atol=1e-7)
@@ -187,7 +188,7 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     assert model.yaw_scale and pickle.loads(pickle.dumps(model)).yaw_scale
     old = _loaded(uc.EstimatorModel, model.__getstate__()[:9])
     assert not old.yaw_scale and old.yaw_bias
-    with pytest.raises(ValueError, match="9 to 15 fields, got 8"):
+    with pytest.raises(ValueError, match="9 to 16 fields, got 8"):
         uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
     older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:5])
     assert older.yaw_scale == 0.0 and older.yaw_bias == e.yaw_bias
