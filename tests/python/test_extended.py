@@ -346,3 +346,29 @@ def test_what_the_estimate_costs_under_noise():
                          ("constant", False): 41.8}.items():
         assert line[key] == pytest.approx(printed, rel=0.01), key
     assert 1e3 * study_row_rms("heading_+179", "none", "real", "dfl", bandwidth=gains["equal"]) == pytest.approx(0.509, rel=0.01)
+
+
+def test_the_speed_scale_holds_a_radius_error_through_reversals():
+    """docs/disturbances.md, "The speed scale": one wheel 3 % large on back and forth (the study's
+    row, `ideal`) 2.5 → 0.468 mm with EstimatorModel.speed_scale, at the default's own gains and at
+    equal bandwidth; a reference that does not reverse is unchanged."""
+    from unicycle import study as cmp
+
+    def on(config):
+        model = config.estimator_model
+        model.speed_scale = True
+        config.estimator_model = model
+
+    for bw, before in ((None, 2.5), (cmp.EQUAL_BANDWIDTH, 0.982)):
+        assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", bandwidth=bw) == \
+            pytest.approx(before, rel=0.01)
+        assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", on, bandwidth=bw) == \
+            pytest.approx(0.468, rel=0.01)
+    for d in ("wheel_radius", "slip"):
+        assert study_row_rms("circle", d, "ideal", "default", on) == \
+            pytest.approx(study_row_rms("circle", d, "ideal", "default"), rel=1e-3)  # to the printed digits
+    assert uc.EstimatorModel(speed_scale=True).beyond_paper and not uc.EstimatorModel.extended().speed_scale
+    assert pickle.loads(pickle.dumps(uc.EstimatorModel(speed_scale=True))).speed_scale
+    assert pickle.loads(pickle.dumps(uc.DisturbanceEstimate(speed_scale=0.2))).speed_scale == 0.2
+    with pytest.raises(ValueError, match="speed_scale"):
+        uc.DisturbanceEstimate(speed_scale=0.95)
