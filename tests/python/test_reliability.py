@@ -227,6 +227,8 @@ def test_per_step_calls_give_finite_commands_or_documented_errors(x, h, rp, rv, 
     calls = [
         lambda: uc.GeometricTracker().compute(x, h, rp, rv, ra, d, dr),
         lambda: uc.GeometricTracker().compute_extended(x, h, rp, rv, ra, uc.DisturbanceEstimate(d, dr, d, 0.05, 0.1, 0.2)),
+        lambda: uc.GeometricTracker().compute_extended(
+            x, h, rp, rv, ra, uc.DisturbanceEstimate(d, dr, d, 0.05, 0.1, 0.2, speed_scale=-0.85)),
         lambda: uc.KanayamaTracker().compute(x, h, rp, rv, ra),
         lambda: uc.SamsonTracker().compute(x, h, rp, rv, ra),
         lambda: uc.OffsetPointTracker().compute(x, h, rp, rv, ra),
@@ -266,6 +268,8 @@ def test_constructors_and_configs_validate_or_raise_documented_errors(a, b, c, d
         lambda: uc.DisturbanceEstimate(yaw_bias=a, yaw_bias_per_speed=b, yaw_scale=c),
         lambda: uc.EstimatorModel(actuator_lag=True, max_actuator_lag=a, actuator_lag_weight=b, body_slip_gain=c),
         lambda: uc.DisturbanceEstimate(actuator_lag=a, yaw_scale=b),
+        lambda: uc.DisturbanceEstimate(speed_scale=a, body_slip=[b, c]),
+        lambda: uc.EstimatorModel(speed_scale=True, body_slip_gain=a, max_body_slip=b, body_slip_speed=c),
         lambda: uc.circle([a, b], c, d), lambda: uc.line([a, b], [c, d], 1.0), lambda: uc.square(a),
         lambda: uc.parabola(a, b), lambda: uc.Disturbance.constant([a, b]),
         lambda: uc.Disturbance.speed_proportional_slip(a, b), lambda: uc.Disturbance.rotating_drift([a, b], c),
