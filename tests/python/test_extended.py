@@ -372,3 +372,33 @@ def test_the_speed_scale_holds_a_radius_error_through_reversals():
     assert pickle.loads(pickle.dumps(uc.DisturbanceEstimate(speed_scale=0.2))).speed_scale == 0.2
     with pytest.raises(ValueError, match="speed_scale"):
         uc.DisturbanceEstimate(speed_scale=0.95)
+
+
+def test_the_lags_cost_is_the_drift_observers_transient():
+    """docs/disturbances.md, the wheels' lag: on rows with a constant drift the lag estimate costs
+    what the drift observer's transient from its zero prior lets it read as a lag; from the true
+    drift as the prior it costs nothing."""
+    import unicycle.study.suite as suite
+    from unicycle import study as cmp
+
+    def rms(scenario, lag, prior):
+        case = cmp.SUITE[scenario]
+        config = suite.run_config(case, cmp.DISTURBANCES["constant"](), "ideal", cmp.CONTROLLERS["default"])
+        controller = config.controller
+        model = controller.estimator_model
+        model.actuator_lag = lag
+        controller.estimator_model = model
+        config.controller = controller
+        if prior:
+            config.disturbance_prior = [0.03, -0.02]  # the study's constant drift
+        out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
+                                settle_band=cmp.SETTLE_BAND, threads=1)
+        return 1e3 * float(out["rms_position_error"][0])
+
+    table = {"stop_and_go": (1.03, 3.03, 1.32, 1.32), "figure_eight": (0.00652, 0.0527, 0.00159, 0.00161),
+             "back_and_forth": (1.25, 1.89, 1.22, 1.22)}
+    for scenario, printed in table.items():
+        got = (rms(scenario, False, False), rms(scenario, True, False), rms(scenario, False, True), rms(scenario, True, True))
+        for value, expected in zip(got, printed):
+            assert value == pytest.approx(expected, rel=0.01), (scenario, got)
+        assert got[1] > 1.4 * got[0] and got[3] < 1.02 * got[2], (scenario, got)
