@@ -207,7 +207,7 @@ void bindEstimator(py::module_& m) {
                     validatedSetter(&EstimatorModeld::actuator_lag))
       .def_property("speed_scale", fieldGetter(&EstimatorModeld::speed_scale),
                     validatedSetter(&EstimatorModeld::speed_scale),
-                    "The forward slip as a speed scale k v R e1 (signed with v) in place of c_x |v| R e1.")
+                    "The forward slip as a speed scale k v R e1 (signed with v) in place of c_x ‖v‖ R e1.")
       .def_property("max_actuator_lag", fieldGetter(&EstimatorModeld::max_actuator_lag),
                     validatedSetter(&EstimatorModeld::max_actuator_lag))
       .def_property("actuator_lag_weight", fieldGetter(&EstimatorModeld::actuator_lag_weight),

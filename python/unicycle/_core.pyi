@@ -372,7 +372,7 @@ class EstimatorModel:
     @property
     def speed_scale(self) -> bool:
         """
-        The forward slip as a speed scale k v R e1 (signed with v) in place of c_x |v| R e1.
+        The forward slip as a speed scale k v R e1 (signed with v) in place of c_x ‖v‖ R e1.
         """
     @speed_scale.setter
     def speed_scale(self, arg1: bool) -> None:
