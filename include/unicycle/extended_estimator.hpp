@@ -491,14 +491,8 @@ class SampledExtendedEstimator {
     next.slip_output = Vector(yx, yy);
     next.slip_regressor << p, r, q, t;
     if (slip || scale) {
-      Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (r * ex + t * ey);  // ĉ + μ h Ψ_fᵀ e / n
-      const Scalar size2 = nx * nx + ny * ny;  // onto the ball ‖c‖ ≤ c_max (no square root inside it)
-      if (size2 > model_.max_body_slip * model_.max_body_slip) {
-        const Scalar shrink = model_.max_body_slip / std::sqrt(size2);
-        nx *= shrink;
-        ny *= shrink;
-      }
-      next.body_slip = Vector(nx, ny);
+      // ĉ + μ h Ψ_fᵀ e / n
+      next.body_slip = slipInBall(cx + gain * (p * ex + q * ey), cy + gain * (r * ex + t * ey));
     } else {
       next.body_slip = state_.body_slip;
     }
@@ -540,15 +534,8 @@ class SampledExtendedEstimator {
     const Scalar yy = a * state_.slip_output.y() + b * (dy * inverse_h - x1);
     const Scalar cx = state_.body_slip.x(), cy = state_.body_slip.y();
     const Scalar ex = yx - (p * cx - q * cy), ey = yy - (q * cx + p * cy);  // Y_f − ψ ĉ
-    const Scalar floor = model_.body_slip_speed, limit = model_.max_body_slip;
+    const Scalar floor = model_.body_slip_speed;
     const Scalar gain = model_.body_slip_gain * h / (floor * floor + (p * p + q * q));
-    Scalar nx = cx + gain * (p * ex + q * ey), ny = cy + gain * (p * ey - q * ex);  // ĉ + μ h conj(ψ) e / n
-    const Scalar size2 = nx * nx + ny * ny;                                         // onto the ball ‖c‖ ≤ c_max
-    if (size2 > limit * limit) {
-      const Scalar shrink = limit / std::sqrt(size2);
-      nx *= shrink;
-      ny *= shrink;
-    }
     // Ω's first column ← Φ Ω + G h |v| f, the second J-paired with it
     const Scalar w0 = v * fx, w1 = v * fy;
     const Scalar n0 = axes_[0] * o0 + axes_[1] * o2 + axes_[2] * w0;
@@ -557,8 +544,20 @@ class SampledExtendedEstimator {
     const Scalar n3 = axes_[6] * o1 + axes_[7] * o3 + axes_[8] * w1;
     next.slip_output = Vector(yx, yy);
     next.slip_regressor << p, -q, q, p;
-    next.body_slip = Vector(nx, ny);
+    next.body_slip = slipInBall(cx + gain * (p * ex + q * ey), cy + gain * (p * ey - q * ex));  // ĉ + μ h conj(ψ) e / n
     next.omega << n0, -n1, n1, n0, n2, -n3, n3, n2;
+  }
+
+  /// (nx, ny) projected onto the ball ‖c‖ ≤ c_max (max_body_slip), the slip's projection in both
+  /// forms of its update; no square root unless it is outside.
+  UNICYCLE_HOT_INLINE Vector slipInBall(Scalar nx, Scalar ny) const noexcept {
+    const Scalar limit = model_.max_body_slip, size2 = nx * nx + ny * ny;
+    if (size2 > limit * limit) {
+      const Scalar shrink = limit / std::sqrt(size2);
+      nx *= shrink;
+      ny *= shrink;
+    }
+    return Vector(nx, ny);
   }
 
   /// The drift observer's Φ x + G w into `next`: with diagonal Γ1 and Γ2 (the paper's, and every
