@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace unicycle::test {
 namespace {
@@ -572,25 +573,30 @@ TEST(ExtendedLaw, WithoutSlipOrBiasIsThePapersLaw) {
 // The fixed points hold: v = uᵀ R e1 with u = u0 − |v| R ĉ; u̇ is the time derivative of u along
 // the motion the law predicts (Ẋ = v R e1 + δ̂, θ̇ = r + b̂0 + b̂1 v, the reference moving), and
 // r_d the rate of R_d's angle along it; both checked by central differences.
+/// The checks of the two tests below at the state of `c`: (1 + k̂) v = uᵀ R e1, and u̇ and r_d
+/// by central differences along the motion the law predicts. The commanded v when they were made,
+/// nothing where the state is skipped (‖u‖ near 0, or v changing sign within the differences:
+/// |v| is not differentiable at v = 0).
+std::optional<double> fixedPointsAndDerivativesHold(const GeometricTrackerd& tracker, const LawCase& c, int i) {
+  const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
+  const auto out = at(0);
+  if (out.status != Status::kOk || out.u.norm() < 0.05) return std::nullopt;
+  EXPECT_NEAR((1 + c.estimate.speed_scale) * out.speed, out.u.dot(c.heading.forward()), 1e-14) << i;
+  const auto ahead = at(1e-6), behind = at(-1e-6);
+  if (ahead.speed * behind.speed <= 0) return std::nullopt;
+  const Eigen::Vector2d u_dot = (ahead.u - behind.u) / 2e-6;
+  EXPECT_LT((u_dot - out.u_dot).norm(), 1e-6 * (1 + out.u_dot.norm())) << i;
+  const double rd = ahead.desired_heading.minus(behind.desired_heading) / 2e-6;
+  EXPECT_NEAR(rd, out.desired_yaw_rate, 1e-6 * (1 + std::abs(rd))) << i;
+  return out.speed;
+}
+
 TEST(ExtendedLaw, FixedPointsAndDerivativesHoldAtRandomStates) {
   std::mt19937_64 rng(12);
   const GeometricTrackerd tracker(TrackerGainsd::paper());
   int checked = 0;
-  for (int i = 0; i < randomCases(); ++i) {
-    const LawCase c = randomCase(rng, true);
-    const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
-    const auto out = at(0);
-    if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
-    // v = uᵀ R e1 (eq. 3) with the slip of the speed it commands.
-    EXPECT_NEAR(out.speed, out.u.dot(c.heading.forward()), 1e-14);
-    const auto ahead = at(1e-6), behind = at(-1e-6);
-    if (ahead.speed * behind.speed <= 0) continue;  // |v| is not differentiable at v = 0
-    const Eigen::Vector2d u_dot = (ahead.u - behind.u) / 2e-6;
-    EXPECT_LT((u_dot - out.u_dot).norm(), 1e-6 * (1 + out.u_dot.norm())) << i;
-    const double rd = ahead.desired_heading.minus(behind.desired_heading) / 2e-6;
-    EXPECT_NEAR(rd, out.desired_yaw_rate, 1e-6 * (1 + std::abs(rd))) << i;
-    ++checked;
-  }
+  for (int i = 0; i < randomCases(); ++i)
+    checked += fixedPointsAndDerivativesHold(tracker, randomCase(rng, true), i).has_value();
   EXPECT_GT(checked, randomCases() / 2);
 }
 
@@ -605,18 +611,10 @@ TEST(ExtendedLaw, FixedPointsAndDerivativesHoldWithASpeedScale) {
   for (int i = 0; i < randomCases(); ++i) {
     LawCase c = randomCase(rng, true);
     c.estimate.speed_scale = 0.3 * u(rng);
-    const auto at = [&](double dt) { return alongThePrediction(tracker, c, dt); };
-    const auto out = at(0);
-    if (out.status != Status::kOk || out.u.norm() < 0.05) continue;
-    EXPECT_NEAR((1 + c.estimate.speed_scale) * out.speed, out.u.dot(c.heading.forward()), 1e-14);
-    const auto ahead = at(1e-6), behind = at(-1e-6);
-    if (ahead.speed * behind.speed <= 0) continue;
-    const Eigen::Vector2d u_dot = (ahead.u - behind.u) / 2e-6;
-    EXPECT_LT((u_dot - out.u_dot).norm(), 1e-6 * (1 + out.u_dot.norm())) << i;
-    const double rd = ahead.desired_heading.minus(behind.desired_heading) / 2e-6;
-    EXPECT_NEAR(rd, out.desired_yaw_rate, 1e-6 * (1 + std::abs(rd))) << i;
-    ++checked;
-    backwards += out.speed < 0;
+    if (const auto speed = fixedPointsAndDerivativesHold(tracker, c, i)) {
+      ++checked;
+      backwards += *speed < 0;
+    }
   }
   EXPECT_GT(checked, randomCases() / 2);
   EXPECT_GT(backwards, randomCases() / 8);
@@ -662,10 +660,10 @@ TEST(ExtendedLaw, TheLagsLeadIsTheLagTimesTheLawsAcceleration) {
 }
 
 /// The Controller on a reference through the exact plant with a disturbance: RMS position error
-/// after `settle` seconds.
+/// after `settle` seconds; the estimate at the end into `final` when given.
 template <class Ref>
 double settledError(const Disturbanced& disturbance, const EstimatorModeld& model, const Ref& reference,
-                    double duration, double settle, Posed pose) {
+                    double duration, double settle, Posed pose, DisturbanceEstimated* final = nullptr) {
   ControllerConfigd config;
   config.estimator_model = model;
   Controllerd controller(config);
@@ -686,6 +684,7 @@ double settledError(const Disturbanced& disturbance, const EstimatorModeld& mode
     EXPECT_EQ(isFault(out.status), false);
     pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
   }
+  if (final) *final = controller.estimate();
   return std::sqrt(sum / count);
 }
 
@@ -737,22 +736,11 @@ TEST(ExtendedController, TheSpeedScaleHoldsAWheelRadiusErrorThroughReversals) {
   EstimatorModeld scaled = EstimatorModeld::extended();
   scaled.speed_scale = true;
   const double slip = settledError(wheel, EstimatorModeld::extended(), BackAndForth{}, 80, 40, start);
-  const double scale = settledError(wheel, scaled, BackAndForth{}, 80, 40, start);
+  DisturbanceEstimated estimate;  // the estimate itself, at the end of the same run
+  const double scale = settledError(wheel, scaled, BackAndForth{}, 80, 40, start, &estimate);
   EXPECT_LT(scale, slip / 5) << slip << " " << scale;
-  // the estimate itself, on the same run
-  ControllerConfigd config;
-  config.estimator_model = scaled;
-  Controllerd controller(config);
-  const Unicycled plant(wheel);
-  Posed pose = start;
-  Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
-  controller.reset(pose.position, pose.heading);
-  for (int k = 0; k <= 8000; ++k) {
-    const auto out = controller.command(pose.position, pose.heading, BackAndForth{}.evaluate(k * 0.01, Side::kRight));
-    pose = plant.exactStep(pose, wheels, out.command.speed, out.command.yaw_rate, config.period);
-  }
-  EXPECT_NEAR(controller.estimate().speed_scale, 0.015, 1e-3);
-  EXPECT_EQ(controller.estimate().body_slip.x(), 0.0);
+  EXPECT_NEAR(estimate.speed_scale, 0.015, 1e-3);
+  EXPECT_EQ(estimate.body_slip.x(), 0.0);
 }
 
 // The wheels' first-order lag on a rest-to-rest route (three laps of four moves with pauses that
