@@ -45,10 +45,11 @@ settings.register_profile("long", max_examples=5000, deadline=None, suppress_hea
 settings.load_profile("long" if os.environ.get("UNICYCLE_LONG") else "short")
 
 
-def study_row_rms(scenario, disturbance, condition, controller, adjust=None, bandwidth=None):
+def study_row_rms(scenario, disturbance, condition, controller, adjust=None, bandwidth=None, disturbance_prior=None):
     """The RMS position error of one row of the comparison study (seed 1, settled as the study
     settles), `disturbance` a name of the study's or a Disturbance. `adjust(config)` changes the
-    row's ControllerConfig first, in place or by returning the one to run instead."""
+    row's ControllerConfig first, in place or by returning the one to run instead;
+    `disturbance_prior`, when given, is the run's prior of the drift estimate."""
     import unicycle as uc
     from unicycle import study as cmp
     from unicycle.study import suite
@@ -61,6 +62,8 @@ def study_row_rms(scenario, disturbance, condition, controller, adjust=None, ban
         controller_config = config.controller
         replaced = adjust(controller_config)
         config.controller = controller_config if replaced is None else replaced
+    if disturbance_prior is not None:
+        config.disturbance_prior = disturbance_prior
     out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
                             settle_band=cmp.SETTLE_BAND, threads=1)
     return float(out["rms_position_error"][0])

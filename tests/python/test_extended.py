@@ -378,22 +378,14 @@ def test_the_lags_cost_is_the_drift_observers_transient():
     """docs/disturbances.md, the wheels' lag: on rows with a constant drift the lag estimate costs
     what the drift observer's transient from its zero prior lets it read as a lag; from the true
     drift as the prior it costs nothing."""
-    import unicycle.study.suite as suite
-    from unicycle import study as cmp
-
     def rms(scenario, lag, prior):
-        case = cmp.SUITE[scenario]
-        config = suite.run_config(case, cmp.DISTURBANCES["constant"](), "ideal", cmp.CONTROLLERS["default"])
-        controller = config.controller
-        model = controller.estimator_model
-        model.actuator_lag = lag
-        controller.estimator_model = model
-        config.controller = controller
-        if prior:
-            config.disturbance_prior = [0.03, -0.02]  # the study's constant drift
-        out = uc.batch_simulate(config, case.reference(), seeds=[1], settle_after=case.settle_after,
-                                settle_band=cmp.SETTLE_BAND, threads=1)
-        return 1e3 * float(out["rms_position_error"][0])
+        def lagged(config):
+            model = config.estimator_model
+            model.actuator_lag = lag
+            config.estimator_model = model
+
+        return 1e3 * study_row_rms(scenario, "constant", "ideal", "default", lagged,
+                                   disturbance_prior=[0.03, -0.02] if prior else None)  # the study's drift
 
     table = {"stop_and_go": (1.03, 3.03, 1.32, 1.32), "figure_eight": (0.00652, 0.0527, 0.00159, 0.00161),
              "back_and_forth": (1.25, 1.89, 1.22, 1.22)}
