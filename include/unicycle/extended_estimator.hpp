@@ -199,9 +199,9 @@ class SampledExtendedEstimator {
     const auto& g = observer_.inputGain();
     axes_ = {phi(0, 0), phi(0, 2), g(0, 0), phi(1, 1), phi(1, 3), g(1, 1),
              phi(2, 0), phi(2, 2), g(2, 0), phi(3, 1), phi(3, 3), g(3, 1)};
-    isotropic_ = !model_.speed_scale && decoupled_ && axes_[0] == axes_[3] && axes_[1] == axes_[4] &&
-                 axes_[2] == axes_[5] && axes_[6] == axes_[9] && axes_[7] == axes_[10] && axes_[8] == axes_[11];
-    structured_ = isotropic_;
+    pairable_ = !model_.speed_scale && decoupled_ && axes_[0] == axes_[3] && axes_[1] == axes_[4] &&
+                axes_[2] == axes_[5] && axes_[6] == axes_[9] && axes_[7] == axes_[10] && axes_[8] == axes_[11];
+    structured_ = pairable_;
   }
 
   const Model& model() const noexcept { return model_; }
@@ -219,7 +219,7 @@ class SampledExtendedEstimator {
     }
     state_.position = position;
     state_.heading = heading;
-    structured_ = isotropic_;
+    structured_ = pairable_;
   }
 
   /// The state after one period from finite inputs (the pose at its end, the command held over
@@ -339,7 +339,7 @@ class SampledExtendedEstimator {
   void restore(const Snapshot& s) {
     validate(s);
     state_ = s;
-    structured_ = isotropic_ && isStructured(s);
+    structured_ = pairable_ && isStructured(s);
   }
 
   /// True when the slip's columns of Ω and Ψ_f are J-paired: Ω's second column is J Ω's first
@@ -597,8 +597,8 @@ class SampledExtendedEstimator {
   Scalar smoothing_;               // exp(−h/τ_f)
   bool decoupled_;                 // axesDecoupled(observer_)
   std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate
-  bool isotropic_ = false;         // decoupled_, both axes alike, M's columns J-paired (no speed scale)
-  bool structured_ = false;        // isotropic_, and the state isStructured (pairedSlip applies)
+  bool pairable_ = false;          // the slip's columns can stay J-paired: Φ alike on both axes, M = |v| [f, J f]
+  bool structured_ = false;        // pairable_, and the state isStructured (pairedSlip applies)
   Snapshot state_;
 };
 
