@@ -3,7 +3,7 @@ find_package(pybind11 3.0 CONFIG REQUIRED)
 
 pybind11_add_module(_core module.cpp
   bind_common.cpp bind_so2.cpp bind_estimator.cpp bind_tracker.cpp bind_plant.cpp bind_reference.cpp
-  bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_controller.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp
+  bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_controller.cpp bind_controller_state.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp
   bind_batch.cpp bind_trajectory.cpp bind_yaw_rate_filter.cpp)
 target_link_libraries(_core PRIVATE unicycle::unicycle)
 target_compile_definitions(_core PRIVATE UNICYCLE_VERSION_INFO="${PROJECT_VERSION}")
@@ -11,4 +11,4 @@ install(TARGETS _core LIBRARY DESTINATION unicycle COMPONENT python)
 # The binding files are one per header for the reader; the compiler gets them as two unity
 # translation units (one per core of a small machine), since every file instantiates the same
 # pybind11 and Eigen machinery and the library's inline members again.
-set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -285,58 +285,10 @@ void bindController(py::module_& m) {
                  return "Controller(period=" + fmt(p.controller.config().period) +
                         ", stopped=" + (p.controller.stopped() ? "True" : "False") + ")";
                })
-          .def(py::pickle(
-              [](const PyController& p) {
-                const auto s = p.controller.snapshot();
-                py::list pipeline;
-                for (const auto& c : s.pipeline) pipeline.append(c);
-                py::object ref = py::none();
-                if (p.reference) ref = std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant());
-                return py::make_tuple(p.controller.config(), ref, Eigen::Vector4d(s.estimator.estimate),
-                                      s.estimator.position, s.estimator.heading, pipeline, s.head, s.held, s.anchored,
-                                      s.stopped, s.xi, s.xi_started, s.last_time, extendedState(s.extended),
-                                      s.estimates_held, s.direction, s.travel, s.rest_time, s.yaw_feedforward,
-                                      Vec2(s.reference_acceleration), s.reference_acceleration_known,
-                                      s.yaw_filter_stage, s.yaw_lead, s.reference_rate);
-              },
-              [](const py::tuple& state) {
-                const PickledState t(state, "Controller", {12, 13, 15, 18, 19, 21, 22, 24});
-                PyController p{Controllerd(t[0].cast<ControllerConfigd>()), toReference(t[1])};
-                Controllerd::Snapshot s;
-                s.estimator = {t[2].cast<Eigen::Vector4d>(), t[3].cast<Vec2>(), t[4].cast<SO2d>()};
-                const auto pipeline = t[5].cast<py::list>();
-                for (std::size_t i = 0; i < s.pipeline.size(); ++i) s.pipeline[i] = pipeline[i].cast<Commandd>();
-                s.head = t[6].cast<int>();
-                s.held = t[7].cast<SO2d>();
-                s.anchored = t[8].cast<bool>();
-                s.stopped = t[9].cast<bool>();
-                s.xi = t[10].cast<double>();
-                s.xi_started = t[11].cast<bool>();
-                if (t.has(13)) s.last_time = t[12].cast<double>();
-                if (t.has(15)) {
-                  s.extended = extendedStateFrom(t[13]);
-                  s.estimates_held = t[14].cast<bool>();
-                } else {
-                  s.extended = p.controller.snapshot().extended;
-                }
-                if (t.has(18)) {
-                  s.direction = t[15].cast<Direction>();
-                  s.travel = t[16].cast<Vec2>();
-                  s.rest_time = t[17].cast<double>();
-                }
-                if (t.has(19)) s.yaw_feedforward = t[18].cast<double>();
-                if (t.has(21)) {
-                  s.reference_acceleration = t[19].cast<Vec2>();
-                  s.reference_acceleration_known = t[20].cast<bool>();
-                }
-                if (t.has(22)) s.yaw_filter_stage = t[21].cast<double>();
-                if (t.has(24)) {
-                  s.yaw_lead = t[22].cast<double>();
-                  s.reference_rate = t[23].cast<double>();
-                }
-                p.controller.restore(s);
-                return p;
-              }));
+          .def(py::pickle([](const PyController& p) { return controllerState(p); },
+                          [](const py::tuple& state) {
+                            return isNamedState(state) ? controllerFromNamedState(state) : controllerFromTuple(state);
+                          }));
 
   // The per-step methods, as vectorcall methods (fast_calls.hpp).
   static PyMethodDef step_def{

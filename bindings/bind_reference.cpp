@@ -255,6 +255,22 @@ void bindReference(py::module_& m) {
       py::arg("waypoints"), py::arg("durations"), py::arg("dwell") = 0.0, py::arg("face_next") = false,
       "Rest-to-rest quintic moves through waypoints, pausing `dwell` s at each, holding the last; with "
       "`face_next` each pause carries the heading of the move after it (the robot turns during the pause).");
+  m.def(
+      "cubic_hermite",
+      [](const py::handle& delta, const py::handle& slope0, const py::handle& slope1, const py::handle& h) {
+        const auto d = vec1(delta, "delta"), s0 = vec1(slope0, "slope0"), s1 = vec1(slope1, "slope1"),
+                   span = vec1(h, "h");
+        if (s0.size() != d.size() || s1.size() != d.size() || span.size() != d.size())
+          throw InvalidArgument("delta, slope0, slope1 and h must have one entry each per interval (" +
+                                std::to_string(d.size()) + ")");
+        py::array_t<double> c2(static_cast<py::ssize_t>(d.size())), c3(static_cast<py::ssize_t>(d.size()));
+        for (std::size_t i = 0; i < d.size(); ++i)
+          detail::cubicHermite(d[i], s0[i], s1[i], span[i], c2.mutable_at(i), c3.mutable_at(i));
+        return py::make_tuple(c2, c3);
+      },
+      py::arg("delta"), py::arg("slope0"), py::arg("slope1"), py::arg("h"),
+      "Per interval, the cubic Hermite on [0, h] from 0 to delta with slopes slope0 and slope1: its "
+      "coefficients of τ² and τ³ (the library's one form, as the references' headings use it).");
 }
 
 }  // namespace unicycle_py

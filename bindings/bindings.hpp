@@ -370,6 +370,11 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
 /// state of 10 fields (before the yaw scale) loads with ŝ = 0, one of 12 (before the actuator
 /// lag) with τ̂ = 0. Defined in bind_estimator.cpp.
 py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s);
+/// The Controller's pickled state and its loaders (bind_controller_state.cpp).
+py::tuple controllerState(const PyController& p);
+bool isNamedState(const py::tuple& state);
+PyController controllerFromNamedState(const py::tuple& state);
+PyController controllerFromTuple(const py::tuple& state);
 SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state);
 
 // --- One bind function per header, called in this order by module.cpp ----------------------

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
-# (including the installed-package consumer) and the pytest suite against the compiled module
-# (and with UNICYCLE_SANITIZE=1 the GoogleTest suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer too). Prints the time of each stage at the end.
+# (including the installed-package consumer), the same suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer, the pytest suite against the compiled module and the API
+# reference. Prints the time of each stage at the end.
 #
 # UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
@@ -34,14 +34,11 @@ stage "install and build (release)"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 stage "GoogleTest (release)"
 
-# UNICYCLE_SANITIZE=1: the same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer
-# as well (about four more minutes on 2 cores, which the 10-minute budget of this command no
-# longer holds). The tests compile at -O0 without debug information (60 % of the time at -O1)
-# and the library at -O1: the simulations the tests run spend their time in the library's
-# instantiations, and at -O0 they took 2 minutes of the stage, at -O1 seconds. Its typed tests
-# run for double alone (the release build runs them for float too: the same code at another
-# width).
-if [ "${UNICYCLE_SANITIZE:-0}" = 1 ]; then
+# The same GoogleTest suite under AddressSanitizer and UndefinedBehaviorSanitizer
+# (UNICYCLE_SANITIZE=0 skips it). The tests compile at -O0 without debug information and the
+# library at -O1, where the simulations the tests run spend their time; its typed tests run for
+# double alone (the release build runs them for float too: the same code at another width).
+if [ "${UNICYCLE_SANITIZE:-1}" = 1 ]; then
   cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DUNICYCLE_SANITIZE=ON \
     -DUNICYCLE_LIBRARY_OPTIONS=-O1 -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
   cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests

@@ -293,5 +293,14 @@ Scalar angleAt(Scalar rate, Time t, Scalar phase = 0) noexcept {
   }
 }
 
+/// The cubic Hermite on [0, h] from 0 to `delta` with slopes s0 and s1 at its ends: its
+/// coefficients of τ² (c2) and τ³ (c3); those of 1 and τ are 0 and s0. A position (V a vector)
+/// or an angle turned (V a scalar).
+template <class V, class Scalar, class Out2, class Out3>
+void cubicHermite(const V& delta, const V& s0, const V& s1, Scalar h, Out2&& c2, Out3&& c3) noexcept {
+  c2 = (3 * delta / h - 2 * s0 - s1) / h;
+  c3 = (-2 * delta / h + s0 + s1) / (h * h);
+}
+
 }  // namespace detail
 }  // namespace unicycle

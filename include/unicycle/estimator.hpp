@@ -197,8 +197,7 @@ class SampledIIEstimator {
     detail::requireFinite("rate_prior", rate_prior);
     position_ = position;
     heading_ = heading;
-    // Fixed-size halves: the comma initializer's dynamic blocks carry a packet path GCC 12 reads as
-    // out of bounds for float (-Warray-bounds), though it never runs for two elements.
+    // Fixed-size halves (GCC 12 warns, wrongly, on the comma initializer's dynamic blocks).
     estimate_.template head<2>() = disturbance_prior;
     estimate_.template tail<2>() = rate_prior;
   }

@@ -1,54 +1,13 @@
-// Beyond the paper's disturbance model: a world-frame drift, a body-frame slip that scales with
-// speed, a yaw-rate bias and a yaw-rate scale, estimated from the poses a sampled-data
-// controller measures.
-//
-//   Ẋ = v R e1 + δ_w + |v| R c,    θ̇ = (1 + s) r + b0 + b1 v      (c, b0, b1, s constant)
-//
-// Over period k the command (v, r) is held and the pose is measured at both ends:
-//
-//   φ_k = Log(R_kᵀ R_{k+1})              the turn made (on SO(2): no angle is unwound)
-//   f_k = ∫₀ʰ R_k exp(φ_k s/h) e1 ds      the arc turned along (exact for a constant true rate)
-//   w̄_k = (X_{k+1} − X_k − v f_k) / h    = δ_w + M_k c,   M_k = |v| [f_k, J f_k] / h  (≈ |v| R)
-//   ϑ_k = φ_k / h − r                    = b0 + b1 v + s r
-//
-// World drift: the paper's I&I estimator in its exact sampled form, ξ = (δ̂_w, δ̂'_w),
-// ξ_{k+1} = Φ ξ_k + G h w̄_k (estimator.hpp). Body slip, by the swapping lemma: Ω_{k+1} = Φ Ω_k
-// + G h M_k is that observer's response to the regressor, so ξ⁰ − Ω c is the observer driven by
-// w̄ − M c = δ_w alone, whose error decays as Φᵏ. The prediction error of the drift observer
-// is then linear in c: Y_k = w̄_k − C ξ⁰_k = Ψ_k c + ε_k, Ψ_k = M_k − C Ω_k, ε_k → 0
-// exponentially (C = [I 0]), and ĉ follows the normalised gradient
-//
-//   ĉ ← Proj(ĉ + μ_c h Ψ_fᵀ (Y_f − Ψ_f ĉ) / (σ² + ½‖Ψ_f‖²_F)),   δ̂_w = C (ξ⁰ − Ω ĉ), δ̂'_w = C' (ξ⁰ − Ω ĉ),
-//
-// on the regression passed through a first-order low-pass H (Y_f = H Y, Ψ_f = H Ψ: for constant
-// c still Y_f = Ψ_f c + H ε). H takes the measurement noise, which w̄ carries differenced and
-// divided by h, down by τ_f/h, and decorrelates the regressor (the command, computed from the
-// pose measured at the period's start) from the residual's noise.
-//
-// V = ‖c − ĉ‖² does not increase (up to the decaying ε) for μ_c h ≤ 1; Ψ(c − ĉ) → 0 always, and
-// ĉ → c exponentially when Ψ is persistently exciting (the robot turns or changes speed). On a
-// straight line at constant speed Ψ → 0: ĉ holds and the drift observer takes the whole sum,
-// δ̂_w + |v| R ĉ → δ_w + |v| R c at the paper's rate. The yaw bias and scale follow the
-// normalised gradient on H ϑ with the regressor H (1, v/v_s, r/r_s), ŝ projected onto
-// |ŝ| ≤ s_max. A track width the model gets wrong (or a servo pair's yaw gain) is s; one wheel's
-// radius gives both s and b1. docs/disturbances.md has the derivation.
-//
-// The speed scale (EstimatorModel::speed_scale, off unless asked for): the forward part of the slip
-// as k v R e1 instead of c_x |v| R e1, the regression's first column v f / h instead of |v| f / h
-// (the same forwards; backwards of the other sign, as a wheel radius or a loss of traction gives).
-//
-// The wheels' first-order lag (EstimatorModel::actuator_lag, off unless asked for): v_a
-// follows the command with v̇_a = (v_c − v_a)/τ, so over a period the robot travels
-// ∫ v_a = h v_c − τ Δv_a, short by τ Δv_a along the arc. With Δv_a ≈ Δv_c (the command's change,
-// which v_a follows τ later: first order in τ over the command's own rate of change) this is a
-// third column of the same regression, w̄ = δ_w + M c + m_τ τ with m_τ = −(Δv_c/h) f/h (≈ −v̇ R e1),
-// its own column of Ω, and τ̂ projected onto [0, τ_max]; the law commands v + τ̂ v̇ for the v it
-// asks of the wheels. Not exact: a command that changes within τ leaves a residual of second
-// order in τ v̈.
+// The estimates beyond the paper's disturbance model (EstimatorModel, estimates.hpp) from the
+// poses a sampled-data controller measures: a regression on the drift observer's prediction error
+// with a normalised gradient per component. docs/design-notes.md derives it.
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/estimates.hpp"
 #include "unicycle/estimator.hpp"
+#include "unicycle/extended_estimator_state.hpp"
+#include "unicycle/measured_turn.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
@@ -59,100 +18,10 @@
 
 namespace unicycle {
 
-/// Which disturbances the Controller estimates, and the gains of the components beyond the
-/// paper's. The default is the paper's estimator alone.
-template <class Scalar>
-struct EstimatorModel {
-  bool drift = true;       ///< δ_w and δ̇_w: the paper's I&I estimator (gains Γ1, Γ2)
-  bool body_slip = false;  ///< c of δ = |v| R c
-  bool yaw_bias = false;   ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
-  bool yaw_scale = false;  ///< s of θ̇ = (1 + s) r + b0 + b1 v
-  /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag (off in extended(): see
-  /// docs/disturbances.md for what it costs where there is none)
-  bool actuator_lag = false;
-  /// The forward part of the slip as a speed scale, k v R e1 (the robot delivers (1 + k) v along
-  /// its heading), in place of the body slip's |v| c_x R e1: the same while driving forwards, of
-  /// the opposite sign backwards, as a wheel radius or a loss of traction gives. The regression's
-  /// first parameter is then k (DisturbanceEstimate::speed_scale) and the estimate's c_x is 0.
-  /// Off unless asked for (docs/disturbances.md).
-  bool speed_scale = false;
-  Scalar body_slip_gain = Scalar(1);       ///< μ_c [1/s]
-  Scalar body_slip_speed = Scalar(0.05);   ///< σ [m/s]: below it the slip is learned more slowly
-  Scalar max_body_slip = Scalar(0.5);      ///< ‖ĉ‖ is kept at most this (a projection)
-  Scalar yaw_bias_gain = Scalar(0.5);      ///< μ_b [1/s]
-  Scalar yaw_bias_speed = Scalar(0.5);     ///< v_s [m/s]: the speed that scales b1 against b0
-  Scalar yaw_scale_rate = Scalar(1);       ///< r_s [rad/s]: the yaw rate that scales s against b0
-  Scalar max_yaw_scale = Scalar(0.5);      ///< |ŝ| is kept at most this (a projection; at most 0.9)
-  Scalar max_actuator_lag = Scalar(0.25);  ///< τ̂ is kept in [0, this] [s] (a projection; at most 1)
-  /// w of the normalised gradient's Γ = diag(1, 1, w) over (c_x, c_y, τ): the lag's regressor
-  /// (an acceleration, ~v̇) is smaller than the slip's (~|v|), and w = 25 weighs it as if 5× larger
-  Scalar actuator_lag_weight = Scalar(25);
-  /// τ_f [s] of the low-pass H through which both regressions pass: measurement noise enters
-  /// the residuals differenced (n_{k+1} − n_k)/h, and H brings it down to about n/τ_f.
-  Scalar filter_time = Scalar(1);
-
-  /// The paper's estimator alone.
-  static EstimatorModel paper() noexcept { return {}; }
-  /// Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).
-  static EstimatorModel extended() noexcept {
-    EstimatorModel m;
-    m.body_slip = true;
-    m.yaw_bias = true;
-    m.yaw_scale = true;
-    return m;
-  }
-  /// No estimate at all: the tracker sees δ̂ = 0 (a with/without comparison).
-  static EstimatorModel off() noexcept {
-    EstimatorModel m;
-    m.drift = false;
-    return m;
-  }
-  /// Anything but the paper's estimator alone.
-  bool beyondPaper() const noexcept {
-    return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag || speed_scale;
-  }
-  /// The yaw regression runs (the bias, the scale or both).
-  bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
-
-  /// The checks of validate(period) at the shortest period a Controller takes (1 ms).
-  void validate() const { validate(Scalar(1e-3)); }
-
-  /// Throws std::invalid_argument naming the field: gains > 0 with μ h ≤ 1 (the normalised
-  /// gradient's V then never increases), speeds and rates > 0, max_body_slip and max_yaw_scale in
-  /// (0, 0.9].
-  void validate(Scalar period) const {
-    const std::pair<const char*, Scalar> gains[] = {{"estimator_model.body_slip_gain", body_slip_gain},
-                                                    {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
-    for (const auto& [name, gain] : gains) {
-      detail::requirePositive(name, gain);
-      if (!(gain * period <= 1))
-        detail::fail(name, "times the period must be at most 1, got " + detail::toText(gain) + " 1/s at period " +
-                               detail::toText(period) + " s");
-    }
-    detail::requirePositive("estimator_model.body_slip_speed", body_slip_speed);
-    detail::requireAtMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude);
-    detail::requirePositive("estimator_model.yaw_bias_speed", yaw_bias_speed);
-    detail::requireAtMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude);
-    detail::requirePositive("estimator_model.yaw_scale_rate", yaw_scale_rate);
-    detail::requireAtMost("estimator_model.yaw_scale_rate", yaw_scale_rate, kLargestMagnitude);
-    detail::requirePositive("estimator_model.max_yaw_scale", max_yaw_scale);
-    detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, DisturbanceEstimate<Scalar>::kMaxYawScale);
-    detail::requirePositive("estimator_model.filter_time", filter_time);
-    detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
-    detail::requirePositive("estimator_model.max_actuator_lag", max_actuator_lag);
-    detail::requireAtMost("estimator_model.max_actuator_lag", max_actuator_lag, 1);
-    detail::requirePositive("estimator_model.actuator_lag_weight", actuator_lag_weight);
-    detail::requireAtMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4);
-    detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
-    detail::requireAtMost("estimator_model.max_body_slip", max_body_slip, 0.9);
-  }
-};
-
-/// The sampled-data estimator of EstimatorModel (this file's comment): each component can be
-/// switched on or off; holding it (a fault, a known loss of traction) keeps every estimate and
-/// re-anchors on each new pose. Its step is forced inline: the Controller runs it in a step of
-/// its own (Controller::advanceExtended), apart from the paper's path, whose inliner budget it
-/// exceeded when the two shared one step.
+/// The sampled-data estimator of EstimatorModel (docs/design-notes.md, "The extended
+/// estimator"): each component can be switched on or off; holding it (a fault, a known loss of
+/// traction) keeps every estimate and re-anchors on each new pose. Its step is forced inline
+/// into the Controller's period with the extended estimates (Controller::advanceExtended).
 template <class Scalar_>
 class SampledExtendedEstimator {
  public:
@@ -162,26 +31,8 @@ class SampledExtendedEstimator {
   using Model = EstimatorModel<Scalar>;
   using Estimate = DisturbanceEstimate<Scalar>;
 
-  /// Everything it remembers between periods.
-  struct Snapshot {
-    Vector4<Scalar> xi = Vector4<Scalar>::Zero();                             ///< ξ⁰ of the drift observer
-    Eigen::Matrix<Scalar, 4, 2> omega = Eigen::Matrix<Scalar, 4, 2>::Zero();  ///< Ω
-    Vector body_slip = Vector::Zero();                                        ///< ĉ
-    Vector yaw_bias = Vector::Zero();                                         ///< (b̂0, b̂1)
-    Scalar yaw_scale = 0;                                                     ///< ŝ
-    Scalar actuator_lag = 0;                                                  ///< τ̂
-    Vector4<Scalar> omega_lag = Vector4<Scalar>::Zero();                      ///< Ω's column of τ
-    Vector lag_regressor = Vector::Zero();                                    ///< Ψ_f's column of τ
-    Scalar last_speed = 0;                                                    ///< the command v of the period before
-    // The regressions through the low-pass H (pole exp(−h/τ_f)): Y_f, Ψ_f, ϑ_f, q_f.
-    Vector slip_output = Vector::Zero();
-    Eigen::Matrix<Scalar, 2, 2> slip_regressor = Eigen::Matrix<Scalar, 2, 2>::Zero();
-    Scalar yaw_output = 0;
-    Vector yaw_regressor = Vector::Zero();
-    Scalar yaw_scale_regressor = 0;
-    Vector position = Vector::Zero();  ///< the pose at the period's start
-    Rotation heading;
-  };
+  /// Everything it remembers between periods (extended_estimator_state.hpp).
+  using Snapshot = ExtendedEstimatorState<Scalar>;
 
   SampledExtendedEstimator(const EstimatorGains<Scalar>& gains, const Model& model, Scalar period)
       : SampledExtendedEstimator(SampledIIEstimator<Scalar>(gains, period), model) {}
@@ -234,8 +85,7 @@ class SampledExtendedEstimator {
       if (model_.actuator_lag) next.last_speed = speed;
       return Status::kOk;
     }
-    // Every field of `next` is written once below (a whole copy first, then overwritten, cost the
-    // step as much as the observer's updates it held); the lag's fields only when the lag is
+    // Every field of `next` is written once below; the lag's fields only when the lag is
     // estimated (otherwise nothing reads them).
     next.position = position;
     next.heading = heading;
@@ -342,97 +192,21 @@ class SampledExtendedEstimator {
     structured_ = pairable_ && isStructured(s);
   }
 
-  /// True when the slip's columns of Ω and Ψ_f are J-paired: Ω's second column is J Ω's first
-  /// on each of its halves, Ψ_f = [[p, −q], [q, p]]. With isotropic Γ1 and Γ2 every state the
-  /// estimator reaches from reset() is, exactly (the second column's update is the first's with
-  /// its inputs turned by J, and Φ acts on both axes alike), and propose() then updates the first
-  /// column alone.
-  static bool isStructured(const Snapshot& s) noexcept {
-    const auto& o = s.omega;
-    const auto& z = s.slip_regressor;
-    return o(0, 1) == -o(1, 0) && o(1, 1) == o(0, 0) && o(2, 1) == -o(3, 0) && o(3, 1) == o(2, 0) &&
-           z(0, 1) == -z(1, 0) && z(1, 1) == z(0, 0);
-  }
+  /// True when the slip's columns of Ω and Ψ_f are J-paired (ExtendedEstimatorState::isStructured).
+  static bool isStructured(const Snapshot& s) noexcept { return s.isStructured(); }
   /// Throws std::invalid_argument naming the first field of `s` that is not finite.
-  static void validate(const Snapshot& s) {
-    detail::requireFinite("extended.xi", s.xi);
-    detail::requireFinite("extended.omega", s.omega);
-    detail::requireFinite("extended.body_slip", s.body_slip);
-    detail::requireFinite("extended.yaw_bias", s.yaw_bias);
-    detail::requireFinite("extended.position", s.position);
-    detail::requireFinite("extended.heading", s.heading.matrix());
-    detail::requireFinite("extended.slip_output", s.slip_output);
-    detail::requireFinite("extended.slip_regressor", s.slip_regressor);
-    detail::requireFinite("extended.yaw_output", s.yaw_output);
-    detail::requireFinite("extended.yaw_regressor", s.yaw_regressor);
-    Estimate::requireYawScale("extended.yaw_scale", s.yaw_scale);
-    detail::requireFinite("extended.yaw_scale_regressor", s.yaw_scale_regressor);
-    Estimate::requireActuatorLag("extended.actuator_lag", s.actuator_lag);
-    detail::requireFinite("extended.omega_lag", s.omega_lag);
-    detail::requireFinite("extended.lag_regressor", s.lag_regressor);
-    detail::requireFinite("extended.last_speed", s.last_speed);
-  }
+  static void validate(const Snapshot& s) { s.validate(); }
 
-  /// The turn from R_a to R_b: φ = Log(R_aᵀ R_b) in (−π, π], and sin(φ)/φ and (1 − cos φ)/φ,
-  /// the arc turned along per unit of time (arcIntegral's, from the measured sine and cosine).
-  struct MeasuredTurn {
-    Scalar angle;   ///< φ
-    Scalar along;   ///< sin(φ)/φ
-    Scalar across;  ///< (1 − cos φ)/φ
-  };
-
-  /// A turn of one period is small: for |s| < 0.05 (s = sin φ, |φ| < 0.05) φ = asin(s),
-  /// sin(φ)/φ = s/asin(s) and (1 − cos φ)/φ = (1 − √(1 − s²))/asin(s) by their series in s, which
-  /// need no division and do not wait for one another (the first terms left out, of s¹² and s¹³,
-  /// are below 3e-18 relative). Beyond, φ from largerTurn, and s/φ, (1 − c)/φ.
+  using MeasuredTurn = unicycle::MeasuredTurn<Scalar>;
+  /// The turn from R_a to R_b with its arc integrals (measured_turn.hpp).
   UNICYCLE_HOT_INLINE static MeasuredTurn measuredTurn(const Rotation& a, const Rotation& b) noexcept {
-    const Scalar s = a.cos() * b.sin() - a.sin() * b.cos(), c = a.cos() * b.cos() + a.sin() * b.sin();
-    if (c > 0 && std::abs(s) < Scalar(0.05)) {
-      const Scalar s2 = s * s;
-      MeasuredTurn t;
-      t.angle = s * (1 + s2 * (Scalar(1.0 / 6) +
-                               s2 * (Scalar(3.0 / 40) + s2 * (Scalar(5.0 / 112) +
-                                                              s2 * (Scalar(35.0 / 1152) + s2 * Scalar(63.0 / 2816))))));
-      t.along = 1 + s2 * (Scalar(-1.0 / 6) +
-                          s2 * (Scalar(-17.0 / 360) +
-                                s2 * (Scalar(-367.0 / 15120) +
-                                      s2 * (Scalar(-27859.0 / 1814400) + s2 * Scalar(-1295803.0 / 119750400)))));
-      t.across =
-          s * (Scalar(0.5) +
-               s2 * (Scalar(1.0 / 24) + s2 * (Scalar(13.0 / 720) + s2 * (Scalar(1283.0 / 120960) +
-                                                                         s2 * (Scalar(26021.0 / 3628800) +
-                                                                               s2 * Scalar(2519137.0 / 479001600))))));
-      return t;
-    }
-    MeasuredTurn t;
-    t.angle = largerTurn(s, c);  // |φ| ≥ 0.05
-    t.along = s / t.angle;
-    t.across = (c > 0 ? s * s / (1 + c) : 1 - c) / t.angle;  // 1 − c without its cancellation
-    return t;
+    return unicycle::measuredTurn(a, b);
   }
-
   /// Log(R_aᵀ R_b) in (−π, π] (measuredTurn's angle).
   static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept { return measuredTurn(a, b).angle; }
 
-  /// φ from s = sin φ, c = cos φ for |φ| ≥ 0.05: up to |φ| < 0.1, 2 atan(t) by its series in
-  /// t = s / (1 + c) < 0.05 (the first term left out, t¹²/13, is below 2e-17 relative; a series
-  /// that stopped at t⁹/9 was off by 9e-15 relative at 0.1 rad); std::atan2 beyond.
-  UNICYCLE_HOT_INLINE static Scalar largerTurn(Scalar s, Scalar c) noexcept {
-    if (c > 0) {
-      const Scalar t = s / (1 + c);
-      if (std::abs(t) < Scalar(0.05)) {
-        const Scalar t2 = t * t;
-        return 2 * t *
-               (1 + t2 * (Scalar(-1.0 / 3) +
-                          t2 * (Scalar(1.0 / 5) +
-                                t2 * (Scalar(-1.0 / 7) + t2 * (Scalar(1.0 / 9) + t2 * Scalar(-1.0 / 11))))));
-      }
-    }
-    return std::atan2(s, c);
-  }
-
  private:
-  /// The regression of the translation into `next` (this file's comment): the body slip c, and
+  /// The regression of the translation into `next` (docs/design-notes.md): the body slip c, and
   /// with kLag the actuator lag τ as its third column. Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the
   /// lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
   /// before this period), both through H.
@@ -501,8 +275,15 @@ class SampledExtendedEstimator {
       next.lag_regressor = Vector(lx, ly);
       next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
     }
-    // Ω ← Φ Ω + G h M, h M = |v| [f, J f] (v f first for the speed scale); the lag's column
-    // takes h m_τ = −Δv f/h
+    propagateRegressors<kLag>(speed, fx, fy, change, next);
+  }
+
+  /// The observer's response to the regressors: Ω ← Φ Ω + G h M, h M = |v| [f, J f] (v f first
+  /// for the speed scale); with kLag its third column takes h m_τ = −Δv f/h (`change` = Δv/h).
+  template <bool kLag>
+  UNICYCLE_HOT_INLINE void propagateRegressors(Scalar speed, Scalar fx, Scalar fy, Scalar change,
+                                               Snapshot& next) const noexcept {
+    const bool slip = model_.body_slip, scale = model_.speed_scale;
     if (model_.drift) {
       if (slip || scale) {
         const Scalar v = slip ? std::abs(speed) : Scalar(0), v0 = scale ? speed : v;
@@ -602,8 +383,6 @@ class SampledExtendedEstimator {
   Snapshot state_;
 };
 
-using EstimatorModeld = EstimatorModel<double>;
-using EstimatorModelf = EstimatorModel<float>;
 using SampledExtendedEstimatord = SampledExtendedEstimator<double>;
 using SampledExtendedEstimatorf = SampledExtendedEstimator<float>;
 

@@ -10,6 +10,7 @@
 #include "unicycle/estimator.hpp"
 #include "unicycle/extended_estimator.hpp"
 #include "unicycle/limits.hpp"
+#include "unicycle/ltv.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/sampled_simulation.hpp"

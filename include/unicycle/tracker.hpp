@@ -1,70 +1,15 @@
-// The geometric tracker on SO(2) (paper eqs. 3, 8, 9–11, as resolved in the specification).
-//
-//   u   = −K_P (X − X_d) − δ̂ + Ẋ_d                               (8)
-//   v   = uᵀ R e1,   R_d = [u, J u] / ‖u‖                         (3)
-//   R̃  = R_dᵀ R,   e_R = ½ (R̃ − R̃ᵀ)^∨ = sin θ̃,   tr(R̃) = 2 cos θ̃   (9)
-//   u̇   = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
-//   r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
-//   r   = r_d − (k_r/2) · tr(R̃) / (1 + tr(R̃)²) · e_R                (11)
-//
-// Eq. (11) is implemented exactly as printed, k_r/2 included. With ė_R = ½ tr(R̃)(r − r_d)
-// (eq. 10) it gives ė_R = −(k_r/4) · tr(R̃)²/(1 + tr(R̃)²) · e_R when the estimate is exact; the
-// paper's eq. (13) prints k_r/2 there, a factor-of-two slip of the paper.
-//
-// Heading equilibria: θ̃ = 0 and θ̃ = π are stable (at π the robot drives backwards with
-// v = −‖u‖ and still achieves Ẋ = u), θ̃ = ±π/2 unstable. The law never turns more than a
-// quarter turn to meet u and never unwinds an angle: it sees the heading only through R̃.
+// The geometric tracker on SO(2): eqs. (3), (8), (9)–(11) as the specification resolves them,
+// u = −K_P (X − X_d) − δ̂ + Ẋ_d, v = uᵀ R e1, R_d = [u, J u]/‖u‖, r = r_d − (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R,
+// with its one-way modes and the law with the estimates beyond the paper's (docs/design-notes.md).
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/estimates.hpp"
+#include "unicycle/heading_mode.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/so2.hpp"
 
 namespace unicycle {
-
-/// Which heading equilibria the law stabilises.
-enum class HeadingMode : int {
-  /// The paper's law (11): θ̃ = 0 and θ̃ = π both stable; the robot may track driving backwards.
-  kBidirectional = 0,
-  /// Never v < 0; θ̃ = 0 the only stable heading equilibrium (θ̃ = π repels):
-  ///   v = max(0, uᵀ R e1),
-  ///   r = r_d − (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R  when tr(R̃) ≥ 2/√6 (|θ̃| ≤ 65.9°): eq. (11),
-  ///   r = r_d − k_r (√5/10) sign(e_R)           otherwise (sign(0) = +1: turn left when
-  ///                                             exactly reversed).
-  /// The paper's feedback k_r cos θ̃ sin θ̃/(1 + 4 cos² θ̃) grows with |θ̃| up to its peak
-  /// k_r √5/10 at cos² θ̃ = 1/6 and then falls to zero at the quarter turn, where the paper's law
-  /// would reverse; this law keeps the peak from there to the half turn. So it is the paper's law
-  /// exactly up to 65.9° (the same r, and below `speed_bound` the same v), continuous, and |θ̃'|
-  /// never falls as |θ̃| grows. With exact estimates V = 1 − cos θ̃ decreases wherever
-  /// sin θ̃ ≠ 0; beyond the peak the robot turns at the constant rate k_r √5/10 (v = 0 past the
-  /// quarter turn) and reaches 65.9° in finite time. Then θ̃ → 0, Ψ → 0 and the translational
-  /// loop converges as in the paper's cascade argument. (An earlier form, (k_r/5) sin θ̃ inside
-  /// the quarter turns, agreed with the paper's law only to first order and turned up to 1.22×
-  /// slower, at 51°: 12 % more error on the square's corners.)
-  kForwardOnly = 1,
-  /// Never v > 0: the forward-only law run on the robot turned half a turn (R → −R, v → −v,
-  /// the same r; the body slip estimate ĉ → −ĉ and b̂1 → −b̂1 in that frame). θ̃ = π is the
-  /// only stable heading equilibrium: the robot tracks driving backwards.
-  kBackwardOnly = 2,
-  /// The Controller's mode (not a tracker's): forward-only or backward-only as the direction of
-  /// travel says. The direction is chosen once, forward unless the reference says backward, and
-  /// changes only when the reference says so or reverses (ControllerConfig::reversal_angle).
-  kDirectionOfTravel = 3,
-};
-
-/// When the tracker holds the given heading instead of R_d = u/‖u‖.
-enum class HeadingHold : int {
-  /// Only where R_d is undefined (‖u‖ below the minimum speed): status kDegenerateReference.
-  kWhenDegenerate = 0,
-  /// Whatever ‖u‖ (a controller at a stop): status kStopped.
-  kAlways = 1,
-  /// As kAlways, and the one-way modes drive along the held heading both ways, v = uᵀ R e1
-  /// (a Controller's stop in the direction of travel). A stop holds a position: clamped to one
-  /// way, v = max(uᵀ R e1, 0), zero-mean measurement noise would ratchet the robot forwards past
-  /// the stop, where it could not come back. The heading feedback stays the one-way law's, so
-  /// a turn in place towards the next move still turns the shorter way at any angle.
-  kAlwaysBothWays = 2,
-};
 
 template <class Scalar>
 struct TrackerGains {
@@ -100,8 +45,7 @@ struct TrackerGains {
 /// The command and every intermediate quantity of the law, for logging and analysis.
 template <class Scalar>
 struct TrackerOutput {
-  /// Defined, and forced inline: in a caller as large as the Controller's step the implicit one
-  /// was left a call (and so was the constructor from Zero()'s expression: zeros are (0, 0)).
+  /// Zero; forced inline, with zeros as (0, 0), for the Controller's step (docs/performance.md).
   UNICYCLE_HOT_INLINE TrackerOutput() noexcept {}
   Scalar speed = 0;                                               ///< v
   Scalar yaw_rate = 0;                                            ///< r
@@ -112,53 +56,6 @@ struct TrackerOutput {
   Scalar trace = 2;                                               ///< tr(R̃) = 2 cos θ̃
   Scalar desired_yaw_rate = 0;                                    ///< r_d
   Status status = Status::kOk;
-};
-
-/// What an estimator beyond the paper's knows of the disturbance (extended_estimator.hpp):
-/// δ = δ_w + |v| R c + k v R e1 and θ̇ = (1 + s) r + b0 + b1 v (the robot delivers (1 + k) v
-/// along its heading: a speed scale, which changes sign with v where the forward part of c does
-/// not).
-template <class Scalar>
-struct DisturbanceEstimate {
-  UNICYCLE_HOT_INLINE DisturbanceEstimate() noexcept {}                ///< zero (forced inline, as TrackerOutput's)
-  Vector2<Scalar> drift = Vector2<Scalar>(Scalar(0), Scalar(0));       ///< δ̂_w, world frame
-  Vector2<Scalar> drift_rate = Vector2<Scalar>(Scalar(0), Scalar(0));  ///< δ̂'_w
-  Vector2<Scalar> body_slip = Vector2<Scalar>(Scalar(0), Scalar(0));   ///< ĉ, body frame, per unit |v|
-  Scalar yaw_bias = 0;                                                 ///< b̂0 [rad/s]
-  Scalar yaw_bias_per_speed = 0;                                       ///< b̂1 [rad/m]
-  Scalar yaw_scale = 0;                                                ///< ŝ, |ŝ| ≤ kMaxYawScale
-  Scalar actuator_lag = 0;  ///< τ̂ [s], in [0, 1]: the command leads the speed the law asks for by τ̂ v̇
-  Scalar speed_scale = 0;   ///< k̂, |k̂| ≤ kMaxSpeedScale: the robot delivers (1 + k̂) v along its heading
-
-  /// The largest |ŝ| an estimate may hold: 1 + ŝ ≥ 0.1, what the law divides by.
-  static constexpr double kMaxYawScale = 0.9;
-  /// The largest |k̂| an estimate may hold: 1 + k̂ ≥ 0.1.
-  static constexpr double kMaxSpeedScale = 0.9;
-  /// Throws std::invalid_argument naming `name` unless τ is finite and in [0, 1] s.
-  static void requireActuatorLag(std::string_view name, Scalar lag) { detail::requireInRange(name, lag, 0, 1, "s"); }
-  /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
-  static void requireYawScale(std::string_view name, Scalar s) {
-    detail::requireInRange(name, s, -kMaxYawScale, kMaxYawScale);
-  }
-  /// Throws std::invalid_argument naming `name` unless k is finite and |k| ≤ kMaxSpeedScale.
-  static void requireSpeedScale(std::string_view name, Scalar k) {
-    detail::requireInRange(name, k, -kMaxSpeedScale, kMaxSpeedScale);
-  }
-
-  /// δ̂ at forward speed v and heading R.
-  UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
-    return drift + std::abs(speed) * (heading * body_slip) + speed * speed_scale * heading.forward();
-  }
-  /// b̂0 + b̂1 v.
-  UNICYCLE_HOT_INLINE Scalar yawBiasAt(Scalar speed) const noexcept { return yaw_bias + yaw_bias_per_speed * speed; }
-  /// The heading's rate under the command (v, r): (1 + ŝ) r + b̂0 + b̂1 v.
-  UNICYCLE_HOT_INLINE Scalar turnRate(Scalar speed, Scalar yaw_rate) const noexcept {
-    return (1 + yaw_scale) * yaw_rate + yawBiasAt(speed);
-  }
-  /// The command r that turns the heading at `rate` at speed v: turnRate's inverse.
-  UNICYCLE_HOT_INLINE Scalar yawRateFor(Scalar speed, Scalar rate) const noexcept {
-    return (rate - yawBiasAt(speed)) / (1 + yaw_scale);
-  }
 };
 
 template <class Scalar_>
@@ -307,15 +204,6 @@ class GeometricTracker {
   }
 
  public:
-  /// Deprecated: the bool `hold` is HeadingHold::kAlways when true.
-  [[deprecated("pass HeadingHold::kAlways or HeadingHold::kWhenDegenerate")]] Output compute(
-      const Vector& position, const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference,
-      const Vector& disturbance_estimate, const Vector& disturbance_rate_estimate, const SO2<Scalar>& held_heading,
-      bool hold) const noexcept {
-    return compute(position, heading, reference, disturbance_estimate, disturbance_rate_estimate, held_heading,
-                   hold ? HeadingHold::kAlways : HeadingHold::kWhenDegenerate);
-  }
-
   /// The feedback part of r, r_d − r: eq. (11)'s (k_r/2) tr(R̃)/(1 + tr(R̃)²) e_R; the one-way
   /// laws' is the same up to its peak (tr(R̃) ≥ 2/√6) and the peak k_r √5/10 sign(e_R) beyond,
   /// with R̃ in the turned frame for kBackwardOnly.
@@ -497,8 +385,6 @@ class GeometricTracker {
   Scalar speed_bound_;
 };
 
-using DisturbanceEstimated = DisturbanceEstimate<double>;
-using DisturbanceEstimatef = DisturbanceEstimate<float>;
 using TrackerGainsd = TrackerGains<double>;
 using TrackerGainsf = TrackerGains<float>;
 using TrackerOutputd = TrackerOutput<double>;

@@ -212,7 +212,32 @@ def _plan_command(args) -> None:
     print("written: " + ", ".join(str(p) for p in written))
 
 
-def main(argv: Optional[List[str]] = None) -> int:
+def _add_plan_parser(sub) -> None:
+    plan = sub.add_parser("plan", help="a trajectory from a CSV of poses or a PathPlanner .path, timed under limits",
+                          description="Writes trajectory.csv, trajectory.json (WPILib's format) and "
+                                      "figures/trajectory.png; a CSV has columns x, y and optionally heading or "
+                                      "heading_deg; a .path file gives its own limits, which the options override.")
+    plan.add_argument("poses", type=Path)
+    plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
+    plan.add_argument("--max-speed", type=float, default=None, help="[m/s] (default: the .path file's, else 1)")
+    plan.add_argument("--corner-deviation", type=float, default=None,
+                      help="[m] the CSV is a polyline (x, y): turn each corner, passing it at most this far from it "
+                           "(default: a pose at every point, heading along the bisector)")
+    plan.add_argument("--reversed", action="store_true",
+                      help="drive the path backwards (the robot faces against it; a .path file may say so too)")
+    plan.add_argument("--max-acceleration", type=float, default=None, help="[m/s²] (default: the .path file's, else 1)")
+    plan.add_argument("--max-deceleration", type=float, default=None, help="[m/s²] (default: the acceleration)")
+    plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")
+    plan.add_argument("--max-yaw-rate", type=float, default=None, help="[rad/s] (default: none)")
+    plan.add_argument("--max-wheel-speed", type=float, default=None, help="[rad/s] (default: none)")
+    plan.add_argument("--max-yaw-acceleration", type=float, default=None,
+                      help="[rad/s²] in a turn in place (default: each wheel within the accelerations)")
+    plan.add_argument("--track-width", type=float, default=None, help="[m], for the wheel speeds (default 0.3)")
+    plan.add_argument("--wheel-radius", type=float, default=None, help="[m], for the wheel speeds (default 0.05)")
+    plan.add_argument("--step", type=float, default=None, help="arc length between samples [m] (default 0.01)")
+
+
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="unicycle", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("reproduce", help="the paper's simulations with their figures")
@@ -249,29 +274,12 @@ def main(argv: Optional[List[str]] = None) -> int:
     cmpp.add_argument("--equal-bandwidth", action="store_true",
                       help="every law's gains at one bandwidth (5 cm tolerance for 5 cm/s effort, ω = 1 rad/s, "
                            "at 0.3 m/s: ControllerConfig.with_bandwidth) instead of its own")
-    plan = sub.add_parser("plan", help="a trajectory from a CSV of poses or a PathPlanner .path, timed under limits",
-                          description="Writes trajectory.csv, trajectory.json (WPILib's format) and "
-                                      "figures/trajectory.png; a CSV has columns x, y and optionally heading or "
-                                      "heading_deg; a .path file gives its own limits, which the options override.")
-    plan.add_argument("poses", type=Path)
-    plan.add_argument("--out", type=Path, default=Path("trajectory"), help="output folder (default: trajectory)")
-    plan.add_argument("--max-speed", type=float, default=None, help="[m/s] (default: the .path file's, else 1)")
-    plan.add_argument("--corner-deviation", type=float, default=None,
-                      help="[m] the CSV is a polyline (x, y): turn each corner, passing it at most this far from it "
-                           "(default: a pose at every point, heading along the bisector)")
-    plan.add_argument("--reversed", action="store_true",
-                      help="drive the path backwards (the robot faces against it; a .path file may say so too)")
-    plan.add_argument("--max-acceleration", type=float, default=None, help="[m/s²] (default: the .path file's, else 1)")
-    plan.add_argument("--max-deceleration", type=float, default=None, help="[m/s²] (default: the acceleration)")
-    plan.add_argument("--max-centripetal-acceleration", type=float, default=None, help="[m/s²] (default: none)")
-    plan.add_argument("--max-yaw-rate", type=float, default=None, help="[rad/s] (default: none)")
-    plan.add_argument("--max-wheel-speed", type=float, default=None, help="[rad/s] (default: none)")
-    plan.add_argument("--max-yaw-acceleration", type=float, default=None,
-                      help="[rad/s²] in a turn in place (default: each wheel within the accelerations)")
-    plan.add_argument("--track-width", type=float, default=None, help="[m], for the wheel speeds (default 0.3)")
-    plan.add_argument("--wheel-radius", type=float, default=None, help="[m], for the wheel speeds (default 0.05)")
-    plan.add_argument("--step", type=float, default=None, help="arc length between samples [m] (default 0.01)")
-    args = parser.parse_args(argv)
+    _add_plan_parser(sub)
+    return parser
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    args = _parser().parse_args(argv)
     try:
         if args.command == "reproduce":
             check_output_folder(args.out)

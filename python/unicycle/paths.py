@@ -221,8 +221,7 @@ def _reference(t, x, y, heading, v, curvature, acceleration, source, yaw_rate=No
     turned = np.angle(np.exp(1j * np.diff(heading)))  # each interval's turn, the shorter way
     turns = np.zeros((len(h), 4))
     turns[:, 1] = rate[:-1]
-    turns[:, 2] = (3 * turned / h - 2 * rate[:-1] - rate[1:]) / h
-    turns[:, 3] = (-2 * turned / h + rate[:-1] + rate[1:]) / h**2
+    turns[:, 2], turns[:, 3] = _core.cubic_hermite(turned, rate[:-1], rate[1:], h)
     return _core.PiecewisePolynomial(reference.breakpoints(), reference.coefficients(), _core.AfterEnd.HOLD,
                                      directions=directions, headings=headings, turns=turns)
 

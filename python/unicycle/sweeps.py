@@ -65,13 +65,23 @@ def _concatenate(parts: Sequence[Dict[str, np.ndarray]]) -> Dict[str, np.ndarray
     return out
 
 
-def batch_simulate(base, reference, *, client=None, chunk_runs: Optional[int] = None,
+def batch_simulate(base, reference, *per_run, client=None, chunk_runs: Optional[int] = None,
                    progress: Optional[Callable[[int, int], Any]] = None, **kwargs) -> Dict[str, np.ndarray]:
     """``_core.batch_simulate(base, reference, ...)`` (see its documentation for the per-run
     arrays and the result), or with ``client`` (a ``dask.distributed.Client``) the same runs on
     the cluster in chunks of ``chunk_runs`` runs (default: four chunks per worker thread). Each
     chunk runs single-threaded on the worker thread Dask gives it (``threads`` is for the local
-    call); ``progress(done, total)`` then counts runs as their chunks come back."""
+    call); ``progress(done, total)`` then counts runs as their chunks come back.
+
+    The per-run arrays may be given positionally after ``reference``, in the order of
+    ``PER_RUN`` (``initial_positions, initial_headings, kp, ...``), as the compiled call takes them."""
+    if len(per_run) > len(PER_RUN):
+        raise TypeError(f"batch_simulate takes at most {2 + len(PER_RUN)} positional arguments "
+                        f"(base, reference, {', '.join(PER_RUN)}), got {2 + len(per_run)}")
+    for name, value in zip(PER_RUN, per_run):
+        if name in kwargs:
+            raise TypeError(f"batch_simulate got multiple values for argument '{name}'")
+        kwargs[name] = value
     if client is None:
         return _core.batch_simulate(base, reference, progress=progress, **kwargs)
     if kwargs.get("threads", 0) not in (0, 1):

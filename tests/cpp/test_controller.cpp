@@ -716,3 +716,85 @@ TEST(LeanCommand, IsStepBitForBitWithTheSameStateAfter) {
 
 }  // namespace
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+namespace {
+
+// When no single factor fits and limiting each rate on its own breaks a magnitude limit, the
+// limiter moves from the previous command towards that point as far as every limit allows: the
+// result lies on the limit that binds, and any farther point along the segment breaks one.
+TEST(Limits, LastResortGoesAsFarAlongTheSegmentAsTheLimitsAllow) {
+  CommandLimitsd limits;
+  limits.max_speed = 0.5;
+  limits.max_yaw_rate = 2.0;
+  limits.max_wheel_speed = 11.0;
+  limits.wheel_radius = 0.05;
+  limits.track_width = 0.4;
+  limits.max_acceleration = 1.0;
+  limits.max_yaw_acceleration = 50.0;
+  const CommandLimiterd limiter(limits);
+  const double h = 0.01;
+  const Commandd previous{0.49, 0.0};
+  const auto out = limiter.apply(Commandd{0.6, 1.5}, previous, h);
+  // Each rate limited alone gives (0.48, 0.5), whose right wheel turns at 11.6 rad/s; two thirds
+  // of the way from (0.49, 0) the right wheel is at 11 rad/s.
+  EXPECT_NEAR(out.command.speed, 0.49 - 0.01 * 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(out.command.yaw_rate, 0.5 * 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(limiter.wheelSpeeds(out.command).cwiseAbs().maxCoeff(), 11.0, 1e-9);
+  EXPECT_TRUE(out.saturated);
+  EXPECT_FALSE(out.curvature_preserved);
+  // Randomised: from a feasible previous command, wherever the last resort acts, the result is
+  // feasible and a step of 1e-6 of the segment farther is not (or the segment's end is reached).
+  Random rng(7);
+  int last_resorts = 0;
+  for (int i = 0; i < randomCases(20000); ++i) {
+    const Commandd prev{rng.uniform(-0.5, 0.5), rng.uniform(-2, 2)};
+    if (!limiter.withinMagnitudeLimits(prev)) continue;
+    const Commandd request{rng.uniform(-1, 1), rng.uniform(-4, 4)};
+    const auto o = limiter.apply(request, prev, h);
+    ASSERT_TRUE(limiter.withinMagnitudeLimits(o.command)) << i;
+    ASSERT_LE(std::abs(o.command.speed - prev.speed), 1.0 * h * (1 + 1e-9)) << i;
+    ASSERT_LE(std::abs(o.command.yaw_rate - prev.yaw_rate), 50.0 * h * (1 + 1e-9)) << i;
+    if (o.curvature_preserved) continue;
+    // The point that limiting each rate alone gives, from the request scaled onto the magnitudes.
+    const double s = limiter.magnitudeScale(request);
+    const Commandd boxed{std::clamp(s * request.speed, prev.speed - h, prev.speed + h),
+                         std::clamp(s * request.yaw_rate, prev.yaw_rate - 50 * h, prev.yaw_rate + 50 * h)};
+    if (limiter.withinMagnitudeLimits(boxed)) continue;  // not the last resort
+    ++last_resorts;
+    const Eigen::Vector2d d(boxed.speed - prev.speed, boxed.yaw_rate - prev.yaw_rate);
+    const Eigen::Vector2d reached(o.command.speed - prev.speed, o.command.yaw_rate - prev.yaw_rate);
+    const double lambda = reached.dot(d) / d.squaredNorm();
+    ASSERT_NEAR((reached - lambda * d).norm(), 0, 1e-12) << i;  // on the segment
+    const double farther = lambda + 1e-6;
+    ASSERT_FALSE(limiter.withinMagnitudeLimits({prev.speed + farther * d.x(), prev.yaw_rate + farther * d.y()}))
+        << i << ": stopped at λ = " << lambda << " short of the limits";
+  }
+  EXPECT_GT(last_resorts, randomCases(20000) / 100);
+}
+
+// Stop and go's hysteresis: a robot enters the stop within stop_tolerance of a reference at rest
+// and leaves it only beyond twice that, so that noise at the tolerance does not toggle it.
+TEST(StopAndGo, TheStopIsLeftOnlyBeyondTwiceTheTolerance) {
+  ControllerConfigd config;
+  config.predict_hold = false;
+  const double tol = config.stop_tolerance;
+  ReferenceState<double> rest;
+  rest.position = Eigen::Vector2d(1.0, 2.0);
+  const auto stoppedAt = [&](Controllerd& c, double offset) {
+    c.step(rest.position + Eigen::Vector2d(0, offset), SO2d(0.0), rest);
+    return c.stopped();
+  };
+  Controllerd entering(config);
+  entering.reset(rest.position + Eigen::Vector2d(0, 1.5 * tol), SO2d(0.0));
+  EXPECT_FALSE(stoppedAt(entering, 1.5 * tol));  // not within the tolerance: not stopped
+  EXPECT_TRUE(stoppedAt(entering, 0.9 * tol));   // within it: stopped
+  EXPECT_TRUE(stoppedAt(entering, 1.5 * tol));   // between 1× and 2×: still stopped
+  EXPECT_TRUE(stoppedAt(entering, 1.99 * tol));
+  EXPECT_FALSE(stoppedAt(entering, 2.01 * tol));  // beyond 2×: resumed
+  EXPECT_FALSE(stoppedAt(entering, 1.5 * tol));   // and between them it does not stop again
+  EXPECT_TRUE(stoppedAt(entering, 0.5 * tol));
+}
+
+}  // namespace
+}  // namespace unicycle::test

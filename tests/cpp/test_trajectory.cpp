@@ -288,5 +288,48 @@ TEST(Trajectory, RoundCornersNamesWhatItCannotTurn) {
   expectNamed([] { roundCorners(std::vector<Eigen::Vector2d>{{0, 0}, {0, 0}}, 0.1); }, "points[1]");
 }
 
+// The profile is the fastest over the sampled path: no sample's speed can be raised, because each
+// is at one of the limits that involve it: the speed bound at its curvature (written out here
+// from the constraints' definitions), the acceleration from the sample before, or the
+// deceleration to the sample after.
+TEST(Trajectory, EverySampleIsAtALimitThatBindsIt) {
+  Random rng(211);
+  int at_wheel_limit = 0;
+  for (int i = 0; i < randomCases(200); ++i) {
+    const auto poses = randomPoses(rng, 2 + i % 7);
+    auto c = randomConstraints(rng);
+    c.max_wheel_speed = rng.uniform(5.0, 40.0);
+    c.track_width = rng.uniform(0.2, 0.8);
+    c.optimize_shape = i % 3 == 2;
+    std::unique_ptr<Trajectoryd> tr;
+    try {
+      tr = std::make_unique<Trajectoryd>(poses, c);
+    } catch (const InvalidArgument& e) {
+      ASSERT_NE(std::string(e.what()).find("end_speed"), std::string::npos) << e.what();
+      continue;
+    }
+    const auto& s = tr->samples();
+    for (std::size_t k = 1; k + 1 < s.size(); ++k) {
+      const double kappa = std::abs(s[k].curvature);
+      double bound = c.max_speed;
+      if (kappa > 0)
+        bound = std::min({bound, std::sqrt(c.max_centripetal_acceleration / kappa), c.max_yaw_rate / kappa});
+      const double wheel = c.max_wheel_speed * c.wheel_radius / (1 + kappa * c.track_width / 2);
+      bound = std::min(bound, wheel);
+      const double v2 = s[k].speed * s[k].speed, tol = 1e-9 * std::max(1.0, bound * bound);
+      const bool at_bound = std::abs(s[k].speed - bound) <= 1e-9 * std::max(1.0, bound);
+      const bool accelerating =
+          std::abs(v2 - (s[k - 1].speed * s[k - 1].speed + 2 * c.max_acceleration * (s[k].s - s[k - 1].s))) <= tol;
+      const bool decelerating =
+          std::abs(v2 - (s[k + 1].speed * s[k + 1].speed + 2 * c.max_deceleration * (s[k + 1].s - s[k].s))) <= tol;
+      ASSERT_TRUE(at_bound || accelerating || decelerating)
+          << "case " << i << ", sample " << k << ": v = " << s[k].speed << " below its bound " << bound
+          << " and free of the acceleration limits";
+      if (at_bound && wheel == bound && wheel < c.max_speed) ++at_wheel_limit;
+    }
+  }
+  EXPECT_GT(at_wheel_limit, 100);  // the wheel-speed bound binds in many samples
+}
+
 }  // namespace
 }  // namespace unicycle::test

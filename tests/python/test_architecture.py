@@ -152,3 +152,71 @@ def test_configs_are_read_write_and_validate_on_assignment():
     cont.step = 0.005
     cont.initial_heading = 0.3
     assert cont.step == 0.005 and abs(cont.initial_heading.log() - 0.3) < 1e-12
+
+
+def _sources():
+    return sorted((ROOT / "include").rglob("*.hpp")) + sorted((ROOT / "src").glob("*.cpp"))
+
+
+def test_no_header_is_over_400_lines():
+    long = {str(p.relative_to(ROOT)): n for p in (ROOT / "include").rglob("*.hpp")
+            if (n := len(p.read_text().splitlines())) > 400}
+    assert not long, long
+
+
+def test_no_function_is_over_80_lines():
+    """In the headers, src/ and the Python package (the binding files' .def chains are lists, not
+    functions, and are not held to it)."""
+    from cpp_outline import functions
+
+    long = [f"{p.relative_to(ROOT)}:{start} {name} ({end - start + 1} lines)"
+            for p in _sources() for name, start, end in functions(p) if end - start + 1 > 80]
+    for p in PACKAGE.rglob("*.py"):
+        for node in ast.walk(ast.parse(p.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.end_lineno - node.lineno + 1 > 80:
+                long.append(f"{p.relative_to(ROOT)}:{node.lineno} {node.name} ({node.end_lineno - node.lineno + 1} lines)")
+    assert not long, long
+
+
+def test_the_outline_finds_functions_and_their_lengths(tmp_path):
+    """The scanner the function test relies on: a function, a member, a constructor with its
+    initialiser list, braces inside strings and comments, and blocks that are not functions."""
+    from cpp_outline import functions
+
+    source = tmp_path / "a.hpp"
+    source.write_text('namespace n {\n/* { */\nstruct S {\n  S() : x(1) {\n    y = "{";\n  }\n  int f(int a) const noexcept {\n'
+                      '    if (a) {\n      return 1;\n    }\n    return [&] { return 2; }();\n  }\n  int x, y;\n};\n'
+                      'template <class T>\nT g(T t) {\n  for (;;) {\n  }\n}\n}  // namespace n\n')
+    assert functions(source) == [("S", 4, 6), ("f", 7, 12), ("g", 15, 19)]
+
+
+def test_no_header_includes_itself_through_others():
+    from cpp_outline import includes
+
+    root = ROOT / "include"
+    graph = {str(p.relative_to(root)): set(includes(p)) for p in root.rglob("*.hpp")}
+    missing = {h: sorted(i for i in inc if i not in graph and not i.endswith("version.hpp")) for h, inc in graph.items()}
+    assert not any(missing.values()), missing
+    state = {}
+
+    def visit(h, path):
+        state[h] = "open"
+        for n in sorted(graph[h]):
+            if n not in graph:
+                continue
+            if state.get(n) == "open":
+                pytest.fail("include cycle: " + " → ".join(path + [n]))
+            if n not in state:
+                visit(n, path + [n])
+        state[h] = "done"
+
+    for h in sorted(graph):
+        if h not in state:
+            visit(h, [h])
+
+
+def test_every_stage_of_a_period_is_one_include_from_the_controller():
+    from cpp_outline import includes
+
+    stages = {str(p.relative_to(ROOT / "include")) for p in (ROOT / "include" / "unicycle" / "controller").glob("*.hpp")}
+    assert stages - {"unicycle/controller/heading_geometry.hpp"} <= set(includes(ROOT / "include/unicycle/controller.hpp"))

@@ -2,6 +2,7 @@
 reprs, and the group and estimator properties seen from Python."""
 
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -154,7 +155,6 @@ def test_sampled_estimator_lags_a_rotating_drift_as_predicted():
 
 def test_stubs_list_every_name_of_the_module():
     import ast
-    from pathlib import Path
 
     import unicycle._core as core
 
@@ -229,6 +229,13 @@ def _all_instances():
             "DynamicFeedbackLinearization": uc.DynamicFeedbackLinearization()}
 
 
+def _stored_pickles():
+    """Controllers pickled mid-run by the 0.1.0 release (data/make_controller_pickles.py), with
+    the commands each gave over its next 50 steps."""
+    with open(Path(__file__).parent / "data" / "controller_pickles_v1.pkl", "rb") as f:
+        return pickle.load(f)["cases"]
+
+
 def _unpickled(obj, state):
     fresh = type(obj).__new__(type(obj))
     fresh.__setstate__(state)
@@ -251,7 +258,9 @@ def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
                 _unpickled(obj, bad)
             assert type(_unpickled(obj, state)) is type(obj), name
     controller = _instances()["Controller"]
-    state = controller.__getstate__()
+    # The tuples of version 1 (the releases before the named state) load at every length one of
+    # them wrote and at no length between.
+    state = _stored_pickles()["default"]["state"]
     for size in (12, 13, 15, 18, 19, 21, 22, 24):
         assert type(_unpickled(controller, state[:size])) is uc.Controller
     for size in (14, 16, 17, 20, 23):
@@ -296,3 +305,39 @@ def test_unpickled_controller_continues_identically():
         assert (a.speed, a.yaw_rate) == (b.speed, b.yaw_rate)
     for x, y in zip(ctl.estimator_state, twin.estimator_state):
         assert x.tobytes() == y.tobytes()
+
+
+def test_pickles_of_the_earlier_release_load_and_continue_as_they_did():
+    """Every stored Controller (the default, the paper's, a delay line, LTV, the dynamic
+    linearisation, the lag estimate) continues from its pickle with the commands the release that
+    pickled it gave, bit for bit; the stored configuration loads as it was."""
+    cases = _stored_pickles()
+    for name, case in cases.items():
+        if name == "config":
+            assert repr(pickle.loads(case["pickle"])) == case["repr"]
+            continue
+        controller = pickle.loads(case["pickle"])
+        for k, expected in zip(range(120, 170), case["steps"]):
+            out = controller.step(0.01 * k, [0.05 + 0.0011 * k, -0.1 + 0.0007 * k], 0.3 + 0.002 * k)
+            assert (out.speed, out.yaw_rate, int(out.status)) == tuple(expected), (name, k)
+        assert len({s[:2] for s in case["steps"]}) > 10, name  # the run moves: not one repeated command
+
+
+def test_the_controllers_state_is_written_by_field_name_with_a_version():
+    """(version, {field: value}): every field by the name ControllerState gives it; a field missing
+    or unknown, or a newer version, is refused naming it; a state that loads continues identically."""
+    controller = _instances()["Controller"]
+    version, fields = controller.__getstate__()
+    assert version == 2
+    assert {"config", "reference", "estimator", "extended", "pipeline", "head", "held", "stopped", "travel",
+            "yaw_filter_stage", "reference_rate", "last_time"} <= set(fields)
+    twin = _unpickled(controller, (version, dict(fields)))
+    assert twin.__getstate__()[1].keys() == fields.keys()
+    with pytest.raises(ValueError, match="lacks the field yaw_lead"):
+        _unpickled(controller, (version, {k: v for k, v in fields.items() if k != "yaw_lead"}))
+    with pytest.raises(ValueError, match="does not know: spin"):
+        _unpickled(controller, (version, {**fields, "spin": 1.0}))
+    with pytest.raises(ValueError, match="has version 3; this release reads versions 1 to 2"):
+        _unpickled(controller, (3, dict(fields)))
+    with pytest.raises(ValueError, match="head must be in"):
+        _unpickled(controller, (version, {**fields, "head": 40}))

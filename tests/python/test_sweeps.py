@@ -88,3 +88,18 @@ def test_bad_arguments_are_refused_before_anything_is_sent(client, call, needle)
 def test_an_error_on_a_worker_comes_back_as_itself(client):
     with pytest.raises(ValueError, match="kp"):
         uc.batch_simulate(base(), uc.square(), client=client, kp=[1.0, -1.0])
+
+
+def test_the_per_run_arrays_may_be_given_positionally(client):
+    """batch_simulate(base, reference, positions, headings) as the compiled call takes it, locally
+    and on the cluster, gives what the keyword form gives; a name given twice is a TypeError."""
+    positions, headings = [[0.1, -0.2], [0.0, 0.3], [-0.2, 0.0]], [0.5, -1.0, 2.0]
+    keywords = uc.batch_simulate(base(3.0), uc.square(), initial_positions=positions, initial_headings=headings)
+    for kw in ({}, {"client": client}):
+        positional = uc.batch_simulate(base(3.0), uc.square(), positions, headings, **kw)
+        np.testing.assert_array_equal(positional["rms_position_error"], keywords["rms_position_error"])
+    assert np.unique(keywords["rms_position_error"]).size == 3
+    with pytest.raises(TypeError, match="multiple values for argument 'initial_positions'"):
+        uc.batch_simulate(base(3.0), uc.square(), positions, initial_positions=positions)
+    with pytest.raises(TypeError, match="at most 10 positional arguments"):
+        uc.batch_simulate(base(3.0), uc.square(), *([None] * 9))

@@ -1,0 +1,183 @@
+// The Controller's configuration: the law it runs, the gains of every law, the estimates, the
+// limits, the period and the behaviours around the law (docs/ARCHITECTURE.md, "Controller").
+#pragma once
+
+#include "unicycle/baselines.hpp"
+#include "unicycle/common.hpp"
+#include "unicycle/estimates.hpp"
+#include "unicycle/estimator.hpp"
+#include "unicycle/limits.hpp"
+#include "unicycle/ltv.hpp"
+#include "unicycle/tracker.hpp"
+#include "unicycle/yaw_rate_filter.hpp"
+
+#include <string>
+
+namespace unicycle {
+
+/// The tracking law the Controller runs. kGeometric is the paper's; the others are the classic
+/// baselines of baselines.hpp, run with the same estimator (for its estimates, which they do not
+/// use), limits, delay line and fault handling, so that a comparison changes the law alone.
+enum class Law : int {
+  kGeometric = 0,
+  kKanayama = 1,
+  kSamson = 2,
+  kOffsetPoint = 3,
+  kDynamicFeedbackLinearization = 4,
+  kLtv = 5,  ///< WPILib's LTV unicycle controller (an LQR of the linearised error, gains over speed)
+};
+
+template <class Scalar>
+struct ControllerConfig {
+  static constexpr int kMaxInputDelay = 16;
+
+  Law law = Law::kGeometric;
+  typename KanayamaTracker<Scalar>::Gains kanayama;
+  typename SamsonTracker<Scalar>::Gains samson;
+  typename OffsetPointTracker<Scalar>::Gains offset_point;
+  typename DynamicFeedbackLinearization<Scalar>::Gains dynamic_linearization;
+  /// The LTV baseline's Bryson tolerances; its LQR is discretised at `period`.
+  typename LtvUnicycleTracker<Scalar>::Gains ltv;
+
+  /// The defaults are TrackerGains::robot() and EstimatorGains::robot(); paper() gives the
+  /// paper's.
+  TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
+  EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
+  /// Which disturbances are estimated: by default the world drift, a body-frame slip, a yaw-rate
+  /// bias and a yaw-rate scale (EstimatorModel::extended(), extended_estimator.hpp); paper()
+  /// estimates the paper's drift alone; EstimatorModel::off() nothing at all.
+  EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::extended();
+  CommandLimits<Scalar> limits;
+  Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
+  /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
+  /// and the robot is within stop_tolerance [m] of it; it resumes when the reference moves
+  /// faster or the error exceeds twice the tolerance (hysteresis). Stopped, it keeps the heading
+  /// it stopped with and drives along it only (v = uᵀ R e1 → 0): a unicycle cannot remove a
+  /// sideways error at a standstill without manoeuvring, and trying makes it spin. In the
+  /// direction of travel it holds that position both ways, backing no faster than stop_speed
+  /// (HeadingHold::kAlwaysBothWays): held to one way, measurement noise ratchets it forwards.
+  /// Setting off or coming to rest (slower than twice stop_speed, passing through that band
+  /// within about reversal_window), it heads along Ẋ_d rather than u, which there is mostly
+  /// the position's noise.
+  Scalar stop_speed = Scalar(0.01);
+  Scalar stop_tolerance = Scalar(0.05);
+  /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
+  /// forward-only law) unless the reference says backward (ReferenceState::direction), and
+  /// changes direction only where the reference does: when Ẋ_d turns by more than
+  /// reversal_angle against the direction it has had over the last reversal_window, or when
+  /// the reference says so. At a reversal it takes the way the robot faces along the velocity
+  /// it is to drive: the flip for a robot on the reference, its direction kept for one that
+  /// turned with a drift through rest or is still driving towards the reference from afar
+  /// (Controller::nextTravel). A reference at rest for longer than reversal_window is a stop: its
+  /// next motion is driven forwards again. It never reverses at a corner (a 90° turn of Ẋ_d).
+  /// The same direction is given to the baselines. kBidirectional is the paper's law (11).
+  HeadingMode mode = HeadingMode::kDirectionOfTravel;
+  /// The turn of Ẋ_d that reads as a reversal of the reference, in (π/2, π] [rad] (100°).
+  Scalar reversal_angle = Scalar(1.7453292519943295);
+  /// The memory of the direction of Ẋ_d: a first-order filter of this time constant [s], in
+  /// [period, 10]. A steady turn at any rate lags it by less than a quarter turn and is never a
+  /// reversal; a turn of more than reversal_angle within about this time is.
+  Scalar reversal_window = Scalar(0.5);
+  /// A low-pass filter of this time constant [s] (0: none, at most 1) on the feedback part of
+  /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each (YawRateFilter;
+  /// its lag at low frequency is this time less about one period). For the geometric law
+  /// ω_ff = ((w × ẇ)/‖w‖² − b̂0 − b̂1 v)/(1 + ŝ), with w = Ẋ_d − δ̂_w: the rate at which the law
+  /// heads with the robot on the reference against the drift estimate (where the law looks,
+  /// predict_hold), with the yaw-rate bias and scale the law cancels; for the baselines, which
+  /// do not use the estimates, the reference's own yaw rate (w = Ẋ_d). Free of the position and
+  /// heading measurement and passed unfiltered, so that the filter lags neither the reference's
+  /// turns, nor the drift's share of them, nor the bias: it keeps measurement noise out of r.
+  /// Its state is its first stage and the last command sent, so a limit that clipped r is not
+  /// wound up. A constant correction passes unchanged; docs/real-robots.md measures what it
+  /// costs in lag.
+  Scalar yaw_rate_filter_time = Scalar(0.1);
+  /// The yaw-rate filter's band B [rad/s], > 0 (∞: the linear filter): both stages are kept
+  /// within B of the feedback part, so that of a change larger than B (a corner of the
+  /// reference) all but B passes at once. It should sit well above what measurement noise moves
+  /// the unfiltered feedback by between samples: the study's 5 mm / 0.01 rad move it by about
+  /// 0.1 rad/s RMS. docs/real-robots.md measures it.
+  Scalar yaw_rate_filter_band = Scalar(YawRateFilter<Scalar>::kDefaultBand);
+  /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
+  /// estimator is fed the command that was in effect over each period.
+  int input_delay = 0;
+  /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected, in (0, 0.5].
+  Scalar heading_tolerance = Scalar(1e-3);
+  /// The geometric law evaluated where its command will act: at the middle of the period it is
+  /// held for, input_delay periods on. The measured pose is carried forward through the commands
+  /// already sent (the delay line's, then half a period of the last one), with the estimated
+  /// disturbance and yaw bias, and the reference by its velocity and acceleration. A command
+  /// computed from the pose at the start of its hold acts, on average, h/2 late: the
+  /// zero-order hold's error of order h (0.25 mm on the study's figure-eight), which this
+  /// removes to order h². Off, the law sees the pose as measured (the paper's law sampled).
+  /// The baselines always see the pose as measured, as published.
+  bool predict_hold = true;
+
+  /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
+  /// estimator and no yaw-rate filter (what `unicycle reproduce` runs).
+  static ControllerConfig paper() {
+    ControllerConfig c;
+    c.tracker = TrackerGains<Scalar>::paper();
+    c.estimator = EstimatorGains<Scalar>::paper();
+    c.estimator_model = EstimatorModel<Scalar>::paper();
+    c.mode = HeadingMode::kBidirectional;
+    c.yaw_rate_filter_time = 0;
+    c.predict_hold = false;
+    return c;
+  }
+
+  void validate() const {
+    tracker.validate();
+    estimator.validate();
+    limits.validate();
+    switch (law) {
+      case Law::kGeometric:
+        break;
+      case Law::kKanayama:
+        KanayamaTracker<Scalar>{kanayama};
+        break;
+      case Law::kSamson:
+        SamsonTracker<Scalar>{samson};
+        break;
+      case Law::kOffsetPoint:
+        OffsetPointTracker<Scalar>{offset_point};
+        break;
+      case Law::kDynamicFeedbackLinearization:
+        DynamicFeedbackLinearization<Scalar>{dynamic_linearization};
+        break;
+      case Law::kLtv:
+        LtvUnicycleTracker<Scalar>::validate(ltv, period);
+        break;
+      default:
+        detail::fail("law",
+                     "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, "
+                     "kDynamicFeedbackLinearization, kLtv");
+    }
+    detail::requireInRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)");
+    estimator_model.validate(period);
+    detail::requirePositive("stop_speed", stop_speed);
+    detail::requirePositive("stop_tolerance", stop_tolerance);
+    detail::requirePositive("heading_tolerance", heading_tolerance);
+    // At 1 or more, a heading of norm 0 would pass; beyond 0.5 the check no longer tells a
+    // rotation from a matrix that is not one.
+    detail::requireAtMost("heading_tolerance", heading_tolerance, 0.5);
+    detail::requirePositive("stop_speed", stop_speed);
+    detail::requireAtMost("stop_speed", stop_speed, kLargestMagnitude);
+    detail::requireAtMost("stop_tolerance", stop_tolerance, kLargestMagnitude);
+    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly &&
+        mode != HeadingMode::kBackwardOnly && mode != HeadingMode::kDirectionOfTravel)
+      detail::fail("mode", "must be kBidirectional, kForwardOnly, kBackwardOnly or kDirectionOfTravel");
+    detail::requireFinite("reversal_angle", reversal_angle);
+    if (!(reversal_angle > Scalar(1.5707963267948966) && reversal_angle <= Scalar(3.1415926535897932)))
+      detail::fail("reversal_angle", "must be in (π/2, π] rad, got " + detail::toText(reversal_angle));
+    detail::requireFinite("reversal_window", reversal_window);
+    if (!(reversal_window >= period && reversal_window <= Scalar(10)))
+      detail::fail("reversal_window", "must be in [period, 10] s, got " + detail::toText(reversal_window));
+    YawRateFilter<Scalar>::validateFilterTime(yaw_rate_filter_time);
+    YawRateFilter<Scalar>::validateBand(yaw_rate_filter_band);
+    if (input_delay < 0 || input_delay > kMaxInputDelay)
+      detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
+                                      std::to_string(input_delay));
+  }
+};
+
+}  // namespace unicycle

@@ -1,0 +1,122 @@
+// Everything the Controller remembers between periods, in one struct per owner: the Controller's
+// own memory (ControllerMemory, one field per stage's state) and, with the estimators' states,
+// the whole of it (ControllerState: what snapshot() returns and restore() takes).
+#pragma once
+
+#include "unicycle/common.hpp"
+#include "unicycle/controller/config.hpp"
+#include "unicycle/estimator.hpp"
+#include "unicycle/extended_estimator.hpp"
+#include "unicycle/limits.hpp"
+#include "unicycle/reference.hpp"
+#include "unicycle/so2.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace unicycle {
+
+/// The Controller's own memory between periods. A fresh one (at(heading)) is a controller at
+/// rest at that heading; forEachField lists every field with its name, once, for pickling and
+/// for the checks of restore().
+template <class Scalar>
+struct ControllerMemory {
+  static constexpr int kSlots = ControllerConfig<Scalar>::kMaxInputDelay + 1;
+
+  // The delay line (controller/delay_line.hpp): pipeline[head] is in effect now.
+  std::array<Command<Scalar>, kSlots> pipeline{};
+  int head = 0;
+  // Stop and go (controller/stop_and_go.hpp): the heading held at a stop, and whether stopped.
+  SO2<Scalar> held;
+  bool stopped = false;
+  /// False after a fault: the next accepted pose re-anchors the estimator.
+  bool anchored = true;
+  /// Every estimate held (Controller::holdEstimates); it lasts through reset().
+  bool estimates_held = false;
+  /// The time of the last accepted step(t, ...); NaN before the first one.
+  Time last_time = std::numeric_limits<Time>::quiet_NaN();
+  // The law set (controller/law_set.hpp): the dynamic linearisation's compensator state.
+  Scalar xi = 0;
+  bool xi_started = false;
+  // The direction of travel (controller/direction_of_travel.hpp).
+  Direction direction = Direction::kAny;             ///< in force (kDirectionOfTravel)
+  Vector2<Scalar> travel = Vector2<Scalar>::Zero();  ///< the remembered unit direction of Ẋ_d
+  Scalar rest_time = 0;                              ///< how long the reference has been at rest [s]
+  // The yaw feedforward and filter (controller/yaw_feedforward.hpp).
+  Scalar yaw_feedforward = 0;   ///< ω_ff at the last accepted step
+  Scalar yaw_filter_stage = 0;  ///< the filter's first stage, relative to yaw_feedforward
+  Scalar yaw_lead = 0;          ///< the lag's lead τ̂ ω̇_ref in the last command's r (actuator_lag)
+  Scalar reference_rate = 0;    ///< ω_ref, the reference's own direction rate, at the last step
+  // The prediction over the hold (controller/hold_prediction.hpp): Ẍ_d at the last accepted step,
+  // and whether that step was the one before this.
+  Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
+  bool reference_acceleration_known = false;
+
+  /// A controller at rest at `heading`, holding the estimates if `estimates_held`.
+  static ControllerMemory at(const SO2<Scalar>& heading, bool estimates_held) noexcept {
+    ControllerMemory m;
+    m.held = heading;
+    m.estimates_held = estimates_held;
+    return m;
+  }
+
+  /// Calls visit(name, field) for every field, in the order they are pickled.
+  template <class Self, class Visit>
+  static void forEachField(Self& m, Visit&& visit) {
+    visit("pipeline", m.pipeline);
+    visit("head", m.head);
+    visit("held", m.held);
+    visit("anchored", m.anchored);
+    visit("stopped", m.stopped);
+    visit("xi", m.xi);
+    visit("xi_started", m.xi_started);
+    visit("last_time", m.last_time);
+    visit("estimates_held", m.estimates_held);
+    visit("direction", m.direction);
+    visit("travel", m.travel);
+    visit("rest_time", m.rest_time);
+    visit("yaw_feedforward", m.yaw_feedforward);
+    visit("reference_acceleration", m.reference_acceleration);
+    visit("reference_acceleration_known", m.reference_acceleration_known);
+    visit("yaw_filter_stage", m.yaw_filter_stage);
+    visit("yaw_lead", m.yaw_lead);
+    visit("reference_rate", m.reference_rate);
+  }
+
+  /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
+  /// refuse (a head outside the line, a non-finite value, a direction that is none).
+  void validate(int input_delay) const {
+    if (head < 0 || head > input_delay)
+      detail::fail("head", "must be in [0, input_delay = " + std::to_string(input_delay) + "]");
+    for (const auto& c : pipeline) {
+      detail::requireFinite("pipeline", c.speed);
+      detail::requireFinite("pipeline", c.yaw_rate);
+    }
+    detail::requireFinite("held", held.matrix());
+    detail::requireFinite("xi", xi);
+    if (std::isinf(last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
+    if (direction != Direction::kAny && direction != Direction::kForward && direction != Direction::kBackward)
+      detail::fail("direction", "must be kAny, kForward or kBackward");
+    detail::requireFinite("travel", travel);
+    if (!(travel.squaredNorm() <= Scalar(1.0001))) detail::fail("travel", "must have norm at most 1");
+    detail::requireFinite("rest_time", rest_time);
+    if (!(rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(rest_time));
+    detail::requireFinite("yaw_feedforward", yaw_feedforward);
+    detail::requireFinite("yaw_filter_stage", yaw_filter_stage);
+    detail::requireFinite("yaw_lead", yaw_lead);
+    detail::requireFinite("reference_rate", reference_rate);
+    detail::requireFinite("reference_acceleration", reference_acceleration);
+  }
+};
+
+/// The whole state of a Controller: its memory and the states of both estimators (the paper's
+/// and the one beyond it). Controller::snapshot() is a copy of it; restore() validates and takes it.
+template <class Scalar>
+struct ControllerState : ControllerMemory<Scalar> {
+  typename SampledIIEstimator<Scalar>::Snapshot estimator;
+  typename SampledExtendedEstimator<Scalar>::Snapshot extended;
+};
+
+}  // namespace unicycle

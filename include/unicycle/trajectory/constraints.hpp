@@ -1,0 +1,90 @@
+// The limits a trajectory is timed under (TrajectoryConstraints) and the speed they allow at a
+// curvature.
+#pragma once
+
+#include "unicycle/common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace unicycle {
+
+/// The limits a trajectory is timed under. Infinite means no such limit; speed, acceleration
+/// and deceleration must be finite and positive.
+template <class Scalar>
+struct TrajectoryConstraints {
+  static constexpr Scalar kNone = std::numeric_limits<Scalar>::infinity();
+
+  Scalar max_speed = 1;                         ///< |v| ≤ v_max [m/s]
+  Scalar max_acceleration = 1;                  ///< dv/dt ≤ a_max [m/s²]
+  Scalar max_deceleration = 1;                  ///< −dv/dt ≤ d_max [m/s²]
+  Scalar max_centripetal_acceleration = kNone;  ///< v² |κ| ≤ a_c [m/s²]
+  Scalar max_yaw_rate = kNone;                  ///< |v κ| ≤ r_max [rad/s]
+  Scalar max_wheel_speed = kNone;               ///< |v| (1 + |κ| b/2) / ρ ≤ ω_max [rad/s]
+  Scalar track_width = Scalar(0.3);             ///< b [m], for the wheel speeds
+  Scalar wheel_radius = Scalar(0.05);           ///< ρ [m], for the wheel speeds
+  Scalar start_speed = 0;                       ///< [m/s], ≥ 0
+  Scalar end_speed = 0;                         ///< [m/s], ≥ 0
+  Scalar step = Scalar(0.01);                   ///< arc length between samples [m]
+  /// A turn in place (Route): |r| ≤ min(r_max, ω_max ρ / (b/2), v_max / (b/2)) and
+  /// |ṙ| ≤ min(this, 2 min(a_max, d_max) / b): each wheel within the limits the centre has.
+  Scalar max_yaw_acceleration = kNone;  ///< |ṙ| in a turn in place [rad/s²]
+  /// The robot drives the path backwards: it faces against the direction of travel, and the
+  /// reference says so (ReferenceState::direction = kBackward; kForward otherwise).
+  bool reversed = false;
+  /// Shape the path for time: choose the curvature at each inner pose and each segment's tangent
+  /// length (instead of zero and 1.2 × the chord) for the shortest duration under these limits
+  /// (see Trajectory). Costs tens of milliseconds for 100 poses instead of under one.
+  bool optimize_shape = false;
+
+  /// The speed bound at curvature κ: the speed limit, v² |κ| ≤ a_c, |v κ| ≤ r_max and each
+  /// wheel's |v| (1 + |κ| b/2) / ρ ≤ ω_max.
+  Scalar speedLimit(Scalar kappa) const noexcept {
+    const Scalar k = std::abs(kappa);
+    Scalar v = max_speed;
+    if (k > 0) {
+      v = std::min(v, std::sqrt(max_centripetal_acceleration / k));
+      v = std::min(v, max_yaw_rate / k);
+    }
+    v = std::min(v, max_wheel_speed * wheel_radius / (1 + k * track_width / 2));
+    return v;
+  }
+
+  void validate() const {
+    detail::requirePositive("max_speed", max_speed);
+    detail::requireAtMost("max_speed", max_speed, kLargestMagnitude);
+    detail::requirePositive("max_acceleration", max_acceleration);
+    detail::requireAtMost("max_acceleration", max_acceleration, kLargestMagnitude);
+    detail::requirePositive("max_deceleration", max_deceleration);
+    detail::requireAtMost("max_deceleration", max_deceleration, kLargestMagnitude);
+    auto limit = [](const char* name, Scalar value) {
+      if (!(value > 0)) detail::fail(name, "must be > 0 (infinity for none), got " + detail::toText(value));
+    };
+    limit("max_centripetal_acceleration", max_centripetal_acceleration);
+    limit("max_yaw_rate", max_yaw_rate);
+    limit("max_wheel_speed", max_wheel_speed);
+    limit("max_yaw_acceleration", max_yaw_acceleration);
+    detail::requirePositive("track_width", track_width);
+    detail::requireAtMost("track_width", track_width, kLargestMagnitude);
+    detail::requirePositive("wheel_radius", wheel_radius);
+    detail::requireAtMost("wheel_radius", wheel_radius, kLargestMagnitude);
+    detail::requireFinite("start_speed", start_speed);
+    detail::requireFinite("end_speed", end_speed);
+    if (start_speed < 0 || start_speed > max_speed)
+      detail::fail("start_speed",
+                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(start_speed));
+    if (end_speed < 0 || end_speed > max_speed)
+      detail::fail("end_speed",
+                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(end_speed));
+    detail::requirePositive("step", step);
+    if (step < Scalar(1e-4) || step > Scalar(1))
+      detail::fail("step", "must be in [1e-4, 1] m, got " + detail::toText(step));
+  }
+};
+
+using TrajectoryConstraintsd = TrajectoryConstraints<double>;
+using TrajectoryConstraintsf = TrajectoryConstraints<float>;
+
+}  // namespace unicycle
