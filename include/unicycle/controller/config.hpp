@@ -50,66 +50,37 @@ struct ControllerConfig {
   CommandLimits<Scalar> limits;
   Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
   /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
-  /// and the robot is within stop_tolerance [m] of it; it resumes when the reference moves
-  /// faster or the error exceeds twice the tolerance (hysteresis). Stopped, it keeps the heading
-  /// it stopped with and drives along it only (v = uᵀ R e1 → 0): a unicycle cannot remove a
-  /// sideways error at a standstill without manoeuvring, and trying makes it spin. In the
-  /// direction of travel it holds that position both ways, backing no faster than stop_speed
-  /// (HeadingHold::kAlwaysBothWays): held to one way, measurement noise ratchets it forwards.
-  /// Setting off or coming to rest (slower than twice stop_speed, passing through that band
-  /// within about reversal_window), it heads along Ẋ_d rather than u, which there is mostly
-  /// the position's noise.
+  /// and the robot is within stop_tolerance [m] of it, and resumes beyond twice the tolerance
+  /// (hysteresis); stopped, it holds its heading and drives along it only
+  /// (docs/design-notes.md, "Stops").
   Scalar stop_speed = Scalar(0.01);
   Scalar stop_tolerance = Scalar(0.05);
-  /// Which heading the law keeps. The default, kDirectionOfTravel, drives forwards (the
-  /// forward-only law) unless the reference says backward (ReferenceState::direction), and
-  /// changes direction only where the reference does: when Ẋ_d turns by more than
-  /// reversal_angle against the direction it has had over the last reversal_window, or when
-  /// the reference says so. At a reversal it takes the way the robot faces along the velocity
-  /// it is to drive: the flip for a robot on the reference, its direction kept for one that
-  /// turned with a drift through rest or is still driving towards the reference from afar
-  /// (Controller::nextTravel). A reference at rest for longer than reversal_window is a stop: its
-  /// next motion is driven forwards again. It never reverses at a corner (a 90° turn of Ẋ_d).
-  /// The same direction is given to the baselines. kBidirectional is the paper's law (11).
+  /// Which heading the law keeps. kDirectionOfTravel (the default) drives forwards unless the
+  /// reference says backward, and reverses only where the reference does, never at a corner;
+  /// the baselines get the same direction (docs/design-notes.md, "Direction of travel").
+  /// kBidirectional is the paper's law (11).
   HeadingMode mode = HeadingMode::kDirectionOfTravel;
   /// The turn of Ẋ_d that reads as a reversal of the reference, in (π/2, π] [rad] (100°).
   Scalar reversal_angle = Scalar(1.7453292519943295);
-  /// The memory of the direction of Ẋ_d: a first-order filter of this time constant [s], in
-  /// [period, 10]. A steady turn at any rate lags it by less than a quarter turn and is never a
-  /// reversal; a turn of more than reversal_angle within about this time is.
+  /// The time constant [s] of the memory of Ẋ_d's direction, in [period, 10]: a turn of more
+  /// than reversal_angle within about this time is a reversal, a steady turn at any rate never.
   Scalar reversal_window = Scalar(0.5);
-  /// A low-pass filter of this time constant [s] (0: none, at most 1) on the feedback part of
-  /// the commanded yaw rate, r − ω_ff: two first-order stages of half of it each (YawRateFilter;
-  /// its lag at low frequency is this time less about one period). For the geometric law
-  /// ω_ff = ((w × ẇ)/‖w‖² − b̂0 − b̂1 v)/(1 + ŝ), with w = Ẋ_d − δ̂_w: the rate at which the law
-  /// heads with the robot on the reference against the drift estimate (where the law looks,
-  /// predict_hold), with the yaw-rate bias and scale the law cancels; for the baselines, which
-  /// do not use the estimates, the reference's own yaw rate (w = Ẋ_d). Free of the position and
-  /// heading measurement and passed unfiltered, so that the filter lags neither the reference's
-  /// turns, nor the drift's share of them, nor the bias: it keeps measurement noise out of r.
-  /// Its state is its first stage and the last command sent, so a limit that clipped r is not
-  /// wound up. A constant correction passes unchanged; docs/real-robots.md measures what it
-  /// costs in lag.
+  /// A low-pass of this time constant [s] (0: none, at most 1) on the feedback part of the
+  /// commanded yaw rate, r − ω_ff, ω_ff the rate at which the law heads with the robot on the
+  /// reference, passed unfiltered (docs/design-notes.md, "The yaw-rate filter").
   Scalar yaw_rate_filter_time = Scalar(0.1);
   /// The yaw-rate filter's band B [rad/s], > 0 (∞: the linear filter): both stages are kept
-  /// within B of the feedback part, so that of a change larger than B (a corner of the
-  /// reference) all but B passes at once. It should sit well above what measurement noise moves
-  /// the unfiltered feedback by between samples: the study's 5 mm / 0.01 rad move it by about
-  /// 0.1 rad/s RMS. docs/real-robots.md measures it.
+  /// within B of the feedback part, so that of a larger change (a corner) all but B passes at once.
   Scalar yaw_rate_filter_band = Scalar(YawRateFilter<Scalar>::kDefaultBand);
   /// Samples between computing a command and its taking effect (0 to kMaxInputDelay). The
   /// estimator is fed the command that was in effect over each period.
   int input_delay = 0;
   /// |‖(cos, sin)‖ − 1| above which a measured heading is rejected, in (0, 0.5].
   Scalar heading_tolerance = Scalar(1e-3);
-  /// The geometric law evaluated where its command will act: at the middle of the period it is
-  /// held for, input_delay periods on. The measured pose is carried forward through the commands
-  /// already sent (the delay line's, then half a period of the last one), with the estimated
-  /// disturbance and yaw bias, and the reference by its velocity and acceleration. A command
-  /// computed from the pose at the start of its hold acts, on average, h/2 late: the
-  /// zero-order hold's error of order h (0.25 mm on the study's figure-eight), which this
-  /// removes to order h². Off, the law sees the pose as measured (the paper's law sampled).
-  /// The baselines always see the pose as measured, as published.
+  /// The geometric law evaluated where its command acts, the middle of its hold input_delay
+  /// periods on: the zero-order hold's error of order h becomes of order h². Off, the law sees
+  /// the pose as measured; the baselines always do (docs/design-notes.md, "The prediction over
+  /// the hold").
   bool predict_hold = true;
 
   /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
