@@ -256,9 +256,9 @@ class Controller {
     feedforward.velocity = reference.velocity;
     feedforward.acceleration = reference.acceleration;
     if (config_.law == Law::kGeometric)
-      laws_.template geometric<kExtended>(config_, memory_, line_, position, heading, reference, stopped, drifting,
-                                          travel.direction, components, disturbance, disturbance_rate, held, law,
-                                          next_held, feedforward, cancelled);
+      law = laws_.template geometric<kExtended>(config_, memory_, line_, position, heading, reference, stopped,
+                                                drifting, travel.direction, components, disturbance, disturbance_rate,
+                                                held, next_held, feedforward, cancelled);
     else
       laws_.baseline(config_, memory_, position, heading, reference, travel.direction, direction(), law, next_xi);
     // 5. The yaw-rate filter.

@@ -50,15 +50,17 @@ class LawSet {
   /// the held heading (both ways in the direction of travel, backing no faster than stop_speed),
   /// the pose and reference where the command acts (predict_hold), and setting off or coming to
   /// rest the heading along Ẋ_d (StopAndGo::slowHeading). The estimate is the extended one
-  /// (`estimate`) or the paper's drift and its rate.
+  /// (`estimate`) or the paper's drift and its rate. Returns the law's output; `next_held`,
+  /// `feedforward` and `cancelled` receive the heading to hold, where the law looked and the
+  /// yaw-rate bias and scale it cancels.
   template <bool kExtended>
-  UNICYCLE_HOT_INLINE void geometric(const Config& config, const ControllerMemory<Scalar>& m,
-                                     const DelayLine<Scalar>& line, const Vector& position, const SO2<Scalar>& heading,
-                                     const ReferenceState<Scalar>& reference, bool stopped, bool drifting,
-                                     Direction travel, const DisturbanceEstimate<Scalar>& estimate, const Vector& drift,
-                                     const Vector& drift_rate, const SO2<Scalar>& held, TrackerOutput<Scalar>& law,
-                                     SO2<Scalar>& next_held, FeedforwardInputs& feedforward,
-                                     DisturbanceEstimate<Scalar>& cancelled) const noexcept {
+  UNICYCLE_HOT_INLINE TrackerOutput<Scalar> geometric(
+      const Config& config, const ControllerMemory<Scalar>& m, const DelayLine<Scalar>& line, const Vector& position,
+      const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference, bool stopped, bool drifting,
+      Direction travel, const DisturbanceEstimate<Scalar>& estimate, const Vector& drift, const Vector& drift_rate,
+      const SO2<Scalar>& held, SO2<Scalar>& next_held, FeedforwardInputs& feedforward,
+      DisturbanceEstimate<Scalar>& cancelled) const noexcept {
+    TrackerOutput<Scalar> law;
     const bool by_travel = config.mode == HeadingMode::kDirectionOfTravel;
     const HeadingHold hold = !stopped    ? HeadingHold::kWhenDegenerate
                              : by_travel ? HeadingHold::kAlwaysBothWays
@@ -111,6 +113,7 @@ class LawSet {
     if (hold == HeadingHold::kAlwaysBothWays)
       law.speed = travel == Direction::kBackward ? std::min(law.speed, config.stop_speed)
                                                  : std::max(law.speed, -config.stop_speed);
+    return law;
   }
 
   /// A baseline law, as published (no estimate, no stop behaviour), driven in the direction of

@@ -49,19 +49,19 @@ struct StopAndGo {
                                                      const DisturbanceEstimate<Scalar>& estimate,
                                                      Scalar minimum_speed) noexcept {
     SO2<Scalar> held = stopped && !m.stopped ? heading : m.held;
-    if (!(stopped && config.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward &&
-          (!reference.has_heading || drifting) &&
-          !(travel.direction == Direction::kForward &&
-            travel_rule.reversesAgainst(reference.velocity, reference.velocity.norm(), travel.memory))))
-      return held;
-    // Towards Ẋ_d − δ̂, the drift taken off only above stop_speed; a reference coming to rest is
-    // followed only while it is faster than the drift estimate.
-    const Scalar minimum2 = minimum_speed * minimum_speed;
-    const Vector aim = drifting ? Vector(reference.velocity - drift) : reference.velocity;
-    const Scalar aim2 = aim.squaredNorm(), speed2 = reference.velocity.squaredNorm();
-    const bool worth_following = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
-    if ((drifting || (worth_following && speed2 > minimum2)) && aim2 > minimum2)
-      held = headingAlong(aim, Scalar(1) / std::sqrt(aim2), estimate.body_slip, estimate.speed_scale, Scalar(1));
+    if (stopped && config.mode == HeadingMode::kDirectionOfTravel && travel.direction != Direction::kBackward &&
+        (!reference.has_heading || drifting) &&
+        !(travel.direction == Direction::kForward &&
+          travel_rule.reversesAgainst(reference.velocity, reference.velocity.norm(), travel.memory))) {
+      // Towards Ẋ_d − δ̂, the drift taken off only above stop_speed; a reference coming to rest
+      // is followed only while it is faster than the drift estimate.
+      const Scalar minimum2 = minimum_speed * minimum_speed;
+      const Vector aim = drifting ? Vector(reference.velocity - drift) : reference.velocity;
+      const Scalar aim2 = aim.squaredNorm(), speed2 = reference.velocity.squaredNorm();
+      const bool worth_following = reference.velocity.dot(reference.acceleration) >= 0 || speed2 > drift.squaredNorm();
+      if ((drifting || (worth_following && speed2 > minimum2)) && aim2 > minimum2)
+        held = headingAlong(aim, Scalar(1) / std::sqrt(aim2), estimate.body_slip, estimate.speed_scale, Scalar(1));
+    }
     return held;
   }
 
