@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
 # (including the installed-package consumer), the same suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the pytest suite against the compiled module and the API
-# reference. Prints the time of each stage at the end.
+# UndefinedBehaviorSanitizer, the pytest suite against the compiled module, the API reference
+# and the wheel. Prints the time of each stage at the end.
 #
 # UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
@@ -54,3 +54,10 @@ stage "pytest"
 # The API reference builds with warnings as errors (Doxygen and Sphinx).
 bash scripts/docs.sh
 stage "API reference"
+
+# The wheel (repaired to a manylinux tag) and the sdist, and the wheel run where nothing can
+# compile (UNICYCLE_WHEEL=0 skips it).
+if [ "${UNICYCLE_WHEEL:-1}" = 1 ]; then
+  bash scripts/wheel.sh
+  stage "wheel and sdist"
+fi

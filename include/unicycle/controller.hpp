@@ -282,7 +282,7 @@ class Controller {
   }
 
   /// Stage 2: the estimator's proposal from the pose and the command in effect over the last
-  /// period, into `estimate` (the paper's) or proposal_ and `components` (the extended one).
+  /// period, into `estimate` (the paper's) or extended_proposal_ and `components` (the extended one).
   /// Held, or after a fault, the pose only re-anchors and the estimates stay. False when out of range.
   template <bool kExtended>
   UNICYCLE_HOT_INLINE bool proposeEstimates(const Vector& position, const SO2<Scalar>& heading,
@@ -291,9 +291,9 @@ class Controller {
     const Command<Scalar>& applied = DelayLine::inEffect(memory_);
     if constexpr (kExtended) {
       if (extended_.propose(position, heading, applied.speed, applied.yaw_rate,
-                            memory_.estimates_held || !memory_.anchored, proposal_) != Status::kOk)
+                            memory_.estimates_held || !memory_.anchored, extended_proposal_) != Status::kOk)
         return false;
-      components = extended_.estimate(proposal_);
+      components = extended_.estimate(extended_proposal_);
     } else if (memory_.anchored && !memory_.estimates_held &&
                estimator_.propose(position, applied.speed, applied.yaw_rate, estimate) != Status::kOk) {
       return false;  // the estimator changed nothing
@@ -309,7 +309,7 @@ class Controller {
                                   const Travel& travel, const SO2<Scalar>& next_held, Scalar next_xi,
                                   const typename YawFeedforward::Next& yaw, const Command<Scalar>& command) noexcept {
     if constexpr (kExtended)
-      extended_.accept(proposal_);
+      extended_.accept(extended_proposal_);
     else
       estimator_.accept(estimate, position, heading);
     memory_.anchored = true;
@@ -379,7 +379,7 @@ class Controller {
   LawSet laws_;
   SampledIIEstimator<Scalar> estimator_;
   SampledExtendedEstimator<Scalar> extended_;
-  typename SampledExtendedEstimator<Scalar>::Snapshot proposal_;  // the extended estimator's proposal
+  typename SampledExtendedEstimator<Scalar>::Snapshot extended_proposal_;  // the extended estimator's proposal
   bool extended_on_ = false;
   CommandLimiter<Scalar> limiter_;
   YawRateFilter<Scalar> yaw_filter_;

@@ -73,41 +73,42 @@ class LawSet {
       headless.has_heading = false;
       to_track = &headless;
     }
-    DisturbanceEstimate<Scalar> ahead = estimate;
+    DisturbanceEstimate<Scalar> predicted_estimate = estimate;
     if constexpr (!kExtended) {
-      ahead.drift = drift;
-      ahead.drift_rate = drift_rate;
+      predicted_estimate.drift = drift;
+      predicted_estimate.drift_rate = drift_rate;
     }
     Vector law_position = position;
     SO2<Scalar> law_heading = heading;
     ReferenceState<Scalar> predicted = reference;
     if (config.predict_hold) {
-      HoldPrediction<Scalar>::lookAhead(config, m, line, position, heading, *to_track, ahead, law_position, law_heading,
-                                        predicted);
+      HoldPrediction<Scalar>::lookAhead(config, m, line, position, heading, *to_track, predicted_estimate, law_position,
+                                        law_heading, predicted);
       to_track = &predicted;
     }
     HeadingHold law_hold = hold;
     ReferenceState<Scalar> slow = reference;
     const bool slowly = !stopped && by_travel && !to_track->has_heading &&
-                        StopAndGo<Scalar>::slowHeading(config, reference, *to_track, ahead, travel, slow);
+                        StopAndGo<Scalar>::slowHeading(config, reference, *to_track, predicted_estimate, travel, slow);
     if (slowly) {
       to_track = &slow;
       law_hold = HeadingHold::kAlways;
     }
     if constexpr (kExtended)
-      law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead, held, law_hold);
+      law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, predicted_estimate, held,
+                            law_hold);
     else
-      law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, ahead.drift,
-                            ahead.drift_rate, held, law_hold);
+      law = tracker.compute(detail::CheckedInputs{}, law_position, law_heading, *to_track, predicted_estimate.drift,
+                            predicted_estimate.drift_rate, held, law_hold);
     if (slowly && law.status == Status::kStopped) law.status = Status::kOk;  // moving, not stopped
     if constexpr (kExtended) {
-      cancelled = ahead;
+      cancelled = predicted_estimate;
       feedforward.speed = law.speed;
     }
     feedforward.velocity = to_track->velocity;
     feedforward.acceleration = to_track->acceleration;
-    feedforward.drift = ahead.drift;
-    feedforward.drift_rate = ahead.drift_rate;
+    feedforward.drift = predicted_estimate.drift;
+    feedforward.drift_rate = predicted_estimate.drift_rate;
     // The law's R_d at a stop (the held heading, or the reference's own) is held from then on.
     if (law.status == Status::kOk || law.status == Status::kStopped) next_held = law.desired_heading;
     if (hold == HeadingHold::kAlwaysBothWays)
