@@ -38,5 +38,8 @@ fi
 # One compile job per core: Ninja's default (two more than the cores) ran each of the heavy
 # template units at half speed and, with the memory they take, made the build slower overall.
 export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
-.venv/bin/python -m pip install -q ".[test]" "${config[@]}"
+# The build backend in .venv itself (no isolated build environment): the wheel build of
+# scripts/wheel.sh then finds the same pybind11 and reuses the tree instead of rebuilding it.
+.venv/bin/python -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0"
+.venv/bin/python -m pip install -q --no-build-isolation ".[test]" "${config[@]}"
 echo "installed: $(.venv/bin/python -c 'import unicycle; print("unicycle", unicycle.__version__)')"

@@ -8,6 +8,7 @@
 #      its figures and summary must be written.
 # Needs what scripts/install.sh installs (build, auditwheel and patchelf in .venv).
 set -euo pipefail
+[ -n "${UNICYCLE_TRACE_TIMES:-}" ] && PS4='+ $SECONDS s: ' && set -x
 cd "$(dirname "$0")/.."
 out="$PWD/dist"
 rm -rf "$out" build/wheel-check
@@ -21,12 +22,12 @@ if [ -f build/release/CMakeCache.txt ]; then
   done
   config+=(-C "build-dir=build/release" -C build.targets=all)
 fi
-.venv/bin/python -m pip wheel -q --no-deps -w build/wheel-check/raw . "${config[@]}"
+.venv/bin/python -m pip wheel -q --no-deps --no-build-isolation -w build/wheel-check/raw . "${config[@]}"
 wheel=$(ls build/wheel-check/raw/unicycle-*.whl)
 PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m auditwheel repair -w "$out" "$wheel" > build/wheel-check/auditwheel.log
 repaired=$(ls "$out"/unicycle-*manylinux*.whl)
 echo "wheel: $(basename "$repaired")"
-.venv/bin/python -m build -q --sdist -o "$out" . > /dev/null
+.venv/bin/python -m build -q --sdist --no-isolation -o "$out" . > /dev/null 2>&1
 echo "sdist: $(basename "$(ls "$out"/unicycle-*.tar.gz)")"
 
 # A fresh environment, its PATH without the machine's compilers: a directory of links to the
