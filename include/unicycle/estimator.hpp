@@ -39,10 +39,8 @@ struct EstimatorGains {
   /// The paper's Section 4: Γ1 = 0.5 I, Γ2 = 0.0625 I (double pole at −0.25).
   static EstimatorGains paper() { return isotropic(Scalar(0.5), Scalar(0.0625)); }
   /// The Controller's default: the paper's natural frequency (ω_n = √γ2 = 0.25 rad/s) at
-  /// damping 1/√2 instead of 1, Γ1 = (√2/4) I, Γ2 = 0.0625 I. The position's noise reaches δ̂
-  /// through Γ1 X directly, and 0.71× the paper's Γ1 passes 0.71× of it, for an overshoot of
-  /// 4 % in the estimate's response to a step of the disturbance (docs/comparison.md measures
-  /// both sides: the noise rows gain, the drive's error rows in `ideal` lose).
+  /// damping 1/√2, Γ1 = (√2/4) I, Γ2 = 0.0625 I: the position's noise reaches δ̂ through Γ1 X,
+  /// and this Γ1 passes 1/√2 of what the paper's does (docs/comparison.md).
   static EstimatorGains robot() { return isotropic(Scalar(0.35355339059327373), Scalar(0.0625)); }
 
   /// A_Z = [[−Γ1, I], [−Γ2, 0]], eq. (7).
@@ -245,10 +243,8 @@ class SampledIIEstimator {
   }
 
   /// Φ x + G (wx, wy), the observer's sampled step from x with the input h w̄ = (wx, wy), into
-  /// `next` (not aliasing x: a State or a column of one), row by row on scalars. It inlines into
-  /// the caller's step, where Eigen's product kernel stayed a call; and each row is stored where
-  /// it is read: a result returned and then copied was stored as scalars and read back as
-  /// packets, a load that waits for the stores to reach memory.
+  /// `next` (not aliasing x: a State or a column of one), row by row on scalars, each row stored
+  /// where it is read (docs/performance.md).
   template <class Column, class Destination>
   UNICYCLE_HOT_INLINE void propagate(const Column& x, Scalar wx, Scalar wy, Destination&& next) const noexcept {
     const Scalar x0 = x(0), x1 = x(1), x2 = x(2), x3 = x(3);

@@ -8,11 +8,10 @@
 //   r = ω_ff,k + y_k
 //
 // Both stages are then kept within a band B of x (|s − x| ≤ B, |y − x| ≤ B): of a change of the
-// feedback, what exceeds B passes at once and only the last B goes through the stages. B sits
-// far above what measurement noise moves x by (the study's 5 mm / 0.01 rad: about 0.1 rad/s RMS
-// against B = 1 rad/s), so noise meets the linear filter, while a corner of the reference, a
-// heading error of a quarter turn that asks for the feedback's full rate, is turned without
-// waiting for the stages. B = ∞ is the linear filter alone.
+// feedback, what exceeds B passes at once and only the last B goes through the stages. With B
+// far above what measurement noise moves x by (docs/real-robots.md), noise meets the linear
+// filter while a corner of the reference is turned without waiting for the stages. B = ∞ is
+// the linear filter alone.
 //
 // Its state is the first stage s and the last command sent (so a limit that clipped r is not
 // wound up). To a step of x from rest the output is x (1 − a^k (1 + g k)), and its lag at low
