@@ -41,6 +41,18 @@ TrajectoryConstraintsd randomConstraints(Random& rng) {
   return c;
 }
 
+/// The trajectory, or null where only its end speed is refused (a path too short or too curved
+/// for it); any other refusal fails the test.
+std::unique_ptr<Trajectoryd> trajectoryOrEndSpeedRefused(const std::vector<Pose<double>>& poses,
+                                                         const TrajectoryConstraintsd& c) {
+  try {
+    return std::make_unique<Trajectoryd>(poses, c);
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("end_speed"), std::string::npos) << e.what();
+    return nullptr;
+  }
+}
+
 TEST(Trajectory, EveryConstraintHoldsAtEverySample) {
   Random rng(101);
   int generated = 0;
@@ -301,13 +313,8 @@ TEST(Trajectory, EverySampleIsAtALimitThatBindsIt) {
     c.max_wheel_speed = rng.uniform(5.0, 40.0);
     c.track_width = rng.uniform(0.2, 0.8);
     c.optimize_shape = i % 3 == 2;
-    std::unique_ptr<Trajectoryd> tr;
-    try {
-      tr = std::make_unique<Trajectoryd>(poses, c);
-    } catch (const InvalidArgument& e) {
-      ASSERT_NE(std::string(e.what()).find("end_speed"), std::string::npos) << e.what();
-      continue;
-    }
+    const auto tr = trajectoryOrEndSpeedRefused(poses, c);
+    if (!tr) continue;
     const auto& s = tr->samples();
     for (std::size_t k = 1; k + 1 < s.size(); ++k) {
       const double kappa = std::abs(s[k].curvature);

@@ -48,22 +48,28 @@ def test_no_module_of_the_package_imports_another_in_a_circle():
     graph = {m: {i for i in _imports(p) if i in modules and i != "unicycle"} for m, p in modules.items()}
     # A package's __init__ re-exports its modules; a module importing its own package's name
     # (`from .. import scenario_file`) imports that module, not the package.
+    # A module of a package runs its package's __init__ first: not a cycle of ours.
+    graph = {m: {n for n in out if not (n == m or (m.startswith(n + ".") and modules[n].name == "__init__.py"))}
+             for m, out in graph.items()}
+    _assert_no_cycle(graph, "import cycle")
+
+
+def _assert_no_cycle(graph, what):
+    """Fails naming the first cycle of `graph` (node → the nodes it reaches), by depth-first search."""
     state = {}
 
-    def visit(m, path):
-        state[m] = "open"
-        for n in sorted(graph[m]):
-            if n == m or (m.startswith(n + ".") and n in modules and modules[n].name == "__init__.py"):
-                continue  # a module of a package runs its package's __init__ first: not a cycle of ours
+    def visit(node, path):
+        state[node] = "open"
+        for n in sorted(graph[node]):
             if state.get(n) == "open":
-                pytest.fail("import cycle: " + " → ".join(path + [n]))
+                pytest.fail(f"{what}: " + " → ".join(path + [n]))
             if n not in state:
                 visit(n, path + [n])
-        state[m] = "done"
+        state[node] = "done"
 
-    for m in sorted(graph):
-        if m not in state:
-            visit(m, [m])
+    for node in sorted(graph):
+        if node not in state:
+            visit(node, [node])
 
 
 def test_no_module_or_binding_file_is_over_400_lines():
@@ -197,22 +203,7 @@ def test_no_header_includes_itself_through_others():
     graph = {str(p.relative_to(root)): set(includes(p)) for p in root.rglob("*.hpp")}
     missing = {h: sorted(i for i in inc if i not in graph and not i.endswith("version.hpp")) for h, inc in graph.items()}
     assert not any(missing.values()), missing
-    state = {}
-
-    def visit(h, path):
-        state[h] = "open"
-        for n in sorted(graph[h]):
-            if n not in graph:
-                continue
-            if state.get(n) == "open":
-                pytest.fail("include cycle: " + " → ".join(path + [n]))
-            if n not in state:
-                visit(n, path + [n])
-        state[h] = "done"
-
-    for h in sorted(graph):
-        if h not in state:
-            visit(h, [h])
+    _assert_no_cycle({h: {i for i in inc if i in graph} for h, inc in graph.items()}, "include cycle")
 
 
 def test_every_stage_of_a_period_is_one_include_from_the_controller():
