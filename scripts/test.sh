@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
 # (including the installed-package consumer), the same suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the pytest suite against the compiled module, the API reference
-# and the wheel. Prints the time of each stage at the end.
+# UndefinedBehaviorSanitizer, the pytest suite against the compiled module, the guide with the
+# API reference and the wheel. Prints the time of each stage at the end.
 #
 # UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
@@ -51,9 +51,9 @@ fi
 .venv/bin/python -m pytest tests/python -q -n "$jobs"
 stage "pytest"
 
-# The API reference builds with warnings as errors (Doxygen and Sphinx).
+# The guide and the API reference build with warnings as errors (Sphinx and Doxygen).
 bash scripts/docs.sh
-stage "API reference"
+stage "guide and API reference"
 
 # The wheel (repaired to a manylinux tag) and the sdist, and the wheel run where nothing can
 # compile (UNICYCLE_WHEEL=0 skips it).
