@@ -213,10 +213,11 @@ def test_every_stage_of_a_period_is_one_include_from_the_controller():
     assert stages - {"unicycle/controller/heading_geometry.hpp"} <= set(includes(ROOT / "include/unicycle/controller.hpp"))
 
 
-@pytest.mark.parametrize("page", sorted(p.name for p in (ROOT / "docs" / "guide").glob("*.md")))
+@pytest.mark.parametrize("page", sorted(str(p.relative_to(ROOT / "docs")) for folder in ("guide", "concepts")
+                                         for p in (ROOT / "docs" / folder).glob("*.md")))
 def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
     """Each page's Python blocks, in order, in one namespace per page (as a reader runs them)."""
-    text = (ROOT / "docs" / "guide" / page).read_text()
+    text = (ROOT / "docs" / page).read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     assert blocks, page
     monkeypatch.chdir(tmp_path)
