@@ -216,10 +216,17 @@ def test_every_stage_of_a_period_is_one_include_from_the_controller():
 @pytest.mark.parametrize("page", sorted(str(p.relative_to(ROOT / "docs")) for folder in ("guide", "concepts")
                                          for p in (ROOT / "docs" / folder).glob("*.md")))
 def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
-    """Each page's Python blocks, in order, in one namespace per page (as a reader runs them)."""
+    """Each page's Python blocks, in order, in one namespace per page (as a reader runs them). A
+    page's C++ is an included example that the C++ suite builds and runs (a test of its own)."""
     text = (ROOT / "docs" / page).read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
-    assert blocks, page
+    included = re.findall(r"```\{literalinclude\} (\S+)", text)
+    tests = (ROOT / "examples" / "CMakeLists.txt").read_text()
+    for path in included:
+        program = (ROOT / "docs" / Path(page).parent / path).resolve()
+        assert program.parent == ROOT / "examples" and program.exists(), path
+        assert re.search(rf"add_test\(NAME \S+ COMMAND {program.stem}\)", tests), f"{path} is built but not run"
+    assert blocks or included, page
     monkeypatch.chdir(tmp_path)
     namespace = {}
     for block in blocks:
