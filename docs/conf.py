@@ -14,4 +14,4 @@ autodoc_default_options = {"members": True, "undoc-members": True, "show-inherit
 autodoc_typehints = "none"  # the compiled module's signatures carry their own types
 html_theme = "furo"
 html_title = f"unicycle {release}"
-exclude_patterns = ["api/Doxyfile", "_build"]
+exclude_patterns = ["api/Doxyfile", "api/mainpage.md", "_build"]
