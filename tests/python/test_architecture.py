@@ -217,7 +217,8 @@ def test_every_stage_of_a_period_is_one_include_from_the_controller():
                                          for p in (ROOT / "docs" / folder).glob("*.md")))
 def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
     """Each page's Python blocks, in order, in one namespace per page (as a reader runs them). A
-    page's C++ is an included example that the C++ suite builds and runs (a test of its own)."""
+    page's longer programs are included examples that a test of their own runs (ctest for C++,
+    a pytest module for Python)."""
     text = (ROOT / "docs" / page).read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     included = re.findall(r"```\{literalinclude\} (\S+)", text)
@@ -225,7 +226,11 @@ def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
     for path in included:
         program = (ROOT / "docs" / Path(page).parent / path).resolve()
         assert program.parent == ROOT / "examples" and program.exists(), path
-        assert re.search(rf"add_test\(NAME \S+ COMMAND {program.stem}\)", tests), f"{path} is built but not run"
+        if program.suffix == ".py":  # a Python example has a pytest module of its own that runs it
+            runner = ROOT / "tests" / "python" / f"test_{program.stem}.py"
+            assert runner.exists() and program.name in runner.read_text(), f"{path} has no test that runs it"
+        else:
+            assert re.search(rf"add_test\(NAME \S+ COMMAND {program.stem}\)", tests), f"{path} is built but not run"
     assert blocks or included, page
     monkeypatch.chdir(tmp_path)
     namespace = {}
