@@ -1,5 +1,6 @@
 // unicycle._core: The sampled-data Controller (controller.hpp).
 #include "bindings.hpp"
+#include "controller_state.hpp"
 #include "fast_calls.hpp"
 
 namespace unicycle_py {

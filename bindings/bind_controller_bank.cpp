@@ -77,8 +77,7 @@ void bindControllerBank(py::module_& m) {
           [](const PyControllerBank& b) {
             py::list controllers;  // each pickled as a Controller
             for (std::size_t i = 0; i < b.bank.size(); ++i) controllers.append(PyController{b.bank[i], std::nullopt});
-            py::object ref = std::visit([](const auto& r) { return py::cast(r); }, b.reference.variant());
-            return py::make_tuple(b.bank.config(), ref, controllers);
+            return py::make_tuple(b.bank.config(), fromReference(b.reference), controllers);
           },
           [](const py::tuple& state) {
             const PickledState t(state, "ControllerBank", {3});

@@ -1,6 +1,6 @@
 // unicycle._core: The Controller's pickled state (controller/state.hpp): every field of
 // ControllerState by its name, with a version; the tuples of version 1 are read as well.
-#include "bindings.hpp"
+#include "controller_state.hpp"
 
 namespace unicycle_py {
 
@@ -39,8 +39,7 @@ py::tuple controllerState(const PyController& p) {
   const Controllerd::Snapshot s = p.controller.snapshot();
   py::dict fields;
   fields["config"] = p.controller.config();
-  fields["reference"] =
-      p.reference ? std::visit([](const auto& r) { return py::cast(r); }, p.reference->variant()) : py::none();
+  fields["reference"] = fromReference(p.reference);
   fields["estimator"] =
       py::make_tuple(Eigen::Vector4d(s.estimator.estimate), s.estimator.position, s.estimator.heading);
   fields["extended"] = extendedState(s.extended);
@@ -59,10 +58,10 @@ PyController controllerFromNamedState(const py::tuple& state) {
     throw py::value_error("pickled Controller state has version " + std::to_string(version) +
                           "; this release reads versions 1 to " + std::to_string(kControllerStateVersion));
   const auto fields = state[1].cast<py::dict>();
-  std::size_t used = 0;
+  py::set read;  // the names taken, to tell the ones this release does not know
   auto field = [&](const char* name) -> py::object {
     if (!fields.contains(name)) throw py::value_error(std::string("pickled Controller state lacks the field ") + name);
-    ++used;
+    read.add(name);
     return fields[name];
   };
   PyController p{Controllerd(field("config").cast<ControllerConfigd>()), toReference(field("reference"))};
@@ -73,14 +72,10 @@ PyController controllerFromNamedState(const py::tuple& state) {
   s.extended = extendedStateFrom(field("extended"));
   ControllerMemory<double>::forEachField(
       s, [&](const char* name, auto& value) { fieldFromPython(field(name), name, value); });
-  if (used != fields.size()) {
+  if (read.size() != fields.size()) {
     std::string unknown;
-    for (const auto& item : fields) {
-      const auto key = item.first.cast<std::string>();
-      bool known = key == "config" || key == "reference" || key == "estimator" || key == "extended";
-      ControllerMemory<double>::forEachField(s, [&](const char* name, const auto&) { known = known || key == name; });
-      if (!known) unknown += (unknown.empty() ? "" : ", ") + key;
-    }
+    for (const auto& item : fields)
+      if (!read.contains(item.first)) unknown += (unknown.empty() ? "" : ", ") + item.first.cast<std::string>();
     throw py::value_error("pickled Controller state has fields this release does not know: " + unknown);
   }
   p.controller.restore(s);

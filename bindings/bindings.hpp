@@ -327,6 +327,12 @@ inline std::optional<Referenced> toReference(const py::handle& obj) {
                        std::string(py::str(py::type::of(obj).attr("__name__"))));
 }
 
+/// toReference's inverse: the Python object of a reference (None for none).
+inline py::object fromReference(const std::optional<Referenced>& reference) {
+  if (!reference) return py::none();
+  return std::visit([](const auto& r) { return py::cast(r); }, reference->variant());
+}
+
 /// A reference that must be given: TypeError naming the argument for None or another type.
 inline Referenced requireReference(const py::handle& obj) {
   if (obj.is_none()) throw py::type_error("reference must be a PiecewisePolynomial or a Circle, got None");
@@ -370,11 +376,6 @@ py::tuple baselineCompute(const Law& law, const py::handle& x, const py::handle&
 /// state of 10 fields (before the yaw scale) loads with ŝ = 0, one of 12 (before the actuator
 /// lag) with τ̂ = 0. Defined in bind_estimator.cpp.
 py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s);
-/// The Controller's pickled state and its loaders (bind_controller_state.cpp).
-py::tuple controllerState(const PyController& p);
-bool isNamedState(const py::tuple& state);
-PyController controllerFromNamedState(const py::tuple& state);
-PyController controllerFromTuple(const py::tuple& state);
 SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state);
 
 // --- One bind function per header, called in this order by module.cpp ----------------------

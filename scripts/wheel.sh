@@ -8,7 +8,6 @@
 #      its figures and summary must be written.
 # Needs what scripts/install.sh installs (build, auditwheel and patchelf in .venv).
 set -euo pipefail
-[ -n "${UNICYCLE_TRACE_TIMES:-}" ] && PS4='+ $SECONDS s: ' && set -x
 cd "$(dirname "$0")/.."
 out="$PWD/dist"
 rm -rf "$out" build/wheel-check

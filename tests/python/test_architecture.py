@@ -72,9 +72,17 @@ def _assert_no_cycle(graph, what):
             visit(node, [node])
 
 
+def _over_400_lines(files):
+    return {str(p.relative_to(ROOT)): n for p in files if (n := len(p.read_text().splitlines())) > 400}
+
+
+def _python_blocks(path: Path):
+    """The ```python blocks of a Markdown file, in order."""
+    return re.findall(r"```python\n(.*?)```", path.read_text(), re.S)
+
+
 def test_no_module_or_binding_file_is_over_400_lines():
-    files = [p for p in PACKAGE.rglob("*.py")] + list((ROOT / "bindings").glob("*.[ch]pp"))
-    long = {str(p.relative_to(ROOT)): n for p in files if (n := len(p.read_text().splitlines())) > 400}
+    long = _over_400_lines(list(PACKAGE.rglob("*.py")) + list((ROOT / "bindings").glob("*.[ch]pp")))
     assert not long, long
 
 
@@ -114,8 +122,7 @@ def test_command_line_errors_are_the_librarys_error_type():
 
 
 def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch):
-    text = (ROOT / "README.md").read_text()
-    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    blocks = _python_blocks(ROOT / "README.md")
     assert blocks
     monkeypatch.chdir(tmp_path)
     for block in blocks:
@@ -165,8 +172,7 @@ def _sources():
 
 
 def test_no_header_is_over_400_lines():
-    long = {str(p.relative_to(ROOT)): n for p in (ROOT / "include").rglob("*.hpp")
-            if (n := len(p.read_text().splitlines())) > 400}
+    long = _over_400_lines((ROOT / "include").rglob("*.hpp"))
     assert not long, long
 
 
@@ -220,7 +226,7 @@ def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
     page's longer programs are included examples that a test of their own runs (ctest for C++,
     a pytest module for Python)."""
     text = (ROOT / "docs" / page).read_text()
-    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    blocks = _python_blocks(ROOT / "docs" / page)
     included = re.findall(r"```\{literalinclude\} (\S+)", text)
     tests = (ROOT / "examples" / "CMakeLists.txt").read_text()
     for path in included:
