@@ -1,4 +1,8 @@
-"""A gymnasium-style environment of N differential-drive robots with the paper's wheel slip, for
+"""
+A fleet environment for learning
+================================
+
+A gymnasium-style environment of N differential-drive robots with the paper's wheel slip, for
 fleet simulators and learning: one ``step`` advances every robot by one control period, the
 plant in NumPy (the exact step of a held command, as the library's own plant), the tracking
 controller of the library for all N in one C++ call (``unicycle.ControllerBank``).

@@ -1,4 +1,8 @@
-"""The Controller driving a physics-simulated differential-drive robot in MuJoCo.
+"""
+A physics robot in MuJoCo
+=========================
+
+The Controller driving a physics-simulated differential-drive robot in MuJoCo.
 
 The robot is a 4 kg chassis on two driven wheels (rubber contact with the floor, Coulomb
 friction) and a passive caster ball; each wheel has a velocity servo with a torque limit. The
@@ -119,8 +123,8 @@ def run(reference, duration: float = 60.0, tilt_deg: float = 0.0, config: uc.Con
     return RobotRun(time, position, ref, speed)
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description="The Controller driving a differential-drive robot in MuJoCo.")
     parser.add_argument("--tilt", type=float, default=3.0, help="floor tilt [deg]")
     parser.add_argument("--duration", type=float, default=60.0)
     parser.add_argument("--estimate-lag", action="store_true",
@@ -135,8 +139,7 @@ def main(argv=None) -> int:
     result = run(reference, args.duration, args.tilt, config=config, start=(0.0, 0.0, 0.0))
     print(f"RMS error after 20 s: {1e3 * result.rms_error(20.0):.2f} mm; "
           f"final: {1e3 * result.error[-1]:.2f} mm; min speed {result.speed.min():.3f} m/s")
-    return 0
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

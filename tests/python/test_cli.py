@@ -2,6 +2,7 @@
 
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -110,3 +111,26 @@ def test_waypoints_and_figure_eight_references_from_a_file():
                         ({"type": "waypoints", "waypoints": [[0, 0], [1, 0]], "durations": [-1.0]}, "durations")):
         with pytest.raises(ConfigError, match=re.escape(needle)):
             build_reference(bad)
+
+
+def test_the_papers_simulations_page_states_what_reproduce_prints(tmp_path):
+    """docs/paper.md's figures for the square and the parabola are those of a fresh run."""
+    page = " ".join((Path(__file__).parents[2] / "docs" / "paper.md").read_text().split())
+    mm = lambda x: f"{1e3 * x:.3g}"  # noqa: E731
+    for scenario in (uc.paper_square, uc.paper_parabola):
+        s = scenario.summary(scenario.run())
+        if scenario.name == "square":
+            claims = [f"the tracking error stays below {mm(s['max_tracking_error_settled'])} mm",
+                      f"|e_R| below {s['max_abs_e_R_settled']:.3g}",
+                      f"the error is {mm(s['final_tracking_error'])} mm",
+                      f"within {mm(s['final_estimate_error'])} mm/s of the slip"]
+        else:
+            claims = [f"the tracking error stays below {mm(s['max_tracking_error_settled'])} mm",
+                      f"|e_R| below {s['max_abs_e_R_settled']:.3g}",
+                      f"the error is {mm(s['final_tracking_error'])} mm"]
+        for claim in claims:
+            assert claim in page, (scenario.name, claim)
+    # the parabola's return leg is driven backwards, without turning round
+    run = uc.paper_parabola.run()
+    back = (run.t > 55) & (run.t < 95)
+    assert run.v[back].max() < 0

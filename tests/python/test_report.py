@@ -528,3 +528,54 @@ def test_square_path_claims(R):
     slip = {law: cmp._fmt(1e3 * rms(R, "square_path", "slip", "ideal", law)) for law in cmp.CONTROLLERS}
     assert [slip[k] for k in ("default", "geometric_extended", "geometric", "ltv", "dfl", "kanayama", "samson")] == \
         ["0.0106", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
+
+
+def test_default_summary_numbers(R):
+    """The numbers of the report's "What a user gets without choosing" that no other test holds."""
+    for c in ("ideal", "limited", "noisy", "delayed"):
+        assert rms(R, "square", "none", c, "default") == best_law(R, "square", "none", c), c
+    assert (cmp._fmt(1e3 * rms(R, "square", "none", "real", "default")),
+            cmp._fmt(1e3 * rms(R, "square", "none", "real", "ltv"))) == ("32.3", "32.1")
+    assert best_law(R, "square", "none", "real") == rms(R, "square", "none", "real", "ltv")
+    assert printed(1e3 * rms(R, "square_path", "drift", "ideal", "default"), "3.25")
+    # the rows with a disturbance the default does not win, and who wins them
+    disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
+    lost = {c: {(s, d): min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) for s in cmp.SUITE for d in disturbed
+                if cmp._fmt(1e3 * rms(R, s, d, c, "default")) != cmp._fmt(1e3 * best_law(R, s, d, c))}
+            for c in ("ideal", "real")}
+    assert lost["ideal"] == {("figure_eight", "servo"): "ltv", ("square_path", "servo"): "ltv",
+                             ("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "ltv",
+                             ("heading_-179", "servo"): "ltv", ("heading_+179", "wheel_radius"): "geometric_extended",
+                             ("heading_-179", "wheel_radius"): "geometric_extended"}
+    assert lost["real"] == {("square", "slip"): "ltv", ("square", "wheel_radius"): "ltv", ("square", "servo"): "ltv",
+                            ("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "dfl",
+                            ("heading_-179", "servo"): "dfl"}
+    assert (cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "geometric_extended")),
+            cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "default"))) == ("0.791", "0.848")
+    for c, shown in (("ideal", "17.6"), ("real", "88.7")):
+        assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "geometric"), shown), c
+    assert [cmp._fmt(1e3 * rms(R, "figure_eight", "none", "ideal", law)) for law in ("default", "ltv")] == \
+        ["0.00151", "0.0313"]
+    assert printed(1e3 * rms(R, "stop_and_go", "none", "ideal", "default"), "0.00228")
+    assert rms(R, "stop_and_go", "none", "ideal", "default") == best_law(R, "stop_and_go", "none", "ideal")
+    circle = {(c, law): cmp._fmt(1e3 * rms(R, "circle", "none", c, law))
+              for c in ("noisy", "real") for law in ("default", "dfl", "kanayama")}
+    assert (circle[("noisy", "default")], circle[("real", "default")]) == ("0.849", "0.872")
+    assert (circle[("noisy", "dfl")], circle[("real", "kanayama")]) == ("0.426", "0.53")
+    # the prose counts the rows each law of the paper's field wins as the runs do
+    ideal, real = field_wins(R, "ideal"), field_wins(R, "real")
+    prose = " ".join(REPORT.read_text().split())
+    assert (f"the extended estimate {ideal['geometric_extended']} of 54 in `ideal`, {real['geometric_extended']} "
+            f"of 54 in `real`; the dynamic linearisation {ideal['dfl']} and {real['dfl']}; the paper's law "
+            f"{ideal['geometric']} and {real['geometric']}; the forward-only mode {ideal['geometric_forward']} and "
+            f"{real['geometric_forward']}; Kanayama {ideal['kanayama']} and {real['kanayama']}") in prose
+
+
+def test_equal_bandwidth_prose_numbers(E):
+    """The numbers of the report's equal-bandwidth section that no other test holds."""
+    def e(s, d, law):
+        return cmp._fmt(1e3 * E[(s, d, "ideal", law)]["rms_position_error"])
+
+    assert (e("stop_and_go", "slip", "default"), e("stop_and_go", "slip", "geometric_extended")) == ("0.0407", "0.19")
+    assert (e("parabola", "slip", "default"), e("parabola", "slip", "geometric")) == ("0.61", "0.58")
+    assert (e("back_and_forth", "constant", "geometric"), e("back_and_forth", "drift", "geometric")) == ("1.47", "2.34")
