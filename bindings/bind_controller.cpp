@@ -49,12 +49,12 @@ PyObject* controllerCommand(PyObject* self, PyObject* const* args, Py_ssize_t na
 
 PyObject* controllerStepWith(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
   return fast::guarded([&]() -> PyObject* {
-    std::array<PyObject*, 5> a;
+    std::array<PyObject*, 6> a;
     PyController* p = fast::self<PyController>(self);
-    if (!p ||
-        !fast::gather("step_with",
-                      {"position", "heading", "reference_position", "reference_velocity", "reference_acceleration"}, 4,
-                      args, nargs, kwnames, a))
+    if (!p || !fast::gather("step_with",
+                            {"position", "heading", "reference_position", "reference_velocity",
+                             "reference_acceleration", "direction"},
+                            4, args, nargs, kwnames, a))
       return nullptr;
     const Vec2 x = fast::vector2(a[0], "position");
     const SO2d h = fast::headingOf(a[1], p->controller.config().heading_tolerance);
@@ -62,6 +62,7 @@ PyObject* controllerStepWith(PyObject* self, PyObject* const* args, Py_ssize_t n
     r.position = fast::vector2(a[2], "reference_position");
     r.velocity = fast::vector2(a[3], "reference_velocity");
     r.acceleration = !a[4] || a[4] == Py_None ? Vec2::Zero() : fast::vector2(a[4], "reference_acceleration");
+    if (a[5] && a[5] != Py_None) r.direction = py::handle(a[5]).cast<Direction>();
     return py::cast(p->controller.step(x, h, r)).release().ptr();
   });
 }
@@ -135,6 +136,15 @@ void bindController(py::module_& m) {
           py::arg("position_tolerance"), py::arg("speed_effort"), py::arg("speed"),
           "This configuration with every law's gains at the bandwidth ω = speed_effort / position_tolerance "
           "(Bryson style), the posture laws linearised at `speed` (tuning.hpp).")
+      .def(
+          "with_tolerances",
+          [](const ControllerConfigd& c, double position_tolerance, double speed_effort) {
+            return withTolerances(c, position_tolerance, speed_effort);
+          },
+          py::arg("position_tolerance"), py::arg("speed_effort"),
+          "This configuration with the geometric law's transient at ω = speed_effort / position_tolerance from "
+          "position_tolerance on (Bryson style, as WPILib's LTV controller takes its first tolerance and effort), "
+          "within what the period allows (tuning.hpp).")
       .def_static("paper", &ControllerConfigd::paper,
                   "The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.")
       .def_property("reversal_angle", fieldGetter(&ControllerConfigd::reversal_angle),
@@ -306,8 +316,10 @@ void bindController(py::module_& m) {
       "step_with", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&controllerStepWith)),
       METH_FASTCALL | METH_KEYWORDS,
       "step_with(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, "
-      "reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> ControlOutput\n\n"
-      "One period with the reference state given directly."};
+      "reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction | None = None) "
+      "-> ControlOutput\n\n"
+      "One period with the reference state given directly; `direction` is the way the reference is driven "
+      "(Direction.BACKWARD for a reversed trajectory), None for a reference that says none."};
   fast::addMethod(controller, &step_def);
   fast::addMethod(controller, &command_def);
   fast::addMethod(controller, &step_with_def);

@@ -12,26 +12,46 @@ void bindTracker(py::module_& m) {
       .value("BACKWARD_ONLY", HeadingMode::kBackwardOnly)
       .value("DIRECTION_OF_TRAVEL", HeadingMode::kDirectionOfTravel);
 
-  py::class_<TrackerGainsd>(m, "TrackerGains", "K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.")
-      .def(py::init([](const py::handle& kp, double kr) {
+  py::class_<TrackerGainsd>(m, "TrackerGains",
+                            "K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0, both scaled by up to "
+                            "transient_gain ≥ 1 as the position error grows to transient_error [m].")
+      .def(py::init([](const py::handle& kp, double kr, double transient_gain, double transient_error) {
              TrackerGainsd g;
              g.kp = mat2(kp, "kp");
              g.kr = kr;
+             g.transient_gain = transient_gain;
+             g.transient_error = transient_error;
              g.validate();
              return g;
            }),
-           py::arg("kp") = 0.7, py::arg("kr") = 2.5)
+           py::arg("kp") = 0.7, py::arg("kr") = 2.5, py::arg("transient_gain") = 1.0, py::arg("transient_error") = 0.2)
       .def_static("paper", &TrackerGainsd::paper, "K_P = 0.7 I, k_r = 2.5.")
       .def_static("robot", &TrackerGainsd::robot,
-                  "The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s).")
+                  "The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s), "
+                  "5 times both from 6 cm of position error on.")
       .def_property(
           "kp", [](const TrackerGainsd& g) { return g.kp; },
           validatedSetterWith<TrackerGainsd>([](TrackerGainsd& g, const py::handle& v) { g.kp = mat2(v, "kp"); }))
       .def_property(
           "kr", [](const TrackerGainsd& g) { return g.kr; }, validatedSetter(&TrackerGainsd::kr))
+      .def_property(
+          "transient_gain", [](const TrackerGainsd& g) { return g.transient_gain; },
+          validatedSetter(&TrackerGainsd::transient_gain),
+          "The factor on K_P and k_r far from the reference (≥ 1; 1: constant gains, the paper's).")
+      .def_property(
+          "transient_error", [](const TrackerGainsd& g) { return g.transient_error; },
+          validatedSetter(&TrackerGainsd::transient_error),
+          "The position error [m] from which the gains are transient_gain times their own.")
       .def("__repr__",
-           [](const TrackerGainsd& g) { return "TrackerGains(kp=" + fmt(g.kp) + ", kr=" + fmt(g.kr) + ")"; })
-      .def(fieldPickle(&TrackerGainsd::kp, &TrackerGainsd::kr));
+           [](const TrackerGainsd& g) {
+             return "TrackerGains(kp=" + fmt(g.kp) + ", kr=" + fmt(g.kr) +
+                    (g.transient_gain == 1 ? std::string()
+                                           : ", transient_gain=" + fmt(g.transient_gain) +
+                                                 ", transient_error=" + fmt(g.transient_error)) +
+                    ")";
+           })
+      .def(fieldPickleSince<2>(&TrackerGainsd::kp, &TrackerGainsd::kr, &TrackerGainsd::transient_gain,
+                               &TrackerGainsd::transient_error));
 
   py::class_<TrackerOutputd>(m, "TrackerOutput", "The command (v, r) and every intermediate of the law.")
       .def_readonly("speed", &TrackerOutputd::speed, "v")

@@ -9,6 +9,7 @@ and each claim the prose makes.
 from pathlib import Path
 
 from unicycle import study as cmp
+from unicycle.study import wpilib_tests
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORT = ROOT / "docs" / "comparison.md"
@@ -18,7 +19,9 @@ def main() -> None:
     runs = cmp.run_suite(list(cmp.SUITE.values()))
     equal = cmp.run_suite(list(cmp.SUITE.values()), conditions=["ideal", "real"], bandwidth=cmp.EQUAL_BANDWIDTH)
     sweeps = cmp.report_sweeps()
-    REPORT.write_text(cmp.fill_report(REPORT.read_text(), cmp.report_blocks(runs, sweeps, equal)))
+    blocks = cmp.report_blocks(runs, sweeps, equal)
+    blocks["wpilib"] = wpilib_tests.table(wpilib_tests.run_all())  # needs robotpy-wpimath
+    REPORT.write_text(cmp.fill_report(REPORT.read_text(), blocks))
     print(f"updated {REPORT}")
 
 

@@ -8,55 +8,9 @@
 #include "unicycle/heading_mode.hpp"
 #include "unicycle/reference.hpp"
 #include "unicycle/so2.hpp"
+#include "unicycle/tracker_gains.hpp"
 
 namespace unicycle {
-
-template <class Scalar>
-struct TrackerGains {
-  Matrix2<Scalar> kp = Matrix2<Scalar>::Identity() * Scalar(0.7);  ///< K_P, symmetric positive definite
-  Scalar kr = Scalar(2.5);                                         ///< k_r > 0
-
-  static TrackerGains isotropic(Scalar kp, Scalar kr) {
-    detail::requireGain("kp", kp);
-    detail::requireGain("kr", kr);
-    TrackerGains g;
-    g.kp = Matrix2<Scalar>::Identity() * kp;
-    g.kr = kr;
-    return g;
-  }
-  /// The paper's Section 4: K_P = 0.7 I, k_r = 2.5.
-  static TrackerGains paper() { return isotropic(Scalar(0.7), Scalar(2.5)); }
-  /// The Controller's default: K_P = I (the translational loop at 1 rad/s) and k_r = 15, which
-  /// gives the one-way laws a heading loop at k_r/5 = 3 rad/s and a turn in place at
-  /// k_r √5/10 = 3.35 rad/s (the paper's k_r = 2.5, a heading loop at 0.5 rad/s, took 3 s to
-  /// turn a corner of the square). With the yaw-rate filter's two stages of 0.05 s that loop's
-  /// poles are −6.6 ± 0.9j and −26.7 rad/s: damped at 0.99, as fast as the filter lets it be
-  /// without overshoot.
-  static TrackerGains robot() { return isotropic(Scalar(1), Scalar(15)); }
-
-  /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
-  /// most kLargestGain.
-  void validate() const {
-    detail::requireGainMatrix("kp", kp);
-    detail::requireGain("kr", kr);
-  }
-};
-
-/// The command and every intermediate quantity of the law, for logging and analysis.
-template <class Scalar>
-struct TrackerOutput {
-  /// Zero; forced inline, with zeros as (0, 0), for the Controller's step (docs/performance.md).
-  UNICYCLE_HOT_INLINE TrackerOutput() noexcept {}
-  Scalar speed = 0;                                               ///< v
-  Scalar yaw_rate = 0;                                            ///< r
-  Vector2<Scalar> u = Vector2<Scalar>(Scalar(0), Scalar(0));      ///< virtual input u, eq. (8)
-  Vector2<Scalar> u_dot = Vector2<Scalar>(Scalar(0), Scalar(0));  ///< u̇ with the estimates for δ, δ̇
-  SO2<Scalar> desired_heading;                                    ///< R_d
-  Scalar attitude_error = 0;                                      ///< e_R = sin θ̃
-  Scalar trace = 2;                                               ///< tr(R̃) = 2 cos θ̃
-  Scalar desired_yaw_rate = 0;                                    ///< r_d
-  Status status = Status::kOk;
-};
 
 template <class Scalar_>
 class GeometricTracker {
@@ -208,12 +162,16 @@ class GeometricTracker {
   /// laws' is the same up to its peak (tr(R̃) ≥ 2/√6) and the peak k_r √5/10 sign(e_R) beyond,
   /// with R̃ in the turned frame for kBackwardOnly.
   UNICYCLE_HOT_INLINE Scalar headingFeedback(Scalar trace, Scalar attitude_error) const noexcept {
+    return headingFeedback(gains_.kr, trace, attitude_error);
+  }
+  /// headingFeedback at the gain kr (k_r as the transient scales it).
+  UNICYCLE_HOT_INLINE Scalar headingFeedback(Scalar kr, Scalar trace, Scalar attitude_error) const noexcept {
     if (oneWay() && trace < kPeakTrace) {  // beyond the peak: the peak
-      const Scalar peak = gains_.kr * kPeakFeedback;
+      const Scalar peak = kr * kPeakFeedback;
       return attitude_error >= Scalar(0) ? peak : -peak;
     }
     // r = r_d − (k_r/2) tr(R̃) / (1 + tr(R̃)²) e_R, eq. (11)
-    return gains_.kr / 2 * trace / (1 + trace * trace) * attitude_error;
+    return kr / 2 * trace / (1 + trace * trace) * attitude_error;
   }
 
  private:
@@ -254,26 +212,33 @@ class GeometricTracker {
       return out;
     }
     const Vector forward = heading.forward();  // R e1
+    const Vector error = position - reference.position;
+    // K_P and k_r scaled by g(‖e‖) (TrackerGains::transient_gain); the gains themselves at g = 1
+    Scalar g = 1, rate_per_error = 0;
+    if (gains_.scheduled()) gains_.transientScale(error.norm(), g, rate_per_error);
+    const Matrix2<Scalar> kp = g * gains_.kp;
+    const Scalar kr = g * gains_.kr;
     // u = −K_P (X − X_d) − δ̂ + Ẋ_d, eq. (8)
-    out.u = -gains_.kp * (position - reference.position) - disturbance_estimate + reference.velocity;
+    out.u = -kp * error - disturbance_estimate + reference.velocity;
     // v = uᵀ R e1, eq. (3); the forward-only mode never reverses
     const Scalar along = out.u.dot(forward);                                      // ‖u‖ cos θ̃
     const Scalar across = out.u.x() * heading.sin() - out.u.y() * heading.cos();  // ‖u‖ sin θ̃
     out.speed = oneWay()
                     ? (clampsSpeed(hold_mode) ? std::max(along, Scalar(0)) : along) * boundScale(out.u.squaredNorm())
                     : along;
-    // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d
-    out.u_dot = -gains_.kp * (out.speed * forward + disturbance_estimate - reference.velocity) -
-                disturbance_rate_estimate + reference.acceleration;
+    // u̇ = −K_P (v R e1 + δ̂ − Ẋ_d) − δ̂' + Ẍ_d, and −ġ K_P e where the gains are scheduled
+    const Vector error_rate = out.speed * forward + disturbance_estimate - reference.velocity;
+    out.u_dot = -kp * error_rate - disturbance_rate_estimate + reference.acceleration;
+    if (rate_per_error != 0) out.u_dot -= rate_per_error * error.dot(error_rate) * (gains_.kp * error);
     const Scalar norm2 = out.u.squaredNorm();
     if (desiredHeading(out, heading, along, across, norm2, held_heading, hold)) {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
-      out.yaw_rate = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
+      out.yaw_rate = out.desired_yaw_rate - headingFeedback(kr, out.trace, out.attitude_error);
       return out;
     }
     // r_d = (R_dᵀ Ṙ_d)^∨ = (u_x u̇_y − u_y u̇_x) / ‖u‖²
     out.desired_yaw_rate = (out.u.x() * out.u_dot.y() - out.u.y() * out.u_dot.x()) / norm2;
-    out.yaw_rate = out.desired_yaw_rate - feedbackAlong(out, along, across, norm2);
+    out.yaw_rate = out.desired_yaw_rate - feedbackAlong(kr, out, along, across, norm2);
     return out;
   }
 
@@ -281,10 +246,10 @@ class GeometricTracker {
   /// (`out` holding tr(R̃) and e_R). For eq. (11), with tr = 2 along/‖u‖ and e_R = across/‖u‖,
   /// (k_r/2) tr / (1 + tr²) e_R is k_r · along · across / (‖u‖² + 4 along²): the same value,
   /// computed without the square root, so that r waits for no more than two divisions.
-  UNICYCLE_HOT_INLINE Scalar feedbackAlong(const Output& out, Scalar along, Scalar across,
+  UNICYCLE_HOT_INLINE Scalar feedbackAlong(Scalar kr, const Output& out, Scalar along, Scalar across,
                                            Scalar norm2) const noexcept {
-    return oneWay() ? headingFeedback(out.trace, out.attitude_error)
-                    : gains_.kr * along * across / (norm2 + 4 * along * along);
+    return oneWay() ? headingFeedback(kr, out.trace, out.attitude_error)
+                    : kr * along * across / (norm2 + 4 * along * along);
   }
 
   /// R_d = u/‖u‖ (eq. 3) with tr(R̃) = 2 cos θ̃ and e_R = sin θ̃ (eq. 9) into `out`, from
@@ -318,8 +283,13 @@ class GeometricTracker {
     const Scalar c = heading.cos(), s = heading.sin();
     const Scalar slip_x = c * estimate.body_slip.x() - s * estimate.body_slip.y();  // R ĉ
     const Scalar slip_y = s * estimate.body_slip.x() + c * estimate.body_slip.y();
-    const Scalar k00 = gains_.kp(0, 0), k01 = gains_.kp(0, 1), k10 = gains_.kp(1, 0), k11 = gains_.kp(1, 1);
     const Scalar ex = position.x() - reference.position.x(), ey = position.y() - reference.position.y();
+    // K_P and k_r scaled by g(‖e‖) (TrackerGains::transient_gain); the gains themselves at g = 1
+    Scalar g = 1, rate_per_error = 0;
+    if (gains_.scheduled()) gains_.transientScale(std::sqrt(ex * ex + ey * ey), g, rate_per_error);
+    const Scalar k00 = g * gains_.kp(0, 0), k01 = g * gains_.kp(0, 1), k10 = g * gains_.kp(1, 0),
+                 k11 = g * gains_.kp(1, 1);
+    const Scalar kr = g * gains_.kr;
     const Scalar u0x = -(k00 * ex + k01 * ey) - estimate.drift.x() + reference.velocity.x();
     const Scalar u0y = -(k10 * ex + k11 * ey) - estimate.drift.y() + reference.velocity.y();
     const Scalar a = u0x * c + u0y * s;
@@ -334,8 +304,13 @@ class GeometricTracker {
     const Scalar delivered = out.speed * (1 + estimate.speed_scale);
     const Scalar wx = delivered * c + estimate.drift.x() + magnitude * slip_x - reference.velocity.x();
     const Scalar wy = delivered * s + estimate.drift.y() + magnitude * slip_y - reference.velocity.y();
-    const Scalar u0x_dot = -(k00 * wx + k01 * wy) - estimate.drift_rate.x() + reference.acceleration.x();
-    const Scalar u0y_dot = -(k10 * wx + k11 * wy) - estimate.drift_rate.y() + reference.acceleration.y();
+    Scalar u0x_dot = -(k00 * wx + k01 * wy) - estimate.drift_rate.x() + reference.acceleration.x();
+    Scalar u0y_dot = -(k10 * wx + k11 * wy) - estimate.drift_rate.y() + reference.acceleration.y();
+    if (rate_per_error != 0) {  // −ġ K_P e, ġ = (dg/d‖e‖) eᵀė/‖e‖
+      const Scalar g_dot = rate_per_error * (ex * wx + ey * wy);
+      u0x_dot -= g_dot * (gains_.kp(0, 0) * ex + gains_.kp(0, 1) * ey);
+      u0y_dot -= g_dot * (gains_.kp(1, 0) * ex + gains_.kp(1, 1) * ey);
+    }
     // u̇ = p + ρ q: v̇ = (u̇0ᵀ R e1 + ρ u0ᵀ R e2)/(1 + k̂ + s ĉ_x) and d/dt(|v| R ĉ) = s v̇ R ĉ + ρ |v| J R ĉ
     Scalar px = u0x_dot, py = u0y_dot, qx = 0, qy = 0;
     Scalar kp_dot = 0, kq = 0;  // v̇ = sign (kp_dot + ρ kq)
@@ -355,9 +330,9 @@ class GeometricTracker {
     Scalar rho;  // the heading's true rate the law asks for
     if (desiredHeading(out, heading, along, across, norm2, held_heading, hold_mode != HeadingHold::kWhenDegenerate)) {
       out.desired_yaw_rate = heldRate(reference);  // 0, or the reference's own
-      rho = out.desired_yaw_rate - headingFeedback(out.trace, out.attitude_error);
+      rho = out.desired_yaw_rate - headingFeedback(kr, out.trace, out.attitude_error);
     } else {
-      const Scalar feedback = feedbackAlong(out, along, across, norm2);
+      const Scalar feedback = feedbackAlong(kr, out, along, across, norm2);
       // A = constant/‖u‖², B = coupling/‖u‖²: r_d = (A − B·feedback) / max(1 − B, 1/2), one division.
       const Scalar constant = ux * py - uy * px;
       const Scalar coupling = ux * qy - uy * qx;
@@ -385,10 +360,6 @@ class GeometricTracker {
   Scalar speed_bound_;
 };
 
-using TrackerGainsd = TrackerGains<double>;
-using TrackerGainsf = TrackerGains<float>;
-using TrackerOutputd = TrackerOutput<double>;
-using TrackerOutputf = TrackerOutput<float>;
 using GeometricTrackerd = GeometricTracker<double>;
 using GeometricTrackerf = GeometricTracker<float>;
 

@@ -27,6 +27,7 @@
 // The limits, the period, the delay and the mode are left as they are: they are the robot's.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "unicycle/controller.hpp"
@@ -45,7 +46,10 @@ ControllerConfig<Scalar> withBandwidth(ControllerConfig<Scalar> config, Scalar p
   const Scalar w = speed_effort / position_tolerance;
   if (!(w <= Scalar(100)))
     detail::fail("speed_effort", "over position_tolerance must be at most 100 rad/s, got " + detail::toText(w));
-  config.tracker = TrackerGains<Scalar>::isotropic(w, 15 * w);
+  TrackerGains<Scalar> tracker = TrackerGains<Scalar>::isotropic(w, 15 * w);
+  tracker.transient_gain = config.tracker.transient_gain;  // the transient's shape is the robot's
+  tracker.transient_error = config.tracker.transient_error;
+  config.tracker = tracker;
   config.estimator = EstimatorGains<Scalar>::isotropic(w, w * w / 4);
   config.kanayama = {w, w * w / (speed * speed), 2 * w / speed};
   config.samson = {w * w / (speed * speed), Scalar(0.7)};
@@ -55,6 +59,28 @@ ControllerConfig<Scalar> withBandwidth(ControllerConfig<Scalar> config, Scalar p
   config.ltv.tolerance =
       Eigen::Matrix<Scalar, 3, 1>(position_tolerance, position_tolerance, yaw_effort / (std::sqrt(Scalar(2)) * w));
   config.ltv.effort = Vector2<Scalar>(speed_effort, yaw_effort);
+  config.validate();
+  return config;
+}
+
+/// `config` with the geometric law's transient (TrackerGains::transient_gain) at a position
+/// tolerance and a speed effort, Bryson style, as WPILib's LTV controller takes them (its first
+/// tolerance and first effort): from position_tolerance on, K_P and k_r run at
+/// ω = speed_effort / position_tolerance, never below their own gains (the Controller keeps the
+/// heading loop within what its period and limits allow: LawSet::transientWithinLimits). The
+/// gains near the reference, the estimator and the limits are left as they are. Throws std::invalid_argument naming the
+/// argument unless both are positive and finite; the result is validated.
+template <class Scalar>
+ControllerConfig<Scalar> withTolerances(ControllerConfig<Scalar> config, Scalar position_tolerance,
+                                        Scalar speed_effort) {
+  detail::requireGain("position_tolerance", position_tolerance);
+  detail::requireGain("speed_effort", speed_effort);
+  TrackerGains<Scalar>& tracker = config.tracker;
+  const Scalar half_trace = (tracker.kp(0, 0) + tracker.kp(1, 1)) / 2;
+  const Scalar half_gap = (tracker.kp(0, 0) - tracker.kp(1, 1)) / 2;
+  const Scalar kp = half_trace + std::sqrt(half_gap * half_gap + tracker.kp(0, 1) * tracker.kp(1, 0));
+  tracker.transient_gain = std::max(Scalar(1), speed_effort / position_tolerance / kp);
+  tracker.transient_error = position_tolerance;
   config.validate();
   return config;
 }

@@ -21,6 +21,7 @@
 #include "unicycle/simulation.hpp"
 #include "unicycle/so2.hpp"
 #include "unicycle/tracker.hpp"
+#include "unicycle/tracker_gains.hpp"
 #include "unicycle/trajectory.hpp"
 #include "unicycle/tuning.hpp"
 #include "unicycle/version.hpp"

@@ -528,7 +528,7 @@ class HeadingMode:
         ...
 class TrackerGains:
     """
-    K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0.
+    K_P (symmetric positive definite 2x2, or a scalar) and k_r > 0, both scaled by up to transient_gain ≥ 1 as the position error grows to transient_error [m].
     """
     @staticmethod
     def paper() -> TrackerGains:
@@ -538,11 +538,11 @@ class TrackerGains:
     @staticmethod
     def robot() -> TrackerGains:
         """
-        The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s).
+        The Controller's default: K_P = I, k_r = 15 (one-way heading loop and turn in place at 3 rad/s), 5 times both from 6 cm of position error on.
         """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], float]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], float, float, float]:
         ...
-    def __init__(self, kp: typing.Any = 0.7, kr: typing.SupportsFloat | typing.SupportsIndex = 2.5) -> None:
+    def __init__(self, kp: typing.Any = 0.7, kr: typing.SupportsFloat | typing.SupportsIndex = 2.5, transient_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, transient_error: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -561,6 +561,22 @@ class TrackerGains:
         ...
     @kr.setter
     def kr(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def transient_error(self) -> float:
+        """
+        The position error [m] from which the gains are transient_gain times their own.
+        """
+    @transient_error.setter
+    def transient_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def transient_gain(self) -> float:
+        """
+        The factor on K_P and k_r far from the reference (≥ 1; 1: constant gains, the paper's).
+        """
+    @transient_gain.setter
+    def transient_gain(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TrackerOutput:
     """
@@ -1695,6 +1711,10 @@ class ControllerConfig:
         """
         This configuration with every law's gains at the bandwidth ω = speed_effort / position_tolerance (Bryson style), the posture laws linearised at `speed` (tuning.hpp).
         """
+    def with_tolerances(self, position_tolerance: typing.SupportsFloat | typing.SupportsIndex, speed_effort: typing.SupportsFloat | typing.SupportsIndex) -> ControllerConfig:
+        """
+        This configuration with the geometric law's transient at ω = speed_effort / position_tolerance from position_tolerance on (Bryson style, as WPILib's LTV controller takes its first tolerance and effort), within what the period allows (tuning.hpp).
+        """
     @property
     def heading_tolerance(self) -> float:
         ...
@@ -1842,9 +1862,9 @@ class Controller:
         """
         One period at time t with the measured pose; the reference is the one given at construction.
         """
-    def step_with(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None) -> ControlOutput:
+    def step_with(self, position: typing.Any, heading: typing.Any, reference_position: typing.Any, reference_velocity: typing.Any, reference_acceleration: typing.Any = None, direction: Direction | None = None) -> ControlOutput:
         """
-        One period with the reference state given directly.
+        One period with the reference state given directly; `direction` is the way the reference is driven (Direction.BACKWARD for a reversed trajectory), None for a reference that says none.
         """
     @property
     def applied_command(self) -> Command:

@@ -798,3 +798,39 @@ TEST(StopAndGo, TheStopIsLeftOnlyBeyondTwiceTheTolerance) {
 
 }  // namespace
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// The transient within the period and the limits (LawSet::transientWithinLimits): no limits
+// leave the default's 5; a yaw-rate limit of 1 rad/s leaves no room (the peak turn k_r √5/10 is
+// 3.35 rad/s already); 10 rad/s leaves 10/3.35; a 20 Hz period keeps the heading loop g k_r/5
+// within 1/(2h). A Controller whose limits leave no room commands what constant gains command.
+TEST(Controller, TheTransientStaysWithinThePeriodAndTheLimits) {
+  using Laws = controller::LawSet<double>;
+  const TrackerGainsd robot = TrackerGainsd::robot();
+  CommandLimitsd limits;
+  EXPECT_EQ(Laws::transientWithinLimits(robot, limits, 0.01).transient_gain, 5);
+  limits.max_yaw_rate = 1;
+  EXPECT_EQ(Laws::transientWithinLimits(robot, limits, 0.01).transient_gain, 1);
+  limits.max_yaw_rate = 10;
+  EXPECT_NEAR(Laws::transientWithinLimits(robot, limits, 0.01).transient_gain, 10 / (15 * std::sqrt(5.0) / 10), 1e-12);
+  EXPECT_NEAR(Laws::transientWithinLimits(robot, CommandLimitsd(), 0.05).transient_gain, 1 / (2 * 0.05 * 3), 1e-12);
+  // clipped to constant gains, the Controller is the one with constant gains, bit for bit
+  ControllerConfigd scheduled;
+  scheduled.limits.max_yaw_rate = 1;
+  scheduled.limits.max_speed = 0.5;
+  ControllerConfigd constant = scheduled;
+  constant.tracker.transient_gain = 1;
+  Controllerd a(scheduled), b(constant);
+  const Circled circle(Eigen::Vector2d::Zero(), 1.0, 0.3);
+  Eigen::Vector2d x(1.4, 0.1);
+  for (int k = 0; k < 300; ++k) {
+    const double t = 0.01 * k;
+    const auto ca = a.step(t, x, SO2d(0.3 + 0.001 * k), circle), cb = b.step(t, x, SO2d(0.3 + 0.001 * k), circle);
+    ASSERT_EQ(ca.command.speed, cb.command.speed) << k;
+    ASSERT_EQ(ca.command.yaw_rate, cb.command.yaw_rate) << k;
+    x += 0.01 * ca.command.speed * Eigen::Vector2d(std::cos(0.3), std::sin(0.3));
+  }
+}
+
+}  // namespace unicycle::test

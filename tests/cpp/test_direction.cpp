@@ -880,12 +880,17 @@ namespace unicycle::test {
 
 // Equal bandwidth: every law's gains from one tolerance and effort, and with them every law's
 // lateral error on a line decays on the same time scale 1/ω (none still above 20 % of its start
-// after 6/ω, none below 40 % after 0.3/ω: no law is much faster or slower than the others).
+// after 6/ω, none below 40 % after 0.3/ω: no law is much faster or slower than the others). The
+// geometric law's transient (the robot's, kept by withBandwidth) is off here: the claim is the
+// linear loop's.
 TEST(Tuning, EveryLawAtOneBandwidthSettlesOnTheSameTimeScale) {
   const double tolerance = 0.05, effort = 0.05, speed = 0.3, w = effort / tolerance;
-  const ControllerConfigd config = withBandwidth(ControllerConfigd(), tolerance, effort, speed);
+  ControllerConfigd config = withBandwidth(ControllerConfigd(), tolerance, effort, speed);
   EXPECT_EQ(config.tracker.kp, Eigen::Matrix2d::Identity() * w);
   EXPECT_EQ(config.tracker.kr, 15 * w);
+  EXPECT_EQ(config.tracker.transient_gain, TrackerGainsd::robot().transient_gain);
+  EXPECT_EQ(config.tracker.transient_error, TrackerGainsd::robot().transient_error);
+  config.tracker.transient_gain = 1;
   EXPECT_EQ(config.estimator.gamma2, Eigen::Matrix2d::Identity() * (w * w / 4));
   EXPECT_NEAR(config.kanayama.ky, w * w / (speed * speed), 1e-12);
   EXPECT_NEAR(config.dynamic_linearization.kd, 2 * w, 1e-12);

@@ -190,6 +190,24 @@ TEST(Tracker, FloatAgreesWithDouble) {
 }
 #endif
 
+// K_P symmetric positive definite with eigenvalues in [0.2, 3], k_r in [0.5, 5].
+TrackerGainsd randomGains(Random& rng) {
+  TrackerGainsd gains;
+  gains.kp = rng.spd(0.2, 3.0);
+  gains.kr = rng.uniform(0.5, 5.0);
+  return gains;
+}
+
+// u after h along the motion the tracker assumes: X at Ẋ, the reference at Ẋ_d with Ẍ_d constant,
+// δ̂ at δ̂'.
+Eigen::Vector2d uAlongTheMotion(const GeometricTrackerd& tracker, const Eigen::Vector2d& X, const Eigen::Vector2d& Xdot,
+                                const SO2d& R, const ReferenceState<double>& ref, const Eigen::Vector2d& d,
+                                const Eigen::Vector2d& dd, double h) {
+  const ReferenceState<double> r{ref.position + h * ref.velocity + h * h / 2 * ref.acceleration,
+                                 ref.velocity + h * ref.acceleration, ref.acceleration};
+  return tracker.compute(X + h * Xdot, R, r, d + h * dd, dd).u;
+}
+
 // u̇ and r_d with non-zero estimates δ̂ and δ̂': u = −K_P (X − X_d) − δ̂ + Ẋ_d is affine in X, X_d,
 // Ẋ_d and δ̂, so along the motion the tracker assumes (Ẋ = v R e1 + δ̂, Ẍ_d constant over the
 // step, δ̂ moving at δ̂') the central difference of u over ±h is u̇ to rounding, and the turn of
@@ -198,21 +216,14 @@ TEST(Tracker, UDotAndDesiredYawRateAreTheDerivativesOfUWithNonZeroEstimates) {
   Random rng(71);
   int checked = 0;
   for (int i = 0; i < 2000; ++i) {
-    TrackerGainsd gains;
-    gains.kp = rng.spd(0.2, 3.0);
-    gains.kr = rng.uniform(0.5, 5.0);
-    const GeometricTrackerd tracker(gains);
+    const GeometricTrackerd tracker(randomGains(rng));
     const Eigen::Vector2d X = rng.vector(-2, 2), d = rng.vector(-0.5, 0.5), dd = rng.vector(-0.5, 0.5);
     const ReferenceState<double> ref{rng.vector(-2, 2), rng.vector(-1, 1), rng.vector(-1, 1)};
     const SO2d R(rng.uniform(-M_PI, M_PI));
     const auto out = tracker.compute(X, R, ref, d, dd);
     if (out.status != Status::kOk || out.u.norm() < 0.2) continue;
     const Eigen::Vector2d Xdot = out.speed * R.forward() + d;
-    auto u = [&](double h) {
-      const ReferenceState<double> r{ref.position + h * ref.velocity + h * h / 2 * ref.acceleration,
-                                     ref.velocity + h * ref.acceleration, ref.acceleration};
-      return tracker.compute(X + h * Xdot, R, r, d + h * dd, dd).u;
-    };
+    auto u = [&](double h) { return uAlongTheMotion(tracker, X, Xdot, R, ref, d, dd, h); };
     const double h = 1e-5;
     const Eigen::Vector2d up = u(h), um = u(-h);
     const Eigen::Vector2d fd = (up - um) / (2 * h);
@@ -226,6 +237,63 @@ TEST(Tracker, UDotAndDesiredYawRateAreTheDerivativesOfUWithNonZeroEstimates) {
     ++checked;
   }
   EXPECT_GT(checked, 1000);
+}
+
+// The transient (TrackerGains::transient_gain): u = −g(‖e‖) K_P e − δ̂ + Ẋ_d is no longer affine
+// in X, and u̇ carries −ġ K_P e. Within the ramp (E/4 < ‖e‖ < E) the central difference of u
+// along the tracker's motion is its u̇ (a tracker without the ġ term misses it by ‖ġ K_P e‖),
+// and the extended law with zero extra estimates computes the same law.
+TEST(Tracker, TheTransientsUDotIsTheDerivativeOfU) {
+  Random rng(73);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    TrackerGainsd gains = randomGains(rng);
+    gains.transient_gain = rng.uniform(1.5, 8.0);
+    gains.transient_error = rng.uniform(0.05, 0.5);
+    const GeometricTrackerd tracker(gains);
+    const ReferenceState<double> ref{rng.vector(-2, 2), rng.vector(-1, 1), rng.vector(-1, 1)};
+    const double angle = rng.uniform(-M_PI, M_PI);
+    const double distance = gains.transient_error * rng.uniform(0.3, 0.95);
+    const Eigen::Vector2d X = ref.position + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2d d = rng.vector(-0.5, 0.5), dd = rng.vector(-0.5, 0.5);
+    const SO2d R(rng.uniform(-M_PI, M_PI));
+    const auto out = tracker.compute(X, R, ref, d, dd);
+    if (out.status != Status::kOk || out.u.norm() < 0.2) continue;
+    const Eigen::Vector2d Xdot = out.speed * R.forward() + d;
+    auto u = [&](double h) { return uAlongTheMotion(tracker, X, Xdot, R, ref, d, dd, h); };
+    const double h = 1e-6;  // g's third derivative grows as 1/E³
+    const Eigen::Vector2d fd = (u(h) - u(-h)) / (2 * h);
+    ASSERT_LT((out.u_dot - fd).norm(), 1e-7 * (1 + fd.norm())) << i;
+    DisturbanceEstimate<double> estimate;
+    estimate.drift = d;
+    estimate.drift_rate = dd;
+    const auto extended =
+        tracker.compute(detail::CheckedInputs{}, X, R, ref, estimate, R, HeadingHold::kWhenDegenerate);
+    ASSERT_LT((extended.u_dot - out.u_dot).norm(), 1e-9 * (1 + out.u_dot.norm())) << i;
+    ASSERT_NEAR(extended.yaw_rate, out.yaw_rate, 1e-9 * (1 + std::abs(out.yaw_rate))) << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  // near the reference the gains are their own, far from it transient_gain times them
+  TrackerGainsd gains = TrackerGainsd::robot();
+  const ReferenceState<double> ref{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0), Eigen::Vector2d::Zero()};
+  const GeometricTrackerd tracker(gains);
+  const auto near =
+      tracker.compute(Eigen::Vector2d(0, 0.01), SO2d(), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  const auto far =
+      tracker.compute(Eigen::Vector2d(0, 0.2), SO2d(), ref, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  EXPECT_DOUBLE_EQ(near.u.y(), -0.01);
+  EXPECT_DOUBLE_EQ(far.u.y(), -0.2 * gains.transient_gain);
+  gains.transient_gain = 0.5;
+  EXPECT_THROW(GeometricTrackerd{gains}, std::invalid_argument);
+  gains.transient_gain = 2;
+  gains.transient_error = 0;
+  try {
+    GeometricTrackerd bad(gains);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("transient_error"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

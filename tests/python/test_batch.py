@@ -19,8 +19,9 @@ def test_batch_equals_single_runs_and_is_thread_independent(rng):
         np.testing.assert_array_equal(one[key], two[key], err_msg=key)
     assert one["X"].shape == (n, 81, 2)
     for i in range(n):
-        kr = uc.TrackerGains.robot().kr  # the default config's, which the batch keeps
-        cfg = uc.SampledSimulationConfig(controller=uc.ControllerConfig(tracker=uc.TrackerGains(kp[i], kr)),
+        robot = uc.TrackerGains.robot()  # the default config's k_r and transient, which the batch keeps
+        gains = uc.TrackerGains(kp[i], robot.kr, robot.transient_gain, robot.transient_error)
+        cfg = uc.SampledSimulationConfig(controller=uc.ControllerConfig(tracker=gains),
                                          disturbance=uc.Disturbance.paper(), initial_position=X0[i],
                                          initial_heading=float(th[i]), duration=40.0)
         r = uc.simulate(cfg, uc.square())

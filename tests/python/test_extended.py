@@ -245,7 +245,7 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
 def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
     """The study's servo pair (a track 5 % wide, both wheels lagging by 50 ms), `ideal`: the
     default with the lag estimated keeps at most a tenth of the error it keeps without on stop
-    and go and back and forth (4.31 → 0.0895 and 2.9 → 0.116 mm measured), below the LTV
+    and go and back and forth (4.35 → 0.141 and 2.9 → 0.287 mm measured), below the LTV
     controller's (0.255 and 16.5 mm)."""
     from unicycle import study as cmp
 
@@ -263,7 +263,7 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
         assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
         if name == "stop_and_go":  # the figures docs/comparison.md and docs/disturbances.md print
             assert [cmp._fmt(1e3 * errors[k]) for k in (("default", False), ("default", True), ("ltv", False))] == \
-                ["4.31", "0.0895", "0.255"]
+                ["4.35", "0.141", "0.255"]
 
 
 def test_a_track_error_is_taken_out_by_the_yaw_scale():
@@ -350,7 +350,7 @@ def test_what_the_estimate_costs_under_noise():
 
 def test_the_speed_scale_holds_a_radius_error_through_reversals():
     """docs/disturbances.md, "The speed scale": one wheel 3 % large on back and forth (the study's
-    row, `ideal`) 2.5 → 0.468 mm with EstimatorModel.speed_scale, at the default's own gains and at
+    row, `ideal`) 2.5 → 0.439 mm with EstimatorModel.speed_scale, at the default's own gains and at
     equal bandwidth; a reference that does not reverse is unchanged."""
     from unicycle import study as cmp
 
@@ -359,11 +359,11 @@ def test_the_speed_scale_holds_a_radius_error_through_reversals():
         model.speed_scale = True
         config.estimator_model = model
 
-    for bw, before in ((None, 2.5), (cmp.EQUAL_BANDWIDTH, 0.982)):
+    for bw, before in ((None, 2.5), (cmp.EQUAL_BANDWIDTH, 0.969)):
         assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", bandwidth=bw) == \
             pytest.approx(before, rel=0.01)
         assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", on, bandwidth=bw) == \
-            pytest.approx(0.468, rel=0.01)
+            pytest.approx(0.439, rel=0.01)
     for d in ("wheel_radius", "slip"):
         assert study_row_rms("circle", d, "ideal", "default", on) == \
             pytest.approx(study_row_rms("circle", d, "ideal", "default"), rel=1e-3)  # to the printed digits
@@ -387,8 +387,8 @@ def test_the_lags_cost_is_the_drift_observers_transient():
         return 1e3 * study_row_rms(scenario, "constant", "ideal", "default", lagged,
                                    disturbance_prior=[0.03, -0.02] if prior else None)  # the study's drift
 
-    table = {"stop_and_go": (1.03, 3.03, 1.32, 1.32), "figure_eight": (0.00652, 0.0527, 0.00159, 0.00161),
-             "back_and_forth": (1.25, 1.89, 1.22, 1.22)}
+    table = {"stop_and_go": (1.03, 3.31, 1.32, 1.32), "figure_eight": (0.00652, 0.0568, 0.00159, 0.00161),
+             "back_and_forth": (1.25, 1.83, 1.22, 1.22)}
     for scenario, printed in table.items():
         got = (rms(scenario, False, False), rms(scenario, True, False), rms(scenario, False, True), rms(scenario, True, True))
         for value, expected in zip(got, printed):

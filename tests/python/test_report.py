@@ -108,10 +108,10 @@ def sweeps(command):
 
 
 #: the default controller's measured claims (the report's first section)
-DEFAULT_SQUARE_IDEAL = "6.96"
+DEFAULT_SQUARE_IDEAL = "4.34"
 DEFAULT_MISSES = set()
 DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 39}
-DEFAULT_JITTER = "0.0057"
+DEFAULT_JITTER = "0.0048"
 
 
 def rms(R, s, d, c, law):
@@ -147,9 +147,9 @@ def test_generated_tables_hold_the_numbers_of_a_fresh_run(runs, sweeps, equal_ru
     fresh = cmp.report_blocks(runs, list(sweeps.values()), equal_runs)
     text = REPORT.read_text()
     found = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", text, flags=re.S)
-    assert {name for name, _ in found} == set(fresh)
+    assert {name for name, _ in found} == set(fresh) | {"wpilib"}  # that one: test_wpilib_tests
     for name, block in found:
-        if block == fresh[name]:
+        if name == "wpilib" or block == fresh[name]:
             continue
         # Otherwise every cell must agree to the printed precision (a last-digit rounding flip).
         mine, theirs = block.splitlines(), fresh[name].splitlines()
@@ -240,7 +240,7 @@ def test_extended_estimate_claims(R):
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     prose = " ".join(REPORT.read_text().split())
-    for c, shown in (("ideal", "1.25"), ("real", "43.2")):
+    for c, shown in (("ideal", "1.25"), ("real", "43.1")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
@@ -345,11 +345,11 @@ def test_rows_won_and_figure_captions(runs, R):
     final = {k[3]: m["final_position_error"] for k, m in R.items() if k[:3] == ("figure_eight", "constant", "real")}
     assert final["geometric"] < 2e-3 and min(final[b] for b in BASELINES) > 0.04
     # Stop and go, slip, real.
-    shown = {"default": "1.64", "geometric_extended": "10.1", "geometric": "20.6", "dfl": "35"}
+    shown = {"default": "1.63", "geometric_extended": "10.1", "geometric": "20.6", "dfl": "35"}
     for law, value in shown.items():
         assert printed(1e3 * rms(R, "stop_and_go", "slip", "real", law), value), law
     prose = " ".join(REPORT.read_text().split())
-    assert ("the default 1.64 mm, the paper's law with the extended estimates 10.1 mm, the paper's law 20.6 mm, "
+    assert ("the default 1.63 mm, the paper's law with the extended estimates 10.1 mm, the paper's law 20.6 mm, "
             "the dynamic linearisation 35 mm") in prose
 
 
@@ -369,6 +369,8 @@ def test_every_table_of_the_report_is_in_what_the_command_writes(command):
     """`unicycle compare` itself (not the library behind it) writes each of the report's tables."""
     blocks = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", REPORT.read_text(), flags=re.S)
     for name, block in blocks:
+        if name == "wpilib":  # WPILib's own tests: not the study's command (test_wpilib_tests)
+            continue
         written = command["roa_markdown" if name == "roa" else "equal_markdown" if name.startswith("equal:")
                           else "markdown"]
         assert block in written, name
@@ -412,17 +414,25 @@ def test_default_controller_claims(R):
 
 
 def test_default_yaw_rate_under_noise_claims():
-    def jitter(law):
-        r = cmp.trace(cmp.SUITE["circle"], "none", "noisy", law).r
-        return math.sqrt(np.mean(np.diff(r) ** 2))
+    """Once settled (the circle's window, from 30 s) and over the transient (the first 5 s)."""
+    case = cmp.SUITE["circle"]
+
+    def jitter(law, settled=True):
+        run = cmp.trace(case, "none", "noisy", law)
+        change, t = np.diff(run.r), run.t[1:]
+        return math.sqrt(np.mean(change[t >= case.settle_after if settled else t < 5] ** 2))
 
     mine = jitter("default")
     assert mine <= min(jitter(b) for b in BASELINES + ("ltv",))
     assert f"{mine:.4f}" == DEFAULT_JITTER
     # the report's prose says the same figure
-    assert f"its r changes by {DEFAULT_JITTER} rad/s RMS" in " ".join(REPORT.read_text().split())
-    assert [f"{jitter(k):.4f}" for k in ("samson", "kanayama")] == ["0.0103", "0.0121"]
-    assert f"{jitter('ltv'):.3f}" == "0.124"
+    prose = " ".join(REPORT.read_text().split())
+    assert f"once settled its r changes by {DEFAULT_JITTER} rad/s RMS" in prose
+    assert [f"{jitter(k):.4f}" for k in ("samson", "kanayama")] == ["0.0104", "0.0122"]
+    assert f"{jitter('ltv'):.3f}" == "0.124" and f"{jitter('geometric'):.3f}" == "0.031"
+    # the transient's gains pass the noise through five times over while they run
+    assert f"{jitter('default', settled=False):.3f}" == "0.185"
+    assert "over its first 5 s, while the transient's gains run, by 0.185" in prose
 
 
 def test_ltv_claims(R):
@@ -447,20 +457,20 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 27, "geometric_extended": 17, "geometric": 6, "geometric_forward": 3,
+    for c, expected in (("ideal", {"default": 28, "geometric_extended": 16, "geometric": 5, "geometric_forward": 3,
                                    "dfl": 2, "ltv": 0}),
                         ("real", {"default": 39, "geometric_extended": 3, "geometric": 1, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
-    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.000908")
+    assert printed(1e3 * e("circle", "constant", "ideal", "default"), "0.00093")
     assert printed(1e3 * e("circle", "constant", "ideal", "geometric_extended"), "0.000912")
     for d, shown in (("constant", "1.22"), ("drift", "1.87")):
         assert printed(1e3 * e("back_and_forth", d, "ideal", "default"), shown), d
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00304")), ("real", ("0.523", "1.04"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00124")), ("real", ("0.523", "1.04"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
@@ -468,10 +478,10 @@ def test_equal_bandwidth_claims(E):
         assert (cmp._fmt(1e3 * e("heading_+179", "servo", c, "dfl")),
                 cmp._fmt(1e3 * e("heading_+179", "servo", c, "default"))) == shown, c
     assert (cmp._fmt(1e3 * e("square", "drift", "ideal", "default")),
-            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("7.05", "5.31")
+            cmp._fmt(1e3 * e("square", "drift", "ideal", "geometric"))) == ("4.76", "5.31")
     square = {law: cmp._fmt(1e3 * e("square", "none", "ideal", law)) for law in laws}
     assert [square[k] for k in ("default", "geometric_forward", "geometric_extended", "dfl", "ltv", "kanayama",
-                                "geometric")] == ["6.96", "7.58", "14.4", "18.3", "27.1", "46.1", "59.5"]
+                                "geometric")] == ["4.34", "7.58", "14.4", "18.3", "27.1", "46.1", "59.5"]
     # the LTV controller with a stiffer lateral loop (heading tolerance 1 rad, yaw effort 2ω): 3.5 rad/s
     def stiffer(config):
         state = list(config.__getstate__())
@@ -483,14 +493,12 @@ def test_equal_bandwidth_claims(E):
     assert cmp._fmt(1e3 * study_row_rms("square", "none", "ideal", "ltv", stiffer, cmp.EQUAL_BANDWIDTH)) == "5.56"
     real = {law: e("square", "none", "real", law) for law in laws}
     assert min(real, key=real.get) == "default" and printed(1e3 * real["default"], "32.1")
-    # the square's rows with a disturbance: four of five to the default (the turning drift to the
-    # paper's law), which the linear filter's lag had given to the forward-only mode; with the band
-    # the filter lags no more than the unfiltered default does (and, on the parabola with the
-    # constant drift, less)
+    # the square's rows with a disturbance: all five to the default; the filter's band lags no
+    # more than the unfiltered default does (and, on the parabola with the constant drift, less)
     square_rows = [best_law(E, "square", d, "ideal") for d in disturbed]
-    assert sum(v == e("square", d, "ideal", "default") for v, d in zip(square_rows, disturbed)) == 4
+    assert sum(v == e("square", d, "ideal", "default") for v, d in zip(square_rows, disturbed)) == 5
     assert (cmp._fmt(1e3 * e("square", "slip", "ideal", "geometric_forward")),
-            cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "7.21")
+            cmp._fmt(1e3 * e("square", "slip", "ideal", "default"))) == ("7.23", "4.38")
 
     def default_with(scenario, disturbance, **fields):
         def adjust(config):
@@ -498,8 +506,8 @@ def test_equal_bandwidth_claims(E):
                 setattr(config, name, value)
         return cmp._fmt(1e3 * study_row_rms(scenario, disturbance, "ideal", "default", adjust, cmp.EQUAL_BANDWIDTH))
 
-    assert default_with("square", "slip", yaw_rate_filter_time=0.0) == "7.96"
-    assert default_with("square", "slip", yaw_rate_filter_band=math.inf) == "8.42"
+    assert default_with("square", "slip", yaw_rate_filter_time=0.0) == "4.59"
+    assert default_with("square", "slip", yaw_rate_filter_band=math.inf) == "4.76"
     assert (cmp._fmt(1e3 * e("parabola", "constant", "ideal", "default")),
             cmp._fmt(1e3 * e("parabola", "constant", "ideal", "geometric_extended"))) == ("1.4", "1.66")
     assert default_with("parabola", "constant", yaw_rate_filter_time=0.0) == "1.66"
@@ -514,7 +522,7 @@ def test_square_path_claims(R):
     same square as a path turned and timed by the generator."""
     none = {law: (cmp._fmt(1e3 * rms(R, "square", "none", "ideal", law)),
                   cmp._fmt(1e3 * rms(R, "square_path", "none", "ideal", law))) for law in cmp.CONTROLLERS}
-    assert none["geometric"] == ("231", "0.107") and none["default"] == ("6.96", "0.000859")
+    assert none["geometric"] == ("231", "0.107") and none["default"] == ("4.34", "0.000859")
     assert none["dfl"] == ("18.3", "0.143") and none["ltv"] == ("10.4", "0.03")
     assert none["kanayama"] == ("148", "3.68") and none["samson"] == ("185", "3.19")
     assert none["offset_point"][1] == "200"
@@ -537,7 +545,7 @@ def test_default_summary_numbers(R):
     assert (cmp._fmt(1e3 * rms(R, "square", "none", "real", "default")),
             cmp._fmt(1e3 * rms(R, "square", "none", "real", "ltv"))) == ("32.3", "32.1")
     assert best_law(R, "square", "none", "real") == rms(R, "square", "none", "real", "ltv")
-    assert printed(1e3 * rms(R, "square_path", "drift", "ideal", "default"), "3.25")
+    assert printed(1e3 * rms(R, "square_path", "drift", "ideal", "default"), "3.27")
     # the rows with a disturbance the default does not win, and who wins them
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
     lost = {c: {(s, d): min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) for s in cmp.SUITE for d in disturbed
@@ -551,7 +559,7 @@ def test_default_summary_numbers(R):
                             ("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "dfl",
                             ("heading_-179", "servo"): "dfl"}
     assert (cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "geometric_extended")),
-            cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "default"))) == ("0.791", "0.848")
+            cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "default"))) == ("0.791", "0.849")
     for c, shown in (("ideal", "17.6"), ("real", "88.7")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "geometric"), shown), c
     assert [cmp._fmt(1e3 * rms(R, "figure_eight", "none", "ideal", law)) for law in ("default", "ltv")] == \
@@ -560,7 +568,7 @@ def test_default_summary_numbers(R):
     assert rms(R, "stop_and_go", "none", "ideal", "default") == best_law(R, "stop_and_go", "none", "ideal")
     circle = {(c, law): cmp._fmt(1e3 * rms(R, "circle", "none", c, law))
               for c in ("noisy", "real") for law in ("default", "dfl", "kanayama")}
-    assert (circle[("noisy", "default")], circle[("real", "default")]) == ("0.849", "0.872")
+    assert (circle[("noisy", "default")], circle[("real", "default")]) == ("0.85", "0.872")
     assert (circle[("noisy", "dfl")], circle[("real", "kanayama")]) == ("0.426", "0.53")
     # the prose counts the rows each law of the paper's field wins as the runs do
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")

@@ -17,6 +17,7 @@
 #include "unicycle/tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -31,10 +32,12 @@ class LawSet {
   using FeedforwardInputs = typename YawFeedforward<Scalar>::Inputs;
 
   explicit LawSet(const Config& config)
-      : tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(),
+      : tracker_(transientWithinLimits(config.tracker, config.limits, config.period),
+                 GeometricTracker<Scalar>::defaultMinimumSpeed(),
                  config.mode == HeadingMode::kDirectionOfTravel ? HeadingMode::kForwardOnly : config.mode,
                  travelSpeedBound(config)),
-        reverse_tracker_(config.tracker, GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBackwardOnly,
+        reverse_tracker_(transientWithinLimits(config.tracker, config.limits, config.period),
+                         GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBackwardOnly,
                          travelSpeedBound(config)),
         kanayama_(config.kanayama),
         samson_(config.samson),
@@ -42,6 +45,28 @@ class LawSet {
         dynamic_linearization_(config.dynamic_linearization),
         ltv_(config.law == Law::kLtv ? std::make_shared<const LtvUnicycleTracker<Scalar>>(config.ltv, config.period)
                                      : nullptr) {}
+
+  /// `gains` with the transient scaled (TrackerGains::transient_gain) no further than the period
+  /// and the limits leave room for: the heading loop g k_r/5 within 1/(2h), the one-way loop's
+  /// peak turn g k_r √5/10 within max_yaw_rate, its quarter turn at (g k_r/5)² π/2 within
+  /// max_yaw_acceleration, the correction g λ E within max_speed and its rate (g λ)² E within
+  /// max_acceleration (λ the largest eigenvalue of K_P, E = transient_error). Where they leave
+  /// none the gains are constant (docs/design-notes.md).
+  static TrackerGains<Scalar> transientWithinLimits(TrackerGains<Scalar> gains, const CommandLimits<Scalar>& limits,
+                                                    Scalar period) {
+    if (!gains.scheduled()) return gains;
+    const Scalar half_trace = (gains.kp(0, 0) + gains.kp(1, 1)) / 2, half_gap = (gains.kp(0, 0) - gains.kp(1, 1)) / 2;
+    const Scalar kp = half_trace + std::sqrt(half_gap * half_gap + gains.kp(0, 1) * gains.kp(1, 0));
+    const Scalar heading_loop = gains.kr / 5, quarter_turn = Scalar(1.5707963267948966);
+    Scalar g = gains.transient_gain;
+    g = std::min(g, 1 / (2 * period * heading_loop));
+    g = std::min(g, limits.max_yaw_rate / (gains.kr * Scalar(0.22360679774997897)));
+    g = std::min(g, std::sqrt(limits.max_yaw_acceleration / quarter_turn) / heading_loop);
+    g = std::min(g, limits.max_speed / (kp * gains.transient_error));
+    g = std::min(g, std::sqrt(limits.max_acceleration / gains.transient_error) / kp);
+    gains.transient_gain = std::max(g, Scalar(1));
+    return gains;
+  }
 
   /// The geometric law of the configured mode (the forward-only one in the direction of travel).
   const GeometricTracker<Scalar>& tracker() const noexcept { return tracker_; }

@@ -66,23 +66,30 @@ struct StopAndGo {
   }
 
   /// Setting off or coming to rest (slower than twice stop_speed and passing through that band
-  /// within about reversal_window): true, with `slow` the reference for the tracker's held branch,
-  /// `to_track` with a heading along Ẋ_d (less the drift estimate above stop_speed) and its rate.
-  /// There u/‖u‖ is mostly the position's noise. `reference` is Ẋ_d as given, `to_track` where the
-  /// law looks.
+  /// within about reversal_window, or braking to rest within half of it): true, with `slow` the
+  /// reference for the tracker's held branch, `to_track` with a heading along Ẋ_d (less the
+  /// drift estimate above stop_speed) and its rate. There u/‖u‖ is mostly the position's noise.
+  /// `reference` is Ẋ_d as given, `to_track` where the law looks.
   static bool slowHeading(const Config& config, const ReferenceState<Scalar>& reference,
                           const ReferenceState<Scalar>& to_track, const DisturbanceEstimate<Scalar>& estimate,
                           Direction direction, ReferenceState<Scalar>& slow) noexcept {
     const Scalar slow_speed = 2 * config.stop_speed, stop2 = config.stop_speed * config.stop_speed;
     const Scalar speed2 = reference.velocity.squaredNorm();
     const Scalar tangential = reference.acceleration.dot(reference.velocity);  // ‖Ẋ_d‖ · its rate
-    if (!(speed2 < slow_speed * slow_speed &&
-          tangential * tangential * config.reversal_window * config.reversal_window >=
-              slow_speed * slow_speed * speed2))
-      return false;
+    const bool passing =
+        speed2 < slow_speed * slow_speed &&
+        tangential * tangential * config.reversal_window * config.reversal_window >= slow_speed * slow_speed * speed2;
+    // Braking to rest within half the reversal window: there r_d = (u × u̇)/‖u‖² would swing R
+    // about the last millimetres of error as ‖u‖ shrinks.
+    const Scalar horizon = config.reversal_window / 2;
+    const bool braking = tangential < 0 && speed2 <= horizon * -tangential;
+    if (!(passing || braking)) return false;
     const bool against = estimate.drift.squaredNorm() >= stop2;
-    const Vector w = against ? Vector(to_track.velocity - estimate.drift) : to_track.velocity;
-    const Vector w_dot = against ? Vector(to_track.acceleration - estimate.drift_rate) : to_track.acceleration;
+    // Where the law looks the reference may already be below stop_speed as it comes to rest: Ẋ_d
+    // as given then (where u/‖u‖ would be the position error alone).
+    const ReferenceState<Scalar>& along = to_track.velocity.squaredNorm() >= stop2 ? to_track : reference;
+    const Vector w = against ? Vector(along.velocity - estimate.drift) : along.velocity;
+    const Vector w_dot = against ? Vector(along.acceleration - estimate.drift_rate) : along.acceleration;
     const Scalar w2 = w.squaredNorm();
     if (!(w2 >= stop2)) return false;
     slow = to_track;
