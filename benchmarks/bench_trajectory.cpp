@@ -54,6 +54,17 @@ void TrajectoryGenerate100Poses(benchmark::State& state) {
   state.counters["duration_s"] = duration;
 }
 
+/// The shape search alone (optimize_shape's work) on the same 100 poses.
+void ShapeForTime100Poses(benchmark::State& state) {
+  const auto poses = hundredPoses();
+  const auto c = limits();
+  std::vector<double> curvatures, scales;
+  for (auto _ : state) {
+    shapeForTime(poses, c, curvatures, scales);
+    benchmark::DoNotOptimize(curvatures.data());
+  }
+}
+
 /// evaluate(t) at the times of a 100 Hz loop, over and over from the start.
 template <class Ref>
 void evaluateAtLoopTimes(benchmark::State& state, const Ref& reference, double end) {
@@ -78,5 +89,6 @@ void TrajectoryReferenceEvaluate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(TrajectoryGenerate100Poses)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ShapeForTime100Poses)->Unit(benchmark::kMicrosecond);
 BENCHMARK(TrajectoryEvaluate);
 BENCHMARK(TrajectoryReferenceEvaluate);

@@ -6,17 +6,45 @@ namespace unicycle_py {
 namespace {
 
 /// Poses as an (n, 3) array of x, y, heading [rad].
-std::vector<Pose<double>> posesArg(const py::handle& obj) {
+/// Poses as an (n, 3) array of x, y, heading [rad]. Inner rows may all leave their heading NaN:
+/// points as WPILib users give them, whose headings posesThrough chooses (`chosen` then true).
+std::vector<Pose<double>> posesArg(const py::handle& obj, bool* chosen = nullptr) {
   const auto a = realArray(obj, "poses");
   if (a.ndim() != 2 || a.shape(1) != 3)
     throw py::value_error("poses must have shape (n, 3): x, y, heading per row, got " + shapeText(a));
-  std::vector<Pose<double>> poses(static_cast<std::size_t>(a.shape(0)));
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+  const py::ssize_t n = a.shape(0);
+  py::ssize_t missing = 0;
+  for (py::ssize_t i = 1; i + 1 < n; ++i) missing += std::isnan(a.at(i, 2)) ? 1 : 0;
+  const bool points = chosen && n > 2 && missing == n - 2;
+  if (chosen) *chosen = points;
+  std::vector<Pose<double>> poses(static_cast<std::size_t>(n));
+  std::vector<Vec2> inner;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const bool end = i == 0 || i + 1 == n;
+    if (points && !end) {
+      inner.emplace_back(a.at(i, 0), a.at(i, 1));
+      continue;
+    }
     if (!std::isfinite(a.at(i, 2)))
-      throw InvalidArgument("poses[" + std::to_string(i) + "].heading must be finite, got " + fmt(a.at(i, 2)));
-    poses[i] = {Vec2(a.at(i, 0), a.at(i, 1)), SO2d(a.at(i, 2))};
+      throw InvalidArgument("poses[" + std::to_string(i) + "].heading must be finite, got " + fmt(a.at(i, 2)) +
+                            (end || !chosen ? "" : " (inner points may leave their headings NaN, all of them)"));
+    poses[static_cast<std::size_t>(i)] = {Vec2(a.at(i, 0), a.at(i, 1)), SO2d(a.at(i, 2))};
   }
+  if (points) return posesThrough(poses.front(), inner, poses.back());
   return poses;
+}
+
+/// The trajectory through `poses` whose inner headings posesThrough chose (trajectoryThrough).
+Trajectoryd through(const std::vector<Pose<double>>& poses, const TrajectoryConstraintsd& constraints) {
+  std::vector<Vec2> points;
+  for (std::size_t i = 1; i + 1 < poses.size(); ++i) points.push_back(poses[i].position);
+  return trajectoryThrough(poses.front(), points, poses.back(), constraints);
+}
+
+/// The constraints for poses whose inner headings were chosen: shaped for time (optimize_shape).
+TrajectoryConstraintsd shapedIfChosen(TrajectoryConstraintsd constraints, bool chosen) {
+  if (chosen) constraints.optimize_shape = true;
+  return constraints;
 }
 
 /// Poses as an (n, 3) array of x, y, heading [rad].
@@ -177,13 +205,22 @@ void bindTrajectory(py::module_& m) {
   py::class_<Trajectoryd>(m, "Trajectory",
                           "A curvature-continuous path through poses (quintic Hermite), timed under constraints by "
                           "the forward-backward pass: the fastest profile that meets them at every sample.")
-      .def(py::init(
-               [](const py::handle& poses, const C& constraints) { return Trajectoryd(posesArg(poses), constraints); }),
+      .def(py::init([](const py::handle& poses, const C& constraints) {
+             bool chosen = false;
+             auto p = posesArg(poses, &chosen);
+             return chosen ? through(p, constraints) : Trajectoryd(p, constraints);
+           }),
            py::arg("poses"), py::arg_v("constraints", C(), "TrajectoryConstraints()"),
-           "poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel.")
+           "poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel. Inner rows may all "
+           "leave the heading NaN (a start pose, points, an end pose, as WPILib takes them): the headings are then "
+           "those of WPILib's spline through the points, and of the shape searched for time (optimize_shape) and "
+           "WPILib's clamped cubic the trajectory takes the faster.")
       .def_property_readonly("duration", &Trajectoryd::duration)
       .def_property_readonly("length", &Trajectoryd::length)
       .def_property_readonly("constraints", &Trajectoryd::constraints)
+      .def_property_readonly(
+          "poses", [](const Trajectoryd& tr) { return posesArray(tr.poses()); },
+          "The poses the path goes through, (n, 3): x, y, heading (the headings chosen where they were left NaN).")
       .def_property_readonly(
           "pose_curvatures", [](const Trajectoryd& tr) { return doubles(tr.path().curvatures()); },
           "The path's curvature at each pose [1/m] (0 unless shaped for time).")
@@ -228,11 +265,17 @@ void bindTrajectory(py::module_& m) {
       .def("reference", &Trajectoryd::reference,
            "The trajectory as a PiecewisePolynomial (quintic Hermite through every sample), for the Controller, the "
            "simulations and batch_simulate.")
-      .def(py::pickle([](const Trajectoryd& tr) { return py::make_tuple(posesArray(tr.poses()), tr.constraints()); },
-                      [](const py::tuple& state) {
-                        const PickledState t(state, "Trajectory", {2});
-                        return Trajectoryd(posesArg(t[0]), t[1].cast<C>());
-                      }))
+      .def(py::pickle(
+          [](const Trajectoryd& tr) {
+            return py::make_tuple(posesArray(tr.poses()), tr.constraints(), tr.path().isCubic());
+          },
+          [](const py::tuple& state) {
+            // (poses, constraints), and whether the path is WPILib's cubic through the poses
+            const PickledState t(state, "Trajectory", {2, 3});
+            const auto poses = posesArg(t[0]);
+            if (t.has(3) && t[2].cast<bool>()) return through(poses, t[1].cast<C>());
+            return Trajectoryd(poses, t[1].cast<C>());
+          }))
       .def("__repr__", [](const Trajectoryd& tr) {
         return "Trajectory(length=" + fmt(tr.length()) + ", duration=" + fmt(tr.duration()) +
                ", samples=" + std::to_string(tr.samples().size()) + ")";
@@ -246,9 +289,14 @@ void bindTrajectory(py::module_& m) {
                      "faces): consecutive poses at one point are a turn in place, a segment whose chord points against "
                      "the poses is driven backwards, and each leg is timed under the constraints (turns under "
                      "max_yaw_rate and max_yaw_acceleration, each wheel within the centre's limits).")
-      .def(py::init([](const py::handle& poses, const C& constraints) { return Routed(posesArg(poses), constraints); }),
+      .def(py::init([](const py::handle& poses, const C& constraints) {
+             bool chosen = false;
+             auto p = posesArg(poses, &chosen);
+             return Routed(p, shapedIfChosen(constraints, chosen));
+           }),
            py::arg("poses"), py::arg_v("constraints", C(), "TrajectoryConstraints()"),
-           "poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces.")
+           "poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces; inner rows may all "
+           "leave it NaN, as for Trajectory.")
       .def_property_readonly("duration", &Routed::duration)
       .def_property_readonly("constraints", &Routed::constraints)
       .def_property_readonly("poses", [](const Routed& r) { return posesArray(r.poses()); })

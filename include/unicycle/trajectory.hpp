@@ -9,3 +9,4 @@
 #include "unicycle/trajectory/shape_search.hpp"
 #include "unicycle/trajectory/trajectory.hpp"
 #include "unicycle/trajectory/turn_in_place.hpp"
+#include "unicycle/trajectory/waypoints.hpp"

@@ -2122,11 +2122,11 @@ class Trajectory:
     """
     A curvature-continuous path through poses (quintic Hermite), timed under constraints by the forward-backward pass: the fastest profile that meets them at every sample.
     """
-    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints]:
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints, bool]:
         ...
     def __init__(self, poses: typing.Any, constraints: TrajectoryConstraints = ...) -> None:
         """
-        poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel.
+        poses: (n, 3) array of x, y, heading [rad], the heading the direction of travel. Inner rows may all leave the heading NaN (a start pose, points, an end pose, as WPILib takes them): the headings are then those of WPILib's spline through the points, and of the shape searched for time (optimize_shape) and WPILib's clamped cubic the trajectory takes the faster.
         """
     def __reduce_ex__(self, protocol):
         ...
@@ -2153,6 +2153,11 @@ class Trajectory:
     def pose_curvatures(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         The path's curvature at each pose [1/m] (0 unless shaped for time).
+        """
+    @property
+    def poses(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The poses the path goes through, (n, 3): x, y, heading (the headings chosen where they were left NaN).
         """
     @property
     def samples(self) -> dict:
@@ -2221,7 +2226,7 @@ class Route:
         ...
     def __init__(self, poses: typing.Any, constraints: TrajectoryConstraints = ...) -> None:
         """
-        poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces.
+        poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces; inner rows may all leave it NaN, as for Trajectory.
         """
     def __reduce_ex__(self, protocol):
         ...

@@ -192,7 +192,9 @@ def _plan_command(args) -> None:
         if chosen[key] is None:
             del chosen[key]
     chosen["reversed"] = bool(args.reversed or limits.get("reversed", False))
-    if chosen["reversed"]:  # the whole path driven backwards: the poses' headings are the direction of travel
+    # the whole path driven backwards (the poses' headings are the direction of travel), or points
+    # without inner headings, a single drive, as WPILib takes them
+    if chosen["reversed"] or paths.inner_headings_chosen(poses):
         trajectory = _core.Trajectory(poses, _core.TrajectoryConstraints(**chosen))
     else:  # the robot's poses: repeated points turn in place, chords against the headings are driven backwards
         del chosen["reversed"]

@@ -21,7 +21,7 @@ import csv
 import json
 import math
 from pathlib import Path
-from typing import Dict, List, Tuple, Union
+from typing import Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -32,7 +32,8 @@ PathLike = Union[str, Path]
 TRAJECTORY_COLUMNS = ("t", "x", "y", "heading", "v", "yaw_rate", "curvature", "acceleration")
 
 
-def _rows(path: PathLike, required, optional=()) -> Dict[str, np.ndarray]:
+def _rows(path: PathLike, required, optional=(), blank=()) -> Dict[str, np.ndarray]:
+    """The numeric columns of a CSV file; a cell of a column in `blank` may be empty (NaN)."""
     path = Path(path)
     try:
         text = path.read_text()
@@ -53,6 +54,9 @@ def _rows(path: PathLike, required, optional=()) -> Dict[str, np.ndarray]:
             raise _core.InvalidArgument(f"{path}, row {number}: has {len(row)} fields, the header {len(header)}")
         for c in wanted:
             cell = row[header.index(c)].strip()
+            if not cell and c in blank:
+                columns[c].append(math.nan)
+                continue
             try:
                 value = float(cell)
             except ValueError:
@@ -74,22 +78,42 @@ def headings_along(points: np.ndarray) -> np.ndarray:
     return np.concatenate([angles[:1], inner, angles[-1:]])
 
 
+def points_as_poses(points: np.ndarray, headings: Optional[np.ndarray] = None) -> np.ndarray:
+    """Points as the (n, 3) poses ``Trajectory`` and ``Route`` take: the given headings (NaN
+    where one is left out), the start and end along the first and last legs where not given, the
+    inner ones NaN (chosen by the trajectory, as WPILib's generator chooses them)."""
+    points = np.asarray(points, float)
+    heading = np.full(len(points), math.nan) if headings is None else np.asarray(headings, float).copy()
+    legs = np.diff(points, axis=0)
+    for end, leg in ((0, legs[0]), (-1, legs[-1])):
+        if math.isnan(heading[end]):
+            if math.hypot(*leg) < 1e-6:
+                raise _core.InvalidArgument("points: two consecutive points closer than 1e-6 m at an end (the "
+                                            "end's leg gives its heading)")
+            heading[end] = math.atan2(leg[1], leg[0])
+    return np.column_stack([points, heading])
+
+
+def inner_headings_chosen(poses: np.ndarray) -> bool:
+    """Whether every inner pose leaves its heading NaN (points, whose headings the trajectory
+    chooses: a single drive from the start pose to the end pose)."""
+    return len(poses) > 2 and bool(np.isnan(np.asarray(poses, float)[1:-1, 2]).all())
+
+
 def read_poses(path: PathLike) -> np.ndarray:
-    """The poses of a CSV file as an (n, 3) array of x, y, heading [rad] for ``Trajectory``."""
-    cols = _rows(path, ("x", "y"), ("heading", "heading_deg"))
+    """The poses of a CSV file as an (n, 3) array of x, y, heading [rad] for ``Trajectory``: a
+    heading left empty (or no heading column) is chosen as WPILib's generator chooses it, the
+    start and end along the first and last legs (``points_as_poses``)."""
+    cols = _rows(path, ("x", "y"), ("heading", "heading_deg"), blank=("heading", "heading_deg"))
     if len(cols["x"]) < 2:
         raise _core.InvalidArgument(f"{path}: needs at least 2 poses, got {len(cols['x'])}")
     points = np.column_stack([cols["x"], cols["y"]])
-    if "heading" in cols:
-        heading = cols["heading"]
-    elif "heading_deg" in cols:
-        heading = np.radians(cols["heading_deg"])
-    else:
-        try:
-            heading = headings_along(points)
-        except _core.InvalidArgument as e:
-            raise _core.InvalidArgument(f"{path}: {e}") from None
-    return np.column_stack([points, heading])
+    heading = cols["heading"] if "heading" in cols else np.radians(cols["heading_deg"]) if "heading_deg" in cols \
+        else None
+    try:
+        return points_as_poses(points, heading)
+    except _core.InvalidArgument as e:
+        raise _core.InvalidArgument(f"{path}: {e}") from None
 
 
 def read_polyline(path: PathLike, max_deviation: float) -> Tuple[np.ndarray, np.ndarray]:

@@ -189,23 +189,25 @@ def build_reference(ref: Dict[str, Any], folder: Optional[Path] = None):
 
 def build_path(ref: Dict[str, Any]):
     """A [reference] of type path as the Route it describes (a Trajectory driven backwards with
-    ``reversed = true``): ``poses`` rows of x, y (headings chosen along the path) or x, y, heading
-    [rad, or degrees with ``heading_deg = true``], and the constraints of ``TrajectoryConstraints``
-    by their names."""
-    from .paths import headings_along
+    ``reversed = true``): ``poses`` rows of x, y, heading [rad, or degrees with
+    ``heading_deg = true``] or of x, y alone, where the heading is chosen (the start and end along
+    the first and last legs, the inner ones as WPILib's generator chooses them: a start pose,
+    points, an end pose), and the constraints of ``TrajectoryConstraints`` by their names."""
+    from .paths import inner_headings_chosen, points_as_poses
 
     r = "reference"
-    poses = _numbers(ref, "poses", r, required=True)
-    if poses.ndim != 2 or poses.shape[1] not in (2, 3) or len(poses) < 2:
-        raise ConfigError(f"reference.poses must be at least 2 rows of [x, y] or [x, y, heading], got shape "
-                          f"{poses.shape}")
+    rows = _get(ref, "poses", r, required=True)
+    if not isinstance(rows, list) or len(rows) < 2 or any(not isinstance(row, list) or len(row) not in (2, 3)
+                                                          for row in rows):
+        raise ConfigError("reference.poses must be at least 2 rows of [x, y] or [x, y, heading], got "
+                          f"{_describe(rows)}")
     degrees = ref.get("heading_deg", False)
     if not isinstance(degrees, bool):
         raise ConfigError(f"reference.heading_deg must be true or false, got {degrees!r}")
-    if poses.shape[1] == 2:
-        heading = _wrap(r, "poses", headings_along, poses)
-    else:
-        heading = np.radians(poses[:, 2]) if degrees else poses[:, 2]
+    poses = _numbers({"poses": [list(row) + [math.nan] * (3 - len(row)) for row in rows]}, "poses", r)
+    heading = np.radians(poses[:, 2]) if degrees else poses[:, 2]
+    poses = _wrap(r, "poses", points_as_poses, poses[:, :2], heading)
+    heading = poses[:, 2]
     limits = {key: _number(ref, key, r) for key in PATH_LIMITS if key in ref}
     reversed_ = ref.get("reversed", False)
     if not isinstance(reversed_, bool):
@@ -215,7 +217,7 @@ def build_path(ref: Dict[str, Any]):
     constraints = _wrap(r, "/".join(sorted(limits)) or "constraints", lambda: _core.TrajectoryConstraints(**limits))
     # reversed: the whole path driven backwards, the headings the direction of travel; otherwise the
     # robot's poses, where a repeated point turns in place and a chord against the headings reverses
-    kind = _core.Trajectory if reversed_ else _core.Route
+    kind = _core.Trajectory if reversed_ or inner_headings_chosen(poses) else _core.Route
     return _wrap(r, "poses", kind, np.column_stack([poses[:, :2], heading]), constraints)
 
 def build_gains(gains: Dict[str, Any]):

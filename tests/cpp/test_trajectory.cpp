@@ -340,3 +340,56 @@ TEST(Trajectory, EverySampleIsAtALimitThatBindsIt) {
 
 }  // namespace
 }  // namespace unicycle::test
+
+namespace unicycle::test {
+
+// Points without headings (waypoints.hpp): the inner tangents solve WPILib's clamped-cubic system
+// d_{i−1} + 4 d_i + d_{i+1} = 3 (P_{i+1} − P_{i−1}), the cubic through them is curvature-continuous
+// (p' and p'' agree across each inner pose), each chosen heading is along its tangent, and the
+// trajectory through them is no slower than either shape it chooses between.
+TEST(Trajectory, PointsWithoutHeadingsTakeWpilibsSplineAndTheFasterShape) {
+  const Pose<double> start{Eigen::Vector2d(0, 0), SO2d(0.2)}, end{Eigen::Vector2d(5, 0.5), SO2d(-0.3)};
+  const std::vector<Eigen::Vector2d> points{{1.5, 1.0}, {3.0, -1.0}, {4.0, 0.2}};
+  const auto d = cubicTangentsThrough(start, points, end);
+  ASSERT_EQ(d.size(), 5u);
+  std::vector<Eigen::Vector2d> p{start.position};
+  p.insert(p.end(), points.begin(), points.end());
+  p.push_back(end.position);
+  for (std::size_t i = 1; i + 1 < p.size(); ++i)
+    EXPECT_LT((d[i - 1] + 4 * d[i] + d[i + 1] - 3 * (p[i + 1] - p[i - 1])).norm(), 1e-12) << i;
+  EXPECT_NEAR(d[0].norm(), 1.2 * (p[1] - p[0]).norm(), 1e-12);
+  const auto poses = posesThrough(start, points, end);
+  const auto cubic = QuinticPathd::cubic(poses, d);
+  for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
+    EXPECT_NEAR(std::atan2(d[i].y(), d[i].x()), poses[i].heading.angle(), 1e-12) << i;
+    Eigen::Vector2d pa, da, dda, pb, db, ddb;
+    cubic.evaluate(i - 1, 1.0, pa, da, dda);
+    cubic.evaluate(i, 0.0, pb, db, ddb);
+    EXPECT_LT((pa - pb).norm() + (da - db).norm() + (dda - ddb).norm(), 1e-12) << i;
+  }
+  TrajectoryConstraintsd limits;
+  limits.max_speed = 1.5;
+  limits.max_acceleration = 1.0;
+  limits.max_deceleration = 1.0;
+  limits.max_centripetal_acceleration = 0.6;
+  const auto chosen = trajectoryThrough(start, points, end, limits);
+  TrajectoryConstraintsd shaped_limits = limits;
+  shaped_limits.optimize_shape = true;
+  const Trajectoryd shaped(poses, shaped_limits), along_cubic(cubic, poses, limits);
+  // never slower than WPILib's path nor farther from the points, and the searched shape where it wins
+  EXPECT_LE(chosen.duration(), along_cubic.duration());
+  EXPECT_LE(chosen.strayFromPoses(), along_cubic.strayFromPoses());
+  const bool shaped_wins =
+      shaped.duration() < along_cubic.duration() && shaped.strayFromPoses() <= along_cubic.strayFromPoses();
+  EXPECT_EQ(chosen.duration(), shaped_wins ? shaped.duration() : along_cubic.duration());
+  EXPECT_EQ(chosen.path().isCubic(), !shaped_wins);
+  // a point that is not finite is refused by name
+  try {
+    posesThrough(start, {Eigen::Vector2d(1, std::nan(""))}, end);
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("points[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace unicycle::test

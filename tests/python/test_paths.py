@@ -30,9 +30,14 @@ def test_headings_chosen_for_you_point_along_the_path(tmp_path):
     f = tmp_path / "points.csv"
     f.write_text("x,y\n0,0\n1,0\n1,1\n0,1\n")
     poses = paths.read_poses(f)
-    # first and last legs at the ends, the bisector of the quarter turns in between
-    np.testing.assert_allclose(poses[:, 2], [0, np.pi / 4, 3 * np.pi / 4, np.pi])
+    # first and last legs at the ends; the inner ones left for the trajectory, which takes the
+    # tangents of WPILib's spline through the points (symmetric here: π/4 and 3π/4 tilted alike)
+    np.testing.assert_allclose(poses[[0, 3], 2], [0, np.pi])
+    assert np.isnan(poses[1:3, 2]).all()
     tr = uc.Trajectory(poses)
+    inner = tr.poses[1:3, 2]
+    assert 0 < inner[0] < np.pi / 2 < inner[1] < np.pi
+    assert inner[0] + inner[1] == pytest.approx(np.pi, abs=1e-12)
     assert tr.samples["heading"][0] == pytest.approx(0, abs=1e-12)
 
 

@@ -52,6 +52,19 @@ struct TrajectoryConstraints {
     return v;
   }
 
+  /// speedLimit(κ)², without its square roots (the shape search's timing).
+  Scalar speedLimitSquared(Scalar kappa) const noexcept {
+    const Scalar k = std::abs(kappa);
+    Scalar v2 = max_speed * max_speed;
+    if (k > 0) {
+      v2 = std::min(v2, max_centripetal_acceleration / k);
+      const Scalar yaw = max_yaw_rate / k;
+      v2 = std::min(v2, yaw * yaw);
+    }
+    const Scalar wheel = max_wheel_speed * wheel_radius / (1 + k * track_width / 2);
+    return std::min(v2, wheel * wheel);
+  }
+
   void validate() const {
     detail::requirePositive("max_speed", max_speed);
     detail::requireAtMost("max_speed", max_speed, kLargestMagnitude);

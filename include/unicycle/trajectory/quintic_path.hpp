@@ -56,6 +56,32 @@ class QuinticPath {
       segments_.push_back(coefficients(poses[i], curvatures_[i], poses[i + 1], curvatures_[i + 1], scales_[i]));
   }
 
+  /// The clamped cubic spline through `poses` with the tangent `tangents[i]` at pose i (a cubic
+  /// Hermite segment is a quintic whose last two coefficients vanish): WPILib's path through
+  /// points (posesThrough). curvatures() holds the spline's curvature at each pose, scales() each
+  /// segment's start tangent over its chord.
+  static QuinticPath cubic(const std::vector<Pose<Scalar>>& poses, const std::vector<Vector>& tangents) {
+    QuinticPath path(poses);
+    path.cubic_ = true;
+    if (tangents.size() != poses.size())
+      detail::fail("tangents", "must hold one per pose (" + std::to_string(poses.size()) + "), got " +
+                                   std::to_string(tangents.size()));
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+      const Vector p0 = poses[i].position, p1 = poses[i + 1].position, d0 = tangents[i], d1 = tangents[i + 1];
+      Segment& c = path.segments_[i];
+      c = {p0, d0, 3 * (p1 - p0) - 2 * d0 - d1, 2 * (p0 - p1) + d0 + d1, Vector::Zero(), Vector::Zero()};
+      path.scales_[i] = d0.norm() / (p1 - p0).norm();
+      Vector p, dp, ddp;
+      evaluate(c, 0, p, dp, ddp);
+      path.curvatures_[i] = curvature(dp, ddp);
+      if (i + 2 == poses.size()) {
+        evaluate(c, 1, p, dp, ddp);
+        path.curvatures_[i + 1] = curvature(dp, ddp);
+      }
+    }
+    return path;
+  }
+
   using Segment = std::array<Vector, 6>;
   /// The quintic Hermite segment from pose a (curvature ka) to pose b (curvature kb): tangents
   /// along the headings, scale × the chord long, second derivatives κ ‖d‖² along the left normals
@@ -88,6 +114,8 @@ class QuinticPath {
   const std::vector<Scalar>& scales() const noexcept { return scales_; }
 
   std::size_t segments() const noexcept { return segments_.size(); }
+  /// Made by cubic(): WPILib's clamped cubic rather than the quintic shape.
+  bool isCubic() const noexcept { return cubic_; }
 
   /// p, p', p'' of segment i at u ∈ [0, 1].
   void evaluate(std::size_t i, Scalar u, Vector& p, Vector& dp, Vector& ddp) const noexcept {
@@ -103,6 +131,7 @@ class QuinticPath {
  private:
   std::vector<Segment> segments_;
   std::vector<Scalar> curvatures_, scales_;
+  bool cubic_ = false;
 };
 
 using QuinticPathd = QuinticPath<double>;

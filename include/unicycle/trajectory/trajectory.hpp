@@ -18,6 +18,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace unicycle {
@@ -41,6 +42,28 @@ class Trajectory {
   };
 
   Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints);
+  /// Along `path` through `poses` as it is (no shape search).
+  Trajectory(QuinticPath<Scalar> path, const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
+      : path_(std::move(path)), poses_(poses), constraints_((constraints.validate(), constraints)) {
+    sampleGeometry();
+    timeProfile();
+  }
+
+  /// The largest distance of the path's samples from the polyline through its poses [m].
+  Scalar strayFromPoses() const noexcept {
+    Scalar worst = 0;
+    for (const Sample& q : samples_) {
+      const Vector p = position(q);
+      Scalar nearest = std::numeric_limits<Scalar>::infinity();
+      for (std::size_t j = 0; j + 1 < poses_.size(); ++j) {
+        const Vector a = poses_[j].position, ab = poses_[j + 1].position - a;
+        const Scalar t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), Scalar(0), Scalar(1));
+        nearest = std::min(nearest, (p - a - t * ab).squaredNorm());
+      }
+      worst = std::max(worst, nearest);
+    }
+    return std::sqrt(worst);
+  }
 
   const Constraints& constraints() const noexcept { return constraints_; }
   /// kBackward for a reversed trajectory, kForward otherwise: it says which way the robot faces.
@@ -235,6 +258,9 @@ class Trajectory {
   }
 
   QuinticPath<Scalar> path_;
+  /// `candidate` in place of the path, kept only if the trajectory it gives is faster.
+  void tryPath(QuinticPath<Scalar> candidate);
+
   std::vector<Pose<Scalar>> poses_;
   Constraints constraints_;
   std::vector<Sample> samples_;
@@ -255,22 +281,26 @@ Trajectory<Scalar_>::Trajectory(const std::vector<Pose<Scalar>>& poses, const Co
     // (its search improves each pose's and segment's own stretch of the path).
     std::vector<Scalar> curvatures, scales;
     shapeForTime(poses_, constraints_, curvatures, scales);
-    QuinticPath<Scalar> shaped(poses, curvatures, scales);
-    std::swap(path_, shaped);
-    std::vector<Sample> before;
+    tryPath(QuinticPath<Scalar>(poses, curvatures, scales));
+  }
+}
+
+template <class Scalar_>
+void Trajectory<Scalar_>::tryPath(QuinticPath<Scalar> candidate) {
+  std::swap(path_, candidate);
+  std::vector<Sample> before;
+  std::swap(samples_, before);
+  bool faster = false;
+  try {
+    sampleGeometry();
+    timeProfile();
+    faster = duration() < before.back().t;
+  } catch (const std::invalid_argument&) {  // a shape the limits refuse: the present one stays
+  }
+  if (!faster) {
+    std::swap(path_, candidate);
     std::swap(samples_, before);
-    bool faster = false;
-    try {
-      sampleGeometry();
-      timeProfile();
-      faster = duration() < before.back().t;
-    } catch (const std::invalid_argument&) {  // a shape the limits refuse: the default stays
-    }
-    if (!faster) {
-      std::swap(path_, shaped);
-      std::swap(samples_, before);
-      indexTimes();
-    }
+    indexTimes();
   }
 }
 
