@@ -292,7 +292,7 @@ void bindTrajectory(py::module_& m) {
       .def(py::init([](const py::handle& poses, const C& constraints) {
              bool chosen = false;
              auto p = posesArg(poses, &chosen);
-             return Routed(p, shapedIfChosen(constraints, chosen));
+             return Routed(p, shapedIfChosen(constraints, chosen), chosen);
            }),
            py::arg("poses"), py::arg_v("constraints", C(), "TrajectoryConstraints()"),
            "poses: (n, 3) array of x, y, heading [rad], the heading the way the robot faces; inner rows may all "
@@ -342,11 +342,13 @@ void bindTrajectory(py::module_& m) {
       .def("reference", &Routed::reference,
            "The route as a PiecewisePolynomial (each drive's direction, each turn's heading), for the Controller, the "
            "simulations and batch_simulate.")
-      .def(py::pickle([](const Routed& r) { return py::make_tuple(posesArray(r.poses()), r.constraints()); },
-                      [](const py::tuple& state) {
-                        const PickledState t(state, "Route", {2});
-                        return Routed(posesArg(t[0]), t[1].cast<C>());
-                      }))
+      .def(py::pickle(
+          [](const Routed& r) { return py::make_tuple(posesArray(r.poses()), r.constraints(), r.throughPoints()); },
+          [](const py::tuple& state) {
+            // (poses, constraints), and whether the poses' inner headings were chosen
+            const PickledState t(state, "Route", {2, 3});
+            return Routed(posesArg(t[0]), t[1].cast<C>(), t.has(3) && t[2].cast<bool>());
+          }))
       .def("__repr__", [](const Routed& r) {
         return "Route(legs=" + std::to_string(r.legs().size()) + ", duration=" + fmt(r.duration()) + ")";
       });

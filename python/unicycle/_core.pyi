@@ -2222,7 +2222,7 @@ class Route:
     """
     A route through the robot's poses as a planner gives them (the heading is the way the robot faces): consecutive poses at one point are a turn in place, a segment whose chord points against the poses is driven backwards, and each leg is timed under the constraints (turns under max_yaw_rate and max_yaw_acceleration, each wheel within the centre's limits).
     """
-    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints]:
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], TrajectoryConstraints, bool]:
         ...
     def __init__(self, poses: typing.Any, constraints: TrajectoryConstraints = ...) -> None:
         """

@@ -165,3 +165,26 @@ def test_inner_headings_are_given_all_or_none():
         uc.Trajectory(poses)
     with pytest.raises(uc.InvalidArgument, match=r"poses\[0\].heading must be finite"):
         uc.Trajectory(np.array([[0, 0, math.nan], [1, 0.5, math.nan], [2, 0, 0.0]]))
+
+
+def test_a_route_through_points_and_pickles_keep_the_shape_chosen():
+    """A Route through the same points drives the Trajectory's shape; both pickle with it (WPILib's
+    cubic or the searched quintic, whichever was chosen)."""
+    import pickle
+
+    rng = np.random.default_rng(7)
+    seen = set()
+    while len(seen) < 2:
+        points, start, end, limits = random_case(rng)
+        trajectory = ours(points, start, end, limits)
+        cubic = trajectory.__getstate__()[2]
+        if cubic in seen:
+            continue
+        seen.add(cubic)
+        poses = trajectory.poses.copy()
+        poses[1:-1, 2] = math.nan
+        constraints = uc.TrajectoryConstraints(max_deceleration=limits["max_acceleration"], **limits)
+        route = uc.Route(poses, constraints)
+        assert route.duration == trajectory.duration, cubic
+        assert pickle.loads(pickle.dumps(trajectory)).duration == trajectory.duration, cubic
+        assert pickle.loads(pickle.dumps(route)).duration == route.duration, cubic

@@ -8,6 +8,7 @@
 #include "unicycle/trajectory/constraints.hpp"
 #include "unicycle/trajectory/trajectory.hpp"
 #include "unicycle/trajectory/turn_in_place.hpp"
+#include "unicycle/trajectory/waypoints.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +46,12 @@ class Route {
     std::size_t first_pose, last_pose;
   };
 
-  Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints);
+  /// `through_points`: the inner headings were chosen by posesThrough (WPILib's waypoints), and
+  /// each drive takes the faster of its searched shape and WPILib's cubic (trajectoryThrough).
+  Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints, bool through_points = false);
+
+  /// Whether the drives were made through points (the constructor's `through_points`).
+  bool throughPoints() const noexcept { return through_points_; }
 
   const Constraints& constraints() const noexcept { return constraints_; }
   const std::vector<Pose<Scalar>>& poses() const noexcept { return poses_; }
@@ -90,11 +96,12 @@ class Route {
   std::vector<Trajectory<Scalar>> drives_;
   std::vector<TurnInPlace<Scalar>> turns_;
   Time duration_ = 0;
+  bool through_points_ = false;
 };
 
 template <class Scalar_>
-Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-    : poses_(poses), constraints_((constraints.validate(), constraints)) {
+Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints, bool through_points)
+    : poses_(poses), constraints_((constraints.validate(), constraints)), through_points_(through_points) {
   if (constraints.reversed)
     detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
   if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
@@ -138,7 +145,13 @@ Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints&
     c.start_speed = i == 0 ? constraints.start_speed : Scalar(0);
     c.end_speed = j + 1 == poses.size() ? constraints.end_speed : Scalar(0);
     try {
-      drives_.emplace_back(travel, c);
+      if (through_points && travel.size() > 2) {
+        std::vector<Vector> inner;
+        for (std::size_t k = 1; k + 1 < travel.size(); ++k) inner.push_back(travel[k].position);
+        drives_.push_back(trajectoryThrough(travel.front(), inner, travel.back(), c));
+      } else {
+        drives_.emplace_back(travel, c);
+      }
     } catch (const std::invalid_argument& e) {  // the drive's own poses counted from its first
       std::string what = e.what();
       const std::string prefix = "unicycle: ";
