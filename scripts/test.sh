@@ -2,7 +2,7 @@
 # The whole test suite: installs what is missing, then builds and runs the GoogleTest suite
 # (including the installed-package consumer), the same suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer, the pytest suite against the compiled module, the guide with the
-# API reference and the wheel. Prints the time of each stage at the end.
+# API reference and, beside it, the wheel. Prints the time of each stage at the end.
 #
 # UNICYCLE_LONG=1 runs the long profiles of the randomised and property-based tests as well.
 set -euo pipefail
@@ -51,13 +51,19 @@ fi
 .venv/bin/python -m pytest tests/python -q -n "$jobs"
 stage "pytest"
 
-# The guide and the API reference build with warnings as errors (Sphinx and Doxygen).
-bash scripts/docs.sh
-stage "guide and API reference"
-
-# The wheel (repaired to a manylinux tag) and the sdist, and the wheel run where nothing can
-# compile (UNICYCLE_WHEEL=0 skips it).
+# The guide and the API reference build with warnings as errors (Sphinx and Doxygen), and beside
+# them (each stage mostly on one core) the wheel, repaired to a manylinux tag, and the sdist, with
+# the wheel run where nothing can compile (UNICYCLE_WHEEL=0 skips it).
+mkdir -p build
+bash scripts/docs.sh > build/docs.log 2>&1 &
+docs=$!
 if [ "${UNICYCLE_WHEEL:-1}" = 1 ]; then
   bash scripts/wheel.sh
-  stage "wheel and sdist"
 fi
+if ! wait "$docs"; then
+  cat build/docs.log
+  echo "the guide or the API reference did not build (build/docs.log)" >&2
+  exit 1
+fi
+tail -n 1 build/docs.log
+stage "guide, API reference, wheel and sdist"

@@ -15,16 +15,6 @@ from unicycle.study import wpilib_tests as W  # noqa: E402
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
 
 
-@pytest.fixture(scope="module")
-def runs():
-    return W.run_all()
-
-
-@pytest.fixture(scope="module")
-def by(runs):
-    return {(r.case, r.controller): r for r in runs}
-
-
 def test_the_ported_cases():
     cases = W.cases()
     assert cases[0] == W.REACHES_REFERENCE and len(cases) == 1 + 3 * 3 * 3 * 2
@@ -33,27 +23,19 @@ def test_the_ported_cases():
     assert 29 < trajectory.totalTime() < 31
 
 
-def test_the_default_meets_wpilibs_tolerances_and_beats_ltv_everywhere(by):
-    for case in W.cases():
-        mine, ltv = by[(case.name, "default")], by[(case.name, "ltv")]
-        assert mine.meets_tolerances, (case.name, mine.end_error)
-        assert mine.rms_error < ltv.rms_error, (case.name, mine.rms_error, ltv.rms_error)
-
-
-def test_at_the_tests_tolerances_the_default_beats_ltv_at_them(by):
-    for case in W.cases():
-        mine, ltv = by[(case.name, "default (test tolerances)")], by[(case.name, "ltv (test costs)")]
-        assert mine.meets_tolerances, (case.name, mine.end_error)
-        assert mine.rms_error < ltv.rms_error, (case.name, mine.rms_error, ltv.rms_error)
-
-
-def test_wpilibs_own_controllers_pass_their_own_tests(by):
-    """The loop is WPILib's: LTV at the test's costs passes ReachesReference, as in allwpilib."""
+def test_wpilibs_own_tests():
+    """One run of every case (about 6 s), every claim on it: the loop is WPILib's (its own
+    controllers pass its test), the default meets WPILib's tolerances and beats LTV at its
+    default costs everywhere, at the test's tolerances it beats LTV at the test's costs, and the
+    report's table is this run."""
+    runs = W.run_all()
+    by = {(r.case, r.controller): r for r in runs}
     assert by[("reaches_reference", "ltv (test costs)")].meets_tolerances
     assert by[("reaches_reference", "ramsete")].meets_tolerances
-
-
-def test_the_reports_table_is_a_fresh_run(runs):
+    for mine_name, theirs_name in (("default", "ltv"), ("default (test tolerances)", "ltv (test costs)")):
+        for case in W.cases():
+            mine, theirs = by[(case.name, mine_name)], by[(case.name, theirs_name)]
+            assert mine.meets_tolerances, (mine_name, case.name, mine.end_error)
+            assert mine.rms_error < theirs.rms_error, (mine_name, case.name, mine.rms_error, theirs.rms_error)
     block = re.search(r"<!-- BEGIN wpilib -->\n(.*?)\n<!-- END wpilib -->", REPORT.read_text(), flags=re.S)
-    assert block is not None
-    assert block.group(1) == W.table(runs)
+    assert block is not None and block.group(1) == W.table(runs)
