@@ -98,7 +98,19 @@ class UnicycleController:
     The Controller starts at the pose of the first call. Its estimates assume that the speeds
     it returned were applied until the next call."""
 
-    def __init__(self, dt: float, config: Optional[_core.ControllerConfig] = None):
+    def __init__(self, *args, config: Optional[_core.ControllerConfig] = None):
+        """``UnicycleController(dt, config=None)``, or as WPILib's LTV controller is made,
+        ``UnicycleController(Qelems, Relems, dt)``: its first tolerance and first effort set the
+        default's transient (``ControllerConfig.with_tolerances(Qelems[0], Relems[0])``)."""
+        if len(args) in (3, 4) and not isinstance(args[0], (int, float)):
+            tolerances, efforts, dt = args[:3]  # a fourth, LTV's gain-table speed, has no use here
+            config = (_core.ControllerConfig() if config is None else config).with_tolerances(
+                float(tolerances[0]), float(efforts[0]))
+        elif len(args) in (1, 2):
+            dt = args[0]
+            config = args[1] if len(args) == 2 else config
+        else:
+            raise TypeError("UnicycleController(dt, config=None) or UnicycleController(Qelems, Relems, dt)")
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             raise _core.InvalidArgument(f"dt: must be a finite period > 0 s, got {dt!r}")
         config = _core.ControllerConfig() if config is None else copy.deepcopy(config)

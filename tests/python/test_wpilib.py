@@ -123,3 +123,15 @@ def test_bad_periods_are_refused_by_name():
     for dt in (0.0, -0.02, math.nan, math.inf):
         with pytest.raises(uc.InvalidArgument, match="dt"):
             wp.UnicycleController(dt)
+
+
+def test_made_as_wpilibs_ltv_controller_is_made():
+    """UnicycleController(Qelems, Relems, dt): the default with the transient of those costs."""
+    costs = ((0.0625, 0.125, 2.5), (4.0, 4.0))
+    adapter = wp.UnicycleController(*costs, 0.02)
+    expected = uc.ControllerConfig().with_tolerances(0.0625, 4.0)
+    assert adapter.controller.config.tracker.transient_gain == expected.tracker.transient_gain
+    assert adapter.controller.config.tracker.transient_error == 0.0625
+    assert adapter.controller.config.period == 0.02
+    with pytest.raises(TypeError, match="Qelems, Relems, dt"):
+        wp.UnicycleController()
