@@ -41,5 +41,19 @@ export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 # The build backend in .venv itself (no isolated build environment): the wheel build of
 # scripts/wheel.sh then finds the same pybind11 and reuses the tree instead of rebuilding it.
 .venv/bin/python -m pip install -q "scikit-build-core>=0.10" "pybind11>=3.0"
-.venv/bin/python -m pip install -q --no-build-isolation ".[test]" "${config[@]}"
+# The package's dependencies and test extras install beside its build (mostly unpacking, on one
+# core, while the compiler takes both): what `pip install ".[test]"` installs, in two processes.
+mkdir -p build
+mapfile -t requirements < <(.venv/bin/python -c '
+import tomllib
+project = tomllib.load(open("pyproject.toml", "rb"))["project"]
+print("\n".join(project["dependencies"] + project["optional-dependencies"]["test"]))')
+.venv/bin/python -m pip install -q "${requirements[@]}" > build/requirements.log 2>&1 &
+requirements_pid=$!
+.venv/bin/python -m pip install -q --no-build-isolation --no-deps . "${config[@]}"
+if ! wait "$requirements_pid"; then
+  cat build/requirements.log
+  echo "the package's requirements did not install (build/requirements.log)" >&2
+  exit 1
+fi
 echo "installed: $(.venv/bin/python -c 'import unicycle; print("unicycle", unicycle.__version__)')"
