@@ -43,7 +43,9 @@ if [ "${UNICYCLE_SANITIZE:-1}" = 1 ]; then
     -DUNICYCLE_LIBRARY_OPTIONS=-O1 -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
   cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests
   stage "build (sanitizers)"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  # A quarter of the random cases (UNICYCLE_TEST_CASE_SCALE): this run looks for memory errors and
+  # undefined behaviour; the release run holds every claim on all of them.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 UNICYCLE_TEST_CASE_SCALE=0.25 \
     ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
   stage "GoogleTest (sanitizers)"
 fi

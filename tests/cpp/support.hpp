@@ -44,9 +44,12 @@ constexpr Scalar pick(double for_double, double for_float) {
   return static_cast<Scalar>(std::is_same_v<Scalar, double> ? for_double : for_float);
 }
 
-/// Number of random cases; UNICYCLE_TEST_CASES overrides it.
+/// Number of random cases; UNICYCLE_TEST_CASES overrides it, UNICYCLE_TEST_CASE_SCALE scales it
+/// (the sanitizer run: a quarter).
 inline int randomCases(int fallback = 1000) {
   if (const char* env = std::getenv("UNICYCLE_TEST_CASES")) return std::max(1, std::atoi(env));
+  if (const char* env = std::getenv("UNICYCLE_TEST_CASE_SCALE"))
+    return std::max(1, static_cast<int>(fallback * std::atof(env)));
   return fallback;
 }
 
