@@ -65,6 +65,11 @@ struct TrackerGains {
     g = 1 + (transient_gain - 1) * x * x * (3 - 2 * x);
     rate_per_error = (transient_gain - 1) * 8 * x * (1 - x) / (transient_error * error_norm);
   }
+  /// The largest eigenvalue of K_P (symmetric: the mean of the diagonal plus the radius).
+  Scalar largestKp() const noexcept {
+    const Scalar half_trace = (kp(0, 0) + kp(1, 1)) / 2, half_gap = (kp(0, 0) - kp(1, 1)) / 2;
+    return half_trace + std::sqrt(half_gap * half_gap + kp(0, 1) * kp(1, 0));
+  }
   /// Whether K_P and k_r are scheduled (transient_gain > 1).
   UNICYCLE_HOT_INLINE bool scheduled() const noexcept { return transient_gain != Scalar(1); }
 };

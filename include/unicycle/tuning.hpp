@@ -76,9 +76,7 @@ ControllerConfig<Scalar> withTolerances(ControllerConfig<Scalar> config, Scalar 
   detail::requireGain("position_tolerance", position_tolerance);
   detail::requireGain("speed_effort", speed_effort);
   TrackerGains<Scalar>& tracker = config.tracker;
-  const Scalar half_trace = (tracker.kp(0, 0) + tracker.kp(1, 1)) / 2;
-  const Scalar half_gap = (tracker.kp(0, 0) - tracker.kp(1, 1)) / 2;
-  const Scalar kp = half_trace + std::sqrt(half_gap * half_gap + tracker.kp(0, 1) * tracker.kp(1, 0));
+  const Scalar kp = tracker.largestKp();
   tracker.transient_gain = std::max(Scalar(1), speed_effort / position_tolerance / kp);
   tracker.transient_error = position_tolerance;
   config.validate();

@@ -67,17 +67,6 @@ def _rows(path: PathLike, required, optional=(), blank=()) -> Dict[str, np.ndarr
     return {c: np.array(v, float) for c, v in columns.items()}
 
 
-def headings_along(points: np.ndarray) -> np.ndarray:
-    """A heading for each point of a polyline: along its first and last legs at the ends, along
-    the bisector of the legs in and out in between."""
-    legs = np.diff(points, axis=0)
-    if np.any(np.hypot(legs[:, 0], legs[:, 1]) < 1e-6):
-        raise _core.InvalidArgument("points: two consecutive points closer than 1e-6 m")
-    angles = np.arctan2(legs[:, 1], legs[:, 0])
-    inner = angles[:-1] + 0.5 * np.angle(np.exp(1j * (angles[1:] - angles[:-1])))
-    return np.concatenate([angles[:1], inner, angles[-1:]])
-
-
 def points_as_poses(points: np.ndarray, headings: Optional[np.ndarray] = None) -> np.ndarray:
     """Points as the (n, 3) poses ``Trajectory`` and ``Route`` take: the given headings (NaN
     where one is left out), the start and end along the first and last legs where not given, the

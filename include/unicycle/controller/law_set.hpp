@@ -55,8 +55,7 @@ class LawSet {
   static TrackerGains<Scalar> transientWithinLimits(TrackerGains<Scalar> gains, const CommandLimits<Scalar>& limits,
                                                     Scalar period) {
     if (!gains.scheduled()) return gains;
-    const Scalar half_trace = (gains.kp(0, 0) + gains.kp(1, 1)) / 2, half_gap = (gains.kp(0, 0) - gains.kp(1, 1)) / 2;
-    const Scalar kp = half_trace + std::sqrt(half_gap * half_gap + gains.kp(0, 1) * gains.kp(1, 0));
+    const Scalar kp = gains.largestKp();
     const Scalar heading_loop = gains.kr / 5, quarter_turn = Scalar(1.5707963267948966);
     Scalar g = gains.transient_gain;
     g = std::min(g, 1 / (2 * period * heading_loop));
