@@ -71,8 +71,18 @@
                                                               const REF&, unicycle::Command<S>*,                     \
                                                               unicycle::Status*) noexcept;
 
+// The LTV controller's Riccati solve (riccati.hpp) at its size: three states, two inputs.
+#define UNICYCLE_INSTANTIATE_RICCATI(PREFIX, S)                                                    \
+  PREFIX template Eigen::Matrix<S, 3, 3> unicycle::solveDare<S, 3, 2>(                             \
+      const Eigen::Matrix<S, 3, 3>&, const Eigen::Matrix<S, 3, 2>&, const Eigen::Matrix<S, 3, 3>&, \
+      const Eigen::Matrix<S, 2, 2>&);                                                              \
+  PREFIX template Eigen::Matrix<S, 2, 3> unicycle::lqrGain<S, 3, 2>(                               \
+      const Eigen::Matrix<S, 3, 3>&, const Eigen::Matrix<S, 3, 2>&, const Eigen::Matrix<S, 3, 3>&, \
+      const Eigen::Matrix<S, 2, 2>&);
+
 #define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                 \
   UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                   \
+  UNICYCLE_INSTANTIATE_RICCATI(PREFIX, S)                                   \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)           \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>) \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)              \

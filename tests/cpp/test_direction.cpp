@@ -929,8 +929,13 @@ TEST(Tuning, TheLtvControllersLoopIsAtTheSameBandwidth) {
     b(1, 1) = speed * period * period / 2;
     const Eigen::Matrix3d closed = a - b * k;
     EXPECT_NEAR(closed(1, 0), 0.0, 1e-12);  // e_x is decoupled from e_y, e_θ
-    const Eigen::Vector2cd z = Eigen::Matrix2d(closed.bottomRightCorner<2, 2>()).eigenvalues();
-    const std::complex<double> s1 = std::log(z(0)) / period, s2 = std::log(z(1)) / period;
+    // the lateral pair's eigenvalues, the roots of z² − tr z + det (Eigen's EigenSolver costs
+    // more compile time than the whole test)
+    const Eigen::Matrix2d lat = closed.bottomRightCorner<2, 2>();
+    const std::complex<double> half_trace = lat.trace() / 2,
+                               root = std::sqrt(std::complex<double>(half_trace * half_trace - lat.determinant()));
+    const std::complex<double> z[2] = {half_trace + root, half_trace - root};
+    const std::complex<double> s1 = std::log(z[0]) / period, s2 = std::log(z[1]) / period;
     const double wn = std::sqrt((s1 * s2).real());
     return std::tuple{-std::log(closed(0, 0)) / period, wn, -(s1 + s2).real() / (2 * wn)};
   };

@@ -445,10 +445,12 @@ TEST(ExtendedEstimator, IsotropicGainsPairTheSlipsColumnsAndKeepTheGeneralFormsE
   general.reset(pose.position, pose.heading);
   double worst = 0;
   SampledExtendedEstimatord::Snapshot s;
+#if defined(UNICYCLE_TEST_FLOAT)
   // in float as well: the pairing is exact in either precision
   SampledExtendedEstimatorf paired_float(EstimatorGainsf::paper(), EstimatorModelf::extended(), 0.01f);
   paired_float.reset(Eigen::Vector2f::Zero(), SO2f());
   SampledExtendedEstimatorf::Snapshot s_float;
+#endif
   for (int k = 0; k < 3000; ++k) {
     const double v = 0.3 + 0.1 * std::sin(0.01 * k), r = 0.4 * std::cos(0.007 * k);
     Posed next = plant.exactStep(pose, v, r, 0.01);
@@ -456,11 +458,13 @@ TEST(ExtendedEstimator, IsotropicGainsPairTheSlipsColumnsAndKeepTheGeneralFormsE
     ASSERT_EQ(paired.propose(next.position, next.heading, v, r, false, s), Status::kOk);
     paired.accept(s);
     ASSERT_TRUE(SampledExtendedEstimatord::isStructured(s)) << k;
+#if defined(UNICYCLE_TEST_FLOAT)
     ASSERT_EQ(paired_float.propose(next.position.cast<float>(), SO2f(static_cast<float>(next.heading.angle())),
                                    static_cast<float>(v), static_cast<float>(r), false, s_float),
               Status::kOk);
     paired_float.accept(s_float);
     ASSERT_TRUE(SampledExtendedEstimatorf::isStructured(s_float)) << k;
+#endif
     ASSERT_EQ(general.propose(next.position, next.heading, v, r, false, s), Status::kOk);
     general.accept(s);
     const auto a = paired.estimate(), b = general.estimate();
