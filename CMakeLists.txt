@@ -53,10 +53,11 @@ target_compile_features(unicycle_headers INTERFACE cxx_std_17)
 if(UNICYCLE_TEST_DOUBLE_ONLY)
   # A test build for double alone (the sanitizers): the library holds the double instantiations
   # and the few float uses of the tests instantiate what they need.
-  add_library(unicycle src/instantiations_double.cpp)
+  add_library(unicycle src/instantiations_double.cpp src/instantiations_double_runs.cpp)
   target_compile_definitions(unicycle PUBLIC UNICYCLE_LIBRARY_DOUBLE_ONLY)
 else()
-  add_library(unicycle src/instantiations_double.cpp src/instantiations_float.cpp)
+  add_library(unicycle src/instantiations_double.cpp src/instantiations_double_runs.cpp src/instantiations_float.cpp
+                       src/instantiations_float_runs.cpp)
 endif()
 add_library(unicycle::unicycle ALIAS unicycle)
 # Extra options for the library's own translation units, after CMAKE_CXX_FLAGS (so that an -O

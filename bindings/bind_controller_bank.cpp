@@ -33,6 +33,12 @@ void bindControllerBank(py::module_& m) {
            }),
            py::arg("config"), py::arg("robots"), py::arg("reference"))
       .def("__len__", [](const PyControllerBank& b) { return b.bank.size(); })
+      .def(
+          "pause", [](PyControllerBank& b, std::size_t i) { b.bank.pause(i); }, py::arg("robot"),
+          "Stop robot `robot`'s reference clock (Controller.pause).")
+      .def(
+          "resume", [](PyControllerBank& b, std::size_t i) { b.bank.resume(i); }, py::arg("robot"),
+          "Start robot `robot`'s reference clock again (Controller.resume).")
       .def_property_readonly("config", [](const PyControllerBank& b) { return b.bank.config(); })
       .def(
           "reset",

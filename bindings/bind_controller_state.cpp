@@ -6,7 +6,13 @@ namespace unicycle_py {
 
 /// The version of the named state: (version, {field: value}), every field of ControllerState by
 /// its name. Version 1 is the tuple of 12 to 24 fields (controllerFromTuple).
-constexpr int kControllerStateVersion = 2;
+constexpr int kControllerStateVersion = 3;
+/// The fields version 3 added (progress regulation); a version-2 state takes them at rest.
+bool addedInVersion3(const char* name) {
+  const std::string n(name);
+  return n == "progress_time" || n == "progress_rate" || n == "paused" || n == "progress_position" ||
+         n == "progress_commanded" || n == "progress_made" || n == "progress_stalled";
+}
 
 template <class T>
 py::object fieldToPython(const T& value) {
@@ -70,8 +76,10 @@ PyController controllerFromNamedState(const py::tuple& state) {
   if (estimator.size() != 3) throw py::value_error("pickled Controller state: estimator must have 3 fields");
   s.estimator = {estimator[0].cast<Eigen::Vector4d>(), estimator[1].cast<Vec2>(), estimator[2].cast<SO2d>()};
   s.extended = extendedStateFrom(field("extended"));
-  ControllerMemory<double>::forEachField(
-      s, [&](const char* name, auto& value) { fieldFromPython(field(name), name, value); });
+  ControllerMemory<double>::forEachField(s, [&](const char* name, auto& value) {
+    if (version < 3 && addedInVersion3(name)) return;  // at rest: the defaults of Snapshot
+    fieldFromPython(field(name), name, value);
+  });
   if (read.size() != fields.size()) {
     std::string unknown;
     for (const auto& item : fields)

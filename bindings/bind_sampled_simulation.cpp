@@ -3,13 +3,48 @@
 
 namespace unicycle_py {
 
+namespace {
+/// Stops as [(start, duration, known)], zones as [(start, end, max_speed)].
+py::list stopsToPython(const std::vector<WheelStopd>& stops) {
+  py::list out;
+  for (const auto& s : stops) out.append(py::make_tuple(s.start, s.duration, s.known));
+  return out;
+}
+std::vector<WheelStopd> stopsFromPython(const py::handle& v) {
+  std::vector<WheelStopd> out;
+  for (const auto& item : v) {
+    const auto t = item.cast<py::tuple>();
+    if (t.size() != 2 && t.size() != 3)
+      throw py::value_error("stops: each must be (start, duration) or (start, duration, known)");
+    out.push_back({t[0].cast<double>(), t[1].cast<double>(), t.size() == 3 && t[2].cast<bool>()});
+  }
+  return out;
+}
+py::list zonesToPython(const std::vector<SpeedZoned>& zones) {
+  py::list out;
+  for (const auto& z : zones) out.append(py::make_tuple(z.start, z.end, z.max_speed));
+  return out;
+}
+std::vector<SpeedZoned> zonesFromPython(const py::handle& v) {
+  std::vector<SpeedZoned> out;
+  for (const auto& item : v) {
+    const auto t = item.cast<py::tuple>();
+    if (t.size() != 3) throw py::value_error("speed_zones: each must be (start, end, max_speed)");
+    out.push_back({t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>()});
+  }
+  return out;
+}
+}  // namespace
+
 void bindSampledSimulation(py::module_& m) {
   py::class_<SampledSimulationConfigd>(m, "SampledSimulationConfig",
                                        "A robot under the Controller: zero-order hold, exact plant, noise and delay.")
       .def(py::init([](const ControllerConfigd& c, const Disturbanced& d, const py::handle& x0, const py::handle& h0,
                        const py::handle& prior, double start, double duration, double pn, double hn,
-                       unsigned long long seed) {
+                       unsigned long long seed, const py::handle& stops, const py::handle& zones) {
              SampledSimulationConfigd s;
+             s.stops = stopsFromPython(stops);
+             s.speed_zones = zonesFromPython(zones);
              s.controller = c;
              s.disturbance = d;
              s.initial_pose.position = vec2(x0, "initial_position");
@@ -27,7 +62,19 @@ void bindSampledSimulation(py::module_& m) {
            py::arg_v("disturbance", Disturbanced::none(), "Disturbance.none()"),
            py::arg("initial_position") = py::make_tuple(0.0, 0.0), py::arg("initial_heading") = 0.0,
            py::arg("disturbance_prior") = py::none(), py::arg("start_time") = 0.0, py::arg("duration") = 1.0,
-           py::arg("position_noise") = 0.0, py::arg("heading_noise") = 0.0, py::arg("seed") = 1)
+           py::arg("position_noise") = 0.0, py::arg("heading_noise") = 0.0, py::arg("seed") = 1,
+           py::arg("stops") = py::list(), py::arg("speed_zones") = py::list())
+      .def_property(
+          "stops", [](const SampledSimulationConfigd& c) { return stopsToPython(c.stops); },
+          validatedSetterWith<SampledSimulationConfigd>(
+              [](SampledSimulationConfigd& c, const py::handle& v) { c.stops = stopsFromPython(v); }),
+          "Wheel stops [(start, duration, known)]: the wheels held still whatever the command; known: the "
+          "Controller is paused over it.")
+      .def_property(
+          "speed_zones", [](const SampledSimulationConfigd& c) { return zonesToPython(c.speed_zones); },
+          validatedSetterWith<SampledSimulationConfigd>(
+              [](SampledSimulationConfigd& c, const py::handle& v) { c.speed_zones = zonesFromPython(v); }),
+          "Slow zones [(start, end, max_speed)]: the Controller's speed limit lowered over [start, end).")
       .def_property("controller", fieldGetter(&SampledSimulationConfigd::controller),
                     validatedSetter(&SampledSimulationConfigd::controller))
       .def_property("disturbance", fieldGetter(&SampledSimulationConfigd::disturbance),
@@ -65,10 +112,11 @@ void bindSampledSimulation(py::module_& m) {
       .def(py::pickle(
           [](const SampledSimulationConfigd& c) {
             return py::make_tuple(c.controller, c.disturbance, c.initial_pose, c.disturbance_prior, c.start_time,
-                                  c.duration, c.position_noise, c.heading_noise, c.seed);
+                                  c.duration, c.position_noise, c.heading_noise, c.seed, stopsToPython(c.stops),
+                                  zonesToPython(c.speed_zones));
           },
           [](const py::tuple& state) {
-            const PickledState t(state, "SampledSimulationConfig", {9});
+            const PickledState t(state, "SampledSimulationConfig", {9, 11});
             SampledSimulationConfigd c;
             c.controller = t[0].cast<ControllerConfigd>();
             c.disturbance = t[1].cast<Disturbanced>();
@@ -79,6 +127,10 @@ void bindSampledSimulation(py::module_& m) {
             c.position_noise = t[6].cast<double>();
             c.heading_noise = t[7].cast<double>();
             c.seed = t[8].cast<unsigned long long>();
+            if (t.has(11)) {
+              c.stops = stopsFromPython(t[9]);
+              c.speed_zones = zonesFromPython(t[10]);
+            }
             c.validate();
             return c;
           }));

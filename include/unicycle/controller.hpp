@@ -2,6 +2,8 @@
 // the actuator limits, run once per period h with the command held in between (zero-order hold).
 // Each stage of a period is a header of controller/; advanceWith() runs them in this order:
 //
+//   0. step(t, ...): the reference at the Controller's own time, which waits for a robot behind
+//      it and catches up (controller/progress.hpp);
 //   1. the measurement checked (controller/measurement.hpp: non-finite, not a rotation, out of
 //      range is a fault, and nothing is touched);
 //   2. the estimates proposed from the pose and the command in effect over the last period
@@ -27,6 +29,7 @@
 #include "unicycle/controller/law_set.hpp"
 #include "unicycle/controller/measurement.hpp"
 #include "unicycle/controller/output.hpp"
+#include "unicycle/controller/progress.hpp"
 #include "unicycle/controller/state.hpp"
 #include "unicycle/controller/stop_and_go.hpp"
 #include "unicycle/controller/yaw_feedforward.hpp"
@@ -70,7 +73,7 @@ class Controller {
   }
 
   const Config& config() const noexcept { return config_; }
-  /// The paper's estimator; it is not run when the estimator model goes beyond it.
+  /// The paper's estimator; not run when the estimator model goes beyond it.
   const SampledIIEstimator<Scalar>& estimator() const noexcept { return estimator_; }
   /// The estimator of the model beyond the paper's; run only when the model asks for it.
   const SampledExtendedEstimator<Scalar>& extendedEstimator() const noexcept { return extended_; }
@@ -94,18 +97,7 @@ class Controller {
   bool stopped() const noexcept { return memory_.stopped; }
   /// The direction of travel in force (kDirectionOfTravel): kAny until the reference first moves
   /// and after a stop, then kForward or kBackward. The configured one-way direction otherwise.
-  Direction direction() const noexcept {
-    switch (config_.mode) {
-      case HeadingMode::kDirectionOfTravel:
-        return memory_.direction;
-      case HeadingMode::kForwardOnly:
-        return Direction::kForward;
-      case HeadingMode::kBackwardOnly:
-        return Direction::kBackward;
-      default:
-        return Direction::kAny;
-    }
-  }
+  Direction direction() const noexcept { return DirectionOfTravel::inForce(config_.mode, memory_.direction); }
 
   Snapshot snapshot() const noexcept { return Snapshot{memory_, estimator_.snapshot(), extended_.snapshot()}; }
   /// Takes a snapshot's state; throws InvalidArgument naming the first field out of bounds and
@@ -145,7 +137,7 @@ class Controller {
                                   const ReferenceState<Scalar>& reference) noexcept {
     Output out;
     Result result;
-    advance(position, heading, reference, &out, result);
+    advance(position, heading, reference, false, &out, result);
     return out;
   }
 
@@ -154,7 +146,7 @@ class Controller {
   UNICYCLE_HOT_INLINE Result command(const Vector& position, const SO2<Scalar>& heading,
                                      const ReferenceState<Scalar>& reference) noexcept {
     Result result;
-    result.status = advance(position, heading, reference, nullptr, result);
+    result.status = advance(position, heading, reference, false, nullptr, result);
     return result;
   }
 
@@ -179,6 +171,20 @@ class Controller {
 
   /// The time of the last accepted step(t, ...); NaN before the first one since a reset.
   Time lastTime() const noexcept { return memory_.last_time; }
+  /// The reference time τ of the last accepted step(t, ...) (controller/progress.hpp); NaN before.
+  Time referenceTime() const noexcept { return memory_.progress_time; }
+  /// Stops the reference's clock (an emergency stop, an obstacle the caller knows of): step(t, ...)
+  /// holds the reference and every estimate until resume(), then catches up (with progress on).
+  void pause() noexcept { memory_.paused = true; }
+  void resume() noexcept { memory_.paused = false; }
+  bool paused() const noexcept { return memory_.paused; }
+  /// Takes new limits (a slow zone, a payload); throws naming the field and changes nothing if
+  /// they are invalid. The rate limits act against the last command sent, as before.
+  void setLimits(const CommandLimits<Scalar>& limits) {
+    CommandLimiter<Scalar> next(limits);
+    config_.limits = limits;
+    limiter_ = next;
+  }
 
  private:
   using Measurement = controller::Measurement<Scalar>;
@@ -187,46 +193,58 @@ class Controller {
   using StopAndGo = controller::StopAndGo<Scalar>;
   using LawSet = controller::LawSet<Scalar>;
   using YawFeedforward = controller::YawFeedforward<Scalar>;
+  using Progress = controller::Progress<Scalar>;
   using Travel = typename DirectionOfTravel::Travel;
 
   template <class Ref>
   UNICYCLE_HOT_INLINE Result advanceAt(Time t, const Vector& position, const SO2<Scalar>& heading, const Ref& reference,
                                        Output* diagnostics) noexcept {
-    // One result, filled field by field on every path (merged whole results were assembled in memory).
-    Result result;
+    Result result;  // one result, filled field by field on every path
     if (!std::isfinite(t)) {
       result.status = fault(Status::kNonFiniteInput, diagnostics);
     } else if (t <= memory_.last_time) {
       result.status = fault(Status::kTimeNotIncreasing, diagnostics);
     } else {
-      result.status = advance(position, heading, reference.evaluate(t, Side::kRight), diagnostics, result);
-      if (!isFault(result.status)) memory_.last_time = t;
+      typename Progress::Next next;  // stage 0: the reference at the Controller's own time
+      const ReferenceState<Scalar> state =
+          Progress::at(config_, memory_, t, position, heading, DelayLine::inEffect(memory_), reference, next);
+      result.status = advance(position, heading, state, next.paused, diagnostics, result);
+      if (!isFault(result.status)) {
+        Progress::commit(memory_, t, position, next);
+        result.reference_time = next.time;
+        result.lag = t - next.time;
+        if (diagnostics) {
+          diagnostics->reference_time = result.reference_time;
+          diagnostics->lag = result.lag;
+        }
+      }
     }
     return result;
   }
 
   /// One period; its status is returned, the command and saturation written to `result` when it
   /// is accepted (left zero otherwise). `diagnostics`, when not null, receives the full output.
+  /// `hold` holds the estimates this period (the reference's clock paused).
   UNICYCLE_HOT_INLINE Status advance(const Vector& position, const SO2<Scalar>& heading,
-                                     const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                     const ReferenceState<Scalar>& reference, bool hold, Output* diagnostics,
                                      Result& result) noexcept {
-    return extended_on_ ? advanceExtended(position, heading, reference, diagnostics, result)
-                        : advanceWith<false>(position, heading, reference, diagnostics, result);
+    return extended_on_ ? advanceExtended(position, heading, reference, hold, diagnostics, result)
+                        : advanceWith<false>(position, heading, reference, hold, diagnostics, result);
   }
 
   /// The period with the estimates beyond the paper's, in a function of its own so that neither
   /// path carries the other's code (docs/performance.md).
   UNICYCLE_NOINLINE Status advanceExtended(const Vector& position, const SO2<Scalar>& heading,
-                                           const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                           const ReferenceState<Scalar>& reference, bool hold, Output* diagnostics,
                                            Result& result) noexcept {
-    return advanceWith<true>(position, heading, reference, diagnostics, result);
+    return advanceWith<true>(position, heading, reference, hold, diagnostics, result);
   }
 
   /// One period for one estimator kind (kExtended: SampledExtendedEstimator, else the paper's),
   /// the stages in the order of this file's comment.
   template <bool kExtended>
   UNICYCLE_HOT_INLINE Status advanceWith(const Vector& position, const SO2<Scalar>& heading,
-                                         const ReferenceState<Scalar>& reference, Output* diagnostics,
+                                         const ReferenceState<Scalar>& reference, bool hold, Output* diagnostics,
                                          Result& result) noexcept {
     // 1. The measurement.
     const Status rejected = Measurement::check(position, heading, reference, config_.heading_tolerance);
@@ -234,7 +252,7 @@ class Controller {
     // 2. The estimates, proposed; taken only at the commit.
     typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
     DisturbanceEstimate<Scalar> components;
-    if (!proposeEstimates<kExtended>(position, heading, estimate, components))
+    if (!proposeEstimates<kExtended>(position, heading, hold || memory_.estimates_held, estimate, components))
       return fault(Status::kOutOfRange, diagnostics);
     const Vector disturbance = estimate.template head<2>(), disturbance_rate = estimate.template tail<2>();
     // 3. Stop and go, the direction of travel and the heading held.
@@ -275,7 +293,8 @@ class Controller {
     commit<kExtended>(position, heading, reference, estimate, stopped, travel, next_held, next_xi, yaw,
                       limited.command);
     if (diagnostics)
-      report<kExtended>(*diagnostics, heading, limited, requested, law, components, disturbance, disturbance_rate);
+      controller::report<kExtended>(*diagnostics, heading, limited, requested, law, components, disturbance,
+                                    disturbance_rate);
     result.command = limited.command;
     result.saturated = limited.saturated;
     return law.status;
@@ -285,16 +304,16 @@ class Controller {
   /// period, into `estimate` (the paper's) or extended_proposal_ and `components` (the extended one).
   /// Held, or after a fault, the pose only re-anchors and the estimates stay. False when out of range.
   template <bool kExtended>
-  UNICYCLE_HOT_INLINE bool proposeEstimates(const Vector& position, const SO2<Scalar>& heading,
+  UNICYCLE_HOT_INLINE bool proposeEstimates(const Vector& position, const SO2<Scalar>& heading, bool held,
                                             typename SampledIIEstimator<Scalar>::State& estimate,
                                             DisturbanceEstimate<Scalar>& components) noexcept {
     const Command<Scalar>& applied = DelayLine::inEffect(memory_);
     if constexpr (kExtended) {
-      if (extended_.propose(position, heading, applied.speed, applied.yaw_rate,
-                            memory_.estimates_held || !memory_.anchored, extended_proposal_) != Status::kOk)
+      if (extended_.propose(position, heading, applied.speed, applied.yaw_rate, held || !memory_.anchored,
+                            extended_proposal_) != Status::kOk)
         return false;
       components = extended_.estimate(extended_proposal_);
-    } else if (memory_.anchored && !memory_.estimates_held &&
+    } else if (memory_.anchored && !held &&
                estimator_.propose(position, applied.speed, applied.yaw_rate, estimate) != Status::kOk) {
       return false;  // the estimator changed nothing
     }
@@ -329,27 +348,6 @@ class Controller {
       memory_.xi_started = true;
     }
     line_.push(memory_, command);
-  }
-
-  /// The full output of an accepted period (step(), not command()).
-  template <bool kExtended>
-  UNICYCLE_HOT_INLINE void report(Output& out, const SO2<Scalar>& heading, const LimitedCommand<Scalar>& limited,
-                                  const Command<Scalar>& requested, const TrackerOutput<Scalar>& law,
-                                  const DisturbanceEstimate<Scalar>& components, const Vector& disturbance,
-                                  const Vector& disturbance_rate) const noexcept {
-    out.command = limited.command;
-    out.requested = requested;
-    out.saturated = limited.saturated;
-    out.tracker = law;
-    if constexpr (kExtended) {
-      out.estimate = components;
-      out.disturbance_estimate = components.at(limited.command.speed, heading);
-      out.disturbance_rate_estimate = components.drift_rate;
-    } else {
-      out.estimate.drift = out.disturbance_estimate = disturbance;
-      out.estimate.drift_rate = out.disturbance_rate_estimate = disturbance_rate;
-    }
-    out.status = law.status;
   }
 
   /// A rejected measurement: zero command, the estimator untouched; the next accepted
@@ -388,6 +386,8 @@ class Controller {
   Memory memory_;
 };
 
+using ProgressRegulationd = ProgressRegulation<double>;
+using ProgressRegulationf = ProgressRegulation<float>;
 using ControllerConfigd = ControllerConfig<double>;
 using ControllerConfigf = ControllerConfig<float>;
 using ControlOutputd = ControlOutput<double>;

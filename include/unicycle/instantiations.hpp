@@ -80,9 +80,13 @@
       const Eigen::Matrix<S, 3, 3>&, const Eigen::Matrix<S, 3, 2>&, const Eigen::Matrix<S, 3, 3>&, \
       const Eigen::Matrix<S, 2, 2>&);
 
-#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S)                                 \
-  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)                                   \
-  UNICYCLE_INSTANTIATE_RICCATI(PREFIX, S)                                   \
+// The classes, and the member templates that run a reference (simulations, batches, banks):
+// two halves, so that a parallel build compiles each scalar's instantiations on two cores.
+#define UNICYCLE_INSTANTIATE_TYPES(PREFIX, S) \
+  UNICYCLE_INSTANTIATE_CLASSES(PREFIX, S)     \
+  UNICYCLE_INSTANTIATE_RICCATI(PREFIX, S)
+
+#define UNICYCLE_INSTANTIATE_RUNS(PREFIX, S)                                \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Reference<S>)           \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::PiecewisePolynomial<S>) \
   UNICYCLE_INSTANTIATE_SAMPLED(PREFIX, S, unicycle::Circle<S>)              \
@@ -93,6 +97,10 @@
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::PiecewisePolynomial<S>)     \
   UNICYCLE_INSTANTIATE_RUN(PREFIX, S, unicycle::Circle<S>)                  \
   UNICYCLE_INSTANTIATE_BANK(PREFIX, S, unicycle::Reference<S>)
+
+#define UNICYCLE_INSTANTIATE_ALL(PREFIX, S) \
+  UNICYCLE_INSTANTIATE_TYPES(PREFIX, S)     \
+  UNICYCLE_INSTANTIATE_RUNS(PREFIX, S)
 
 #if defined(UNICYCLE_EXTERN_TEMPLATES)
 UNICYCLE_INSTANTIATE_ALL(extern, double)

@@ -9,10 +9,31 @@
 #include "unicycle/reference.hpp"
 #include "unicycle/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace unicycle {
+
+/// The wheels held still over [start, start + duration) whatever the command (an emergency
+/// stop, a blocked wheel, a person in the way); `known`: the robot program tells the Controller
+/// (pause() at the start, resume() at the end).
+template <class Scalar>
+struct WheelStop {
+  Scalar start = 0;
+  Scalar duration = 0;
+  bool known = false;
+};
+
+/// The speed limit lowered to max_speed over [start, end) (a slow zone the robot program knows
+/// of: Controller::setLimits at both ends).
+template <class Scalar>
+struct SpeedZone {
+  Scalar start = 0;
+  Scalar end = 0;
+  Scalar max_speed = 0;
+};
 
 template <class Scalar>
 struct SampledSimulationConfig {
@@ -25,6 +46,26 @@ struct SampledSimulationConfig {
   Scalar position_noise = 0;  ///< standard deviation of each measured coordinate [m]
   Scalar heading_noise = 0;   ///< standard deviation of the measured heading [rad]
   unsigned long long seed = 1;
+  std::vector<WheelStop<Scalar>> stops;
+  std::vector<SpeedZone<Scalar>> speed_zones;
+
+  /// Whether the wheels are held at t, and whether the Controller knows it.
+  bool stoppedAt(Time t, bool* known) const noexcept {
+    for (const auto& s : stops)
+      if (t >= Time(s.start) && t < Time(s.start) + Time(s.duration)) {
+        *known = s.known;
+        return true;
+      }
+    *known = false;
+    return false;
+  }
+  /// The speed limit in force at t.
+  Scalar maxSpeedAt(Time t) const noexcept {
+    Scalar v = controller.limits.max_speed;
+    for (const auto& z : speed_zones)
+      if (t >= Time(z.start) && t < Time(z.end)) v = std::min(v, z.max_speed);
+    return v;
+  }
 
   void validate() const {
     controller.validate();
@@ -38,6 +79,16 @@ struct SampledSimulationConfig {
     detail::requireFinite("heading_noise", heading_noise);
     if (position_noise < 0) detail::fail("position_noise", "must be ≥ 0, got " + detail::toText(position_noise));
     if (heading_noise < 0) detail::fail("heading_noise", "must be ≥ 0, got " + detail::toText(heading_noise));
+    for (const auto& s : stops) {
+      detail::requireFinite("stops.start", s.start);
+      detail::requirePositive("stops.duration", s.duration);
+    }
+    for (const auto& z : speed_zones) {
+      detail::requireFinite("speed_zones.start", z.start);
+      detail::requireFinite("speed_zones.end", z.end);
+      if (!(z.end > z.start)) detail::fail("speed_zones.end", "must be later than start");
+      detail::requirePositive("speed_zones.max_speed", z.max_speed);
+    }
   }
 };
 
@@ -111,12 +162,21 @@ class SampledSimulation {
       // for as long as it lasts.
       const Time t = Time(config_.start_time) + Time(k) * Time(h);
       if (k > 0) m = measure(pose);
+      bool known = false;
+      const bool stopped = config_.stoppedAt(t, &known);
+      if (known != controller.paused()) known ? controller.pause() : controller.resume();
+      if (!config_.speed_zones.empty()) limitSpeed(controller, config_.maxSpeedAt(t));
+      // The Controller on the reference itself, at its own time; the log keeps the reference at t.
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
-      const ControlOutput<Scalar> out = controller.step(m.position, m.heading, ref);
+      const ControlOutput<Scalar> out = controller.step(t, m.position, m.heading, reference);
       const Command<Scalar> applied = controller.appliedCommand();
-      const Scalar delivered_speed = plant_.delivered(wheels, applied.speed, applied.yaw_rate).x();
+      const Scalar delivered_speed =
+          stopped ? Scalar(0) : plant_.delivered(wheels, applied.speed, applied.yaw_rate).x();
       observe(Sample{k, t, pose, ref, out, applied, plant_.disturbance()(delivered_speed, pose.heading, t)});
-      pose = plant_.exactStep(pose, wheels, applied.speed, applied.yaw_rate, h, t);
+      if (stopped)
+        wheels.setZero();  // held still: the pose stays
+      else
+        pose = plant_.exactStep(pose, wheels, applied.speed, applied.yaw_rate, h, t);
       if (control && !control->completed(k)) return false;
     }
     if (control) control->finish(n);
@@ -157,10 +217,20 @@ class SampledSimulation {
   }
 
  private:
+  /// The speed limit in force, taken by the Controller where it changes.
+  static void limitSpeed(Controller<Scalar>& controller, Scalar max_speed) {
+    if (controller.config().limits.max_speed == max_speed) return;
+    CommandLimits<Scalar> limits = controller.config().limits;
+    limits.max_speed = max_speed;
+    controller.setLimits(limits);
+  }
+
   Config config_;
   Unicycle<Scalar> plant_;
 };
 
+using WheelStopd = WheelStop<double>;
+using SpeedZoned = SpeedZone<double>;
 using SampledSimulationConfigd = SampledSimulationConfig<double>;
 using SampledSimulationConfigf = SampledSimulationConfig<float>;
 using SampledLogd = SampledLog<double>;

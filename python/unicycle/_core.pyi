@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'YawRateFilter', 'batch_simulate', 'circle', 'cubic_hermite', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ProgressRegulation', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'YawRateFilter', 'batch_simulate', 'circle', 'cubic_hermite', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -1682,6 +1682,58 @@ class Law:
     @property
     def value(self) -> int:
         ...
+class ProgressRegulation:
+    """
+    Progress regulation: the reference tracked at a time of the Controller's own, which waits for a robot behind it along its path and catches up within the limits.
+    """
+    enabled: bool
+    @staticmethod
+    def off() -> ProgressRegulation:
+        """
+        Regulation off: step(t, ...) tracks the reference at t itself.
+        """
+    def __getstate__(self) -> tuple[bool, float, float, float, bool]:
+        ...
+    def __init__(self, enabled: bool = True, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.02, catch_up_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, catch_up_rate: typing.SupportsFloat | typing.SupportsIndex = 0.5, stall_detection: bool = False) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def catch_up_rate(self) -> float:
+        """
+        The largest rise of the reference clock's rate per second [1/s].
+        """
+    @catch_up_rate.setter
+    def catch_up_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def catch_up_speed(self) -> float:
+        """
+        The largest speed [m/s] of the reference while it catches up; 0: 0.8 of the speed limit.
+        """
+    @catch_up_speed.setter
+    def catch_up_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stall_detection(self) -> bool:
+        """
+        Wait for a robot found not following its commands (held still, blocked); off by default.
+        """
+    @stall_detection.setter
+    def stall_detection(self, arg1: bool) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        """
+        The along-track error [m] beyond which the reference slows down for a stalled robot; at twice it, it waits.
+        """
+    @tolerance.setter
+    def tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ControllerConfig:
     """
     Gains, limits and period of the sampled-data Controller.
@@ -1697,9 +1749,9 @@ class ControllerConfig:
         """
         The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.
         """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool, float]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool, float, ProgressRegulation]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True, yaw_rate_filter_band: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True, yaw_rate_filter_band: typing.SupportsFloat | typing.SupportsIndex = 1.0, progress: ProgressRegulation = ...) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1747,6 +1799,14 @@ class ControllerConfig:
     def predict_hold(self, arg1: bool) -> None:
         ...
     @property
+    def progress(self) -> ProgressRegulation:
+        """
+        Progress regulation of step(t, ...) (ProgressRegulation; off in paper()).
+        """
+    @progress.setter
+    def progress(self, arg1: ProgressRegulation) -> None:
+        ...
+    @property
     def reversal_angle(self) -> float:
         ...
     @reversal_angle.setter
@@ -1788,7 +1848,7 @@ class ControlOutput:
     """
     One period of the Controller: the command and how it came about.
     """
-    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status, DisturbanceEstimate]:
+    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status, DisturbanceEstimate, float, float]:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1811,6 +1871,16 @@ class ControlOutput:
     def estimate(self) -> DisturbanceEstimate:
         """
         every component of the estimate
+        """
+    @property
+    def lag(self) -> float:
+        """
+        t − τ: how far the reference's clock is behind the caller's [s]
+        """
+    @property
+    def reference_time(self) -> float:
+        """
+        the reference time τ tracked (step(t, ...); NaN otherwise)
         """
     @property
     def requested(self) -> Command:
@@ -1854,9 +1924,17 @@ class Controller:
         """
         Hold every estimate (a fault, a known loss of traction) until released; it lasts through reset().
         """
+    def pause(self) -> None:
+        """
+        Stop the reference's clock (an emergency stop, an obstacle stop): step(t, ...) holds the reference where it is and every estimate until resume(), then catches up (progress regulation on).
+        """
     def reset(self, position: typing.Any, heading: typing.Any, disturbance_prior: typing.Any = None, rate_prior: typing.Any = None) -> None:
         """
         Start from a measured pose, at rest.
+        """
+    def resume(self) -> None:
+        """
+        Start the reference's clock again.
         """
     def step(self, t: float, position: typing.Any, heading: typing.Any) -> ControlOutput:
         """
@@ -1894,6 +1972,14 @@ class Controller:
     def held_heading(self) -> SO2:
         ...
     @property
+    def paused(self) -> bool:
+        ...
+    @property
+    def reference_time(self) -> float:
+        """
+        The reference time τ the last accepted step(t, ...) tracked; NaN before the first.
+        """
+    @property
     def stopped(self) -> bool:
         ...
 class ControllerBank:
@@ -1912,9 +1998,17 @@ class ControllerBank:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def pause(self, robot: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Stop robot `robot`'s reference clock (Controller.pause).
+        """
     def reset(self, positions: typing.Any, headings: typing.Any) -> None:
         """
         Start every robot from its measured pose, at rest.
+        """
+    def resume(self, robot: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Start robot `robot`'s reference clock again (Controller.resume).
         """
     def step(self, t: typing.SupportsFloat | typing.SupportsIndex, positions: typing.Any, headings: typing.Any) -> dict:
         """
@@ -1929,9 +2023,9 @@ class SampledSimulationConfig:
     """
     controller: ControllerConfig
     disturbance: Disturbance
-    def __getstate__(self) -> tuple[ControllerConfig, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, int]:
+    def __getstate__(self) -> tuple[ControllerConfig, Disturbance, Pose, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, float, float, float, int, list, list]:
         ...
-    def __init__(self, controller: ControllerConfig = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+    def __init__(self, controller: ControllerConfig = ..., disturbance: Disturbance = ..., initial_position: typing.Any = (0.0, 0.0), initial_heading: typing.Any = 0.0, disturbance_prior: typing.Any = None, start_time: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1, stops: typing.Any = [], speed_zones: typing.Any = []) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1982,10 +2076,26 @@ class SampledSimulationConfig:
     def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def speed_zones(self) -> list:
+        """
+        Slow zones [(start, end, max_speed)]: the Controller's speed limit lowered over [start, end).
+        """
+    @speed_zones.setter
+    def speed_zones(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def start_time(self) -> float:
         ...
     @start_time.setter
     def start_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stops(self) -> list:
+        """
+        Wheel stops [(start, duration, known)]: the wheels held still whatever the command; known: the Controller is paused over it.
+        """
+    @stops.setter
+    def stops(self, arg1: typing.Any) -> None:
         ...
 class SampledLog(SimulationLog):
     """

@@ -27,6 +27,41 @@ enum class Law : int {
   kLtv = 5,  ///< WPILib's LTV unicycle controller (an LQR of the linearised error, gains over speed)
 };
 
+/// The settings of progress regulation (ControllerConfig::progress).
+template <class Scalar>
+struct ProgressRegulation {
+  /// On by default; ControllerConfig::paper() and off() track the caller's clock as it is.
+  bool enabled = true;
+  /// A robot found not following its commands (held still, blocked: it makes less than half
+  /// the progress along the path they ask for) is waited for: the reference slows down beyond
+  /// `tolerance` of along-track error and stops at twice it. Off by default: position noise, a
+  /// drift against the robot or a lagging drive read as a stall in parts of the study.
+  bool stall_detection = false;
+  /// The along-track error [m] beyond which the reference slows down for a stalled robot.
+  Scalar tolerance = Scalar(0.02);
+  /// The largest speed [m/s] of the reference while it catches up; 0: 0.8 of the speed limit
+  /// (twice the reference's own speed where the speed is not limited).
+  Scalar catch_up_speed = Scalar(0);
+  /// The largest rise of ρ per second [1/s]: the reference's added acceleration is its speed
+  /// times this. ρ falls at once.
+  Scalar catch_up_rate = Scalar(0.5);
+
+  static ProgressRegulation off() {
+    ProgressRegulation p;
+    p.enabled = false;
+    return p;
+  }
+
+  /// Throws std::invalid_argument naming the field and its bound.
+  void validate() const {
+    detail::requirePositive("progress.tolerance", tolerance);
+    detail::requireAtMost("progress.tolerance", tolerance, kLargestMagnitude);
+    detail::requireInRange("progress.catch_up_speed", catch_up_speed, 0.0, kLargestMagnitude, "m/s");
+    detail::requirePositive("progress.catch_up_rate", catch_up_rate);
+    detail::requireAtMost("progress.catch_up_rate", catch_up_rate, 100.0);
+  }
+};
+
 template <class Scalar>
 struct ControllerConfig {
   static constexpr int kMaxInputDelay = 16;
@@ -82,6 +117,10 @@ struct ControllerConfig {
   /// the pose as measured; the baselines always do (docs/design-notes.md, "The prediction over
   /// the hold").
   bool predict_hold = true;
+  /// step(t, ...) tracks the reference at a time of its own that waits for a robot behind it
+  /// along its path and catches up within the limits (controller/progress.hpp,
+  /// docs/concepts/progress.md); step() with a reference state tracks that state as given.
+  ProgressRegulation<Scalar> progress;
 
   /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
   /// estimator and no yaw-rate filter (what `unicycle reproduce` runs).
@@ -93,6 +132,7 @@ struct ControllerConfig {
     c.mode = HeadingMode::kBidirectional;
     c.yaw_rate_filter_time = 0;
     c.predict_hold = false;
+    c.progress = ProgressRegulation<Scalar>::off();
     return c;
   }
 
@@ -125,6 +165,7 @@ struct ControllerConfig {
     }
     detail::requireInRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)");
     estimator_model.validate(period);
+    progress.validate();
     detail::requirePositive("stop_speed", stop_speed);
     detail::requirePositive("stop_tolerance", stop_tolerance);
     detail::requirePositive("heading_tolerance", heading_tolerance);

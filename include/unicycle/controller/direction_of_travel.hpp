@@ -19,6 +19,21 @@ class DirectionOfTravel {
   using Vector = Vector2<Scalar>;
   using Config = ControllerConfig<Scalar>;
 
+  /// The direction in force: the remembered one under kDirectionOfTravel, the one-way mode's
+  /// own, or kAny (Controller::direction()).
+  static Direction inForce(HeadingMode mode, Direction remembered) noexcept {
+    switch (mode) {
+      case HeadingMode::kDirectionOfTravel:
+        return remembered;
+      case HeadingMode::kForwardOnly:
+        return Direction::kForward;
+      case HeadingMode::kBackwardOnly:
+        return Direction::kBackward;
+      default:
+        return Direction::kAny;
+    }
+  }
+
   /// The direction's state after a period (committed with the step).
   struct Travel {
     Direction direction;

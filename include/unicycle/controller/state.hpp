@@ -53,6 +53,17 @@ struct ControllerMemory {
   // and whether that step was the one before this.
   Vector2<Scalar> reference_acceleration = Vector2<Scalar>::Zero();
   bool reference_acceleration_known = false;
+  // Progress regulation (controller/progress.hpp): τ at the last accepted step(t, ...) (NaN
+  // before the first), ρ over the period after it, and whether the reference's clock is paused.
+  Time progress_time = std::numeric_limits<Time>::quiet_NaN();
+  Scalar progress_rate = 1;
+  bool paused = false;
+  // Its stall detector: the position at the last accepted step (NaN before), and the low-passed
+  // progress along Ẋ_d commanded and made [m/s].
+  Vector2<Scalar> progress_position = Vector2<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+  Scalar progress_commanded = 0;
+  Scalar progress_made = 0;
+  bool progress_stalled = false;
 
   /// A controller at rest at `heading`, holding the estimates if `estimates_held`.
   static ControllerMemory at(const SO2<Scalar>& heading, bool estimates_held) noexcept {
@@ -83,6 +94,13 @@ struct ControllerMemory {
     visit("yaw_filter_stage", m.yaw_filter_stage);
     visit("yaw_lead", m.yaw_lead);
     visit("reference_rate", m.reference_rate);
+    visit("progress_time", m.progress_time);
+    visit("progress_rate", m.progress_rate);
+    visit("paused", m.paused);
+    visit("progress_position", m.progress_position);
+    visit("progress_commanded", m.progress_commanded);
+    visit("progress_made", m.progress_made);
+    visit("progress_stalled", m.progress_stalled);
   }
 
   /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
@@ -108,6 +126,14 @@ struct ControllerMemory {
     detail::requireFinite("yaw_lead", yaw_lead);
     detail::requireFinite("reference_rate", reference_rate);
     detail::requireFinite("reference_acceleration", reference_acceleration);
+    if (std::isinf(progress_time)) detail::fail("progress_time", "must be finite, or NaN for no step yet");
+    if (!(progress_time <= last_time) && !std::isnan(progress_time))
+      detail::fail("progress_time", "must be at most last_time");
+    detail::requireInRange("progress_rate", progress_rate, 0.0, 4.0);
+    if (progress_position.hasNaN() != !progress_position.allFinite())
+      detail::fail("progress_position", "must be finite, or NaN for no step yet");
+    detail::requireFinite("progress_commanded", progress_commanded);
+    detail::requireFinite("progress_made", progress_made);
   }
 };
 
