@@ -68,13 +68,14 @@ void bindSampledSimulation(py::module_& m) {
           "stops", [](const SampledSimulationConfigd& c) { return stopsToPython(c.stops); },
           validatedSetterWith<SampledSimulationConfigd>(
               [](SampledSimulationConfigd& c, const py::handle& v) { c.stops = stopsFromPython(v); }),
-          "Wheel stops [(start, duration, known)]: the wheels held still whatever the command; known: the "
-          "Controller is paused over it.")
+          "Wheel stops: a list of tuples of a start time [s], a length [s] and whether the Controller is told "
+          "(it is then paused over the stop); the wheels are held still whatever the command.")
       .def_property(
           "speed_zones", [](const SampledSimulationConfigd& c) { return zonesToPython(c.speed_zones); },
           validatedSetterWith<SampledSimulationConfigd>(
               [](SampledSimulationConfigd& c, const py::handle& v) { c.speed_zones = zonesFromPython(v); }),
-          "Slow zones [(start, end, max_speed)]: the Controller's speed limit lowered over [start, end).")
+          "Slow zones: a list of tuples of a start and an end time [s] and a speed limit [m/s], the "
+          "Controller's speed limit lowered to it from the start to the end.")
       .def_property("controller", fieldGetter(&SampledSimulationConfigd::controller),
                     validatedSetter(&SampledSimulationConfigd::controller))
       .def_property("disturbance", fieldGetter(&SampledSimulationConfigd::disturbance),

@@ -9,7 +9,7 @@ and each claim the prose makes.
 from pathlib import Path
 
 from unicycle import study as cmp
-from unicycle.study import wpilib_tests
+from unicycle.study import falling_behind, wpilib_tests
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORT = ROOT / "docs" / "comparison.md"
@@ -21,6 +21,7 @@ def main() -> None:
     sweeps = cmp.report_sweeps()
     blocks = cmp.report_blocks(runs, sweeps, equal)
     blocks["wpilib"] = wpilib_tests.table(wpilib_tests.run_all())  # needs robotpy-wpimath
+    blocks["falling_behind"] = falling_behind.table(falling_behind.run_all())
     REPORT.write_text(cmp.fill_report(REPORT.read_text(), blocks))
     print(f"updated {REPORT}")
 

@@ -2078,7 +2078,7 @@ class SampledSimulationConfig:
     @property
     def speed_zones(self) -> list:
         """
-        Slow zones [(start, end, max_speed)]: the Controller's speed limit lowered over [start, end).
+        Slow zones: a list of tuples of a start and an end time [s] and a speed limit [m/s], the Controller's speed limit lowered to it from the start to the end.
         """
     @speed_zones.setter
     def speed_zones(self, arg1: typing.Any) -> None:
@@ -2092,7 +2092,7 @@ class SampledSimulationConfig:
     @property
     def stops(self) -> list:
         """
-        Wheel stops [(start, duration, known)]: the wheels held still whatever the command; known: the Controller is paused over it.
+        Wheel stops: a list of tuples of a start time [s], a length [s] and whether the Controller is told (it is then paused over the stop); the wheels are held still whatever the command.
         """
     @stops.setter
     def stops(self, arg1: typing.Any) -> None:

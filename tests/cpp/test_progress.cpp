@@ -21,10 +21,15 @@ Trajectoryd squarePath() {
   return Trajectoryd(roundCorners<double>(corners, 0.05).poses, c);
 }
 
-/// The distance from x to a path sampled densely.
+/// The distance from x to the polyline through the path's samples (0.1 s apart: the chords of
+/// the square path's corner arcs are within 0.3 mm of them).
 double distanceToPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& x) {
   double best = INFINITY;
-  for (const auto& p : path) best = std::min(best, (p - x).squaredNorm());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d d = path[i] - path[i - 1];
+    const double s = std::clamp(d.dot(x - path[i - 1]) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (path[i - 1] + s * d - x).squaredNorm());
+  }
   return std::sqrt(best);
 }
 
@@ -43,7 +48,7 @@ StopRun stopOnTheSquarePath(const ControllerConfigd& base, double stop, double l
   const Trajectoryd trajectory = squarePath();
   const auto reference = trajectory.reference();
   std::vector<Eigen::Vector2d> path;
-  for (double t = 0; t < trajectory.duration(); t += 0.004) path.push_back(reference.evaluate(t).position);
+  for (double t = 0; t < trajectory.duration(); t += 0.1) path.push_back(reference.evaluate(t).position);
   ControllerConfigd config = base;
   config.limits.max_speed = 0.5;
   config.limits.max_yaw_rate = 2.0;
@@ -63,7 +68,8 @@ StopRun stopOnTheSquarePath(const ControllerConfigd& base, double stop, double l
     run.largest_lag = std::max(run.largest_lag, out.lag);
     run.final_lag = out.lag;
     if (!held) pose = plant.exactStep(pose, out.command.speed, out.command.yaw_rate, 0.01, t);
-    if (t >= stop && k % 5 == 0) run.worst_distance = std::max(run.worst_distance, distanceToPath(path, pose.position));
+    if (t >= stop && k % 20 == 0)
+      run.worst_distance = std::max(run.worst_distance, distanceToPath(path, pose.position));
   }
   return run;
 }

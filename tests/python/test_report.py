@@ -147,9 +147,10 @@ def test_generated_tables_hold_the_numbers_of_a_fresh_run(runs, sweeps, equal_ru
     fresh = cmp.report_blocks(runs, list(sweeps.values()), equal_runs)
     text = REPORT.read_text()
     found = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", text, flags=re.S)
-    assert {name for name, _ in found} == set(fresh) | {"wpilib"}  # that one: test_wpilib_tests
+    # those two: test_wpilib_tests and test_falling_behind
+    assert {name for name, _ in found} == set(fresh) | {"wpilib", "falling_behind"}
     for name, block in found:
-        if name == "wpilib" or block == fresh[name]:
+        if name in ("wpilib", "falling_behind") or block == fresh[name]:
             continue
         # Otherwise every cell must agree to the printed precision (a last-digit rounding flip).
         mine, theirs = block.splitlines(), fresh[name].splitlines()
@@ -369,7 +370,7 @@ def test_every_table_of_the_report_is_in_what_the_command_writes(command):
     """`unicycle compare` itself (not the library behind it) writes each of the report's tables."""
     blocks = re.findall(r"<!-- BEGIN (\S+) -->\n(.*?)\n<!-- END \1 -->", REPORT.read_text(), flags=re.S)
     for name, block in blocks:
-        if name == "wpilib":  # WPILib's own tests: not the study's command (test_wpilib_tests)
+        if name in ("wpilib", "falling_behind"):  # not the study's command: tests of their own
             continue
         written = command["roa_markdown" if name == "roa" else "equal_markdown" if name.startswith("equal:")
                           else "markdown"]
