@@ -45,12 +45,14 @@ class ControllerBank {
   template <class Ref>
   void step(Time t, const Vector* positions, const Scalar* headings, const Ref& reference, Command<Scalar>* commands,
             Status* statuses) noexcept {
-    if (config().progress.enabled) {  // each robot at its own reference time (progress regulation)
-      stepAll(t, positions, headings, reference, commands, statuses);
-      return;
+    // Once for all robots on schedule; a robot whose reference waits evaluates its own time.
+    const ReferenceState<Scalar> state = reference.evaluate(t, Side::kRight);
+    const EvaluatedAt<Ref, Scalar> shared{reference, t, state};
+    for (std::size_t i = 0; i < controllers_.size(); ++i) {
+      const StepResult<Scalar> out = controllers_[i].command(t, positions[i], SO2<Scalar>(headings[i]), shared);
+      commands[i] = out.command;
+      statuses[i] = out.status;
     }
-    const ReferenceState<Scalar> state = reference.evaluate(t, Side::kRight);  // once for all robots
-    stepAll(t, positions, headings, Fixed{state}, commands, statuses);
   }
 
   /// The same with a reference per robot: references[i] for robot i.
@@ -70,24 +72,6 @@ class ControllerBank {
   void resume(std::size_t i) { robot(i).resume(); }
 
  private:
-  /// A reference already evaluated at this period's time, for Controller::step(t, ...), which
-  /// keeps its own time check.
-  /// Every robot on one reference.
-  template <class Ref>
-  void stepAll(Time t, const Vector* positions, const Scalar* headings, const Ref& reference, Command<Scalar>* commands,
-               Status* statuses) noexcept {
-    for (std::size_t i = 0; i < controllers_.size(); ++i) {
-      const StepResult<Scalar> out = controllers_[i].command(t, positions[i], SO2<Scalar>(headings[i]), reference);
-      commands[i] = out.command;
-      statuses[i] = out.status;
-    }
-  }
-
-  struct Fixed {
-    const ReferenceState<Scalar>& state;
-    ReferenceState<Scalar> evaluate(Time, Side) const noexcept { return state; }
-  };
-
   Controller<Scalar>& robot(std::size_t i) {
     if (i >= controllers_.size())
       detail::fail("robot", "must be in [0, " + std::to_string(controllers_.size()) + "), got " + std::to_string(i));

@@ -42,6 +42,19 @@ struct ReferenceState {
 /// paper's tables ("0 < t ≤ 30"); kRight takes [t, b).
 enum class Side : int { kLeft = 0, kRight = 1 };
 
+/// A reference whose state at one time is already evaluated: evaluate(time, kRight) returns
+/// that state, any other time or side evaluates the reference. The robots of a bank that are on
+/// schedule, and a simulation's log, share one evaluation per period with the Controller.
+template <class Ref, class Scalar>
+struct EvaluatedAt {
+  const Ref& reference;
+  Time time;
+  const ReferenceState<Scalar>& state;
+  ReferenceState<Scalar> evaluate(Time t, Side side) const noexcept {
+    return t == time && side == Side::kRight ? state : reference.evaluate(t, side);
+  }
+};
+
 /// What a piecewise reference does after its last segment.
 enum class AfterEnd : int {
   kExtrapolate = 0,  ///< keep following the last segment's polynomial

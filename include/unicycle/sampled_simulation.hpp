@@ -168,7 +168,8 @@ class SampledSimulation {
       if (!config_.speed_zones.empty()) limitSpeed(controller, config_.maxSpeedAt(t));
       // The Controller on the reference itself, at its own time; the log keeps the reference at t.
       const ReferenceState<Scalar> ref = reference.evaluate(t, Side::kRight);
-      const ControlOutput<Scalar> out = controller.step(t, m.position, m.heading, reference);
+      const ControlOutput<Scalar> out =
+          controller.step(t, m.position, m.heading, EvaluatedAt<Ref, Scalar>{reference, t, ref});
       const Command<Scalar> applied = controller.appliedCommand();
       const Scalar delivered_speed =
           stopped ? Scalar(0) : plant_.delivered(wheels, applied.speed, applied.yaw_rate).x();

@@ -8,19 +8,9 @@ import numpy as np
 import pytest
 import unicycle as uc
 from unicycle import _core
+from unicycle.study.falling_behind import distance_from_path, path_points
 
 LIMITS = dict(max_speed=0.5, max_yaw_rate=2.0)
-
-
-def _path_points(reference, duration, step=0.004):
-    return np.array([reference.evaluate(t).position for t in np.arange(0.0, duration, step)])
-
-
-def _largest_distance(points, positions):
-    """The largest distance of the positions from the sampled path."""
-    from scipy.spatial import cKDTree
-
-    return float(cKDTree(points).query(positions)[0].max())
 
 
 def _stop_run(config, stops, duration=70.0):
@@ -40,9 +30,9 @@ def test_after_an_emergency_stop_the_default_rejoins_along_the_path():
     default = _core.ControllerConfig(limits=limits)
     stops = [(20.0, 6.0, True)]
     runs = {name: _stop_run(c, stops) for name, c in (("clock", clock), ("ltv", ltv), ("default", default))}
-    points = _path_points(runs["default"][1], 130.0)
+    points = path_points(runs["default"][1], 130.0)
     after = runs["default"][0].t >= 20.0
-    off = {name: _largest_distance(points, run.X[after]) for name, (run, _) in runs.items()}
+    off = {name: distance_from_path(points, run.X[after]) for name, (run, _) in runs.items()}
     assert off["clock"] > 0.05
     assert off["default"] < 0.002
     assert off["default"] <= off["ltv"]
@@ -60,8 +50,8 @@ def test_a_slow_zone_slows_the_reference_within_the_limit():
                       uc.square_path())
     zone = (run.t >= 20.5) & (run.t < 40.0)
     assert np.abs(run.v[zone]).max() <= 0.1
-    points = _path_points(uc.square_path(), 130.0)
-    assert _largest_distance(points, run.X[run.t >= 20.0]) < 0.002
+    points = path_points(uc.square_path(), 130.0)
+    assert distance_from_path(points, run.X[run.t >= 20.0]) < 0.002
     assert np.linalg.norm(run.X[-1] - run.X_d[-1]) < 1e-3
 
 

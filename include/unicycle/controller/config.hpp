@@ -30,6 +30,9 @@ enum class Law : int {
 /// The settings of progress regulation (ControllerConfig::progress).
 template <class Scalar>
 struct ProgressRegulation {
+  /// The largest rate of the reference's clock, catching up (controller/progress.hpp).
+  static constexpr double kLargestRate = 4;
+
   /// On by default; ControllerConfig::paper() and off() track the caller's clock as it is.
   bool enabled = true;
   /// A robot found not following its commands (held still, blocked: it makes less than half

@@ -30,20 +30,20 @@ struct Progress {
   struct Next {
     Time time = 0;         ///< τ, the reference time tracked this period
     Scalar rate = 1;       ///< ρ over the coming period
-    bool waiting = false;  ///< the reference held back by the along-track error
     bool paused = false;   ///< the clock paused: the estimates are held
-    bool stalled = false;  ///< the robot not following its commands: the estimates are held
+    bool stalled = false;  ///< the robot not following its commands: the reference waits for it
     Scalar commanded = 0;  ///< the low-passed progress along Ẋ_d the commands asked for [m/s]
     Scalar made = 0;       ///< the low-passed progress along Ẋ_d measured [m/s]
   };
 
-  /// The fraction of the limits the catch-up may ask of the reference (speed and yaw rate).
+  /// The share of the speed limit the catch-up may ask of the reference (catch_up_speed 0).
   static constexpr Scalar kSpeedShare = Scalar(0.8);
-  static constexpr Scalar kYawShare = Scalar(0.5);
+  /// The share of the yaw-rate and acceleration limits the catch-up may ask of the reference.
+  static constexpr Scalar kLimitShare = Scalar(0.5);
   /// A reference faster than this share of the speed limit is slowed to it, lag or not.
   static constexpr Scalar kZoneShare = Scalar(0.9);
   /// ρ at most this while catching up, and twice the schedule where the speed is not limited.
-  static constexpr Scalar kLargestRate = Scalar(4);
+  static constexpr Scalar kLargestRate = Scalar(ProgressRegulation<Scalar>::kLargestRate);
   static constexpr Scalar kUnlimitedRate = Scalar(2);
   /// The stall detector's low-pass [s], and the share of the commanded progress below which the
   /// robot is not following (held, blocked). A stall begins only with at least kStallSpeed
@@ -54,7 +54,7 @@ struct Progress {
   static constexpr Scalar kStallSpeed = Scalar(0.05);
 
   /// The reference to track at the caller's time t: evaluated at t itself with regulation off,
-  /// else at τ and re-timed; `next` receives τ, ρ and whether the reference waits.
+  /// else at τ and re-timed; `next` receives τ, ρ, the pause and the stall detector.
   template <class Ref>
   static ReferenceState<Scalar> at(const ControllerConfig<Scalar>& c, const ControllerMemory<Scalar>& m, Time t,
                                    const Vector& position, const SO2<Scalar>& heading, const Command<Scalar>& applied,
@@ -123,7 +123,6 @@ struct Progress {
         const Scalar along = at_tau.velocity.dot(at_tau.position - position) / speed;
         wait = std::clamp((2 * p.tolerance - along) / p.tolerance, Scalar(0), Scalar(1));
       }
-      next.waiting = wait < 1;
       Scalar target = wait * scheduleRate(p, limits, speed, at_tau, lag);
       // A reference faster than the speed limit allows (a slow zone) is slowed to a share of it.
       if (speed * target > kZoneShare * limits.max_speed) target = kZoneShare * limits.max_speed / speed;
@@ -151,7 +150,7 @@ struct Progress {
     if (catch_up > 0 && speed > 0) largest = std::min(largest, catch_up / speed);
     const Scalar accel = at_tau.acceleration.norm();
     if (std::isfinite(limits.max_acceleration) && accel > 0)
-      largest = std::min(largest, std::sqrt(kYawShare * limits.max_acceleration / accel));
+      largest = std::min(largest, std::sqrt(kLimitShare * limits.max_acceleration / accel));
     // the reference's own turn rate: its heading's where it carries one, else that of Ẋ_d
     const Scalar turn =
         at_tau.has_heading ? std::abs(at_tau.yaw_rate)
@@ -160,7 +159,7 @@ struct Progress {
                   (speed * speed)
             : Scalar(0);
     if (std::isfinite(limits.max_yaw_rate) && turn > 0)
-      largest = std::min(largest, kYawShare * limits.max_yaw_rate / turn);
+      largest = std::min(largest, kLimitShare * limits.max_yaw_rate / turn);
     const Scalar schedule = Scalar(1) + std::sqrt(Scalar(2) * p.catch_up_rate * Scalar(lag));
     return std::max(Scalar(1), std::min(largest, schedule));
   }

@@ -129,8 +129,8 @@ struct ControllerMemory {
     if (std::isinf(progress_time)) detail::fail("progress_time", "must be finite, or NaN for no step yet");
     if (!(progress_time <= last_time) && !std::isnan(progress_time))
       detail::fail("progress_time", "must be at most last_time");
-    detail::requireInRange("progress_rate", progress_rate, 0.0, 4.0);
-    if (progress_position.hasNaN() != !progress_position.allFinite())
+    detail::requireInRange("progress_rate", progress_rate, 0.0, ProgressRegulation<Scalar>::kLargestRate);
+    if (!progress_position.allFinite() && !progress_position.array().isNaN().all())
       detail::fail("progress_position", "must be finite, or NaN for no step yet");
     detail::requireFinite("progress_commanded", progress_commanded);
     detail::requireFinite("progress_made", progress_made);

@@ -68,8 +68,16 @@ def events() -> List[Tuple[Event, Dict[str, object]]]:
     return out
 
 
-def _path(reference, duration: float) -> np.ndarray:
+def path_points(reference, duration: float) -> np.ndarray:
+    """The reference's path sampled every 4 ms over [0, duration)."""
     return np.array([reference.evaluate(t).position for t in np.arange(0.0, duration, 0.004)])
+
+
+def distance_from_path(points: np.ndarray, positions: np.ndarray) -> float:
+    """The largest distance of the positions from the sampled path."""
+    from scipy.spatial import cKDTree
+
+    return float(cKDTree(points).query(positions)[0].max())
 
 
 def _start(reference) -> Tuple[List[float], float]:
@@ -85,8 +93,6 @@ def _start(reference) -> Tuple[List[float], float]:
 
 
 def run_one(event: Event, fields: Dict[str, object], controller: str) -> Dict[str, float]:
-    from scipy.spatial import cKDTree
-
     make, _, after = REFERENCES[event.reference]
     reference = make()
     position, heading = _start(reference)
@@ -94,9 +100,7 @@ def run_one(event: Event, fields: Dict[str, object], controller: str) -> Dict[st
     config = _core.SampledSimulationConfig(_configs()[controller], initial_position=position,
                                            initial_heading=heading, duration=duration, **fields)
     run = simulate(config, reference)
-    tree = cKDTree(_path(reference, event.end + after + 10.0))
-    since = run.t >= event.start
-    off = float(tree.query(run.X[since])[0].max())
+    off = distance_from_path(path_points(reference, event.end + after + 10.0), run.X[run.t >= event.start])
     error = np.linalg.norm(run.X - run.X_d, axis=1)
     outside = np.nonzero((error > SCHEDULE_BAND) & (run.t >= event.end))[0]
     rejoin = (run.t[outside[-1]] - event.end + PERIOD) if len(outside) else 0.0
