@@ -3,7 +3,7 @@ find_package(pybind11 3.0 CONFIG REQUIRED)
 
 pybind11_add_module(_core module.cpp
   bind_common.cpp bind_so2.cpp bind_estimator.cpp bind_tracker.cpp bind_plant.cpp bind_reference.cpp
-  bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_controller.cpp bind_controller_state.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp
+  bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_behaviours.cpp bind_controller.cpp bind_controller_state.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp
   bind_batch.cpp bind_trajectory.cpp bind_yaw_rate_filter.cpp)
 target_link_libraries(_core PRIVATE unicycle::unicycle)
 target_compile_definitions(_core PRIVATE UNICYCLE_VERSION_INFO="${PROJECT_VERSION}")

@@ -82,6 +82,7 @@ void bindBatch(py::module_& m) {
         out["settling_time"] = column(&RunMetrics<double>::settling_time);
         out["min_speed"] = column(&RunMetrics<double>::min_speed);
         out["faults"] = column(&RunMetrics<double>::faults);
+        out["traction_lost"] = column(&RunMetrics<double>::traction_lost);
         if (result.records > 0) {
           const py::ssize_t r = result.records;
           py::array_t<double> t(r), X({static_cast<py::ssize_t>(runs), r, py::ssize_t(2)}),

@@ -33,7 +33,8 @@ void bindCommon(py::module_& m) {
       .value("INVALID_HEADING", Status::kInvalidHeading)
       .value("STOPPED", Status::kStopped)
       .value("OUT_OF_RANGE", Status::kOutOfRange)
-      .value("TIME_NOT_INCREASING", Status::kTimeNotIncreasing);
+      .value("TIME_NOT_INCREASING", Status::kTimeNotIncreasing)
+      .value("TRACTION_LOST", Status::kTractionLost);
 }
 
 }  // namespace unicycle_py

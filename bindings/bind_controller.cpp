@@ -78,102 +78,61 @@ void bindController(py::module_& m) {
       .value("DYNAMIC_FEEDBACK_LINEARIZATION", Law::kDynamicFeedbackLinearization)
       .value("LTV", Law::kLtv);
 
-  py::class_<ProgressRegulationd>(m, "ProgressRegulation",
-                                  "Progress regulation: the reference tracked at a time of the Controller's own, which "
-                                  "waits for a robot behind it along its path and catches up within the limits.")
-      .def(py::init(
-               [](bool enabled, double tolerance, double catch_up_speed, double catch_up_rate, bool stall_detection) {
-                 ProgressRegulationd p;
-                 p.enabled = enabled;
-                 p.stall_detection = stall_detection;
-                 p.tolerance = tolerance;
-                 p.catch_up_speed = catch_up_speed;
-                 p.catch_up_rate = catch_up_rate;
-                 p.validate();
-                 return p;
-               }),
-           py::arg("enabled") = true, py::arg("tolerance") = ProgressRegulationd().tolerance,
-           py::arg("catch_up_speed") = ProgressRegulationd().catch_up_speed,
-           py::arg("catch_up_rate") = ProgressRegulationd().catch_up_rate, py::arg("stall_detection") = false)
-      .def_static("off", &ProgressRegulationd::off, "Regulation off: step(t, ...) tracks the reference at t itself.")
-      .def_property("enabled", fieldGetter(&ProgressRegulationd::enabled),
-                    validatedSetter(&ProgressRegulationd::enabled))
-      .def_property("stall_detection", fieldGetter(&ProgressRegulationd::stall_detection),
-                    validatedSetter(&ProgressRegulationd::stall_detection),
-                    "Wait for a robot found not following its commands (held still, blocked); off by default.")
-      .def_property("tolerance", fieldGetter(&ProgressRegulationd::tolerance),
-                    validatedSetter(&ProgressRegulationd::tolerance),
-                    "The along-track error [m] beyond which the reference slows down for a stalled robot; at twice "
-                    "it, it waits.")
-      .def_property("catch_up_speed", fieldGetter(&ProgressRegulationd::catch_up_speed),
-                    validatedSetter(&ProgressRegulationd::catch_up_speed),
-                    "The largest speed [m/s] of the reference while it catches up; 0: 0.8 of the speed limit.")
-      .def_property("catch_up_rate", fieldGetter(&ProgressRegulationd::catch_up_rate),
-                    validatedSetter(&ProgressRegulationd::catch_up_rate),
-                    "The largest rise of the reference clock's rate per second [1/s].")
-      .def("__repr__",
-           [](const ProgressRegulationd& p) {
-             return std::string("ProgressRegulation(enabled=") + (p.enabled ? "True" : "False") +
-                    ", tolerance=" + fmt(p.tolerance) + ", catch_up_speed=" + fmt(p.catch_up_speed) +
-                    ", catch_up_rate=" + fmt(p.catch_up_rate) + ")";
-           })
-      .def(fieldPickle(&ProgressRegulationd::enabled, &ProgressRegulationd::tolerance,
-                       &ProgressRegulationd::catch_up_speed, &ProgressRegulationd::catch_up_rate,
-                       &ProgressRegulationd::stall_detection));
-
   py::class_<ControllerConfigd>(m, "ControllerConfig", "Gains, limits and period of the sampled-data Controller.")
-      .def(
-          py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
-                      double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
-                      double heading_tolerance, Law law, const KanayamaTrackerd& kanayama, const SamsonTrackerd& samson,
-                      const OffsetPointTrackerd& offset_point, const DynamicFeedbackLinearizationd& dfl,
-                      const EstimatorModeld& estimator_model, double reversal_angle, double reversal_window,
-                      double yaw_rate_filter_time, const LtvUnicycleTrackerd& ltv, bool predict_hold,
-                      double yaw_rate_filter_band, const ProgressRegulationd& progress) {
-            ControllerConfigd c;
-            c.progress = progress;
-            c.yaw_rate_filter_band = yaw_rate_filter_band;
-            c.predict_hold = predict_hold;
-            c.ltv = ltv.gains();
-            c.reversal_angle = reversal_angle;
-            c.reversal_window = reversal_window;
-            c.yaw_rate_filter_time = yaw_rate_filter_time;
-            c.estimator_model = estimator_model;
-            c.law = law;
-            c.kanayama = kanayama.gains();
-            c.samson = samson.gains();
-            c.offset_point = offset_point.gains();
-            c.dynamic_linearization = dfl.gains();
-            c.tracker = tg;
-            c.estimator = eg;
-            c.limits = limits;
-            c.period = period;
-            c.stop_speed = stop_speed;
-            c.stop_tolerance = stop_tolerance;
-            c.mode = mode;
-            c.input_delay = input_delay;
-            c.heading_tolerance = heading_tolerance;
-            c.validate();
-            return c;
-          }),
-          py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
-          py::arg_v("estimator", EstimatorGainsd::robot(), "EstimatorGains.robot()"),
-          py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
-          py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
-          py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,
-          py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
-          py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
-          py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
-          py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
-          py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
-          py::arg_v("estimator_model", ControllerConfigd().estimator_model, "EstimatorModel.extended()"),
-          py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
-          py::arg("reversal_window") = ControllerConfigd().reversal_window,
-          py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
-          py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"),
-          py::arg("predict_hold") = ControllerConfigd().predict_hold,
-          py::arg("yaw_rate_filter_band") = ControllerConfigd().yaw_rate_filter_band,
-          py::arg_v("progress", ProgressRegulationd(), "ProgressRegulation()"))
+      .def(py::init([](const TrackerGainsd& tg, const EstimatorGainsd& eg, const CommandLimitsd& limits, double period,
+                       double stop_speed, double stop_tolerance, HeadingMode mode, int input_delay,
+                       double heading_tolerance, Law law, const KanayamaTrackerd& kanayama,
+                       const SamsonTrackerd& samson, const OffsetPointTrackerd& offset_point,
+                       const DynamicFeedbackLinearizationd& dfl, const EstimatorModeld& estimator_model,
+                       double reversal_angle, double reversal_window, double yaw_rate_filter_time,
+                       const LtvUnicycleTrackerd& ltv, bool predict_hold, double yaw_rate_filter_band,
+                       const ProgressRegulationd& progress, const TractionMonitoringd& traction) {
+             ControllerConfigd c;
+             c.progress = progress;
+             c.traction = traction;
+             c.yaw_rate_filter_band = yaw_rate_filter_band;
+             c.predict_hold = predict_hold;
+             c.ltv = ltv.gains();
+             c.reversal_angle = reversal_angle;
+             c.reversal_window = reversal_window;
+             c.yaw_rate_filter_time = yaw_rate_filter_time;
+             c.estimator_model = estimator_model;
+             c.law = law;
+             c.kanayama = kanayama.gains();
+             c.samson = samson.gains();
+             c.offset_point = offset_point.gains();
+             c.dynamic_linearization = dfl.gains();
+             c.tracker = tg;
+             c.estimator = eg;
+             c.limits = limits;
+             c.period = period;
+             c.stop_speed = stop_speed;
+             c.stop_tolerance = stop_tolerance;
+             c.mode = mode;
+             c.input_delay = input_delay;
+             c.heading_tolerance = heading_tolerance;
+             c.validate();
+             return c;
+           }),
+           py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
+           py::arg_v("estimator", EstimatorGainsd::robot(), "EstimatorGains.robot()"),
+           py::arg_v("limits", CommandLimitsd(), "CommandLimits()"), py::arg("period") = 0.01,
+           py::arg("stop_speed") = 0.01, py::arg("stop_tolerance") = 0.05,
+           py::arg_v("mode", ControllerConfigd().mode, "HeadingMode.DIRECTION_OF_TRAVEL"), py::arg("input_delay") = 0,
+           py::arg("heading_tolerance") = 1e-3, py::arg_v("law", Law::kGeometric, "Law.GEOMETRIC"),
+           py::arg_v("kanayama", KanayamaTrackerd(), "KanayamaTracker()"),
+           py::arg_v("samson", SamsonTrackerd(), "SamsonTracker()"),
+           py::arg_v("offset_point", OffsetPointTrackerd(), "OffsetPointTracker()"),
+           py::arg_v("dynamic_linearization", DynamicFeedbackLinearizationd(), "DynamicFeedbackLinearization()"),
+           py::arg_v("estimator_model", ControllerConfigd().estimator_model, "EstimatorModel.extended()"),
+           py::arg("reversal_angle") = ControllerConfigd().reversal_angle,
+           py::arg("reversal_window") = ControllerConfigd().reversal_window,
+           py::arg("yaw_rate_filter_time") = ControllerConfigd().yaw_rate_filter_time,
+           py::arg_v("ltv", LtvUnicycleTrackerd(), "LtvUnicycleTracker()"),
+           py::arg("predict_hold") = ControllerConfigd().predict_hold,
+           py::arg("yaw_rate_filter_band") = ControllerConfigd().yaw_rate_filter_band,
+           py::arg_v("progress", ProgressRegulationd(), "ProgressRegulation()"),
+           py::arg_v("traction", TractionMonitoringd(), "TractionMonitoring()"))
       .def(
           "with_bandwidth",
           [](const ControllerConfigd& c, double position_tolerance, double speed_effort, double speed) {
@@ -207,6 +166,9 @@ void bindController(py::module_& m) {
       .def_property("progress", fieldGetter(&ControllerConfigd::progress),
                     validatedSetter(&ControllerConfigd::progress),
                     "Progress regulation of step(t, ...) (ProgressRegulation; off in paper()).")
+      .def_property("traction", fieldGetter(&ControllerConfigd::traction),
+                    validatedSetter(&ControllerConfigd::traction),
+                    "Traction monitoring (TractionMonitoring; off in paper()).")
       .def_property("predict_hold", fieldGetter(&ControllerConfigd::predict_hold),
                     validatedSetter(&ControllerConfigd::predict_hold),
                     "The geometric law evaluated where its command acts, at the middle of its hold (input_delay "
@@ -244,10 +206,10 @@ void bindController(py::module_& m) {
                                   DynamicFeedbackLinearizationd(c.dynamic_linearization), c.estimator_model,
                                   c.reversal_angle, c.reversal_window, c.yaw_rate_filter_time,
                                   Eigen::Vector3d(c.ltv.tolerance), Vec2(c.ltv.effort), c.ltv.max_speed, c.predict_hold,
-                                  c.yaw_rate_filter_band, c.progress);
+                                  c.yaw_rate_filter_band, c.progress, c.traction);
           },
           [](const py::tuple& state) {
-            const PickledState t(state, "ControllerConfig", {14, 15, 18, 21, 22, 23, 24});
+            const PickledState t(state, "ControllerConfig", {14, 15, 18, 21, 22, 23, 24, 25});
             ControllerConfigd c;
             c.tracker = t[0].cast<TrackerGainsd>();
             c.estimator = t[1].cast<EstimatorGainsd>();
@@ -278,6 +240,8 @@ void bindController(py::module_& m) {
             if (t.has(23)) c.yaw_rate_filter_band = t[22].cast<double>();
             // configurations pickled before progress regulation track the clock as they did
             c.progress = t.has(24) ? t[23].cast<ProgressRegulationd>() : ProgressRegulationd::off();
+            // and those pickled before traction monitoring run without it
+            c.traction = t.has(25) ? t[24].cast<TractionMonitoringd>() : TractionMonitoringd::off();
             c.validate();
             return c;
           }));
@@ -296,6 +260,13 @@ void bindController(py::module_& m) {
       .def_readonly("reference_time", &ControlOutputd::reference_time,
                     "the reference time τ tracked (step(t, ...); NaN otherwise)")
       .def_readonly("lag", &ControlOutputd::lag, "t − τ: how far the reference's clock is behind the caller's [s]")
+      .def_readonly("traction_lost", &ControlOutputd::traction_lost,
+                    "traction is lost (the status is then TRACTION_LOST)")
+      .def_property_readonly(
+          "traction_residual", [](const ControlOutputd& o) { return toArray(o.traction_residual); },
+          "the low-passed residual of the motion against the commands', body frame [m/s]")
+      .def_readonly("traction_yaw_residual", &ControlOutputd::traction_yaw_residual,
+                    "the low-passed residual of the heading's rate [rad/s]")
       .def_property_readonly("speed", [](const ControlOutputd& o) { return o.command.speed; })
       .def_property_readonly("yaw_rate", [](const ControlOutputd& o) { return o.command.yaw_rate; })
       .def("__repr__",
@@ -303,10 +274,11 @@ void bindController(py::module_& m) {
              return "ControlOutput(speed=" + fmt(o.command.speed) + ", yaw_rate=" + fmt(o.command.yaw_rate) +
                     ", status=" + toString(o.status) + ", saturated=" + (o.saturated ? "True" : "False") + ")";
            })
-      .def(fieldPickleSince<8>(&ControlOutputd::command, &ControlOutputd::requested, &ControlOutputd::saturated,
-                               &ControlOutputd::tracker, &ControlOutputd::disturbance_estimate,
-                               &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status,
-                               &ControlOutputd::estimate, &ControlOutputd::reference_time, &ControlOutputd::lag));
+      .def(fieldPickleSince<8>(
+          &ControlOutputd::command, &ControlOutputd::requested, &ControlOutputd::saturated, &ControlOutputd::tracker,
+          &ControlOutputd::disturbance_estimate, &ControlOutputd::disturbance_rate_estimate, &ControlOutputd::status,
+          &ControlOutputd::estimate, &ControlOutputd::reference_time, &ControlOutputd::lag,
+          &ControlOutputd::traction_lost, &ControlOutputd::traction_residual, &ControlOutputd::traction_yaw_residual));
 
   auto controller =
       py::class_<PyController>(

@@ -6,13 +6,15 @@ namespace unicycle_py {
 
 /// The version of the named state: (version, {field: value}), every field of ControllerState by
 /// its name. Version 1 is the tuple of 12 to 24 fields (controllerFromTuple).
-constexpr int kControllerStateVersion = 3;
+constexpr int kControllerStateVersion = 4;
 /// The fields version 3 added (progress regulation); a version-2 state takes them at rest.
 bool addedInVersion3(const char* name) {
   const std::string n(name);
   return n == "progress_time" || n == "progress_rate" || n == "paused" || n == "progress_position" ||
          n == "progress_commanded" || n == "progress_made" || n == "progress_stalled";
 }
+/// The fields version 4 added (traction monitoring); an older state takes them at rest.
+bool addedInVersion4(const char* name) { return std::string(name).rfind("traction_", 0) == 0; }
 
 template <class T>
 py::object fieldToPython(const T& value) {
@@ -78,6 +80,7 @@ PyController controllerFromNamedState(const py::tuple& state) {
   s.extended = extendedStateFrom(field("extended"));
   ControllerMemory<double>::forEachField(s, [&](const char* name, auto& value) {
     if (version < 3 && addedInVersion3(name)) return;  // at rest: the defaults of Snapshot
+    if (version < 4 && addedInVersion4(name)) return;
     fieldFromPython(field(name), name, value);
   });
   if (read.size() != fields.size()) {

@@ -388,6 +388,7 @@ void bindReference(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindLimits(py::module_& m);
 void bindBaselines(py::module_& m);
+void bindBehaviours(py::module_& m);
 void bindController(py::module_& m);
 void bindControllerBank(py::module_& m);
 void bindSampledSimulation(py::module_& m);

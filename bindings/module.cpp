@@ -20,6 +20,7 @@ PYBIND11_MODULE(_core, m) {
   bindLimits(m);
   bindBaselines(m);
   bindYawRateFilter(m);
+  bindBehaviours(m);
   bindController(m);
   bindControllerBank(m);
   bindSampledSimulation(m);

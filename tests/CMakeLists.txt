@@ -16,7 +16,8 @@ add_executable(unicycle_tests
   cpp/test_extended.cpp
   cpp/test_direction.cpp
   cpp/test_route.cpp
-  cpp/test_progress.cpp)
+  cpp/test_progress.cpp
+  cpp/test_traction.cpp)
 target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
 # Four test files per translation unit: each unit parses GoogleTest, Eigen and the library once,
 # which was most of a small test file's compile time.

@@ -34,6 +34,7 @@ struct RunMetrics {
   Scalar saturated_fraction = 0;    ///< share of samples where a limit acted
   Scalar settling_time = 0;         ///< last time ‖X − X_d‖ exceeded settle_band (0 if never) [s]
   int faults = 0;                   ///< samples with a fault status
+  int traction_lost = 0;            ///< samples with traction reported lost (controller/traction.hpp)
   Scalar min_speed = 0;             ///< lowest applied v (negative: the robot reversed) [m/s]
 };
 
@@ -93,6 +94,7 @@ RunMetrics<Scalar> runOne(const SampledSimulationConfig<Scalar>& config, const R
         m.min_speed = std::min(m.min_speed, s.applied.speed);
         saturated += s.output.saturated;
         m.faults += isFault(s.output.status);
+        m.traction_lost += s.output.traction_lost;
         if (s.index == n - 1) {
           m.final_position_error = e;
           m.final_attitude_error = std::abs(s.output.tracker.attitude_error);

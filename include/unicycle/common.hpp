@@ -66,6 +66,10 @@ enum class Status : int {
   /// The time of a step was not later than the time of the step before: the command is zero and
   /// no state was changed (no period is integrated that did not happen).
   kTimeNotIncreasing = 6,
+  /// The robot does not move as its commands ask (a wheel spinning on a slippery floor, the robot
+  /// pushed or held): the estimates are held and the yaw rate limited until it moves as asked
+  /// again (controller/traction.hpp). The command is the law's; not a fault.
+  kTractionLost = 7,
 };
 
 inline const char* toString(Status status) noexcept {
@@ -84,6 +88,8 @@ inline const char* toString(Status status) noexcept {
       return "out_of_range";
     case Status::kTimeNotIncreasing:
       return "time_not_increasing";
+    case Status::kTractionLost:
+      return "traction_lost";
   }
   return "unknown";
 }

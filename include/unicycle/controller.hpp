@@ -5,9 +5,10 @@
 //   0. step(t, ...): the reference at the Controller's own time, which waits for a robot behind
 //      it and catches up (controller/progress.hpp);
 //   1. the measurement checked (controller/measurement.hpp: non-finite, not a rotation, out of
-//      range is a fault, and nothing is touched);
+//      range is a fault, and nothing is touched), and the motion since the last one set against
+//      what the commands predict (controller/traction.hpp);
 //   2. the estimates proposed from the pose and the command in effect over the last period
-//      (estimator.hpp, extended_estimator.hpp);
+//      (controller/estimates.hpp);
 //   3. stop and go and the direction of travel (controller/stop_and_go.hpp,
 //      controller/direction_of_travel.hpp);
 //   4. the law (controller/law_set.hpp), evaluated where its command acts
@@ -25,6 +26,7 @@
 #include "unicycle/controller/config.hpp"
 #include "unicycle/controller/delay_line.hpp"
 #include "unicycle/controller/direction_of_travel.hpp"
+#include "unicycle/controller/estimates.hpp"
 #include "unicycle/controller/hold_prediction.hpp"
 #include "unicycle/controller/law_set.hpp"
 #include "unicycle/controller/measurement.hpp"
@@ -32,6 +34,7 @@
 #include "unicycle/controller/progress.hpp"
 #include "unicycle/controller/state.hpp"
 #include "unicycle/controller/stop_and_go.hpp"
+#include "unicycle/controller/traction.hpp"
 #include "unicycle/controller/yaw_feedforward.hpp"
 #include "unicycle/estimates.hpp"
 #include "unicycle/estimator.hpp"
@@ -68,6 +71,7 @@ class Controller {
         limiter_(config.limits),
         yaw_filter_(config.yaw_rate_filter_time, config.period, config.yaw_rate_filter_band),
         travel_rule_(config),
+        traction_(config),
         line_(config.input_delay) {
     reset(Vector::Zero(), SO2<Scalar>());
   }
@@ -125,14 +129,10 @@ class Controller {
     memory_ = Memory::at(heading, memory_.estimates_held);
   }
 
-  /// One period with the reference state at this instant.
-  ///
-  /// The rule of every per-step call: the command is always finite. A non-finite input gives
-  /// kNonFiniteInput, a heading that is not a rotation kInvalidHeading, and an input or an
-  /// intermediate beyond the library's range (kLargestMagnitude: the new estimate, u, u̇, the
-  /// command) kOutOfRange; each gives a zero command and leaves the estimator, the stop state and
-  /// the held heading exactly as they were (the step is committed only once everything in it is
-  /// in range).
+  /// One period with the reference state at this instant. The command is always finite: a
+  /// non-finite input (kNonFiniteInput), a heading that is not a rotation (kInvalidHeading), an
+  /// input or intermediate beyond kLargestMagnitude (kOutOfRange) give a zero command and leave
+  /// every state as it was (docs/concepts/per-step-rule.md).
   UNICYCLE_HOT_INLINE Output step(const Vector& position, const SO2<Scalar>& heading,
                                   const ReferenceState<Scalar>& reference) noexcept {
     Output out;
@@ -194,6 +194,7 @@ class Controller {
   using LawSet = controller::LawSet<Scalar>;
   using YawFeedforward = controller::YawFeedforward<Scalar>;
   using Progress = controller::Progress<Scalar>;
+  using Traction = controller::Traction<Scalar>;
   using Travel = typename DirectionOfTravel::Travel;
 
   template <class Ref>
@@ -232,8 +233,8 @@ class Controller {
                         : advanceWith<false>(position, heading, reference, hold, diagnostics, result);
   }
 
-  /// The period with the estimates beyond the paper's, in a function of its own so that neither
-  /// path carries the other's code (docs/performance.md).
+  /// The period with the estimates beyond the paper's, apart so that neither path carries the
+  /// other's code (docs/performance.md).
   UNICYCLE_NOINLINE Status advanceExtended(const Vector& position, const SO2<Scalar>& heading,
                                            const ReferenceState<Scalar>& reference, bool hold, Output* diagnostics,
                                            Result& result) noexcept {
@@ -246,13 +247,17 @@ class Controller {
   UNICYCLE_HOT_INLINE Status advanceWith(const Vector& position, const SO2<Scalar>& heading,
                                          const ReferenceState<Scalar>& reference, bool hold, Output* diagnostics,
                                          Result& result) noexcept {
-    // 1. The measurement.
+    // 1. The measurement, and the motion since the last one against the commands'.
     const Status rejected = Measurement::check(position, heading, reference, config_.heading_tolerance);
     if (rejected != Status::kOk) return fault(rejected, diagnostics);
+    typename Traction::Next traction =
+        traction_.observe(config_, memory_, position, heading, DelayLine::inEffect(memory_));
     // 2. The estimates, proposed; taken only at the commit.
     typename SampledIIEstimator<Scalar>::State estimate = estimator_.estimate();
     DisturbanceEstimate<Scalar> components;
-    if (!proposeEstimates<kExtended>(position, heading, hold || memory_.estimates_held, estimate, components))
+    if (!controller::proposeEstimates<kExtended>(estimator_, extended_, memory_, position, heading,
+                                                 hold || memory_.estimates_held || traction.lost, estimate,
+                                                 extended_proposal_, components))
       return fault(Status::kOutOfRange, diagnostics);
     const Vector disturbance = estimate.template head<2>(), disturbance_rate = estimate.template tail<2>();
     // 3. Stop and go, the direction of travel and the heading held.
@@ -285,39 +290,24 @@ class Controller {
     requested.yaw_rate =
         YawFeedforward::apply(config_, yaw_filter_, memory_, line_.lastSent(memory_).yaw_rate, feedforward, cancelled,
                               reference, components.actuator_lag, requested.yaw_rate, yaw);
-    // 6. The limits, the rates against the last command sent.
+    // 6. The limits, the rates against the last command sent; the geometric law's |r| within the
+    // traction's bound (the recovery is the geometric law's; the baselines are run as published).
+    if (config_.law == Law::kGeometric) requested.yaw_rate = Traction::limitYawRate(traction, requested.yaw_rate);
     const LimitedCommand<Scalar> limited =
         limiter_.apply(detail::CheckedInputs{}, requested, line_.lastSent(memory_), config_.period);
     if (isFault(law.status) || limited.status != Status::kOk) return fault(Status::kOutOfRange, diagnostics);
     // 7. Everything is in range: the step is committed.
     commit<kExtended>(position, heading, reference, estimate, stopped, travel, next_held, next_xi, yaw,
                       limited.command);
+    Traction::commit(memory_, position, heading, traction);
+    const Status status = traction.lost ? Status::kTractionLost : law.status;
     if (diagnostics)
       controller::report<kExtended>(*diagnostics, heading, limited, requested, law, components, disturbance,
-                                    disturbance_rate);
+                                    disturbance_rate, status, traction);
     result.command = limited.command;
     result.saturated = limited.saturated;
-    return law.status;
-  }
-
-  /// Stage 2: the estimator's proposal from the pose and the command in effect over the last
-  /// period, into `estimate` (the paper's) or extended_proposal_ and `components` (the extended one).
-  /// Held, or after a fault, the pose only re-anchors and the estimates stay. False when out of range.
-  template <bool kExtended>
-  UNICYCLE_HOT_INLINE bool proposeEstimates(const Vector& position, const SO2<Scalar>& heading, bool held,
-                                            typename SampledIIEstimator<Scalar>::State& estimate,
-                                            DisturbanceEstimate<Scalar>& components) noexcept {
-    const Command<Scalar>& applied = DelayLine::inEffect(memory_);
-    if constexpr (kExtended) {
-      if (extended_.propose(position, heading, applied.speed, applied.yaw_rate, held || !memory_.anchored,
-                            extended_proposal_) != Status::kOk)
-        return false;
-      components = extended_.estimate(extended_proposal_);
-    } else if (memory_.anchored && !held &&
-               estimator_.propose(position, applied.speed, applied.yaw_rate, estimate) != Status::kOk) {
-      return false;  // the estimator changed nothing
-    }
-    return true;
+    result.traction_lost = traction.lost;
+    return status;
   }
 
   /// Stage 7: the estimates and every stage's memory taken, the command sent.
@@ -350,8 +340,8 @@ class Controller {
     line_.push(memory_, command);
   }
 
-  /// A rejected measurement: zero command, the estimator untouched; the next accepted
-  /// measurement re-anchors it, since the robot's motion since the last one is not known.
+  /// A rejected measurement: zero command, the estimator untouched; the next accepted one
+  /// re-anchors it (the motion in between is not known).
   Status fault(Status status, Output* diagnostics) noexcept {
     if (diagnostics) {
       *diagnostics = Output{};
@@ -382,12 +372,15 @@ class Controller {
   CommandLimiter<Scalar> limiter_;
   YawRateFilter<Scalar> yaw_filter_;
   DirectionOfTravel travel_rule_;
+  Traction traction_;
   DelayLine line_;
   Memory memory_;
 };
 
 using ProgressRegulationd = ProgressRegulation<double>;
 using ProgressRegulationf = ProgressRegulation<float>;
+using TractionMonitoringd = TractionMonitoring<double>;
+using TractionMonitoringf = TractionMonitoring<float>;
 using ControllerConfigd = ControllerConfig<double>;
 using ControllerConfigf = ControllerConfig<float>;
 using ControlOutputd = ControlOutput<double>;

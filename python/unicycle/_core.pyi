@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ProgressRegulation', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'YawRateFilter', 'batch_simulate', 'circle', 'cubic_hermite', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
+__all__: list[str] = ['ActuatorErrors', 'AfterEnd', 'Circle', 'ClosedLoopSimulation', 'Command', 'CommandLimiter', 'CommandLimits', 'ControlOutput', 'Controller', 'ControllerBank', 'ControllerConfig', 'DifferentialDrive', 'Direction', 'Disturbance', 'DisturbanceEstimate', 'DisturbanceKind', 'DynamicFeedbackLinearization', 'EstimatorGains', 'EstimatorModel', 'GeometricTracker', 'HeadingMode', 'IIEstimator', 'InvalidArgument', 'KanayamaTracker', 'Law', 'LegKind', 'LimitedCommand', 'LtvUnicycleTracker', 'OffsetPointTracker', 'PiecewisePolynomial', 'Pose', 'ProgressRegulation', 'ReferenceState', 'Route', 'SO2', 'SampledExtendedEstimator', 'SampledIIEstimator', 'SampledLog', 'SampledSimulation', 'SampledSimulationConfig', 'SamsonTracker', 'Side', 'SimulationConfig', 'SimulationLog', 'Status', 'TrackerGains', 'TrackerOutput', 'TractionMonitoring', 'Trajectory', 'TrajectoryConstraints', 'Unicycle', 'YawRateFilter', 'batch_simulate', 'circle', 'cubic_hermite', 'from_samples', 'line', 'parabola', 'rest_to_rest', 'round_corners', 'solve_dare', 'square']
 class InvalidArgument(ValueError):
     """
     A value outside its documented bounds; the message names the argument and the bound.
@@ -31,6 +31,8 @@ class Status:
       OUT_OF_RANGE
     
       TIME_NOT_INCREASING
+    
+      TRACTION_LOST
     """
     DEGENERATE_REFERENCE: typing.ClassVar[Status]
     INVALID_HEADING: typing.ClassVar[Status]
@@ -39,6 +41,7 @@ class Status:
     OUT_OF_RANGE: typing.ClassVar[Status]
     STOPPED: typing.ClassVar[Status]
     TIME_NOT_INCREASING: typing.ClassVar[Status]
+    TRACTION_LOST: typing.ClassVar[Status]
     __members__: typing.ClassVar[dict[str, Status]]
     @typing.overload
     def __eq__(self, other: Status) -> bool:
@@ -1621,6 +1624,138 @@ class YawRateFilter:
     @property
     def period(self) -> float:
         ...
+class ProgressRegulation:
+    """
+    Progress regulation: the reference tracked at a time of the Controller's own, which waits for a robot behind it along its path and catches up within the limits.
+    """
+    enabled: bool
+    @staticmethod
+    def off() -> ProgressRegulation:
+        """
+        Regulation off: step(t, ...) tracks the reference at t itself.
+        """
+    def __getstate__(self) -> tuple[bool, float, float, float, bool]:
+        ...
+    def __init__(self, enabled: bool = True, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.02, catch_up_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, catch_up_rate: typing.SupportsFloat | typing.SupportsIndex = 0.5, stall_detection: bool = False) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def catch_up_rate(self) -> float:
+        """
+        The largest rise of the reference clock's rate per second [1/s].
+        """
+    @catch_up_rate.setter
+    def catch_up_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def catch_up_speed(self) -> float:
+        """
+        The largest speed [m/s] of the reference while it catches up; 0: 0.8 of the speed limit.
+        """
+    @catch_up_speed.setter
+    def catch_up_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stall_detection(self) -> bool:
+        """
+        Wait for a robot found not following its commands (held still, blocked); off by default.
+        """
+    @stall_detection.setter
+    def stall_detection(self, arg1: bool) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        """
+        The along-track error [m] beyond which the reference slows down for a stalled robot; at twice it, it waits.
+        """
+    @tolerance.setter
+    def tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TractionMonitoring:
+    """
+    Traction monitoring: the motion measured against the motion the commands and the estimates predict; a large, fast residual is a loss of traction, which holds the estimates and limits the yaw rate until it clears.
+    """
+    enabled: bool
+    @staticmethod
+    def off() -> TractionMonitoring:
+        """
+        Monitoring off: traction is never reported lost.
+        """
+    def __getstate__(self) -> tuple[bool, float, float, float, float, float, float, float, float]:
+        ...
+    def __init__(self, enabled: bool = True, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, speed_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.08, speed_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, yaw_rate_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.3, yaw_rate_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, clear_time: typing.SupportsFloat | typing.SupportsIndex = 0.5, recovery_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.3, release_rate: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
+        ...
+    def __reduce_ex__(self, protocol):
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def clear_time(self) -> float:
+        """
+        how long [s] both residuals stay below half their thresholds before traction is regained
+        """
+    @clear_time.setter
+    def clear_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def filter_time(self) -> float:
+        """
+        τ_t [s] of the residual's low-pass
+        """
+    @filter_time.setter
+    def filter_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def recovery_yaw_rate(self) -> float:
+        """
+        the bound on the yaw rate's magnitude [rad/s] while traction is lost (inf: none)
+        """
+    @recovery_yaw_rate.setter
+    def recovery_yaw_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def release_rate(self) -> float:
+        """
+        the rate [rad/s²] at which that bound grows once traction is regained
+        """
+    @release_rate.setter
+    def release_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_share(self) -> float:
+        ...
+    @speed_share.setter
+    def speed_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_threshold(self) -> float:
+        """
+        the translational residual [m/s] beyond which, plus speed_share of the largest commanded speed, traction is lost
+        """
+    @speed_threshold.setter
+    def speed_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate_share(self) -> float:
+        ...
+    @yaw_rate_share.setter
+    def yaw_rate_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate_threshold(self) -> float:
+        """
+        the residual of the heading's rate [rad/s] beyond which, plus yaw_rate_share of the largest commanded yaw rate, traction is lost
+        """
+    @yaw_rate_threshold.setter
+    def yaw_rate_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class Law:
     """
     The tracking law a Controller runs: the paper's (GEOMETRIC) or a classic baseline.
@@ -1682,58 +1817,6 @@ class Law:
     @property
     def value(self) -> int:
         ...
-class ProgressRegulation:
-    """
-    Progress regulation: the reference tracked at a time of the Controller's own, which waits for a robot behind it along its path and catches up within the limits.
-    """
-    enabled: bool
-    @staticmethod
-    def off() -> ProgressRegulation:
-        """
-        Regulation off: step(t, ...) tracks the reference at t itself.
-        """
-    def __getstate__(self) -> tuple[bool, float, float, float, bool]:
-        ...
-    def __init__(self, enabled: bool = True, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.02, catch_up_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, catch_up_rate: typing.SupportsFloat | typing.SupportsIndex = 0.5, stall_detection: bool = False) -> None:
-        ...
-    def __reduce_ex__(self, protocol):
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: tuple) -> None:
-        ...
-    @property
-    def catch_up_rate(self) -> float:
-        """
-        The largest rise of the reference clock's rate per second [1/s].
-        """
-    @catch_up_rate.setter
-    def catch_up_rate(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def catch_up_speed(self) -> float:
-        """
-        The largest speed [m/s] of the reference while it catches up; 0: 0.8 of the speed limit.
-        """
-    @catch_up_speed.setter
-    def catch_up_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def stall_detection(self) -> bool:
-        """
-        Wait for a robot found not following its commands (held still, blocked); off by default.
-        """
-    @stall_detection.setter
-    def stall_detection(self, arg1: bool) -> None:
-        ...
-    @property
-    def tolerance(self) -> float:
-        """
-        The along-track error [m] beyond which the reference slows down for a stalled robot; at twice it, it waits.
-        """
-    @tolerance.setter
-    def tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class ControllerConfig:
     """
     Gains, limits and period of the sampled-data Controller.
@@ -1749,9 +1832,9 @@ class ControllerConfig:
         """
         The paper's controller: the bidirectional law (11), the paper's gains, no yaw-rate filter.
         """
-    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool, float, ProgressRegulation]:
+    def __getstate__(self) -> tuple[TrackerGains, EstimatorGains, CommandLimits, float, float, float, HeadingMode, int, float, Law, KanayamaTracker, SamsonTracker, OffsetPointTracker, DynamicFeedbackLinearization, EstimatorModel, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float, bool, float, ProgressRegulation, TractionMonitoring]:
         ...
-    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True, yaw_rate_filter_band: typing.SupportsFloat | typing.SupportsIndex = 1.0, progress: ProgressRegulation = ...) -> None:
+    def __init__(self, tracker: TrackerGains = ..., estimator: EstimatorGains = ..., limits: CommandLimits = ..., period: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01, stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.05, mode: HeadingMode = ..., input_delay: typing.SupportsInt | typing.SupportsIndex = 0, heading_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.001, law: Law = ..., kanayama: KanayamaTracker = ..., samson: SamsonTracker = ..., offset_point: OffsetPointTracker = ..., dynamic_linearization: DynamicFeedbackLinearization = ..., estimator_model: EstimatorModel = ..., reversal_angle: typing.SupportsFloat | typing.SupportsIndex = 1.7453292519943295, reversal_window: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_rate_filter_time: typing.SupportsFloat | typing.SupportsIndex = 0.1, ltv: LtvUnicycleTracker = ..., predict_hold: bool = True, yaw_rate_filter_band: typing.SupportsFloat | typing.SupportsIndex = 1.0, progress: ProgressRegulation = ..., traction: TractionMonitoring = ...) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1831,6 +1914,14 @@ class ControllerConfig:
     def stop_tolerance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def traction(self) -> TractionMonitoring:
+        """
+        Traction monitoring (TractionMonitoring; off in paper()).
+        """
+    @traction.setter
+    def traction(self, arg1: TractionMonitoring) -> None:
+        ...
+    @property
     def yaw_rate_filter_band(self) -> float:
         """
         B [rad/s] of the yaw-rate filter: of a change of r's feedback part, all but B passes at once (inf: the linear filter).
@@ -1848,7 +1939,7 @@ class ControlOutput:
     """
     One period of the Controller: the command and how it came about.
     """
-    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status, DisturbanceEstimate, float, float]:
+    def __getstate__(self) -> tuple[Command, Command, bool, TrackerOutput, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], Status, DisturbanceEstimate, float, float, bool, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -1899,6 +1990,21 @@ class ControlOutput:
     @property
     def tracker(self) -> TrackerOutput:
         ...
+    @property
+    def traction_lost(self) -> bool:
+        """
+        traction is lost (the status is then TRACTION_LOST)
+        """
+    @property
+    def traction_residual(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        the low-passed residual of the motion against the commands', body frame [m/s]
+        """
+    @property
+    def traction_yaw_residual(self) -> float:
+        """
+        the low-passed residual of the heading's rate [rad/s]
+        """
     @property
     def yaw_rate(self) -> float:
         ...

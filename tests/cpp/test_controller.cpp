@@ -564,6 +564,7 @@ TEST(BadInput, SimulationConfigsNameTheDisturbanceAndPoseField) {
 TEST(BadInput, ControllerRejectsMeasurementsAndKeepsItsStateBitForBit) {
   ControllerConfigd config;
   config.limits = robotLimits();
+  config.traction = TractionMonitoringd::off();  // the poses are made up, not a robot following the commands
   Controllerd controller(config);
   controller.reset(Eigen::Vector2d(0, 0), SO2d(0.3));
   const auto reference = Circled(Eigen::Vector2d::Zero(), 1.0, 0.2);
@@ -664,13 +665,14 @@ TEST(LeanCommand, IsStepBitForBitWithTheSameStateAfter) {
   const Law laws[] = {Law::kGeometric, Law::kKanayama, Law::kSamson, Law::kOffsetPoint,
                       Law::kDynamicFeedbackLinearization};
   const Circled circle({0.0, 0.0}, 1.0, 0.3);
-  int faults = 0, saturated = 0, stopped = 0;
+  int faults = 0, saturated = 0, stopped = 0, lost = 0;
   for (int i = 0; i < randomCases(60); ++i) {
     ControllerConfigd c;
     c.law = laws[i % 5];
     c.limits = robotLimits();
     c.input_delay = i % 3;
     c.mode = i % 2 ? HeadingMode::kForwardOnly : HeadingMode::kBidirectional;
+    if (i % 2 == 0) c.traction = TractionMonitoringd::off();  // random poses read as lost traction
     Controllerd full(c), lean(c);
     const Eigen::Vector2d x0 = rng.vector(-1.5, 1.5);
     const SO2d h0(rng.uniform(-M_PI, M_PI));
@@ -706,9 +708,12 @@ TEST(LeanCommand, IsStepBitForBitWithTheSameStateAfter) {
       faults += isFault(b.status);
       saturated += b.saturated;
       stopped += b.status == Status::kStopped;
+      lost += b.traction_lost;
+      ASSERT_EQ(a.traction_lost, b.traction_lost);
     }
   }
   // Every branch was taken.
+  EXPECT_GT(lost, 0);
   EXPECT_GT(faults, 0);
   EXPECT_GT(saturated, 0);
   EXPECT_GT(stopped, 0);

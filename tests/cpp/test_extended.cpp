@@ -859,6 +859,7 @@ TEST(ExtendedController, OffAndHeld) {
     EXPECT_EQ(out.estimate.drift, Eigen::Vector2d::Zero());
   }
   ControllerConfigd held_config;
+  held_config.traction = TractionMonitoringd::off();  // the poses jump: a robot that does not follow its commands
   held_config.estimator_model = EstimatorModeld::extended();
   Controllerd held(held_config);
   held.reset(Eigen::Vector2d(0, 0), SO2d(0), Eigen::Vector2d(0.05, 0));

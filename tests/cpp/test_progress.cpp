@@ -74,22 +74,29 @@ StopRun stopOnTheSquarePath(const ControllerConfigd& base, double stop, double l
   return run;
 }
 
-// The robot: 6 s held still at t = 20 s. On the clock the default chases the reference
-// 0.9 m ahead straight across the first corner; the reference that waits keeps it on the path,
-// told of the stop or not, within the limits, and the clock catches up.
+// 6 s held still at t = 20 s. On the clock, with nothing to tell it the robot is held, the
+// estimates learn the robot that does not move and throw it off the path when it is released;
+// the reference that waits keeps it on the path, told of the stop or not, within the limits,
+// and the clock catches up.
 TEST(Progress, AfterAStopTheRobotRejoinsAlongThePath) {
   ControllerConfigd clock;
   clock.progress = ProgressRegulationd::off();
+  clock.traction = TractionMonitoringd::off();
   const StopRun chased = stopOnTheSquarePath(clock, 20, 6, false, 60);
   EXPECT_GT(chased.worst_distance, 0.05);
+  // Traction monitoring reads the held robot as lost traction (within 1.5 s at 0.15 m/s) and
+  // holds the estimates: on the clock too the robot stays within 3 cm of the path (2.6 cm).
+  clock.traction = TractionMonitoringd();
+  EXPECT_LT(stopOnTheSquarePath(clock, 20, 6, false, 60).worst_distance, 0.03);
   for (const bool known : {true, false}) {
     SCOPED_TRACE(known);
     ControllerConfigd config;
     config.progress.stall_detection = !known;  // not told: found by the stall detector
     const StopRun waited = stopOnTheSquarePath(config, 20, 6, known, 70);
     // Told of the stop, the robot keeps within 2 mm of the path (0.3 mm). Not told, the stall
-    // detector makes the reference wait, but the estimates learn the robot that does not move
-    // and throw it when it is released: nearer than on the clock (4.0 cm against 9.0 cm).
+    // detector makes the reference wait and slows the commands below traction monitoring's
+    // threshold, so the estimates learn the robot that does not move and throw it when it is
+    // released: nearer than on the clock without monitoring (4.6 cm against 9.0 cm).
     EXPECT_LT(waited.worst_distance, known ? 0.002 : chased.worst_distance) << waited.worst_distance;
     EXPECT_LE(waited.largest_speed, 0.5);
     EXPECT_LE(waited.largest_yaw_rate, 2.0);

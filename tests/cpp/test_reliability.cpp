@@ -222,6 +222,7 @@ TEST(Reliability, TheReportedLimiterCaseMeetsTheYawAccelerationLimit) {
 TEST(Reliability, HugeFiniteInputsAreOutOfRangeAndLeaveTheEstimatorUsable) {
   ControllerConfigd config;
   config.limits.max_yaw_rate = 1.0;
+  config.traction = TractionMonitoringd::off();  // the poses are made up, not a robot following the commands
   Controllerd controller(config);
   const auto reference = references::square<double>();
   controller.reset(Eigen::Vector2d::Zero(), SO2d(1.0));

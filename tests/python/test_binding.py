@@ -186,6 +186,7 @@ def _instances():
         "SimulationLog": uc.ClosedLoopSimulation(uc.SimulationConfig(duration=0.1)).run(uc.square()),
         "Command": uc.Command(0.2, 0.1), "CommandLimits": uc.CommandLimits(max_speed=0.3),
         "ProgressRegulation": uc.ProgressRegulation(tolerance=0.03, stall_detection=True),
+        "TractionMonitoring": uc.TractionMonitoring(speed_threshold=0.1, recovery_yaw_rate=0.5),
         "LimitedCommand": uc.CommandLimiter(uc.CommandLimits(max_speed=0.3)).apply(uc.Command(1.0, 1.0)),
         "CommandLimiter": uc.CommandLimiter(uc.CommandLimits(max_speed=0.3)),
         "ControllerConfig": uc.ControllerConfig(period=0.02), "ControlOutput": ctl.step(0.01, [0.001, 0.0], 0.5),
@@ -270,7 +271,7 @@ def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
             _unpickled(controller, state[:size])
     config = uc.ControllerConfig()
     for size in (16, 17, 19, 20):
-        with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21, 22, 23 or 24 fields"):
+        with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21, 22, 23, 24 or 25 fields"):
             _unpickled(config, config.__getstate__()[:size])
     extended = _instances()["SampledExtendedEstimator"].__getstate__()
     with pytest.raises(ValueError, match="extended estimator state must have 10, 12 or 16 fields, got 13"):
@@ -329,16 +330,20 @@ def test_the_controllers_state_is_written_by_field_name_with_a_version():
     or unknown, or a newer version, is refused naming it; a state that loads continues identically."""
     controller = _instances()["Controller"]
     version, fields = controller.__getstate__()
-    assert version == 3
+    assert version == 4
     assert {"config", "reference", "estimator", "extended", "pipeline", "head", "held", "stopped", "travel",
-            "yaw_filter_stage", "reference_rate", "last_time", "progress_time", "paused"} <= set(fields)
+            "yaw_filter_stage", "reference_rate", "last_time", "progress_time", "paused", "traction_lost",
+            "traction_residual"} <= set(fields)
     twin = _unpickled(controller, (version, dict(fields)))
     assert twin.__getstate__()[1].keys() == fields.keys()
     with pytest.raises(ValueError, match="lacks the field yaw_lead"):
         _unpickled(controller, (version, {k: v for k, v in fields.items() if k != "yaw_lead"}))
     with pytest.raises(ValueError, match="does not know: spin"):
         _unpickled(controller, (version, {**fields, "spin": 1.0}))
-    with pytest.raises(ValueError, match="has version 4; this release reads versions 1 to 3"):
-        _unpickled(controller, (4, dict(fields)))
+    with pytest.raises(ValueError, match="has version 5; this release reads versions 1 to 4"):
+        _unpickled(controller, (5, dict(fields)))
+    # version 3 (before traction monitoring) loads with the monitor at rest
+    older = _unpickled(controller, (3, {k: v for k, v in fields.items() if not k.startswith("traction_")}))
+    assert older.__getstate__()[1]["traction_lost"] is False
     with pytest.raises(ValueError, match="head must be in"):
         _unpickled(controller, (version, {**fields, "head": 40}))

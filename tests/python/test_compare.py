@@ -37,6 +37,7 @@ def metrics_from_trace(r: uc.SimulationResult, settle_after: float, band: float)
         "max_estimate_error": z[settled].max(),
         "final_estimate_error": z[-1],
         "faults": float(np.isin(r.status, [int(uc.Status.NON_FINITE_INPUT), int(uc.Status.INVALID_HEADING)]).sum()),
+        "traction_lost": float((r.status == int(uc.Status.TRACTION_LOST)).sum()),
     }
 
 

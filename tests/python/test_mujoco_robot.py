@@ -1,9 +1,11 @@
 """The physics example of examples/mujoco_robot.py: the default Controller on a MuJoCo
-differential-drive robot (wheel contact with friction, torque-limited velocity servos, a caster)
-tracks a circle on a flat floor and on a tilted one, where gravity pulls it sideways (a slip the
-estimator must take out), and never drives backwards."""
+differential-drive robot (wheel contact with friction, torque-limited velocity servos, a skid
+caster) tracks a circle on a flat floor and across a slope, where gravity pulls it sideways (a slip
+the estimator must take out), and drives through a wet tile on the uphill side of a square path,
+telling the wheel that spins from the motion its commands predict."""
 
 import importlib.util
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,34 +15,62 @@ import unicycle as uc
 pytest.importorskip("mujoco")
 spec = importlib.util.spec_from_file_location("mujoco_robot", Path(__file__).parents[2] / "examples" / "mujoco_robot.py")
 mujoco_robot = importlib.util.module_from_spec(spec)
+sys.modules["mujoco_robot"] = mujoco_robot  # its dataclasses look their module up
 spec.loader.exec_module(mujoco_robot)
 
 
-CIRCLE = uc.circle([0.0, 1.0], 1.0, 0.25)
-START = (1.0, 1.0, 1.5707963267948966)  # on the circle, facing along it
-
-
-def _rms(config=None, tilt=0.0):
-    run = mujoco_robot.run(CIRCLE, duration=40.0, tilt_deg=tilt, config=config, start=START)
-    assert run.speed.min() >= 0.0  # the default never drives backwards on a circle
-    return run.rms_error(after=20.0)
+def _config(**fields):
+    config = uc.ControllerConfig(limits=uc.CommandLimits(**mujoco_robot.LIMITS))
+    for name, value in fields.items():
+        setattr(config, name, value)
+    return config
 
 
 def test_the_default_controller_tracks_a_circle_on_the_physics_robot():
     # The velocity servos fall short of their set-points under load, which the default's
-    # estimates beyond the paper's (body slip, yaw bias) take out on a flat floor; a 3° tilt pulls
-    # the robot downhill once a lap, which no constant estimate removes.
-    assert _rms() < 0.5e-3
-    assert _rms(tilt=3.0) < 4e-3
+    # estimates beyond the paper's (body slip, yaw bias) take out on a flat floor.
+    run = mujoco_robot.run_scenario("circle")
+    assert run.speed.min() >= 0.0  # the default never drives backwards on a circle
+    assert run.rms_error(after=20.0) < 0.5e-3
+    assert not run.traction_lost.any()
+    # With the paper's estimator alone the servos' shortfall stays.
+    paper_estimator = mujoco_robot.run_scenario("circle", _config(estimator_model=uc.EstimatorModel.paper()))
+    assert paper_estimator.rms_error(after=20.0) > 5 * run.rms_error(after=20.0)
 
 
-def test_the_estimates_take_out_what_the_physics_adds():
-    # With the paper's estimator alone the servos' shortfall stays (about 2 mm on a flat floor);
-    # without any estimate the tilt's pull stays in the error too.
-    paper_estimator = uc.ControllerConfig(estimator_model=uc.EstimatorModel.paper())
-    off = uc.ControllerConfig(estimator_model=uc.EstimatorModel.off())
-    assert _rms(paper_estimator) > 5 * _rms()
-    assert _rms(off, tilt=3.0) > 1.5 * _rms(tilt=3.0)
+def test_across_a_slope_the_estimates_take_out_most_of_the_pull():
+    # A 6° side slope pulls the robot downhill once a lap, by a slip that turns with the heading;
+    # without any estimate it stays in the error.
+    run = mujoco_robot.run_scenario("slope_circle")
+    off = mujoco_robot.run_scenario("slope_circle", _config(estimator_model=uc.EstimatorModel.off()))
+    assert run.rms_error(after=20.0) < 3e-3
+    assert off.rms_error(after=20.0) > 1.5 * run.rms_error(after=20.0)
+    assert not run.traction_lost.any()
+
+
+def _through_the_tile(run):
+    """When a wheel first stood on the tile and last left it [s]."""
+    on = np.nonzero(run.on_patch)[0]
+    return run.time[on[0]], run.time[on[-1]]
+
+
+def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
+    # Uphill with the left wheel on the tile, the gripping wheel's push turns the robot towards
+    # the tile and the law's steering only spins the slipping wheel. The default tells the loss of
+    # traction, holds its estimates, keeps |r| within 0.3 rad/s, and so drives on through it.
+    run = mujoco_robot.run_scenario("wet_tile")
+    enter, leave = _through_the_tile(run)
+    assert leave - enter < 15.0                       # 10.5 s on the tile
+    assert not run.traction_lost[run.time < enter].any()  # never before it
+    assert run.traction_lost[(run.time >= enter) & (run.time <= leave)].mean() > 0.5
+    after = run.time >= leave + 15.0
+    assert run.error[after].max() < 0.05              # back within 5 cm 15 s after leaving it
+    assert run.error[-1] < 0.01
+    # Without traction monitoring it stays on the tile for more than twice as long, its estimates
+    # learning the spinning wheel, while the reference runs away.
+    blind = mujoco_robot.run_scenario("wet_tile", _config(traction=uc.TractionMonitoring.off()))
+    blind_enter, blind_leave = _through_the_tile(blind)
+    assert blind_leave - blind_enter > 2 * (leave - enter)
 
 
 def test_wheel_speeds_are_the_drives_inverse_and_odometry_the_arc():

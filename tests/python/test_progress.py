@@ -22,7 +22,8 @@ def _stop_run(config, stops, duration=70.0):
 def test_after_an_emergency_stop_the_default_rejoins_along_the_path():
     # 6 s held still at t = 20 s on the square path, the robot program telling the Controller
     # (pause, resume): the clock's default leaves the path by centimetres after the first
-    # corner; the default that waits keeps within 2 mm of it and within LTV's (on the clock,
+    # corner (2.0 cm: its estimates learn the held robot until traction monitoring tells it,
+    # 1.5 s in); the default that waits keeps within 2 mm of it and within LTV's (on the clock,
     # told nothing: WPILib's controller has no clock of its own).
     limits = _core.CommandLimits(**LIMITS)
     clock = _core.ControllerConfig(limits=limits, progress=_core.ProgressRegulation.off())
@@ -33,7 +34,7 @@ def test_after_an_emergency_stop_the_default_rejoins_along_the_path():
     points = path_points(runs["default"][1], 130.0)
     after = runs["default"][0].t >= 20.0
     off = {name: distance_from_path(points, run.X[after]) for name, (run, _) in runs.items()}
-    assert off["clock"] > 0.05
+    assert off["clock"] > 0.01
     assert off["default"] < 0.002
     assert off["default"] <= off["ltv"]
     d = runs["default"][0]
@@ -120,6 +121,8 @@ def test_the_controllers_state_carries_the_clock():
     version, fields = c.__getstate__()
     for name in ("progress_time", "progress_rate", "paused", "progress_position", "progress_commanded",
                  "progress_made", "progress_stalled"):
+        del fields[name]
+    for name in [n for n in fields if n.startswith("traction_")]:  # version 4's
         del fields[name]
     older = _core.Controller.__new__(_core.Controller)
     older.__setstate__((2, fields))

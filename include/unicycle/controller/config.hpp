@@ -65,6 +65,55 @@ struct ProgressRegulation {
   }
 };
 
+/// The settings of traction monitoring (ControllerConfig::traction, controller/traction.hpp,
+/// docs/real-robots.md "Traction"): the motion measured each period against the motion the
+/// command in effect predicts, low-passed; a residual beyond a threshold is a
+/// loss of traction, which holds the estimates and limits the yaw rate until it clears.
+template <class Scalar>
+struct TractionMonitoring {
+  /// On by default; ControllerConfig::paper() runs without it.
+  bool enabled = true;
+  /// τ_t [s] of the low-pass on the residual: measurement noise n enters it as about n/τ_t, and
+  /// a drive's lag τ (a step Δ of the command) as at most Δ τ/τ_t.
+  Scalar filter_time = Scalar(1);
+  /// Traction is lost when the low-passed translational residual exceeds speed_threshold plus
+  /// speed_share of the commanded |v| [m/s] ...
+  Scalar speed_threshold = Scalar(0.08);
+  Scalar speed_share = Scalar(0.25);
+  /// ... or the low-passed residual of the heading's rate exceeds yaw_rate_threshold plus
+  /// yaw_rate_share of the commanded |r| [rad/s]. The shares leave room for a slip or a drive
+  /// error in proportion to the command (the paper's slip, a wheel's radius).
+  Scalar yaw_rate_threshold = Scalar(0.3);
+  Scalar yaw_rate_share = Scalar(0.25);
+  /// It is regained once both residuals have stayed below half their thresholds this long [s].
+  Scalar clear_time = Scalar(0.5);
+  /// The geometric law's |r| is kept within this while traction is lost [rad/s] (+∞: not
+  /// limited): a slipping wheel that the law's steering spins grips no better.
+  Scalar recovery_yaw_rate = Scalar(0.3);
+  /// Once traction is regained the limit on |r| grows at this rate [rad/s²] until it no longer
+  /// binds, so that the law takes over without a jump in the command.
+  Scalar release_rate = Scalar(2);
+
+  static TractionMonitoring off() {
+    TractionMonitoring t;
+    t.enabled = false;
+    return t;
+  }
+
+  /// Throws std::invalid_argument naming the field and its bound.
+  void validate(Scalar period) const {
+    detail::requireInRange("traction.filter_time", filter_time, period, 10.0, "s");
+    detail::requireInRange("traction.speed_threshold", speed_threshold, 1e-6, kLargestMagnitude, "m/s");
+    detail::requireInRange("traction.yaw_rate_threshold", yaw_rate_threshold, 1e-6, kLargestMagnitude, "rad/s");
+    detail::requireInRange("traction.speed_share", speed_share, 0.0, 1.0);
+    detail::requireInRange("traction.yaw_rate_share", yaw_rate_share, 0.0, 1.0);
+    detail::requireInRange("traction.clear_time", clear_time, 0.0, 100.0, "s");
+    if (!(recovery_yaw_rate > 0))
+      detail::fail("traction.recovery_yaw_rate", "must be > 0 (+∞: none), got " + detail::toText(recovery_yaw_rate));
+    detail::requireInRange("traction.release_rate", release_rate, 1e-6, kLargestMagnitude, "rad/s²");
+  }
+};
+
 template <class Scalar>
 struct ControllerConfig {
   static constexpr int kMaxInputDelay = 16;
@@ -124,6 +173,9 @@ struct ControllerConfig {
   /// along its path and catches up within the limits (controller/progress.hpp,
   /// docs/concepts/progress.md); step() with a reference state tracks that state as given.
   ProgressRegulation<Scalar> progress;
+  /// A loss of traction (a wheel spinning on a wet tile, a robot pushed or held) told from the
+  /// residual of the motion the commands predict (controller/traction.hpp).
+  TractionMonitoring<Scalar> traction;
 
   /// The paper's controller: the bidirectional law (11) with the paper's gains, the paper's
   /// estimator and no yaw-rate filter (what `unicycle reproduce` runs).
@@ -136,6 +188,7 @@ struct ControllerConfig {
     c.yaw_rate_filter_time = 0;
     c.predict_hold = false;
     c.progress = ProgressRegulation<Scalar>::off();
+    c.traction = TractionMonitoring<Scalar>::off();
     return c;
   }
 
@@ -169,6 +222,7 @@ struct ControllerConfig {
     detail::requireInRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)");
     estimator_model.validate(period);
     progress.validate();
+    traction.validate(period);
     detail::requirePositive("stop_speed", stop_speed);
     detail::requirePositive("stop_tolerance", stop_tolerance);
     detail::requirePositive("heading_tolerance", heading_tolerance);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/controller/traction.hpp"
 #include "unicycle/estimates.hpp"
 #include "unicycle/limits.hpp"
 #include "unicycle/tracker.hpp"
@@ -26,6 +27,11 @@ struct ControlOutput {
   /// NaN and 0 otherwise, controller/progress.hpp).
   Time reference_time = std::numeric_limits<Time>::quiet_NaN();
   Time lag = 0;
+  /// Traction is lost (controller/traction.hpp; the status is then kTractionLost), and the
+  /// residuals it is told by: translational in the body frame [m/s], of the heading's rate [rad/s].
+  bool traction_lost = false;
+  Vector2<Scalar> traction_residual = Vector2<Scalar>::Zero();
+  Scalar traction_yaw_residual = 0;
 };
 
 /// The lean result of one period (Controller::command): what a real-time loop acts on. The
@@ -37,6 +43,7 @@ struct StepResult {
   bool saturated = false;
   Time reference_time = std::numeric_limits<Time>::quiet_NaN();  ///< τ, as ControlOutput's
   Time lag = 0;                                                  ///< t − τ, as ControlOutput's
+  bool traction_lost = false;                                    ///< as ControlOutput's
 };
 
 namespace controller {
@@ -47,7 +54,8 @@ template <bool kExtended, class Scalar>
 UNICYCLE_HOT_INLINE void report(ControlOutput<Scalar>& out, const SO2<Scalar>& heading,
                                 const LimitedCommand<Scalar>& limited, const Command<Scalar>& requested,
                                 const TrackerOutput<Scalar>& law, const DisturbanceEstimate<Scalar>& components,
-                                const Vector2<Scalar>& disturbance, const Vector2<Scalar>& disturbance_rate) noexcept {
+                                const Vector2<Scalar>& disturbance, const Vector2<Scalar>& disturbance_rate,
+                                Status status, const typename Traction<Scalar>::Next& traction) noexcept {
   out.command = limited.command;
   out.requested = requested;
   out.saturated = limited.saturated;
@@ -60,7 +68,10 @@ UNICYCLE_HOT_INLINE void report(ControlOutput<Scalar>& out, const SO2<Scalar>& h
     out.estimate.drift = out.disturbance_estimate = disturbance;
     out.estimate.drift_rate = out.disturbance_rate_estimate = disturbance_rate;
   }
-  out.status = law.status;
+  out.status = status;
+  out.traction_lost = traction.lost;
+  out.traction_residual = traction.residual;
+  out.traction_yaw_residual = traction.yaw_residual;
 }
 
 }  // namespace controller

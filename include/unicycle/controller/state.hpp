@@ -64,6 +64,17 @@ struct ControllerMemory {
   Scalar progress_commanded = 0;
   Scalar progress_made = 0;
   bool progress_stalled = false;
+  // Traction monitoring (controller/traction.hpp): the pose at the last accepted step (NaN
+  // before), the low-passed residuals, whether traction is lost, for how long the residuals have
+  // been quiet, and the bound on |r| (+∞: none).
+  Vector2<Scalar> traction_position = Vector2<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+  SO2<Scalar> traction_heading;
+  Vector2<Scalar> traction_residual = Vector2<Scalar>::Zero();
+  Scalar traction_yaw_residual = 0;
+  Vector2<Scalar> traction_command = Vector2<Scalar>::Zero();  ///< decaying peaks of |v|, |r|
+  bool traction_lost = false;
+  Scalar traction_quiet_time = 0;
+  Scalar traction_yaw_limit = std::numeric_limits<Scalar>::infinity();
 
   /// A controller at rest at `heading`, holding the estimates if `estimates_held`.
   static ControllerMemory at(const SO2<Scalar>& heading, bool estimates_held) noexcept {
@@ -101,6 +112,14 @@ struct ControllerMemory {
     visit("progress_commanded", m.progress_commanded);
     visit("progress_made", m.progress_made);
     visit("progress_stalled", m.progress_stalled);
+    visit("traction_position", m.traction_position);
+    visit("traction_heading", m.traction_heading);
+    visit("traction_residual", m.traction_residual);
+    visit("traction_yaw_residual", m.traction_yaw_residual);
+    visit("traction_command", m.traction_command);
+    visit("traction_lost", m.traction_lost);
+    visit("traction_quiet_time", m.traction_quiet_time);
+    visit("traction_yaw_limit", m.traction_yaw_limit);
   }
 
   /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
@@ -134,6 +153,15 @@ struct ControllerMemory {
       detail::fail("progress_position", "must be finite, or NaN for no step yet");
     detail::requireFinite("progress_commanded", progress_commanded);
     detail::requireFinite("progress_made", progress_made);
+    if (!traction_position.allFinite() && !traction_position.array().isNaN().all())
+      detail::fail("traction_position", "must be finite, or NaN for no step yet");
+    detail::requireFinite("traction_heading", traction_heading.matrix());
+    detail::requireFinite("traction_residual", traction_residual);
+    detail::requireFinite("traction_yaw_residual", traction_yaw_residual);
+    detail::requireFinite("traction_command", traction_command);
+    if (!(traction_command.minCoeff() >= 0)) detail::fail("traction_command", "must be ≥ 0");
+    detail::requireInRange("traction_quiet_time", traction_quiet_time, 0.0, kLargestMagnitude, "s");
+    if (!(traction_yaw_limit > 0)) detail::fail("traction_yaw_limit", "must be > 0 (+∞: none)");
   }
 };
 

@@ -133,6 +133,7 @@ METRICS: Tuple[Tuple[str, str, float], ...] = (
     ("max_estimate_error", "max est err [mm/s]", 1e3),
     ("final_estimate_error", "final est err [mm/s]", 1e3),
     ("faults", "faults", 1.0),
+    ("traction_lost", "traction lost [samples]", 1.0),
 )
 
 #: The metrics comparison.md tabulates per condition (every metric is in its table of every run).
