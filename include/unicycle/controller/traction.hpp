@@ -1,8 +1,9 @@
 // Stage 1 of a period, after the measurement: traction monitoring. The motion measured since
-// the last accepted pose is set against the motion the command in effect predicts; the residual,
-// low-passed, beyond a threshold is a loss of traction (docs/real-robots.md, "Traction"). While it lasts the estimates
-// are held (they would learn a disturbance that is not one) and |r| is limited, so that the law's steering does not
-// spin the slipping wheel; once regained the limit grows until it no longer binds.
+// the last accepted pose is set against the motion the command in effect predicts; the
+// residual, low-passed, beyond a threshold is a loss of traction (docs/real-robots.md,
+// "Traction"). While it lasts the estimates are held (they would learn a disturbance that is not
+// one) and the geometric law's |r| is limited, so that its steering does not spin the slipping
+// wheel; once traction is regained the limit grows until it no longer binds.
 #pragma once
 
 #include "unicycle/common.hpp"
