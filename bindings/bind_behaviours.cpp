@@ -55,7 +55,7 @@ void bindBehaviours(py::module_& m) {
                                   "estimates and limits the yaw rate until it clears.")
       .def(py::init([](bool enabled, double filter_time, double speed_threshold, double speed_share,
                        double yaw_rate_threshold, double yaw_rate_share, double clear_time, double recovery_yaw_rate,
-                       double release_rate) {
+                       double release_rate, double back_out_after) {
              TractionMonitoringd t;
              t.enabled = enabled;
              t.filter_time = filter_time;
@@ -66,6 +66,7 @@ void bindBehaviours(py::module_& m) {
              t.clear_time = clear_time;
              t.recovery_yaw_rate = recovery_yaw_rate;
              t.release_rate = release_rate;
+             t.back_out_after = back_out_after;
              t.validate(1e-3);  // the filter time against the shortest period; the config checks its own
              return t;
            }),
@@ -76,7 +77,8 @@ void bindBehaviours(py::module_& m) {
            py::arg("yaw_rate_share") = TractionMonitoringd().yaw_rate_share,
            py::arg("clear_time") = TractionMonitoringd().clear_time,
            py::arg("recovery_yaw_rate") = TractionMonitoringd().recovery_yaw_rate,
-           py::arg("release_rate") = TractionMonitoringd().release_rate)
+           py::arg("release_rate") = TractionMonitoringd().release_rate,
+           py::arg("back_out_after") = TractionMonitoringd().back_out_after)
       .def_static("off", &TractionMonitoringd::off, "Monitoring off: traction is never reported lost.")
       .def_readwrite("enabled", &TractionMonitoringd::enabled)
       .def_readwrite("filter_time", &TractionMonitoringd::filter_time, "τ_t [s] of the residual's low-pass")
@@ -94,6 +96,9 @@ void bindBehaviours(py::module_& m) {
                      "the bound on the yaw rate's magnitude [rad/s] while traction is lost (inf: none)")
       .def_readwrite("release_rate", &TractionMonitoringd::release_rate,
                      "the rate [rad/s²] at which that bound grows once traction is regained")
+      .def_readwrite("back_out_after", &TractionMonitoringd::back_out_after,
+                     "lost this long [s] (inf: never), the geometric law drives either way until traction is back "
+                     "and the robot near the reference")
       .def("__repr__",
            [](const TractionMonitoringd& t) {
              return std::string("TractionMonitoring(enabled=") + (t.enabled ? "True" : "False") +
@@ -105,7 +110,7 @@ void bindBehaviours(py::module_& m) {
                        &TractionMonitoringd::speed_threshold, &TractionMonitoringd::speed_share,
                        &TractionMonitoringd::yaw_rate_threshold, &TractionMonitoringd::yaw_rate_share,
                        &TractionMonitoringd::clear_time, &TractionMonitoringd::recovery_yaw_rate,
-                       &TractionMonitoringd::release_rate));
+                       &TractionMonitoringd::release_rate, &TractionMonitoringd::back_out_after));
 }
 
 }  // namespace unicycle_py

@@ -17,8 +17,8 @@ robot, localisation), call ``Controller.step`` at 100 Hz, turn (v, r) into wheel
 
     python examples/mujoco_robot.py --scenario wet_tile
 
-prints the tracking errors of a scenario (``circle``, ``slope_circle``, ``wet_tile``) and draws
-the robot's path. Needs the ``mujoco`` package (the ``physics`` extra:
+prints the tracking errors of a scenario (``circle``, ``slope_circle``, ``wet_tile``,
+``icy_tile``) and draws the robot's path. Needs the ``mujoco`` package (the ``physics`` extra:
 ``pip install unicycle[physics]``).
 """
 
@@ -189,16 +189,20 @@ class Scenario:
 def scenarios():
     """The example's scenarios: a circle of 1 m at 0.25 m/s on a flat floor and across a 6° slope
     (started on the circle, facing along it), and a 4 m square path at 0.3 m/s on a 6° slope
-    whose uphill side has a wet tile (μ = 0.15) under the left wheel for 2.5 m."""
+    whose uphill side has a wet tile (μ = 0.15) or an icy one (μ = 0.05) under the left wheel
+    for 2.5 m."""
     circle = uc.circle([0.0, 1.0], 1.0, 0.25)
     on_circle = (1.0, 1.0, math.pi / 2)
     square = uc.square_path(side=4.0, max_speed=0.3, max_acceleration=0.3, max_centripetal_acceleration=0.3)
-    tile = Patch(x=(3.67, 3.98), y=(0.8, 3.3), friction=0.15)
+    wet = Patch(x=(3.67, 3.98), y=(0.8, 3.3), friction=0.15)
+    icy = Patch(x=(3.67, 3.98), y=(0.8, 3.3), friction=0.05)
     return {
         "circle": Scenario("Circle, flat floor", circle, 60.0, 0.0, on_circle),
         "slope_circle": Scenario("Circle across a 6° slope", circle, 60.0, 6.0, on_circle),
         "wet_tile": Scenario("Square path on a 6° slope, a wet tile uphill under the left wheel", square, 70.0, 6.0,
-                             (0.0, 0.0, 0.0), (tile,), 60.0),
+                             (0.0, 0.0, 0.0), (wet,), 60.0),
+        "icy_tile": Scenario("Square path on a 6° slope, an icy tile uphill under the left wheel", square, 90.0, 6.0,
+                             (0.0, 0.0, 0.0), (icy,), 80.0),
     }
 
 

@@ -278,12 +278,14 @@ class Controller {
     DisturbanceEstimate<Scalar> cancelled;  // the yaw-rate bias and scale the law cancels
     feedforward.velocity = reference.velocity;
     feedforward.acceleration = reference.acceleration;
-    if (config_.law == Law::kGeometric)
+    if (config_.law == Law::kGeometric) {
+      Traction::handBack(traction, config_, position, reference.position);
       law = laws_.template geometric<kExtended>(config_, memory_, line_, position, heading, reference, stopped,
-                                                drifting, travel.direction, components, disturbance, disturbance_rate,
-                                                held, next_held, feedforward, cancelled);
-    else
+                                                drifting, travel.direction, traction.both_ways, components, disturbance,
+                                                disturbance_rate, held, next_held, feedforward, cancelled);
+    } else {
       laws_.baseline(config_, memory_, position, heading, reference, travel.direction, direction(), law, next_xi);
+    }
     // 5. The yaw-rate filter.
     Command<Scalar> requested{law.speed, law.yaw_rate};
     typename YawFeedforward::Next yaw;

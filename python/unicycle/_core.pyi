@@ -1686,15 +1686,23 @@ class TractionMonitoring:
         """
         Monitoring off: traction is never reported lost.
         """
-    def __getstate__(self) -> tuple[bool, float, float, float, float, float, float, float, float]:
+    def __getstate__(self) -> tuple[bool, float, float, float, float, float, float, float, float, float]:
         ...
-    def __init__(self, enabled: bool = True, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, speed_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.08, speed_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, yaw_rate_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.3, yaw_rate_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, clear_time: typing.SupportsFloat | typing.SupportsIndex = 0.5, recovery_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.3, release_rate: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
+    def __init__(self, enabled: bool = True, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, speed_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.08, speed_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, yaw_rate_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.3, yaw_rate_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, clear_time: typing.SupportsFloat | typing.SupportsIndex = 0.5, recovery_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.3, release_rate: typing.SupportsFloat | typing.SupportsIndex = 2.0, back_out_after: typing.SupportsFloat | typing.SupportsIndex = 3.0) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def back_out_after(self) -> float:
+        """
+        lost this long [s] (inf: never), the geometric law drives either way until traction is back and the robot near the reference
+        """
+    @back_out_after.setter
+    def back_out_after(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def clear_time(self) -> float:

@@ -83,6 +83,44 @@ TEST(Traction, AWheelSpinningIsToldHeldAndHandedBackAlongARamp) {
   EXPECT_NEAR(run.lost_samples * 0.01, *run.regained_at - *run.lost_at, 1e-9);
 }
 
+// Lost for longer than back_out_after (3 s), the geometric law runs either way until traction is
+// back and the robot within stop_tolerance of the reference; then the direction of travel again.
+TEST(Traction, LostLongTheLawMayBackOutAndHandsBackNearTheReference) {
+  ControllerConfigd config;
+  config.limits.max_speed = 0.5;
+  config.limits.max_yaw_rate = 2.0;
+  Controllerd controller(config);
+  const auto line = references::line<double>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, 0), 100);
+  controller.reset(Eigen::Vector2d(0, 0), SO2d(0));
+  const Unicycled plant(Disturbanced::none());
+  Pose<double> pose{Eigen::Vector2d(0, 0), SO2d(0)};
+  std::optional<double> lost_at, both_ways_at, handed_back_at;
+  for (int k = 0; k * 0.01 < 40; ++k) {
+    const double t = k * 0.01;
+    const auto out = controller.step(t, pose.position, pose.heading, line);
+    const auto s = controller.snapshot();
+    if (out.traction_lost && !lost_at) lost_at = t;
+    if (s.traction_both_ways && !both_ways_at) both_ways_at = t;
+    if (both_ways_at && !s.traction_both_ways && !handed_back_at) {
+      handed_back_at = t;
+      EXPECT_FALSE(out.traction_lost);
+      EXPECT_LT((line.evaluate(t).position - pose.position).norm(), config.stop_tolerance + 0.01);
+    }
+    const bool spinning = t >= 6 && t < 14;  // held for 8 s
+    pose = plant.exactStep(pose, spinning ? 0.0 : out.command.speed, spinning ? 0.0 : out.command.yaw_rate, 0.01, t);
+  }
+  ASSERT_TRUE(lost_at && both_ways_at && handed_back_at);
+  EXPECT_NEAR(*both_ways_at - *lost_at, config.traction.back_out_after, 0.02);
+  EXPECT_GT(*handed_back_at, 14.0);
+  // Never, with back_out_after at +∞.
+  config.traction.back_out_after = std::numeric_limits<double>::infinity();
+  Controllerd never(config);
+  never.reset(Eigen::Vector2d(0, 0), SO2d(0));
+  for (int k = 0; k < 1200; ++k) never.step(k * 0.01, Eigen::Vector2d(0, 0), SO2d(0), line);
+  EXPECT_TRUE(never.snapshot().traction_lost);
+  EXPECT_FALSE(never.snapshot().traction_both_ways);
+}
+
 TEST(Traction, OffItIsNeverReported) {
   ControllerConfigd config;
   config.traction = TractionMonitoringd::off();

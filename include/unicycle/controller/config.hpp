@@ -93,6 +93,10 @@ struct TractionMonitoring {
   /// Once traction is regained the limit on |r| grows at this rate [rad/s²] until it no longer
   /// binds, so that the law takes over without a jump in the command.
   Scalar release_rate = Scalar(2);
+  /// Lost this long [s] (+∞: never), the geometric law in the direction of travel may drive
+  /// either way (the paper's (11)) until traction is back and the robot within stop_tolerance of
+  /// the reference: a robot that cannot drive through backs out and round. One-way modes stay so.
+  Scalar back_out_after = Scalar(3);
 
   static TractionMonitoring off() {
     TractionMonitoring t;
@@ -111,6 +115,8 @@ struct TractionMonitoring {
     if (!(recovery_yaw_rate > 0))
       detail::fail("traction.recovery_yaw_rate", "must be > 0 (+∞: none), got " + detail::toText(recovery_yaw_rate));
     detail::requireInRange("traction.release_rate", release_rate, 1e-6, kLargestMagnitude, "rad/s²");
+    if (!(back_out_after > 0))
+      detail::fail("traction.back_out_after", "must be > 0 s (+∞: never), got " + detail::toText(back_out_after));
   }
 };
 

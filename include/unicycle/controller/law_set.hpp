@@ -39,6 +39,9 @@ class LawSet {
         reverse_tracker_(transientWithinLimits(config.tracker, config.limits, config.period),
                          GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBackwardOnly,
                          travelSpeedBound(config)),
+        both_ways_tracker_(transientWithinLimits(config.tracker, config.limits, config.period),
+                           GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBidirectional,
+                           travelSpeedBound(config)),
         kanayama_(config.kanayama),
         samson_(config.samson),
         offset_point_(config.offset_point),
@@ -81,15 +84,19 @@ class LawSet {
   UNICYCLE_HOT_INLINE TrackerOutput<Scalar> geometric(
       const Config& config, const ControllerMemory<Scalar>& m, const DelayLine<Scalar>& line, const Vector& position,
       const SO2<Scalar>& heading, const ReferenceState<Scalar>& reference, bool stopped, bool drifting,
-      Direction travel, const DisturbanceEstimate<Scalar>& estimate, const Vector& drift, const Vector& drift_rate,
-      const SO2<Scalar>& held, SO2<Scalar>& next_held, FeedforwardInputs& feedforward,
+      Direction travel, bool both_ways, const DisturbanceEstimate<Scalar>& estimate, const Vector& drift,
+      const Vector& drift_rate, const SO2<Scalar>& held, SO2<Scalar>& next_held, FeedforwardInputs& feedforward,
       DisturbanceEstimate<Scalar>& cancelled) const noexcept {
     TrackerOutput<Scalar> law;
     const bool by_travel = config.mode == HeadingMode::kDirectionOfTravel;
     const HeadingHold hold = !stopped    ? HeadingHold::kWhenDegenerate
                              : by_travel ? HeadingHold::kAlwaysBothWays
                                          : HeadingHold::kAlways;
-    const GeometricTracker<Scalar>& tracker = by_travel && travel == Direction::kBackward ? reverse_tracker_ : tracker_;
+    // Backing out after a loss of traction (controller/traction.hpp), in the direction of travel:
+    // the law of (11), either way. A one-way mode stays one way.
+    const GeometricTracker<Scalar>& tracker = by_travel && both_ways                        ? both_ways_tracker_
+                                              : by_travel && travel == Direction::kBackward ? reverse_tracker_
+                                                                                            : tracker_;
     // Stopped against a drift, the held heading rather than the reference's.
     const ReferenceState<Scalar>* to_track = &reference;
     ReferenceState<Scalar> headless = reference;
@@ -197,7 +204,8 @@ class LawSet {
   }
 
   GeometricTracker<Scalar> tracker_;
-  GeometricTracker<Scalar> reverse_tracker_;  // the backward-only law (kDirectionOfTravel)
+  GeometricTracker<Scalar> reverse_tracker_;    // the backward-only law (kDirectionOfTravel)
+  GeometricTracker<Scalar> both_ways_tracker_;  // the bidirectional law, backing out (traction.hpp)
   KanayamaTracker<Scalar> kanayama_;
   SamsonTracker<Scalar> samson_;
   OffsetPointTracker<Scalar> offset_point_;

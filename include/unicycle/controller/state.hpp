@@ -75,6 +75,8 @@ struct ControllerMemory {
   bool traction_lost = false;
   Scalar traction_quiet_time = 0;
   Scalar traction_yaw_limit = std::numeric_limits<Scalar>::infinity();
+  Scalar traction_lost_time = 0;    ///< how long traction has been lost [s]
+  bool traction_both_ways = false;  ///< backing out: the geometric law drives either way
 
   /// A controller at rest at `heading`, holding the estimates if `estimates_held`.
   static ControllerMemory at(const SO2<Scalar>& heading, bool estimates_held) noexcept {
@@ -120,6 +122,8 @@ struct ControllerMemory {
     visit("traction_lost", m.traction_lost);
     visit("traction_quiet_time", m.traction_quiet_time);
     visit("traction_yaw_limit", m.traction_yaw_limit);
+    visit("traction_lost_time", m.traction_lost_time);
+    visit("traction_both_ways", m.traction_both_ways);
   }
 
   /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
@@ -162,6 +166,7 @@ struct ControllerMemory {
     if (!(traction_command.minCoeff() >= 0)) detail::fail("traction_command", "must be ≥ 0");
     detail::requireInRange("traction_quiet_time", traction_quiet_time, 0.0, kLargestMagnitude, "s");
     if (!(traction_yaw_limit > 0)) detail::fail("traction_yaw_limit", "must be > 0 (+∞: none)");
+    detail::requireInRange("traction_lost_time", traction_lost_time, 0.0, kLargestMagnitude, "s");
   }
 };
 

@@ -32,6 +32,8 @@ class Traction {
     bool lost = false;
     Scalar quiet_time = 0;        ///< how long both residuals have been below half their thresholds [s]
     Scalar yaw_limit = kNoLimit;  ///< the bound on |r| this period
+    Scalar lost_time = 0;         ///< how long traction has been lost [s]
+    bool both_ways = false;       ///< backing out: the geometric law drives either way
   };
 
   explicit Traction(const ControllerConfig<Scalar>& config)
@@ -44,8 +46,9 @@ class Traction {
                                    const Vector& position, const SO2<Scalar>& heading,
                                    const Command<Scalar>& applied) const noexcept {
     const TractionMonitoring<Scalar>& c = config.traction;
-    Next n{memory.traction_residual, memory.traction_yaw_residual, memory.traction_command,
-           memory.traction_lost,     memory.traction_quiet_time,   memory.traction_yaw_limit};
+    Next n{memory.traction_residual,  memory.traction_yaw_residual, memory.traction_command,
+           memory.traction_lost,      memory.traction_quiet_time,   memory.traction_yaw_limit,
+           memory.traction_lost_time, memory.traction_both_ways};
     if (!c.enabled || !memory.anchored || !memory.traction_position.allFinite()) return n;
     const Scalar h = config.period;
     const SO2<Scalar>& last = memory.traction_heading;
@@ -79,7 +82,16 @@ class Traction {
       n.quiet_time = quiet ? n.quiet_time + h : Scalar(0);
       if (n.quiet_time >= c.clear_time) n.lost = false;
     }
+    n.lost_time = n.lost ? n.lost_time + h : Scalar(0);
+    if (n.lost && n.lost_time >= c.back_out_after) n.both_ways = true;
     return n;
+  }
+
+  /// Backing out ends once traction is back and the robot is within stop_tolerance of the
+  /// reference: the law of the configured mode takes over there.
+  UNICYCLE_HOT_INLINE static void handBack(Next& n, const ControllerConfig<Scalar>& config, const Vector& position,
+                                           const Vector& reference) noexcept {
+    if (n.both_ways && !n.lost && (reference - position).norm() < config.stop_tolerance) n.both_ways = false;
   }
 
   /// r within the period's bound; a bound that no longer binds once traction is back is lifted.
@@ -102,6 +114,8 @@ class Traction {
     memory.traction_lost = n.lost;
     memory.traction_quiet_time = n.quiet_time;
     memory.traction_yaw_limit = n.yaw_limit;
+    memory.traction_lost_time = n.lost_time;
+    memory.traction_both_ways = n.both_ways;
   }
 
  private:
