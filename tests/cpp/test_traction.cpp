@@ -20,11 +20,14 @@ struct SpinRun {
   bool yaw_rate_beyond_bound = false;  ///< |r| above recovery_yaw_rate while lost
   bool ramp_exceeded = false;          ///< |r| above the release ramp after regaining
   bool flag_and_status_disagree = false;
+  std::optional<double> both_ways_at, handed_back_at;  ///< backing out began, and ended
+  double handed_back_distance = 0;                     ///< from the reference then [m]
+  bool lost_when_handed_back = false;
 };
 
-/// A line at 0.3 m/s; over [spin, spin + length) the wheels spin: the robot moves at a fifth of
-/// the commanded speed and does not turn.
-SpinRun spinOnALine(const ControllerConfigd& base, double spin, double length, double end) {
+/// A line at 0.3 m/s; over [spin, spin + length) the wheels spin: the robot moves at `delivered`
+/// of the commanded speed and does not turn.
+SpinRun spinOnALine(const ControllerConfigd& base, double spin, double length, double end, double delivered = 0.2) {
   ControllerConfigd config = base;
   config.limits.max_speed = 0.5;
   config.limits.max_yaw_rate = 2.0;
@@ -56,8 +59,15 @@ SpinRun spinOnALine(const ControllerConfigd& base, double spin, double length, d
           config.traction.recovery_yaw_rate + config.traction.release_rate * (t - *run.regained_at + 0.01);
       run.ramp_exceeded |= std::abs(out.command.yaw_rate) > ramp + 1e-12;
     }
+    const bool both_ways = controller.snapshot().traction_both_ways;
+    if (both_ways && !run.both_ways_at) run.both_ways_at = t;
+    if (run.both_ways_at && !both_ways && !run.handed_back_at) {
+      run.handed_back_at = t;
+      run.handed_back_distance = (line.evaluate(t).position - pose.position).norm();
+      run.lost_when_handed_back = out.traction_lost;
+    }
     const bool spinning = t >= spin && t < spin + length;
-    const double v = spinning ? 0.2 * out.command.speed : out.command.speed;
+    const double v = spinning ? delivered * out.command.speed : out.command.speed;
     const double r = spinning ? 0.0 : out.command.yaw_rate;
     pose = plant.exactStep(pose, v, r, 0.01, t);
   }
@@ -87,33 +97,15 @@ TEST(Traction, AWheelSpinningIsToldHeldAndHandedBackAlongARamp) {
 // back and the robot within stop_tolerance of the reference; then the direction of travel again.
 TEST(Traction, LostLongTheLawMayBackOutAndHandsBackNearTheReference) {
   ControllerConfigd config;
-  config.limits.max_speed = 0.5;
-  config.limits.max_yaw_rate = 2.0;
-  Controllerd controller(config);
-  const auto line = references::line<double>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, 0), 100);
-  controller.reset(Eigen::Vector2d(0, 0), SO2d(0));
-  const Unicycled plant(Disturbanced::none());
-  Pose<double> pose{Eigen::Vector2d(0, 0), SO2d(0)};
-  std::optional<double> lost_at, both_ways_at, handed_back_at;
-  for (int k = 0; k * 0.01 < 40; ++k) {
-    const double t = k * 0.01;
-    const auto out = controller.step(t, pose.position, pose.heading, line);
-    const auto s = controller.snapshot();
-    if (out.traction_lost && !lost_at) lost_at = t;
-    if (s.traction_both_ways && !both_ways_at) both_ways_at = t;
-    if (both_ways_at && !s.traction_both_ways && !handed_back_at) {
-      handed_back_at = t;
-      EXPECT_FALSE(out.traction_lost);
-      EXPECT_LT((line.evaluate(t).position - pose.position).norm(), config.stop_tolerance + 0.01);
-    }
-    const bool spinning = t >= 6 && t < 14;  // held for 8 s
-    pose = plant.exactStep(pose, spinning ? 0.0 : out.command.speed, spinning ? 0.0 : out.command.yaw_rate, 0.01, t);
-  }
-  ASSERT_TRUE(lost_at && both_ways_at && handed_back_at);
-  EXPECT_NEAR(*both_ways_at - *lost_at, config.traction.back_out_after, 0.02);
-  EXPECT_GT(*handed_back_at, 14.0);
+  const SpinRun run = spinOnALine(config, 6, 8, 40, 0.0);  // held still for 8 s
+  ASSERT_TRUE(run.lost_at && run.both_ways_at && run.handed_back_at);
+  EXPECT_NEAR(*run.both_ways_at - *run.lost_at, config.traction.back_out_after, 0.02);
+  EXPECT_GT(*run.handed_back_at, 14.0);
+  EXPECT_FALSE(run.lost_when_handed_back);
+  EXPECT_LT(run.handed_back_distance, config.stop_tolerance + 0.01);
   // Never, with back_out_after at +∞.
   config.traction.back_out_after = std::numeric_limits<double>::infinity();
+  const auto line = references::line<double>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, 0), 100);
   Controllerd never(config);
   never.reset(Eigen::Vector2d(0, 0), SO2d(0));
   for (int k = 0; k < 1200; ++k) never.step(k * 0.01, Eigen::Vector2d(0, 0), SO2d(0), line);
