@@ -93,16 +93,19 @@ TEST(Traction, AWheelSpinningIsToldHeldAndHandedBackAlongARamp) {
   EXPECT_NEAR(run.lost_samples * 0.01, *run.regained_at - *run.lost_at, 1e-9);
 }
 
-// Lost for longer than back_out_after (3 s), the geometric law runs either way until traction is
-// back and the robot within stop_tolerance of the reference; then the direction of travel again.
+// Lost for longer than back_out_after (3 s), the geometric law runs either way until traction has
+// been back for 2 s (here, the reference 1.8 m ahead) or the robot is within stop_tolerance of
+// the reference; then the direction of travel again.
 TEST(Traction, LostLongTheLawMayBackOutAndHandsBackNearTheReference) {
   ControllerConfigd config;
   const SpinRun run = spinOnALine(config, 6, 8, 40, 0.0);  // held still for 8 s
   ASSERT_TRUE(run.lost_at && run.both_ways_at && run.handed_back_at);
   EXPECT_NEAR(*run.both_ways_at - *run.lost_at, config.traction.back_out_after, 0.02);
-  EXPECT_GT(*run.handed_back_at, 14.0);
+  ASSERT_TRUE(run.regained_at.has_value());
+  EXPECT_GT(*run.regained_at, 14.0);
+  EXPECT_NEAR(*run.handed_back_at - *run.regained_at, 2.0, 0.015);
   EXPECT_FALSE(run.lost_when_handed_back);
-  EXPECT_LT(run.handed_back_distance, config.stop_tolerance + 0.01);
+  EXPECT_GT(run.handed_back_distance, config.stop_tolerance);
   // Never, with back_out_after at +∞.
   config.traction.back_out_after = std::numeric_limits<double>::infinity();
   const auto line = references::line<double>(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, 0), 100);

@@ -48,10 +48,6 @@ def test_across_a_slope_the_estimates_take_out_most_of_the_pull():
     assert not run.traction_lost.any()
 
 
-def _stop_tolerance():
-    return uc.ControllerConfig().stop_tolerance
-
-
 def _through_the_tile(run):
     """When a wheel first stood on the tile and last left it [s]."""
     on = np.nonzero(run.on_patch)[0]
@@ -79,17 +75,15 @@ def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
 
 def test_the_default_backs_out_of_an_icy_tile_and_rejoins_the_reference():
     # At μ = 0.05 no heading the slipping wheel can hold gets the robot up through the tile: lost
-    # for 3 s, the default drives either way (the paper's law (11)), backs out and round it, and
-    # rejoins the reference that ran on; the direction of travel takes over near it.
+    # for 3 s, the default drives either way (the paper's law (11)) and backs out; with traction
+    # back the direction of travel takes it round the tile to the reference that ran on.
     run = mujoco_robot.run_scenario("icy_tile")
     enter, leave = _through_the_tile(run)
     assert leave - enter < 45.0                       # 34 s on the tile
     assert (run.speed < -0.05).any()                  # it backed out
     back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
-    assert back - leave < 15.0                        # back within 5 cm 12.8 s after leaving it
-    # and at rest at the end within the stop tolerance (3.7 cm: stopped, it drives along its
-    # heading only)
-    assert run.error[-1] < _stop_tolerance()
+    assert back - leave < 15.0                        # back within 5 cm 12.6 s after leaving it
+    assert run.error[-1] < 0.01
     # Without backing out it never leaves the tile.
     config = _config()
     traction = uc.TractionMonitoring()

@@ -94,8 +94,9 @@ struct TractionMonitoring {
   /// binds, so that the law takes over without a jump in the command.
   Scalar release_rate = Scalar(2);
   /// Lost this long [s] (+∞: never), the geometric law in the direction of travel may drive
-  /// either way (the paper's (11)) until traction is back and the robot within stop_tolerance of
-  /// the reference: a robot that cannot drive through backs out and round. One-way modes stay so.
+  /// either way (the paper's (11)) until traction has been back for 2 s beyond clear_time or the
+  /// robot is within stop_tolerance of the reference: a robot that cannot drive through backs
+  /// out. The one-way modes stay one way.
   Scalar back_out_after = Scalar(3);
 
   static TractionMonitoring off() {

@@ -74,8 +74,9 @@ class Traction {
         n.lost = true;
         n.quiet_time = 0;
         n.yaw_limit = c.recovery_yaw_rate;
-      } else if (n.yaw_limit < kNoLimit) {
-        n.yaw_limit += c.release_rate * h;
+      } else {
+        if (n.yaw_limit < kNoLimit) n.yaw_limit += c.release_rate * h;
+        if (n.both_ways) n.quiet_time += h;  // how long traction has been back, backing out
       }
     } else {
       const bool quiet = speed < speed_bound / 2 && yaw < yaw_bound / 2;
@@ -87,11 +88,14 @@ class Traction {
     return n;
   }
 
-  /// Backing out ends once traction is back and the robot is within stop_tolerance of the
-  /// reference: the law of the configured mode takes over there.
+  /// Backing out ends once traction has been back for kBackOutHold beyond clear_time, or sooner
+  /// with the robot within stop_tolerance of the reference: the configured mode takes over.
   UNICYCLE_HOT_INLINE static void handBack(Next& n, const ControllerConfig<Scalar>& config, const Vector& position,
                                            const Vector& reference) noexcept {
-    if (n.both_ways && !n.lost && (reference - position).norm() < config.stop_tolerance) n.both_ways = false;
+    if (n.both_ways && !n.lost &&
+        ((reference - position).norm() < config.stop_tolerance ||
+         n.quiet_time >= config.traction.clear_time + kBackOutHold))
+      n.both_ways = false;
   }
 
   /// r within the period's bound; a bound that no longer binds once traction is back is lifted.
@@ -120,6 +124,7 @@ class Traction {
 
  private:
   static constexpr double kRecoverySpeedUp = 5;
+  static constexpr double kBackOutHold = 2;
 
   /// 1 − exp(−h speed_up/τ_t): the low-pass's step; 0 when monitoring is off.
   static Scalar stepOf(const ControllerConfig<Scalar>& config, double speed_up) {
