@@ -59,7 +59,7 @@ SpinRun spinOnALine(const ControllerConfigd& base, double spin, double length, d
           config.traction.recovery_yaw_rate + config.traction.release_rate * (t - *run.regained_at + 0.01);
       run.ramp_exceeded |= std::abs(out.command.yaw_rate) > ramp + 1e-12;
     }
-    const bool both_ways = controller.snapshot().traction_both_ways;
+    const bool both_ways = controller.snapshot().traction.both_ways;
     if (both_ways && !run.both_ways_at) run.both_ways_at = t;
     if (run.both_ways_at && !both_ways && !run.handed_back_at) {
       run.handed_back_at = t;
@@ -112,8 +112,8 @@ TEST(Traction, LostLongTheLawMayBackOutAndHandsBackNearTheReference) {
   Controllerd never(config);
   never.reset(Eigen::Vector2d(0, 0), SO2d(0));
   for (int k = 0; k < 1200; ++k) never.step(k * 0.01, Eigen::Vector2d(0, 0), SO2d(0), line);
-  EXPECT_TRUE(never.snapshot().traction_lost);
-  EXPECT_FALSE(never.snapshot().traction_both_ways);
+  EXPECT_TRUE(never.snapshot().traction.lost);
+  EXPECT_FALSE(never.snapshot().traction.both_ways);
 }
 
 TEST(Traction, OffItIsNeverReported) {
@@ -180,9 +180,9 @@ TEST(Traction, BadSettingsAreRefusedByName) {
   // A snapshot with a residual that is not finite is refused and changes nothing.
   Controllerd controller{ControllerConfigd()};
   auto s = controller.snapshot();
-  s.traction_residual.x() = std::numeric_limits<double>::infinity();
+  s.traction.residual.x() = std::numeric_limits<double>::infinity();
   EXPECT_NE(messageOf([&] { controller.restore(s); }).find("traction_residual"), std::string::npos);
-  EXPECT_EQ(controller.snapshot().traction_residual, Eigen::Vector2d::Zero());
+  EXPECT_EQ(controller.snapshot().traction.residual, Eigen::Vector2d::Zero());
 }
 
 }  // namespace

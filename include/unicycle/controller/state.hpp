@@ -18,6 +18,20 @@
 
 namespace unicycle {
 
+/// Traction monitoring's state between periods (controller/traction.hpp): what each period
+/// proposes and the commit takes.
+template <class Scalar>
+struct TractionState {
+  Vector2<Scalar> residual = Vector2<Scalar>::Zero();  ///< low-passed translational residual, body frame [m/s]
+  Scalar yaw_residual = 0;                             ///< low-passed residual of the heading's rate [rad/s]
+  Vector2<Scalar> command = Vector2<Scalar>::Zero();   ///< the peaks of |v| [m/s] and |r| [rad/s] in effect, decaying
+  bool lost = false;
+  Scalar quiet_time = 0;  ///< how long both residuals have been below half their bounds [s]
+  Scalar yaw_limit = std::numeric_limits<Scalar>::infinity();  ///< the bound on |r| (+∞: none)
+  Scalar lost_time = 0;                                        ///< how long traction has been lost [s]
+  bool both_ways = false;                                      ///< backing out: the geometric law drives either way
+};
+
 /// The Controller's own memory between periods. A fresh one (at(heading)) is a controller at
 /// rest at that heading; forEachField lists every field with its name, once, for pickling and
 /// for the checks of restore().
@@ -65,18 +79,10 @@ struct ControllerMemory {
   Scalar progress_made = 0;
   bool progress_stalled = false;
   // Traction monitoring (controller/traction.hpp): the pose at the last accepted step (NaN
-  // before), the low-passed residuals, whether traction is lost, for how long the residuals have
-  // been quiet, and the bound on |r| (+∞: none).
+  // before) and the monitor's state.
   Vector2<Scalar> traction_position = Vector2<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   SO2<Scalar> traction_heading;
-  Vector2<Scalar> traction_residual = Vector2<Scalar>::Zero();
-  Scalar traction_yaw_residual = 0;
-  Vector2<Scalar> traction_command = Vector2<Scalar>::Zero();  ///< decaying peaks of |v|, |r|
-  bool traction_lost = false;
-  Scalar traction_quiet_time = 0;
-  Scalar traction_yaw_limit = std::numeric_limits<Scalar>::infinity();
-  Scalar traction_lost_time = 0;    ///< how long traction has been lost [s]
-  bool traction_both_ways = false;  ///< backing out: the geometric law drives either way
+  TractionState<Scalar> traction;
 
   /// A controller at rest at `heading`, holding the estimates if `estimates_held`.
   static ControllerMemory at(const SO2<Scalar>& heading, bool estimates_held) noexcept {
@@ -116,14 +122,14 @@ struct ControllerMemory {
     visit("progress_stalled", m.progress_stalled);
     visit("traction_position", m.traction_position);
     visit("traction_heading", m.traction_heading);
-    visit("traction_residual", m.traction_residual);
-    visit("traction_yaw_residual", m.traction_yaw_residual);
-    visit("traction_command", m.traction_command);
-    visit("traction_lost", m.traction_lost);
-    visit("traction_quiet_time", m.traction_quiet_time);
-    visit("traction_yaw_limit", m.traction_yaw_limit);
-    visit("traction_lost_time", m.traction_lost_time);
-    visit("traction_both_ways", m.traction_both_ways);
+    visit("traction_residual", m.traction.residual);
+    visit("traction_yaw_residual", m.traction.yaw_residual);
+    visit("traction_command", m.traction.command);
+    visit("traction_lost", m.traction.lost);
+    visit("traction_quiet_time", m.traction.quiet_time);
+    visit("traction_yaw_limit", m.traction.yaw_limit);
+    visit("traction_lost_time", m.traction.lost_time);
+    visit("traction_both_ways", m.traction.both_ways);
   }
 
   /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
@@ -160,13 +166,13 @@ struct ControllerMemory {
     if (!traction_position.allFinite() && !traction_position.array().isNaN().all())
       detail::fail("traction_position", "must be finite, or NaN for no step yet");
     detail::requireFinite("traction_heading", traction_heading.matrix());
-    detail::requireFinite("traction_residual", traction_residual);
-    detail::requireFinite("traction_yaw_residual", traction_yaw_residual);
-    detail::requireFinite("traction_command", traction_command);
-    if (!(traction_command.minCoeff() >= 0)) detail::fail("traction_command", "must be ≥ 0");
-    detail::requireInRange("traction_quiet_time", traction_quiet_time, 0.0, kLargestMagnitude, "s");
-    if (!(traction_yaw_limit > 0)) detail::fail("traction_yaw_limit", "must be > 0 (+∞: none)");
-    detail::requireInRange("traction_lost_time", traction_lost_time, 0.0, kLargestMagnitude, "s");
+    detail::requireFinite("traction_residual", traction.residual);
+    detail::requireFinite("traction_yaw_residual", traction.yaw_residual);
+    detail::requireFinite("traction_command", traction.command);
+    if (!(traction.command.minCoeff() >= 0)) detail::fail("traction_command", "must be ≥ 0");
+    detail::requireInRange("traction_quiet_time", traction.quiet_time, 0.0, kLargestMagnitude, "s");
+    if (!(traction.yaw_limit > 0)) detail::fail("traction_yaw_limit", "must be > 0 (+∞: none)");
+    detail::requireInRange("traction_lost_time", traction.lost_time, 0.0, kLargestMagnitude, "s");
   }
 };
 

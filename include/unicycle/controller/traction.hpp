@@ -24,17 +24,8 @@ class Traction {
   using Vector = Vector2<Scalar>;
   static constexpr Scalar kNoLimit = std::numeric_limits<Scalar>::infinity();
 
-  /// The monitor's state after this period, taken at the commit.
-  struct Next {
-    Vector residual = Vector::Zero();  ///< low-passed translational residual, body frame [m/s]
-    Scalar yaw_residual = 0;           ///< low-passed residual of the heading's rate [rad/s]
-    Vector command = Vector::Zero();   ///< the peaks of |v| [m/s] and |r| [rad/s] in effect, decaying
-    bool lost = false;
-    Scalar quiet_time = 0;        ///< how long both residuals have been below half their thresholds [s]
-    Scalar yaw_limit = kNoLimit;  ///< the bound on |r| this period
-    Scalar lost_time = 0;         ///< how long traction has been lost [s]
-    bool both_ways = false;       ///< backing out: the geometric law drives either way
-  };
+  /// The monitor's state after this period, taken at the commit (controller/state.hpp).
+  using Next = TractionState<Scalar>;
 
   explicit Traction(const ControllerConfig<Scalar>& config)
       : gain_(stepOf(config, 1)), recovery_gain_(stepOf(config, kRecoverySpeedUp)) {}
@@ -46,9 +37,7 @@ class Traction {
                                    const Vector& position, const SO2<Scalar>& heading,
                                    const Command<Scalar>& applied) const noexcept {
     const TractionMonitoring<Scalar>& c = config.traction;
-    Next n{memory.traction_residual,  memory.traction_yaw_residual, memory.traction_command,
-           memory.traction_lost,      memory.traction_quiet_time,   memory.traction_yaw_limit,
-           memory.traction_lost_time, memory.traction_both_ways};
+    Next n = memory.traction;
     if (!c.enabled || !memory.anchored || !memory.traction_position.allFinite()) return n;
     const Scalar h = config.period;
     const SO2<Scalar>& last = memory.traction_heading;
@@ -112,14 +101,7 @@ class Traction {
                                          const SO2<Scalar>& heading, const Next& n) noexcept {
     memory.traction_position = position;
     memory.traction_heading = heading;
-    memory.traction_residual = n.residual;
-    memory.traction_yaw_residual = n.yaw_residual;
-    memory.traction_command = n.command;
-    memory.traction_lost = n.lost;
-    memory.traction_quiet_time = n.quiet_time;
-    memory.traction_yaw_limit = n.yaw_limit;
-    memory.traction_lost_time = n.lost_time;
-    memory.traction_both_ways = n.both_ways;
+    memory.traction = n;
   }
 
  private:
