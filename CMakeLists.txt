@@ -48,6 +48,13 @@ target_include_directories(unicycle_headers INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(unicycle_headers INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(unicycle_headers INTERFACE cxx_std_17)
+# No fused multiply-add contraction (GCC contracts a*b + c by default wherever the target has an
+# FMA: aarch64, the Cortex-M4F): every platform then rounds the law as it is written, so that a
+# held heading's error is exactly 0, a batch equals its runs bit for bit, and aarch64 gives
+# x86-64's results.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(unicycle_headers INTERFACE -ffp-contract=off)
+endif()
 
 # The real-time library: every template instantiated for float and double.
 if(UNICYCLE_TEST_DOUBLE_ONLY)

@@ -17,7 +17,7 @@ void bindBehaviours(py::module_& m) {
                  p.tolerance = tolerance;
                  p.catch_up_speed = catch_up_speed;
                  p.catch_up_rate = catch_up_rate;
-                 p.validate();
+                 detail::require(p.validate());
                  return p;
                }),
            py::arg("enabled") = true, py::arg("tolerance") = ProgressRegulationd().tolerance,
@@ -67,7 +67,8 @@ void bindBehaviours(py::module_& m) {
              t.recovery_yaw_rate = recovery_yaw_rate;
              t.release_rate = release_rate;
              t.back_out_after = back_out_after;
-             t.validate(1e-3);  // the filter time against the shortest period; the config checks its own
+             detail::require(
+                 t.validate(1e-3));  // the filter time against the shortest period; the config checks its own
              return t;
            }),
            py::arg("enabled") = true, py::arg("filter_time") = TractionMonitoringd().filter_time,

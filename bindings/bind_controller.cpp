@@ -111,7 +111,7 @@ void bindController(py::module_& m) {
              c.mode = mode;
              c.input_delay = input_delay;
              c.heading_tolerance = heading_tolerance;
-             c.validate();
+             detail::require(c.validate());
              return c;
            }),
            py::arg_v("tracker", TrackerGainsd::robot(), "TrackerGains.robot()"),
@@ -242,7 +242,7 @@ void bindController(py::module_& m) {
             c.progress = t.has(24) ? t[23].cast<ProgressRegulationd>() : ProgressRegulationd::off();
             // and those pickled before traction monitoring run without it
             c.traction = t.has(25) ? t[24].cast<TractionMonitoringd>() : TractionMonitoringd::off();
-            c.validate();
+            detail::require(c.validate());
             return c;
           }));
 

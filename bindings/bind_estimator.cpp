@@ -41,7 +41,7 @@ void bindEstimator(py::module_& m) {
              EstimatorGainsd g;
              g.gamma1 = mat2(gamma1, "gamma1");
              g.gamma2 = mat2(gamma2, "gamma2");
-             g.validate();
+             detail::require(g.validate());
              return g;
            }),
            py::arg("gamma1") = 0.5, py::arg("gamma2") = 0.0625)
@@ -173,7 +173,7 @@ void bindEstimator(py::module_& m) {
              m.max_actuator_lag = max_actuator_lag;
              m.actuator_lag_weight = actuator_lag_weight;
              m.speed_scale = speed_scale;
-             m.validate();
+             detail::require(m.validate());
              return m;
            }),
            py::arg("drift") = EstimatorModeld{}.drift, py::arg("body_slip") = EstimatorModeld{}.body_slip,
@@ -255,11 +255,13 @@ void bindEstimator(py::module_& m) {
              detail::requireFinite("yaw_bias_per_speed", yaw_bias_per_speed);
              e.yaw_bias = yaw_bias;
              e.yaw_bias_per_speed = yaw_bias_per_speed;
-             DisturbanceEstimated::requireYawScale("yaw_scale", yaw_scale);
+             detail::requireInRange("yaw_scale", yaw_scale, -DisturbanceEstimated::kMaxYawScale,
+                                    DisturbanceEstimated::kMaxYawScale);
              e.yaw_scale = yaw_scale;
-             DisturbanceEstimated::requireActuatorLag("actuator_lag", actuator_lag);
+             detail::requireInRange("actuator_lag", actuator_lag, 0, DisturbanceEstimated::kMaxActuatorLag, "s");
              e.actuator_lag = actuator_lag;
-             DisturbanceEstimated::requireSpeedScale("speed_scale", speed_scale);
+             detail::requireInRange("speed_scale", speed_scale, -DisturbanceEstimated::kMaxSpeedScale,
+                                    DisturbanceEstimated::kMaxSpeedScale);
              e.speed_scale = speed_scale;
              return e;
            }),

@@ -35,7 +35,7 @@ void bindPlant(py::module_& m) {
              a.track_scale = track_scale;
              a.wheel_lag = wheel_lag;
              a.yaw_bias = yaw_bias;
-             a.validate();
+             detail::require(a.validate());
              return a;
            }),
            py::arg("track_width") = 0.3, py::arg("left_radius_scale") = 1.0, py::arg("right_radius_scale") = 1.0,
@@ -123,7 +123,7 @@ void bindPlant(py::module_& m) {
                         Disturbanced d =
                             Disturbanced::make(t[0].cast<DisturbanceKind>(), t[1].cast<Vec2>(), t[2].cast<double>());
                         if (t.has(4)) d.actuators = t[3].cast<ActuatorErrorsd>();
-                        d.validate();
+                        detail::require(d.validate());
                         return d;
                       }));
 

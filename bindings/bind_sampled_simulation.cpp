@@ -55,7 +55,7 @@ void bindSampledSimulation(py::module_& m) {
              s.position_noise = pn;
              s.heading_noise = hn;
              s.seed = seed;
-             s.validate();
+             detail::require(s.validate());
              return s;
            }),
            py::arg_v("controller", ControllerConfigd(), "ControllerConfig()"),
@@ -132,7 +132,7 @@ void bindSampledSimulation(py::module_& m) {
               c.stops = stopsFromPython(t[9]);
               c.speed_zones = zonesFromPython(t[10]);
             }
-            c.validate();
+            detail::require(c.validate());
             return c;
           }));
 

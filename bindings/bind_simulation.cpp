@@ -21,7 +21,7 @@ void bindSimulation(py::module_& m) {
              c.step = step;
              c.minimum_speed = min_speed;
              c.mode = mode;
-             c.validate();
+             detail::require(c.validate());
              return c;
            }),
            py::arg_v("tracker", TrackerGainsd::paper(), "TrackerGains.paper()"),
@@ -88,7 +88,7 @@ void bindSimulation(py::module_& m) {
             c.step = t[8].cast<double>();
             c.minimum_speed = t[9].cast<double>();
             c.mode = t[10].cast<HeadingMode>();
-            c.validate();
+            detail::require(c.validate());
             return c;
           }));
 

@@ -21,7 +21,7 @@ void bindTracker(py::module_& m) {
              g.kr = kr;
              g.transient_gain = transient_gain;
              g.transient_error = transient_error;
-             g.validate();
+             detail::require(g.validate());
              return g;
            }),
            py::arg("kp") = 0.7, py::arg("kr") = 2.5, py::arg("transient_gain") = 1.0, py::arg("transient_error") = 0.2)

@@ -152,7 +152,7 @@ void bindTrajectory(py::module_& m) {
              c.start_speed = v0;
              c.end_speed = v1;
              c.step = step;
-             c.validate();
+             detail::require(c.validate());
              return c;
            }),
            py::arg("max_speed") = 1.0, py::arg("max_acceleration") = 1.0, py::arg("max_deceleration") = 1.0,

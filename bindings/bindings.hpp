@@ -311,7 +311,7 @@ inline CommandLimitsd makeLimits(const py::handle& v, const py::handle& r, const
   l.wheel_radius = rho;
   l.max_acceleration = limitArg(a, "max_acceleration");
   l.max_yaw_acceleration = limitArg(alpha, "max_yaw_acceleration");
-  l.validate();
+  detail::require(l.validate());
   return l;
 }
 

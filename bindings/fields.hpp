@@ -44,7 +44,7 @@ auto fieldPickleSince(V T::*... fields) {
         std::size_t i = 0;
         ((i < state.size() ? static_cast<void>(out.*fields = state[i].template cast<V>()) : static_cast<void>(0), ++i),
          ...);
-        if constexpr (HasValidate<T>::value) out.validate();
+        if constexpr (HasValidate<T>::value) unicycle::detail::require(out.validate());
         return out;
       });
 }
@@ -97,7 +97,7 @@ auto validatedSetter(V T::*member) {
   return [member](T& self, const V& value) {
     T copy = self;
     copy.*member = value;
-    copy.validate();
+    unicycle::detail::require(copy.validate());
     self = std::move(copy);
   };
 }
@@ -108,7 +108,7 @@ auto validatedSetterWith(Assign assign) {
   return [assign](T& self, const py::handle& value) {
     T copy = self;
     assign(copy, value);
-    copy.validate();
+    unicycle::detail::require(copy.validate());
     self = std::move(copy);
   };
 }

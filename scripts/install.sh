@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs everything unicycle needs on Debian 12, as root: the system packages (compiler, CMake,
-# Ninja, ccache, Eigen, GoogleTest, Google Benchmark, clang-format, Doxygen) and the Python package with its test extras into
-# the virtual environment .venv at the top of the repository. Safe to run again.
+# Ninja, ccache, Eigen, GoogleTest, Google Benchmark, clang-format, Doxygen, the Arm toolchain and
+# QEMU) and the Python package with its test extras into the virtual environment .venv at the top
+# of the repository. Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake ninja-build pkg-config ccache libeigen3-dev libgtest-dev libbenchmark-dev clang-format doxygen)
+packages=(g++ cmake ninja-build pkg-config ccache libeigen3-dev libgtest-dev libbenchmark-dev clang-format doxygen
+          # the Cortex-M4F firmware example and its test in QEMU (examples/firmware)
+          gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
   packages+=(python3 python3-dev python3-venv)
 fi

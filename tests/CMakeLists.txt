@@ -1,4 +1,18 @@
-find_package(GTest REQUIRED)
+# GoogleTest: the installed package, or built here from its sources (UNICYCLE_GTEST_SOURCE_DIR,
+# e.g. Debian's /usr/src/googletest) for a target whose libraries are not installed (a cross
+# build).
+set(UNICYCLE_GTEST_SOURCE_DIR "" CACHE PATH "Build GoogleTest from these sources instead of finding it")
+if(UNICYCLE_GTEST_SOURCE_DIR)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${UNICYCLE_GTEST_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  if(NOT TARGET GTest::gtest)  # googletest 1.11 and later name them itself
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  endif()
+else()
+  find_package(GTest REQUIRED)
+endif()
 
 add_executable(unicycle_tests
   cpp/test_so2.cpp
@@ -17,7 +31,8 @@ add_executable(unicycle_tests
   cpp/test_direction.cpp
   cpp/test_route.cpp
   cpp/test_progress.cpp
-  cpp/test_traction.cpp)
+  cpp/test_traction.cpp
+  cpp/test_problem.cpp)
 target_link_libraries(unicycle_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
 # Four test files per translation unit: each unit parses GoogleTest, Eigen and the library once,
 # which was most of a small test file's compile time.
@@ -47,6 +62,14 @@ if(UNICYCLE_INSTALL)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
 endif()
 
+# The headers as firmware compiles them (-fno-exceptions -fno-rtti): the handler instead of a
+# throw. The library's compiled instantiations have exceptions, so this program uses the
+# headers alone.
+add_executable(unicycle_no_exceptions_tests cpp/test_no_exceptions.cpp)
+target_link_libraries(unicycle_no_exceptions_tests PRIVATE unicycle::headers GTest::gtest GTest::gtest_main)
+target_compile_options(unicycle_no_exceptions_tests PRIVATE -fno-exceptions -fno-rtti)
+gtest_discover_tests(unicycle_no_exceptions_tests DISCOVERY_TIMEOUT 60)
+
 # Allocation counting replaces the global allocation functions: a binary of its own.
 add_executable(unicycle_allocation_tests cpp/test_allocation.cpp)
 target_link_libraries(unicycle_allocation_tests PRIVATE unicycle::unicycle GTest::gtest GTest::gtest_main)
@@ -57,6 +80,6 @@ gtest_discover_tests(unicycle_allocation_tests DISCOVERY_TIMEOUT 60)
 # four test units in 222 s of CPU against 286 s at -O2, and the suite runs in the same seconds;
 # -O0 takes 166 s but the fine RK4 reference of the actuator test then runs for 42 s.
 set(UNICYCLE_TEST_OPTIONS "-O1" CACHE STRING "Compile options for the GoogleTest programs' own code in Release")
-foreach(target unicycle_tests unicycle_allocation_tests)
+foreach(target unicycle_tests unicycle_allocation_tests unicycle_no_exceptions_tests)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:${UNICYCLE_TEST_OPTIONS}>)
 endforeach()

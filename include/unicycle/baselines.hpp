@@ -123,15 +123,20 @@ class KanayamaTracker {
   using Scalar = Scalar_;
   struct Gains {
     Scalar kx = Scalar(1), ky = Scalar(4), ktheta = Scalar(2);
+
+    /// The first gain that is not in (0, kLargestGain], or none.
+    [[nodiscard]] Problem validate() const noexcept {
+      return detail::Check().gain("kx", kx).gain("ky", ky).gain("ktheta", ktheta).problem();
+    }
   };
 
   explicit KanayamaTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6))
       : gains_(gains), minimum_speed_(minimum_speed) {
-    detail::requireGain("kx", gains.kx);
-    detail::requireGain("ky", gains.ky);
-    detail::requireGain("ktheta", gains.ktheta);
-    detail::requirePositive("minimum_speed", minimum_speed);
-    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
+    detail::require(detail::Check()
+                        .add(gains.validate())
+                        .positive("minimum_speed", minimum_speed)
+                        .atMost("minimum_speed", minimum_speed, kLargestMagnitude)
+                        .problem());
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -170,15 +175,24 @@ class SamsonTracker {
   using Scalar = Scalar_;
   struct Gains {
     Scalar b = Scalar(2), zeta = Scalar(0.7);
+
+    /// The first problem, or none: b a gain, ζ in (0, 1).
+    [[nodiscard]] Problem validate() const noexcept {
+      return detail::Check()
+          .gain("b", b)
+          .gain("zeta", zeta)
+          .that(zeta < Scalar(1), "zeta", "must be < 1", zeta)
+          .problem();
+    }
   };
 
   explicit SamsonTracker(const Gains& gains = {}, Scalar minimum_speed = Scalar(1e-6))
       : gains_(gains), minimum_speed_(minimum_speed) {
-    detail::requireGain("b", gains.b);
-    detail::requireGain("zeta", gains.zeta);
-    if (!(gains.zeta < Scalar(1))) detail::fail("zeta", "must be < 1, got " + detail::toText(gains.zeta));
-    detail::requirePositive("minimum_speed", minimum_speed);
-    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
+    detail::require(detail::Check()
+                        .add(gains.validate())
+                        .positive("minimum_speed", minimum_speed)
+                        .atMost("minimum_speed", minimum_speed, kLargestMagnitude)
+                        .problem());
   }
   const Gains& gains() const noexcept { return gains_; }
 
@@ -225,12 +239,14 @@ class OffsetPointTracker {
   struct Gains {
     Scalar offset = Scalar(0.2);  ///< b [m]
     Scalar k = Scalar(1);         ///< K [1/s]
+
+    /// The first gain that is not in (0, kLargestGain], or none.
+    [[nodiscard]] Problem validate() const noexcept {
+      return detail::Check().gain("offset", offset).gain("k", k).problem();
+    }
   };
 
-  explicit OffsetPointTracker(const Gains& gains = {}) : gains_(gains) {
-    detail::requireGain("offset", gains.offset);
-    detail::requireGain("k", gains.k);
-  }
+  explicit OffsetPointTracker(const Gains& gains = {}) : gains_(gains) { detail::require(gains.validate()); }
   const Gains& gains() const noexcept { return gains_; }
 
   Vector2<Scalar> point(const Vector2<Scalar>& position, const SO2<Scalar>& heading,
@@ -276,6 +292,9 @@ class DynamicFeedbackLinearization {
   using Scalar = Scalar_;
   struct Gains {
     Scalar kp = Scalar(1), kd = Scalar(2);
+
+    /// The first gain that is not in (0, kLargestGain], or none.
+    [[nodiscard]] Problem validate() const noexcept { return detail::Check().gain("kp", kp).gain("kd", kd).problem(); }
   };
   struct Output {
     Scalar speed = 0, yaw_rate = 0;
@@ -285,10 +304,11 @@ class DynamicFeedbackLinearization {
 
   explicit DynamicFeedbackLinearization(const Gains& gains = {}, Scalar minimum_xi = Scalar(1e-3))
       : gains_(gains), minimum_xi_(minimum_xi) {
-    detail::requireGain("kp", gains.kp);
-    detail::requireGain("kd", gains.kd);
-    detail::requirePositive("minimum_xi", minimum_xi);
-    detail::requireAtMost("minimum_xi", minimum_xi, kLargestMagnitude);
+    detail::require(detail::Check()
+                        .add(gains.validate())
+                        .positive("minimum_xi", minimum_xi)
+                        .atMost("minimum_xi", minimum_xi, kLargestMagnitude)
+                        .problem());
   }
   const Gains& gains() const noexcept { return gains_; }
 

@@ -174,10 +174,12 @@ template <class Scalar>
 BatchSamples batchSamples(const std::vector<SampledSimulationConfig<Scalar>>& configs, bool equal = false) {
   BatchSamples out;
   for (std::size_t i = 0; i < configs.size(); ++i) {
-    try {
-      configs[i].validate();
-    } catch (const std::invalid_argument& e) {
-      throw InvalidArgument("run " + std::to_string(i) + ": " + e.what());
+    if (const Problem problem = configs[i].validate()) {
+#ifdef UNICYCLE_NO_EXCEPTIONS
+      detail::raise(problem);
+#else
+      throw InvalidArgument("run " + std::to_string(i) + ": " + problem.message());
+#endif
     }
     const Eigen::Index n = SampledSimulation<Scalar>(configs[i]).samples();
     if (equal && out.per_run >= 0 && n != out.per_run)

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
+
+#include "unicycle/problem.hpp"
 
 /// On the functions of one control period (the Controller's step and what it calls): inlined
 /// into the caller even when the caller links the compiled library, where the explicit
@@ -149,32 +149,11 @@ constexpr float defaultTolerance<float>() noexcept {
   return 1e-5f;
 }
 
-/// The library's error for a value outside its documented bounds, thrown at construction and
-/// configuration (never on a per-step path); its message names the parameter and the bound.
-class InvalidArgument : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 namespace detail {
 
 template <class Scalar>
 constexpr Scalar pi() noexcept {
   return static_cast<Scalar>(3.141592653589793238462643383279502884L);
-}
-
-template <class T>
-std::string toText(const T& value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
-
-// Parameter names are taken as string views: a check that passes builds no string (a name
-// longer than the small-string buffer would otherwise allocate at every validation).
-[[noreturn]] inline void fail(std::string_view parameter, const std::string& what) {
-  throw InvalidArgument("unicycle: " + std::string(parameter) + " " + what);
 }
 
 /// True when every entry is finite: x·0 is 0 for a finite x and NaN for ±∞ or NaN, so the sum
@@ -206,85 +185,177 @@ UNICYCLE_HOT_INLINE bool allInRange(std::initializer_list<Scalar> values) noexce
   return ok;
 }
 
+/// The checks of a validate(): each keeps the first problem and is skipped after it, so that
+/// validate() returns the first problem, as the constructors raise it.
+class Check {
+ public:
+  template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>
+  Check& finite(std::string_view field, Scalar value) noexcept {
+    if (ok() && !std::isfinite(value)) problem_ = Problem(field, Requirement::kFinite, double(value));
+    return *this;
+  }
+  template <class Derived>
+  Check& finite(std::string_view field, const Eigen::MatrixBase<Derived>& m) noexcept {
+    if (ok() && !allFinite(m)) problem_ = Problem(field, Requirement::kFiniteEntries);
+    return *this;
+  }
+  template <class Scalar>
+  Check& positive(std::string_view field, Scalar value) noexcept {
+    finite(field, value);
+    if (ok() && !(value > Scalar(0))) problem_ = Problem(field, Requirement::kPositive, double(value));
+    return *this;
+  }
+  template <class Scalar>
+  Check& atMost(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
+    if (ok() && !(value <= static_cast<Scalar>(bound))) {
+      problem_ = Problem(field, Requirement::kAtMost, double(value));
+      problem_.highest = bound;
+      problem_.unit = unit;
+    }
+    return *this;
+  }
+  /// Not NaN and ≥ bound (+∞ passes).
+  template <class Scalar>
+  Check& atLeast(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
+    if (ok() && !(value >= static_cast<Scalar>(bound))) {
+      problem_ = Problem(field, Requirement::kAtLeast, double(value));
+      problem_.lowest = bound;
+      problem_.unit = unit;
+    }
+    return *this;
+  }
+  /// Finite and in [lowest, highest]; `unit` ("s", "m") follows the interval in the message,
+  /// and `highest_name` names an upper bound that is another field ("max_speed").
+  template <class Scalar>
+  Check& inRange(std::string_view field, Scalar value, double lowest, double highest, const char* unit = "",
+                 std::string_view highest_name = {}) noexcept {
+    finite(field, value);
+    if (ok() && !(value >= static_cast<Scalar>(lowest) && value <= static_cast<Scalar>(highest))) {
+      problem_ = Problem(field, Requirement::kInRange, double(value));
+      problem_.lowest = lowest;
+      problem_.highest = highest;
+      problem_.unit = unit;
+      problem_.withText(highest_name);
+    }
+    return *this;
+  }
+  /// A gain: finite, > 0 and at most kLargestGain.
+  template <class Scalar>
+  Check& gain(std::string_view field, Scalar value) noexcept {
+    return positive(field, value).atMost(field, value, kLargestGain);
+  }
+  /// Finite, symmetric (relative tolerance) and positive definite.
+  template <class Scalar>
+  Check& symmetricPositiveDefinite(std::string_view field, const Matrix2<Scalar>& m) noexcept {
+    finite(field, m);
+    if (!ok()) return *this;
+    const Scalar scale = m.cwiseAbs().maxCoeff();
+    if (std::abs(m(0, 1) - m(1, 0)) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * scale) {
+      problem_ = Problem(field, Requirement::kSymmetric, double(m(0, 1)));
+      problem_.other = double(m(1, 0));
+      return *this;
+    }
+    // A symmetric 2x2 matrix is positive definite iff m00 > 0 and det > 0 (Sylvester).
+    const Scalar det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    if (!(m(0, 0) > Scalar(0)) || !(det > Scalar(0))) {
+      const Scalar mean = (m(0, 0) + m(1, 1)) / 2, radius = std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
+      problem_ = Problem(field, Requirement::kPositiveDefinite, double(mean - radius));
+    }
+    return *this;
+  }
+  /// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
+  template <class Scalar>
+  Check& gainMatrix(std::string_view field, const Matrix2<Scalar>& m) noexcept {
+    symmetricPositiveDefinite(field, m);
+    if (!ok()) return *this;
+    const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
+    if (!(largest <= static_cast<Scalar>(kLargestGain))) {
+      problem_ = Problem(field, Requirement::kLargestEigenvalue, double(largest));
+      problem_.highest = kLargestGain;
+    }
+    return *this;
+  }
+  /// A count of samples or steps, duration / period, within kLargestSampleCount.
+  template <class Scalar>
+  Check& sampleCount(std::string_view field, Scalar duration, Scalar period) noexcept {
+    const double count = double(duration) / double(period);
+    if (ok() && !(count <= kLargestSampleCount)) {
+      problem_ = Problem(field, Requirement::kSampleCount, count);
+      problem_.highest = kLargestSampleCount;
+      problem_.other = double(period);
+    }
+    return *this;
+  }
+  /// A rate [1/s] times the period at most 1.
+  template <class Scalar>
+  Check& rateTimesPeriod(std::string_view field, Scalar rate, Scalar period) noexcept {
+    if (ok() && !(rate * period <= 1)) {
+      problem_ = Problem(field, Requirement::kRateTimesPeriod, double(rate));
+      problem_.other = double(period);
+    }
+    return *this;
+  }
+  /// `holds`, or the problem stated by `what` (after the field's name).
+  Check& that(bool holds, std::string_view field, std::string_view what) noexcept {
+    if (ok() && !holds) problem_ = Problem(field, Requirement::kOther).withText(what);
+    return *this;
+  }
+  /// `holds`, or the problem stated by `what`, then ", got <value>".
+  template <class Scalar>
+  Check& that(bool holds, std::string_view field, std::string_view what, Scalar value) noexcept {
+    that(holds, field, what);
+    if (!holds && problem_.requirement == Requirement::kOther && !problem_.has_value) {
+      problem_.value = double(value);
+      problem_.has_value = true;
+    }
+    return *this;
+  }
+  /// A part's own validate().
+  Check& add(const Problem& part) noexcept {
+    if (ok() && part) problem_ = part;
+    return *this;
+  }
+
+  bool ok() const noexcept { return !problem_; }
+  const Problem& problem() const noexcept { return problem_; }
+
+ private:
+  Problem problem_;
+};
+
+// The checks of the constructors and functions that are not a configuration's validate():
+// each raises its problem at once.
 template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>
 void requireFinite(std::string_view parameter, Scalar value) {
-  if (!std::isfinite(value)) fail(parameter, "must be finite, got " + toText(value));
+  require(Check().finite(parameter, value).problem());
 }
-
 template <class Derived>
 void requireFinite(std::string_view parameter, const Eigen::MatrixBase<Derived>& m) {
-  if (!allFinite(m)) fail(parameter, "must have only finite entries");
+  require(Check().finite(parameter, m).problem());
 }
-
 template <class Scalar>
 void requirePositive(std::string_view parameter, Scalar value) {
-  requireFinite(parameter, value);
-  if (!(value > Scalar(0))) fail(parameter, "must be > 0, got " + toText(value));
+  require(Check().positive(parameter, value).problem());
 }
-
 template <class Scalar>
 void requireAtMost(std::string_view parameter, Scalar value, double bound) {
-  if (!(value <= static_cast<Scalar>(bound))) fail(parameter, "must be ≤ " + toText(bound) + ", got " + toText(value));
+  require(Check().atMost(parameter, value, bound).problem());
 }
-
-/// A bound as a message shows it: 0.9, not the 0.90000000000000002 of toText's 17 digits.
-inline std::string boundText(double bound) {
-  std::ostringstream out;
-  out.precision(15);
-  out << bound;
-  return out.str();
-}
-
-/// Finite and in [lowest, highest]; the message gives the interval, then `unit` ("s", "m").
 template <class Scalar>
-void requireInRange(std::string_view parameter, Scalar value, double lowest, double highest,
-                    std::string_view unit = {}) {
-  requireFinite(parameter, value);
-  if (!(value >= static_cast<Scalar>(lowest) && value <= static_cast<Scalar>(highest)))
-    fail(parameter, "must be in [" + boundText(lowest) + ", " + boundText(highest) + "]" +
-                        (unit.empty() ? std::string() : " " + std::string(unit)) + ", got " + toText(value));
+void requireInRange(std::string_view parameter, Scalar value, double lowest, double highest, const char* unit = "") {
+  require(Check().inRange(parameter, value, lowest, highest, unit).problem());
 }
-
-/// A gain: finite, > 0 and at most kLargestGain.
 template <class Scalar>
 void requireGain(std::string_view parameter, Scalar value) {
-  requirePositive(parameter, value);
-  requireAtMost(parameter, value, kLargestGain);
+  require(Check().gain(parameter, value).problem());
 }
-
-/// Throws unless m is finite, symmetric (relative tolerance) and positive definite.
-template <class Scalar>
-void requireSymmetricPositiveDefinite(std::string_view parameter, const Matrix2<Scalar>& m) {
-  requireFinite(parameter, m);
-  const Scalar scale = m.cwiseAbs().maxCoeff();
-  if (std::abs(m(0, 1) - m(1, 0)) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * scale)
-    fail(parameter, "must be symmetric, got off-diagonal entries " + toText(m(0, 1)) + " and " + toText(m(1, 0)));
-  // A symmetric 2x2 matrix is positive definite iff m00 > 0 and det > 0 (Sylvester).
-  const Scalar det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  if (!(m(0, 0) > Scalar(0)) || !(det > Scalar(0))) {
-    const Scalar mean = (m(0, 0) + m(1, 1)) / 2;
-    const Scalar radius = std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
-    fail(parameter,
-         "must be positive definite (smallest eigenvalue > 0), got smallest eigenvalue " + toText(mean - radius));
-  }
-}
-
-/// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
 template <class Scalar>
 void requireGainMatrix(std::string_view parameter, const Matrix2<Scalar>& m) {
-  requireSymmetricPositiveDefinite(parameter, m);
-  const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
-  if (!(largest <= static_cast<Scalar>(kLargestGain)))
-    fail(parameter, "must have its largest eigenvalue ≤ " + toText(kLargestGain) + ", got " + toText(largest));
+  require(Check().gainMatrix(parameter, m).problem());
 }
-
-/// A count of samples or steps, duration / period, within kLargestSampleCount.
 template <class Scalar>
 void requireSampleCount(std::string_view parameter, Scalar duration, Scalar period) {
-  const double count = double(duration) / double(period);
-  if (!(count <= kLargestSampleCount))
-    fail(parameter, "must be at most " + toText(kLargestSampleCount) + " periods of " + toText(period) + " s, got " +
-                        toText(count) + " periods");
+  require(Check().sampleCount(parameter, duration, period).problem());
 }
 
 /// An angle rate · t in double, reduced to (−π, π] for float so that a float angle keeps its

@@ -63,7 +63,7 @@ class Controller {
   using Snapshot = ControllerState<Scalar>;
 
   explicit Controller(const Config& config)
-      : config_((config.validate(), config)),
+      : config_((detail::require(config.validate()), config)),
         laws_(config),
         estimator_(config.estimator, config.period),
         extended_(estimator_, config.estimator_model),
@@ -107,9 +107,11 @@ class Controller {
   /// Takes a snapshot's state; throws InvalidArgument naming the first field out of bounds and
   /// leaves the controller as it was.
   void restore(const Snapshot& s) {
-    s.validate(config_.input_delay);
-    SampledExtendedEstimator<Scalar>::validate(s.extended);  // before anything changes
-    estimator_.restore(s.estimator);                         // validates before anything changes
+    detail::require(detail::Check()  // before anything changes
+                        .add(s.validate(config_.input_delay))
+                        .add(SampledExtendedEstimator<Scalar>::validate(s.extended))
+                        .problem());
+    estimator_.restore(s.estimator);  // validates before anything changes
     extended_.restore(s.extended);
     memory_ = static_cast<const Memory&>(s);
   }

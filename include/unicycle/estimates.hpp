@@ -32,16 +32,8 @@ struct DisturbanceEstimate {
   static constexpr double kMaxYawScale = 0.9;
   /// The largest |k̂| an estimate may hold: 1 + k̂ ≥ 0.1.
   static constexpr double kMaxSpeedScale = 0.9;
-  /// Throws std::invalid_argument naming `name` unless τ is finite and in [0, 1] s.
-  static void requireActuatorLag(std::string_view name, Scalar lag) { detail::requireInRange(name, lag, 0, 1, "s"); }
-  /// Throws std::invalid_argument naming `name` unless s is finite and |s| ≤ kMaxYawScale.
-  static void requireYawScale(std::string_view name, Scalar s) {
-    detail::requireInRange(name, s, -kMaxYawScale, kMaxYawScale);
-  }
-  /// Throws std::invalid_argument naming `name` unless k is finite and |k| ≤ kMaxSpeedScale.
-  static void requireSpeedScale(std::string_view name, Scalar k) {
-    detail::requireInRange(name, k, -kMaxSpeedScale, kMaxSpeedScale);
-  }
+  /// The largest τ̂ an estimate may hold [s].
+  static constexpr double kMaxActuatorLag = 1;
 
   /// δ̂ at forward speed v and heading R.
   UNICYCLE_HOT_INLINE Vector2<Scalar> at(Scalar speed, const SO2<Scalar>& heading) const noexcept {
@@ -115,36 +107,33 @@ struct EstimatorModel {
   bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
 
   /// The checks of validate(period) at the shortest period a Controller takes (1 ms).
-  void validate() const { validate(Scalar(1e-3)); }
+  [[nodiscard]] Problem validate() const noexcept { return validate(Scalar(1e-3)); }
 
-  /// Throws std::invalid_argument naming the field: gains > 0 with μ h ≤ 1 (the normalised
-  /// gradient's V then never increases), speeds and rates > 0, max_body_slip and max_yaw_scale in
-  /// (0, 0.9].
-  void validate(Scalar period) const {
-    const std::pair<const char*, Scalar> gains[] = {{"estimator_model.body_slip_gain", body_slip_gain},
-                                                    {"estimator_model.yaw_bias_gain", yaw_bias_gain}};
-    for (const auto& [name, gain] : gains) {
-      detail::requirePositive(name, gain);
-      if (!(gain * period <= 1))
-        detail::fail(name, "times the period must be at most 1, got " + detail::toText(gain) + " 1/s at period " +
-                               detail::toText(period) + " s");
-    }
-    detail::requirePositive("estimator_model.body_slip_speed", body_slip_speed);
-    detail::requireAtMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude);
-    detail::requirePositive("estimator_model.yaw_bias_speed", yaw_bias_speed);
-    detail::requireAtMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude);
-    detail::requirePositive("estimator_model.yaw_scale_rate", yaw_scale_rate);
-    detail::requireAtMost("estimator_model.yaw_scale_rate", yaw_scale_rate, kLargestMagnitude);
-    detail::requirePositive("estimator_model.max_yaw_scale", max_yaw_scale);
-    detail::requireAtMost("estimator_model.max_yaw_scale", max_yaw_scale, DisturbanceEstimate<Scalar>::kMaxYawScale);
-    detail::requirePositive("estimator_model.filter_time", filter_time);
-    detail::requireAtMost("estimator_model.filter_time", filter_time, 1000);
-    detail::requirePositive("estimator_model.max_actuator_lag", max_actuator_lag);
-    detail::requireAtMost("estimator_model.max_actuator_lag", max_actuator_lag, 1);
-    detail::requirePositive("estimator_model.actuator_lag_weight", actuator_lag_weight);
-    detail::requireAtMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4);
-    detail::requirePositive("estimator_model.max_body_slip", max_body_slip);
-    detail::requireAtMost("estimator_model.max_body_slip", max_body_slip, 0.9);
+  /// The first problem, or none: gains > 0 with μ h ≤ 1 (the normalised gradient's V then never
+  /// increases), speeds and rates > 0, max_body_slip and max_yaw_scale in (0, 0.9].
+  [[nodiscard]] Problem validate(Scalar period) const noexcept {
+    return detail::Check()
+        .positive("estimator_model.body_slip_gain", body_slip_gain)
+        .rateTimesPeriod("estimator_model.body_slip_gain", body_slip_gain, period)
+        .positive("estimator_model.yaw_bias_gain", yaw_bias_gain)
+        .rateTimesPeriod("estimator_model.yaw_bias_gain", yaw_bias_gain, period)
+        .positive("estimator_model.body_slip_speed", body_slip_speed)
+        .atMost("estimator_model.body_slip_speed", body_slip_speed, kLargestMagnitude)
+        .positive("estimator_model.yaw_bias_speed", yaw_bias_speed)
+        .atMost("estimator_model.yaw_bias_speed", yaw_bias_speed, kLargestMagnitude)
+        .positive("estimator_model.yaw_scale_rate", yaw_scale_rate)
+        .atMost("estimator_model.yaw_scale_rate", yaw_scale_rate, kLargestMagnitude)
+        .positive("estimator_model.max_yaw_scale", max_yaw_scale)
+        .atMost("estimator_model.max_yaw_scale", max_yaw_scale, DisturbanceEstimate<Scalar>::kMaxYawScale)
+        .positive("estimator_model.filter_time", filter_time)
+        .atMost("estimator_model.filter_time", filter_time, 1000)
+        .positive("estimator_model.max_actuator_lag", max_actuator_lag)
+        .atMost("estimator_model.max_actuator_lag", max_actuator_lag, DisturbanceEstimate<Scalar>::kMaxActuatorLag)
+        .positive("estimator_model.actuator_lag_weight", actuator_lag_weight)
+        .atMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4)
+        .positive("estimator_model.max_body_slip", max_body_slip)
+        .atMost("estimator_model.max_body_slip", max_body_slip, 0.9)
+        .problem();
   }
 };
 

@@ -55,11 +55,11 @@ struct EstimatorGains {
   /// Eigenvalues of A_Z (continuous-time error poles).
   std::array<std::complex<Scalar>, 4> poles() const;
 
-  /// Throws std::invalid_argument unless Γ1, Γ2 are symmetric positive definite and A_Z is
+  /// The first problem, or none: Γ1, Γ2 symmetric positive definite and A_Z
   /// Hurwitz. (For symmetric positive definite gains A_Z is always Hurwitz: z1 obeys
   /// z̈1 + Γ1 ż1 + Γ2 z1 = 0, a damped oscillator. The check stays as a guard.)
   /// Both gains' largest eigenvalues must be at most kLargestGain.
-  void validate() const;
+  [[nodiscard]] Problem validate() const noexcept;
 };
 
 // The members that run an eigenvalue solver or a matrix exponential are defined out of the
@@ -75,13 +75,14 @@ std::array<std::complex<Scalar>, 4> EstimatorGains<Scalar>::poles() const {
 }
 
 template <class Scalar>
-void EstimatorGains<Scalar>::validate() const {
-  detail::requireGainMatrix("gamma1", gamma1);
-  detail::requireGainMatrix("gamma2", gamma2);
+Problem EstimatorGains<Scalar>::validate() const noexcept {
+  detail::Check check;
+  check.gainMatrix("gamma1", gamma1).gainMatrix("gamma2", gamma2);
+  if (!check.ok()) return check.problem();
   Scalar largest = -std::numeric_limits<Scalar>::infinity();
   for (const auto& p : poles()) largest = std::max(largest, p.real());
-  if (!(largest < Scalar(0)))
-    detail::fail("gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0), got " + detail::toText(largest));
+  return check.that(largest < Scalar(0), "gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0)", largest)
+      .problem();
 }
 
 /// Continuous-time I&I estimator. Holds η = (η1, η2); its derivative is exposed so that a
@@ -95,7 +96,7 @@ class IIEstimator {
   using Gains = EstimatorGains<Scalar>;
 
   explicit IIEstimator(const Gains& gains = Gains::paper()) : gains_(gains) {
-    gains_.validate();
+    detail::require(gains_.validate());
     reset(Vector::Zero());
   }
 
@@ -309,7 +310,7 @@ class SampledIIEstimator {
 
 template <class Scalar>
 SampledIIEstimator<Scalar>::SampledIIEstimator(const Gains& gains, Scalar period) : gains_(gains), period_(period) {
-  gains_.validate();
+  detail::require(gains_.validate());
   detail::requirePositive("period", period);
   // exp([[A_Z, L], [0, 0]] h) = [[Φ, Ψ L], [0, I]].
   Eigen::Matrix<double, 6, 6> augmented = Eigen::Matrix<double, 6, 6>::Zero();

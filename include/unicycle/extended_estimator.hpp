@@ -39,7 +39,7 @@ class SampledExtendedEstimator {
   /// With the drift observer of an estimator already made (its gains and period).
   SampledExtendedEstimator(const SampledIIEstimator<Scalar>& observer, const Model& model)
       : observer_(observer),
-        model_((model.validate(observer.period()), model)),
+        model_((detail::require(model.validate(observer.period())), model)),
         period_(observer.period()),
         inverse_period_(1 / observer.period()),
         inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
@@ -187,15 +187,15 @@ class SampledExtendedEstimator {
 
   const Snapshot& snapshot() const noexcept { return state_; }
   void restore(const Snapshot& s) {
-    validate(s);
+    detail::require(validate(s));
     state_ = s;
     structured_ = pairable_ && isStructured(s);
   }
 
   /// True when the slip's columns of Ω and Ψ_f are J-paired (ExtendedEstimatorState::isStructured).
   static bool isStructured(const Snapshot& s) noexcept { return s.isStructured(); }
-  /// Throws std::invalid_argument naming the first field of `s` that is not finite.
-  static void validate(const Snapshot& s) { s.validate(); }
+  /// The first field of `s` that is not finite, or none.
+  [[nodiscard]] static Problem validate(const Snapshot& s) noexcept { return s.validate(); }
 
   using MeasuredTurn = unicycle::MeasuredTurn<Scalar>;
   /// The turn from R_a to R_b with its arc integrals (measured_turn.hpp).

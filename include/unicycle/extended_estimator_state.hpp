@@ -42,24 +42,27 @@ struct ExtendedEstimatorState {
     return o(0, 1) == -o(1, 0) && o(1, 1) == o(0, 0) && o(2, 1) == -o(3, 0) && o(3, 1) == o(2, 0) &&
            z(0, 1) == -z(1, 0) && z(1, 1) == z(0, 0);
   }
-  /// Throws std::invalid_argument naming the first field that is not finite.
-  void validate() const {
-    detail::requireFinite("extended.xi", xi);
-    detail::requireFinite("extended.omega", omega);
-    detail::requireFinite("extended.body_slip", body_slip);
-    detail::requireFinite("extended.yaw_bias", yaw_bias);
-    detail::requireFinite("extended.position", position);
-    detail::requireFinite("extended.heading", heading.matrix());
-    detail::requireFinite("extended.slip_output", slip_output);
-    detail::requireFinite("extended.slip_regressor", slip_regressor);
-    detail::requireFinite("extended.yaw_output", yaw_output);
-    detail::requireFinite("extended.yaw_regressor", yaw_regressor);
-    DisturbanceEstimate<Scalar>::requireYawScale("extended.yaw_scale", yaw_scale);
-    detail::requireFinite("extended.yaw_scale_regressor", yaw_scale_regressor);
-    DisturbanceEstimate<Scalar>::requireActuatorLag("extended.actuator_lag", actuator_lag);
-    detail::requireFinite("extended.omega_lag", omega_lag);
-    detail::requireFinite("extended.lag_regressor", lag_regressor);
-    detail::requireFinite("extended.last_speed", last_speed);
+  /// The first field that is not finite (or a scale or lag beyond its bound), or none.
+  [[nodiscard]] Problem validate() const noexcept {
+    using Estimate = DisturbanceEstimate<Scalar>;
+    return detail::Check()
+        .finite("extended.xi", xi)
+        .finite("extended.omega", omega)
+        .finite("extended.body_slip", body_slip)
+        .finite("extended.yaw_bias", yaw_bias)
+        .finite("extended.position", position)
+        .finite("extended.heading", heading.matrix())
+        .finite("extended.slip_output", slip_output)
+        .finite("extended.slip_regressor", slip_regressor)
+        .finite("extended.yaw_output", yaw_output)
+        .finite("extended.yaw_regressor", yaw_regressor)
+        .inRange("extended.yaw_scale", yaw_scale, -Estimate::kMaxYawScale, Estimate::kMaxYawScale)
+        .finite("extended.yaw_scale_regressor", yaw_scale_regressor)
+        .inRange("extended.actuator_lag", actuator_lag, 0, Estimate::kMaxActuatorLag, "s")
+        .finite("extended.omega_lag", omega_lag)
+        .finite("extended.lag_regressor", lag_regressor)
+        .finite("extended.last_speed", last_speed)
+        .problem();
   }
 };
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace unicycle {
 
@@ -39,38 +40,35 @@ struct CommandLimits {
   bool hasWheelLimits() const noexcept { return std::isfinite(max_wheel_speed); }
   bool hasRateLimits() const noexcept { return std::isfinite(max_acceleration) || std::isfinite(max_yaw_acceleration); }
 
-  void validate() const {
-    auto positive = [](const char* name, Scalar value) {
-      if (std::isnan(value) || !(value > Scalar(0)))
-        detail::fail(name, "must be > 0 (or infinite for no limit), got " + detail::toText(value));
-      if (std::isfinite(value) && !(value <= Scalar(kLargestMagnitude)))
-        detail::fail(name, "must be ≤ " + detail::toText(kLargestMagnitude) + " (or infinite for no limit), got " +
-                               detail::toText(value));
-    };
-    positive("max_speed", max_speed);
-    positive("max_yaw_rate", max_yaw_rate);
-    positive("max_wheel_speed", max_wheel_speed);
-    positive("max_acceleration", max_acceleration);
-    positive("max_yaw_acceleration", max_yaw_acceleration);
+  /// The first problem, or none: each limit > 0 and at most kLargestMagnitude, or +∞ for none;
+  /// with a wheel limit, the track and the wheel radius lengths.
+  [[nodiscard]] Problem validate() const noexcept {
+    detail::Check check;
+    const std::pair<const char*, Scalar> bounds[] = {{"max_speed", max_speed},
+                                                     {"max_yaw_rate", max_yaw_rate},
+                                                     {"max_wheel_speed", max_wheel_speed},
+                                                     {"max_acceleration", max_acceleration},
+                                                     {"max_yaw_acceleration", max_yaw_acceleration}};
+    for (const auto& [name, value] : bounds) {
+      check.that(value > Scalar(0), name, "must be > 0 (or infinite for no limit)", value);
+      check.that(!std::isfinite(value) || value <= Scalar(kLargestMagnitude), name,
+                 "must be ≤ 1000000000 (or infinite for no limit)", value);
+    }
     if (hasWheelLimits()) {
-      detail::requirePositive("track_width", track_width);
-      detail::requirePositive("wheel_radius", wheel_radius);
-      detail::requireAtMost("track_width", track_width, kLargestMagnitude);
       // ρ ω_max is the wheel's ground speed; below 1/kLargestMagnitude of a metre the wheel
       // speeds (v ± r b/2)/ρ could overflow.
-      if (!(wheel_radius >= Scalar(1) / Scalar(kLargestMagnitude)))
-        detail::fail("wheel_radius",
-                     "must be ≥ " + detail::toText(1 / kLargestMagnitude) + " m, got " + detail::toText(wheel_radius));
+      check.positive("track_width", track_width)
+          .positive("wheel_radius", wheel_radius)
+          .atMost("track_width", track_width, kLargestMagnitude)
+          .atLeast("wheel_radius", wheel_radius, 1 / kLargestMagnitude, "m");
     } else {
       // Unused without a wheel limit, but a value given must still be a length (not NaN).
-      auto length = [](const char* name, Scalar value) {
-        if (!(value >= Scalar(0) && value <= Scalar(kLargestMagnitude)))
-          detail::fail(name, "must be in [0, " + detail::toText(kLargestMagnitude) +
-                                 "] m (it is used with max_wheel_speed), got " + detail::toText(value));
-      };
-      length("track_width", track_width);
-      length("wheel_radius", wheel_radius);
+      for (const auto& [name, value] : {std::pair<const char*, Scalar>{"track_width", track_width},
+                                        std::pair<const char*, Scalar>{"wheel_radius", wheel_radius}})
+        check.that(value >= Scalar(0) && value <= Scalar(kLargestMagnitude), name,
+                   "must be in [0, 1000000000] m (it is used with max_wheel_speed)", value);
     }
+    return check.problem();
   }
 };
 
@@ -91,7 +89,7 @@ class CommandLimiter {
   using Scalar = Scalar_;
 
   explicit CommandLimiter(const CommandLimits<Scalar>& limits = {})
-      : limits_((limits.validate(), limits)),
+      : limits_((detail::require(limits.validate()), limits)),
         wheel_limits_(limits.hasWheelLimits()),
         rate_limits_(limits.hasRateLimits()) {}
   const CommandLimits<Scalar>& limits() const noexcept { return limits_; }

@@ -46,14 +46,16 @@ class LtvUnicycleTracker {
   };
   static constexpr double kSpacing = 0.01;  ///< the table's speed step [m/s]
 
-  /// Throws std::invalid_argument naming the field unless every tolerance and effort is positive
-  /// and finite, max_speed in (0, 20] m/s and period in [1e-3, 1] s.
-  static void validate(const Gains& gains, Scalar period) {
-    for (int i = 0; i < 3; ++i) detail::requireGain("tolerance", gains.tolerance(i));
-    for (int i = 0; i < 2; ++i) detail::requireGain("effort", gains.effort(i));
-    detail::requirePositive("max_speed", gains.max_speed);
-    detail::requireAtMost("max_speed", gains.max_speed, Scalar(20));
-    detail::requireInRange("period", period, 1e-3, 1, "s");
+  /// The first problem, or none: every tolerance and effort positive and finite, max_speed in
+  /// (0, 20] m/s and period in [1e-3, 1] s.
+  [[nodiscard]] static Problem validate(const Gains& gains, Scalar period) noexcept {
+    detail::Check check;
+    for (int i = 0; i < 3; ++i) check.gain("tolerance", gains.tolerance(i));
+    for (int i = 0; i < 2; ++i) check.gain("effort", gains.effort(i));
+    return check.positive("max_speed", gains.max_speed)
+        .atMost("max_speed", gains.max_speed, 20)
+        .inRange("period", period, 1e-3, 1, "s")
+        .problem();
   }
 
   explicit LtvUnicycleTracker(const Gains& gains = {}, Scalar period = Scalar(0.02));
@@ -97,7 +99,7 @@ class LtvUnicycleTracker {
 // in the compiled library's instantiation for code that links it.
 template <class Scalar>
 LtvUnicycleTracker<Scalar>::LtvUnicycleTracker(const Gains& gains, Scalar period)
-    : gains_((validate(gains, period), gains)), period_(period) {
+    : gains_((detail::require(validate(gains, period)), gains)), period_(period) {
   const int half = static_cast<int>(std::ceil(double(gains.max_speed) / kSpacing - 1e-9));
   auto table = std::make_shared<std::vector<Gain>>();
   table->reserve(2 * half + 1);

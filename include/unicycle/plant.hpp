@@ -97,18 +97,19 @@ struct ActuatorErrors {
     return left_radius_scale == 1 && right_radius_scale == 1 && track_scale == 1 && wheel_lag == 0 && yaw_bias == 0;
   }
 
-  /// Throws std::invalid_argument naming the field: scales in [0.5, 2], b in (0, 100] m,
-  /// τ in [0, 10] s, |ω_b| ≤ 100 rad/s.
-  void validate() const {
-    detail::requirePositive("actuators.track_width", track_width);
-    detail::requireAtMost("actuators.track_width", track_width, 100);
-    const std::pair<const char*, Scalar> scales[] = {{"actuators.left_radius_scale", left_radius_scale},
-                                                     {"actuators.right_radius_scale", right_radius_scale},
-                                                     {"actuators.track_scale", track_scale}};
-    for (const auto& [name, value] : scales) detail::requireInRange(name, value, 0.5, 2);
-    detail::requireInRange("actuators.wheel_lag", wheel_lag, 0, 10, "s");
-    detail::requireFinite("actuators.yaw_bias", yaw_bias);
-    detail::requireAtMost("actuators.yaw_bias", std::abs(yaw_bias), 100);
+  /// The first problem, or none: scales in [0.5, 2], b in (0, 100] m, τ in [0, 10] s,
+  /// |ω_b| ≤ 100 rad/s.
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check()
+        .positive("actuators.track_width", track_width)
+        .atMost("actuators.track_width", track_width, 100)
+        .inRange("actuators.left_radius_scale", left_radius_scale, 0.5, 2)
+        .inRange("actuators.right_radius_scale", right_radius_scale, 0.5, 2)
+        .inRange("actuators.track_scale", track_scale, 0.5, 2)
+        .inRange("actuators.wheel_lag", wheel_lag, 0, 10, "s")
+        .finite("actuators.yaw_bias", yaw_bias)
+        .atMost("actuators.yaw_bias", std::abs(yaw_bias), 100)
+        .problem();
   }
 
   /// The wheel surface speeds (left, right) the nominal model commands for (v, r).
@@ -168,22 +169,24 @@ struct Disturbance {
   }
   /// No translational disturbance; the drive's errors alone.
   static Disturbance actuatorsOnly(const ActuatorErrors<Scalar>& errors) {
-    errors.validate();
+    detail::require(errors.validate());
     Disturbance d;
     d.actuators = errors;
     return d;
   }
-  /// Throws std::invalid_argument naming disturbance.parameters or disturbance.rate if either is
-  /// not finite (the factories check this; a struct filled by hand may not be).
-  void validate() const {
-    detail::requireFinite("disturbance.parameters", parameters);
-    detail::requireFinite("disturbance.rate", rate);
-    actuators.validate();
+  /// The first problem, or none: disturbance.parameters and disturbance.rate finite (the
+  /// factories check this; a struct filled by hand may not be) and the drive's errors valid.
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check()
+        .finite("disturbance.parameters", parameters)
+        .finite("disturbance.rate", rate)
+        .add(actuators.validate())
+        .problem();
   }
 
   /// This disturbance with the drive's errors `errors`.
   Disturbance withActuators(const ActuatorErrors<Scalar>& errors) const {
-    errors.validate();
+    detail::require(errors.validate());
     Disturbance d = *this;
     d.actuators = errors;
     return d;
@@ -236,10 +239,11 @@ struct Pose {
   Vector2<Scalar> position = Vector2<Scalar>::Zero();
   SO2<Scalar> heading;
 
-  /// Throws std::invalid_argument naming `name`.position or `name`.heading if not finite.
-  void validate(const std::string& name) const {
-    detail::requireFinite(name + ".position", position);
-    detail::requireFinite(name + ".heading", heading.matrix());
+  /// `name`.position or `name`.heading if either is not finite, or none.
+  [[nodiscard]] Problem validate(std::string_view name) const noexcept {
+    if (!detail::allFinite(position)) return Problem(name, Requirement::kFiniteEntries).appendField(".position");
+    if (!detail::allFinite(heading.matrix())) return Problem(name, Requirement::kFiniteEntries).appendField(".heading");
+    return {};
   }
 };
 
@@ -256,7 +260,7 @@ class Unicycle {
   using Wheels = Vector2<Scalar>;
 
   explicit Unicycle(const Disturbance<Scalar>& disturbance = Disturbance<Scalar>::none())
-      : disturbance_((disturbance.validate(), disturbance)) {}
+      : disturbance_((detail::require(disturbance.validate()), disturbance)) {}
 
   const Disturbance<Scalar>& disturbance() const noexcept { return disturbance_; }
   UNICYCLE_HOT_INLINE const ActuatorErrors<Scalar>& actuators() const noexcept { return disturbance_.actuators; }

@@ -51,7 +51,11 @@ Eigen::Matrix<Scalar, N, N> solveDare(const Eigen::Matrix<Scalar, N, N>& a, cons
     if (!std::isfinite(size)) break;
     if (change <= tolerance * size) return h;
   }
+#ifdef UNICYCLE_NO_EXCEPTIONS
+  detail::raise(Problem("solveDare", Requirement::kOther).withText("has no stabilising solution"));
+#else
   throw std::runtime_error("solveDare: no stabilising solution (is (A, B) stabilisable and (A, Q) detectable?)");
+#endif
 }
 
 /// The discrete-time LQR gain K = (R + Bᵀ P B)⁻¹ Bᵀ P A for u = −K x.

@@ -67,28 +67,27 @@ struct SampledSimulationConfig {
     return v;
   }
 
-  void validate() const {
-    controller.validate();
-    disturbance.validate();
-    initial_pose.validate("initial_pose");
-    detail::requireFinite("disturbance_prior", disturbance_prior);
-    detail::requireFinite("start_time", start_time);
-    detail::requirePositive("duration", duration);
-    detail::requireSampleCount("duration", duration, controller.period);
-    detail::requireFinite("position_noise", position_noise);
-    detail::requireFinite("heading_noise", heading_noise);
-    if (position_noise < 0) detail::fail("position_noise", "must be ≥ 0, got " + detail::toText(position_noise));
-    if (heading_noise < 0) detail::fail("heading_noise", "must be ≥ 0, got " + detail::toText(heading_noise));
-    for (const auto& s : stops) {
-      detail::requireFinite("stops.start", s.start);
-      detail::requirePositive("stops.duration", s.duration);
-    }
-    for (const auto& z : speed_zones) {
-      detail::requireFinite("speed_zones.start", z.start);
-      detail::requireFinite("speed_zones.end", z.end);
-      if (!(z.end > z.start)) detail::fail("speed_zones.end", "must be later than start");
-      detail::requirePositive("speed_zones.max_speed", z.max_speed);
-    }
+  /// The first problem, or none.
+  [[nodiscard]] Problem validate() const noexcept {
+    detail::Check check;
+    check.add(controller.validate())
+        .add(disturbance.validate())
+        .add(initial_pose.validate("initial_pose"))
+        .finite("disturbance_prior", disturbance_prior)
+        .finite("start_time", start_time)
+        .positive("duration", duration)
+        .sampleCount("duration", duration, controller.period)
+        .finite("position_noise", position_noise)
+        .finite("heading_noise", heading_noise)
+        .atLeast("position_noise", position_noise, 0)
+        .atLeast("heading_noise", heading_noise, 0);
+    for (const auto& s : stops) check.finite("stops.start", s.start).positive("stops.duration", s.duration);
+    for (const auto& z : speed_zones)
+      check.finite("speed_zones.start", z.start)
+          .finite("speed_zones.end", z.end)
+          .that(z.end > z.start, "speed_zones.end", "must be later than start")
+          .positive("speed_zones.max_speed", z.max_speed);
+    return check.problem();
   }
 };
 
@@ -116,7 +115,8 @@ class SampledSimulation {
   using Config = SampledSimulationConfig<Scalar>;
   using Log = SampledLog<Scalar>;
 
-  explicit SampledSimulation(const Config& config) : config_((config.validate(), config)), plant_(config.disturbance) {}
+  explicit SampledSimulation(const Config& config)
+      : config_((detail::require(config.validate()), config)), plant_(config.disturbance) {}
 
   const Config& config() const noexcept { return config_; }
 

@@ -51,19 +51,22 @@ struct SimulationConfig {
     return c;
   }
 
-  void validate() const {
-    tracker.validate();
-    estimator.validate();
-    detail::requirePositive("minimum_speed", minimum_speed);
-    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
-    disturbance.validate();
-    initial_pose.validate("initial_pose");
-    detail::requireFinite("disturbance_prior", disturbance_prior);
-    detail::requireFinite("rate_prior", rate_prior);
-    detail::requireFinite("start_time", start_time);
-    detail::requirePositive("duration", duration);
-    detail::requirePositive("step", step);
-    detail::requireSampleCount("duration", duration, step);
+  /// The first problem, or none.
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check()
+        .add(tracker.validate())
+        .add(estimator.validate())
+        .positive("minimum_speed", minimum_speed)
+        .atMost("minimum_speed", minimum_speed, kLargestMagnitude)
+        .add(disturbance.validate())
+        .add(initial_pose.validate("initial_pose"))
+        .finite("disturbance_prior", disturbance_prior)
+        .finite("rate_prior", rate_prior)
+        .finite("start_time", start_time)
+        .positive("duration", duration)
+        .positive("step", step)
+        .sampleCount("duration", duration, step)
+        .problem();
   }
 };
 
@@ -130,7 +133,7 @@ class ClosedLoopSimulation {
   };
 
   explicit ClosedLoopSimulation(const Config& config)
-      : config_((config.validate(), config)),
+      : config_((detail::require(config.validate()), config)),
         tracker_(config.tracker, config.minimum_speed, config.mode),
         estimator_(config.estimator),
         plant_(config.disturbance) {}

@@ -34,16 +34,18 @@ class GeometricTracker {
                             HeadingMode mode = HeadingMode::kBidirectional,
                             Scalar speed_bound = std::numeric_limits<Scalar>::infinity())
       : gains_(gains), minimum_speed_(minimum_speed), mode_(mode), speed_bound_(speed_bound) {
-    gains_.validate();
-    if (!(speed_bound > 0)) detail::fail("speed_bound", "must be > 0 (+inf: none), got " + detail::toText(speed_bound));
-    detail::requirePositive("minimum_speed", minimum_speed);
-    detail::requireAtMost("minimum_speed", minimum_speed, kLargestMagnitude);
-    if (mode == HeadingMode::kDirectionOfTravel)
-      detail::fail("mode",
-                   "kDirectionOfTravel is a Controller's mode; a tracker takes kBidirectional, kForwardOnly "
-                   "or kBackwardOnly");
-    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly && mode != HeadingMode::kBackwardOnly)
-      detail::fail("mode", "must be kBidirectional, kForwardOnly or kBackwardOnly");
+    const bool one_of = mode == HeadingMode::kBidirectional || mode == HeadingMode::kForwardOnly ||
+                        mode == HeadingMode::kBackwardOnly || mode == HeadingMode::kDirectionOfTravel;
+    detail::require(detail::Check()
+                        .add(gains.validate())
+                        .that(speed_bound > 0, "speed_bound", "must be > 0 (+inf: none)", speed_bound)
+                        .positive("minimum_speed", minimum_speed)
+                        .atMost("minimum_speed", minimum_speed, kLargestMagnitude)
+                        .that(mode != HeadingMode::kDirectionOfTravel, "mode",
+                              "kDirectionOfTravel is a Controller's mode; a tracker takes kBidirectional, "
+                              "kForwardOnly or kBackwardOnly")
+                        .that(one_of, "mode", "must be kBidirectional, kForwardOnly or kBackwardOnly")
+                        .problem());
   }
 
   const Gains& gains() const noexcept { return gains_; }

@@ -43,13 +43,15 @@ struct TrackerGains {
     return g;
   }
 
-  /// Throws std::invalid_argument unless K_P is symmetric positive definite and k_r > 0, both at
-  /// most kLargestGain.
-  void validate() const {
-    detail::requireGainMatrix("kp", kp);
-    detail::requireGain("kr", kr);
-    detail::requireInRange("transient_gain", transient_gain, 1.0, kLargestGain);
-    detail::requireInRange("transient_error", transient_error, 1e-6, kLargestMagnitude, "m");
+  /// The first problem, or none: K_P symmetric positive definite and k_r > 0, both at most
+  /// kLargestGain.
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check()
+        .gainMatrix("kp", kp)
+        .gain("kr", kr)
+        .inRange("transient_gain", transient_gain, 1.0, kLargestGain)
+        .inRange("transient_error", transient_error, 1e-6, kLargestMagnitude, "m")
+        .problem();
   }
 
   /// g at the position error e, and ġ per eᵀė (dg/d‖e‖ / ‖e‖, finite at e = 0), for

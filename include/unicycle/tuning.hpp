@@ -59,7 +59,7 @@ ControllerConfig<Scalar> withBandwidth(ControllerConfig<Scalar> config, Scalar p
   config.ltv.tolerance =
       Eigen::Matrix<Scalar, 3, 1>(position_tolerance, position_tolerance, yaw_effort / (std::sqrt(Scalar(2)) * w));
   config.ltv.effort = Vector2<Scalar>(speed_effort, yaw_effort);
-  config.validate();
+  detail::require(config.validate());
   return config;
 }
 
@@ -79,7 +79,7 @@ ControllerConfig<Scalar> withTolerances(ControllerConfig<Scalar> config, Scalar 
   const Scalar kp = tracker.largestKp();
   tracker.transient_gain = std::max(Scalar(1), speed_effort / position_tolerance / kp);
   tracker.transient_error = position_tolerance;
-  config.validate();
+  detail::require(config.validate());
   return config;
 }
 

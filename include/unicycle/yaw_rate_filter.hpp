@@ -39,23 +39,26 @@ class YawRateFilter {
   /// std::invalid_argument naming the argument unless τ is in [0, 1], h > 0 and B > 0.
   YawRateFilter(Scalar filter_time, Scalar period, Scalar band = Scalar(kDefaultBand))
       : filter_time_(filter_time), period_(period), band_(band) {
-    validateFilterTime(filter_time);
-    validateBand(band);
-    detail::requirePositive("period", period);
+    detail::require(detail::Check()
+                        .add(validateFilterTime(filter_time))
+                        .add(validateBand(band))
+                        .positive("period", period)
+                        .problem());
     gain_ = filter_time > 0 ? Scalar(-std::expm1(-2 * period / filter_time)) : Scalar(1);
   }
 
-  /// Throws std::invalid_argument naming yaw_rate_filter_time unless it is in [0, 1] s (the
-  /// bound ControllerConfig::validate applies too).
-  static void validateFilterTime(Scalar filter_time) {
-    detail::requireInRange("yaw_rate_filter_time", filter_time, 0, 1, "s");
+  /// The problem with yaw_rate_filter_time unless it is in [0, 1] s (the bound
+  /// ControllerConfig::validate applies too), or none.
+  [[nodiscard]] static Problem validateFilterTime(Scalar filter_time) noexcept {
+    return detail::Check().inRange("yaw_rate_filter_time", filter_time, 0, 1, "s").problem();
   }
 
-  /// Throws std::invalid_argument naming yaw_rate_filter_band unless it is > 0 rad/s (∞ allowed:
-  /// the linear filter; NaN refused).
-  static void validateBand(Scalar band) {
-    if (!(band > Scalar(0)))
-      detail::fail("yaw_rate_filter_band", "must be > 0 rad/s (∞: the linear filter), got " + detail::toText(band));
+  /// The problem with yaw_rate_filter_band unless it is > 0 rad/s (∞ allowed: the linear
+  /// filter; NaN refused), or none.
+  [[nodiscard]] static Problem validateBand(Scalar band) noexcept {
+    return detail::Check()
+        .that(band > Scalar(0), "yaw_rate_filter_band", "must be > 0 rad/s (∞: the linear filter)", band)
+        .problem();
   }
 
   /// τ [s], as given.

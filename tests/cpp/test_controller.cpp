@@ -539,12 +539,8 @@ TEST(ForwardOnly, IsThePapersLawUpToThePeakOfItsFeedback) {
 TEST(BadInput, SimulationConfigsNameTheDisturbanceAndPoseField) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto message = [](const auto& config) -> std::string {
-    try {
-      config.validate();
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "accepted";
+    const Problem problem = config.validate();
+    return problem ? problem.message() : "accepted";
   };
   SimulationConfigd continuous;
   SampledSimulationConfigd sampled;

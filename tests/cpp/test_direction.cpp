@@ -527,7 +527,8 @@ TEST(Direction, TheYawRateFiltersBandPassesAllButItAtOnce) {
   for (double bad : {0.0, -1.0, std::nan("")}) EXPECT_THROW(YawRateFilterd(tau, h, bad), std::invalid_argument);
   ControllerConfigd c;
   c.yaw_rate_filter_band = 0;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_EQ(c.validate().fieldName(), "yaw_rate_filter_band");
+  EXPECT_THROW(Controllerd{c}, std::invalid_argument);
 }
 
 // A faced pause: its heading is held when the pause ends, and the move that sets off from it
@@ -655,7 +656,7 @@ TEST(Direction, TheYawScaleCancelledDividesTheFeedforward) {
 TEST(Direction, ConfigurationAndSnapshotErrorsNameTheField) {
   auto message = [](const ControllerConfigd& c) {
     try {
-      c.validate();
+      Controllerd{c};
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }

@@ -111,16 +111,12 @@ TEST(ActuatorErrors, OneWheelRadiusErrorIsAForwardSlipAndASpeedProportionalYawBi
 TEST(ActuatorErrors, ValidateNamesTheFieldAndTheBound) {
   ActuatorErrorsd a;
   a.left_radius_scale = 0.2;
-  try {
-    a.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("actuators.left_radius_scale"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("[0.5, 2]"), std::string::npos);
-  }
+  const Problem problem = a.validate();
+  EXPECT_EQ(problem.fieldName(), "actuators.left_radius_scale");
+  EXPECT_NE(problem.message().find("[0.5, 2]"), std::string::npos);
   a = ActuatorErrorsd();
   a.wheel_lag = -1;
-  EXPECT_THROW(a.validate(), std::invalid_argument);
+  EXPECT_EQ(a.validate().fieldName(), "actuators.wheel_lag");
   EXPECT_THROW(Unicycled(Disturbanced::none().withActuators(a)), std::invalid_argument);
 }
 
@@ -502,15 +498,16 @@ TEST(ExtendedEstimator, HoldKeepsTheEstimatesAndModelIsValidated) {
   EXPECT_EQ(next.position, Eigen::Vector2d(5, 5));
   EstimatorModeld bad = EstimatorModeld::extended();
   bad.body_slip_gain = 200;
-  try {
-    bad.validate(0.01);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("estimator_model.body_slip_gain"), std::string::npos);
-  }
+  EXPECT_EQ(bad.validate(0.01).fieldName(), "estimator_model.body_slip_gain");
   bad = EstimatorModeld::extended();
   bad.max_body_slip = 0.95;
-  EXPECT_THROW(bad.validate(0.01), std::invalid_argument);
+  EXPECT_EQ(bad.validate(0.01).fieldName(), "estimator_model.max_body_slip");
+  EXPECT_THROW(Controllerd{[&] {
+                 ControllerConfigd c;
+                 c.estimator_model = bad;
+                 return c;
+               }()},
+               std::invalid_argument);
 }
 
 /// A random state of the law with a random estimate beyond the paper's.

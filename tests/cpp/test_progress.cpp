@@ -179,13 +179,14 @@ TEST(Progress, SettingsAndSnapshotsAreChecked) {
   };
   ControllerConfigd c;
   c.progress.tolerance = 0;
-  EXPECT_NE(message([&] { c.validate(); }).find("progress.tolerance"), std::string::npos);
+  EXPECT_EQ(c.validate().fieldName(), "progress.tolerance");
+  EXPECT_NE(message([&] { Controllerd{c}; }).find("progress.tolerance"), std::string::npos);
   c = ControllerConfigd();
   c.progress.catch_up_speed = -1;
-  EXPECT_NE(message([&] { c.validate(); }).find("progress.catch_up_speed"), std::string::npos);
+  EXPECT_EQ(c.validate().fieldName(), "progress.catch_up_speed");
   c = ControllerConfigd();
   c.progress.catch_up_rate = 1000;
-  EXPECT_NE(message([&] { c.validate(); }).find("progress.catch_up_rate"), std::string::npos);
+  EXPECT_EQ(c.validate().fieldName(), "progress.catch_up_rate");
   EXPECT_FALSE(ControllerConfigd::paper().progress.enabled);
 
   const auto reference = squarePath().reference();

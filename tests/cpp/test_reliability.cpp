@@ -308,13 +308,13 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
   EXPECT_NE(errorOf([] {
               SampledSimulationConfigd c;
               c.duration = 1e17;
-              c.validate();
+              SampledSimulationd{c};
             }).find("duration must be at most"),
             std::string::npos);
   EXPECT_NE(errorOf([] {
               SimulationConfigd c;
               c.duration = 1e17;
-              c.validate();
+              ClosedLoopSimulationd{c};
             }).find("duration must be at most"),
             std::string::npos);
   BatchOptions<double> options;

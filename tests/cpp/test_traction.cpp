@@ -167,16 +167,17 @@ std::string messageOf(F&& f) {
 TEST(Traction, BadSettingsAreRefusedByName) {
   ControllerConfigd config;
   config.traction.filter_time = 0.001;  // below the period
-  EXPECT_NE(messageOf([&] { config.validate(); }).find("traction.filter_time"), std::string::npos);
+  EXPECT_EQ(config.validate().fieldName(), "traction.filter_time");
+  EXPECT_NE(messageOf([&] { Controllerd{config}; }).find("traction.filter_time"), std::string::npos);
   config = ControllerConfigd();
   config.traction.speed_threshold = -1;
-  EXPECT_NE(messageOf([&] { config.validate(); }).find("traction.speed_threshold"), std::string::npos);
+  EXPECT_EQ(config.validate().fieldName(), "traction.speed_threshold");
   config = ControllerConfigd();
   config.traction.recovery_yaw_rate = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(messageOf([&] { config.validate(); }).find("traction.recovery_yaw_rate"), std::string::npos);
+  EXPECT_EQ(config.validate().fieldName(), "traction.recovery_yaw_rate");
   config = ControllerConfigd();
   config.traction.recovery_yaw_rate = std::numeric_limits<double>::infinity();  // none
-  EXPECT_NO_THROW(config.validate());
+  EXPECT_FALSE(config.validate());
   // A snapshot with a residual that is not finite is refused and changes nothing.
   Controllerd controller{ControllerConfigd()};
   auto s = controller.snapshot();

@@ -55,13 +55,15 @@ struct ProgressRegulation {
     return p;
   }
 
-  /// Throws std::invalid_argument naming the field and its bound.
-  void validate() const {
-    detail::requirePositive("progress.tolerance", tolerance);
-    detail::requireAtMost("progress.tolerance", tolerance, kLargestMagnitude);
-    detail::requireInRange("progress.catch_up_speed", catch_up_speed, 0.0, kLargestMagnitude, "m/s");
-    detail::requirePositive("progress.catch_up_rate", catch_up_rate);
-    detail::requireAtMost("progress.catch_up_rate", catch_up_rate, 100.0);
+  /// The first problem (the field, its bound, its value), or none.
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check()
+        .positive("progress.tolerance", tolerance)
+        .atMost("progress.tolerance", tolerance, kLargestMagnitude)
+        .inRange("progress.catch_up_speed", catch_up_speed, 0.0, kLargestMagnitude, "m/s")
+        .positive("progress.catch_up_rate", catch_up_rate)
+        .atMost("progress.catch_up_rate", catch_up_rate, 100.0)
+        .problem();
   }
 };
 
@@ -105,19 +107,20 @@ struct TractionMonitoring {
     return t;
   }
 
-  /// Throws std::invalid_argument naming the field and its bound.
-  void validate(Scalar period) const {
-    detail::requireInRange("traction.filter_time", filter_time, period, 10.0, "s");
-    detail::requireInRange("traction.speed_threshold", speed_threshold, 1e-6, kLargestMagnitude, "m/s");
-    detail::requireInRange("traction.yaw_rate_threshold", yaw_rate_threshold, 1e-6, kLargestMagnitude, "rad/s");
-    detail::requireInRange("traction.speed_share", speed_share, 0.0, 1.0);
-    detail::requireInRange("traction.yaw_rate_share", yaw_rate_share, 0.0, 1.0);
-    detail::requireInRange("traction.clear_time", clear_time, 0.0, 100.0, "s");
-    if (!(recovery_yaw_rate > 0))
-      detail::fail("traction.recovery_yaw_rate", "must be > 0 (+∞: none), got " + detail::toText(recovery_yaw_rate));
-    detail::requireInRange("traction.release_rate", release_rate, 1e-6, kLargestMagnitude, "rad/s²");
-    if (!(back_out_after > 0))
-      detail::fail("traction.back_out_after", "must be > 0 s (+∞: never), got " + detail::toText(back_out_after));
+  /// The first problem (the field, its bound, its value), or none; the filter time at least
+  /// the period.
+  [[nodiscard]] Problem validate(Scalar period) const noexcept {
+    return detail::Check()
+        .inRange("traction.filter_time", filter_time, period, 10.0, "s")
+        .inRange("traction.speed_threshold", speed_threshold, 1e-6, kLargestMagnitude, "m/s")
+        .inRange("traction.yaw_rate_threshold", yaw_rate_threshold, 1e-6, kLargestMagnitude, "rad/s")
+        .inRange("traction.speed_share", speed_share, 0.0, 1.0)
+        .inRange("traction.yaw_rate_share", yaw_rate_share, 0.0, 1.0)
+        .inRange("traction.clear_time", clear_time, 0.0, 100.0, "s")
+        .that(recovery_yaw_rate > 0, "traction.recovery_yaw_rate", "must be > 0 (+∞: none)", recovery_yaw_rate)
+        .inRange("traction.release_rate", release_rate, 1e-6, kLargestMagnitude, "rad/s²")
+        .that(back_out_after > 0, "traction.back_out_after", "must be > 0 s (+∞: never)", back_out_after)
+        .problem();
   }
 };
 
@@ -199,60 +202,56 @@ struct ControllerConfig {
     return c;
   }
 
-  void validate() const {
-    tracker.validate();
-    estimator.validate();
-    limits.validate();
+  /// The first problem (the field, its bound, its value), or none. The constructors raise it.
+  [[nodiscard]] Problem validate() const noexcept {
+    detail::Check check;
+    check.add(tracker.validate()).add(estimator.validate()).add(limits.validate());
     switch (law) {
       case Law::kGeometric:
         break;
       case Law::kKanayama:
-        KanayamaTracker<Scalar>{kanayama};
+        check.add(kanayama.validate());
         break;
       case Law::kSamson:
-        SamsonTracker<Scalar>{samson};
+        check.add(samson.validate());
         break;
       case Law::kOffsetPoint:
-        OffsetPointTracker<Scalar>{offset_point};
+        check.add(offset_point.validate());
         break;
       case Law::kDynamicFeedbackLinearization:
-        DynamicFeedbackLinearization<Scalar>{dynamic_linearization};
+        check.add(dynamic_linearization.validate());
         break;
       case Law::kLtv:
-        LtvUnicycleTracker<Scalar>::validate(ltv, period);
+        check.add(LtvUnicycleTracker<Scalar>::validate(ltv, period));
         break;
       default:
-        detail::fail("law",
-                     "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, "
-                     "kDynamicFeedbackLinearization, kLtv");
+        check.that(false, "law",
+                   "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization, kLtv");
     }
-    detail::requireInRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)");
-    estimator_model.validate(period);
-    progress.validate();
-    traction.validate(period);
-    detail::requirePositive("stop_speed", stop_speed);
-    detail::requirePositive("stop_tolerance", stop_tolerance);
-    detail::requirePositive("heading_tolerance", heading_tolerance);
-    // At 1 or more, a heading of norm 0 would pass; beyond 0.5 the check no longer tells a
-    // rotation from a matrix that is not one.
-    detail::requireAtMost("heading_tolerance", heading_tolerance, 0.5);
-    detail::requirePositive("stop_speed", stop_speed);
-    detail::requireAtMost("stop_speed", stop_speed, kLargestMagnitude);
-    detail::requireAtMost("stop_tolerance", stop_tolerance, kLargestMagnitude);
-    if (mode != HeadingMode::kBidirectional && mode != HeadingMode::kForwardOnly &&
-        mode != HeadingMode::kBackwardOnly && mode != HeadingMode::kDirectionOfTravel)
-      detail::fail("mode", "must be kBidirectional, kForwardOnly, kBackwardOnly or kDirectionOfTravel");
-    detail::requireFinite("reversal_angle", reversal_angle);
-    if (!(reversal_angle > Scalar(1.5707963267948966) && reversal_angle <= Scalar(3.1415926535897932)))
-      detail::fail("reversal_angle", "must be in (π/2, π] rad, got " + detail::toText(reversal_angle));
-    detail::requireFinite("reversal_window", reversal_window);
-    if (!(reversal_window >= period && reversal_window <= Scalar(10)))
-      detail::fail("reversal_window", "must be in [period, 10] s, got " + detail::toText(reversal_window));
-    YawRateFilter<Scalar>::validateFilterTime(yaw_rate_filter_time);
-    YawRateFilter<Scalar>::validateBand(yaw_rate_filter_band);
-    if (input_delay < 0 || input_delay > kMaxInputDelay)
-      detail::fail("input_delay", "must be in [0, " + std::to_string(kMaxInputDelay) + "] samples, got " +
-                                      std::to_string(input_delay));
+    const bool mode_known = mode == HeadingMode::kBidirectional || mode == HeadingMode::kForwardOnly ||
+                            mode == HeadingMode::kBackwardOnly || mode == HeadingMode::kDirectionOfTravel;
+    const bool reversal_ok =
+        reversal_angle > Scalar(1.5707963267948966) && reversal_angle <= Scalar(3.1415926535897932);
+    return check.inRange("period", period, 1e-3, 0.1, "s (1000 Hz to 10 Hz)")
+        .add(estimator_model.validate(period))
+        .add(progress.validate())
+        .add(traction.validate(period))
+        .positive("stop_speed", stop_speed)
+        .positive("stop_tolerance", stop_tolerance)
+        .positive("heading_tolerance", heading_tolerance)
+        // At 1 or more, a heading of norm 0 would pass; beyond 0.5 the check no longer tells a
+        // rotation from a matrix that is not one.
+        .atMost("heading_tolerance", heading_tolerance, 0.5)
+        .atMost("stop_speed", stop_speed, kLargestMagnitude)
+        .atMost("stop_tolerance", stop_tolerance, kLargestMagnitude)
+        .that(mode_known, "mode", "must be kBidirectional, kForwardOnly, kBackwardOnly or kDirectionOfTravel")
+        .finite("reversal_angle", reversal_angle)
+        .that(reversal_ok, "reversal_angle", "must be in (π/2, π] rad", reversal_angle)
+        .inRange("reversal_window", reversal_window, double(period), 10, "s")
+        .add(YawRateFilter<Scalar>::validateFilterTime(yaw_rate_filter_time))
+        .add(YawRateFilter<Scalar>::validateBand(yaw_rate_filter_band))
+        .inRange("input_delay", input_delay, 0, kMaxInputDelay, "samples")
+        .problem();
   }
 };
 

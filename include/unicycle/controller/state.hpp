@@ -132,47 +132,43 @@ struct ControllerMemory {
     visit("traction_both_ways", m.traction.both_ways);
   }
 
-  /// Throws std::invalid_argument naming the first field a Controller with `input_delay` would
-  /// refuse (a head outside the line, a non-finite value, a direction that is none).
-  void validate(int input_delay) const {
-    if (head < 0 || head > input_delay)
-      detail::fail("head", "must be in [0, input_delay = " + std::to_string(input_delay) + "]");
-    for (const auto& c : pipeline) {
-      detail::requireFinite("pipeline", c.speed);
-      detail::requireFinite("pipeline", c.yaw_rate);
-    }
-    detail::requireFinite("held", held.matrix());
-    detail::requireFinite("xi", xi);
-    if (std::isinf(last_time)) detail::fail("last_time", "must be finite, or NaN for no step yet");
-    if (direction != Direction::kAny && direction != Direction::kForward && direction != Direction::kBackward)
-      detail::fail("direction", "must be kAny, kForward or kBackward");
-    detail::requireFinite("travel", travel);
-    if (!(travel.squaredNorm() <= Scalar(1.0001))) detail::fail("travel", "must have norm at most 1");
-    detail::requireFinite("rest_time", rest_time);
-    if (!(rest_time >= 0)) detail::fail("rest_time", "must be ≥ 0, got " + detail::toText(rest_time));
-    detail::requireFinite("yaw_feedforward", yaw_feedforward);
-    detail::requireFinite("yaw_filter_stage", yaw_filter_stage);
-    detail::requireFinite("yaw_lead", yaw_lead);
-    detail::requireFinite("reference_rate", reference_rate);
-    detail::requireFinite("reference_acceleration", reference_acceleration);
-    if (std::isinf(progress_time)) detail::fail("progress_time", "must be finite, or NaN for no step yet");
-    if (!(progress_time <= last_time) && !std::isnan(progress_time))
-      detail::fail("progress_time", "must be at most last_time");
-    detail::requireInRange("progress_rate", progress_rate, 0.0, ProgressRegulation<Scalar>::kLargestRate);
-    if (!progress_position.allFinite() && !progress_position.array().isNaN().all())
-      detail::fail("progress_position", "must be finite, or NaN for no step yet");
-    detail::requireFinite("progress_commanded", progress_commanded);
-    detail::requireFinite("progress_made", progress_made);
-    if (!traction_position.allFinite() && !traction_position.array().isNaN().all())
-      detail::fail("traction_position", "must be finite, or NaN for no step yet");
-    detail::requireFinite("traction_heading", traction_heading.matrix());
-    detail::requireFinite("traction_residual", traction.residual);
-    detail::requireFinite("traction_yaw_residual", traction.yaw_residual);
-    detail::requireFinite("traction_command", traction.command);
-    if (!(traction.command.minCoeff() >= 0)) detail::fail("traction_command", "must be ≥ 0");
-    detail::requireInRange("traction_quiet_time", traction.quiet_time, 0.0, kLargestMagnitude, "s");
-    if (!(traction.yaw_limit > 0)) detail::fail("traction_yaw_limit", "must be > 0 (+∞: none)");
-    detail::requireInRange("traction_lost_time", traction.lost_time, 0.0, kLargestMagnitude, "s");
+  /// The first field a Controller with `input_delay` would refuse (a head outside the line, a
+  /// non-finite value, a direction that is none), or none.
+  [[nodiscard]] Problem validate(int input_delay) const noexcept {
+    detail::Check check;
+    check.inRange("head", head, 0, input_delay, "", "input_delay");
+    for (const auto& c : pipeline) check.finite("pipeline", c.speed).finite("pipeline", c.yaw_rate);
+    const auto finiteOrUnset = [](const Vector2<Scalar>& p) { return p.allFinite() || p.array().isNaN().all(); };
+    return check.finite("held", held.matrix())
+        .finite("xi", xi)
+        .that(!std::isinf(last_time), "last_time", "must be finite, or NaN for no step yet")
+        .that(direction == Direction::kAny || direction == Direction::kForward || direction == Direction::kBackward,
+              "direction", "must be kAny, kForward or kBackward")
+        .finite("travel", travel)
+        .that(travel.squaredNorm() <= Scalar(1.0001), "travel", "must have norm at most 1")
+        .finite("rest_time", rest_time)
+        .atLeast("rest_time", rest_time, 0)
+        .finite("yaw_feedforward", yaw_feedforward)
+        .finite("yaw_filter_stage", yaw_filter_stage)
+        .finite("yaw_lead", yaw_lead)
+        .finite("reference_rate", reference_rate)
+        .finite("reference_acceleration", reference_acceleration)
+        .that(!std::isinf(progress_time), "progress_time", "must be finite, or NaN for no step yet")
+        .that(progress_time <= last_time || std::isnan(progress_time), "progress_time", "must be at most last_time")
+        .inRange("progress_rate", progress_rate, 0.0, ProgressRegulation<Scalar>::kLargestRate)
+        .that(finiteOrUnset(progress_position), "progress_position", "must be finite, or NaN for no step yet")
+        .finite("progress_commanded", progress_commanded)
+        .finite("progress_made", progress_made)
+        .that(finiteOrUnset(traction_position), "traction_position", "must be finite, or NaN for no step yet")
+        .finite("traction_heading", traction_heading.matrix())
+        .finite("traction_residual", traction.residual)
+        .finite("traction_yaw_residual", traction.yaw_residual)
+        .finite("traction_command", traction.command)
+        .that(traction.command.minCoeff() >= 0, "traction_command", "must be ≥ 0")
+        .inRange("traction_quiet_time", traction.quiet_time, 0.0, kLargestMagnitude, "s")
+        .that(traction.yaw_limit > 0, "traction_yaw_limit", "must be > 0 (+∞: none)")
+        .inRange("traction_lost_time", traction.lost_time, 0.0, kLargestMagnitude, "s")
+        .problem();
   }
 };
 

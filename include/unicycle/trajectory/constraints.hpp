@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace unicycle {
 
@@ -65,35 +66,29 @@ struct TrajectoryConstraints {
     return std::min(v2, wheel * wheel);
   }
 
-  void validate() const {
-    detail::requirePositive("max_speed", max_speed);
-    detail::requireAtMost("max_speed", max_speed, kLargestMagnitude);
-    detail::requirePositive("max_acceleration", max_acceleration);
-    detail::requireAtMost("max_acceleration", max_acceleration, kLargestMagnitude);
-    detail::requirePositive("max_deceleration", max_deceleration);
-    detail::requireAtMost("max_deceleration", max_deceleration, kLargestMagnitude);
-    auto limit = [](const char* name, Scalar value) {
-      if (!(value > 0)) detail::fail(name, "must be > 0 (infinity for none), got " + detail::toText(value));
-    };
-    limit("max_centripetal_acceleration", max_centripetal_acceleration);
-    limit("max_yaw_rate", max_yaw_rate);
-    limit("max_wheel_speed", max_wheel_speed);
-    limit("max_yaw_acceleration", max_yaw_acceleration);
-    detail::requirePositive("track_width", track_width);
-    detail::requireAtMost("track_width", track_width, kLargestMagnitude);
-    detail::requirePositive("wheel_radius", wheel_radius);
-    detail::requireAtMost("wheel_radius", wheel_radius, kLargestMagnitude);
-    detail::requireFinite("start_speed", start_speed);
-    detail::requireFinite("end_speed", end_speed);
-    if (start_speed < 0 || start_speed > max_speed)
-      detail::fail("start_speed",
-                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(start_speed));
-    if (end_speed < 0 || end_speed > max_speed)
-      detail::fail("end_speed",
-                   "must be in [0, max_speed = " + detail::toText(max_speed) + "], got " + detail::toText(end_speed));
-    detail::requirePositive("step", step);
-    if (step < Scalar(1e-4) || step > Scalar(1))
-      detail::fail("step", "must be in [1e-4, 1] m, got " + detail::toText(step));
+  /// The first problem (the field, its bound, its value), or none.
+  [[nodiscard]] Problem validate() const noexcept {
+    detail::Check check;
+    check.positive("max_speed", max_speed)
+        .atMost("max_speed", max_speed, kLargestMagnitude)
+        .positive("max_acceleration", max_acceleration)
+        .atMost("max_acceleration", max_acceleration, kLargestMagnitude)
+        .positive("max_deceleration", max_deceleration)
+        .atMost("max_deceleration", max_deceleration, kLargestMagnitude);
+    const std::pair<const char*, Scalar> limits[] = {{"max_centripetal_acceleration", max_centripetal_acceleration},
+                                                     {"max_yaw_rate", max_yaw_rate},
+                                                     {"max_wheel_speed", max_wheel_speed},
+                                                     {"max_yaw_acceleration", max_yaw_acceleration}};
+    for (const auto& [name, value] : limits) check.that(value > 0, name, "must be > 0 (infinity for none)", value);
+    return check.positive("track_width", track_width)
+        .atMost("track_width", track_width, kLargestMagnitude)
+        .positive("wheel_radius", wheel_radius)
+        .atMost("wheel_radius", wheel_radius, kLargestMagnitude)
+        .inRange("start_speed", start_speed, 0, double(max_speed), "", "max_speed")
+        .inRange("end_speed", end_speed, 0, double(max_speed), "", "max_speed")
+        .positive("step", step)
+        .inRange("step", step, 1e-4, 1, "m")
+        .problem();
   }
 };
 

@@ -31,7 +31,7 @@ class QuinticPath {
       detail::fail("poses", "must hold at most 2^20 poses, got " + std::to_string(poses.size()));
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const std::string name = "poses[" + std::to_string(i) + "]";
-      poses[i].validate(name);
+      detail::require(poses[i].validate(name));
       if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
         detail::fail(name + ".position", "must be within ±1e9 m");
       if (i > 0 && (poses[i].position - poses[i - 1].position).norm() < Scalar(1e-6))

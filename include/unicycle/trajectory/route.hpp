@@ -101,13 +101,15 @@ class Route {
 
 template <class Scalar_>
 Route<Scalar_>::Route(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints, bool through_points)
-    : poses_(poses), constraints_((constraints.validate(), constraints)), through_points_(through_points) {
+    : poses_(poses),
+      constraints_((detail::require(constraints.validate()), constraints)),
+      through_points_(through_points) {
   if (constraints.reversed)
     detail::fail("reversed", "must be false for a Route: its poses' headings say which way each segment is driven");
   if (poses.size() < 2) detail::fail("poses", "must hold at least 2 poses, got " + std::to_string(poses.size()));
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::string name = "poses[" + std::to_string(i) + "]";
-    poses[i].validate(name);
+    detail::require(poses[i].validate(name));
     if (!detail::allInRange<Scalar>({poses[i].position.x(), poses[i].position.y()}))
       detail::fail(name + ".position", "must be within ±1e9 m");
   }

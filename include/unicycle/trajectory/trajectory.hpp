@@ -44,7 +44,7 @@ class Trajectory {
   Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints);
   /// Along `path` through `poses` as it is (no shape search).
   Trajectory(QuinticPath<Scalar> path, const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-      : path_(std::move(path)), poses_(poses), constraints_((constraints.validate(), constraints)) {
+      : path_(std::move(path)), poses_(poses), constraints_((detail::require(constraints.validate()), constraints)) {
     sampleGeometry();
     timeProfile();
   }
@@ -273,7 +273,7 @@ class Trajectory {
 // defined in its class is instantiated, to be considered for inlining, in every unit).
 template <class Scalar_>
 Trajectory<Scalar_>::Trajectory(const std::vector<Pose<Scalar>>& poses, const Constraints& constraints)
-    : path_(poses), poses_(poses), constraints_((constraints.validate(), constraints)) {
+    : path_(poses), poses_(poses), constraints_((detail::require(constraints.validate()), constraints)) {
   sampleGeometry();
   timeProfile();
   if (constraints.optimize_shape && poses.size() > 1) {

@@ -24,8 +24,8 @@ template <class Scalar>
 std::vector<Vector2<Scalar>> cubicTangentsThrough(const Pose<Scalar>& start, const std::vector<Vector2<Scalar>>& points,
                                                   const Pose<Scalar>& end) {
   using Vector = Vector2<Scalar>;
-  start.validate("start");
-  end.validate("end");
+  detail::require(start.validate("start"));
+  detail::require(end.validate("end"));
   std::vector<Vector> p;
   p.reserve(points.size() + 2);
   p.push_back(start.position);

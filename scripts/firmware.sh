@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The Cortex-M4F firmware (examples/firmware) built, run in QEMU's mps2-an386 with instructions
+# counted, checked against the host's build of the same loop, and measured: prints the table of
+# docs/performance.md "On a microcontroller" (flash and RAM from arm-none-eabi-size and the
+# firmware's own measurements of stack and heap, instructions per control period from -icount).
+# Installs the Arm toolchain, newlib and QEMU when missing (Debian, as root).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CCACHE_BASEDIR="$PWD"
+
+packages=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm g++ cmake ninja-build
+          libeigen3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+build=build/firmware-report
+cmake -S examples/firmware -B "$build/arm" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchains/cortex-m4f.cmake" \
+  -DCMAKE_BUILD_TYPE=None > /dev/null
+cmake --build "$build/arm" > /dev/null
+elf="$build/arm/square_firmware.elf"
+mkdir -p "$build/host"
+g++ -std=c++17 -O2 -ffp-contract=off -Iinclude -I/usr/include/eigen3 examples/firmware/host.cpp -o "$build/host/firmware_host"
+qemu-system-arm -M mps2-an386 -nographic -semihosting -icount shift=0,align=off,sleep=off -kernel "$elf" \
+  > "$build/firmware.txt"
+"$build/host/firmware_host" --compare "$build/firmware.txt"
+
+read -r text data bss _ < <(arm-none-eabi-size "$elf" | tail -n 1)
+echo
+echo "flash (text + data): $((text + data)) bytes; static RAM (data + bss): $((data + bss)) bytes"
+echo
+echo "| configuration | instructions per period (mean) | (largest) | stack [B] | heap [B] | RAM [B] |"
+echo "|---|---:|---:|---:|---:|---:|"
+sed -n 's/^\([a-z_+]*\): .*instructions_mean=\([0-9]*\) instructions_max=\([0-9]*\) stack_bytes=\([0-9]*\) heap_bytes=\([0-9]*\).*/\1 \2 \3 \4 \5/p' \
+  "$build/firmware.txt" | while read -r name mean largest stack heap; do
+  echo "| $name | $mean | $largest | $stack | $heap | $((data + bss + stack + heap)) |"
+done

@@ -1,0 +1,97 @@
+// The library compiled as firmware compiles it, -fno-exceptions -fno-rtti: UNICYCLE_NO_EXCEPTIONS
+// is set by itself, validate() still returns the first problem, and every throw site calls the
+// handler set with setProblemHandler (the default, none: std::abort).
+#include <gtest/gtest.h>
+#include <unicycle/controller.hpp>
+#include <unicycle/references.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+
+#ifndef UNICYCLE_NO_EXCEPTIONS
+#error "UNICYCLE_NO_EXCEPTIONS must be set where the compiler has exceptions off"
+#endif
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "this test is compiled with -fno-exceptions"
+#endif
+
+namespace unicycle::test {
+namespace {
+
+/// What a firmware's handler does: reports the problem, then stops (here: exit code 3).
+void reportAndExit(const Problem& problem) {
+  std::fprintf(stderr, "%s\n", problem.message().c_str());
+  std::fflush(stderr);
+  std::_Exit(3);
+}
+
+/// A handler that returns: the library aborts after it.
+void returns(const Problem&) {}
+
+ControllerConfigf badGain() {
+  ControllerConfigf c;
+  c.tracker.kr = -1;
+  return c;
+}
+
+TEST(NoExceptions, ValidateReturnsTheProblem) {
+  const Problem p = badGain().validate();
+  EXPECT_EQ(p.fieldName(), "kr");
+  EXPECT_EQ(p.requirement, Requirement::kPositive);
+  EXPECT_EQ(p.value, -1);
+  EXPECT_FALSE(ControllerConfigf().validate());
+}
+
+TEST(NoExceptionsDeathTest, TheConstructorCallsTheHandler) {
+  EXPECT_EXIT(
+      {
+        setProblemHandler(reportAndExit);
+        Controllerf controller{badGain()};
+      },
+      testing::ExitedWithCode(3), "unicycle: kr must be > 0, got -1");
+  // A throw site of its own (the reference's builder) reaches the same handler.
+  EXPECT_EXIT(
+      {
+        setProblemHandler(reportAndExit);
+        references::line<float>(Vector2<float>::Zero(), Vector2<float>(std::nanf(""), 0));
+      },
+      testing::ExitedWithCode(3), "unicycle: ");
+}
+
+TEST(NoExceptionsDeathTest, WithoutAHandlerOrWhenItReturnsTheLibraryAborts) {
+  EXPECT_DEATH(
+      {
+        setProblemHandler(nullptr);
+        Controllerf controller{badGain()};
+      },
+      "");
+  EXPECT_DEATH(
+      {
+        setProblemHandler(returns);
+        Controllerf controller{badGain()};
+      },
+      "");
+}
+
+// A valid configuration never reaches the handler: the Controller runs the paper's square.
+TEST(NoExceptionsDeathTest, AValidControllerNeverCallsIt) {
+  setProblemHandler(reportAndExit);
+  Controllerf controller{ControllerConfigf()};
+  const auto square = references::square<float>();
+  Vector2<float> position = Vector2<float>::Zero();
+  SO2<float> heading;
+  controller.reset(position, heading);
+  for (int k = 0; k < 3000; ++k) {  // 30 s: the first side
+    const Time t = k * 0.01;
+    const auto result = controller.command(t, position, heading, square);
+    ASSERT_FALSE(isFault(result.status));
+    const float v = result.command.speed, r = result.command.yaw_rate;
+    position += 0.01f * v * heading.matrix().col(0);
+    heading = heading * SO2<float>(0.01f * r);
+  }
+  EXPECT_LT((position - square.evaluate(30.0).position).norm(), 0.01f);
+  setProblemHandler(nullptr);
+}
+
+}  // namespace
+}  // namespace unicycle::test
