@@ -41,7 +41,7 @@ stage "GoogleTest (release)"
 if [ "${UNICYCLE_SANITIZE:-1}" = 1 ]; then
   cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DUNICYCLE_SANITIZE=ON \
     -DUNICYCLE_LIBRARY_OPTIONS=-O1 -DUNICYCLE_TEST_DOUBLE_ONLY=ON -DUNICYCLE_INSTALL=OFF -DUNICYCLE_BUILD_EXAMPLES=OFF
-  cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests unicycle_no_exceptions_tests
+  cmake --build build/sanitize -j "$jobs" --target unicycle_tests unicycle_allocation_tests
   stage "build (sanitizers)"
   # A quarter of the random cases (UNICYCLE_TEST_CASE_SCALE): this run looks for memory errors and
   # undefined behaviour; the release run holds every claim on all of them.

@@ -64,11 +64,13 @@ endif()
 
 # The headers as firmware compiles them (-fno-exceptions -fno-rtti): the handler instead of a
 # throw. The library's compiled instantiations have exceptions, so this program uses the
-# headers alone.
-add_executable(unicycle_no_exceptions_tests cpp/test_no_exceptions.cpp)
-target_link_libraries(unicycle_no_exceptions_tests PRIVATE unicycle::headers GTest::gtest GTest::gtest_main)
-target_compile_options(unicycle_no_exceptions_tests PRIVATE -fno-exceptions -fno-rtti)
-gtest_discover_tests(unicycle_no_exceptions_tests DISCOVERY_TIMEOUT 60)
+# headers alone. Not in the sanitizer build, which re-checks the main suite's memory.
+if(NOT UNICYCLE_SANITIZE)
+  add_executable(unicycle_no_exceptions_tests cpp/test_no_exceptions.cpp)
+  target_link_libraries(unicycle_no_exceptions_tests PRIVATE unicycle::headers GTest::gtest GTest::gtest_main)
+  target_compile_options(unicycle_no_exceptions_tests PRIVATE -fno-exceptions -fno-rtti)
+  gtest_discover_tests(unicycle_no_exceptions_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Allocation counting replaces the global allocation functions: a binary of its own.
 add_executable(unicycle_allocation_tests cpp/test_allocation.cpp)
@@ -80,6 +82,9 @@ gtest_discover_tests(unicycle_allocation_tests DISCOVERY_TIMEOUT 60)
 # four test units in 222 s of CPU against 286 s at -O2, and the suite runs in the same seconds;
 # -O0 takes 166 s but the fine RK4 reference of the actuator test then runs for 42 s.
 set(UNICYCLE_TEST_OPTIONS "-O1" CACHE STRING "Compile options for the GoogleTest programs' own code in Release")
-foreach(target unicycle_tests unicycle_allocation_tests unicycle_no_exceptions_tests)
+foreach(target unicycle_tests unicycle_allocation_tests)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:${UNICYCLE_TEST_OPTIONS}>)
 endforeach()
+if(TARGET unicycle_no_exceptions_tests)
+  target_compile_options(unicycle_no_exceptions_tests PRIVATE $<$<CONFIG:Release>:${UNICYCLE_TEST_OPTIONS}>)
+endif()

@@ -29,12 +29,23 @@ double instructionsPerTick() {
   return 2.0 * kTurns / elapsed;
 }
 
-/// Counts the timer's ticks between begin() and end(): the total and the largest.
+std::uint32_t stackUsed();
+void paintStack();
+
+/// Counts the timer's ticks between begin() and end(): the total and the largest. At the first
+/// begin() it takes the stack's high-water mark of the construction and paints it again.
 struct Probe {
   std::uint32_t started = 0;
   std::uint64_t total = 0;
   std::uint32_t largest = 0;
-  void begin() { started = ticks(); }
+  std::uint32_t construction_stack = 0;
+  void begin() {
+    if (construction_stack == 0) {
+      construction_stack = stackUsed();
+      paintStack();
+    }
+    started = ticks();
+  }
   void end() {
     const std::uint32_t elapsed = started - ticks();
     total += elapsed;
@@ -75,6 +86,9 @@ int main() {
   const double per_tick = instructionsPerTick();
   std::printf("unicycle firmware: the paper's square, %d s per configuration\n", int(firmware::kDuration));
   std::printf("instructions per timer tick: %ld/1000\n", long(per_tick * 1000 + 0.5));
+  std::printf("sizeof(Controller<float>): %lu bytes; the configurations measured: %lu bytes\n",
+              static_cast<unsigned long>(sizeof(unicycle::Controller<float>)),
+              static_cast<unsigned long>(sizeof(firmware::settings())));
   int failed = 0;
   for (const auto& setting : firmware::settings()) {
     paintStack();
@@ -85,11 +99,11 @@ int main() {
     const struct mallinfo heap = mallinfo();
     std::printf(
         "%s: final_error_nm=%ld final_error_bits=%08lx worst_error_nm=%ld periods=%ld faults=%ld "
-        "instructions_mean=%ld instructions_max=%ld stack_bytes=%lu heap_bytes=%lu\n",
+        "instructions_mean=%ld instructions_max=%ld stack_bytes=%lu construction_stack_bytes=%lu heap_bytes=%lu\n",
         setting.name, long(r.final_error * 1e9f), static_cast<unsigned long>(bits), long(r.worst_error * 1e9f),
         r.periods, r.faults, long(double(probe.total) * per_tick / double(r.periods) + 0.5),
         long(probe.largest * per_tick + 0.5), static_cast<unsigned long>(stackUsed()),
-        static_cast<unsigned long>(heap.arena));
+        static_cast<unsigned long>(probe.construction_stack), static_cast<unsigned long>(heap.arena));
     failed += r.faults != 0;
   }
   return failed;

@@ -190,23 +190,23 @@ UNICYCLE_HOT_INLINE bool allInRange(std::initializer_list<Scalar> values) noexce
 class Check {
  public:
   template <class Scalar, std::enable_if_t<std::is_arithmetic_v<Scalar>, int> = 0>
-  Check& finite(std::string_view field, Scalar value) noexcept {
+  UNICYCLE_NOINLINE Check& finite(std::string_view field, Scalar value) noexcept {
     if (ok() && !std::isfinite(value)) problem_ = Problem(field, Requirement::kFinite, double(value));
     return *this;
   }
   template <class Derived>
-  Check& finite(std::string_view field, const Eigen::MatrixBase<Derived>& m) noexcept {
+  UNICYCLE_NOINLINE Check& finite(std::string_view field, const Eigen::MatrixBase<Derived>& m) noexcept {
     if (ok() && !allFinite(m)) problem_ = Problem(field, Requirement::kFiniteEntries);
     return *this;
   }
   template <class Scalar>
-  Check& positive(std::string_view field, Scalar value) noexcept {
+  UNICYCLE_NOINLINE Check& positive(std::string_view field, Scalar value) noexcept {
     finite(field, value);
     if (ok() && !(value > Scalar(0))) problem_ = Problem(field, Requirement::kPositive, double(value));
     return *this;
   }
   template <class Scalar>
-  Check& atMost(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
+  UNICYCLE_NOINLINE Check& atMost(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
     if (ok() && !(value <= static_cast<Scalar>(bound))) {
       problem_ = Problem(field, Requirement::kAtMost, double(value));
       problem_.highest = bound;
@@ -216,7 +216,7 @@ class Check {
   }
   /// Not NaN and ≥ bound (+∞ passes).
   template <class Scalar>
-  Check& atLeast(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
+  UNICYCLE_NOINLINE Check& atLeast(std::string_view field, Scalar value, double bound, const char* unit = "") noexcept {
     if (ok() && !(value >= static_cast<Scalar>(bound))) {
       problem_ = Problem(field, Requirement::kAtLeast, double(value));
       problem_.lowest = bound;
@@ -227,8 +227,8 @@ class Check {
   /// Finite and in [lowest, highest]; `unit` ("s", "m") follows the interval in the message,
   /// and `highest_name` names an upper bound that is another field ("max_speed").
   template <class Scalar>
-  Check& inRange(std::string_view field, Scalar value, double lowest, double highest, const char* unit = "",
-                 std::string_view highest_name = {}) noexcept {
+  UNICYCLE_NOINLINE Check& inRange(std::string_view field, Scalar value, double lowest, double highest,
+                                   const char* unit = "", std::string_view highest_name = {}) noexcept {
     finite(field, value);
     if (ok() && !(value >= static_cast<Scalar>(lowest) && value <= static_cast<Scalar>(highest))) {
       problem_ = Problem(field, Requirement::kInRange, double(value));
@@ -241,12 +241,12 @@ class Check {
   }
   /// A gain: finite, > 0 and at most kLargestGain.
   template <class Scalar>
-  Check& gain(std::string_view field, Scalar value) noexcept {
+  UNICYCLE_NOINLINE Check& gain(std::string_view field, Scalar value) noexcept {
     return positive(field, value).atMost(field, value, kLargestGain);
   }
   /// Finite, symmetric (relative tolerance) and positive definite.
   template <class Scalar>
-  Check& symmetricPositiveDefinite(std::string_view field, const Matrix2<Scalar>& m) noexcept {
+  UNICYCLE_NOINLINE Check& symmetricPositiveDefinite(std::string_view field, const Matrix2<Scalar>& m) noexcept {
     finite(field, m);
     if (!ok()) return *this;
     const Scalar scale = m.cwiseAbs().maxCoeff();
@@ -265,7 +265,7 @@ class Check {
   }
   /// A gain matrix: symmetric positive definite with its largest eigenvalue at most kLargestGain.
   template <class Scalar>
-  Check& gainMatrix(std::string_view field, const Matrix2<Scalar>& m) noexcept {
+  UNICYCLE_NOINLINE Check& gainMatrix(std::string_view field, const Matrix2<Scalar>& m) noexcept {
     symmetricPositiveDefinite(field, m);
     if (!ok()) return *this;
     const Scalar largest = (m(0, 0) + m(1, 1)) / 2 + std::hypot((m(0, 0) - m(1, 1)) / 2, m(0, 1));
@@ -277,7 +277,7 @@ class Check {
   }
   /// A count of samples or steps, duration / period, within kLargestSampleCount.
   template <class Scalar>
-  Check& sampleCount(std::string_view field, Scalar duration, Scalar period) noexcept {
+  UNICYCLE_NOINLINE Check& sampleCount(std::string_view field, Scalar duration, Scalar period) noexcept {
     const double count = double(duration) / double(period);
     if (ok() && !(count <= kLargestSampleCount)) {
       problem_ = Problem(field, Requirement::kSampleCount, count);
@@ -288,7 +288,7 @@ class Check {
   }
   /// A rate [1/s] times the period at most 1.
   template <class Scalar>
-  Check& rateTimesPeriod(std::string_view field, Scalar rate, Scalar period) noexcept {
+  UNICYCLE_NOINLINE Check& rateTimesPeriod(std::string_view field, Scalar rate, Scalar period) noexcept {
     if (ok() && !(rate * period <= 1)) {
       problem_ = Problem(field, Requirement::kRateTimesPeriod, double(rate));
       problem_.other = double(period);
@@ -296,13 +296,13 @@ class Check {
     return *this;
   }
   /// `holds`, or the problem stated by `what` (after the field's name).
-  Check& that(bool holds, std::string_view field, std::string_view what) noexcept {
+  UNICYCLE_NOINLINE Check& that(bool holds, std::string_view field, std::string_view what) noexcept {
     if (ok() && !holds) problem_ = Problem(field, Requirement::kOther).withText(what);
     return *this;
   }
   /// `holds`, or the problem stated by `what`, then ", got <value>".
   template <class Scalar>
-  Check& that(bool holds, std::string_view field, std::string_view what, Scalar value) noexcept {
+  UNICYCLE_NOINLINE Check& that(bool holds, std::string_view field, std::string_view what, Scalar value) noexcept {
     that(holds, field, what);
     if (!holds && problem_.requirement == Requirement::kOther && !problem_.has_value) {
       problem_.value = double(value);
@@ -311,7 +311,7 @@ class Check {
     return *this;
   }
   /// A part's own validate().
-  Check& add(const Problem& part) noexcept {
+  UNICYCLE_NOINLINE Check& add(const Problem& part) noexcept {
     if (ok() && part) problem_ = part;
     return *this;
   }

@@ -168,12 +168,7 @@ struct Disturbance {
     return make(DisturbanceKind::kBodySlip, c);
   }
   /// No translational disturbance; the drive's errors alone.
-  static Disturbance actuatorsOnly(const ActuatorErrors<Scalar>& errors) {
-    detail::require(errors.validate());
-    Disturbance d;
-    d.actuators = errors;
-    return d;
-  }
+  static Disturbance actuatorsOnly(const ActuatorErrors<Scalar>& errors) { return Disturbance().withActuators(errors); }
   /// The first problem, or none: disturbance.parameters and disturbance.rate finite (the
   /// factories check this; a struct filled by hand may not be) and the drive's errors valid.
   [[nodiscard]] Problem validate() const noexcept {
@@ -241,9 +236,10 @@ struct Pose {
 
   /// `name`.position or `name`.heading if either is not finite, or none.
   [[nodiscard]] Problem validate(std::string_view name) const noexcept {
-    if (!detail::allFinite(position)) return Problem(name, Requirement::kFiniteEntries).appendField(".position");
-    if (!detail::allFinite(heading.matrix())) return Problem(name, Requirement::kFiniteEntries).appendField(".heading");
-    return {};
+    const bool position_ok = detail::allFinite(position), heading_ok = detail::allFinite(heading.matrix());
+    return position_ok && heading_ok
+               ? Problem()
+               : Problem(name, Requirement::kFiniteEntries).appendField(position_ok ? ".heading" : ".position");
   }
 };
 

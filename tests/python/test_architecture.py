@@ -231,8 +231,10 @@ def test_the_guides_python_examples_run_as_written(page, tmp_path, monkeypatch):
     tests = (ROOT / "examples" / "CMakeLists.txt").read_text()
     for path in included:
         program = (ROOT / "docs" / Path(page).parent / path).resolve()
-        assert program.parent == ROOT / "examples" and program.exists(), path
-        if program.suffix == ".py":  # a Python example has a pytest module of its own that runs it
+        assert ROOT / "examples" in program.parents and program.exists(), path
+        if program.parent != ROOT / "examples":  # a program of its own directory, run by a test named after it
+            assert re.search(rf"add_test\(NAME {program.parent.name}_\S+", tests), f"{path} is built but not run"
+        elif program.suffix == ".py":  # a Python example has a pytest module of its own that runs it
             runner = ROOT / "tests" / "python" / f"test_{program.stem}.py"
             assert runner.exists() and program.name in runner.read_text(), f"{path} has no test that runs it"
         else:
