@@ -33,12 +33,16 @@ qemu-system-arm -M mps2-an386 -nographic -semihosting -icount shift=0,align=off,
 "$build/host/firmware_host" --compare "$build/firmware.txt"
 
 read -r text data bss _ < <(arm-none-eabi-size "$elf" | tail -n 1)
+controller=$(sed -n 's/^sizeof(Controller<float>): \([0-9]*\) bytes$/\1/p' "$build/firmware.txt")
 echo
-echo "flash (text + data): $((text + data)) bytes; static RAM (data + bss): $((data + bss)) bytes"
+echo "flash (text + data): $((text + data)) bytes; static RAM (data + bss): $((data + bss)) bytes;" \
+  "the Controller<float> object: $controller bytes"
 echo
-echo "| configuration | instructions per period (mean) | (largest) | stack [B] | heap [B] | RAM [B] |"
-echo "|---|---:|---:|---:|---:|---:|"
-sed -n 's/^\([a-z_+]*\): .*instructions_mean=\([0-9]*\) instructions_max=\([0-9]*\) stack_bytes=\([0-9]*\) heap_bytes=\([0-9]*\).*/\1 \2 \3 \4 \5/p' \
-  "$build/firmware.txt" | while read -r name mean largest stack heap; do
-  echo "| $name | $mean | $largest | $stack | $heap | $((data + bss + stack + heap)) |"
+echo "| configuration | instructions per period (mean) | (largest) | stack per period [B] | heap [B] |" \
+  "RAM: static + heap + Controller + stack per period [B] | stack at construction [B] |"
+echo "|---|---:|---:|---:|---:|---:|---:|"
+pattern='s/^\([a-z_+]*\): .*instructions_mean=\([0-9]*\) instructions_max=\([0-9]*\) stack_bytes=\([0-9]*\)'
+pattern+=' construction_stack_bytes=\([0-9]*\) frame_bytes=[0-9]* heap_bytes=\([0-9]*\).*/\1 \2 \3 \4 \5 \6/p'
+sed -n "$pattern" "$build/firmware.txt" | while read -r name mean largest stack construction heap; do
+  echo "| $name | $mean | $largest | $stack | $heap | $((data + bss + heap + controller + stack)) | $construction |"
 done

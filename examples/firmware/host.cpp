@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   const auto firmware = compare ? firmwareErrors(argv[2]) : std::map<std::string, double>{};
   constexpr double kTolerance = 1e-5;  // [m]
   int failed = 0;
-  for (const auto& setting : firmware::settings()) {
+  for (std::size_t i = 0; i < firmware::kSettings; ++i) {
+    const firmware::Setting setting = firmware::setting(i);
     NoProbe probe;
     const firmware::Result r = firmware::runSquare(setting.config, probe);
     std::printf("%s: final_error_nm=%ld worst_error_nm=%ld periods=%ld faults=%ld\n", setting.name,

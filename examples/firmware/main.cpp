@@ -29,19 +29,33 @@ double instructionsPerTick() {
   return 2.0 * kTurns / elapsed;
 }
 
-std::uint32_t stackUsed();
+// The stack's high-water mark: the stack below the current frame is painted, and after a run
+// the deepest word no longer painted tells how deep it went.
+extern "C" std::uint32_t __stack_bottom, __stack_top;
+constexpr std::uint32_t kPaint = 0xC0FFEE11u;
+
+std::uintptr_t stackPointer() {
+  std::uintptr_t sp;
+  __asm__ volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+std::uint32_t stackUsed(std::uintptr_t from);
 void paintStack();
 
 /// Counts the timer's ticks between begin() and end(): the total and the largest. At the first
-/// begin() it takes the stack's high-water mark of the construction and paints it again.
+/// begin() it takes the stack's high-water mark of the construction (from the stack's top: the
+/// program's frame included) and paints the stack below the loop's frame again, so that after
+/// the run stackUsed(loop_sp) is what the periods took.
 struct Probe {
   std::uint32_t started = 0;
   std::uint64_t total = 0;
   std::uint32_t largest = 0;
   std::uint32_t construction_stack = 0;
+  std::uintptr_t loop_sp = 0;
   void begin() {
-    if (construction_stack == 0) {
-      construction_stack = stackUsed();
+    if (loop_sp == 0) {
+      construction_stack = stackUsed(reinterpret_cast<std::uintptr_t>(&__stack_top));
+      loop_sp = stackPointer();
       paintStack();
     }
     started = ticks();
@@ -53,22 +67,16 @@ struct Probe {
   }
 };
 
-// The stack's high-water mark: the stack below the current frame is painted, and after a run
-// the deepest word no longer painted tells how deep it went.
-extern "C" std::uint32_t __stack_bottom, __stack_top;
-constexpr std::uint32_t kPaint = 0xC0FFEE11u;
 
 void paintStack() {
-  std::uintptr_t sp;
-  __asm__ volatile("mov %0, sp" : "=r"(sp));
-  auto* const end = reinterpret_cast<volatile std::uint32_t*>(sp - 64);  // below this frame
+  auto* const end = reinterpret_cast<volatile std::uint32_t*>(stackPointer() - 64);  // below this frame
   for (auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_bottom); p < end; ++p) *p = kPaint;
 }
-std::uint32_t stackUsed() {
+/// The bytes between `from` and the deepest word no longer painted.
+std::uint32_t stackUsed(std::uintptr_t from) {
   const std::uint32_t* p = &__stack_bottom;
-  while (p < &__stack_top && *p == kPaint) ++p;
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
-                                    reinterpret_cast<std::uintptr_t>(p));
+  while (reinterpret_cast<std::uintptr_t>(p) < from && *p == kPaint) ++p;
+  return static_cast<std::uint32_t>(from - reinterpret_cast<std::uintptr_t>(p));
 }
 
 void reportAndStop(const unicycle::Problem& problem) {
@@ -86,11 +94,10 @@ int main() {
   const double per_tick = instructionsPerTick();
   std::printf("unicycle firmware: the paper's square, %d s per configuration\n", int(firmware::kDuration));
   std::printf("instructions per timer tick: %ld/1000\n", long(per_tick * 1000 + 0.5));
-  std::printf("sizeof(Controller<float>): %lu bytes; the configurations measured: %lu bytes\n",
-              static_cast<unsigned long>(sizeof(unicycle::Controller<float>)),
-              static_cast<unsigned long>(sizeof(firmware::settings())));
+  std::printf("sizeof(Controller<float>): %lu bytes\n", static_cast<unsigned long>(sizeof(unicycle::Controller<float>)));
   int failed = 0;
-  for (const auto& setting : firmware::settings()) {
+  for (std::size_t i = 0; i < firmware::kSettings; ++i) {
+    const firmware::Setting setting = firmware::setting(i);
     paintStack();
     Probe probe;
     const firmware::Result r = firmware::runSquare(setting.config, probe);
@@ -99,11 +106,14 @@ int main() {
     const struct mallinfo heap = mallinfo();
     std::printf(
         "%s: final_error_nm=%ld final_error_bits=%08lx worst_error_nm=%ld periods=%ld faults=%ld "
-        "instructions_mean=%ld instructions_max=%ld stack_bytes=%lu construction_stack_bytes=%lu heap_bytes=%lu\n",
+        "instructions_mean=%ld instructions_max=%ld stack_bytes=%lu construction_stack_bytes=%lu frame_bytes=%lu "
+        "heap_bytes=%lu\n",
         setting.name, long(r.final_error * 1e9f), static_cast<unsigned long>(bits), long(r.worst_error * 1e9f),
         r.periods, r.faults, long(double(probe.total) * per_tick / double(r.periods) + 0.5),
-        long(probe.largest * per_tick + 0.5), static_cast<unsigned long>(stackUsed()),
-        static_cast<unsigned long>(probe.construction_stack), static_cast<unsigned long>(heap.arena));
+        long(probe.largest * per_tick + 0.5), static_cast<unsigned long>(stackUsed(probe.loop_sp)),
+        static_cast<unsigned long>(probe.construction_stack),
+        static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(&__stack_top) - probe.loop_sp),
+        static_cast<unsigned long>(heap.arena));
     failed += r.faults != 0;
   }
   return failed;

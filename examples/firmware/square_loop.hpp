@@ -7,7 +7,7 @@
 #include <unicycle/plant.hpp>
 #include <unicycle/references.hpp>
 
-#include <array>
+#include <cstddef>
 #include <cmath>
 
 namespace firmware {
@@ -22,14 +22,13 @@ struct Setting {
 /// The configurations measured: the paper's, the default (extended estimates, direction of
 /// travel, the yaw-rate filter, progress regulation, traction monitoring), and the default with
 /// each estimate it leaves off.
-inline std::array<Setting, 4> settings() {
-  Config lag, scale;
-  lag.estimator_model.actuator_lag = true;
-  scale.estimator_model.speed_scale = true;
-  return {{{"paper", Config::paper()},
-           {"default", Config()},
-           {"default+actuator_lag", lag},
-           {"default+speed_scale", scale}}};
+constexpr std::size_t kSettings = 4;
+inline Setting setting(std::size_t i) {
+  Config c = i == 0 ? Config::paper() : Config();
+  c.estimator_model.actuator_lag = i == 2;
+  c.estimator_model.speed_scale = i == 3;
+  constexpr const char* kNames[kSettings] = {"paper", "default", "default+actuator_lag", "default+speed_scale"};
+  return {kNames[i], c};
 }
 
 struct Result {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unicycle/unicycle.hpp>
 
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -52,6 +53,25 @@ inline int randomCases(int fallback = 1000) {
     return std::max(1, static_cast<int>(fallback * std::atof(env)));
   return fallback;
 }
+
+/// Noise of standard deviation `sigma`, the same on every platform: the sum of 12 uniforms of
+/// the (fully specified) mt19937, less 6 (Irwin-Hall: mean 0, variance 1, within ±6). Each uniform
+/// and their sum are exact in double; std::normal_distribution's numbers depend on the
+/// platform's libm and long double.
+class PortableNoise {
+ public:
+  PortableNoise(std::uint32_t seed, double sigma) : random_(seed), sigma_(sigma) {}
+  double operator()() {
+    double sum = 0;
+    for (int i = 0; i < 12; ++i) sum += (double(random_()) + 0.5) * 0x1p-32;
+    return sigma_ * (sum - 6);
+  }
+  void seed(std::uint32_t seed) { random_.seed(seed); }
+
+ private:
+  std::mt19937 random_;
+  double sigma_;
+};
 
 // The thresholds live in tests/scenario_claims.txt, shared with the pytest suite.
 inline double claim(const std::string& key) {

@@ -361,8 +361,7 @@ TEST(Direction, AfterAStopTheNextMoveIsDrivenForwards) {
 // v = max(uᵀ R e1, 0) there too, is ratcheted forwards by the same noise, past the stop, where
 // it cannot come back.
 TEST(Direction, AStopUnderNoiseHoldsItsPosition) {
-  std::mt19937 random(7);
-  std::normal_distribution<double> noise(0.0, 0.005);  // 5 mm
+  PortableNoise noise(7, 0.005);  // 5 mm, the same numbers on every platform
   const PiecewisePolynomiald reference({segment(0, 5, {0, 0}, {0.2, 0}), segment(5, 30, {1, 0}, {0, 0})},
                                        AfterEnd::kHold);
   double held = 0, ratcheted = 0, backing = 0;
@@ -373,11 +372,11 @@ TEST(Direction, AStopUnderNoiseHoldsItsPosition) {
     controller.reset({0, 0}, SO2d(0));
     const Unicycled plant(Disturbanced::none());
     Pose<double> pose = poseAt(0, 0, 0);
-    random.seed(7);
+    noise.seed(7);
     double worst = 0;
     for (int k = 0; k < 3000; ++k) {
       const double t = k * config.period;
-      const Eigen::Vector2d measured = pose.position + Eigen::Vector2d(noise(random), noise(random));
+      const Eigen::Vector2d measured = pose.position + Eigen::Vector2d(noise(), noise());
       const auto out = controller.command(measured, pose.heading, reference.evaluate(t, Side::kRight));
       ASSERT_FALSE(isFault(out.status)) << t;
       if (mode == HeadingMode::kDirectionOfTravel) backing = std::min(backing, out.command.speed);
