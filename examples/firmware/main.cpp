@@ -67,7 +67,6 @@ struct Probe {
   }
 };
 
-
 void paintStack() {
   auto* const end = reinterpret_cast<volatile std::uint32_t*>(stackPointer() - 64);  // below this frame
   for (auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_bottom); p < end; ++p) *p = kPaint;
@@ -94,7 +93,8 @@ int main() {
   const double per_tick = instructionsPerTick();
   std::printf("unicycle firmware: the paper's square, %d s per configuration\n", int(firmware::kDuration));
   std::printf("instructions per timer tick: %ld/1000\n", long(per_tick * 1000 + 0.5));
-  std::printf("sizeof(Controller<float>): %lu bytes\n", static_cast<unsigned long>(sizeof(unicycle::Controller<float>)));
+  std::printf("sizeof(Controller<float>): %lu bytes\n",
+              static_cast<unsigned long>(sizeof(unicycle::Controller<float>)));
   int failed = 0;
   for (std::size_t i = 0; i < firmware::kSettings; ++i) {
     const firmware::Setting setting = firmware::setting(i);

@@ -7,8 +7,8 @@
 #include <unicycle/plant.hpp>
 #include <unicycle/references.hpp>
 
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 
 namespace firmware {
 
