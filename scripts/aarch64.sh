@@ -15,12 +15,12 @@ if ((${#missing[@]})); then
   echo "installing Debian packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
+  apt-get install -y -q --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
 fi
 
 jobs=$(nproc)
 cmake -S . -B build/aarch64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \
   -DCMAKE_BUILD_TYPE=Release -DUNICYCLE_GTEST_SOURCE_DIR=/usr/src/googletest \
-  -DUNICYCLE_BUILD_TESTS=ON -DUNICYCLE_BUILD_EXAMPLES=ON -DUNICYCLE_BUILD_FIRMWARE=OFF -DUNICYCLE_INSTALL=OFF
+  -DUNICYCLE_BUILD_TESTS=ON -DUNICYCLE_BUILD_EXAMPLES=OFF -DUNICYCLE_INSTALL=OFF
 cmake --build build/aarch64 -j "$jobs"
 ctest --test-dir build/aarch64 --output-on-failure -j "$jobs"

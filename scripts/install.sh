@@ -20,7 +20,9 @@ if ((${#missing[@]})); then
   echo "installing Debian packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
+  # dpkg without an fsync per file: the Arm toolchain's libraries for every core are 2.5 GB of
+  # small files, and a machine being set up loses nothing if it stops half way.
+  apt-get install -y -q --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
 fi
 
 if [ ! -x .venv/bin/python ]; then
