@@ -7,16 +7,8 @@ cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="$PWD"
 
 packages=(g++-aarch64-linux-gnu qemu-user cmake ninja-build libeigen3-dev libgtest-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "installing Debian packages: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
-fi
+source scripts/debian-packages.sh
+install_missing_packages "${packages[@]}"
 
 jobs=$(nproc)
 cmake -S . -B build/aarch64 -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \

@@ -12,18 +12,8 @@ packages=(g++ cmake ninja-build pkg-config ccache libeigen3-dev libgtest-dev lib
 if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
   packages+=(python3 python3-dev python3-venv)
 fi
-missing=()
-for p in "${packages[@]}"; do
-  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "installing Debian packages: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  # dpkg without an fsync per file: the Arm toolchain's libraries for every core are 2.5 GB of
-  # small files, and a machine being set up loses nothing if it stops half way.
-  apt-get install -y -q --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
-fi
+source scripts/debian-packages.sh
+install_missing_packages "${packages[@]}"
 
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
