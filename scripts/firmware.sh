@@ -33,7 +33,7 @@ echo
 echo "| configuration | instructions per period (mean) | (largest) | stack per period [B] | heap [B] |" \
   "RAM: static + heap + Controller + stack per period [B] | stack at construction [B] |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
-pattern='s/^\([a-z_+]*\): .*instructions_mean=\([0-9]*\) instructions_max=\([0-9]*\) stack_bytes=\([0-9]*\)'
+pattern='s/^\([a-z_+,]*\): .*instructions_mean=\([0-9]*\) instructions_max=\([0-9]*\) stack_bytes=\([0-9]*\)'
 pattern+=' construction_stack_bytes=\([0-9]*\) frame_bytes=[0-9]* heap_bytes=\([0-9]*\).*/\1 \2 \3 \4 \5 \6/p'
 sed -n "$pattern" "$build/firmware.txt" | while read -r name mean largest stack construction heap; do
   echo "| $name | $mean | $largest | $stack | $heap | $((data + bss + heap + controller + stack)) | $construction |"

@@ -19,15 +19,29 @@ struct Setting {
   Config config;
 };
 
-/// The configurations measured: the paper's, the default (extended estimates, direction of
-/// travel, the yaw-rate filter, progress regulation, traction monitoring), and the default with
-/// each estimate it leaves off.
-constexpr std::size_t kSettings = 4;
+/// The configurations measured: the paper's; the default (extended estimates, direction of
+/// travel, the yaw-rate filter, progress regulation, traction monitoring); the default with the
+/// drift alone and with each extended estimate alone over it; the default with each estimate it
+/// leaves off.
+constexpr std::size_t kSettings = 8;
 inline Setting setting(std::size_t i) {
+  constexpr const char* kNames[kSettings] = {"paper",
+                                             "default",
+                                             "default,drift_only",
+                                             "default,drift+body_slip",
+                                             "default,drift+yaw_bias",
+                                             "default,drift+yaw_scale",
+                                             "default+actuator_lag",
+                                             "default+speed_scale"};
   Config c = i == 0 ? Config::paper() : Config();
-  c.estimator_model.actuator_lag = i == 2;
-  c.estimator_model.speed_scale = i == 3;
-  constexpr const char* kNames[kSettings] = {"paper", "default", "default+actuator_lag", "default+speed_scale"};
+  if (i >= 2 && i <= 5) {
+    c.estimator_model = unicycle::EstimatorModel<float>::paper();
+    c.estimator_model.body_slip = i == 3;
+    c.estimator_model.yaw_bias = i == 4;
+    c.estimator_model.yaw_scale = i == 5;
+  }
+  c.estimator_model.actuator_lag = i == 6;
+  c.estimator_model.speed_scale = i == 7;
   return {kNames[i], c};
 }
 
