@@ -54,7 +54,7 @@ struct Problem {
 
   Requirement requirement = Requirement::kNone;
   bool has_value = false;                        ///< kOther: `value` belongs to the message
-  std::array<char, kFieldCapacity + 1> field{};  ///< the parameter, e.g. "tracker.kr"
+  std::array<char, kFieldCapacity + 1> field{};  ///< the parameter, e.g. "traction.filter_time"
   std::array<char, kTextCapacity + 1> text{};    ///< kOther: what it must be; kInRange: a named upper bound
   double value = 0;                              ///< the value found
   double other = 0;                              ///< a second value (see Requirement)
