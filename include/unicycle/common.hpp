@@ -303,9 +303,8 @@ class Check {
   /// `holds`, or the problem stated by `what`, then ", got <value>".
   template <class Scalar>
   UNICYCLE_NOINLINE Check& that(bool holds, std::string_view field, std::string_view what, Scalar value) noexcept {
-    that(holds, field, what);
-    if (!holds && problem_.requirement == Requirement::kOther && !problem_.has_value) {
-      problem_.value = double(value);
+    if (ok() && !holds) {
+      problem_ = Problem(field, Requirement::kOther, double(value)).withText(what);
       problem_.has_value = true;
     }
     return *this;

@@ -34,8 +34,8 @@ class GeometricTracker {
                             HeadingMode mode = HeadingMode::kBidirectional,
                             Scalar speed_bound = std::numeric_limits<Scalar>::infinity())
       : gains_(gains), minimum_speed_(minimum_speed), mode_(mode), speed_bound_(speed_bound) {
-    const bool one_of = mode == HeadingMode::kBidirectional || mode == HeadingMode::kForwardOnly ||
-                        mode == HeadingMode::kBackwardOnly || mode == HeadingMode::kDirectionOfTravel;
+    const bool one_of =
+        mode == HeadingMode::kBidirectional || mode == HeadingMode::kForwardOnly || mode == HeadingMode::kBackwardOnly;
     detail::require(detail::Check()
                         .add(gains.validate())
                         .that(speed_bound > 0, "speed_bound", "must be > 0 (+inf: none)", speed_bound)

@@ -112,6 +112,14 @@ TEST(Problem, TheFirstIsReturnedAndTheConstructorRaisesIt) {
   }
   c.tracker.kr = 1;
   EXPECT_EQ(c.validate().fieldName(), "period");
+
+  // A problem stated in words keeps its own message when a later check that shows its value
+  // fails too.
+  c = ControllerConfigd();
+  c.mode = static_cast<HeadingMode>(9);
+  c.reversal_angle = 1;  // beyond its bounds as well
+  EXPECT_EQ(c.validate().message(),
+            "unicycle: mode must be kBidirectional, kForwardOnly, kBackwardOnly or kDirectionOfTravel");
 }
 
 // A field's name beyond the buffer is cut, never overrun.
