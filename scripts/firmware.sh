@@ -20,9 +20,9 @@ cmake --build "$build/arm" > /dev/null
 elf="$build/arm/square_firmware.elf"
 mkdir -p "$build/host"
 g++ -std=c++17 -O2 -ffp-contract=off -Iinclude -I/usr/include/eigen3 examples/firmware/host.cpp -o "$build/host/firmware_host"
-qemu-system-arm -M mps2-an386 -nographic -semihosting -icount shift=0,align=off,sleep=off -kernel "$elf" \
-  > "$build/firmware.txt"
-"$build/host/firmware_host" --compare "$build/firmware.txt"
+# The test suite's check: QEMU runs the firmware, the host build compares.
+cmake -DQEMU="$(command -v qemu-system-arm)" -DFIRMWARE="$elf" -DHOST="$build/host/firmware_host" \
+  -DOUTPUT="$build/firmware.txt" -P examples/firmware/check.cmake
 
 read -r text data bss _ < <(arm-none-eabi-size "$elf" | tail -n 1)
 controller=$(sed -n 's/^sizeof(Controller<float>): \([0-9]*\) bytes$/\1/p' "$build/firmware.txt")

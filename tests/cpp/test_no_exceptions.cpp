@@ -3,6 +3,7 @@
 // handler set with setProblemHandler (the default, none: std::abort).
 #include <gtest/gtest.h>
 #include <unicycle/controller.hpp>
+#include <unicycle/plant.hpp>
 #include <unicycle/references.hpp>
 
 #include <cstdio>
@@ -78,18 +79,16 @@ TEST(NoExceptionsDeathTest, AValidControllerNeverCallsIt) {
   setProblemHandler(reportAndExit);
   Controllerf controller{ControllerConfigf()};
   const auto square = references::square<float>();
-  Vector2<float> position = Vector2<float>::Zero();
-  SO2<float> heading;
-  controller.reset(position, heading);
+  const Unicycle<float> robot;
+  Pose<float> pose;
+  controller.reset(pose.position, pose.heading);
   for (int k = 0; k < 3000; ++k) {  // 30 s: the first side
     const Time t = k * 0.01;
-    const auto result = controller.command(t, position, heading, square);
+    const auto result = controller.command(t, pose.position, pose.heading, square);
     ASSERT_FALSE(isFault(result.status));
-    const float v = result.command.speed, r = result.command.yaw_rate;
-    position += 0.01f * v * heading.matrix().col(0);
-    heading = heading * SO2<float>(0.01f * r);
+    pose = robot.exactStep(pose, result.command.speed, result.command.yaw_rate, 0.01f, t);
   }
-  EXPECT_LT((position - square.evaluate(30.0).position).norm(), 0.01f);
+  EXPECT_LT((pose.position - square.evaluate(30.0).position).norm(), 0.01f);
   setProblemHandler(nullptr);
 }
 
