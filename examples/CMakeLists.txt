@@ -33,7 +33,7 @@ if(UNICYCLE_BUILD_FIRMWARE)
                -DUNICYCLE_EIGEN_INCLUDE_DIR=${EIGEN3_INCLUDE_DIR}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${firmware_dir}/square_firmware.elf)
+    BUILD_BYPRODUCTS ${firmware_dir}/square_firmware.elf ${firmware_dir}/tick_firmware.elf)
   if(UNICYCLE_BUILD_TESTS AND UNICYCLE_QEMU_ARM)
     add_test(NAME firmware_matches_host
       COMMAND ${CMAKE_COMMAND} -DQEMU=${UNICYCLE_QEMU_ARM} -DFIRMWARE=${firmware_dir}/square_firmware.elf

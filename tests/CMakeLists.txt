@@ -62,13 +62,14 @@ if(UNICYCLE_INSTALL)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
 endif()
 
-# The headers as firmware compiles them (-fno-exceptions -fno-rtti): the handler instead of a
-# throw. The library's compiled instantiations have exceptions, so this program uses the
-# headers alone. Not in the sanitizer build, which re-checks the main suite's memory.
+# The headers as firmware compiles them (-fno-exceptions -fno-rtti, the geometric law alone):
+# the handler instead of a throw. The library's compiled instantiations have exceptions and the
+# baselines, so this program uses the headers alone. Not in the sanitizer build, which re-checks the main suite's memory.
 if(NOT UNICYCLE_SANITIZE)
   add_executable(unicycle_no_exceptions_tests cpp/test_no_exceptions.cpp)
   target_link_libraries(unicycle_no_exceptions_tests PRIVATE unicycle::headers GTest::gtest GTest::gtest_main)
   target_compile_options(unicycle_no_exceptions_tests PRIVATE -fno-exceptions -fno-rtti)
+  target_compile_definitions(unicycle_no_exceptions_tests PRIVATE UNICYCLE_NO_BASELINES UNICYCLE_COMPACT_EXPONENTIAL)
   gtest_discover_tests(unicycle_no_exceptions_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -10,11 +10,11 @@
 #pragma once
 
 #include "unicycle/common.hpp"
+#include "unicycle/matrix_exponential.hpp"
 #include "unicycle/plant.hpp"
 #include "unicycle/so2.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <array>
 #include <complex>
@@ -55,11 +55,12 @@ struct EstimatorGains {
   /// Eigenvalues of A_Z (continuous-time error poles).
   std::array<std::complex<Scalar>, 4> poles() const;
 
-  /// The first problem, or none: Γ1, Γ2 symmetric positive definite and A_Z
-  /// Hurwitz. (For symmetric positive definite gains A_Z is always Hurwitz: z1 obeys
-  /// z̈1 + Γ1 ż1 + Γ2 z1 = 0, a damped oscillator. The check stays as a guard.)
-  /// Both gains' largest eigenvalues must be at most kLargestGain.
-  [[nodiscard]] Problem validate() const noexcept;
+  /// The first problem, or none: Γ1, Γ2 symmetric positive definite, their largest eigenvalues
+  /// at most kLargestGain. Such gains make A_Z Hurwitz: z1 obeys z̈1 + Γ1 ż1 + Γ2 z1 = 0, a
+  /// damped oscillator (SampledIIEstimator checks its discrete poles in its scalar type).
+  [[nodiscard]] Problem validate() const noexcept {
+    return detail::Check().gainMatrix("gamma1", gamma1).gainMatrix("gamma2", gamma2).problem();
+  }
 };
 
 // The members that run an eigenvalue solver or a matrix exponential are defined out of the
@@ -72,17 +73,6 @@ std::array<std::complex<Scalar>, 4> EstimatorGains<Scalar>::poles() const {
   std::array<std::complex<Scalar>, 4> out;
   for (int i = 0; i < 4; ++i) out[i] = solver.eigenvalues()[i];
   return out;
-}
-
-template <class Scalar>
-Problem EstimatorGains<Scalar>::validate() const noexcept {
-  detail::Check check;
-  check.gainMatrix("gamma1", gamma1).gainMatrix("gamma2", gamma2);
-  if (!check.ok()) return check.problem();
-  Scalar largest = -std::numeric_limits<Scalar>::infinity();
-  for (const auto& p : poles()) largest = std::max(largest, p.real());
-  return check.that(largest < Scalar(0), "gamma1/gamma2", "must make A_Z Hurwitz (all pole real parts < 0)", largest)
-      .problem();
 }
 
 /// Continuous-time I&I estimator. Holds η = (η1, η2); its derivative is exposed so that a
@@ -317,7 +307,7 @@ SampledIIEstimator<Scalar>::SampledIIEstimator(const Gains& gains, Scalar period
   augmented.template topLeftCorner<4, 4>() = gains_.errorMatrix().template cast<double>();
   augmented.template block<2, 2>(0, 4) = gains_.gamma1.template cast<double>();
   augmented.template block<2, 2>(2, 4) = gains_.gamma2.template cast<double>();
-  const Eigen::Matrix<double, 6, 6> e = (augmented * double(period)).exp();
+  const Eigen::Matrix<double, 6, 6> e = detail::exponential<6>(augmented * double(period));
   transition_ = e.template topLeftCorner<4, 4>().template cast<Scalar>();
   input_gain_ = (e.template topRightCorner<4, 2>() / double(period)).template cast<Scalar>();
   // Gains and period that are each valid can still give a transition that is not finite, or
@@ -326,11 +316,9 @@ SampledIIEstimator<Scalar>::SampledIIEstimator(const Gains& gains, Scalar period
   if (!detail::allFinite(transition_) || !detail::allFinite(input_gain_))
     detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
                                       " give a transition exp(A_Z h) that is not finite in this scalar type");
-  Scalar radius = 0;
-  for (const auto& p : discretePoles()) radius = std::max(radius, std::abs(p));
-  if (!(radius < Scalar(1)))
-    detail::fail("gamma1/gamma2", "with period " + detail::toText(period) + " give discrete poles of modulus " +
-                                      detail::toText(radius) + ", which must be < 1 in this scalar type");
+  if (!detail::powersDecay<4>(transition_))
+    detail::fail("gamma1/gamma2", "with period " + detail::toText(period) +
+                                      " give discrete poles on or outside the unit circle in this scalar type");
   reset(Vector::Zero(), Rotation());
 }
 

@@ -124,22 +124,27 @@ inline std::string boundText(double bound) {
 }
 #else
 /// Without exceptions (firmware) a number is written with 9 significant digits, as %.9g would,
-/// by arithmetic alone: iostreams and a printf with floating point cost more flash than the
-/// Controller.
+/// by arithmetic alone: iostreams, a printf with floating point or libm's pow and log10 cost
+/// more flash than the Controller's checks (docs/guide/firmware.md).
 inline std::string compactText(double x) {
   if (std::isnan(x)) return "nan";
   std::string out = std::signbit(x) ? "-" : "";
   x = std::abs(x);
   if (std::isinf(x)) return out + "inf";
   if (x == 0) return out + "0";
-  int exponent = static_cast<int>(std::floor(std::log10(x)));
-  auto digits = static_cast<long long>(std::llround(x / std::pow(10.0, exponent - 8)));
-  if (digits >= 1000000000LL) digits /= 10, ++exponent;
+  // x = m 10^exponent with 1 <= m < 10; m's rounding over the steps (below 1e-13) is far under
+  // the ninth digit's.
+  int exponent = 0;
+  double m = x;
+  for (; m >= 10; m /= 10) ++exponent;
+  for (; m < 1; m *= 10) --exponent;
+  auto digits = static_cast<std::uint32_t>(m * 1e8 + 0.5);
+  if (digits >= 1000000000u) digits /= 10, ++exponent;
   char text[10];
   for (int i = 8; i >= 0; --i, digits /= 10) text[i] = static_cast<char>('0' + digits % 10);
   int last = 8;
   while (last > 0 && text[last] == '0') --last;
-  if (exponent < -5 || exponent > 8) {  // d.ddde±XX
+  if (exponent < -4 || exponent > 8) {  // d.ddde±XX, as %g from 10^-5 and 10^9
     out += text[0];
     if (last > 0) out += '.' + std::string(text + 1, text + last + 1);
     const int e = exponent < 0 ? -exponent : exponent;

@@ -134,6 +134,61 @@ TYPED_TEST(EstimatorTest, DiscretePolesAreExponentialsOfContinuousPoles) {
   }
 }
 
+// The firmware's exponential (taylorExponential, matrix_exponential.hpp) against Eigen's Padé
+// approximants, on the estimators' augmented matrices [[A_Z, L], [0, 0]] h over the gains' and
+// periods' range and on general matrices up to norm 50.
+TEST(MatrixExponential, EqualsEigensToRounding) {
+  Random rng(13);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
+    if (i % 2 == 0) {
+      const auto gains = randomGains<double>(rng);
+      const double scale = std::pow(10.0, rng.uniform(-3, 3));
+      a.topLeftCorner<4, 4>() = gains.errorMatrix() * scale;
+      a.block<2, 2>(0, 4) = gains.gamma1 * scale;
+      a.block<2, 2>(2, 4) = gains.gamma2 * scale;
+      a *= rng.uniform(0.001, 0.1);
+    } else {
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) a(r, c) = rng.uniform(-1, 1);
+      a *= rng.uniform(0.01, 50) / a.cwiseAbs().colwise().sum().maxCoeff();
+    }
+    const Eigen::Matrix<double, 6, 6> expected = a.exp();
+    const Eigen::Matrix<double, 6, 6> got = detail::taylorExponential<6>(a);
+    EXPECT_LT((got - expected).norm(), 1e-13 * expected.norm()) << a;
+    // exp(a) exp(−a) = I.
+    EXPECT_LT((got * detail::taylorExponential<6>(-a) - Eigen::Matrix<double, 6, 6>::Identity()).norm(),
+              1e-12 * got.norm() * detail::taylorExponential<6>(-a).norm());
+  }
+  EXPECT_TRUE(detail::taylorExponential<2>(Matrix2<double>::Constant(std::numeric_limits<double>::infinity()))
+                  .array()
+                  .isNaN()
+                  .all());
+}
+
+// powersDecay tells a transition with its poles inside the unit circle from one with a pole on it
+// or outside, also when the pole's modulus is 1 − 1e-12 or the transition is far from normal.
+TEST(MatrixExponential, PowersDecayExactlyWhenThePolesAreInside) {
+  const auto rotation = [](double modulus, double angle) {
+    Matrix2<double> m;
+    m << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    return Matrix2<double>(modulus * m);
+  };
+  EXPECT_TRUE(detail::powersDecay<2>(rotation(0.99, 0.3)));
+  EXPECT_TRUE(detail::powersDecay<2>(rotation(1 - 1e-12, 0.3)));
+  Matrix2<double> quarter_turn;  // modulus exactly 1 (cos 0.3 and sin 0.3 round to a norm below 1)
+  quarter_turn << 0, -1, 1, 0;
+  EXPECT_FALSE(detail::powersDecay<2>(quarter_turn));
+  EXPECT_FALSE(detail::powersDecay<2>(rotation(1.001, 0.3)));
+  EXPECT_FALSE(detail::powersDecay<2>(Matrix2<double>::Identity().eval()));
+  Matrix2<double> shear;  // poles 0.9, norm 1e4
+  shear << 0.9, 1e4, 0, 0.9;
+  EXPECT_TRUE(detail::powersDecay<2>(shear));
+  shear(1, 1) = 1;
+  EXPECT_FALSE(detail::powersDecay<2>(shear));
+  EXPECT_FALSE(detail::powersDecay<2>(Matrix2<float>::Constant(std::nanf("")).eval()));
+}
+
 // The sampled-data estimator at 20 Hz on a circle, plant integrated exactly under zero-order
 // hold with a constant disturbance: the estimate converges to δ with no steady-state error,
 // although the robot turns during every period.

@@ -330,7 +330,7 @@ TEST(Reliability, ConfigurationRefusesValuesWhoseConsequencesAreNotFinite) {
 TEST(Reliability, EstimatorPolesThatRoundOntoTheUnitCircleAreRefused) {
   EXPECT_NE(errorOf([] {
               SampledIIEstimatorf(EstimatorGainsf::isotropic(1e-9f, 1e-12f), 0.001f);
-            }).find("discrete poles of modulus 1"),
+            }).find("discrete poles on or outside the unit circle in this scalar type"),
             std::string::npos);
 }
 

@@ -206,6 +206,10 @@ struct ControllerConfig {
   [[nodiscard]] Problem validate() const noexcept {
     detail::Check check;
     check.add(tracker.validate()).add(estimator.validate()).add(limits.validate());
+#ifdef UNICYCLE_NO_BASELINES
+    check.that(law == Law::kGeometric, "law",
+               "must be kGeometric: the baselines are not built (UNICYCLE_NO_BASELINES)");
+#else
     switch (law) {
       case Law::kGeometric:
         break;
@@ -228,6 +232,7 @@ struct ControllerConfig {
         check.that(false, "law",
                    "must be one of kGeometric, kKanayama, kSamson, kOffsetPoint, kDynamicFeedbackLinearization, kLtv");
     }
+#endif
     const bool mode_known = mode == HeadingMode::kBidirectional || mode == HeadingMode::kForwardOnly ||
                             mode == HeadingMode::kBackwardOnly || mode == HeadingMode::kDirectionOfTravel;
     const bool reversal_ok =

@@ -41,13 +41,18 @@ class LawSet {
                          travelSpeedBound(config)),
         both_ways_tracker_(transientWithinLimits(config.tracker, config.limits, config.period),
                            GeometricTracker<Scalar>::defaultMinimumSpeed(), HeadingMode::kBidirectional,
-                           travelSpeedBound(config)),
+                           travelSpeedBound(config))
+#ifndef UNICYCLE_NO_BASELINES
+        ,
         kanayama_(config.kanayama),
         samson_(config.samson),
         offset_point_(config.offset_point),
         dynamic_linearization_(config.dynamic_linearization),
         ltv_(config.law == Law::kLtv ? std::make_shared<const LtvUnicycleTracker<Scalar>>(config.ltv, config.period)
-                                     : nullptr) {}
+                                     : nullptr)
+#endif
+  {
+  }
 
   /// `gains` with the transient scaled (TrackerGains::transient_gain) no further than the period
   /// and the limits leave room for: the heading loop g k_r/5 within 1/(2h), the one-way loop's
@@ -179,6 +184,12 @@ class LawSet {
   BaselineOutput<Scalar> baselineCommand(const Config& config, const ControllerMemory<Scalar>& m,
                                          const Vector& position, const SO2<Scalar>& heading,
                                          const ReferenceState<Scalar>& reference, Scalar& xi) const noexcept {
+#ifdef UNICYCLE_NO_BASELINES
+    // Not reached: ControllerConfig::validate() refuses every law but kGeometric.
+    static_cast<void>(config), static_cast<void>(m), static_cast<void>(position), static_cast<void>(heading);
+    static_cast<void>(reference), static_cast<void>(xi);
+    return {Scalar(0), Scalar(0), Status::kOutOfRange};
+#else
     switch (config.law) {
       case Law::kKanayama:
         return kanayama_.compute(position, heading, reference);
@@ -201,16 +212,19 @@ class LawSet {
         break;
     }
     return {};
+#endif
   }
 
   GeometricTracker<Scalar> tracker_;
   GeometricTracker<Scalar> reverse_tracker_;    // the backward-only law (kDirectionOfTravel)
   GeometricTracker<Scalar> both_ways_tracker_;  // the bidirectional law, backing out (traction.hpp)
+#ifndef UNICYCLE_NO_BASELINES                   // firmware that runs the geometric law alone (docs/guide/firmware.md)
   KanayamaTracker<Scalar> kanayama_;
   SamsonTracker<Scalar> samson_;
   OffsetPointTracker<Scalar> offset_point_;
   DynamicFeedbackLinearization<Scalar> dynamic_linearization_;
   std::shared_ptr<const LtvUnicycleTracker<Scalar>> ltv_;  // its gain table, built only for kLtv
+#endif
 };
 
 }  // namespace unicycle::controller

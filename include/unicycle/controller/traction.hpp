@@ -111,7 +111,7 @@ class Traction {
   /// 1 − exp(−h speed_up/τ_t): the low-pass's step; 0 when monitoring is off.
   static Scalar stepOf(const ControllerConfig<Scalar>& config, double speed_up) {
     if (!config.traction.enabled) return Scalar(0);
-    return Scalar(-std::expm1(-double(config.period) * speed_up / double(config.traction.filter_time)));
+    return -std::expm1(-config.period * Scalar(speed_up) / config.traction.filter_time);
   }
 
   Scalar gain_;           // at τ_t, while traction holds
