@@ -10,8 +10,6 @@ endif()
 # The Cortex-M4F firmware (examples/firmware), built with the Arm toolchain when the machine has
 # it, and its loop built for this machine (firmware_host), which checks the firmware's results
 # run in QEMU.
-add_executable(firmware_host firmware/host.cpp)
-target_link_libraries(firmware_host PRIVATE unicycle::unicycle)
 find_program(UNICYCLE_ARM_CXX arm-none-eabi-g++)
 find_program(UNICYCLE_QEMU_ARM qemu-system-arm)
 set(firmware_default OFF)
@@ -20,6 +18,8 @@ if(UNICYCLE_ARM_CXX AND NOT CMAKE_CROSSCOMPILING)
 endif()
 option(UNICYCLE_BUILD_FIRMWARE "Build the Cortex-M4F firmware example (needs gcc-arm-none-eabi)" ${firmware_default})
 if(UNICYCLE_BUILD_FIRMWARE)
+  add_executable(firmware_host firmware/host.cpp)
+  target_link_libraries(firmware_host PRIVATE unicycle::unicycle)
   include(ExternalProject)
   if(POLICY CMP0225)  # the firmware is not installed; its prefix is ExternalProject's
     cmake_policy(SET CMP0225 NEW)

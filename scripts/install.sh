@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # Installs everything unicycle needs on Debian 12, as root: the system packages (compiler, CMake,
-# Ninja, ccache, Eigen, GoogleTest, Google Benchmark, clang-format, Doxygen, the Arm toolchain and
-# QEMU) and the Python package with its test extras into the virtual environment .venv at the top
-# of the repository. Safe to run again.
+# Ninja, ccache, Eigen, GoogleTest, Google Benchmark, clang-format, Doxygen) and the Python
+# package with its test extras into the virtual environment .venv at the top of the repository.
+# Safe to run again. The cross toolchains and QEMU are installed by the scripts that use them
+# (scripts/firmware.sh, scripts/aarch64.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake ninja-build pkg-config ccache libeigen3-dev libgtest-dev libbenchmark-dev clang-format doxygen
-          # the Cortex-M4F firmware example and its test in QEMU (examples/firmware)
-          gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+packages=(g++ cmake ninja-build pkg-config ccache libeigen3-dev libgtest-dev libbenchmark-dev clang-format doxygen)
 if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
   packages+=(python3 python3-dev python3-venv)
 fi
@@ -21,11 +20,11 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip
 # UNICYCLE_BUILD_TREE=DIR (the test command): the module is built in DIR together with the C++
 # tests, the examples and the library for float and double, one build for both suites instead of
-# two that compile the library twice.
+# two that compile the library twice. The firmware is built and checked by scripts/firmware.sh.
 config=()
 if [ -n "${UNICYCLE_BUILD_TREE:-}" ]; then
   for define in UNICYCLE_BUILD_TESTS=ON UNICYCLE_BUILD_EXAMPLES=ON UNICYCLE_INSTALL=ON UNICYCLE_TEST_DOUBLE_ONLY=OFF \
-                UNICYCLE_BUILD_BENCHMARKS=OFF; do
+                UNICYCLE_BUILD_BENCHMARKS=OFF UNICYCLE_BUILD_FIRMWARE=OFF; do
     config+=(-C "cmake.define.$define")
   done
   config+=(-C "build-dir=$UNICYCLE_BUILD_TREE" -C build.targets=all)
