@@ -16,9 +16,10 @@
 namespace unicycle::detail {
 
 /// exp(a) by scaling and squaring (Moler and Van Loan, "Nineteen dubious ways to compute the
-/// exponential of a matrix", 2003, method 3): a / 2^s with ‖a / 2^s‖₁ ≤ 1/2, its Taylor series to
-/// degree 18 in Horner's form (the remainder below 1e-22 of the sum), then s squarings. A matrix
-/// with an entry that is not finite gives NaN entries.
+/// exponential of a matrix, twenty-five years later", SIAM Review 45(1), 2003, method 3):
+/// a / 2^s with ‖a / 2^s‖₁ ≤ 1/2, its Taylor series to degree 18 in Horner's form (the remainder
+/// below 1e-22 of the sum), then s squarings. A matrix with an entry that is not finite gives
+/// NaN entries.
 template <int N>
 Eigen::Matrix<double, N, N> taylorExponential(Eigen::Matrix<double, N, N> a) {
   using Matrix = Eigen::Matrix<double, N, N>;
