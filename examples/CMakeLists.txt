@@ -33,10 +33,11 @@ if(UNICYCLE_BUILD_FIRMWARE)
                -DUNICYCLE_EIGEN_INCLUDE_DIR=${EIGEN3_INCLUDE_DIR}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${firmware_dir}/square_firmware.elf ${firmware_dir}/tick_firmware.elf)
+    BUILD_BYPRODUCTS ${firmware_dir}/square_firmware.elf ${firmware_dir}/tick_firmware.elf ${firmware_dir}/tick_robot.elf)
   if(UNICYCLE_BUILD_TESTS AND UNICYCLE_QEMU_ARM)
     add_test(NAME firmware_matches_host
       COMMAND ${CMAKE_COMMAND} -DQEMU=${UNICYCLE_QEMU_ARM} -DFIRMWARE=${firmware_dir}/square_firmware.elf
+              -DTICK=${firmware_dir}/tick_robot.elf
               -DHOST=$<TARGET_FILE:firmware_host> -DOUTPUT=${firmware_dir}/firmware.txt
               -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check.cmake)
   endif()

@@ -30,7 +30,12 @@ target_compile_definitions(square_firmware PRIVATE FIRMWARE_SEMIHOSTING)
 target_link_options(square_firmware PRIVATE --specs=rdimon.specs)
 
 # The Controller as a board's firmware runs it, in the timer's interrupt: its size is the
-# library's cost in flash and RAM (-fstack-usage gives its frames, for the stack it needs).
+# library's cost in flash.
 unicycle_firmware(tick_firmware tick.cpp startup.cpp)
-target_compile_options(tick_firmware PRIVATE -fstack-usage)
 target_link_options(tick_firmware PRIVATE --specs=nosys.specs)
+
+# The same program with a simulated robot (FIRMWARE_SIMULATED_ROBOT), run in QEMU by the check:
+# its final error against the host's, and the heap and stack it takes.
+unicycle_firmware(tick_robot tick.cpp startup.cpp)
+target_compile_definitions(tick_robot PRIVATE FIRMWARE_SIMULATED_ROBOT FIRMWARE_SEMIHOSTING)
+target_link_options(tick_robot PRIVATE --specs=rdimon.specs)

@@ -1,6 +1,7 @@
 // The firmware's loop (square_loop.hpp) built for the host: prints the same lines as the
 // firmware (without its instruction counts), and with `--compare FILE` checks the firmware's
-// output FILE against them: every configuration's final tracking error within 1e-5 m.
+// output FILE against them: every configuration's final tracking error within 1e-5 m, and the
+// board's program ("tick") against the default's.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,17 @@ int main(int argc, char** argv) {
     std::printf("  firmware %.9f m, host %.9f m: differ by %.3g m (at most %.0e)\n", found->second,
                 double(r.final_error), difference, kTolerance);
     failed += !(difference <= kTolerance) || r.faults != 0;
+    // The board's program (tick.cpp with the simulated robot) runs the default in the interrupt.
+    const auto tick = firmware.find("tick");
+    if (i != 1 || tick == firmware.end()) continue;
+    const double tick_difference = std::abs(tick->second - double(r.final_error));
+    std::printf("  the board's program %.9f m: differs by %.3g m (at most %.0e)\n", tick->second, tick_difference,
+                kTolerance);
+    failed += !(tick_difference <= kTolerance);
+  }
+  if (compare && firmware.find("tick") == firmware.end()) {
+    std::printf("the board's program printed no result\n");
+    ++failed;
   }
   return failed == 0 ? 0 : 1;
 }

@@ -4,15 +4,28 @@
 // wheel servos read; a fault status or a problem in the configuration stops the wheels. Built
 // with the options of a board's firmware (no semihosting, -Os), its size is the flash and RAM
 // the library costs (scripts/firmware.sh, docs/performance.md "On a microcontroller").
+//
+// With FIRMWARE_SIMULATED_ROBOT (tick_robot.elf, run in QEMU by the firmware's check) the robot
+// is the plant with the paper's slip: main steps it over each period with the command the
+// interrupt wrote, and after the square's 120 s prints the final error and the stack's
+// high-water mark through semihosting.
 #include <unicycle/controller.hpp>
 #include <unicycle/references.hpp>
 
 #include <cstdint>
+#ifdef FIRMWARE_SIMULATED_ROBOT
+#include <unicycle/plant.hpp>
+
+#include <malloc.h>
+
+#include <cstdio>
+#include <cstdlib>
+#endif
 
 namespace {
 
 constexpr std::uint32_t kCoreClock = 25000000;  ///< the MPS2's Cortex-M4 clock [Hz]
-constexpr std::uint32_t kRate = 100;            ///< ControllerConfig's default period, 0.01 s [Hz]
+constexpr std::uint32_t kRate = 100;            ///< 1 / ControllerConfig's default period [Hz]
 
 /// What the odometry writes each period (the pose in the reference's frame).
 struct PoseBlock {
@@ -30,7 +43,8 @@ volatile CommandBlock command_out;
 
 unicycle::Controller<float>* controller = nullptr;
 const unicycle::PiecewisePolynomial<float>* square = nullptr;
-std::uint32_t period_count = 0;
+volatile std::uint32_t period_count = 0;
+float period = 0;  ///< the configuration's [s]
 
 void stopWheels(std::uint32_t status) {
   command_out.speed = 0;
@@ -59,13 +73,70 @@ extern "C" void SysTick_Handler() {
   const unicycle::Vector2<float> position(pose_in.x, pose_in.y);
   unicycle::SO2<float> heading;
   if (!readHeading(heading)) return stopWheels(static_cast<std::uint32_t>(unicycle::Status::kOutOfRange));
-  const unicycle::Time t = double(period_count++) / kRate;
+  const std::uint32_t k = period_count;
+  period_count = k + 1;
+  const unicycle::Time t = double(k) * double(period);
   const auto result = controller->command(t, position, heading, *square);
   if (unicycle::isFault(result.status)) return stopWheels(static_cast<std::uint32_t>(result.status));
   command_out.speed = result.command.speed;
   command_out.yaw_rate = result.command.yaw_rate;
   command_out.status = static_cast<std::uint32_t>(result.status);
 }
+
+#ifdef FIRMWARE_SIMULATED_ROBOT
+namespace {
+
+extern "C" std::uint32_t __stack_bottom, __stack_top;
+constexpr std::uint32_t kPaint = 0xC0FFEE11u;
+
+/// The robot of the check: the plant stepped by main after each interrupt (the command held over
+/// the period, as square_loop.hpp's loop holds it). A static object, so that main's frame is the
+/// board's; its constructor, before main, paints the stack for the high-water mark.
+struct SimulatedRobot {
+  static constexpr std::uint32_t kPeriods = 12000;  ///< the square's 120 s
+  unicycle::Unicycle<float> plant{unicycle::Disturbance<float>::paper()};
+  unicycle::Pose<float> pose{unicycle::Vector2<float>::Zero(), unicycle::SO2<float>(unicycle::detail::pi<float>() / 3)};
+  std::uint32_t stepped = 0;
+
+  SimulatedRobot() {
+    std::uintptr_t sp;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    for (auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_bottom);
+         reinterpret_cast<std::uintptr_t>(p) < sp - 64; ++p)
+      *p = kPaint;
+    write();
+  }
+  void write() {
+    pose_in.x = pose.position.x();
+    pose_in.y = pose.position.y();
+    pose_in.cos_heading = pose.heading.cos();
+    pose_in.sin_heading = pose.heading.sin();
+    pose_in.sequence = stepped + 1;
+  }
+  /// After an interrupt: the period it commanded, then at the end the report and the exit.
+  [[gnu::noinline]] void afterInterrupt(const unicycle::PiecewisePolynomial<float>& reference) {
+    if (period_count == stepped) return;
+    const unicycle::Time t = double(stepped) * double(period);
+    pose = plant.exactStep(pose, command_out.speed, command_out.yaw_rate, period, t);
+    ++stepped;
+    write();
+    if (stepped < kPeriods) return;
+    const float error = (pose.position - reference.evaluate(double(stepped) * double(period)).position).norm();
+    const std::uint32_t* p = &__stack_bottom;
+    while (*p == kPaint) ++p;
+    const unsigned long stack = reinterpret_cast<std::uintptr_t>(&__stack_top) - reinterpret_cast<std::uintptr_t>(p);
+    const struct mallinfo heap = mallinfo();
+    std::printf("tick: final_error_nm=%ld periods=%lu status=%lu stack_bytes=%lu heap_bytes=%lu\n", long(error * 1e9f),
+                static_cast<unsigned long>(stepped), static_cast<unsigned long>(command_out.status), stack,
+                static_cast<unsigned long>(heap.arena));
+    std::exit(0);
+  }
+};
+
+SimulatedRobot robot;
+
+}  // namespace
+#endif
 
 int main() {
   unicycle::setProblemHandler(refuse);
@@ -78,9 +149,15 @@ int main() {
   tracker.reset(unicycle::Vector2<float>(pose_in.x, pose_in.y), heading);
   controller = &tracker;
   square = &reference;
+  period = tracker.config().period;
   // SysTick (ARMv7-M): reload for kRate on the core clock, interrupt on, counter on.
   *reinterpret_cast<volatile std::uint32_t*>(0xE000E014) = kCoreClock / kRate - 1;
   *reinterpret_cast<volatile std::uint32_t*>(0xE000E018) = 0;
   *reinterpret_cast<volatile std::uint32_t*>(0xE000E010) = 0x7;
-  for (;;) __asm__ volatile("wfi");
+  for (;;) {
+    __asm__ volatile("wfi");
+#ifdef FIRMWARE_SIMULATED_ROBOT
+    robot.afterInterrupt(reference);
+#endif
+  }
 }
