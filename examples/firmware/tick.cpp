@@ -24,8 +24,7 @@
 
 namespace {
 
-constexpr std::uint32_t kCoreClock = 25000000;  ///< the MPS2's Cortex-M4 clock [Hz]
-constexpr std::uint32_t kRate = 100;            ///< 1 / ControllerConfig's default period [Hz]
+constexpr double kCoreClock = 25e6;  ///< the MPS2's Cortex-M4 clock [Hz]
 
 /// What the odometry writes each period (the pose in the reference's frame).
 struct PoseBlock {
@@ -150,8 +149,8 @@ int main() {
   controller = &tracker;
   square = &reference;
   period = tracker.config().period;
-  // SysTick (ARMv7-M): reload for kRate on the core clock, interrupt on, counter on.
-  *reinterpret_cast<volatile std::uint32_t*>(0xE000E014) = kCoreClock / kRate - 1;
+  // SysTick (ARMv7-M): an interrupt every period of the core clock, counter on.
+  *reinterpret_cast<volatile std::uint32_t*>(0xE000E014) = std::uint32_t(kCoreClock * double(period) + 0.5) - 1;
   *reinterpret_cast<volatile std::uint32_t*>(0xE000E018) = 0;
   *reinterpret_cast<volatile std::uint32_t*>(0xE000E010) = 0x7;
   for (;;) {
