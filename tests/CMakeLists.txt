@@ -62,9 +62,10 @@ if(UNICYCLE_INSTALL)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
 endif()
 
-# The headers as firmware compiles them (-fno-exceptions -fno-rtti, the geometric law alone):
-# the handler instead of a throw. The library's compiled instantiations have exceptions and the
-# baselines, so this program uses the headers alone. Not in the sanitizer build, which re-checks the main suite's memory.
+# The headers as firmware compiles them (-fno-exceptions -fno-rtti, the geometric law alone, the
+# compact exponential): the handler instead of a throw. The library's compiled instantiations
+# have exceptions and the baselines, so this program uses the headers alone. Not in the
+# sanitizer build, which re-checks the main suite's memory.
 if(NOT UNICYCLE_SANITIZE)
   add_executable(unicycle_no_exceptions_tests cpp/test_no_exceptions.cpp)
   target_link_libraries(unicycle_no_exceptions_tests PRIVATE unicycle::headers GTest::gtest GTest::gtest_main)

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     failed += !(difference <= kTolerance) || r.faults != 0;
     // The board's program (tick.cpp with the simulated robot) runs the default in the interrupt.
     const auto tick = firmware.find("tick");
-    if (i != 1 || tick == firmware.end()) continue;
+    if (std::strcmp(setting.name, "default") != 0 || tick == firmware.end()) continue;
     const double tick_difference = std::abs(tick->second - double(r.final_error));
     std::printf("  the board's program %.9f m: differs by %.3g m (at most %.0e)\n", tick->second, tick_difference,
                 kTolerance);

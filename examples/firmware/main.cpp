@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "square_loop.hpp"
+#include "stack_watermark.hpp"
 
 namespace {
 
@@ -29,18 +30,10 @@ double instructionsPerTick() {
   return 2.0 * kTurns / elapsed;
 }
 
-// The stack's high-water mark: the stack below the current frame is painted, and after a run
-// the deepest word no longer painted tells how deep it went.
-extern "C" std::uint32_t __stack_bottom, __stack_top;
-constexpr std::uint32_t kPaint = 0xC0FFEE11u;
-
-std::uintptr_t stackPointer() {
-  std::uintptr_t sp;
-  __asm__ volatile("mov %0, sp" : "=r"(sp));
-  return sp;
-}
-std::uint32_t stackUsed(std::uintptr_t from);
-void paintStack();
+using firmware::paintStack;
+using firmware::stackPointer;
+using firmware::stackTop;
+using firmware::stackUsed;
 
 /// Counts the timer's ticks between begin() and end(): the total and the largest. At the first
 /// begin() it takes the stack's high-water mark of the construction (from the stack's top: the
@@ -54,7 +47,7 @@ struct Probe {
   std::uintptr_t loop_sp = 0;
   void begin() {
     if (loop_sp == 0) {
-      construction_stack = stackUsed(reinterpret_cast<std::uintptr_t>(&__stack_top));
+      construction_stack = stackUsed(stackTop());
       loop_sp = stackPointer();
       paintStack();
     }
@@ -66,17 +59,6 @@ struct Probe {
     if (elapsed > largest) largest = elapsed;
   }
 };
-
-void paintStack() {
-  auto* const end = reinterpret_cast<volatile std::uint32_t*>(stackPointer() - 64);  // below this frame
-  for (auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_bottom); p < end; ++p) *p = kPaint;
-}
-/// The bytes between `from` and the deepest word no longer painted.
-std::uint32_t stackUsed(std::uintptr_t from) {
-  const std::uint32_t* p = &__stack_bottom;
-  while (reinterpret_cast<std::uintptr_t>(p) < from && *p == kPaint) ++p;
-  return static_cast<std::uint32_t>(from - reinterpret_cast<std::uintptr_t>(p));
-}
 
 void reportAndStop(const unicycle::Problem& problem) {
   std::printf("problem: %s\n", problem.fieldName().data());
@@ -111,8 +93,7 @@ int main() {
         setting.name, long(r.final_error * 1e9f), static_cast<unsigned long>(bits), long(r.worst_error * 1e9f),
         r.periods, r.faults, long(double(probe.total) * per_tick / double(r.periods) + 0.5),
         long(probe.largest * per_tick + 0.5), static_cast<unsigned long>(stackUsed(probe.loop_sp)),
-        static_cast<unsigned long>(probe.construction_stack),
-        static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(&__stack_top) - probe.loop_sp),
+        static_cast<unsigned long>(probe.construction_stack), static_cast<unsigned long>(stackTop() - probe.loop_sp),
         static_cast<unsigned long>(heap.arena));
     failed += r.faults != 0;
   }

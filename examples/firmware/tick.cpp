@@ -20,6 +20,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+
+#include "stack_watermark.hpp"
 #endif
 
 namespace {
@@ -85,9 +87,6 @@ extern "C" void SysTick_Handler() {
 #ifdef FIRMWARE_SIMULATED_ROBOT
 namespace {
 
-extern "C" std::uint32_t __stack_bottom, __stack_top;
-constexpr std::uint32_t kPaint = 0xC0FFEE11u;
-
 /// The robot of the check: the plant stepped by main after each interrupt (the command held over
 /// the period, as square_loop.hpp's loop holds it). A static object, so that main's frame is the
 /// board's; its constructor, before main, paints the stack for the high-water mark.
@@ -98,11 +97,7 @@ struct SimulatedRobot {
   std::uint32_t stepped = 0;
 
   SimulatedRobot() {
-    std::uintptr_t sp;
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-    for (auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_bottom);
-         reinterpret_cast<std::uintptr_t>(p) < sp - 64; ++p)
-      *p = kPaint;
+    firmware::paintStack();
     write();
   }
   void write() {
@@ -121,9 +116,7 @@ struct SimulatedRobot {
     write();
     if (stepped < kPeriods) return;
     const float error = (pose.position - reference.evaluate(double(stepped) * double(period)).position).norm();
-    const std::uint32_t* p = &__stack_bottom;
-    while (*p == kPaint) ++p;
-    const unsigned long stack = reinterpret_cast<std::uintptr_t>(&__stack_top) - reinterpret_cast<std::uintptr_t>(p);
+    const unsigned long stack = firmware::stackUsed(firmware::stackTop());
     const struct mallinfo heap = mallinfo();
     std::printf("tick: final_error_nm=%ld periods=%lu status=%lu stack_bytes=%lu heap_bytes=%lu\n", long(error * 1e9f),
                 static_cast<unsigned long>(stepped), static_cast<unsigned long>(command_out.status), stack,
