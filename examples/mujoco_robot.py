@@ -38,6 +38,11 @@ TRACK_WIDTH = 0.30
 #: The robot's limits: 0.45 m/s, 2 rad/s, 9 rad/s per wheel.
 LIMITS = dict(max_speed=0.45, max_yaw_rate=2.0, max_wheel_speed=9.0, track_width=TRACK_WIDTH,
               wheel_radius=WHEEL_RADIUS)
+#: The chassis' centre behind the wheels' axle [m], so that its weight rests on the caster too
+#: and the robot does not rock onto its nose when it drives downhill or brakes.
+CHASSIS_OFFSET = -0.02
+#: The caster's friction: a low-friction skid (a ball caster's rolling is not modelled).
+CASTER_FRICTION = 0.1
 
 
 @dataclass(frozen=True)
@@ -54,9 +59,10 @@ class Patch:
 def robot_xml(tilt_deg: float = 0.0, friction: float = 1.0, max_torque: float = 1.5,
               patches: Sequence[Patch] = ()) -> str:
     """The MJCF model: a floor tilted by ``tilt_deg`` about the x axis (its +y uphill), the
-    chassis on a free joint, two hinge wheels with velocity servos (torque limited) and a skid
-    caster. The wheels' friction takes precedence over the floor's (``priority``), so that a
-    patch is the wheels' friction changed where they stand (``run``); it is drawn, not collided."""
+    chassis on a free joint (its centre CHASSIS_OFFSET behind the axle), two hinge wheels with
+    velocity servos (torque limited) and a skid caster. The wheels' and the caster's friction take
+    precedence over the floor's (``priority``), so that a patch is the wheels' friction changed
+    where they stand (``run``); it is drawn, not collided."""
     half = TRACK_WIDTH / 2
     drawn = "".join(
         f'<geom type="box" size="{(p.x[1] - p.x[0]) / 2} {(p.y[1] - p.y[0]) / 2} 0.0005" '
@@ -75,7 +81,7 @@ def robot_xml(tilt_deg: float = 0.0, friction: float = 1.0, max_torque: float = 
     </body>
     <body name="chassis" pos="0 0 {WHEEL_RADIUS + 0.01}">
       <freejoint/>
-      <geom type="box" size="0.15 0.12 0.03" pos="0 0 0.02" mass="4"/>
+      <geom type="box" size="0.15 0.12 0.03" pos="{CHASSIS_OFFSET} 0 0.02" mass="4"/>
       <body name="left_wheel" pos="0 {half} 0">
         <joint name="left" type="hinge" axis="0 1 0" damping="0.001"/>
         <geom name="left_tyre" type="cylinder" size="{WHEEL_RADIUS} 0.015" euler="90 0 0" mass="0.3" priority="1"/>
@@ -84,7 +90,8 @@ def robot_xml(tilt_deg: float = 0.0, friction: float = 1.0, max_torque: float = 
         <joint name="right" type="hinge" axis="0 1 0" damping="0.001"/>
         <geom name="right_tyre" type="cylinder" size="{WHEEL_RADIUS} 0.015" euler="90 0 0" mass="0.3" priority="1"/>
       </body>
-      <geom name="caster" type="sphere" size="0.02" pos="-0.12 0 {0.02 - WHEEL_RADIUS}" mass="0.05"/>
+      <geom name="caster" type="sphere" size="0.02" pos="-0.12 0 {0.02 - WHEEL_RADIUS}" mass="0.05"
+            friction="{CASTER_FRICTION} 0.005 0.0001" priority="1"/>
     </body>
   </worldbody>
   <actuator>
@@ -98,8 +105,8 @@ def robot_xml(tilt_deg: float = 0.0, friction: float = 1.0, max_torque: float = 
 @dataclass
 class RobotRun:
     """One run: per period, the time, the pose measured, the reference (at the Controller's own
-    time, ``reference_time``), the command, whether traction was reported lost, and whether a
-    wheel stood on a patch."""
+    time, ``reference_time``), the command, whether traction was reported lost, whether a wheel
+    stood on a patch, and the chassis' pitch relative to the floor [rad] (positive nose down)."""
     time: np.ndarray
     position: np.ndarray
     heading: np.ndarray
@@ -108,6 +115,7 @@ class RobotRun:
     yaw_rate: np.ndarray
     traction_lost: np.ndarray
     on_patch: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    pitch: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def error(self) -> np.ndarray:
@@ -150,12 +158,13 @@ def run(reference, duration: float = 60.0, tilt_deg: float = 0.0, config: Option
     tyres = [(model.geom("left_tyre").id, model.body("left_wheel").id),
              (model.geom("right_tyre").id, model.body("right_wheel").id)]
     log = RobotRun(np.zeros(n), np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n), np.zeros(n),
-                   np.zeros(n, bool), np.zeros(n, bool))
+                   np.zeros(n, bool), np.zeros(n, bool), np.zeros(n))
     for k in range(n):
         t = k * config.period
         p = floor.T @ data.xpos[chassis]
         rotation = floor.T @ data.xmat[chassis].reshape(3, 3)
         theta = math.atan2(rotation[1, 0], rotation[0, 0])
+        log.pitch[k] = math.asin(-rotation[2, 0])
         out = controller.step(t, p[:2], theta)
         if uc.Status(out.status) in (uc.Status.NON_FINITE_INPUT, uc.Status.INVALID_HEADING, uc.Status.OUT_OF_RANGE,
                                      uc.Status.TIME_NOT_INCREASING):

@@ -39,13 +39,18 @@ def test_the_default_controller_tracks_a_circle_on_the_physics_robot():
 
 
 def test_across_a_slope_the_estimates_take_out_most_of_the_pull():
-    # A 6° side slope pulls the robot downhill once a lap, by a slip that turns with the heading;
-    # without any estimate it stays in the error.
+    # A 6° side slope pulls the robot downhill once a lap, by a slip that turns with the heading:
+    # the default settles below 2 mm (0.94 mm); the paper's estimator alone leaves three times
+    # that, and without any estimate the pull stays in the error.
     run = mujoco_robot.run_scenario("slope_circle")
+    paper = mujoco_robot.run_scenario("slope_circle", _config(estimator_model=uc.EstimatorModel.paper()))
     off = mujoco_robot.run_scenario("slope_circle", _config(estimator_model=uc.EstimatorModel.off()))
-    assert run.rms_error(after=20.0) < 3e-3
-    assert off.rms_error(after=20.0) > 1.5 * run.rms_error(after=20.0)
+    assert run.rms_error(after=20.0) < 2e-3
+    assert paper.rms_error(after=20.0) > 2 * run.rms_error(after=20.0)
+    assert off.rms_error(after=20.0) > 2 * run.rms_error(after=20.0)
     assert not run.traction_lost.any()
+    # The chassis rests on its caster all the way round: it never rocks onto its nose.
+    assert np.abs(run.pitch).max() < np.radians(1.0)
 
 
 def _through_the_tile(run):
@@ -60,7 +65,7 @@ def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
     # traction, holds its estimates, keeps |r| within 0.3 rad/s, and so drives on through it.
     run = mujoco_robot.run_scenario("wet_tile")
     enter, leave = _through_the_tile(run)
-    assert leave - enter < 15.0                       # 10.5 s on the tile
+    assert leave - enter < 15.0                       # 8.6 s on the tile
     assert not run.traction_lost[run.time < enter].any()  # never before it
     assert run.traction_lost[(run.time >= enter) & (run.time <= leave)].mean() > 0.5
     after = run.time >= leave + 15.0
@@ -79,10 +84,10 @@ def test_the_default_backs_out_of_an_icy_tile_and_rejoins_the_reference():
     # back the direction of travel takes it round the tile to the reference that ran on.
     run = mujoco_robot.run_scenario("icy_tile")
     enter, leave = _through_the_tile(run)
-    assert leave - enter < 45.0                       # 34 s on the tile
+    assert leave - enter < 45.0                       # 32 s on the tile
     assert (run.speed < -0.05).any()                  # it backed out
     back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
-    assert back - leave < 15.0                        # back within 5 cm 12.6 s after leaving it
+    assert back - leave < 15.0                        # back within 5 cm 12.2 s after leaving it
     assert run.error[-1] < 0.01
     # Without backing out it never leaves the tile.
     config = _config()
