@@ -7,10 +7,10 @@ py::tuple extendedState(const SampledExtendedEstimatord::Snapshot& s) {
   return py::make_tuple(Eigen::Vector4d(s.xi), Eigen::Matrix<double, 4, 2>(s.omega), s.body_slip, s.yaw_bias,
                         s.slip_output, Eigen::Matrix2d(s.slip_regressor), s.yaw_output, s.yaw_regressor, s.position,
                         s.heading, s.yaw_scale, s.yaw_scale_regressor, s.actuator_lag, Eigen::Vector4d(s.omega_lag),
-                        s.lag_regressor, s.last_speed);
+                        s.lag_regressor, s.last_speed, s.last_yaw_rate, s.yaw_lag_regressor);
 }
 SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
-  const PickledState t(state.cast<py::tuple>(), "extended estimator", {10, 12, 16});
+  const PickledState t(state.cast<py::tuple>(), "extended estimator", {10, 12, 16, 18});
   SampledExtendedEstimatord::Snapshot s;
   s.xi = t[0].cast<Eigen::Vector4d>();
   s.omega = t[1].cast<Eigen::Matrix<double, 4, 2>>();
@@ -31,6 +31,10 @@ SampledExtendedEstimatord::Snapshot extendedStateFrom(const py::handle& state) {
     s.omega_lag = t[13].cast<Eigen::Vector4d>();
     s.lag_regressor = t[14].cast<Vec2>();
     s.last_speed = t[15].cast<double>();
+  }
+  if (t.has(18)) {
+    s.last_yaw_rate = t[16].cast<double>();
+    s.yaw_lag_regressor = t[17].cast<double>();
   }
   return s;
 }
@@ -155,7 +159,8 @@ void bindEstimator(py::module_& m) {
       .def(py::init([](bool drift, bool body_slip, bool yaw_bias, double body_slip_gain, double body_slip_speed,
                        double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time,
                        bool yaw_scale, double yaw_scale_rate, double max_yaw_scale, bool actuator_lag,
-                       double max_actuator_lag, double actuator_lag_weight, bool speed_scale) {
+                       double max_actuator_lag, double actuator_lag_weight, bool speed_scale, bool yaw_lag,
+                       double yaw_lag_acceleration) {
              EstimatorModeld m;
              m.drift = drift;
              m.body_slip = body_slip;
@@ -173,6 +178,8 @@ void bindEstimator(py::module_& m) {
              m.max_actuator_lag = max_actuator_lag;
              m.actuator_lag_weight = actuator_lag_weight;
              m.speed_scale = speed_scale;
+             m.yaw_lag = yaw_lag;
+             m.yaw_lag_acceleration = yaw_lag_acceleration;
              detail::require(m.validate());
              return m;
            }),
@@ -189,10 +196,14 @@ void bindEstimator(py::module_& m) {
            py::arg("actuator_lag") = EstimatorModeld{}.actuator_lag,
            py::arg("max_actuator_lag") = EstimatorModeld{}.max_actuator_lag,
            py::arg("actuator_lag_weight") = EstimatorModeld{}.actuator_lag_weight,
-           py::arg("speed_scale") = EstimatorModeld{}.speed_scale)
+           py::arg("speed_scale") = EstimatorModeld{}.speed_scale, py::arg("yaw_lag") = EstimatorModeld{}.yaw_lag,
+           py::arg("yaw_lag_acceleration") = EstimatorModeld{}.yaw_lag_acceleration)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
       .def_static("extended", &EstimatorModeld::extended,
                   "Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).")
+      .def_static("robot", &EstimatorModeld::robot,
+                  "extended() with the drive's lag learned from the heading's rate (yaw_lag): the Controller's "
+                  "default.")
       .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
       .def_property_readonly("beyond_paper", &EstimatorModeld::beyondPaper)
       .def_property("drift", fieldGetter(&EstimatorModeld::drift), validatedSetter(&EstimatorModeld::drift))
@@ -204,7 +215,14 @@ void bindEstimator(py::module_& m) {
       .def_property("max_yaw_scale", fieldGetter(&EstimatorModeld::max_yaw_scale),
                     validatedSetter(&EstimatorModeld::max_yaw_scale))
       .def_property("actuator_lag", fieldGetter(&EstimatorModeld::actuator_lag),
-                    validatedSetter(&EstimatorModeld::actuator_lag))
+                    validatedSetter(&EstimatorModeld::actuator_lag),
+                    "The drive's lag τ (v_a = v − τ v̇) learned from the translation.")
+      .def_property("yaw_lag", fieldGetter(&EstimatorModeld::yaw_lag), validatedSetter(&EstimatorModeld::yaw_lag),
+                    "The drive's lag τ learned from the heading's rate alone (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ); "
+                    "at most one of actuator_lag and yaw_lag.")
+      .def_property("yaw_lag_acceleration", fieldGetter(&EstimatorModeld::yaw_lag_acceleration),
+                    validatedSetter(&EstimatorModeld::yaw_lag_acceleration),
+                    "ṙ_s [rad/s²]: the yaw acceleration that scales yaw_lag's τ against the bias.")
       .def_property("speed_scale", fieldGetter(&EstimatorModeld::speed_scale),
                     validatedSetter(&EstimatorModeld::speed_scale),
                     "The forward slip as a speed scale k v R e1 (signed with v) in place of c_x ‖v‖ R e1.")
@@ -229,17 +247,18 @@ void bindEstimator(py::module_& m) {
              auto flag = [](bool b) { return std::string(b ? "True" : "False"); };
              return "EstimatorModel(drift=" + flag(m.drift) + ", body_slip=" + flag(m.body_slip) +
                     ", yaw_bias=" + flag(m.yaw_bias) + ", yaw_scale=" + flag(m.yaw_scale) +
-                    ", actuator_lag=" + flag(m.actuator_lag) + ", speed_scale=" + flag(m.speed_scale) + ")";
+                    ", actuator_lag=" + flag(m.actuator_lag) + ", yaw_lag=" + flag(m.yaw_lag) +
+                    ", speed_scale=" + flag(m.speed_scale) + ")";
            })
-      // the yaw scale's three fields, then the actuator lag's three, then the speed scale came
-      // last: a model pickled without them loads with them off
+      // the yaw scale's three fields, then the actuator lag's three, the speed scale, then the
+      // yaw lag's two came last: a model pickled without them loads with them off
       .def(fieldPickleSince<9>(
           &EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
           &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed, &EstimatorModeld::max_body_slip,
           &EstimatorModeld::yaw_bias_gain, &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time,
           &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale,
           &EstimatorModeld::actuator_lag, &EstimatorModeld::max_actuator_lag, &EstimatorModeld::actuator_lag_weight,
-          &EstimatorModeld::speed_scale));
+          &EstimatorModeld::speed_scale, &EstimatorModeld::yaw_lag, &EstimatorModeld::yaw_lag_acceleration));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
                                    "δ̂ = δ̂_w + ‖v‖ R ĉ + k̂ v R e1 and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator "

@@ -31,6 +31,7 @@ def configured(config=None, **fields):
 
 def lag_estimated():
     model = uc.ControllerConfig().estimator_model
+    model.yaw_lag = False
     model.actuator_lag = True
     return configured(estimator_model=model)
 
@@ -43,7 +44,7 @@ def never_backing_out():
 
 CIRCLE_ROWS = (
     ("`ControllerConfig()` (the default)", configured),
-    ("the default with `EstimatorModel.actuator_lag`", lag_estimated),
+    ("the default, the lag learned from the translation (`actuator_lag`)", lag_estimated),
     ("the default with the paper's estimator and its gains",
      lambda: configured(estimator_model=uc.EstimatorModel.paper(), estimator=uc.EstimatorGains.paper())),
     ("`ControllerConfig.paper()`", lambda: configured(uc.ControllerConfig.paper())),

@@ -40,7 +40,10 @@ inline Setting setting(std::size_t i) {
     c.estimator_model.yaw_bias = i == 4;
     c.estimator_model.yaw_scale = i == 5;
   }
-  c.estimator_model.actuator_lag = i == 6;
+  if (i == 6) {  // the lag learned from the translation in place of the heading's rate
+    c.estimator_model.yaw_lag = false;
+    c.estimator_model.actuator_lag = true;
+  }
   c.estimator_model.speed_scale = i == 7;
   return {kNames[i], c};
 }

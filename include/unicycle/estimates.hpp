@@ -59,9 +59,13 @@ struct EstimatorModel {
   bool body_slip = false;  ///< c of δ = |v| R c
   bool yaw_bias = false;   ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
   bool yaw_scale = false;  ///< s of θ̇ = (1 + s) r + b0 + b1 v
-  /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag (off in extended(): see
-  /// docs/disturbances.md for what it costs where there is none)
+  /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag, learned from the translation (off in
+  /// extended(): see docs/disturbances.md for what it costs where there is none)
   bool actuator_lag = false;
+  /// The same τ learned from the heading's rate alone, θ̇ = (1 + s) r + b0 + b1 v − τ ṙ (a
+  /// drive's lag slows r as it slows v), where the drift observer takes no part: the default's
+  /// (robot()); at most one of actuator_lag and yaw_lag
+  bool yaw_lag = false;
   /// The forward part of the slip as a speed scale, k v R e1 (the robot delivers (1 + k) v along
   /// its heading), in place of the body slip's |v| c_x R e1: the same while driving forwards, of
   /// the opposite sign backwards, as a wheel radius or a loss of traction gives. The regression's
@@ -76,6 +80,8 @@ struct EstimatorModel {
   Scalar yaw_scale_rate = Scalar(1);       ///< r_s [rad/s]: the yaw rate that scales s against b0
   Scalar max_yaw_scale = Scalar(0.5);      ///< |ŝ| is kept at most this (a projection; at most 0.9)
   Scalar max_actuator_lag = Scalar(0.25);  ///< τ̂ is kept in [0, this] [s] (a projection; at most 1)
+  /// ṙ_s [rad/s²]: the yaw acceleration that scales yaw_lag's τ against b0
+  Scalar yaw_lag_acceleration = Scalar(0.7);
   /// w of the normalised gradient's Γ = diag(1, 1, w) over (c_x, c_y, τ): the lag's regressor
   /// (an acceleration, ~v̇) is smaller than the slip's (~|v|), and w = 25 weighs it as if 5× larger
   Scalar actuator_lag_weight = Scalar(25);
@@ -93,6 +99,12 @@ struct EstimatorModel {
     m.yaw_scale = true;
     return m;
   }
+  /// extended() with the lag learned from the heading's rate (yaw_lag): the Controller's default.
+  static EstimatorModel robot() noexcept {
+    EstimatorModel m = extended();
+    m.yaw_lag = true;
+    return m;
+  }
   /// No estimate at all: the tracker sees δ̂ = 0 (a with/without comparison).
   static EstimatorModel off() noexcept {
     EstimatorModel m;
@@ -101,18 +113,23 @@ struct EstimatorModel {
   }
   /// Anything but the paper's estimator alone.
   bool beyondPaper() const noexcept {
-    return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag || speed_scale;
+    return !drift || body_slip || yaw_bias || yaw_scale || actuator_lag || yaw_lag || speed_scale;
   }
-  /// The yaw regression runs (the bias, the scale or both).
-  bool yawRegression() const noexcept { return yaw_bias || yaw_scale; }
+  /// The yaw regression runs (the bias, the scale, the lag or any of them).
+  bool yawRegression() const noexcept { return yaw_bias || yaw_scale || yaw_lag; }
+  /// τ is estimated, from the translation or from the heading's rate.
+  bool lagEstimated() const noexcept { return actuator_lag || yaw_lag; }
 
   /// The checks of validate(period) at the shortest period a Controller takes (1 ms).
   [[nodiscard]] Problem validate() const noexcept { return validate(Scalar(1e-3)); }
 
   /// The first problem, or none: gains > 0 with μ h ≤ 1 (the normalised gradient's V then never
-  /// increases), speeds and rates > 0, max_body_slip and max_yaw_scale in (0, 0.9].
+  /// increases), speeds and rates > 0, max_body_slip and max_yaw_scale in (0, 0.9], one source
+  /// of τ at most.
   [[nodiscard]] Problem validate(Scalar period) const noexcept {
     return detail::Check()
+        .that(!(actuator_lag && yaw_lag), "estimator_model.yaw_lag",
+              "must be off while actuator_lag is on (one source of the lag τ)")
         .positive("estimator_model.body_slip_gain", body_slip_gain)
         .rateTimesPeriod("estimator_model.body_slip_gain", body_slip_gain, period)
         .positive("estimator_model.yaw_bias_gain", yaw_bias_gain)
@@ -129,6 +146,8 @@ struct EstimatorModel {
         .atMost("estimator_model.filter_time", filter_time, 1000)
         .positive("estimator_model.max_actuator_lag", max_actuator_lag)
         .atMost("estimator_model.max_actuator_lag", max_actuator_lag, DisturbanceEstimate<Scalar>::kMaxActuatorLag)
+        .positive("estimator_model.yaw_lag_acceleration", yaw_lag_acceleration)
+        .atMost("estimator_model.yaw_lag_acceleration", yaw_lag_acceleration, kLargestMagnitude)
         .positive("estimator_model.actuator_lag_weight", actuator_lag_weight)
         .atMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4)
         .positive("estimator_model.max_body_slip", max_body_slip)

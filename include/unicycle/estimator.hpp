@@ -246,6 +246,17 @@ class SampledIIEstimator {
     for (int i = 0; i < 4; ++i) next(i) = row[i];  // after all are computed: a store could alias x or Φ
   }
 
+  /// True when Φ and G couple no x with a y (diagonal Γ1 and Γ2: each axis is observed alone).
+  bool axesDecoupled() const noexcept {
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j)
+        if ((i + j) % 2 == 1 && transition_(i, j) != 0) return false;
+      for (int j = 0; j < 2; ++j)
+        if ((i + j) % 2 == 1 && input_gain_(i, j) != 0) return false;
+    }
+    return true;
+  }
+
   /// Takes an estimate from propose() with the pose it was made from.
   UNICYCLE_HOT_INLINE void accept(const State& next, const Vector& position, const Rotation& heading) noexcept {
     estimate_ = next;

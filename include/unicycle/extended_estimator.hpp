@@ -44,8 +44,9 @@ class SampledExtendedEstimator {
         inverse_period_(1 / observer.period()),
         inverse_yaw_bias_speed_(1 / model.yaw_bias_speed),
         inverse_yaw_scale_rate_(1 / model.yaw_scale_rate),
+        inverse_yaw_lag_acceleration_(1 / model.yaw_lag_acceleration),
         smoothing_(std::exp(-observer.period() / model.filter_time)),
-        decoupled_(axesDecoupled(observer)) {
+        decoupled_(observer.axesDecoupled()) {
     const auto& phi = observer_.transition();
     const auto& g = observer_.inputGain();
     axes_ = {phi(0, 0), phi(0, 2), g(0, 0), phi(1, 1), phi(1, 3), g(1, 1),
@@ -82,7 +83,10 @@ class SampledExtendedEstimator {
       next = state_;
       next.position = position;
       next.heading = heading;
-      if (model_.actuator_lag) next.last_speed = speed;
+      if (model_.lagEstimated()) {
+        next.last_speed = speed;
+        next.last_yaw_rate = yaw_rate;
+      }
       return Status::kOk;
     }
     // Every field of `next` is written once below; the lag's fields only when the lag is
@@ -92,7 +96,7 @@ class SampledExtendedEstimator {
     // In scalars throughout: a 2-vector built from two scalars and read back as one packet waits
     // for the store to reach memory (no forwarding from two stores to one load), and this chain
     // is the step's longest.
-    const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
+    const Scalar h = period_;
     // The turn made over the period, from the two measured headings.
     const MeasuredTurn turn = measuredTurn(state_.heading, heading);
     const Scalar turn_rate = turn.angle * inverse_period_;
@@ -102,32 +106,9 @@ class SampledExtendedEstimator {
     // h w̄ = X_{k+1} − X_k − v f
     const Scalar dx = position.x() - state_.position.x() - speed * fx;
     const Scalar dy = position.y() - state_.position.y() - speed * fy;
-    if (model_.yawRegression()) {
-      // ϑ = φ/h − r = b0 + b1 v + s r, regressor q = (1, v/v_s, r/r_s) (the components switched
-      // off are zero), all through H; normalised gradient, ŝ projected onto |ŝ| ≤ s_max.
-      const Scalar output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
-      const bool bias = model_.yaw_bias, scale = model_.yaw_scale;
-      const Scalar q0 = bias ? a * state_.yaw_regressor.x() + b : Scalar(0);
-      const Scalar q1 = bias ? a * state_.yaw_regressor.y() + b * speed * inverse_yaw_bias_speed_ : Scalar(0);
-      const Scalar q2 = scale ? a * state_.yaw_scale_regressor + b * yaw_rate * inverse_yaw_scale_rate_ : Scalar(0);
-      const Scalar error = output - q0 * state_.yaw_bias.x() - q1 * state_.yaw_bias.y() * model_.yaw_bias_speed -
-                           q2 * state_.yaw_scale * model_.yaw_scale_rate;
-      const Scalar step = model_.yaw_bias_gain * h * error / (Scalar(0.01) + q0 * q0 + q1 * q1 + q2 * q2);
-      next.yaw_output = output;
-      next.yaw_regressor = Vector(q0, q1);
-      next.yaw_scale_regressor = q2;
-      next.yaw_bias =
-          Vector(state_.yaw_bias.x() + step * q0, state_.yaw_bias.y() + step * q1 * inverse_yaw_bias_speed_);
-      next.yaw_scale = std::clamp(state_.yaw_scale + step * q2 * inverse_yaw_scale_rate_, -model_.max_yaw_scale,
-                                  model_.max_yaw_scale);
-    } else {
-      next.yaw_output = state_.yaw_output;
-      next.yaw_regressor = state_.yaw_regressor;
-      next.yaw_scale_regressor = state_.yaw_scale_regressor;
-      next.yaw_bias = state_.yaw_bias;
-      next.yaw_scale = state_.yaw_scale;
-    }
-    if (model_.actuator_lag)
+    yawRegression(speed, yaw_rate, turn_rate, next);
+    next.last_yaw_rate = yaw_rate;
+    if (model_.lagEstimated())
       translational<true>(speed, fx, fy, dx, dy, next);
     else if (model_.body_slip || model_.speed_scale)
       translational<false>(speed, fx, fy, dx, dy, next);
@@ -145,8 +126,8 @@ class SampledExtendedEstimator {
                                        next.omega(1, 0), next.omega(2, 0), next.omega(3, 0), next.omega(0, 1),
                                        next.omega(1, 1), next.omega(2, 1), next.omega(3, 1), next.yaw_bias.x(),
                                        next.yaw_bias.y(), next.yaw_scale}) &&
-                   (!model_.actuator_lag || detail::allInRange<Scalar>({next.omega_lag(0), next.omega_lag(1),
-                                                                        next.omega_lag(2), next.omega_lag(3)}))
+                   (!model_.lagEstimated() || detail::allInRange<Scalar>({next.omega_lag(0), next.omega_lag(1),
+                                                                          next.omega_lag(2), next.omega_lag(3)}))
                ? Status::kOk
                : Status::kOutOfRange;
   }
@@ -169,7 +150,7 @@ class SampledExtendedEstimator {
                      s.xi(1) - (s.omega(1, 0) * cx + s.omega(1, 1) * cy));
     e.drift_rate = Vector(s.xi(2) - (s.omega(2, 0) * cx + s.omega(2, 1) * cy),
                           s.xi(3) - (s.omega(3, 0) * cx + s.omega(3, 1) * cy));
-    if (model_.actuator_lag && model_.drift) {  // − Ω_τ τ̂
+    if (model_.lagEstimated() && model_.drift) {  // − Ω_τ τ̂
       const Scalar tau = s.actuator_lag;
       e.drift -= Vector(s.omega_lag(0) * tau, s.omega_lag(1) * tau);
       e.drift_rate -= Vector(s.omega_lag(2) * tau, s.omega_lag(3) * tau);
@@ -180,7 +161,7 @@ class SampledExtendedEstimator {
     e.yaw_bias = s.yaw_bias.x();
     e.yaw_bias_per_speed = s.yaw_bias.y();
     e.yaw_scale = s.yaw_scale;
-    e.actuator_lag = model_.actuator_lag ? s.actuator_lag : Scalar(0);
+    e.actuator_lag = model_.lagEstimated() ? s.actuator_lag : Scalar(0);
     return e;
   }
   Estimate estimate() const noexcept { return estimate(state_); }
@@ -189,11 +170,9 @@ class SampledExtendedEstimator {
   void restore(const Snapshot& s) {
     detail::require(validate(s));
     state_ = s;
-    structured_ = pairable_ && isStructured(s);
+    structured_ = pairable_ && s.isStructured();
   }
 
-  /// True when the slip's columns of Ω and Ψ_f are J-paired (ExtendedEstimatorState::isStructured).
-  static bool isStructured(const Snapshot& s) noexcept { return s.isStructured(); }
   /// The first field of `s` that is not finite, or none.
   [[nodiscard]] static Problem validate(const Snapshot& s) noexcept { return s.validate(); }
 
@@ -202,14 +181,52 @@ class SampledExtendedEstimator {
   UNICYCLE_HOT_INLINE static MeasuredTurn measuredTurn(const Rotation& a, const Rotation& b) noexcept {
     return unicycle::measuredTurn(a, b);
   }
-  /// Log(R_aᵀ R_b) in (−π, π] (measuredTurn's angle).
-  static Scalar relativeAngle(const Rotation& a, const Rotation& b) noexcept { return measuredTurn(a, b).angle; }
 
  private:
+  /// The yaw regression into `next` (docs/design-notes.md): ϑ = φ/h − r = b0 + b1 v + s r − τ ṙ,
+  /// regressor q = (1, v/v_s, r/r_s, −ṙ/ṙ_s) with ṙ the command's change over h (the components
+  /// switched off are zero), all through H; normalised gradient, ŝ projected onto |ŝ| ≤ s_max, τ̂
+  /// onto [0, τ_max].
+  UNICYCLE_HOT_INLINE void yawRegression(Scalar speed, Scalar yaw_rate, Scalar turn_rate,
+                                         Snapshot& next) const noexcept {
+    if (!model_.yawRegression()) {
+      next.yaw_output = state_.yaw_output;
+      next.yaw_regressor = state_.yaw_regressor;
+      next.yaw_scale_regressor = state_.yaw_scale_regressor;
+      next.yaw_bias = state_.yaw_bias;
+      next.yaw_scale = state_.yaw_scale;
+      next.yaw_lag_regressor = state_.yaw_lag_regressor;
+      return;
+    }
+    const Scalar h = period_, a = smoothing_, b = 1 - smoothing_;
+    const Scalar output = a * state_.yaw_output + b * (turn_rate - yaw_rate);
+    const bool bias = model_.yaw_bias, scale = model_.yaw_scale, lag = model_.yaw_lag;
+    const Scalar q0 = bias ? a * state_.yaw_regressor.x() + b : Scalar(0);
+    const Scalar q1 = bias ? a * state_.yaw_regressor.y() + b * speed * inverse_yaw_bias_speed_ : Scalar(0);
+    const Scalar q2 = scale ? a * state_.yaw_scale_regressor + b * yaw_rate * inverse_yaw_scale_rate_ : Scalar(0);
+    const Scalar q3 = lag ? a * state_.yaw_lag_regressor -
+                                b * (yaw_rate - state_.last_yaw_rate) * inverse_period_ * inverse_yaw_lag_acceleration_
+                          : Scalar(0);
+    const Scalar error = output - q0 * state_.yaw_bias.x() - q1 * state_.yaw_bias.y() * model_.yaw_bias_speed -
+                         q2 * state_.yaw_scale * model_.yaw_scale_rate -
+                         q3 * state_.actuator_lag * model_.yaw_lag_acceleration;
+    const Scalar step = model_.yaw_bias_gain * h * error / (Scalar(0.01) + q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+    next.yaw_output = output;
+    next.yaw_regressor = Vector(q0, q1);
+    next.yaw_scale_regressor = q2;
+    next.yaw_bias = Vector(state_.yaw_bias.x() + step * q0, state_.yaw_bias.y() + step * q1 * inverse_yaw_bias_speed_);
+    next.yaw_scale =
+        std::clamp(state_.yaw_scale + step * q2 * inverse_yaw_scale_rate_, -model_.max_yaw_scale, model_.max_yaw_scale);
+    next.yaw_lag_regressor = q3;
+    if (lag)  // translational<true> below keeps this τ̂ (it learns none)
+      next.actuator_lag = std::clamp(state_.actuator_lag + step * q3 * inverse_yaw_lag_acceleration_, Scalar(0),
+                                     model_.max_actuator_lag);
+  }
+
   /// The regression of the translation into `next` (docs/design-notes.md): the body slip c, and
-  /// with kLag the actuator lag τ as its third column. Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the
-  /// lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
-  /// before this period), both through H.
+  /// with kLag the lag τ as its third column (learned here with actuator_lag, as known with
+  /// yaw_lag). Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C
+  /// Ω (the observer's Ω and ξ⁰ before this period), both through H.
   template <bool kLag>
   UNICYCLE_HOT_INLINE void translational(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
                                          Snapshot& next) const noexcept {
@@ -259,7 +276,7 @@ class SampledExtendedEstimator {
       ly = a * state_.lag_regressor.y() + b * ly;
       ex -= lx * tau;
       ey -= ly * tau;
-      norm += weight * (lx * lx + ly * ly);
+      if (model_.actuator_lag) norm += weight * (lx * lx + ly * ly);
     }
     const Scalar gain = model_.body_slip_gain * h / norm;
     next.slip_output = Vector(yx, yy);
@@ -273,7 +290,8 @@ class SampledExtendedEstimator {
     if constexpr (kLag) {
       next.last_speed = speed;
       next.lag_regressor = Vector(lx, ly);
-      next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
+      if (model_.actuator_lag)  // with yaw_lag the yaw regression has set it
+        next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
     }
     propagateRegressors<kLag>(speed, fx, fy, change, next);
   }
@@ -358,28 +376,18 @@ class SampledExtendedEstimator {
     next(2) = n2;
     next(3) = n3;
   }
-  /// True when Φ and G couple no x with a y (propagate's short form applies).
-  static bool axesDecoupled(const SampledIIEstimator<Scalar>& observer) noexcept {
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j)
-        if ((i + j) % 2 == 1 && observer.transition()(i, j) != 0) return false;
-      for (int j = 0; j < 2; ++j)
-        if ((i + j) % 2 == 1 && observer.inputGain()(i, j) != 0) return false;
-    }
-    return true;
-  }
-
   SampledIIEstimator<Scalar> observer_;  // Φ and G of the drift observer
   Model model_;
   Scalar period_;
-  Scalar inverse_period_;          // 1/h
-  Scalar inverse_yaw_bias_speed_;  // 1/v_s
-  Scalar inverse_yaw_scale_rate_;  // 1/r_s
-  Scalar smoothing_;               // exp(−h/τ_f)
-  bool decoupled_;                 // axesDecoupled(observer_)
-  std::array<Scalar, 12> axes_{};  // Φ and G's entries of each row's own axis, for propagate
-  bool pairable_ = false;          // the slip's columns can stay J-paired: Φ alike on both axes, M = |v| [f, J f]
-  bool structured_ = false;        // pairable_, and the state isStructured (pairedSlip applies)
+  Scalar inverse_period_;                // 1/h
+  Scalar inverse_yaw_bias_speed_;        // 1/v_s
+  Scalar inverse_yaw_scale_rate_;        // 1/r_s
+  Scalar inverse_yaw_lag_acceleration_;  // 1/ṙ_s
+  Scalar smoothing_;                     // exp(−h/τ_f)
+  bool decoupled_;                       // observer_.axesDecoupled(): propagate's short form applies
+  std::array<Scalar, 12> axes_{};        // Φ and G's entries of each row's own axis, for propagate
+  bool pairable_ = false;    // the slip's columns can stay J-paired: Φ alike on both axes, M = |v| [f, J f]
+  bool structured_ = false;  // pairable_, and the state isStructured (pairedSlip applies)
   Snapshot state_;
 };
 

@@ -22,12 +22,14 @@ struct ExtendedEstimatorState {
   Vector4<Scalar> omega_lag = Vector4<Scalar>::Zero();                      ///< Ω's column of τ
   Vector lag_regressor = Vector::Zero();                                    ///< Ψ_f's column of τ
   Scalar last_speed = 0;                                                    ///< the command v of the period before
+  Scalar last_yaw_rate = 0;                                                 ///< the command r of the period before
   // The regressions through the low-pass H (pole exp(−h/τ_f)): Y_f, Ψ_f, ϑ_f, q_f.
   Vector slip_output = Vector::Zero();
   Eigen::Matrix<Scalar, 2, 2> slip_regressor = Eigen::Matrix<Scalar, 2, 2>::Zero();
   Scalar yaw_output = 0;
   Vector yaw_regressor = Vector::Zero();
   Scalar yaw_scale_regressor = 0;
+  Scalar yaw_lag_regressor = 0;      ///< yaw_lag's q_f, −ṙ/ṙ_s through H
   Vector position = Vector::Zero();  ///< the pose at the period's start
   Rotation heading;
 
@@ -62,6 +64,8 @@ struct ExtendedEstimatorState {
         .finite("extended.omega_lag", omega_lag)
         .finite("extended.lag_regressor", lag_regressor)
         .finite("extended.last_speed", last_speed)
+        .finite("extended.last_yaw_rate", last_yaw_rate)
+        .finite("extended.yaw_lag_regressor", yaw_lag_regressor)
         .problem();
   }
 };

@@ -297,7 +297,6 @@ class EstimatorModel:
     """
     Which disturbances the Controller estimates: the paper's drift alone by default, a body-frame slip ‖v‖ R c, a yaw-rate bias b0 + b1 v and a yaw-rate scale s (θ̇ = (1 + s) r + b0 + b1 v) beyond it, or nothing.
     """
-    actuator_lag: bool
     body_slip: bool
     drift: bool
     yaw_bias: bool
@@ -317,15 +316,28 @@ class EstimatorModel:
         """
         The paper's drift estimator alone.
         """
-    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float, bool]:
+    @staticmethod
+    def robot() -> EstimatorModel:
+        """
+        extended() with the drive's lag learned from the heading's rate (yaw_lag): the Controller's default.
+        """
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float, bool, bool, float]:
         ...
-    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0, speed_scale: bool = False) -> None:
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0, speed_scale: bool = False, yaw_lag: bool = False, yaw_lag_acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.7) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def actuator_lag(self) -> bool:
+        """
+        The drive's lag τ (v_a = v − τ v̇) learned from the translation.
+        """
+    @actuator_lag.setter
+    def actuator_lag(self, arg1: bool) -> None:
         ...
     @property
     def actuator_lag_weight(self) -> float:
@@ -391,6 +403,22 @@ class EstimatorModel:
         ...
     @yaw_bias_speed.setter
     def yaw_bias_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_lag(self) -> bool:
+        """
+        The drive's lag τ learned from the heading's rate alone (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ); at most one of actuator_lag and yaw_lag.
+        """
+    @yaw_lag.setter
+    def yaw_lag(self, arg1: bool) -> None:
+        ...
+    @property
+    def yaw_lag_acceleration(self) -> float:
+        """
+        ṙ_s [rad/s²]: the yaw acceleration that scales yaw_lag's τ against the bias.
+        """
+    @yaw_lag_acceleration.setter
+    def yaw_lag_acceleration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def yaw_scale_rate(self) -> float:

@@ -301,7 +301,6 @@ TYPED_TEST(ExtendedTest, MeasuredTurnIsTheAngleInEveryBranch) {
         const S expected = std::atan2(sine, cosine);
         const auto turn = SampledExtendedEstimator<S>::measuredTurn(a, b);
         EXPECT_LE(std::abs(turn.angle - expected), 4 * ulp * std::abs(expected)) << start << " " << sign * phi;
-        EXPECT_EQ(SampledExtendedEstimator<S>::relativeAngle(a, b), turn.angle);
         // sin and cos of the measured angle are the measured sine and cosine (to rounding); a turn
         // below float's rounding is none, φ = 0: sin(φ)/φ = 1, (1 − cos φ)/φ = 0
         const S versine = cosine > 0 ? sine * sine / (1 + cosine) : 1 - cosine;  // 1 − cos φ, accurately
@@ -453,13 +452,13 @@ TEST(ExtendedEstimator, IsotropicGainsPairTheSlipsColumnsAndKeepTheGeneralFormsE
     next.position += drift * 0.01;
     ASSERT_EQ(paired.propose(next.position, next.heading, v, r, false, s), Status::kOk);
     paired.accept(s);
-    ASSERT_TRUE(SampledExtendedEstimatord::isStructured(s)) << k;
+    ASSERT_TRUE(s.isStructured()) << k;
 #if defined(UNICYCLE_TEST_FLOAT)
     ASSERT_EQ(paired_float.propose(next.position.cast<float>(), SO2f(static_cast<float>(next.heading.angle())),
                                    static_cast<float>(v), static_cast<float>(r), false, s_float),
               Status::kOk);
     paired_float.accept(s_float);
-    ASSERT_TRUE(SampledExtendedEstimatorf::isStructured(s_float)) << k;
+    ASSERT_TRUE(s_float.isStructured()) << k;
 #endif
     ASSERT_EQ(general.propose(next.position, next.heading, v, r, false, s), Status::kOk);
     general.accept(s);
@@ -473,7 +472,7 @@ TEST(ExtendedEstimator, IsotropicGainsPairTheSlipsColumnsAndKeepTheGeneralFormsE
   // A restored state whose second column is not paired: both forms carry it alike.
   SampledExtendedEstimatord::Snapshot unpaired = paired.snapshot();
   unpaired.omega(0, 1) += 0.5;
-  EXPECT_FALSE(SampledExtendedEstimatord::isStructured(unpaired));
+  EXPECT_FALSE(unpaired.isStructured());
   paired.restore(unpaired);
   general.restore(unpaired);
   for (int k = 0; k < 100; ++k) {
@@ -508,6 +507,44 @@ TEST(ExtendedEstimator, HoldKeepsTheEstimatesAndModelIsValidated) {
                  return c;
                }()},
                std::invalid_argument);
+}
+
+// The drive's lag learned from the heading's rate (EstimatorModel::yaw_lag, docs/design-notes.md,
+// "The drive's lag"): wheels lagging by τ under a speed and a yaw rate that change all the time.
+// τ̂ is within 3 % of τ from 100 s on, and below 1e-3 s without a lag; a model that would learn τ
+// from both the translation and the heading's rate is refused, as is ṙ_s ≤ 0.
+TEST(ExtendedEstimator, YawLagLearnsTheDrivesLagFromTheHeadingsRate) {
+  for (const double tau : {0.05, 0.1, 0.0}) {
+    ActuatorErrorsd drive;
+    drive.wheel_lag = tau;
+    const Unicycled plant(Disturbanced::actuatorsOnly(drive));
+    SampledExtendedEstimatord est(EstimatorGainsd::robot(), EstimatorModeld::robot(), 0.01);
+    Posed pose;
+    pose.heading = SO2d(0.3);
+    Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
+    est.reset(pose.position, pose.heading);
+    SampledExtendedEstimatord::Snapshot next;
+    for (int k = 0; k < 15000; ++k) {
+      const double t = 0.01 * k, v = 0.3 + 0.2 * std::sin(0.5 * t), r = 0.5 * std::sin(t);
+      pose = plant.exactStep(pose, wheels, v, r, 0.01);
+      ASSERT_EQ(est.propose(pose.position, pose.heading, v, r, false, next), Status::kOk);
+      est.accept(next);
+      if (t < 100) continue;
+      if (tau > 0) {
+        ASSERT_NEAR(est.estimate().actuator_lag, tau, 0.03 * tau) << t;
+      } else {
+        ASSERT_LT(est.estimate().actuator_lag, 1e-3) << t;
+      }
+    }
+  }
+  EstimatorModeld both = EstimatorModeld::robot();
+  both.actuator_lag = true;
+  EXPECT_EQ(both.validate(0.01).fieldName(), "estimator_model.yaw_lag");
+  EstimatorModeld flat = EstimatorModeld::robot();
+  flat.yaw_lag_acceleration = 0;
+  EXPECT_EQ(flat.validate(0.01).fieldName(), "estimator_model.yaw_lag_acceleration");
+  EXPECT_TRUE(ControllerConfigd{}.estimator_model.yaw_lag);  // the default's
+  EXPECT_FALSE(EstimatorModeld::extended().yaw_lag);
 }
 
 /// A random state of the law with a random estimate beyond the paper's.

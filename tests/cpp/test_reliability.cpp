@@ -85,6 +85,7 @@ TYPED_TEST(ReliabilityTest, ControllerCommandsAreFiniteAndRejectedStepsChangeNot
     config.law = static_cast<Law>(run % 5);
     config.mode = run % 2 ? HeadingMode::kForwardOnly : HeadingMode::kBidirectional;
     config.estimator_model.actuator_lag = run % 3 == 0;  // the lag's column and lead as well
+    config.estimator_model.yaw_lag = run % 3 != 0;       // or the lag learned from the yaw rate
     config.estimator_model.speed_scale = run % 4 == 1;   // and the speed scale's signed column
     Controller<S> controller(config);
     const CommandLimiter<S> limiter(config.limits);

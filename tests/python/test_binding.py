@@ -274,7 +274,7 @@ def test_a_pickled_state_of_a_length_no_version_wrote_is_refused():
         with pytest.raises(ValueError, match="ControllerConfig state must have 14, 15, 18, 21, 22, 23, 24 or 25 fields"):
             _unpickled(config, config.__getstate__()[:size])
     extended = _instances()["SampledExtendedEstimator"].__getstate__()
-    with pytest.raises(ValueError, match="extended estimator state must have 10, 12 or 16 fields, got 13"):
+    with pytest.raises(ValueError, match="extended estimator state must have 10, 12, 16 or 18 fields, got 13"):
         _unpickled(_instances()["SampledExtendedEstimator"], extended[:3] + (extended[3][:13],))
 
 

@@ -188,7 +188,7 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     assert model.yaw_scale and pickle.loads(pickle.dumps(model)).yaw_scale
     old = _loaded(uc.EstimatorModel, model.__getstate__()[:9])
     assert not old.yaw_scale and old.yaw_bias
-    with pytest.raises(ValueError, match="9 to 16 fields, got 8"):
+    with pytest.raises(ValueError, match="9 to 18 fields, got 8"):
         uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
     older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:5])
     assert older.yaw_scale == 0.0 and older.yaw_bias == e.yaw_bias
@@ -198,6 +198,24 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     assert before.estimate.yaw_scale == 0.0 and before.estimate.yaw_bias == e.yaw_bias
     _each_refused(("yaw_scale", lambda: uc.DisturbanceEstimate(yaw_scale=0.95)),
                   ("max_yaw_scale", lambda: uc.EstimatorModel(max_yaw_scale=1.0)))
+
+
+def _lagging_drive_estimates(model, gains, lag, duration, yaw_rate):
+    """The estimator of `model` on a drive whose wheels lag by `lag`, open loop under the speed
+    0.3 + 0.2 sin(0.5 t) and the yaw rate `yaw_rate(t)`: (t, estimate) each period, and the
+    estimator at the end."""
+    plant = uc.Unicycle(uc.Disturbance.actuators_only(uc.ActuatorErrors(wheel_lag=lag)))
+    est = uc.SampledExtendedEstimator(gains, model, 0.01)
+    pose, wheels = uc.Pose([0.0, 0.0], 0.3), np.zeros(2)
+    est.reset(pose.position, pose.heading)
+    seen = []
+    for k in range(int(round(duration / 0.01))):
+        t = 0.01 * k
+        v, r = 0.3 + 0.2 * np.sin(0.5 * t), yaw_rate(t)
+        pose, wheels = plant.exact_step_with_wheels(pose, wheels, v, r, 0.01)
+        assert est.update(pose.position, pose.heading, v, r) == uc.Status.OK
+        seen.append((t, est.estimate))
+    return seen, est
 
 
 def test_actuator_lag_is_estimated_and_pickles_from_older_states():
@@ -210,17 +228,9 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
     assert not model.actuator_lag  # switched on by hand
     model.actuator_lag = True
     for lag in (0.05, 0.0):
-        plant = uc.Unicycle(uc.Disturbance.actuators_only(uc.ActuatorErrors(wheel_lag=lag)))
-        est = uc.SampledExtendedEstimator(uc.EstimatorGains.paper(), model, 0.01)
-        pose, wheels = uc.Pose([0.0, 0.0], 0.3), np.zeros(2)
-        est.reset(pose.position, pose.heading)
-        for k in range(10000):
-            t = 0.01 * k
-            v, r = 0.3 + 0.2 * np.sin(0.5 * t), 0.3 * np.sin(0.2 * t)
-            pose, wheels = plant.exact_step_with_wheels(pose, wheels, v, r, 0.01)
-            assert est.update(pose.position, pose.heading, v, r) == uc.Status.OK
+        seen, est = _lagging_drive_estimates(model, uc.EstimatorGains.paper(), lag, 100.0, lambda t: 0.3 * np.sin(0.2 * t))
+        for t, e in seen:
             if t >= 40:
-                e = est.estimate
                 if lag:
                     assert e.actuator_lag == pytest.approx(lag, rel=0.05), t
                 else:
@@ -233,13 +243,60 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
     older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:6])
     assert older.actuator_lag == 0.0 and older.yaw_scale == e.yaw_scale
     state = est.__getstate__()
-    assert len(state[3]) == 16
+    assert len(state[3]) == 18
     assert pickle.loads(pickle.dumps(est)).estimate.actuator_lag == e.actuator_lag
     before = _loaded(uc.SampledExtendedEstimator, state[:3] + (state[3][:12],))
     assert before.estimate.actuator_lag == 0.0 and before.estimate.yaw_scale == e.yaw_scale
     _each_refused(("actuator_lag", lambda: uc.DisturbanceEstimate(actuator_lag=1.5)),
                   ("max_actuator_lag", lambda: uc.EstimatorModel(max_actuator_lag=2.0)),
                   ("actuator_lag_weight", lambda: uc.EstimatorModel(actuator_lag_weight=0.0)))
+
+
+def test_the_default_learns_the_lag_from_the_heading_rate_and_pickles_from_older_states():
+    """EstimatorModel.yaw_lag, the default's (EstimatorModel.robot()): the wheels' lag (τ = 0.05 s)
+    read from the heading's rate alone, θ̇ = (1 + s) r + b0 + b1 v − τ ṙ, under a speed and a yaw
+    rate that change all the time: τ̂ within 3 % of τ from 100 s on, and at rounding (1e-12 s)
+    without a lag. The drift and the slip take no part: the body slip stays below 1e-3. A model pickled
+    before it (16 fields) loads with it off, an estimator state of 16 fields with its regressor
+    zero; a model that learns τ from both sources is refused."""
+    model = uc.EstimatorModel.robot()
+    assert model.yaw_lag and not model.actuator_lag and not uc.EstimatorModel.extended().yaw_lag
+    assert uc.ControllerConfig().estimator_model.__getstate__() == model.__getstate__()
+    for lag in (0.05, 0.0):
+        seen, est = _lagging_drive_estimates(model, uc.EstimatorGains.robot(), lag, 150.0, lambda t: 0.5 * np.sin(t))
+        for t, e in seen:
+            if t >= 100:
+                assert e.actuator_lag == pytest.approx(lag, rel=0.03, abs=1e-12), t
+                assert np.linalg.norm(e.body_slip) < 1e-3, t
+    restored = pickle.loads(pickle.dumps(model))
+    assert restored.yaw_lag and restored.yaw_lag_acceleration == model.yaw_lag_acceleration
+    assert not _loaded(uc.EstimatorModel, model.__getstate__()[:16]).yaw_lag
+    state = est.__getstate__()
+    before = _loaded(uc.SampledExtendedEstimator, state[:3] + (state[3][:16],))
+    assert before.__getstate__()[3][16:] == (0.0, 0.0)
+    both = uc.EstimatorModel.robot()
+    with pytest.raises(uc.InvalidArgument, match="estimator_model.yaw_lag must be off while actuator_lag is on"):
+        both.actuator_lag = True
+    assert not both.actuator_lag  # the refused change is not kept
+    _each_refused(("yaw_lag_acceleration", lambda: uc.EstimatorModel(yaw_lag_acceleration=0.0)),
+                  ("estimator_model.yaw_lag", lambda: uc.EstimatorModel(actuator_lag=True, yaw_lag=True)))
+
+
+def test_the_default_wins_the_servo_pairs_rows_on_curves():
+    """The study's servo pair (a track 5 % wide, both wheels lagging by 50 ms), `ideal`: with the
+    lag learned from the heading's rate the default beats the LTV controller on the figure-eight
+    and the square as a path (0.756 and 0.38 mm against 0.983 and 0.503 mm measured), where without
+    it it does not (1.82 and 0.752 mm)."""
+    def without_yaw_lag(config):
+        model = config.estimator_model
+        model.yaw_lag = False
+        config.estimator_model = model
+
+    for name in ("figure_eight", "square_path"):
+        default = study_row_rms(name, "servo", "ideal", "default")
+        without = study_row_rms(name, "servo", "ideal", "default", without_yaw_lag)
+        ltv = study_row_rms(name, "servo", "ideal", "ltv")
+        assert default < 0.8 * ltv < without, (name, default, ltv, without)
 
 
 def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
@@ -252,6 +309,7 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
     def lag_estimated(on):
         def adjust(config):
             estimates = config.estimator_model
+            estimates.yaw_lag = False
             estimates.actuator_lag = on
             config.estimator_model = estimates
         return adjust
@@ -350,8 +408,8 @@ def test_what_the_estimate_costs_under_noise():
 
 def test_the_speed_scale_holds_a_radius_error_through_reversals():
     """docs/disturbances.md, "The speed scale": one wheel 3 % large on back and forth (the study's
-    row, `ideal`) 2.5 → 0.439 mm with EstimatorModel.speed_scale, at the default's own gains and at
-    equal bandwidth; a reference that does not reverse is unchanged."""
+    row, `ideal`) 2.56 → 0.587 mm with EstimatorModel.speed_scale at the default's own gains, 0.994 →
+    0.479 mm at equal bandwidth; a reference that does not reverse is unchanged."""
     from unicycle import study as cmp
 
     def on(config):
@@ -359,11 +417,11 @@ def test_the_speed_scale_holds_a_radius_error_through_reversals():
         model.speed_scale = True
         config.estimator_model = model
 
-    for bw, before in ((None, 2.5), (cmp.EQUAL_BANDWIDTH, 0.969)):
+    for bw, before, after in ((None, 2.56, 0.587), (cmp.EQUAL_BANDWIDTH, 0.994, 0.479)):
         assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", bandwidth=bw) == \
             pytest.approx(before, rel=0.01)
         assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", on, bandwidth=bw) == \
-            pytest.approx(0.439, rel=0.01)
+            pytest.approx(after, rel=0.01)
     for d in ("wheel_radius", "slip"):
         assert study_row_rms("circle", d, "ideal", "default", on) == \
             pytest.approx(study_row_rms("circle", d, "ideal", "default"), rel=1e-3)  # to the printed digits
@@ -381,6 +439,7 @@ def test_the_lags_cost_is_the_drift_observers_transient():
     def rms(scenario, lag, prior):
         def lagged(config):
             model = config.estimator_model
+            model.yaw_lag = False
             model.actuator_lag = lag
             config.estimator_model = model
 

@@ -110,7 +110,7 @@ def sweeps(command):
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "4.34"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 38, "limited": 33, "noisy": 28, "delayed": 38, "real": 39}
+DEFAULT_WINS = {"ideal": 40, "limited": 35, "noisy": 29, "delayed": 40, "real": 40}
 DEFAULT_JITTER = "0.0048"
 
 
@@ -241,7 +241,7 @@ def test_extended_estimate_claims(R):
     # Against a drift, each pass through rest is followed in the direction the robot faces
     # (nextTravel): back and forth with the constant drift, the lowest of every law.
     prose = " ".join(REPORT.read_text().split())
-    for c, shown in (("ideal", "1.25"), ("real", "43.1")):
+    for c, shown in (("ideal", "1.25"), ("real", "43")):
         assert printed(1e3 * rms(R, "back_and_forth", "constant", c, "default"), shown), c
         assert f"`{c}`: {shown} mm" in prose, c
         assert rms(R, "back_and_forth", "constant", c, "default") == best_law(R, "back_and_forth", "constant", c), c
@@ -432,8 +432,8 @@ def test_default_yaw_rate_under_noise_claims():
     assert [f"{jitter(k):.4f}" for k in ("samson", "kanayama")] == ["0.0104", "0.0122"]
     assert f"{jitter('ltv'):.3f}" == "0.124" and f"{jitter('geometric'):.3f}" == "0.031"
     # the transient's gains pass the noise through five times over while they run
-    assert f"{jitter('default', settled=False):.3f}" == "0.185"
-    assert "over its first 5 s, while the transient's gains run, by 0.185" in prose
+    assert f"{jitter('default', settled=False):.3f}" == "0.187"
+    assert "over its first 5 s, while the transient's gains run, by 0.187" in prose
 
 
 def test_ltv_claims(R):
@@ -458,9 +458,9 @@ def test_equal_bandwidth_claims(E):
     def e(s, d, c, law):
         return E[(s, d, c, law)]["rms_position_error"]
 
-    for c, expected in (("ideal", {"default": 28, "geometric_extended": 16, "geometric": 5, "geometric_forward": 3,
+    for c, expected in (("ideal", {"default": 29, "geometric_extended": 16, "geometric": 3, "geometric_forward": 2,
                                    "dfl": 2, "ltv": 0}),
-                        ("real", {"default": 39, "geometric_extended": 3, "geometric": 1, "dfl": 2, "ltv": 0})):
+                        ("real", {"default": 37, "geometric_extended": 4, "geometric": 2, "dfl": 2, "ltv": 0})):
         won = field_wins(E, c, laws, disturbed)
         assert {k: won[k] for k in expected} == expected, c
         assert max(won, key=won.get) == next(iter(expected)), c
@@ -471,7 +471,7 @@ def test_equal_bandwidth_claims(E):
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00124")), ("real", ("0.523", "1.04"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00125")), ("real", ("0.523", "1.03"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
@@ -539,6 +539,27 @@ def test_square_path_claims(R):
         ["0.0106", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
 
 
+def test_the_lag_from_the_heading_rate_loses_no_row_the_default_won(R):
+    """docs/disturbances.md, the wheels' lag: with EstimatorModel.yaw_lag the default wins every
+    disturbed row it wins without it, in every condition, and more of them."""
+    others = [law for law in cmp.CONTROLLERS if law != "default"]
+    disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
+
+    def without(config):
+        model = config.estimator_model
+        model.yaw_lag = False
+        config.estimator_model = model
+
+    def wins(mine, s, d, c):
+        return cmp._fmt(1e3 * mine) == cmp._fmt(1e3 * min(mine, best_law(R, s, d, c, others)))
+
+    for c in cmp.CONDITIONS:
+        won = {(s, d) for s in cmp.SUITE for d in disturbed if wins(rms(R, s, d, c, "default"), s, d, c)}
+        won_without = {(s, d) for s in cmp.SUITE for d in disturbed
+                       if wins(study_row_rms(s, d, c, "default", without), s, d, c)}
+        assert won_without < won, (c, won_without - won)
+
+
 def test_default_summary_numbers(R):
     """The numbers of the report's "What a user gets without choosing" that no other test holds."""
     for c in ("ideal", "limited", "noisy", "delayed"):
@@ -552,13 +573,11 @@ def test_default_summary_numbers(R):
     lost = {c: {(s, d): min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * rms(R, s, d, c, "default")) != cmp._fmt(1e3 * best_law(R, s, d, c))}
             for c in ("ideal", "real")}
-    assert lost["ideal"] == {("figure_eight", "servo"): "ltv", ("square_path", "servo"): "ltv",
-                             ("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "ltv",
+    assert lost["ideal"] == {("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "ltv",
                              ("heading_-179", "servo"): "ltv", ("heading_+179", "wheel_radius"): "geometric_extended",
                              ("heading_-179", "wheel_radius"): "geometric_extended"}
     assert lost["real"] == {("square", "slip"): "ltv", ("square", "wheel_radius"): "ltv", ("square", "servo"): "ltv",
-                            ("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "dfl",
-                            ("heading_-179", "servo"): "dfl"}
+                            ("heading_+179", "servo"): "dfl", ("heading_-179", "servo"): "dfl"}
     assert (cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "geometric_extended")),
             cmp._fmt(1e3 * rms(R, "circle", "slip", "noisy", "default"))) == ("0.791", "0.849")
     for c, shown in (("ideal", "17.6"), ("real", "88.7")):
@@ -569,7 +588,7 @@ def test_default_summary_numbers(R):
     assert rms(R, "stop_and_go", "none", "ideal", "default") == best_law(R, "stop_and_go", "none", "ideal")
     circle = {(c, law): cmp._fmt(1e3 * rms(R, "circle", "none", c, law))
               for c in ("noisy", "real") for law in ("default", "dfl", "kanayama")}
-    assert (circle[("noisy", "default")], circle[("real", "default")]) == ("0.85", "0.872")
+    assert (circle[("noisy", "default")], circle[("real", "default")]) == ("0.85", "0.871")
     assert (circle[("noisy", "dfl")], circle[("real", "kanayama")]) == ("0.426", "0.53")
     # the prose counts the rows each law of the paper's field wins as the runs do
     ideal, real = field_wins(R, "ideal"), field_wins(R, "real")

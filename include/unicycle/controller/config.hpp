@@ -141,9 +141,10 @@ struct ControllerConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
   /// Which disturbances are estimated: by default the world drift, a body-frame slip, a yaw-rate
-  /// bias and a yaw-rate scale (EstimatorModel::extended(), extended_estimator.hpp); paper()
-  /// estimates the paper's drift alone; EstimatorModel::off() nothing at all.
-  EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::extended();
+  /// bias, a yaw-rate scale and the drive's lag from the heading's rate (EstimatorModel::robot(),
+  /// extended_estimator.hpp); paper() estimates the paper's drift alone; EstimatorModel::off()
+  /// nothing at all.
+  EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::robot();
   CommandLimits<Scalar> limits;
   Scalar period = Scalar(0.01);  ///< h [s], 1e-3 ≤ h ≤ 0.1 (1000 Hz to 10 Hz)
   /// Stop and go: the robot is stopped when the reference moves slower than stop_speed [m/s]
