@@ -160,7 +160,7 @@ void bindEstimator(py::module_& m) {
                        double max_body_slip, double yaw_bias_gain, double yaw_bias_speed, double filter_time,
                        bool yaw_scale, double yaw_scale_rate, double max_yaw_scale, bool actuator_lag,
                        double max_actuator_lag, double actuator_lag_weight, bool speed_scale, bool yaw_lag,
-                       double yaw_lag_acceleration) {
+                       double yaw_lag_acceleration, double lag_evidence) {
              EstimatorModeld m;
              m.drift = drift;
              m.body_slip = body_slip;
@@ -180,6 +180,7 @@ void bindEstimator(py::module_& m) {
              m.speed_scale = speed_scale;
              m.yaw_lag = yaw_lag;
              m.yaw_lag_acceleration = yaw_lag_acceleration;
+             m.lag_evidence = lag_evidence;
              detail::require(m.validate());
              return m;
            }),
@@ -197,13 +198,14 @@ void bindEstimator(py::module_& m) {
            py::arg("max_actuator_lag") = EstimatorModeld{}.max_actuator_lag,
            py::arg("actuator_lag_weight") = EstimatorModeld{}.actuator_lag_weight,
            py::arg("speed_scale") = EstimatorModeld{}.speed_scale, py::arg("yaw_lag") = EstimatorModeld{}.yaw_lag,
-           py::arg("yaw_lag_acceleration") = EstimatorModeld{}.yaw_lag_acceleration)
+           py::arg("yaw_lag_acceleration") = EstimatorModeld{}.yaw_lag_acceleration,
+           py::arg("lag_evidence") = EstimatorModeld{}.lag_evidence)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
       .def_static("extended", &EstimatorModeld::extended,
                   "Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).")
       .def_static("robot", &EstimatorModeld::robot,
-                  "extended() with the drive's lag learned from the heading's rate (yaw_lag): the Controller's "
-                  "default.")
+                  "extended() with the wheels' lag, learned from the heading's rate and, once that has shown it, "
+                  "from the translation too (yaw_lag, actuator_lag): the Controller's default.")
       .def_static("off", &EstimatorModeld::off, "No estimate: the law sees δ̂ = 0.")
       .def_property_readonly("beyond_paper", &EstimatorModeld::beyondPaper)
       .def_property("drift", fieldGetter(&EstimatorModeld::drift), validatedSetter(&EstimatorModeld::drift))
@@ -216,13 +218,16 @@ void bindEstimator(py::module_& m) {
                     validatedSetter(&EstimatorModeld::max_yaw_scale))
       .def_property("actuator_lag", fieldGetter(&EstimatorModeld::actuator_lag),
                     validatedSetter(&EstimatorModeld::actuator_lag),
-                    "The drive's lag τ (v_a = v − τ v̇) learned from the translation.")
+                    "The drive's lag τ (v_a = v − τ v̇) learned from the translation; with yaw_lag, once τ̂ ≥ "
+                    "lag_evidence.")
       .def_property("yaw_lag", fieldGetter(&EstimatorModeld::yaw_lag), validatedSetter(&EstimatorModeld::yaw_lag),
-                    "The drive's lag τ learned from the heading's rate alone (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ); "
-                    "at most one of actuator_lag and yaw_lag.")
+                    "The drive's lag τ learned from the heading's rate (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ).")
       .def_property("yaw_lag_acceleration", fieldGetter(&EstimatorModeld::yaw_lag_acceleration),
                     validatedSetter(&EstimatorModeld::yaw_lag_acceleration),
                     "ṙ_s [rad/s²]: the yaw acceleration that scales yaw_lag's τ against the bias.")
+      .def_property("lag_evidence", fieldGetter(&EstimatorModeld::lag_evidence),
+                    validatedSetter(&EstimatorModeld::lag_evidence),
+                    "With yaw_lag and actuator_lag: the τ̂ [s] from which the translation learns τ too.")
       .def_property("speed_scale", fieldGetter(&EstimatorModeld::speed_scale),
                     validatedSetter(&EstimatorModeld::speed_scale),
                     "The forward slip as a speed scale k v R e1 (signed with v) in place of c_x ‖v‖ R e1.")
@@ -251,14 +256,15 @@ void bindEstimator(py::module_& m) {
                     ", speed_scale=" + flag(m.speed_scale) + ")";
            })
       // the yaw scale's three fields, then the actuator lag's three, the speed scale, then the
-      // yaw lag's two came last: a model pickled without them loads with them off
+      // yaw lag's three came last: a model pickled without them loads with them off
       .def(fieldPickleSince<9>(
           &EstimatorModeld::drift, &EstimatorModeld::body_slip, &EstimatorModeld::yaw_bias,
           &EstimatorModeld::body_slip_gain, &EstimatorModeld::body_slip_speed, &EstimatorModeld::max_body_slip,
           &EstimatorModeld::yaw_bias_gain, &EstimatorModeld::yaw_bias_speed, &EstimatorModeld::filter_time,
           &EstimatorModeld::yaw_scale, &EstimatorModeld::yaw_scale_rate, &EstimatorModeld::max_yaw_scale,
           &EstimatorModeld::actuator_lag, &EstimatorModeld::max_actuator_lag, &EstimatorModeld::actuator_lag_weight,
-          &EstimatorModeld::speed_scale, &EstimatorModeld::yaw_lag, &EstimatorModeld::yaw_lag_acceleration));
+          &EstimatorModeld::speed_scale, &EstimatorModeld::yaw_lag, &EstimatorModeld::yaw_lag_acceleration,
+          &EstimatorModeld::lag_evidence));
 
   py::class_<DisturbanceEstimated>(m, "DisturbanceEstimate",
                                    "δ̂ = δ̂_w + ‖v‖ R ĉ + k̂ v R e1 and θ̇ = (1 + ŝ) r + b̂0 + b̂1 v: what the estimator "

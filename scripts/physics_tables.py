@@ -44,7 +44,7 @@ def never_backing_out():
 
 CIRCLE_ROWS = (
     ("`ControllerConfig()` (the default)", configured),
-    ("the default, the lag learned from the translation (`actuator_lag`)", lag_estimated),
+    ("the default, the lag from the translation alone", lag_estimated),
     ("the default with the paper's estimator and its gains",
      lambda: configured(estimator_model=uc.EstimatorModel.paper(), estimator=uc.EstimatorGains.paper())),
     ("`ControllerConfig.paper()`", lambda: configured(uc.ControllerConfig.paper())),

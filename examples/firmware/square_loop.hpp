@@ -19,10 +19,10 @@ struct Setting {
   Config config;
 };
 
-/// The configurations measured: the paper's; the default (extended estimates, direction of
-/// travel, the yaw-rate filter, progress regulation, traction monitoring); the default with the
-/// drift alone and with each extended estimate alone over it; the default with each estimate it
-/// leaves off.
+/// The configurations measured: the paper's; the default (its estimates, direction of travel,
+/// the yaw-rate filter, progress regulation, traction monitoring); the default with the drift
+/// alone and with each extended estimate alone over it; the default with the lag learned from the
+/// translation alone; the default with the speed scale it leaves off.
 constexpr std::size_t kSettings = 8;
 inline Setting setting(std::size_t i) {
   constexpr const char* kNames[kSettings] = {"paper",
@@ -31,7 +31,7 @@ inline Setting setting(std::size_t i) {
                                              "default,drift+body_slip",
                                              "default,drift+yaw_bias",
                                              "default,drift+yaw_scale",
-                                             "default+actuator_lag",
+                                             "default,no_yaw_lag",
                                              "default+speed_scale"};
   Config c = i == 0 ? Config::paper() : Config();
   if (i >= 2 && i <= 5) {
@@ -40,10 +40,7 @@ inline Setting setting(std::size_t i) {
     c.estimator_model.yaw_bias = i == 4;
     c.estimator_model.yaw_scale = i == 5;
   }
-  if (i == 6) {  // the lag learned from the translation in place of the heading's rate
-    c.estimator_model.yaw_lag = false;
-    c.estimator_model.actuator_lag = true;
-  }
+  if (i == 6) c.estimator_model.yaw_lag = false;  // the lag from the translation alone
   c.estimator_model.speed_scale = i == 7;
   return {kNames[i], c};
 }

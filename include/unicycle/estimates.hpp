@@ -60,11 +60,12 @@ struct EstimatorModel {
   bool yaw_bias = false;   ///< b0, b1 of θ̇ = (1 + s) r + b0 + b1 v
   bool yaw_scale = false;  ///< s of θ̇ = (1 + s) r + b0 + b1 v
   /// τ of v_a = v_c − τ v̇_c: the wheels' first-order lag, learned from the translation (off in
-  /// extended(): see docs/disturbances.md for what it costs where there is none)
+  /// extended(): see docs/disturbances.md for what it costs where there is none); with yaw_lag,
+  /// only once τ̂ ≥ lag_evidence
   bool actuator_lag = false;
-  /// The same τ learned from the heading's rate alone, θ̇ = (1 + s) r + b0 + b1 v − τ ṙ (a
-  /// drive's lag slows r as it slows v), where the drift observer takes no part: the default's
-  /// (robot()); at most one of actuator_lag and yaw_lag
+  /// The same τ learned from the heading's rate, θ̇ = (1 + s) r + b0 + b1 v − τ ṙ (a drive's lag
+  /// slows r as it slows v), where the drift observer takes no part. With actuator_lag as well
+  /// (robot(), the default) the translation refines τ̂ once the heading's rate has shown a lag.
   bool yaw_lag = false;
   /// The forward part of the slip as a speed scale, k v R e1 (the robot delivers (1 + k) v along
   /// its heading), in place of the body slip's |v| c_x R e1: the same while driving forwards, of
@@ -82,6 +83,9 @@ struct EstimatorModel {
   Scalar max_actuator_lag = Scalar(0.25);  ///< τ̂ is kept in [0, this] [s] (a projection; at most 1)
   /// ṙ_s [rad/s²]: the yaw acceleration that scales yaw_lag's τ against b0
   Scalar yaw_lag_acceleration = Scalar(0.7);
+  /// With yaw_lag and actuator_lag: the τ̂ [s] from which the translation learns τ too, in
+  /// [0, max_actuator_lag]
+  Scalar lag_evidence = Scalar(0.02);
   /// w of the normalised gradient's Γ = diag(1, 1, w) over (c_x, c_y, τ): the lag's regressor
   /// (an acceleration, ~v̇) is smaller than the slip's (~|v|), and w = 25 weighs it as if 5× larger
   Scalar actuator_lag_weight = Scalar(25);
@@ -99,10 +103,12 @@ struct EstimatorModel {
     m.yaw_scale = true;
     return m;
   }
-  /// extended() with the lag learned from the heading's rate (yaw_lag): the Controller's default.
+  /// extended() with the wheels' lag, learned from the heading's rate and, once that has shown
+  /// it, from the translation too (yaw_lag, actuator_lag): the Controller's default.
   static EstimatorModel robot() noexcept {
     EstimatorModel m = extended();
     m.yaw_lag = true;
+    m.actuator_lag = true;
     return m;
   }
   /// No estimate at all: the tracker sees δ̂ = 0 (a with/without comparison).
@@ -124,12 +130,10 @@ struct EstimatorModel {
   [[nodiscard]] Problem validate() const noexcept { return validate(Scalar(1e-3)); }
 
   /// The first problem, or none: gains > 0 with μ h ≤ 1 (the normalised gradient's V then never
-  /// increases), speeds and rates > 0, max_body_slip and max_yaw_scale in (0, 0.9], one source
-  /// of τ at most.
+  /// increases), speeds and rates > 0, max_body_slip and max_yaw_scale in (0, 0.9],
+  /// lag_evidence in [0, max_actuator_lag].
   [[nodiscard]] Problem validate(Scalar period) const noexcept {
     return detail::Check()
-        .that(!(actuator_lag && yaw_lag), "estimator_model.yaw_lag",
-              "must be off while actuator_lag is on (one source of the lag τ)")
         .positive("estimator_model.body_slip_gain", body_slip_gain)
         .rateTimesPeriod("estimator_model.body_slip_gain", body_slip_gain, period)
         .positive("estimator_model.yaw_bias_gain", yaw_bias_gain)
@@ -148,6 +152,7 @@ struct EstimatorModel {
         .atMost("estimator_model.max_actuator_lag", max_actuator_lag, DisturbanceEstimate<Scalar>::kMaxActuatorLag)
         .positive("estimator_model.yaw_lag_acceleration", yaw_lag_acceleration)
         .atMost("estimator_model.yaw_lag_acceleration", yaw_lag_acceleration, kLargestMagnitude)
+        .inRange("estimator_model.lag_evidence", lag_evidence, 0, max_actuator_lag, "s")
         .positive("estimator_model.actuator_lag_weight", actuator_lag_weight)
         .atMost("estimator_model.actuator_lag_weight", actuator_lag_weight, 1e4)
         .positive("estimator_model.max_body_slip", max_body_slip)

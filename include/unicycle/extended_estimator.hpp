@@ -218,15 +218,15 @@ class SampledExtendedEstimator {
     next.yaw_scale =
         std::clamp(state_.yaw_scale + step * q2 * inverse_yaw_scale_rate_, -model_.max_yaw_scale, model_.max_yaw_scale);
     next.yaw_lag_regressor = q3;
-    if (lag)  // translational<true> below keeps this τ̂ (it learns none)
+    if (lag)  // translational<true> adds its step once τ̂ ≥ lag_evidence (with actuator_lag)
       next.actuator_lag = std::clamp(state_.actuator_lag + step * q3 * inverse_yaw_lag_acceleration_, Scalar(0),
                                      model_.max_actuator_lag);
   }
 
   /// The regression of the translation into `next` (docs/design-notes.md): the body slip c, and
-  /// with kLag the lag τ as its third column (learned here with actuator_lag, as known with
-  /// yaw_lag). Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C
-  /// Ω (the observer's Ω and ξ⁰ before this period), both through H.
+  /// with kLag the lag τ as its third column (learned here with actuator_lag, with yaw_lag too
+  /// once τ̂ ≥ lag_evidence; otherwise taken as known). Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the lag's column (lx,
+  /// ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰ before this period), both through H.
   template <bool kLag>
   UNICYCLE_HOT_INLINE void translational(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
                                          Snapshot& next) const noexcept {
@@ -271,12 +271,13 @@ class SampledExtendedEstimator {
     const Scalar floor = model_.body_slip_speed;
     Scalar norm = floor * floor + (p * p + q * q + r * r + t * t) / 2;
     const Scalar tau = state_.actuator_lag, weight = model_.actuator_lag_weight;  // Γ = diag(1, 1, w)
+    [[maybe_unused]] const bool learns = model_.actuator_lag && (!model_.yaw_lag || tau >= model_.lag_evidence);
     if constexpr (kLag) {
       lx = a * state_.lag_regressor.x() + b * lx;
       ly = a * state_.lag_regressor.y() + b * ly;
       ex -= lx * tau;
       ey -= ly * tau;
-      if (model_.actuator_lag) norm += weight * (lx * lx + ly * ly);
+      if (learns) norm += weight * (lx * lx + ly * ly);
     }
     const Scalar gain = model_.body_slip_gain * h / norm;
     next.slip_output = Vector(yx, yy);
@@ -290,8 +291,10 @@ class SampledExtendedEstimator {
     if constexpr (kLag) {
       next.last_speed = speed;
       next.lag_regressor = Vector(lx, ly);
-      if (model_.actuator_lag)  // with yaw_lag the yaw regression has set it
-        next.actuator_lag = std::clamp(tau + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
+      if (learns) {  // from the yaw regression's τ̂ when it has set one
+        const Scalar base = model_.yaw_lag ? next.actuator_lag : tau;
+        next.actuator_lag = std::clamp(base + weight * gain * (lx * ex + ly * ey), Scalar(0), model_.max_actuator_lag);
+      }
     }
     propagateRegressors<kLag>(speed, fx, fy, change, next);
   }

@@ -319,11 +319,11 @@ class EstimatorModel:
     @staticmethod
     def robot() -> EstimatorModel:
         """
-        extended() with the drive's lag learned from the heading's rate (yaw_lag): the Controller's default.
+        extended() with the wheels' lag, learned from the heading's rate and, once that has shown it, from the translation too (yaw_lag, actuator_lag): the Controller's default.
         """
-    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float, bool, bool, float]:
+    def __getstate__(self) -> tuple[bool, bool, bool, float, float, float, float, float, float, bool, float, float, bool, float, float, bool, bool, float, float]:
         ...
-    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0, speed_scale: bool = False, yaw_lag: bool = False, yaw_lag_acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.7) -> None:
+    def __init__(self, drift: bool = True, body_slip: bool = False, yaw_bias: bool = False, body_slip_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, body_slip_speed: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_body_slip: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, yaw_bias_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, filter_time: typing.SupportsFloat | typing.SupportsIndex = 1.0, yaw_scale: bool = False, yaw_scale_rate: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_yaw_scale: typing.SupportsFloat | typing.SupportsIndex = 0.5, actuator_lag: bool = False, max_actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.25, actuator_lag_weight: typing.SupportsFloat | typing.SupportsIndex = 25.0, speed_scale: bool = False, yaw_lag: bool = False, yaw_lag_acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.7, lag_evidence: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> None:
         ...
     def __reduce_ex__(self, protocol):
         ...
@@ -334,7 +334,7 @@ class EstimatorModel:
     @property
     def actuator_lag(self) -> bool:
         """
-        The drive's lag τ (v_a = v − τ v̇) learned from the translation.
+        The drive's lag τ (v_a = v − τ v̇) learned from the translation; with yaw_lag, once τ̂ ≥ lag_evidence.
         """
     @actuator_lag.setter
     def actuator_lag(self, arg1: bool) -> None:
@@ -365,6 +365,14 @@ class EstimatorModel:
         ...
     @filter_time.setter
     def filter_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lag_evidence(self) -> float:
+        """
+        With yaw_lag and actuator_lag: the τ̂ [s] from which the translation learns τ too.
+        """
+    @lag_evidence.setter
+    def lag_evidence(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_actuator_lag(self) -> float:
@@ -407,7 +415,7 @@ class EstimatorModel:
     @property
     def yaw_lag(self) -> bool:
         """
-        The drive's lag τ learned from the heading's rate alone (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ); at most one of actuator_lag and yaw_lag.
+        The drive's lag τ learned from the heading's rate (θ̇ = (1 + s) r + b0 + b1 v − τ ṙ).
         """
     @yaw_lag.setter
     def yaw_lag(self, arg1: bool) -> None:

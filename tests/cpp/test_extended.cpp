@@ -511,14 +511,16 @@ TEST(ExtendedEstimator, HoldKeepsTheEstimatesAndModelIsValidated) {
 
 // The drive's lag learned from the heading's rate (EstimatorModel::yaw_lag, docs/design-notes.md,
 // "The drive's lag"): wheels lagging by τ under a speed and a yaw rate that change all the time.
-// τ̂ is within 3 % of τ from 100 s on, and below 1e-3 s without a lag; a model that would learn τ
-// from both the translation and the heading's rate is refused, as is ṙ_s ≤ 0.
+// τ̂ is within 3 % of τ from 100 s on, and below 1e-3 s without a lag; ṙ_s ≤ 0 and a lag_evidence
+// outside [0, max_actuator_lag] are refused.
 TEST(ExtendedEstimator, YawLagLearnsTheDrivesLagFromTheHeadingsRate) {
   for (const double tau : {0.05, 0.1, 0.0}) {
     ActuatorErrorsd drive;
     drive.wheel_lag = tau;
     const Unicycled plant(Disturbanced::actuatorsOnly(drive));
-    SampledExtendedEstimatord est(EstimatorGainsd::robot(), EstimatorModeld::robot(), 0.01);
+    EstimatorModeld model = EstimatorModeld::extended();
+    model.yaw_lag = true;
+    SampledExtendedEstimatord est(EstimatorGainsd::robot(), model, 0.01);
     Posed pose;
     pose.heading = SO2d(0.3);
     Eigen::Vector2d wheels = Eigen::Vector2d::Zero();
@@ -537,14 +539,17 @@ TEST(ExtendedEstimator, YawLagLearnsTheDrivesLagFromTheHeadingsRate) {
       }
     }
   }
-  EstimatorModeld both = EstimatorModeld::robot();
-  both.actuator_lag = true;
-  EXPECT_EQ(both.validate(0.01).fieldName(), "estimator_model.yaw_lag");
-  EstimatorModeld flat = EstimatorModeld::robot();
-  flat.yaw_lag_acceleration = 0;
-  EXPECT_EQ(flat.validate(0.01).fieldName(), "estimator_model.yaw_lag_acceleration");
-  EXPECT_TRUE(ControllerConfigd{}.estimator_model.yaw_lag);  // the default's
-  EXPECT_FALSE(EstimatorModeld::extended().yaw_lag);
+  EstimatorModeld bad = EstimatorModeld::robot();
+  bad.yaw_lag_acceleration = 0;
+  EXPECT_EQ(bad.validate(0.01).fieldName(), "estimator_model.yaw_lag_acceleration");
+  for (const double evidence : {-0.01, 0.3}) {
+    bad = EstimatorModeld::robot();
+    bad.lag_evidence = evidence;
+    EXPECT_EQ(bad.validate(0.01).fieldName(), "estimator_model.lag_evidence") << evidence;
+  }
+  const EstimatorModeld byDefault = ControllerConfigd{}.estimator_model;  // robot(): both sources
+  EXPECT_TRUE(byDefault.yaw_lag && byDefault.actuator_lag);
+  EXPECT_FALSE(EstimatorModeld::extended().yaw_lag || EstimatorModeld::extended().actuator_lag);
 }
 
 /// A random state of the law with a random estimate beyond the paper's.

@@ -188,7 +188,7 @@ def test_yaw_scale_is_estimated_and_pickles_from_older_states():
     assert model.yaw_scale and pickle.loads(pickle.dumps(model)).yaw_scale
     old = _loaded(uc.EstimatorModel, model.__getstate__()[:9])
     assert not old.yaw_scale and old.yaw_bias
-    with pytest.raises(ValueError, match="9 to 18 fields, got 8"):
+    with pytest.raises(ValueError, match="9 to 19 fields, got 8"):
         uc.EstimatorModel.__new__(uc.EstimatorModel).__setstate__(model.__getstate__()[:8])
     older = _loaded(uc.DisturbanceEstimate, e.__getstate__()[:5])
     assert older.yaw_scale == 0.0 and older.yaw_bias == e.yaw_bias
@@ -252,16 +252,20 @@ def test_actuator_lag_is_estimated_and_pickles_from_older_states():
                   ("actuator_lag_weight", lambda: uc.EstimatorModel(actuator_lag_weight=0.0)))
 
 
-def test_the_default_learns_the_lag_from_the_heading_rate_and_pickles_from_older_states():
-    """EstimatorModel.yaw_lag, the default's (EstimatorModel.robot()): the wheels' lag (τ = 0.05 s)
-    read from the heading's rate alone, θ̇ = (1 + s) r + b0 + b1 v − τ ṙ, under a speed and a yaw
-    rate that change all the time: τ̂ within 3 % of τ from 100 s on, and at rounding (1e-12 s)
-    without a lag. The drift and the slip take no part: the body slip stays below 1e-3. A model pickled
-    before it (16 fields) loads with it off, an estimator state of 16 fields with its regressor
-    zero; a model that learns τ from both sources is refused."""
-    model = uc.EstimatorModel.robot()
-    assert model.yaw_lag and not model.actuator_lag and not uc.EstimatorModel.extended().yaw_lag
-    assert uc.ControllerConfig().estimator_model.__getstate__() == model.__getstate__()
+def test_the_lag_is_learned_from_the_heading_rate_and_pickles_from_older_states():
+    """EstimatorModel.yaw_lag: the wheels' lag (τ = 0.05 s) read from the heading's rate alone,
+    θ̇ = (1 + s) r + b0 + b1 v − τ ṙ, under a speed and a yaw rate that change all the time: τ̂
+    within 3 % of τ from 100 s on, and at rounding (1e-12 s) without a lag. The drift and the slip
+    take no part: the body slip stays below 1e-3. The default (EstimatorModel.robot()) learns it
+    from both sources. A model pickled before it (16 fields) loads with it off, an estimator state
+    of 16 fields with its regressor zero; a lag_evidence outside [0, max_actuator_lag] is
+    refused, and the refused change not kept."""
+    robot = uc.EstimatorModel.robot()
+    assert robot.yaw_lag and robot.actuator_lag and robot.lag_evidence == 0.02
+    assert uc.ControllerConfig().estimator_model.__getstate__() == robot.__getstate__()
+    model = uc.EstimatorModel.extended()
+    assert not model.yaw_lag and not model.actuator_lag
+    model.yaw_lag = True
     for lag in (0.05, 0.0):
         seen, est = _lagging_drive_estimates(model, uc.EstimatorGains.robot(), lag, 150.0, lambda t: 0.5 * np.sin(t))
         for t, e in seen:
@@ -274,29 +278,36 @@ def test_the_default_learns_the_lag_from_the_heading_rate_and_pickles_from_older
     state = est.__getstate__()
     before = _loaded(uc.SampledExtendedEstimator, state[:3] + (state[3][:16],))
     assert before.__getstate__()[3][16:] == (0.0, 0.0)
-    both = uc.EstimatorModel.robot()
-    with pytest.raises(uc.InvalidArgument, match="estimator_model.yaw_lag must be off while actuator_lag is on"):
-        both.actuator_lag = True
-    assert not both.actuator_lag  # the refused change is not kept
+    assert _loaded(uc.EstimatorModel, robot.__getstate__()[:18]).lag_evidence == 0.02
+    for evidence in (-0.01, 0.3):
+        with pytest.raises(uc.InvalidArgument, match="estimator_model.lag_evidence"):
+            robot.lag_evidence = evidence
+        assert robot.lag_evidence == 0.02  # the refused change is not kept
     _each_refused(("yaw_lag_acceleration", lambda: uc.EstimatorModel(yaw_lag_acceleration=0.0)),
-                  ("estimator_model.yaw_lag", lambda: uc.EstimatorModel(actuator_lag=True, yaw_lag=True)))
+                  ("lag_evidence", lambda: uc.EstimatorModel(lag_evidence=-1.0)))
 
 
-def test_the_default_wins_the_servo_pairs_rows_on_curves():
+def test_the_default_wins_the_servo_pairs_rows_and_keeps_the_others():
     """The study's servo pair (a track 5 % wide, both wheels lagging by 50 ms), `ideal`: with the
-    lag learned from the heading's rate the default beats the LTV controller on the figure-eight
-    and the square as a path (0.756 and 0.38 mm against 0.983 and 0.503 mm measured), where without
-    it it does not (1.82 and 0.752 mm)."""
-    def without_yaw_lag(config):
+    wheels' lag learned (EstimatorModel.robot()) the default beats the LTV controller on the
+    figure-eight, the square as a path and stop and go (0.533, 0.29 and 0.121 mm against 0.983,
+    0.503 and 0.255 mm measured), where without it it does not (1.82, 0.752 and 4.35 mm). Where
+    nothing lags the heading's rate shows no lag, the translation learns none, and the rows with a
+    slip or a drift are those without the lag estimate to the printed digits."""
+    def without_lag(config):
         model = config.estimator_model
-        model.yaw_lag = False
+        model.yaw_lag = model.actuator_lag = False
         config.estimator_model = model
 
-    for name in ("figure_eight", "square_path"):
+    for name in ("figure_eight", "square_path", "stop_and_go"):
         default = study_row_rms(name, "servo", "ideal", "default")
-        without = study_row_rms(name, "servo", "ideal", "default", without_yaw_lag)
+        without = study_row_rms(name, "servo", "ideal", "default", without_lag)
         ltv = study_row_rms(name, "servo", "ideal", "ltv")
         assert default < 0.8 * ltv < without, (name, default, ltv, without)
+    from unicycle import study as cmp
+    for name, disturbance in (("circle", "slip"), ("figure_eight", "constant"), ("square_path", "drift")):
+        rows = [1e3 * study_row_rms(name, disturbance, "ideal", "default", adjust) for adjust in (None, without_lag)]
+        assert cmp._fmt(rows[0]) == cmp._fmt(rows[1]), (name, rows)
 
 
 def test_the_lag_estimate_takes_out_the_servo_pairs_lag():

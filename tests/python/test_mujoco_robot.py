@@ -71,11 +71,11 @@ def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
     after = run.time >= leave + 15.0
     assert run.error[after].max() < 0.05              # back within 5 cm 15 s after leaving it
     assert run.error[-1] < 0.01
-    # Without traction monitoring its estimates learn the spinning wheel: it stays on the tile
-    # longer (12.8 s) and takes more than three times as long to rejoin (8.7 s against 1.3 s).
+    # Without traction monitoring its estimates learn the spinning wheel: it stays on the tile for
+    # more than twice as long (22 s) and takes far longer to rejoin (14.1 s against 1.5 s).
     blind = mujoco_robot.run_scenario("wet_tile", _config(traction=uc.TractionMonitoring.off()))
     blind_enter, blind_leave = _through_the_tile(blind)
-    assert blind_leave - blind_enter > 1.3 * (leave - enter)
+    assert blind_leave - blind_enter > 2 * (leave - enter)
     back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
     blind_back = blind.time[(blind.time >= blind_leave) & (blind.error < 0.05)][0]
     assert blind_back - blind_leave > 3 * (back - leave)
@@ -87,10 +87,10 @@ def test_the_default_backs_out_of_an_icy_tile_and_rejoins_the_reference():
     # back the direction of travel takes it round the tile to the reference that ran on.
     run = mujoco_robot.run_scenario("icy_tile")
     enter, leave = _through_the_tile(run)
-    assert leave - enter < 45.0                       # 31 s on the tile
+    assert leave - enter < 45.0                       # 16 s on the tile
     assert (run.speed < -0.05).any()                  # it backed out
     back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
-    assert back - leave < 15.0                        # back within 5 cm 12.9 s after leaving it
+    assert back - leave < 15.0                        # back within 5 cm 13.9 s after leaving it
     assert run.error[-1] < 0.01
     # Without backing out it stays on the tile for more than twice as long (73 s) and never
     # rejoins; without monitoring it never leaves the tile.

@@ -110,7 +110,7 @@ def sweeps(command):
 #: the default controller's measured claims (the report's first section)
 DEFAULT_SQUARE_IDEAL = "4.34"
 DEFAULT_MISSES = set()
-DEFAULT_WINS = {"ideal": 40, "limited": 35, "noisy": 29, "delayed": 40, "real": 40}
+DEFAULT_WINS = {"ideal": 41, "limited": 36, "noisy": 30, "delayed": 41, "real": 40}
 DEFAULT_JITTER = "0.0048"
 
 
@@ -471,7 +471,7 @@ def test_equal_bandwidth_claims(E):
         assert e("back_and_forth", d, "ideal", "default") == best_law(E, "back_and_forth", d, "ideal"), d
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
-    for c, shown in (("ideal", ("1.49e-06", "0.00125")), ("real", ("0.523", "1.03"))):
+    for c, shown in (("ideal", ("1.49e-06", "0.00125")), ("real", ("0.523", "1.04"))):
         lost = [(s, d) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
                                                                               e(s, d, c, "default")))]
@@ -539,15 +539,16 @@ def test_square_path_claims(R):
         ["0.0106", "0.042", "6.77", "14.7", "26.6", "47.5", "95.6"]
 
 
-def test_the_lag_from_the_heading_rate_loses_no_row_the_default_won(R):
-    """docs/disturbances.md, the wheels' lag: with EstimatorModel.yaw_lag the default wins every
-    disturbed row it wins without it, in every condition, and more of them."""
+def test_the_lag_estimate_loses_no_row_the_default_won_without_it(R):
+    """docs/disturbances.md, the wheels' lag: with the lag learned (EstimatorModel.robot()) the
+    default wins every disturbed row it wins without it (EstimatorModel.extended()), in every
+    condition, and more of them."""
     others = [law for law in cmp.CONTROLLERS if law != "default"]
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
 
     def without(config):
         model = config.estimator_model
-        model.yaw_lag = False
+        model.yaw_lag = model.actuator_lag = False
         config.estimator_model = model
 
     def wins(mine, s, d, c):
@@ -573,7 +574,7 @@ def test_default_summary_numbers(R):
     lost = {c: {(s, d): min(cmp.CONTROLLERS, key=lambda law: rms(R, s, d, c, law)) for s in cmp.SUITE for d in disturbed
                 if cmp._fmt(1e3 * rms(R, s, d, c, "default")) != cmp._fmt(1e3 * best_law(R, s, d, c))}
             for c in ("ideal", "real")}
-    assert lost["ideal"] == {("stop_and_go", "servo"): "ltv", ("heading_+179", "servo"): "ltv",
+    assert lost["ideal"] == {("heading_+179", "servo"): "ltv",
                              ("heading_-179", "servo"): "ltv", ("heading_+179", "wheel_radius"): "geometric_extended",
                              ("heading_-179", "wheel_radius"): "geometric_extended"}
     assert lost["real"] == {("square", "slip"): "ltv", ("square", "wheel_radius"): "ltv", ("square", "servo"): "ltv",
