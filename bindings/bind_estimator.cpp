@@ -202,7 +202,7 @@ void bindEstimator(py::module_& m) {
            py::arg("lag_evidence") = EstimatorModeld{}.lag_evidence)
       .def_static("paper", &EstimatorModeld::paper, "The paper's drift estimator alone.")
       .def_static("extended", &EstimatorModeld::extended,
-                  "Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).")
+                  "Drift, body slip, yaw bias and yaw scale (robot() adds the wheels' lag).")
       .def_static("robot", &EstimatorModeld::robot,
                   "extended() with the wheels' lag, learned from the heading's rate and, once that has shown it, "
                   "from the translation too (yaw_lag, actuator_lag): the Controller's default.")

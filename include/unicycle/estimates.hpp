@@ -95,7 +95,7 @@ struct EstimatorModel {
 
   /// The paper's estimator alone.
   static EstimatorModel paper() noexcept { return {}; }
-  /// Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).
+  /// Drift, body slip, yaw bias and yaw scale (robot() adds the wheels' lag).
   static EstimatorModel extended() noexcept {
     EstimatorModel m;
     m.body_slip = true;

@@ -304,7 +304,7 @@ class EstimatorModel:
     @staticmethod
     def extended() -> EstimatorModel:
         """
-        Drift, body slip, yaw bias and yaw scale (the actuator lag is switched on by hand).
+        Drift, body slip, yaw bias and yaw scale (robot() adds the wheels' lag).
         """
     @staticmethod
     def off() -> EstimatorModel:

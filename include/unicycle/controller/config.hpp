@@ -141,7 +141,7 @@ struct ControllerConfig {
   TrackerGains<Scalar> tracker = TrackerGains<Scalar>::robot();
   EstimatorGains<Scalar> estimator = EstimatorGains<Scalar>::robot();
   /// Which disturbances are estimated: by default the world drift, a body-frame slip, a yaw-rate
-  /// bias, a yaw-rate scale and the drive's lag from the heading's rate (EstimatorModel::robot(),
+  /// bias, a yaw-rate scale and the wheels' lag (EstimatorModel::robot(),
   /// extended_estimator.hpp); paper() estimates the paper's drift alone; EstimatorModel::off()
   /// nothing at all.
   EstimatorModel<Scalar> estimator_model = EstimatorModel<Scalar>::robot();
