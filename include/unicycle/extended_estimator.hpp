@@ -83,10 +83,8 @@ class SampledExtendedEstimator {
       next = state_;
       next.position = position;
       next.heading = heading;
-      if (model_.lagEstimated()) {
-        next.last_speed = speed;
-        next.last_yaw_rate = yaw_rate;
-      }
+      if (model_.lagEstimated()) next.last_speed = speed;
+      next.last_yaw_rate = yaw_rate;  // as below: the yaw lag's ṙ reads it
       return Status::kOk;
     }
     // Every field of `next` is written once below; the lag's fields only when the lag is
@@ -225,8 +223,9 @@ class SampledExtendedEstimator {
 
   /// The regression of the translation into `next` (docs/design-notes.md): the body slip c, and
   /// with kLag the lag τ as its third column (learned here with actuator_lag, with yaw_lag too
-  /// once τ̂ ≥ lag_evidence; otherwise taken as known). Ψ = [[p, r], [q, t]] (J f = (−fy, fx)), the lag's column (lx,
-  /// ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰ before this period), both through H.
+  /// once τ̂ ≥ lag_evidence; otherwise taken as known). Ψ = [[p, r], [q, t]] (J f = (−fy, fx)),
+  /// the lag's column (lx, ly); Y = w̄ − C ξ⁰ = Ψ c + ε with Ψ = M − C Ω (the observer's Ω and ξ⁰
+  /// before this period), both through H.
   template <bool kLag>
   UNICYCLE_HOT_INLINE void translational(Scalar speed, Scalar fx, Scalar fy, Scalar dx, Scalar dy,
                                          Snapshot& next) const noexcept {
