@@ -59,9 +59,10 @@ def test_metrics_equal_those_recomputed_from_the_time_series(scenario, disturban
         assert run_.metrics[key] == pytest.approx(value, rel=1e-9, abs=1e-12), key
 
 
-def test_suite_covers_what_it_promises():
-    """Every scenario × disturbance × condition × controller, the scenarios as named."""
-    runs = cmp.run_suite(list(cmp.SUITE.values()))
+def test_suite_covers_what_it_promises(study_command):
+    """Every scenario × disturbance × condition × controller, the scenarios as named (the
+    study as `unicycle compare` writes it, read back from its CSV)."""
+    runs = study_command["runs"]
     assert len(runs) == len(cmp.SUITE) * len(cmp.DISTURBANCES) * len(cmp.CONDITIONS) * len(cmp.CONTROLLERS)
     assert {r.controller for r in runs} == set(cmp.CONTROLLERS)
     assert all(r.metrics["faults"] == 0 for r in runs)

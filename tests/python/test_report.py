@@ -1,9 +1,7 @@
 """docs/comparison.md against a fresh run: its generated tables hold the numbers the command
 prints, and each claim of its prose holds."""
 
-import fcntl
 import math
-import pickle
 import re
 from pathlib import Path
 
@@ -35,47 +33,9 @@ def field_wins(R, condition, field=PAPER_FIELD, disturbances=None):
 SMOOTH = ("circle", "figure_eight", "heading_+179", "heading_-179")
 
 
-def _once_per_session(name, compute, tmp_path_factory, request):
-    """compute(folder), run once per test session: under pytest-xdist the first worker to need
-    it computes it and the others read its result."""
-    if not hasattr(request.config, "workerinput"):
-        return compute(tmp_path_factory.mktemp(name))
-    shared = tmp_path_factory.getbasetemp().parent
-    with open(shared / f"{name}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        path = shared / f"{name}.pickle"
-        if not path.exists():
-            folder = shared / name
-            folder.mkdir(exist_ok=True)
-            path.write_bytes(pickle.dumps(compute(folder)))
-        return pickle.loads(path.read_bytes())
-
-
 @pytest.fixture(scope="module")
-def command(tmp_path_factory, request):
-    """What `unicycle compare` writes and prints for the report: the study at each law's own
-    gains with the region-of-attraction sweeps, and at equal bandwidth (ideal and real). The
-    claims below read its CSVs, so that the report is checked against the command a user runs,
-    and the study (about a minute of CPU) runs once per session."""
-    import subprocess
-    import sys
-
-    def compute(out):
-        own = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out), "--no-plots",
-                              "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
-                             capture_output=True, text=True)
-        assert own.returncode == 0, own.stderr
-        equal = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out / "equal"),
-                                "--no-plots", "--no-roa", "--equal-bandwidth", "--condition", "ideal",
-                                "--condition", "real"], capture_output=True, text=True)
-        assert equal.returncode == 0, equal.stderr
-        return {"stdout": own.stdout, "markdown": (out / "comparison.md").read_text(),
-                "equal_markdown": (out / "equal" / "comparison.md").read_text(),
-                "roa_markdown": (out / "roa.md").read_text(), "runs": cmp.read_csv(out / "comparison.csv"),
-                "equal_runs": cmp.read_csv(out / "equal" / "comparison.csv"),
-                "sweeps": cmp.read_roa_csv(out / "roa.csv")}
-
-    return _once_per_session("report_command", compute, tmp_path_factory, request)
+def command(study_command):
+    return study_command
 
 
 @pytest.fixture(scope="module")
