@@ -521,6 +521,36 @@ def test_the_lag_estimate_loses_no_row_the_default_won_without_it(R):
         assert won_without < won, (c, won_without - won)
 
 
+#: the servo rows the default does not win: the ±179° lines (the integrator-free LTV controller
+#: at rounding under `ideal`, `limited` and `delayed`; the dynamic linearisation under noise),
+#: the circle and the parabola under `noisy`, and the paper's square where the rate limits set
+#: the corner
+SERVO_ROWS_LOST = {(s, c) for s in ("heading_+179", "heading_-179") for c in cmp.CONDITIONS} | {
+    ("circle", "noisy"), ("parabola", "noisy"), ("square", "limited"), ("square", "real")}
+
+
+def test_every_servo_row_the_default_loses_it_loses_without_the_servo(R):
+    """docs/comparison.md, Disturbances: the default wins every servo row but those of
+    SERVO_ROWS_LOST, and each of those it loses with no disturbance at all, to a law without an
+    estimate's transient (`ideal`, `limited`, `delayed`) or with less of the position's noise in
+    its command (`noisy`, `real`)."""
+    others = [law for law in cmp.CONTROLLERS if law != "default"]
+
+    def lost(s, d, c):
+        mine = cmp._fmt(1e3 * rms(R, s, d, c, "default"))
+        return mine != cmp._fmt(1e3 * min(rms(R, s, d, c, "default"), best_law(R, s, d, c, others)))
+
+    assert {(s, c) for s in cmp.SUITE for c in cmp.CONDITIONS if lost(s, "servo", c)} == SERVO_ROWS_LOST
+    for s, c in SERVO_ROWS_LOST - {("square", "limited"), ("square", "real")}:
+        assert lost(s, "none", c), (s, c)
+    line = ("heading_+179", "none")
+    assert [cmp._fmt(1e3 * rms(R, *line, "ideal", law)) for law in ("default", "ltv")] == ["2.1e-08", "2.93e-12"]
+    assert [cmp._fmt(1e3 * rms(R, *line, "noisy", law)) for law in ("default", "dfl")] == ["0.747", "0.467"]
+    # docs/real-robots.md, the disturbance estimate under noise: the servo pair on the line, `real`
+    assert [cmp._fmt(1e3 * rms(R, "heading_+179", "servo", "real", law)) for law in ("default", "dfl")] == [
+        "0.812", "0.523"]
+
+
 def test_default_summary_numbers(R):
     """The numbers of the report's "What a user gets without choosing" that no other test holds."""
     for c in ("ideal", "limited", "noisy", "delayed"):
