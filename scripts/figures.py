@@ -2,7 +2,8 @@
 (docs/figures/paper, what `unicycle reproduce all` plots) and the comparison study's
 (docs/figures/comparison, the cases and region-of-attraction maps docs/comparison.md shows).
 scripts/docs.sh runs it before the guide builds, so that no figure of the site is older than
-the code.
+the code. The region-of-attraction maps come from the study in UNICYCLE_STUDY when the test
+command's pytest run has written it there (tests/python/conftest.py), and are run here otherwise.
 
     .venv/bin/python scripts/figures.py
 """
@@ -42,9 +43,21 @@ def comparison_figures() -> None:
     for scenario, disturbance, condition in SHOWN:
         print(cmp.plot_case(cmp.SUITE[scenario], disturbance, condition, list(cmp.CONTROLLERS), COMPARISON))
     for scenario, condition in ROA_SHOWN:
-        sweeps = cmp.region_of_attraction(cmp.SUITE[scenario], condition, threads=os.cpu_count() or 1)
-        for path in cmp.plot_roa({(scenario, condition, "lateral"): sweeps}, COMPARISON).values():
+        for path in cmp.plot_roa({(scenario, condition, "lateral"): roa_sweeps(scenario, condition)},
+                                 COMPARISON).values():
             print(path)
+
+
+def roa_sweeps(scenario: str, condition: str) -> list:
+    """One map's lateral sweeps, every law: read from the study in the folder UNICYCLE_STUDY
+    names (the study the test command's pytest run wrote) when it holds them, else run."""
+    folder = os.environ.get("UNICYCLE_STUDY")
+    if folder and (Path(folder) / "roa.csv").exists():
+        sweeps = [s for s in cmp.read_roa_csv(Path(folder) / "roa.csv")
+                  if (s.scenario, s.condition, s.axis) == (scenario, condition, "lateral")]
+        if sweeps:
+            return sweeps
+    return cmp.region_of_attraction(cmp.SUITE[scenario], condition, threads=os.cpu_count() or 1)
 
 
 if __name__ == "__main__":

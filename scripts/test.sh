@@ -50,6 +50,10 @@ if [ "${UNICYCLE_SANITIZE:-1}" = 1 ]; then
   stage "GoogleTest (sanitizers)"
 fi
 
+# The report's tests write the comparison study they run into build/study, and the guide's
+# region-of-attraction maps are drawn from it (tests/python/conftest.py, scripts/figures.py).
+rm -rf build/study
+export UNICYCLE_STUDY="$PWD/build/study"
 .venv/bin/python -m pytest tests/python -q -n "$jobs"
 stage "pytest"
 

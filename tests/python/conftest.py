@@ -71,20 +71,31 @@ def study_row_rms(scenario, disturbance, condition, controller, adjust=None, ban
     return float(out["rms_position_error"][0])
 
 
-def _once_per_session(name, compute, tmp_path_factory, request):
+def _once_per_session(name, compute, tmp_path_factory, request, folder=None):
     """compute(folder), run once per test session: under pytest-xdist the first worker to need
-    it computes it and the others read its result."""
+    it computes it and the others read its result. `folder`: where compute writes (by default
+    a temporary folder of the session)."""
     if not hasattr(request.config, "workerinput"):
-        return compute(tmp_path_factory.mktemp(name))
+        folder = folder or tmp_path_factory.mktemp(name)
+        folder.mkdir(parents=True, exist_ok=True)
+        return compute(folder)
     shared = tmp_path_factory.getbasetemp().parent
     with open(shared / f"{name}.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         path = shared / f"{name}.pickle"
         if not path.exists():
-            folder = shared / name
-            folder.mkdir(exist_ok=True)
+            folder = folder or shared / name
+            folder.mkdir(parents=True, exist_ok=True)
             path.write_bytes(pickle.dumps(compute(folder)))
         return pickle.loads(path.read_bytes())
+
+
+#: `unicycle compare`'s arguments for the report: the study with the region-of-attraction
+#: sweeps, and at equal bandwidth (into the folder's `equal`)
+STUDY_COMMANDS = (
+    ["--no-plots", "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
+    ["--no-plots", "--no-roa", "--equal-bandwidth", "--condition", "ideal", "--condition", "real"],
+)
 
 
 @pytest.fixture(scope="session")
@@ -92,26 +103,25 @@ def study_command(tmp_path_factory, request):
     """What `unicycle compare` writes and prints for the report: the study at each law's own
     gains with the region-of-attraction sweeps, and at equal bandwidth (ideal and real). The
     report's claims read its CSVs, so that the report is checked against the command a user
-    runs; the study (about a minute and a half of CPU) runs once per session, for every test
-    that reads it."""
+    runs; the study (about a minute and a half of CPU) runs once per session, into the folder
+    UNICYCLE_STUDY names when it is set (the test command's, whose guide then draws its
+    region-of-attraction maps from it)."""
     import subprocess
-    import sys
 
     from unicycle import study
 
     def compute(out):
-        own = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out), "--no-plots",
-                              "--roa", "circle", "--roa", "figure_eight", "--roa-conditions", "ideal,real"],
-                             capture_output=True, text=True)
-        assert own.returncode == 0, own.stderr
-        equal = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(out / "equal"),
-                                "--no-plots", "--no-roa", "--equal-bandwidth", "--condition", "ideal",
-                                "--condition", "real"], capture_output=True, text=True)
-        assert equal.returncode == 0, equal.stderr
-        return {"stdout": own.stdout, "markdown": (out / "comparison.md").read_text(),
+        printed = []
+        for folder, arguments in zip((out, out / "equal"), STUDY_COMMANDS):
+            done = subprocess.run([sys.executable, "-m", "unicycle", "compare", "--out", str(folder), *arguments],
+                                  capture_output=True, text=True)
+            assert done.returncode == 0, done.stderr
+            printed.append(done.stdout)
+        return {"stdout": printed[0], "markdown": (out / "comparison.md").read_text(),
                 "equal_markdown": (out / "equal" / "comparison.md").read_text(),
                 "roa_markdown": (out / "roa.md").read_text(), "runs": study.read_csv(out / "comparison.csv"),
                 "equal_runs": study.read_csv(out / "equal" / "comparison.csv"),
                 "sweeps": study.read_roa_csv(out / "roa.csv")}
 
-    return _once_per_session("report_command", compute, tmp_path_factory, request)
+    folder = Path(os.environ["UNICYCLE_STUDY"]) if os.environ.get("UNICYCLE_STUDY") else None
+    return _once_per_session("report_command", compute, tmp_path_factory, request, folder)
