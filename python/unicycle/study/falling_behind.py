@@ -61,7 +61,8 @@ def events() -> List[Tuple[Event, Dict[str, object]]]:
     for name, (make, at, _) in REFERENCES.items():
         for length in STOPS:
             out.append((Event(name, f"stop {length:g} s", at, at + length), {"stops": [(at, length, True)]}))
-        top = max(np.linalg.norm(make().evaluate(t).velocity) for t in np.arange(0.0, 60.0, 0.05))
+        speeds = np.linalg.norm(make().evaluate_many(np.arange(0.0, 60.0, 0.05))["velocity"], axis=1)
+        top = float(speeds.max())
         out.append((Event(name, "slow zone", at, at + ZONE_LENGTH),
                     {"speed_zones": [(at, at + ZONE_LENGTH, ZONE_SHARE * top)]}))
         out.append((Event(name, f"start {LATE:g} s late", LATE, LATE), {"start_time": LATE}))
@@ -70,7 +71,7 @@ def events() -> List[Tuple[Event, Dict[str, object]]]:
 
 def path_points(reference, duration: float) -> np.ndarray:
     """The reference's path sampled every 4 ms over [0, duration)."""
-    return np.array([reference.evaluate(t).position for t in np.arange(0.0, duration, 0.004)])
+    return np.asarray(reference.evaluate_many(np.arange(0.0, duration, 0.004))["position"])
 
 
 def distance_from_path(points: np.ndarray, positions: np.ndarray) -> float:
