@@ -1,6 +1,13 @@
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 3.0 CONFIG REQUIRED)
 
+# No link-time optimisation for the module (pybind11_add_module adds it unless this is set): its
+# calls go into the compiled library, built without it, and in a fresh build its link would run
+# last, on the compiled units of every other target.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
+
 pybind11_add_module(_core module.cpp
   bind_common.cpp bind_so2.cpp bind_estimator.cpp bind_tracker.cpp bind_plant.cpp bind_reference.cpp
   bind_simulation.cpp bind_limits.cpp bind_baselines.cpp bind_behaviours.cpp bind_controller.cpp bind_controller_state.cpp bind_controller_bank.cpp bind_sampled_simulation.cpp
