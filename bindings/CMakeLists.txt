@@ -15,8 +15,8 @@ pybind11_add_module(_core module.cpp
 target_link_libraries(_core PRIVATE unicycle::unicycle)
 target_compile_definitions(_core PRIVATE UNICYCLE_VERSION_INFO="${PROJECT_VERSION}")
 install(TARGETS _core LIBRARY DESTINATION unicycle COMPONENT python)
-# The binding files are one per header for the reader; the compiler gets them as four unity
-# translation units of five files, since every file instantiates the same pybind11 and Eigen
-# machinery and the library's inline members again. Four units of about 35 s each end a fresh
-# build on two cores sooner than three of up to 60 s.
-set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+# The binding files are one per header for the reader; the compiler gets them as three unity
+# translation units of up to eight files, since every file instantiates the same pybind11 and
+# Eigen machinery and the library's inline members again (four units of five took 165 s of CPU
+# in a fresh build against 135 s).
+set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
