@@ -2,8 +2,8 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 3.0 CONFIG REQUIRED)
 
 # No link-time optimisation for the module (pybind11_add_module adds it unless this is set): its
-# calls go into the compiled library, built without it, and in a fresh build its link would run
-# last, on the compiled units of every other target.
+# calls go into the compiled library, which is built without it, and in a fresh build the
+# optimising link ran last, after every other target (docs/performance.md).
 if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
