@@ -125,6 +125,16 @@ class RobotRun:
         keep = self.time >= after
         return float(np.sqrt(np.mean(self.error[keep] ** 2)))
 
+    def patch_times(self) -> Tuple[float, float]:
+        """When a wheel first stood on a patch and when one last stood on it [s]."""
+        on = np.nonzero(self.on_patch)[0]
+        return float(self.time[on[0]]), float(self.time[on[-1]])
+
+    def back_within(self, distance: float, since: float) -> float:
+        """The first time from `since` on that the error is below `distance` [m] (inf if never)."""
+        back = self.time[(self.time >= since) & (self.error < distance)]
+        return float(back[0]) if back.size else math.inf
+
 
 def _floor_rotation(tilt_deg: float) -> np.ndarray:
     c, s = math.cos(math.radians(tilt_deg)), math.sin(math.radians(tilt_deg))

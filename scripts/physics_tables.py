@@ -77,16 +77,15 @@ def tile_row(name: str, config) -> list:
     error, traction lost: the cells of one row."""
     s = robot.scenarios()[name]
     run = robot.run_scenario(name, config)
-    on = np.nonzero(run.on_patch)[0]
     path = np.array([s.reference.evaluate(t).position for t in np.arange(s.reference.start_time, s.reference.end_time, 0.01)])
     final = millimetres(run.error[-1])
     lost = f"{run.traction_lost.mean() * s.duration:.1f} s" if config.traction.enabled else "—"
     if run.on_patch[-1]:
         return ["stays on it", "—", "—", final, lost]
-    enter, leave = run.time[on[0]], run.time[on[-1]]
-    back = run.time[(run.time >= leave) & (run.error < 0.05)]
+    enter, leave = run.patch_times()
+    back = run.back_within(0.05, leave)
     farthest = max(np.min(np.linalg.norm(path - p, axis=1)) for p in run.position)
-    return [f"{leave - enter:.1f} s", f"{back[0] - leave:.1f} s" if back.size else "never", millimetres(farthest),
+    return [f"{leave - enter:.1f} s", f"{back - leave:.1f} s" if math.isfinite(back) else "never", millimetres(farthest),
             final, lost]
 
 

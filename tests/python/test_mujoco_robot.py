@@ -53,18 +53,12 @@ def test_across_a_slope_the_estimates_take_out_most_of_the_pull():
     assert np.abs(run.pitch).max() < np.radians(1.0)
 
 
-def _through_the_tile(run):
-    """When a wheel first stood on the tile and last left it [s]."""
-    on = np.nonzero(run.on_patch)[0]
-    return run.time[on[0]], run.time[on[-1]]
-
-
 def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
     # Uphill with the left wheel on the tile, the gripping wheel's push turns the robot towards
     # the tile and the law's steering only spins the slipping wheel. The default tells the loss of
     # traction, holds its estimates, keeps |r| within 0.3 rad/s, and so drives on through it.
     run = mujoco_robot.run_scenario("wet_tile")
-    enter, leave = _through_the_tile(run)
+    enter, leave = run.patch_times()
     assert leave - enter < 15.0                       # 8.5 s on the tile
     assert not run.traction_lost[run.time < enter].any()  # never before it
     assert run.traction_lost[(run.time >= enter) & (run.time <= leave)].mean() > 0.5
@@ -74,10 +68,9 @@ def test_the_default_drives_through_a_wet_tile_and_rejoins_the_reference():
     # Without traction monitoring its estimates learn the spinning wheel: it stays on the tile for
     # more than twice as long (22 s) and takes far longer to rejoin (14.1 s against 1.5 s).
     blind = mujoco_robot.run_scenario("wet_tile", _config(traction=uc.TractionMonitoring.off()))
-    blind_enter, blind_leave = _through_the_tile(blind)
+    blind_enter, blind_leave = blind.patch_times()
     assert blind_leave - blind_enter > 2 * (leave - enter)
-    back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
-    blind_back = blind.time[(blind.time >= blind_leave) & (blind.error < 0.05)][0]
+    back, blind_back = run.back_within(0.05, leave), blind.back_within(0.05, blind_leave)
     assert blind_back - blind_leave > 3 * (back - leave)
 
 
@@ -86,10 +79,10 @@ def test_the_default_backs_out_of_an_icy_tile_and_rejoins_the_reference():
     # for 3 s, the default drives either way (the paper's law (11)) and backs out; with traction
     # back the direction of travel takes it round the tile to the reference that ran on.
     run = mujoco_robot.run_scenario("icy_tile")
-    enter, leave = _through_the_tile(run)
+    enter, leave = run.patch_times()
     assert leave - enter < 45.0                       # 16 s on the tile
     assert (run.speed < -0.05).any()                  # it backed out
-    back = run.time[(run.time >= leave) & (run.error < 0.05)][0]
+    back = run.back_within(0.05, leave)
     assert back - leave < 15.0                        # back within 5 cm 13.9 s after leaving it
     assert run.error[-1] < 0.01
     # Without backing out it stays on the tile for more than twice as long (73 s) and never
@@ -99,9 +92,9 @@ def test_the_default_backs_out_of_an_icy_tile_and_rejoins_the_reference():
     traction.back_out_after = float("inf")
     config.traction = traction
     stuck = mujoco_robot.run_scenario("icy_tile", config)
-    stuck_enter, stuck_leave = _through_the_tile(stuck)
+    stuck_enter, stuck_leave = stuck.patch_times()
     assert stuck_leave - stuck_enter > 2 * (leave - enter)
-    assert not (stuck.error[stuck.time >= stuck_leave] < 0.05).any()
+    assert stuck.back_within(0.05, stuck_leave) == float("inf")
     assert mujoco_robot.run_scenario("icy_tile", _config(traction=uc.TractionMonitoring.off())).on_patch[-1]
 
 
