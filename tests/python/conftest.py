@@ -47,6 +47,18 @@ settings.register_profile("long", max_examples=5000, deadline=None, suppress_hea
 settings.load_profile("long" if os.environ.get("UNICYCLE_LONG") else "short")
 
 
+def estimating(**fields):
+    """A study_row_rms `adjust` that sets these EstimatorModel fields of the row's config (each
+    checked as it is set), e.g. estimating(yaw_lag=False, actuator_lag=False)."""
+    def adjust(config):
+        model = config.estimator_model
+        for name, value in fields.items():
+            setattr(model, name, value)
+        config.estimator_model = model
+
+    return adjust
+
+
 def study_row_rms(scenario, disturbance, condition, controller, adjust=None, bandwidth=None, disturbance_prior=None):
     """The RMS position error of one row of the comparison study (seed 1, settled as the study
     settles), `disturbance` a name of the study's or a Disturbance. `adjust(config)` changes the

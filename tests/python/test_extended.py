@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import scipy.integrate
 import unicycle as uc
-from conftest import study_row_rms
+from conftest import estimating, study_row_rms
 from model import E1, extended_tracker, rot
 from unicycle import scenario_file
 
@@ -294,11 +294,7 @@ def test_the_default_wins_the_servo_pairs_rows_and_keeps_the_others():
     0.503 and 0.255 mm measured), where without it it does not (1.82, 0.752 and 4.35 mm). Where
     nothing lags the heading's rate shows no lag, the translation learns none, and the rows with a
     slip or a drift are those without the lag estimate to the printed digits."""
-    def without_lag(config):
-        model = config.estimator_model
-        model.yaw_lag = model.actuator_lag = False
-        config.estimator_model = model
-
+    without_lag = estimating(yaw_lag=False, actuator_lag=False)
     for name in ("figure_eight", "square_path", "stop_and_go"):
         default = study_row_rms(name, "servo", "ideal", "default")
         without = study_row_rms(name, "servo", "ideal", "default", without_lag)
@@ -317,16 +313,8 @@ def test_the_lag_estimate_takes_out_the_servo_pairs_lag():
     controller's (0.255 and 16.5 mm)."""
     from unicycle import study as cmp
 
-    def lag_estimated(on):
-        def adjust(config):
-            estimates = config.estimator_model
-            estimates.yaw_lag = False
-            estimates.actuator_lag = on
-            config.estimator_model = estimates
-        return adjust
-
     for name in ("stop_and_go", "back_and_forth"):
-        errors = {(law, lag): study_row_rms(name, "servo", "ideal", law, lag_estimated(lag))
+        errors = {(law, lag): study_row_rms(name, "servo", "ideal", law, estimating(yaw_lag=False, actuator_lag=lag))
                   for law, lag in (("default", False), ("default", True), ("ltv", False))}
         assert errors[("default", True)] < errors[("default", False)] / 10, (name, errors)
         assert errors[("default", True)] < errors[("ltv", False)], (name, errors)
@@ -423,11 +411,7 @@ def test_the_speed_scale_holds_a_radius_error_through_reversals():
     0.479 mm at equal bandwidth; a reference that does not reverse is unchanged."""
     from unicycle import study as cmp
 
-    def on(config):
-        model = config.estimator_model
-        model.speed_scale = True
-        config.estimator_model = model
-
+    on = estimating(speed_scale=True)
     for bw, before, after in ((None, 2.56, 0.587), (cmp.EQUAL_BANDWIDTH, 0.994, 0.479)):
         assert 1e3 * study_row_rms("back_and_forth", "wheel_radius", "ideal", "default", bandwidth=bw) == \
             pytest.approx(before, rel=0.01)
@@ -448,13 +432,7 @@ def test_the_lags_cost_is_the_drift_observers_transient():
     what the drift observer's transient from its zero prior lets it read as a lag; from the true
     drift as the prior it costs nothing."""
     def rms(scenario, lag, prior):
-        def lagged(config):
-            model = config.estimator_model
-            model.yaw_lag = False
-            model.actuator_lag = lag
-            config.estimator_model = model
-
-        return 1e3 * study_row_rms(scenario, "constant", "ideal", "default", lagged,
+        return 1e3 * study_row_rms(scenario, "constant", "ideal", "default", estimating(yaw_lag=False, actuator_lag=lag),
                                    disturbance_prior=[0.03, -0.02] if prior else None)  # the study's drift
 
     table = {"stop_and_go": (1.03, 3.31, 1.32, 1.32), "figure_eight": (0.00652, 0.0568, 0.00159, 0.00161),

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import unicycle as uc
-from conftest import study_row_rms
+from conftest import estimating, study_row_rms
 from unicycle import study as cmp
 
 REPORT = Path(__file__).parents[2] / "docs" / "comparison.md"
@@ -506,10 +506,7 @@ def test_the_lag_estimate_loses_no_row_the_default_won_without_it(R):
     others = [law for law in cmp.CONTROLLERS if law != "default"]
     disturbed = [d for d in cmp.DISTURBANCES if d != "none"]
 
-    def without(config):
-        model = config.estimator_model
-        model.yaw_lag = model.actuator_lag = False
-        config.estimator_model = model
+    without = estimating(yaw_lag=False, actuator_lag=False)
 
     def wins(mine, s, d, c):
         return cmp._fmt(1e3 * mine) == cmp._fmt(1e3 * min(mine, best_law(R, s, d, c, others)))
