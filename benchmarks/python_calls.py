@@ -35,8 +35,8 @@ def poses(n):
 
 def per_call(stmt, calls, names, repeat=7):
     """ns per call of `stmt`, which reads its arguments from `calls` (a fresh iterator each
-    round), after `names["c"].reset` where there is a controller."""
-    setup = "it = iter(calls)\nif reset is not None: reset()"
+    round), each round after `names["reset"]()`."""
+    setup = "it = iter(calls)\nreset()"
     best = min(timeit.repeat(stmt, setup=setup, globals=dict(names, calls=calls), number=len(calls), repeat=repeat))
     return 1e9 * best / len(calls)
 
