@@ -87,8 +87,8 @@ class SampledExtendedEstimator {
       next.last_yaw_rate = yaw_rate;  // as below: the yaw lag's ṙ reads it
       return Status::kOk;
     }
-    // Every field of `next` is written once below; the lag's fields only when the lag is
-    // estimated (otherwise nothing reads them).
+    // Every field of `next` is written once below but τ̂, which with both sources the yaw regression
+    // writes and the translation refines; the lag's fields only when the lag is estimated.
     next.position = position;
     next.heading = heading;
     // In scalars throughout: a 2-vector built from two scalars and read back as one packet waits
