@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import unicycle as uc
+from unicycle.study.falling_behind import distance_from_path
 
 ROOT = Path(__file__).resolve().parents[1]
 spec = importlib.util.spec_from_file_location("mujoco_robot", ROOT / "examples" / "mujoco_robot.py")
@@ -77,14 +78,14 @@ def tile_row(name: str, config) -> list:
     error, traction lost: the cells of one row."""
     s = robot.scenarios()[name]
     run = robot.run_scenario(name, config)
-    path = np.array([s.reference.evaluate(t).position for t in np.arange(s.reference.start_time, s.reference.end_time, 0.01)])
+    path = np.asarray(s.reference.evaluate_many(np.arange(s.reference.start_time, s.reference.end_time, 0.01))["position"])
     final = millimetres(run.error[-1])
     lost = f"{run.traction_lost.mean() * s.duration:.1f} s" if config.traction.enabled else "—"
     if run.on_patch[-1]:
         return ["stays on it", "—", "—", final, lost]
     enter, leave = run.patch_times()
     back = run.back_within(0.05, leave)
-    farthest = max(np.min(np.linalg.norm(path - p, axis=1)) for p in run.position)
+    farthest = distance_from_path(path, run.position)
     return [f"{leave - enter:.1f} s", f"{back - leave:.1f} s" if math.isfinite(back) else "never", millimetres(farthest),
             final, lost]
 
