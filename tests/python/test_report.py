@@ -83,6 +83,13 @@ def best_law(R, s, d, c, laws=None):
     return min(rms(R, s, d, c, law) for law in (laws or cmp.CONTROLLERS))
 
 
+def default_wins(R, s, d, c, laws, mine=None):
+    """Whether the default's RMS error in one row (or `mine` in its place) is the lowest of it
+    and those of `laws`, as printed (a tie at the printed digits wins)."""
+    mine = rms(R, s, d, c, "default") if mine is None else mine
+    return cmp._fmt(1e3 * mine) == cmp._fmt(1e3 * min(mine, best_law(R, s, d, c, laws)))
+
+
 def best_baseline(R, s, d, c, metric="rms_position_error"):
     return min(R[(s, d, c, b)][metric] for b in BASELINES)
 
@@ -432,9 +439,7 @@ def test_equal_bandwidth_claims(E):
     # against the baselines and LTV alone: the servo pair on the ±179° lines, to the dynamic linearisation
     outside = BASELINES + ("ltv",)
     for c, shown in (("ideal", ("1.49e-06", "0.00125")), ("real", ("0.523", "1.04"))):
-        lost = [(s, d) for s in cmp.SUITE for d in disturbed
-                if cmp._fmt(1e3 * e(s, d, c, "default")) != cmp._fmt(1e3 * min(best_law(E, s, d, c, outside),
-                                                                              e(s, d, c, "default")))]
+        lost = [(s, d) for s in cmp.SUITE for d in disturbed if not default_wins(E, s, d, c, outside)]
         assert lost == [("heading_+179", "servo"), ("heading_-179", "servo")], c
         assert (cmp._fmt(1e3 * e("heading_+179", "servo", c, "dfl")),
                 cmp._fmt(1e3 * e("heading_+179", "servo", c, "default"))) == shown, c
@@ -508,13 +513,10 @@ def test_the_lag_estimate_loses_no_row_the_default_won_without_it(R):
 
     without = estimating(yaw_lag=False, actuator_lag=False)
 
-    def wins(mine, s, d, c):
-        return cmp._fmt(1e3 * mine) == cmp._fmt(1e3 * min(mine, best_law(R, s, d, c, others)))
-
     for c in cmp.CONDITIONS:
-        won = {(s, d) for s in cmp.SUITE for d in disturbed if wins(rms(R, s, d, c, "default"), s, d, c)}
+        won = {(s, d) for s in cmp.SUITE for d in disturbed if default_wins(R, s, d, c, others)}
         won_without = {(s, d) for s in cmp.SUITE for d in disturbed
-                       if wins(study_row_rms(s, d, c, "default", without), s, d, c)}
+                       if default_wins(R, s, d, c, others, study_row_rms(s, d, c, "default", without))}
         assert won_without < won, (c, won_without - won)
 
 
@@ -534,8 +536,7 @@ def test_every_servo_row_the_default_loses_it_loses_without_the_servo(R):
     others = [law for law in cmp.CONTROLLERS if law != "default"]
 
     def lost(s, d, c):
-        mine = cmp._fmt(1e3 * rms(R, s, d, c, "default"))
-        return mine != cmp._fmt(1e3 * min(rms(R, s, d, c, "default"), best_law(R, s, d, c, others)))
+        return not default_wins(R, s, d, c, others)
 
     assert {(s, c) for s in cmp.SUITE for c in cmp.CONDITIONS if lost(s, "servo", c)} == SERVO_ROWS_LOST
     for s, c in SERVO_ROWS_LOST - {("square", "limited"), ("square", "real")}:
